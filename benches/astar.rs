@@ -1,0 +1,3 @@
+//! Criterion benchmarks of A* and map loading.
+
+fn main() {}

@@ -1,0 +1,3 @@
+//! Criterion benchmarks (filled in by the gait work).
+
+fn main() {}

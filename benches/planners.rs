@@ -1,0 +1,3 @@
+//! Criterion benchmarks (filled in by the planners work).
+
+fn main() {}

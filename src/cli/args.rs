@@ -1,0 +1,91 @@
+//! Arguments shared by several subcommands.
+
+use std::path::PathBuf;
+use std::str::FromStr;
+
+use clap::Args;
+
+use crate::map::formats::{LoadOptions, load_map};
+use crate::map::{Cell, FileError, GridMap};
+
+use super::CliError;
+
+/// A cell given on the command line as `COL,ROW`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CellArg(pub Cell);
+
+impl FromStr for CellArg {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let Some((col, row)) = text.split_once(',') else {
+            return Err(format!("expected COL,ROW, found {text:?}"));
+        };
+        let parse = |part: &str, what: &str| {
+            part.trim()
+                .parse::<usize>()
+                .map_err(|_| format!("{what} must be a non-negative whole number, found {part:?}"))
+        };
+        Ok(CellArg(Cell::new(
+            parse(col, "column")?,
+            parse(row, "row")?,
+        )))
+    }
+}
+
+/// A map file and the flags that complete what its format lacks.
+#[derive(Debug, Clone, Args)]
+pub struct MapArgs {
+    /// The map file: our .json, a MovingAI .map, a ROS .yaml, a .png image or a literature .json.
+    pub map: PathBuf,
+    /// Start cell as COL,ROW (column from the left, row from the top, both from 0).
+    #[arg(long, value_name = "C,R")]
+    pub start: Option<CellArg>,
+    /// Goal cell as COL,ROW.
+    #[arg(long, value_name = "C,R")]
+    pub goal: Option<CellArg>,
+    /// PNG import: pixels darker than this (mean of R, G, B, 0–255) are obstacles.
+    #[arg(long, default_value_t = 128, value_name = "0-255")]
+    pub threshold: u8,
+}
+
+impl MapArgs {
+    /// Loads the map, prints its warnings on stderr and applies `--start` / `--goal`.
+    pub fn load(&self) -> Result<GridMap, CliError> {
+        let options = LoadOptions {
+            png_threshold: self.threshold,
+        };
+        let loaded = load_map(&self.map, &options)?;
+        let has_override = self.start.is_some() || self.goal.is_some();
+        for warning in &loaded.warnings {
+            if !(has_override && warning.starts_with("the format stores no start")) {
+                eprintln!("warning: {}: {warning}", self.map.display());
+            }
+        }
+        let mut map = loaded.map;
+        let bad_flag = |flag: &str, reason: String| {
+            CliError::BadInput(FileError::whole(&self.map, format!("{flag}: {reason}")).to_string())
+        };
+        if let Some(CellArg(cell)) = self.start {
+            map.set_start(cell)
+                .map_err(|e| bad_flag("--start", e.to_string()))?;
+        }
+        if let Some(CellArg(cell)) = self.goal {
+            map.set_goal(cell)
+                .map_err(|e| bad_flag("--goal", e.to_string()))?;
+        }
+        Ok(map)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cell_arguments() {
+        assert_eq!("3,4".parse::<CellArg>(), Ok(CellArg(Cell::new(3, 4))));
+        assert!("3".parse::<CellArg>().is_err());
+        assert!("-1,2".parse::<CellArg>().is_err());
+    }
+}

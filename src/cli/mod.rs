@@ -1,0 +1,92 @@
+//! The `diaco` command line: one file per subcommand, exit codes shared by all of them.
+//!
+//! Exit codes: 0 success, 2 bad input or usage (one line `error: FILE:LINE: reason` on
+//! stderr), 3 no path exists, 1 anything else.
+
+mod args;
+mod convert;
+mod plan;
+mod scen;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use crate::map::FileError;
+
+pub use args::{CellArg, MapArgs};
+
+/// DIACO Studio: diffusion-improved ant colony path planning for a quadruped robot.
+#[derive(Debug, Parser)]
+#[command(name = "diaco", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Plan a path on a map and print or export it.
+    Plan(plan::PlanArgs),
+    /// Run every scenario of a MovingAI .scen file and compare with its optimal lengths.
+    Scen(scen::ScenArgs),
+    /// Convert a map between formats (chosen by the file extensions).
+    Convert(convert::ConvertArgs),
+}
+
+/// A failed command, with the exit code it maps to.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// Bad input or usage: exit code 2.
+    #[error("{0}")]
+    BadInput(String),
+    /// The planner found no path: exit code 3.
+    #[error("{0}")]
+    NoPath(String),
+    /// Anything else: exit code 1.
+    #[error("{0}")]
+    Failed(String),
+}
+
+impl CliError {
+    /// The process exit code for this error.
+    pub fn exit_code(&self) -> ExitCode {
+        match self {
+            CliError::BadInput(_) => ExitCode::from(2),
+            CliError::NoPath(_) => ExitCode::from(3),
+            CliError::Failed(_) => ExitCode::from(1),
+        }
+    }
+}
+
+impl From<FileError> for CliError {
+    fn from(error: FileError) -> Self {
+        CliError::BadInput(error.to_string())
+    }
+}
+
+/// Runs a parsed command line. With no subcommand it prints the help.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Some(Command::Plan(args)) => plan::run(&args),
+        Some(Command::Scen(args)) => scen::run(&args),
+        Some(Command::Convert(args)) => convert::run(&args),
+        None => {
+            use clap::CommandFactory as _;
+            Cli::command()
+                .print_help()
+                .map_err(|e| CliError::Failed(e.to_string()))?;
+            println!();
+            Ok(())
+        }
+    }
+}
+
+/// Prints a JSON value on stdout, one object.
+fn print_json(value: &serde_json::Value) -> Result<(), CliError> {
+    let text = serde_json::to_string_pretty(value).map_err(|e| CliError::Failed(e.to_string()))?;
+    println!("{text}");
+    Ok(())
+}

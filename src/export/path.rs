@@ -1,0 +1,113 @@
+//! Path export: JSON (cells, grid numbers, waypoints in metres with yaw, length, map name,
+//! algorithm, parameters, seed) and CSV `step,col,row,grid_number,x_m,y_m`.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::fsutil;
+use crate::map::{Cell, FileError, GridMap};
+use crate::path::{Waypoint, waypoints};
+use crate::plan::GridPath;
+
+/// What produced a path: the planner's name, its parameters and seed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PathProvenance {
+    /// Planner name (`astar`, `aco`, `diaco`, …).
+    pub algorithm: String,
+    /// Every planner parameter, as saved with a run.
+    pub parameters: serde_json::Value,
+    /// The random seed, for stochastic planners.
+    pub seed: Option<u64>,
+}
+
+#[derive(Serialize)]
+struct PathFile<'a> {
+    format: &'static str,
+    version: u32,
+    map: &'a str,
+    algorithm: &'a str,
+    parameters: &'a serde_json::Value,
+    seed: Option<u64>,
+    length: f64,
+    length_m: f64,
+    cells: &'a [Cell],
+    grid_numbers: Vec<usize>,
+    waypoints: Vec<Waypoint>,
+}
+
+/// The path as our JSON (`format: "diaco-path"`, version 1).
+pub fn path_json(map: &GridMap, path: &GridPath, provenance: &PathProvenance) -> String {
+    let file = PathFile {
+        format: "diaco-path",
+        version: 1,
+        map: map.name(),
+        algorithm: &provenance.algorithm,
+        parameters: &provenance.parameters,
+        seed: provenance.seed,
+        length: path.length,
+        length_m: path.length * map.cell_size_m(),
+        cells: &path.cells,
+        grid_numbers: path.grid_numbers(map),
+        waypoints: waypoints(map, &path.cells),
+    };
+    let mut text = serde_json::to_string_pretty(&file).unwrap_or_default();
+    text.push('\n');
+    text
+}
+
+/// The path as CSV: `step,col,row,grid_number,x_m,y_m`, one line per cell.
+pub fn path_csv(map: &GridMap, path: &GridPath) -> String {
+    let mut text = String::from("step,col,row,grid_number,x_m,y_m\n");
+    for (step, &cell) in path.cells.iter().enumerate() {
+        let [x, y] = map.centre_m(cell);
+        let _ = writeln!(
+            text,
+            "{step},{},{},{},{x},{y}",
+            cell.col,
+            cell.row,
+            map.grid_number(cell)
+        );
+    }
+    text
+}
+
+/// Writes a path as JSON or CSV, chosen by the extension of `out`, atomically.
+pub fn write_path(
+    out: &Path,
+    map: &GridMap,
+    path: &GridPath,
+    provenance: &PathProvenance,
+) -> Result<(), FileError> {
+    let ext = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let text = match ext.as_deref() {
+        Some("json") => path_json(map, path, provenance),
+        Some("csv") => path_csv(map, path),
+        _ => {
+            return Err(FileError::whole(
+                out,
+                "path output must end in .json or .csv",
+            ));
+        }
+    };
+    fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_has_one_line_per_cell() {
+        let map = GridMap::new("t", 3, 3).unwrap();
+        let path = GridPath::from_cells(vec![Cell::new(0, 0), Cell::new(1, 1)]);
+        let csv = path_csv(&map, &path);
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], "step,col,row,grid_number,x_m,y_m");
+        assert_eq!(lines[2], "1,1,1,5,1.5,1.5");
+    }
+}

@@ -1,0 +1,15 @@
+//! DIACO Studio: grid maps, the A* / ACO / DIACO path planners, the quadruped gait and its
+//! simulation, with a desktop app and a command line on top.
+//!
+//! Data flows one way: **map → planner → path → gait plan → simulation → rendering/export**.
+//! Each module below knows only the stages before it.
+
+pub mod cli;
+pub mod export;
+pub mod fsutil;
+pub mod gait;
+pub mod map;
+pub mod path;
+pub mod plan;
+pub mod rng;
+pub mod robot;

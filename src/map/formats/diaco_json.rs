@@ -1,0 +1,215 @@
+//! Our map format: `{"format":"diaco-map","version":1,"name","width","height","cell_size_m",
+//! "start":[c,r],"goal":[c,r],"rows":["..@@..", ...]}`, rows top to bottom, `.` free,
+//! `@` obstacle, and an optional `"origin_m": [x, y, yaw]` kept from ROS maps.
+
+use serde::{Deserialize, Serialize};
+
+use crate::map::{Cell, GridMap, ParseError, check_size};
+
+/// The value of the `format` field.
+pub const FORMAT_TAG: &str = "diaco-map";
+/// The only version this build reads and writes.
+pub const VERSION: u32 = 1;
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MapFile {
+    format: String,
+    version: u32,
+    name: String,
+    width: u64,
+    height: u64,
+    cell_size_m: f64,
+    start: [i64; 2],
+    goal: [i64; 2],
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    origin_m: Option<[f64; 3]>,
+    rows: Vec<String>,
+}
+
+/// Only the fields that decide how to read the rest, so a newer version is refused by its
+/// number rather than by the first field it added.
+#[derive(Deserialize)]
+struct Header {
+    format: Option<String>,
+    version: Option<serde_json::Value>,
+}
+
+fn json_error(error: &serde_json::Error) -> ParseError {
+    let reason = error.to_string();
+    // serde_json appends " at line L column C"; we report the line ourselves.
+    let reason = match reason.rfind(" at line ") {
+        Some(at) => reason[..at].to_owned(),
+        None => reason,
+    };
+    if error.line() == 0 {
+        ParseError::whole(reason)
+    } else {
+        ParseError::at(error.line(), reason)
+    }
+}
+
+/// Checks the `format` and `version` fields of a map or run file, so other tools' JSON and
+/// newer versions get a clear message.
+pub fn check_header(text: &str, tag: &str, version: u32) -> Result<(), ParseError> {
+    let header: Header = serde_json::from_str(text).map_err(|e| json_error(&e))?;
+    match header.format.as_deref() {
+        Some(found) if found == tag => {}
+        Some(other) => {
+            return Err(ParseError::whole(format!(
+                "\"format\" is \"{other}\", expected \"{tag}\""
+            )));
+        }
+        None => {
+            return Err(ParseError::whole(format!(
+                "missing \"format\": \"{tag}\" field"
+            )));
+        }
+    }
+    match header.version {
+        Some(serde_json::Value::Number(n)) if n.as_u64() == Some(u64::from(version)) => Ok(()),
+        Some(other) => Err(ParseError::whole(format!(
+            "unsupported version {other} (this build reads version {version})"
+        ))),
+        None => Err(ParseError::whole("missing \"version\" field")),
+    }
+}
+
+/// The 1-based line where `needle` first occurs in `text`, for messages about a JSON value.
+fn line_of(text: &str, needle: &str) -> Option<usize> {
+    text.find(needle)
+        .map(|at| text[..at].bytes().filter(|&b| b == b'\n').count() + 1)
+}
+
+fn endpoint(map: &GridMap, what: &'static str, [col, row]: [i64; 2]) -> Result<Cell, ParseError> {
+    if col < 0 || row < 0 || col as u64 >= map.width() as u64 || row as u64 >= map.height() as u64 {
+        return Err(ParseError::whole(format!(
+            "{what} {col},{row} is outside the {}×{} map",
+            map.width(),
+            map.height()
+        )));
+    }
+    Ok(Cell::new(col as usize, row as usize))
+}
+
+/// Parses our map JSON.
+pub fn parse(text: &str) -> Result<GridMap, ParseError> {
+    check_header(text, FORMAT_TAG, VERSION)?;
+    let file: MapFile = serde_json::from_str(text).map_err(|e| json_error(&e))?;
+    let (width, height) = check_size(file.width, file.height)?;
+    let mut map = GridMap::new(file.name, width, height)?;
+    map.set_cell_size_m(file.cell_size_m)?;
+    if let Some(origin) = file.origin_m {
+        if origin.iter().any(|v| !v.is_finite()) {
+            return Err(ParseError::whole("origin_m has a non-finite value"));
+        }
+        map.set_origin_m(Some(origin));
+    }
+    if file.rows.len() != height {
+        return Err(ParseError::whole(format!(
+            "\"rows\" has {} rows, but \"height\" is {height}",
+            file.rows.len()
+        )));
+    }
+    for (row, text_row) in file.rows.iter().enumerate() {
+        let line = line_of(text, &format!("\"{text_row}\""));
+        let fail = |reason: String| ParseError {
+            line,
+            reason: format!("map row {row}: {reason}"),
+        };
+        let cells = text_row.chars().count();
+        if cells != width {
+            return Err(fail(format!("has {cells} cells, but \"width\" is {width}")));
+        }
+        for (col, ch) in text_row.chars().enumerate() {
+            let blocked = match ch {
+                '.' => false,
+                '@' => true,
+                other => {
+                    return Err(fail(format!(
+                        "unknown cell character {other:?} at column {col} (use '.' free or '@' obstacle)"
+                    )));
+                }
+            };
+            map.set_blocked(Cell::new(col, row), blocked);
+        }
+    }
+    let start = endpoint(&map, "start", file.start)?;
+    let goal = endpoint(&map, "goal", file.goal)?;
+    map.set_start(start)?;
+    map.set_goal(goal)?;
+    Ok(map)
+}
+
+/// Writes a map as our JSON, one row per line.
+pub fn to_string(map: &GridMap) -> String {
+    let rows = (0..map.height())
+        .map(|row| {
+            (0..map.width())
+                .map(|col| {
+                    if map.is_blocked(Cell::new(col, row)) {
+                        '@'
+                    } else {
+                        '.'
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let file = MapFile {
+        format: FORMAT_TAG.to_owned(),
+        version: VERSION,
+        name: map.name().to_owned(),
+        width: map.width() as u64,
+        height: map.height() as u64,
+        cell_size_m: map.cell_size_m(),
+        start: [map.start().col as i64, map.start().row as i64],
+        goal: [map.goal().col as i64, map.goal().row as i64],
+        origin_m: map.origin_m(),
+        rows,
+    };
+    let mut text = serde_json::to_string_pretty(&file).unwrap_or_default();
+    text.push('\n');
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SMALL: &str = r#"{"format":"diaco-map","version":1,"name":"s","width":3,"height":2,
+"cell_size_m":0.5,"start":[0,0],"goal":[2,1],"rows":["..@",
+"..."]}"#;
+
+    #[test]
+    fn parses_and_round_trips() {
+        let map = parse(SMALL).unwrap();
+        assert_eq!(map.width(), 3);
+        assert!(map.is_blocked(Cell::new(2, 0)));
+        assert_eq!(map.cell_size_m(), 0.5);
+        let again = parse(&to_string(&map)).unwrap();
+        assert_eq!(map, again);
+    }
+
+    #[test]
+    fn rejects_other_versions_by_number() {
+        let text = SMALL.replace("\"version\":1", "\"version\":2");
+        let error = parse(&text).unwrap_err();
+        assert!(error.reason.contains("unsupported version 2"), "{error}");
+    }
+
+    #[test]
+    fn names_the_line_of_a_bad_row() {
+        let text = SMALL.replace("\"...\"", "\"..x\"");
+        let error = parse(&text).unwrap_err();
+        assert_eq!(error.line, Some(3));
+        assert!(error.reason.contains("'x'"), "{error}");
+    }
+
+    #[test]
+    fn refuses_start_on_obstacle() {
+        let text = SMALL.replace("\"start\":[0,0]", "\"start\":[2,0]");
+        let error = parse(&text).unwrap_err();
+        assert!(error.reason.contains("obstacle"), "{error}");
+    }
+}

@@ -1,0 +1,217 @@
+//! Every map file format: detection by extension and content, loading with warnings, and
+//! atomic saving.
+//!
+//! | format | read | write |
+//! |---|---|---|
+//! | our JSON (`diaco-map`, version 1) | yes | yes |
+//! | MovingAI `.map` | yes | yes |
+//! | MovingAI `.scen` | yes ([`scen`]) | — |
+//! | ROS map_server YAML + PGM/PNG | yes | yes (YAML + PGM) |
+//! | PNG image (dark = obstacle) | yes | — |
+//! | literature JSON (obstacles as grid numbers) | yes | — |
+
+pub mod diaco_json;
+pub mod literature;
+pub mod movingai;
+pub mod pgm;
+pub mod png;
+pub mod ros;
+pub mod scen;
+
+use std::path::{Path, PathBuf};
+
+use super::error::{FileError, ParseError};
+use super::grid::GridMap;
+use crate::fsutil;
+
+/// A map file format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MapFormat {
+    /// Our JSON, `{"format": "diaco-map", "version": 1, …}`.
+    DiacoJson,
+    /// MovingAI benchmark `.map`.
+    MovingAi,
+    /// ROS map_server YAML with a PGM or PNG image.
+    Ros,
+    /// A PNG image, one pixel per cell, dark = obstacle.
+    Png,
+    /// The literature JSON of the ACO papers (obstacles as grid numbers).
+    Literature,
+}
+
+impl MapFormat {
+    /// The format a path's extension names, if any. `.json` files are told apart by content
+    /// when loading.
+    pub fn from_extension(path: &Path) -> Option<Self> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        match ext.as_str() {
+            "json" => Some(MapFormat::DiacoJson),
+            "map" => Some(MapFormat::MovingAi),
+            "yaml" | "yml" => Some(MapFormat::Ros),
+            "png" => Some(MapFormat::Png),
+            _ => None,
+        }
+    }
+
+    /// A short human name.
+    pub fn label(self) -> &'static str {
+        match self {
+            MapFormat::DiacoJson => "DIACO map JSON",
+            MapFormat::MovingAi => "MovingAI map",
+            MapFormat::Ros => "ROS map_server YAML",
+            MapFormat::Png => "PNG image",
+            MapFormat::Literature => "literature JSON",
+        }
+    }
+
+    /// Whether maps can be saved in this format.
+    pub fn is_writable(self) -> bool {
+        matches!(
+            self,
+            MapFormat::DiacoJson | MapFormat::MovingAi | MapFormat::Ros
+        )
+    }
+}
+
+/// Options for readers whose format leaves a choice.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadOptions {
+    /// PNG import: a pixel whose mean of R, G, B is below this value (0–255) is an obstacle.
+    pub png_threshold: u8,
+}
+
+impl Default for LoadOptions {
+    fn default() -> Self {
+        Self { png_threshold: 128 }
+    }
+}
+
+/// A map read from a file, with the format it was in and anything worth telling the user.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadedMap {
+    /// The map.
+    pub map: GridMap,
+    /// The format it was read from.
+    pub format: MapFormat,
+    /// Non-fatal remarks (substituted characters, start/goal placed automatically, …).
+    pub warnings: Vec<String>,
+}
+
+/// The text of a file, read with the size bound of [`fsutil::read_bounded`]; binary garbage is
+/// refused with a clear reason.
+pub fn read_text(path: &Path) -> Result<String, FileError> {
+    let bytes = fsutil::read_bounded(path).map_err(|e| FileError::io(path, &e))?;
+    String::from_utf8(bytes).map_err(|e| {
+        let offset = e.utf8_error().valid_up_to();
+        FileError::whole(
+            path,
+            format!("not a text file (invalid UTF-8 at byte {offset})"),
+        )
+    })
+}
+
+/// A file's name without its extension, as a map name.
+pub fn stem_name(path: &Path) -> String {
+    path.file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("map")
+        .to_owned()
+}
+
+/// Loads a map from any supported file, choosing the reader by extension (and, for `.json`,
+/// by content).
+pub fn load_map(path: &Path, options: &LoadOptions) -> Result<LoadedMap, FileError> {
+    let Some(format) = MapFormat::from_extension(path) else {
+        return Err(FileError::whole(
+            path,
+            "unknown map format (expected .json, .map, .yaml/.yml or .png)",
+        ));
+    };
+    let mut warnings = Vec::new();
+    let (map, format) = match format {
+        MapFormat::DiacoJson | MapFormat::Literature => {
+            let text = read_text(path)?;
+            let parse = |e: ParseError| FileError::parse(path, e);
+            if literature::looks_like_literature(&text) {
+                let map = literature::parse(&text, &stem_name(path)).map_err(parse)?;
+                (map, MapFormat::Literature)
+            } else {
+                let map = diaco_json::parse(&text).map_err(parse)?;
+                (map, MapFormat::DiacoJson)
+            }
+        }
+        MapFormat::MovingAi => {
+            let text = read_text(path)?;
+            let map = movingai::parse(&text, &stem_name(path), &mut warnings)
+                .map_err(|e| FileError::parse(path, e))?;
+            warnings.push(auto_endpoints_note(&map));
+            (map, format)
+        }
+        MapFormat::Ros => {
+            let map = ros::load(path, &mut warnings)?;
+            warnings.push(auto_endpoints_note(&map));
+            (map, format)
+        }
+        MapFormat::Png => {
+            let bytes = fsutil::read_bounded(path).map_err(|e| FileError::io(path, &e))?;
+            let map = png::parse(&bytes, &stem_name(path), options.png_threshold)
+                .map_err(|e| FileError::parse(path, e))?;
+            warnings.push(auto_endpoints_note(&map));
+            (map, format)
+        }
+    };
+    Ok(LoadedMap {
+        map,
+        format,
+        warnings,
+    })
+}
+
+fn auto_endpoints_note(map: &GridMap) -> String {
+    format!(
+        "the format stores no start or goal: start placed on the first free cell {} and goal on the last free cell {} (override with --start/--goal)",
+        map.start(),
+        map.goal()
+    )
+}
+
+/// Saves `map` in the format its extension names, atomically. Returns every file written
+/// (a ROS map writes its YAML and a PGM image beside it).
+pub fn save_map(map: &GridMap, path: &Path) -> Result<Vec<PathBuf>, FileError> {
+    let Some(format) = MapFormat::from_extension(path) else {
+        return Err(FileError::whole(
+            path,
+            "unknown map format to write (write .json, .map or .yaml/.yml)",
+        ));
+    };
+    let write = |target: &Path, bytes: &[u8]| {
+        fsutil::write_atomic(target, bytes).map_err(|e| FileError::io(target, &e))
+    };
+    match format {
+        MapFormat::DiacoJson => {
+            write(path, diaco_json::to_string(map).as_bytes())?;
+            Ok(vec![path.to_owned()])
+        }
+        MapFormat::MovingAi => {
+            write(path, movingai::to_string(map).as_bytes())?;
+            Ok(vec![path.to_owned()])
+        }
+        MapFormat::Ros => {
+            let image_path = path.with_extension("pgm");
+            let image_name = image_path
+                .file_name()
+                .and_then(|n| n.to_str())
+                .unwrap_or("map.pgm");
+            write(&image_path, &pgm::encode(&ros::to_pixels(map), map.width()))?;
+            write(path, ros::yaml_text(map, image_name).as_bytes())?;
+            Ok(vec![path.to_owned(), image_path])
+        }
+        MapFormat::Png | MapFormat::Literature => Err(FileError::whole(
+            path,
+            format!(
+                "{} files are import-only (write .json, .map or .yaml/.yml)",
+                format.label()
+            ),
+        )),
+    }
+}

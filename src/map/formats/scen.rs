@@ -1,0 +1,139 @@
+//! MovingAI scenario files: `version 1`, then one tab-separated line per problem:
+//! `bucket map width height start_x start_y goal_x goal_y optimal_length` (x = column,
+//! y = row from the top).
+
+use crate::map::{Cell, GridMap, ParseError};
+
+/// One shortest-path problem of a scenario file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// 1-based line in the file.
+    pub line: usize,
+    /// Difficulty bucket.
+    pub bucket: u32,
+    /// The map file the scenario names.
+    pub map_name: String,
+    /// Map width the scenario expects.
+    pub width: usize,
+    /// Map height the scenario expects.
+    pub height: usize,
+    /// Start cell.
+    pub start: Cell,
+    /// Goal cell.
+    pub goal: Cell,
+    /// Optimal octile length without corner cutting.
+    pub optimal_length: f64,
+}
+
+/// Parses a scenario file.
+pub fn parse(text: &str) -> Result<Vec<Scenario>, ParseError> {
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end()));
+    let Some((_, first)) = lines.by_ref().find(|(_, l)| !l.trim().is_empty()) else {
+        return Err(ParseError::whole("the scenario file is empty"));
+    };
+    let version = first.strip_prefix("version").map(str::trim);
+    match version {
+        Some("1" | "1.0") => {}
+        Some(other) => {
+            return Err(ParseError::at(
+                1,
+                format!("unsupported scenario version {other:?} (expected 1)"),
+            ));
+        }
+        None => {
+            return Err(ParseError::at(
+                1,
+                "missing the \"version 1\" header (is this a MovingAI .scen file?)",
+            ));
+        }
+    }
+    let mut scenarios = Vec::new();
+    for (line_no, line) in lines {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = line.split('\t').collect();
+        if fields.len() != 9 {
+            return Err(ParseError::at(
+                line_no,
+                format!("expected 9 tab-separated fields, found {}", fields.len()),
+            ));
+        }
+        let int = |index: usize, what: &str| -> Result<usize, ParseError> {
+            fields[index].trim().parse::<usize>().map_err(|_| {
+                ParseError::at(
+                    line_no,
+                    format!(
+                        "{what} must be a non-negative whole number, found {:?}",
+                        fields[index]
+                    ),
+                )
+            })
+        };
+        let optimal_length: f64 = fields[8].trim().parse().map_err(|_| {
+            ParseError::at(
+                line_no,
+                format!("optimal length must be a number, found {:?}", fields[8]),
+            )
+        })?;
+        if !(optimal_length.is_finite() && optimal_length >= 0.0) {
+            return Err(ParseError::at(
+                line_no,
+                format!("optimal length {optimal_length} is not a finite non-negative number"),
+            ));
+        }
+        scenarios.push(Scenario {
+            line: line_no,
+            bucket: int(0, "bucket")? as u32,
+            map_name: fields[1].to_owned(),
+            width: int(2, "width")?,
+            height: int(3, "height")?,
+            start: Cell::new(int(4, "start x")?, int(5, "start y")?),
+            goal: Cell::new(int(6, "goal x")?, int(7, "goal y")?),
+            optimal_length,
+        });
+    }
+    Ok(scenarios)
+}
+
+/// Checks that a scenario fits `map`: same size, start and goal inside and free.
+pub fn check_against(scenario: &Scenario, map: &GridMap) -> Result<(), ParseError> {
+    if scenario.width != map.width() || scenario.height != map.height() {
+        return Err(ParseError::at(
+            scenario.line,
+            format!(
+                "scenario is for a {}×{} map, but the map is {}×{}",
+                scenario.width,
+                scenario.height,
+                map.width(),
+                map.height()
+            ),
+        ));
+    }
+    map.check_endpoint("start", scenario.start)
+        .and_then(|()| map.check_endpoint("goal", scenario.goal))
+        .map_err(|e| ParseError::at(scenario.line, e.to_string()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_lines() {
+        let text = "version 1\n0\tm.map\t4\t3\t1\t2\t3\t0\t3.5\n";
+        let scenarios = parse(text).unwrap();
+        assert_eq!(scenarios.len(), 1);
+        assert_eq!(scenarios[0].start, Cell::new(1, 2));
+        assert_eq!(scenarios[0].line, 2);
+    }
+
+    #[test]
+    fn rejects_bad_fields() {
+        let error = parse("version 1\n0\tm.map\t4\t3\t-1\t2\t3\t0\t3.5\n").unwrap_err();
+        assert_eq!(error.line, Some(2));
+        assert!(parse("version 2\n").is_err());
+        assert!(parse("").is_err());
+        assert!(parse("version 1\n0\tm.map\t4\t3\t1\t2\t3\t0\tNaN\n").is_err());
+    }
+}

@@ -1,0 +1,430 @@
+//! The grid map: size, cell size, start, goal and obstacles, with the paper's grid numbers,
+//! the 8-connected move rule and `N_exit`.
+
+use super::cell::{Cell, Direction};
+use super::error::MapError;
+
+/// The largest width or height a map may have, in cells.
+pub const MAX_SIDE: usize = 4096;
+
+/// Which diagonal moves are legal (SPEC §1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MoveRule {
+    /// A diagonal move needs both orthogonally adjacent cells free: the MovingAI rule, and
+    /// what keeps a robot body off obstacle corners. The default.
+    #[default]
+    NoCornerCutting,
+    /// A diagonal move needs only its target free (the classic MATLAB grid ACO).
+    CornerCutting,
+}
+
+impl MoveRule {
+    /// The rule for the `allow_corner_cutting` option.
+    pub const fn from_corner_cutting(allow: bool) -> Self {
+        if allow {
+            MoveRule::CornerCutting
+        } else {
+            MoveRule::NoCornerCutting
+        }
+    }
+}
+
+/// A rectangular occupancy grid with a start and a goal cell.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridMap {
+    name: String,
+    width: usize,
+    height: usize,
+    cell_size_m: f64,
+    start: Cell,
+    goal: Cell,
+    blocked: Vec<bool>,
+    origin_m: Option<[f64; 3]>,
+}
+
+/// Checks a requested size before anything is allocated for it.
+pub fn check_size(width: u64, height: u64) -> Result<(usize, usize), MapError> {
+    let max = MAX_SIDE as u64;
+    if width == 0 || height == 0 || width > max || height > max {
+        return Err(MapError::BadSize {
+            width,
+            height,
+            max: MAX_SIDE,
+        });
+    }
+    Ok((width as usize, height as usize))
+}
+
+impl GridMap {
+    /// An obstacle-free map, start at the upper-left cell and goal at the lower-right one,
+    /// cells of 1 m.
+    pub fn new(name: impl Into<String>, width: usize, height: usize) -> Result<Self, MapError> {
+        let (width, height) = check_size(width as u64, height as u64)?;
+        Ok(Self {
+            name: name.into(),
+            width,
+            height,
+            cell_size_m: 1.0,
+            start: Cell::new(0, 0),
+            goal: Cell::new(width - 1, height - 1),
+            blocked: vec![false; width * height],
+            origin_m: None,
+        })
+    }
+
+    /// A map from a row-major obstacle mask (`true` = obstacle), start and goal placed on the
+    /// first and the last free cell in reading order. Fails if the mask has the wrong length
+    /// or no free cell.
+    pub fn from_mask(
+        name: impl Into<String>,
+        width: usize,
+        height: usize,
+        blocked: Vec<bool>,
+    ) -> Result<Self, MapError> {
+        let mut map = Self::new(name, width, height)?;
+        if blocked.len() != width * height {
+            return Err(MapError::BadSize {
+                width: width as u64,
+                height: (blocked.len() / width.max(1)) as u64,
+                max: MAX_SIDE,
+            });
+        }
+        map.blocked = blocked;
+        map.place_default_endpoints()?;
+        Ok(map)
+    }
+
+    /// Puts start on the first free cell and goal on the last free cell, in reading order.
+    pub fn place_default_endpoints(&mut self) -> Result<(), MapError> {
+        let first = self.blocked.iter().position(|&b| !b);
+        let last = self.blocked.iter().rposition(|&b| !b);
+        let (Some(first), Some(last)) = (first, last) else {
+            return Err(MapError::NoFreeCell);
+        };
+        self.start = self.cell_at(first);
+        self.goal = self.cell_at(last);
+        Ok(())
+    }
+
+    /// The map's display name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Renames the map.
+    pub fn set_name(&mut self, name: impl Into<String>) {
+        self.name = name.into();
+    }
+
+    /// Width in cells.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Height in cells.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// Number of cells, `width × height`.
+    pub fn len(&self) -> usize {
+        self.blocked.len()
+    }
+
+    /// Always false: a map has at least one cell. Present because `len` is.
+    pub fn is_empty(&self) -> bool {
+        self.blocked.is_empty()
+    }
+
+    /// Edge length of one cell in metres.
+    pub fn cell_size_m(&self) -> f64 {
+        self.cell_size_m
+    }
+
+    /// Sets the edge length of one cell in metres (positive and finite).
+    pub fn set_cell_size_m(&mut self, cell_size_m: f64) -> Result<(), MapError> {
+        if !(cell_size_m.is_finite() && cell_size_m > 0.0) {
+            return Err(MapError::BadCellSize(cell_size_m));
+        }
+        self.cell_size_m = cell_size_m;
+        Ok(())
+    }
+
+    /// The world pose `[x, y, yaw]` of the lower-left corner, kept from a ROS map.
+    pub fn origin_m(&self) -> Option<[f64; 3]> {
+        self.origin_m
+    }
+
+    /// Sets (or clears) the ROS origin.
+    pub fn set_origin_m(&mut self, origin_m: Option<[f64; 3]>) {
+        self.origin_m = origin_m;
+    }
+
+    /// The start cell.
+    pub fn start(&self) -> Cell {
+        self.start
+    }
+
+    /// The goal cell.
+    pub fn goal(&self) -> Cell {
+        self.goal
+    }
+
+    /// Moves the start to a free cell inside the map.
+    pub fn set_start(&mut self, cell: Cell) -> Result<(), MapError> {
+        self.check_endpoint("start", cell)?;
+        self.start = cell;
+        Ok(())
+    }
+
+    /// Moves the goal to a free cell inside the map.
+    pub fn set_goal(&mut self, cell: Cell) -> Result<(), MapError> {
+        self.check_endpoint("goal", cell)?;
+        self.goal = cell;
+        Ok(())
+    }
+
+    /// Checks that `cell` is inside the map and free, to serve as `what` (start or goal).
+    pub fn check_endpoint(&self, what: &'static str, cell: Cell) -> Result<(), MapError> {
+        if !self.contains(cell) {
+            return Err(MapError::OutOfBounds {
+                what,
+                col: cell.col as i64,
+                row: cell.row as i64,
+                width: self.width,
+                height: self.height,
+            });
+        }
+        if self.is_blocked(cell) {
+            return Err(MapError::OnObstacle {
+                what,
+                col: cell.col,
+                row: cell.row,
+            });
+        }
+        Ok(())
+    }
+
+    /// Whether start and goal are inside the map and free.
+    pub fn validate(&self) -> Result<(), MapError> {
+        self.check_endpoint("start", self.start)?;
+        self.check_endpoint("goal", self.goal)
+    }
+
+    /// Whether `cell` lies inside the map.
+    pub fn contains(&self, cell: Cell) -> bool {
+        cell.col < self.width && cell.row < self.height
+    }
+
+    /// Row-major index of a cell inside the map.
+    pub fn index(&self, cell: Cell) -> usize {
+        cell.row * self.width + cell.col
+    }
+
+    /// The cell at a row-major index.
+    pub fn cell_at(&self, index: usize) -> Cell {
+        Cell::new(index % self.width, index / self.width)
+    }
+
+    /// The paper's grid number `n = row·W + col + 1` (1 upper-left, W·H lower-right).
+    pub fn grid_number(&self, cell: Cell) -> usize {
+        self.index(cell) + 1
+    }
+
+    /// The cell with paper grid number `n`, if `1 ≤ n ≤ W·H`.
+    pub fn cell_from_grid_number(&self, n: usize) -> Option<Cell> {
+        (1..=self.len()).contains(&n).then(|| self.cell_at(n - 1))
+    }
+
+    /// Whether `cell` is an obstacle. Cells outside the map count as obstacles.
+    pub fn is_blocked(&self, cell: Cell) -> bool {
+        !self.contains(cell) || self.blocked[self.index(cell)]
+    }
+
+    /// Whether `cell` is inside the map and free.
+    pub fn is_free(&self, cell: Cell) -> bool {
+        !self.is_blocked(cell)
+    }
+
+    /// Sets or clears an obstacle; cells outside the map are ignored.
+    pub fn set_blocked(&mut self, cell: Cell, blocked: bool) {
+        if self.contains(cell) {
+            let index = self.index(cell);
+            self.blocked[index] = blocked;
+        }
+    }
+
+    /// The row-major obstacle mask (`true` = obstacle).
+    pub fn obstacle_mask(&self) -> &[bool] {
+        &self.blocked
+    }
+
+    /// Number of obstacle cells.
+    pub fn obstacle_count(&self) -> usize {
+        self.blocked.iter().filter(|&&b| b).count()
+    }
+
+    /// The neighbour of `cell` one step in `direction`, if it lies inside the map.
+    pub fn step(&self, cell: Cell, direction: Direction) -> Option<Cell> {
+        let (dc, dr) = direction.offset();
+        let col = cell.col.checked_add_signed(dc)?;
+        let row = cell.row.checked_add_signed(dr)?;
+        let next = Cell::new(col, row);
+        self.contains(next).then_some(next)
+    }
+
+    /// Whether the single move `from → direction` is legal under `rule`: the target is free
+    /// and, without corner cutting, a diagonal also needs both orthogonal neighbours free.
+    pub fn can_move(&self, from: Cell, direction: Direction, rule: MoveRule) -> Option<Cell> {
+        let to = self.step(from, direction)?;
+        if self.is_blocked(to) {
+            return None;
+        }
+        if direction.is_diagonal() && rule == MoveRule::NoCornerCutting {
+            let side_a = Cell::new(to.col, from.row);
+            let side_b = Cell::new(from.col, to.row);
+            if self.is_blocked(side_a) || self.is_blocked(side_b) {
+                return None;
+            }
+        }
+        Some(to)
+    }
+
+    /// The legal moves from `cell` under `rule`, clockwise from north, with their step lengths
+    /// (1 straight, √2 diagonal).
+    pub fn neighbours(&self, cell: Cell, rule: MoveRule) -> impl Iterator<Item = (Cell, f64)> {
+        Direction::ALL.into_iter().filter_map(move |direction| {
+            self.can_move(cell, direction, rule)
+                .map(|to| (to, direction.step_length()))
+        })
+    }
+
+    /// `N_exit(j)`: how many of the 8 neighbours of `cell` are free (off-map counts as
+    /// blocked). `n_obs(j) = 8 − N_exit(j)`.
+    pub fn n_exit(&self, cell: Cell) -> u8 {
+        Direction::ALL
+            .into_iter()
+            .filter(|&direction| {
+                self.step(cell, direction)
+                    .is_some_and(|next| self.is_free(next))
+            })
+            .count() as u8
+    }
+
+    /// The world position in metres of a cell's centre: X east, Y north,
+    /// `x = (col + 0.5)·s`, `y = (H − row − 0.5)·s`.
+    pub fn centre_m(&self, cell: Cell) -> [f64; 2] {
+        let s = self.cell_size_m;
+        [
+            (cell.col as f64 + 0.5) * s,
+            (self.height as f64 - cell.row as f64 - 0.5) * s,
+        ]
+    }
+
+    /// Whether two maps have the same cells, endpoints and cell size (names may differ).
+    pub fn same_layout(&self, other: &GridMap) -> bool {
+        self.width == other.width
+            && self.height == other.height
+            && self.start == other.start
+            && self.goal == other.goal
+            && self.blocked == other.blocked
+            && self.cell_size_m == other.cell_size_m
+    }
+}
+
+/// The length of a grid path in cell units: each step 1 straight or √2 diagonal.
+pub fn path_length(path: &[Cell]) -> f64 {
+    let mut straight = 0u64;
+    let mut diagonal = 0u64;
+    for pair in path.windows(2) {
+        let dc = pair[0].col.abs_diff(pair[1].col);
+        let dr = pair[0].row.abs_diff(pair[1].row);
+        match (dc, dr) {
+            (0, 0) => {}
+            (1, 1) => diagonal += 1,
+            _ => straight += (dc + dr) as u64,
+        }
+    }
+    straight as f64 + diagonal as f64 * std::f64::consts::SQRT_2
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn map_from(rows: &[&str]) -> GridMap {
+        let width = rows[0].len();
+        let mask = rows
+            .iter()
+            .flat_map(|row| row.bytes().map(|b| b == b'@'))
+            .collect();
+        GridMap::from_mask("t", width, rows.len(), mask).unwrap()
+    }
+
+    #[test]
+    fn grid_numbers_follow_the_paper() {
+        let map = GridMap::new("t", 20, 20).unwrap();
+        assert_eq!(map.grid_number(Cell::new(0, 0)), 1);
+        assert_eq!(map.grid_number(Cell::new(19, 0)), 20);
+        assert_eq!(map.grid_number(Cell::new(0, 1)), 21);
+        assert_eq!(map.grid_number(Cell::new(19, 19)), 400);
+        assert_eq!(map.cell_from_grid_number(400), Some(Cell::new(19, 19)));
+        assert_eq!(map.cell_from_grid_number(0), None);
+        assert_eq!(map.cell_from_grid_number(401), None);
+    }
+
+    #[test]
+    fn sizes_are_checked_before_allocation() {
+        assert!(GridMap::new("t", 0, 5).is_err());
+        assert!(GridMap::new("t", 5000, 5).is_err());
+        assert!(check_size(u64::MAX, u64::MAX).is_err());
+        assert!(GridMap::new("t", MAX_SIDE, 1).is_ok());
+    }
+
+    #[test]
+    fn corner_cutting_rule() {
+        let map = map_from(&["..", "@."]);
+        let from = Cell::new(0, 0);
+        let moves: Vec<Cell> = map
+            .neighbours(from, MoveRule::NoCornerCutting)
+            .map(|(c, _)| c)
+            .collect();
+        assert_eq!(moves, vec![Cell::new(1, 0)]);
+        let moves: Vec<Cell> = map
+            .neighbours(from, MoveRule::CornerCutting)
+            .map(|(c, _)| c)
+            .collect();
+        assert_eq!(moves, vec![Cell::new(1, 0), Cell::new(1, 1)]);
+    }
+
+    #[test]
+    fn n_exit_counts_off_map_as_blocked() {
+        let map = map_from(&["...", ".@.", "..."]);
+        assert_eq!(map.n_exit(Cell::new(0, 0)), 2);
+        assert_eq!(map.n_exit(Cell::new(1, 1)), 8);
+        assert_eq!(map.n_exit(Cell::new(1, 0)), 4);
+    }
+
+    #[test]
+    fn world_frame_is_y_north() {
+        let mut map = GridMap::new("t", 4, 3).unwrap();
+        map.set_cell_size_m(0.5).unwrap();
+        assert_eq!(map.centre_m(Cell::new(0, 0)), [0.25, 1.25]);
+        assert_eq!(map.centre_m(Cell::new(3, 2)), [1.75, 0.25]);
+    }
+
+    #[test]
+    fn endpoints_must_be_free_and_inside() {
+        let mut map = map_from(&["..", "@."]);
+        assert!(map.set_start(Cell::new(0, 1)).is_err());
+        assert!(map.set_goal(Cell::new(2, 0)).is_err());
+        assert!(map.set_goal(Cell::new(1, 0)).is_ok());
+    }
+
+    #[test]
+    fn path_length_counts_diagonals() {
+        let path = [Cell::new(0, 0), Cell::new(1, 1), Cell::new(2, 1)];
+        assert!((path_length(&path) - (1.0 + std::f64::consts::SQRT_2)).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,230 @@
+//! A* with the octile heuristic and the map's move rule: the optimality oracle. Its lengths
+//! match the MovingAI `.scen` optima exactly (no corner cutting).
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use crate::map::{Cell, Direction, GridMap, MoveRule};
+
+use super::GridPath;
+
+/// The octile distance between two cells: the shortest 8-connected length on an empty grid.
+pub fn octile_distance(a: Cell, b: Cell) -> f64 {
+    let dx = a.col.abs_diff(b.col) as f64;
+    let dy = a.row.abs_diff(b.row) as f64;
+    let (low, high) = if dx < dy { (dx, dy) } else { (dy, dx) };
+    high + (std::f64::consts::SQRT_2 - 1.0) * low
+}
+
+#[derive(Debug, Clone, Copy)]
+struct OpenNode {
+    f: f64,
+    g: f64,
+    index: u32,
+}
+
+impl PartialEq for OpenNode {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+
+impl Eq for OpenNode {}
+
+impl PartialOrd for OpenNode {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for OpenNode {
+    /// The max-heap pops the lowest `f`; among equal `f`, the deepest node (largest `g`),
+    /// which expands far fewer cells on open ground.
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .f
+            .total_cmp(&self.f)
+            .then_with(|| self.g.total_cmp(&other.g))
+            .then_with(|| other.index.cmp(&self.index))
+    }
+}
+
+/// A reusable A* search over one map: its buffers are allocated once and reset in O(1) per
+/// query with a generation stamp, so running many scenarios costs no allocation.
+pub struct AStar<'map> {
+    map: &'map GridMap,
+    rule: MoveRule,
+    g: Vec<f64>,
+    parent: Vec<u32>,
+    seen: Vec<u32>,
+    closed: Vec<u32>,
+    generation: u32,
+    open: BinaryHeap<OpenNode>,
+    /// Cells expanded by the last query.
+    pub expanded: usize,
+}
+
+impl<'map> AStar<'map> {
+    /// A search over `map` under `rule`.
+    pub fn new(map: &'map GridMap, rule: MoveRule) -> Self {
+        let n = map.len();
+        Self {
+            map,
+            rule,
+            g: vec![0.0; n],
+            parent: vec![u32::MAX; n],
+            seen: vec![0; n],
+            closed: vec![0; n],
+            generation: 0,
+            open: BinaryHeap::new(),
+            expanded: 0,
+        }
+    }
+
+    /// The shortest path from `start` to `goal`, or `None` if there is none (or either end is
+    /// outside the map or blocked).
+    pub fn find(&mut self, start: Cell, goal: Cell) -> Option<GridPath> {
+        let map = self.map;
+        if map.is_blocked(start) || map.is_blocked(goal) {
+            return None;
+        }
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.seen.fill(0);
+            self.closed.fill(0);
+            self.generation = 1;
+        }
+        let generation = self.generation;
+        self.open.clear();
+        self.expanded = 0;
+        let width = map.width();
+        let start_index = map.index(start);
+        let goal_index = map.index(goal);
+        self.g[start_index] = 0.0;
+        self.parent[start_index] = u32::MAX;
+        self.seen[start_index] = generation;
+        self.open.push(OpenNode {
+            f: octile_distance(start, goal),
+            g: 0.0,
+            index: start_index as u32,
+        });
+        while let Some(node) = self.open.pop() {
+            let index = node.index as usize;
+            if self.closed[index] == generation || node.g > self.g[index] {
+                continue;
+            }
+            self.closed[index] = generation;
+            self.expanded += 1;
+            if index == goal_index {
+                return Some(self.trace(goal_index));
+            }
+            let cell = Cell::new(index % width, index / width);
+            for direction in Direction::ALL {
+                let Some(next) = map.can_move(cell, direction, self.rule) else {
+                    continue;
+                };
+                let next_index = next.row * width + next.col;
+                if self.closed[next_index] == generation {
+                    continue;
+                }
+                let g = node.g + direction.step_length();
+                if self.seen[next_index] != generation || g < self.g[next_index] {
+                    self.seen[next_index] = generation;
+                    self.g[next_index] = g;
+                    self.parent[next_index] = index as u32;
+                    self.open.push(OpenNode {
+                        f: g + octile_distance(next, goal),
+                        g,
+                        index: next_index as u32,
+                    });
+                }
+            }
+        }
+        None
+    }
+
+    fn trace(&self, goal_index: usize) -> GridPath {
+        let mut cells = Vec::new();
+        let mut index = goal_index;
+        loop {
+            cells.push(self.map.cell_at(index));
+            let parent = self.parent[index];
+            if parent == u32::MAX {
+                break;
+            }
+            index = parent as usize;
+        }
+        cells.reverse();
+        GridPath {
+            length: self.g[goal_index],
+            cells,
+        }
+    }
+}
+
+/// One A* query: the shortest path from `start` to `goal` under `rule`.
+pub fn astar(map: &GridMap, start: Cell, goal: Cell, rule: MoveRule) -> Option<GridPath> {
+    AStar::new(map, rule).find(start, goal)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::path_length;
+
+    fn map_from(rows: &[&str]) -> GridMap {
+        let mask = rows
+            .iter()
+            .flat_map(|row| row.bytes().map(|b| b == b'@'))
+            .collect();
+        GridMap::from_mask("t", rows[0].len(), rows.len(), mask).unwrap()
+    }
+
+    #[test]
+    fn open_grid_is_octile() {
+        let map = GridMap::new("t", 10, 7).unwrap();
+        let path = astar(&map, Cell::new(0, 0), Cell::new(9, 6), MoveRule::default()).unwrap();
+        assert!((path.length - octile_distance(Cell::new(0, 0), Cell::new(9, 6))).abs() < 1e-12);
+        assert!((path.length - path_length(&path.cells)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn corner_cutting_changes_the_optimum() {
+        let map = map_from(&[".@", ".."]);
+        let strict = astar(
+            &map,
+            Cell::new(0, 0),
+            Cell::new(1, 1),
+            MoveRule::NoCornerCutting,
+        );
+        let cutting = astar(
+            &map,
+            Cell::new(0, 0),
+            Cell::new(1, 1),
+            MoveRule::CornerCutting,
+        );
+        assert_eq!(strict.map(|p| p.length), Some(2.0));
+        assert_eq!(cutting.map(|p| p.length), Some(std::f64::consts::SQRT_2));
+    }
+
+    #[test]
+    fn walled_goal_has_no_path() {
+        let map = map_from(&["..@.", "..@.", "..@."]);
+        assert!(astar(&map, Cell::new(0, 0), Cell::new(3, 0), MoveRule::default()).is_none());
+    }
+
+    #[test]
+    fn reused_search_gives_the_same_answers() {
+        let map = map_from(&["....", ".@@.", "...."]);
+        let mut search = AStar::new(&map, MoveRule::default());
+        let first = search.find(Cell::new(0, 0), Cell::new(3, 2));
+        let second = search.find(Cell::new(0, 0), Cell::new(3, 2));
+        assert_eq!(first, second);
+        assert_eq!(
+            search
+                .find(Cell::new(0, 0), Cell::new(0, 0))
+                .map(|p| p.length),
+            Some(0.0)
+        );
+    }
+}

@@ -1,0 +1,30 @@
+//! Path planners on grid maps: the A* optimality oracle (and, later, ACO and DIACO).
+
+pub mod astar;
+pub mod scenarios;
+
+use serde::{Deserialize, Serialize};
+
+use crate::map::{Cell, GridMap, path_length};
+
+/// A path of grid cells from start to goal, each step a legal 8-connected move.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GridPath {
+    /// The cells from start to goal, both included.
+    pub cells: Vec<Cell>,
+    /// Length in cell units (straight step 1, diagonal √2).
+    pub length: f64,
+}
+
+impl GridPath {
+    /// A path through `cells`, its length computed from the steps.
+    pub fn from_cells(cells: Vec<Cell>) -> Self {
+        let length = path_length(&cells);
+        Self { cells, length }
+    }
+
+    /// The paper grid numbers of the path's cells on `map`.
+    pub fn grid_numbers(&self, map: &GridMap) -> Vec<usize> {
+        self.cells.iter().map(|&c| map.grid_number(c)).collect()
+    }
+}

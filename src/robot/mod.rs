@@ -1,0 +1,1 @@
+//! Quadruped robot model and leg kinematics (SPEC §6.1).
