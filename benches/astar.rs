@@ -1,3 +1,55 @@
-//! Criterion benchmarks of A* and map loading.
+//! Criterion benchmarks of the foundation: A* on a 512×512 maze, the 160 arena scenarios, and
+//! loading a 4096×4096 map.
+//!
+//! Run with `cargo bench --bench astar`.
 
-fn main() {}
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Duration;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use diaco::map::MoveRule;
+use diaco::map::formats::{LoadOptions, load_map, read_text, save_map, scen};
+use diaco::map::generate::{maze, random_obstacles};
+use diaco::plan::astar::AStar;
+use diaco::plan::scenarios::run_scenarios;
+
+fn astar_maze(c: &mut Criterion) {
+    let Ok(map) = maze(512, 512, 1) else { return };
+    let mut search = AStar::new(&map, MoveRule::NoCornerCutting);
+    c.bench_function("astar_maze_512x512", |b| {
+        b.iter(|| black_box(search.find(map.start(), map.goal())));
+    });
+}
+
+fn arena_scenarios(c: &mut Criterion) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/movingai");
+    let Ok(loaded) = load_map(&root.join("arena.map"), &LoadOptions::default()) else {
+        return;
+    };
+    let Ok(text) = read_text(&root.join("arena.map.scen")) else { return };
+    let Ok(scenarios) = scen::parse(&text) else { return };
+    c.bench_function("astar_arena_160_scenarios", |b| {
+        b.iter(|| black_box(run_scenarios(&loaded.map, &scenarios)));
+    });
+}
+
+fn load_large_map(c: &mut Criterion) {
+    let Ok(map) = random_obstacles(4096, 4096, 0.2, 1) else { return };
+    let Ok(dir) = tempfile::tempdir() else { return };
+    let mut group = c.benchmark_group("load_4096x4096");
+    group.sample_size(10).measurement_time(Duration::from_secs(10));
+    for file_name in ["map.json", "map.map", "map.yaml"] {
+        let path = dir.path().join(file_name);
+        if save_map(&map, &path).is_err() {
+            continue;
+        }
+        group.bench_function(file_name, |b| {
+            b.iter(|| black_box(load_map(&path, &LoadOptions::default())));
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, astar_maze, arena_scenarios, load_large_map);
+criterion_main!(benches);

@@ -50,17 +50,27 @@ pub struct MapArgs {
 }
 
 impl MapArgs {
-    /// Loads the map, prints its warnings on stderr and applies `--start` / `--goal`.
+    /// Loads the map, prints its warnings on stderr and applies `--start` / `--goal`; tells
+    /// where the endpoints went when the format has none and no flag gave them.
     pub fn load(&self) -> Result<GridMap, CliError> {
+        self.load_inner(true)
+    }
+
+    /// Loads the map for work that needs no start or goal (scenario files bring their own).
+    pub fn load_without_endpoints(&self) -> Result<GridMap, CliError> {
+        self.load_inner(false)
+    }
+
+    fn load_inner(&self, uses_endpoints: bool) -> Result<GridMap, CliError> {
         let options = LoadOptions {
             png_threshold: self.threshold,
         };
         let loaded = load_map(&self.map, &options)?;
+        let warn = |text: &str| eprintln!("warning: {}: {text}", self.map.display());
+        loaded.warnings.iter().for_each(|w| warn(w));
         let has_override = self.start.is_some() || self.goal.is_some();
-        for warning in &loaded.warnings {
-            if !(has_override && warning.starts_with("the format stores no start")) {
-                eprintln!("warning: {}: {warning}", self.map.display());
-            }
+        if let Some(note) = loaded.endpoints_note().filter(|_| uses_endpoints && !has_override) {
+            warn(&note);
         }
         let mut map = loaded.map;
         let bad_flag = |flag: &str, reason: String| {

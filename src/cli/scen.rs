@@ -34,7 +34,7 @@ pub struct ScenArgs {
 
 /// Runs `diaco scen`. Exits 1 when any scenario's length differs from its optimum.
 pub fn run(args: &ScenArgs) -> Result<(), CliError> {
-    let map = args.map.load()?;
+    let map = args.map.load_without_endpoints()?;
     let text = read_text(&args.scen)?;
     let mut scenarios = parse(&text).map_err(|e| FileError::parse(&args.scen, e))?;
     if let Some(limit) = args.limit {

@@ -42,6 +42,14 @@ pub enum MapError {
     /// A cell size that is not a positive finite number of metres.
     #[error("cell size {0} m is not a positive finite number")]
     BadCellSize(f64),
+    /// An obstacle mask whose length is not `width × height`.
+    #[error("obstacle mask has {found} cells, expected {expected}")]
+    MaskLength {
+        /// `width × height`.
+        expected: usize,
+        /// The mask's length.
+        found: usize,
+    },
     /// No free cell to put a start or goal on.
     #[error("the map has no free cell for a start and a goal")]
     NoFreeCell,

@@ -84,10 +84,9 @@ impl GridMap {
     ) -> Result<Self, MapError> {
         let mut map = Self::new(name, width, height)?;
         if blocked.len() != width * height {
-            return Err(MapError::BadSize {
-                width: width as u64,
-                height: (blocked.len() / width.max(1)) as u64,
-                max: MAX_SIDE,
+            return Err(MapError::MaskLength {
+                expected: width * height,
+                found: blocked.len(),
             });
         }
         map.blocked = blocked;

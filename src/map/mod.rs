@@ -9,3 +9,22 @@ mod grid;
 pub use cell::{Cell, Direction};
 pub use error::{FileError, MapError, ParseError};
 pub use grid::{GridMap, MAX_SIDE, MoveRule, check_size, path_length};
+
+/// The built-in default map (Liu et al. 2017, 20×20), embedded in the binary so the app and
+/// the CLI always have a map to open.
+pub const DEFAULT_MAP_JSON: &str = include_str!("../../maps/liu2017-20x20.json");
+
+/// The built-in default map, parsed.
+pub fn default_map() -> Result<GridMap, ParseError> {
+    formats::diaco_json::parse(DEFAULT_MAP_JSON)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn default_map_parses_and_is_plannable() {
+        let map = super::default_map().unwrap();
+        assert_eq!((map.width(), map.height()), (20, 20));
+        assert!(map.validate().is_ok());
+    }
+}

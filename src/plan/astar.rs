@@ -51,9 +51,16 @@ impl Ord for OpenNode {
 
 /// A reusable A* search over one map: its buffers are allocated once and reset in O(1) per
 /// query with a generation stamp, so running many scenarios costs no allocation.
+///
+/// The map is copied into a grid padded with one blocked cell on every side, so a neighbour is
+/// one index offset away and no move needs a bounds check.
 pub struct AStar<'map> {
     map: &'map GridMap,
     rule: MoveRule,
+    /// Width of the padded grid (`map.width() + 2`).
+    stride: usize,
+    /// Free cells of the padded grid.
+    free: Vec<bool>,
     g: Vec<f64>,
     parent: Vec<u32>,
     seen: Vec<u32>,
@@ -67,25 +74,41 @@ pub struct AStar<'map> {
 impl<'map> AStar<'map> {
     /// A search over `map` under `rule`.
     pub fn new(map: &'map GridMap, rule: MoveRule) -> Self {
-        let n = map.len();
+        let stride = map.width() + 2;
+        let padded_len = stride * (map.height() + 2);
+        let mut free = vec![false; padded_len];
+        for row in 0..map.height() {
+            for col in 0..map.width() {
+                free[(row + 1) * stride + col + 1] = map.is_free(Cell::new(col, row));
+            }
+        }
         Self {
             map,
             rule,
-            g: vec![0.0; n],
-            parent: vec![u32::MAX; n],
-            seen: vec![0; n],
-            closed: vec![0; n],
+            stride,
+            free,
+            g: vec![0.0; padded_len],
+            parent: vec![u32::MAX; padded_len],
+            seen: vec![0; padded_len],
+            closed: vec![0; padded_len],
             generation: 0,
             open: BinaryHeap::new(),
             expanded: 0,
         }
     }
 
+    fn padded_index(&self, cell: Cell) -> usize {
+        (cell.row + 1) * self.stride + cell.col + 1
+    }
+
+    fn cell_of(&self, padded: usize) -> Cell {
+        Cell::new(padded % self.stride - 1, padded / self.stride - 1)
+    }
+
     /// The shortest path from `start` to `goal`, or `None` if there is none (or either end is
     /// outside the map or blocked).
     pub fn find(&mut self, start: Cell, goal: Cell) -> Option<GridPath> {
-        let map = self.map;
-        if map.is_blocked(start) || map.is_blocked(goal) {
+        if self.map.is_blocked(start) || self.map.is_blocked(goal) {
             return None;
         }
         self.generation = self.generation.wrapping_add(1);
@@ -97,9 +120,9 @@ impl<'map> AStar<'map> {
         let generation = self.generation;
         self.open.clear();
         self.expanded = 0;
-        let width = map.width();
-        let start_index = map.index(start);
-        let goal_index = map.index(goal);
+        let stride = self.stride as isize;
+        let start_index = self.padded_index(start);
+        let goal_index = self.padded_index(goal);
         self.g[start_index] = 0.0;
         self.parent[start_index] = u32::MAX;
         self.seen[start_index] = generation;
@@ -108,6 +131,7 @@ impl<'map> AStar<'map> {
             g: 0.0,
             index: start_index as u32,
         });
+        let cut_corners = self.rule == MoveRule::CornerCutting;
         while let Some(node) = self.open.pop() {
             let index = node.index as usize;
             if self.closed[index] == generation || node.g > self.g[index] {
@@ -118,12 +142,20 @@ impl<'map> AStar<'map> {
             if index == goal_index {
                 return Some(self.trace(goal_index));
             }
-            let cell = Cell::new(index % width, index / width);
+            let cell = self.cell_of(index);
             for direction in Direction::ALL {
-                let Some(next) = map.can_move(cell, direction, self.rule) else {
+                let (dc, dr) = direction.offset();
+                let next_index = (index as isize + dr * stride + dc) as usize;
+                if !self.free[next_index] {
                     continue;
-                };
-                let next_index = next.row * width + next.col;
+                }
+                if direction.is_diagonal()
+                    && !cut_corners
+                    && !(self.free[(index as isize + dc) as usize]
+                        && self.free[(index as isize + dr * stride) as usize])
+                {
+                    continue;
+                }
                 if self.closed[next_index] == generation {
                     continue;
                 }
@@ -132,6 +164,10 @@ impl<'map> AStar<'map> {
                     self.seen[next_index] = generation;
                     self.g[next_index] = g;
                     self.parent[next_index] = index as u32;
+                    let next = Cell::new(
+                        cell.col.wrapping_add_signed(dc),
+                        cell.row.wrapping_add_signed(dr),
+                    );
                     self.open.push(OpenNode {
                         f: g + octile_distance(next, goal),
                         g,
@@ -147,7 +183,7 @@ impl<'map> AStar<'map> {
         let mut cells = Vec::new();
         let mut index = goal_index;
         loop {
-            cells.push(self.map.cell_at(index));
+            cells.push(self.cell_of(index));
             let parent = self.parent[index];
             if parent == u32::MAX {
                 break;

@@ -7,15 +7,13 @@ use crate::map::{GridMap, MoveRule, ParseError};
 
 use super::astar::AStar;
 
-/// Two lengths closer than this are equal (the `.scen` files print 8 decimals).
-pub const LENGTH_TOLERANCE: f64 = 1e-6;
-
 /// The outcome of a scenario run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScenarioReport {
     /// How many scenarios ran.
     pub scenarios: usize,
-    /// File lines of the scenarios whose length differs from the optimum (or found no path).
+    /// File lines of the scenarios whose length differs from the optimum by more than the
+    /// file's printed precision (or that found no path).
     pub mismatched: Vec<usize>,
     /// The largest |found − optimal| over scenarios with a path.
     pub max_abs_error: f64,
@@ -38,7 +36,7 @@ pub fn run_scenarios(map: &GridMap, scenarios: &[Scenario]) -> Result<ScenarioRe
             Some(path) => {
                 let error = (path.length - scenario.optimal_length).abs();
                 max_abs_error = max_abs_error.max(error);
-                if error > LENGTH_TOLERANCE {
+                if error > scenario.length_tolerance {
                     mismatched.push(scenario.line);
                 }
             }

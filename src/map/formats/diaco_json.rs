@@ -2,7 +2,9 @@
 //! "start":[c,r],"goal":[c,r],"rows":["..@@..", ...]}`, rows top to bottom, `.` free,
 //! `@` obstacle, and an optional `"origin_m": [x, y, yaw]` kept from ROS maps.
 
-use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+
+use serde::Deserialize;
 
 use crate::map::{Cell, GridMap, ParseError, check_size};
 
@@ -11,18 +13,22 @@ pub const FORMAT_TAG: &str = "diaco-map";
 /// The only version this build reads and writes.
 pub const VERSION: u32 = 1;
 
-#[derive(Serialize, Deserialize)]
+#[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MapFile {
-    format: String,
-    version: u32,
+    /// Checked by [`check_header`] before the whole file is read.
+    #[serde(rename = "format")]
+    _format: serde::de::IgnoredAny,
+    /// Checked by [`check_header`] before the whole file is read.
+    #[serde(rename = "version")]
+    _version: serde::de::IgnoredAny,
     name: String,
     width: u64,
     height: u64,
     cell_size_m: f64,
     start: [i64; 2],
     goal: [i64; 2],
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     origin_m: Option<[f64; 3]>,
     rows: Vec<String>,
 }
@@ -112,14 +118,16 @@ pub fn parse(text: &str) -> Result<GridMap, ParseError> {
         )));
     }
     for (row, text_row) in file.rows.iter().enumerate() {
-        let line = line_of(text, &format!("\"{text_row}\""));
+        // Finding the line is a search through the whole text: done only on failure.
         let fail = |reason: String| ParseError {
-            line,
+            line: line_of(text, &format!("\"{text_row}\"")),
             reason: format!("map row {row}: {reason}"),
         };
-        let cells = text_row.chars().count();
-        if cells != width {
-            return Err(fail(format!("has {cells} cells, but \"width\" is {width}")));
+        if text_row.len() != width || !text_row.is_ascii() {
+            let cells = text_row.chars().count();
+            if cells != width {
+                return Err(fail(format!("has {cells} cells, but \"width\" is {width}")));
+            }
         }
         for (col, ch) in text_row.chars().enumerate() {
             let blocked = match ch {
@@ -141,35 +149,48 @@ pub fn parse(text: &str) -> Result<GridMap, ParseError> {
     Ok(map)
 }
 
-/// Writes a map as our JSON, one row per line.
+/// Writes a map as our JSON: one field per line, one map row per line, so files diff well.
 pub fn to_string(map: &GridMap) -> String {
-    let rows = (0..map.height())
-        .map(|row| {
-            (0..map.width())
-                .map(|col| {
-                    if map.is_blocked(Cell::new(col, row)) {
-                        '@'
-                    } else {
-                        '.'
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    let file = MapFile {
-        format: FORMAT_TAG.to_owned(),
-        version: VERSION,
-        name: map.name().to_owned(),
-        width: map.width() as u64,
-        height: map.height() as u64,
-        cell_size_m: map.cell_size_m(),
-        start: [map.start().col as i64, map.start().row as i64],
-        goal: [map.goal().col as i64, map.goal().row as i64],
-        origin_m: map.origin_m(),
-        rows,
-    };
-    let mut text = serde_json::to_string_pretty(&file).unwrap_or_default();
-    text.push('\n');
+    let quoted = |text: &str| serde_json::to_string(text).unwrap_or_else(|_| "\"\"".to_owned());
+    let number = |value: f64| serde_json::to_string(&value).unwrap_or_else(|_| "0".to_owned());
+    let mut text = String::with_capacity(map.len() + map.height() * 8 + 256);
+    let _ = writeln!(text, "{{");
+    let _ = writeln!(text, "  \"format\": \"{FORMAT_TAG}\",");
+    let _ = writeln!(text, "  \"version\": {VERSION},");
+    let _ = writeln!(text, "  \"name\": {},", quoted(map.name()));
+    let _ = writeln!(text, "  \"width\": {},", map.width());
+    let _ = writeln!(text, "  \"height\": {},", map.height());
+    let _ = writeln!(text, "  \"cell_size_m\": {},", number(map.cell_size_m()));
+    let (start, goal) = (map.start(), map.goal());
+    let _ = writeln!(text, "  \"start\": [{}, {}],", start.col, start.row);
+    let _ = writeln!(text, "  \"goal\": [{}, {}],", goal.col, goal.row);
+    if let Some([x, y, yaw]) = map.origin_m() {
+        let _ = writeln!(
+            text,
+            "  \"origin_m\": [{}, {}, {}],",
+            number(x),
+            number(y),
+            number(yaw)
+        );
+    }
+    let _ = writeln!(text, "  \"rows\": [");
+    for row in 0..map.height() {
+        text.push_str("    \"");
+        text.extend((0..map.width()).map(|col| {
+            if map.is_blocked(Cell::new(col, row)) {
+                '@'
+            } else {
+                '.'
+            }
+        }));
+        text.push('"');
+        if row + 1 < map.height() {
+            text.push(',');
+        }
+        text.push('\n');
+    }
+    let _ = writeln!(text, "  ]");
+    let _ = writeln!(text, "}}");
     text
 }
 

@@ -93,8 +93,24 @@ pub struct LoadedMap {
     pub map: GridMap,
     /// The format it was read from.
     pub format: MapFormat,
-    /// Non-fatal remarks (substituted characters, start/goal placed automatically, …).
+    /// Non-fatal remarks (substituted characters, unknown cells, …).
     pub warnings: Vec<String>,
+    /// Whether the format stores no start and goal, so they were placed on the first and the
+    /// last free cell in reading order.
+    pub endpoints_guessed: bool,
+}
+
+impl LoadedMap {
+    /// A sentence telling where guessed endpoints were put, for formats without them.
+    pub fn endpoints_note(&self) -> Option<String> {
+        self.endpoints_guessed.then(|| {
+            format!(
+                "the format stores no start or goal: start placed on the first free cell {} and goal on the last free cell {} (set them with --start/--goal)",
+                self.map.start(),
+                self.map.goal()
+            )
+        })
+    }
 }
 
 /// The text of a file, read with the size bound of [`fsutil::read_bounded`]; binary garbage is
@@ -144,35 +160,26 @@ pub fn load_map(path: &Path, options: &LoadOptions) -> Result<LoadedMap, FileErr
             let text = read_text(path)?;
             let map = movingai::parse(&text, &stem_name(path), &mut warnings)
                 .map_err(|e| FileError::parse(path, e))?;
-            warnings.push(auto_endpoints_note(&map));
             (map, format)
         }
         MapFormat::Ros => {
             let map = ros::load(path, &mut warnings)?;
-            warnings.push(auto_endpoints_note(&map));
             (map, format)
         }
         MapFormat::Png => {
             let bytes = fsutil::read_bounded(path).map_err(|e| FileError::io(path, &e))?;
             let map = png::parse(&bytes, &stem_name(path), options.png_threshold)
                 .map_err(|e| FileError::parse(path, e))?;
-            warnings.push(auto_endpoints_note(&map));
             (map, format)
         }
     };
+    let endpoints_guessed = matches!(format, MapFormat::MovingAi | MapFormat::Ros | MapFormat::Png);
     Ok(LoadedMap {
         map,
         format,
         warnings,
+        endpoints_guessed,
     })
-}
-
-fn auto_endpoints_note(map: &GridMap) -> String {
-    format!(
-        "the format stores no start or goal: start placed on the first free cell {} and goal on the last free cell {} (override with --start/--goal)",
-        map.start(),
-        map.goal()
-    )
 }
 
 /// Saves `map` in the format its extension names, atomically. Returns every file written

@@ -30,6 +30,8 @@ pub enum RosMode {
 pub struct RosMapMeta {
     /// The image file, relative to the YAML file unless absolute.
     pub image: String,
+    /// The YAML line that names the image, for messages about it.
+    pub image_line: usize,
     /// Metres per cell.
     pub resolution: f64,
     /// Pose `[x, y, yaw]` of the lower-left pixel.
@@ -233,6 +235,7 @@ pub fn parse_meta(text: &str) -> Result<RosMapMeta, ParseError> {
     };
     Ok(RosMapMeta {
         image,
+        image_line: image_entry.line,
         resolution,
         origin,
         negate,
@@ -268,16 +271,24 @@ pub fn decode_occupancy(yaml_path: &Path, meta: &RosMapMeta) -> Result<Occupancy
         .unwrap_or_else(|| Path::new("."))
         .join(&meta.image);
     let bytes = fsutil::read_bounded(&image_path).map_err(|e| {
-        FileError::whole(
+        FileError::parse(
             yaml_path,
-            format!(
+            ParseError::at(
+                meta.image_line,
+                format!(
                 "image {:?} cannot be read: {}",
                 meta.image,
-                FileError::io(&image_path, &e).reason
+                    FileError::io(&image_path, &e).reason
+                ),
             ),
         )
     })?;
-    let parse_error = |e: ParseError| FileError::parse(&image_path, e);
+    let parse_error = |e: ParseError| {
+        FileError::parse(
+            yaml_path,
+            ParseError::at(meta.image_line, format!("image {:?}: {}", meta.image, e.reason)),
+        )
+    };
     // Grey value and alpha per pixel, top row first.
     let (width, height, pixels): (usize, usize, Vec<(u8, u8)>) = if bytes.starts_with(b"\x89PNG") {
         let image = png::decode_rgba(&bytes).map_err(parse_error)?;
@@ -291,10 +302,7 @@ pub fn decode_occupancy(yaml_path: &Path, meta: &RosMapMeta) -> Result<Occupancy
         let pixels = grey.pixels.iter().map(|&v| (v, 255)).collect();
         (grey.width, grey.height, pixels)
     } else {
-        return Err(FileError::whole(
-            &image_path,
-            "image is neither PNG nor PGM",
-        ));
+        return Err(parse_error(ParseError::whole("neither PNG nor PGM")));
     };
     let mut data = Vec::with_capacity(width * height);
     for row in (0..height).rev() {

@@ -4,6 +4,10 @@
 
 use crate::map::{Cell, GridMap, ParseError};
 
+/// The tightest tolerance on a scenario's optimum: generators sum steps in floating point
+/// and print values off by about 1e-8 in the last decimals.
+pub const MIN_LENGTH_TOLERANCE: f64 = 1e-6;
+
 /// One shortest-path problem of a scenario file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
@@ -23,6 +27,10 @@ pub struct Scenario {
     pub goal: Cell,
     /// Optimal octile length without corner cutting.
     pub optimal_length: f64,
+    /// Half a unit of the last decimal the file prints for the optimum (`3.41421` → 5e-6;
+    /// the value is rounded to what is printed), and never less than [`MIN_LENGTH_TOLERANCE`]:
+    /// a found length within this of the optimum is equal to it.
+    pub length_tolerance: f64,
 }
 
 /// Parses a scenario file.
@@ -82,6 +90,11 @@ pub fn parse(text: &str) -> Result<Vec<Scenario>, ParseError> {
                 format!("optimal length {optimal_length} is not a finite non-negative number"),
             ));
         }
+        let decimals = fields[8]
+            .trim()
+            .split_once('.')
+            .map_or(0, |(_, fraction)| fraction.len().min(15));
+        let length_tolerance = (0.5 * 10f64.powi(-(decimals as i32))).max(MIN_LENGTH_TOLERANCE);
         scenarios.push(Scenario {
             line: line_no,
             bucket: int(0, "bucket")? as u32,
@@ -91,6 +104,7 @@ pub fn parse(text: &str) -> Result<Vec<Scenario>, ParseError> {
             start: Cell::new(int(4, "start x")?, int(5, "start y")?),
             goal: Cell::new(int(6, "goal x")?, int(7, "goal y")?),
             optimal_length,
+            length_tolerance,
         });
     }
     Ok(scenarios)
@@ -126,6 +140,7 @@ mod tests {
         assert_eq!(scenarios.len(), 1);
         assert_eq!(scenarios[0].start, Cell::new(1, 2));
         assert_eq!(scenarios[0].line, 2);
+        assert!((scenarios[0].length_tolerance - 0.05).abs() < 1e-9);
     }
 
     #[test]
