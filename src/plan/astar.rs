@@ -16,11 +16,23 @@ pub fn octile_distance(a: Cell, b: Cell) -> f64 {
     high + (std::f64::consts::SQRT_2 - 1.0) * low
 }
 
+/// An entry of the open list: 16 bytes, so the heap stays compact.
 #[derive(Debug, Clone, Copy)]
 struct OpenNode {
     f: f64,
-    g: f64,
+    /// `g` rounded to `f32`: used only to break ties between equal `f`.
+    g_tie: f32,
     index: u32,
+}
+
+/// What the search knows of one cell, in one place so an expansion touches one cache line.
+#[derive(Debug, Clone, Copy)]
+struct CellState {
+    g: f64,
+    parent: u32,
+    /// `2·generation` when the cell was reached in the current query, `2·generation + 1` once
+    /// it is closed; anything smaller means untouched in this query.
+    stamp: u32,
 }
 
 impl PartialEq for OpenNode {
@@ -44,7 +56,7 @@ impl Ord for OpenNode {
         other
             .f
             .total_cmp(&self.f)
-            .then_with(|| self.g.total_cmp(&other.g))
+            .then_with(|| self.g_tie.total_cmp(&other.g_tie))
             .then_with(|| other.index.cmp(&self.index))
     }
 }
@@ -56,15 +68,11 @@ impl Ord for OpenNode {
 /// one index offset away and no move needs a bounds check.
 pub struct AStar<'map> {
     map: &'map GridMap,
-    rule: MoveRule,
     /// Width of the padded grid (`map.width() + 2`).
     stride: usize,
-    /// Free cells of the padded grid.
-    free: Vec<bool>,
-    g: Vec<f64>,
-    parent: Vec<u32>,
-    seen: Vec<u32>,
-    closed: Vec<u32>,
+    /// Per padded cell, bit `d` set when the move in `Direction::ALL[d]` is legal.
+    moves: Vec<u8>,
+    state: Vec<CellState>,
     generation: u32,
     open: BinaryHeap<OpenNode>,
     /// Cells expanded by the last query.
@@ -76,21 +84,30 @@ impl<'map> AStar<'map> {
     pub fn new(map: &'map GridMap, rule: MoveRule) -> Self {
         let stride = map.width() + 2;
         let padded_len = stride * (map.height() + 2);
-        let mut free = vec![false; padded_len];
+        let mut moves = vec![0u8; padded_len];
         for row in 0..map.height() {
             for col in 0..map.width() {
-                free[(row + 1) * stride + col + 1] = map.is_free(Cell::new(col, row));
+                let cell = Cell::new(col, row);
+                if map.is_blocked(cell) {
+                    continue;
+                }
+                moves[(row + 1) * stride + col + 1] = Direction::ALL
+                    .iter()
+                    .enumerate()
+                    .filter(|&(_, &direction)| map.can_move(cell, direction, rule).is_some())
+                    .fold(0u8, |mask, (bit, _)| mask | (1 << bit));
             }
         }
+        let untouched = CellState {
+            g: 0.0,
+            parent: u32::MAX,
+            stamp: 0,
+        };
         Self {
             map,
-            rule,
             stride,
-            free,
-            g: vec![0.0; padded_len],
-            parent: vec![u32::MAX; padded_len],
-            seen: vec![0; padded_len],
-            closed: vec![0; padded_len],
+            moves,
+            state: vec![untouched; padded_len],
             generation: 0,
             open: BinaryHeap::new(),
             expanded: 0,
@@ -111,66 +128,63 @@ impl<'map> AStar<'map> {
         if self.map.is_blocked(start) || self.map.is_blocked(goal) {
             return None;
         }
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.seen.fill(0);
-            self.closed.fill(0);
-            self.generation = 1;
+        if self.generation >= u32::MAX / 2 - 1 {
+            self.state.iter_mut().for_each(|s| s.stamp = 0);
+            self.generation = 0;
         }
-        let generation = self.generation;
+        self.generation += 1;
+        let reached = 2 * self.generation;
+        let closed = reached + 1;
         self.open.clear();
         self.expanded = 0;
         let stride = self.stride as isize;
         let start_index = self.padded_index(start);
         let goal_index = self.padded_index(goal);
-        self.g[start_index] = 0.0;
-        self.parent[start_index] = u32::MAX;
-        self.seen[start_index] = generation;
+        self.state[start_index] = CellState {
+            g: 0.0,
+            parent: u32::MAX,
+            stamp: reached,
+        };
         self.open.push(OpenNode {
             f: octile_distance(start, goal),
-            g: 0.0,
+            g_tie: 0.0,
             index: start_index as u32,
         });
-        let cut_corners = self.rule == MoveRule::CornerCutting;
         while let Some(node) = self.open.pop() {
             let index = node.index as usize;
-            if self.closed[index] == generation || node.g > self.g[index] {
+            let current = self.state[index];
+            if current.stamp == closed {
                 continue;
             }
-            self.closed[index] = generation;
+            self.state[index].stamp = closed;
             self.expanded += 1;
             if index == goal_index {
                 return Some(self.trace(goal_index));
             }
             let cell = self.cell_of(index);
-            for direction in Direction::ALL {
+            let mut legal = self.moves[index];
+            while legal != 0 {
+                let bit = legal.trailing_zeros() as usize;
+                legal &= legal - 1;
+                let direction = Direction::ALL[bit];
                 let (dc, dr) = direction.offset();
                 let next_index = (index as isize + dr * stride + dc) as usize;
-                if !self.free[next_index] {
-                    continue;
-                }
-                if direction.is_diagonal()
-                    && !cut_corners
-                    && !(self.free[(index as isize + dc) as usize]
-                        && self.free[(index as isize + dr * stride) as usize])
-                {
-                    continue;
-                }
-                if self.closed[next_index] == generation {
-                    continue;
-                }
-                let g = node.g + direction.step_length();
-                if self.seen[next_index] != generation || g < self.g[next_index] {
-                    self.seen[next_index] = generation;
-                    self.g[next_index] = g;
-                    self.parent[next_index] = index as u32;
+                let next_state = &mut self.state[next_index];
+                let g = current.g + direction.step_length();
+                let improves = next_state.stamp < reached || (next_state.stamp == reached && g < next_state.g);
+                if improves {
+                    *next_state = CellState {
+                        g,
+                        parent: index as u32,
+                        stamp: reached,
+                    };
                     let next = Cell::new(
                         cell.col.wrapping_add_signed(dc),
                         cell.row.wrapping_add_signed(dr),
                     );
                     self.open.push(OpenNode {
                         f: g + octile_distance(next, goal),
-                        g,
+                        g_tie: g as f32,
                         index: next_index as u32,
                     });
                 }
@@ -184,7 +198,7 @@ impl<'map> AStar<'map> {
         let mut index = goal_index;
         loop {
             cells.push(self.cell_of(index));
-            let parent = self.parent[index];
+            let parent = self.state[index].parent;
             if parent == u32::MAX {
                 break;
             }
@@ -192,7 +206,7 @@ impl<'map> AStar<'map> {
         }
         cells.reverse();
         GridPath {
-            length: self.g[goal_index],
+            length: self.state[goal_index].g,
             cells,
         }
     }
