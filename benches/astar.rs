@@ -27,18 +27,26 @@ fn arena_scenarios(c: &mut Criterion) {
     let Ok(loaded) = load_map(&root.join("arena.map"), &LoadOptions::default()) else {
         return;
     };
-    let Ok(text) = read_text(&root.join("arena.map.scen")) else { return };
-    let Ok(scenarios) = scen::parse(&text) else { return };
+    let Ok(text) = read_text(&root.join("arena.map.scen")) else {
+        return;
+    };
+    let Ok(scenarios) = scen::parse(&text) else {
+        return;
+    };
     c.bench_function("astar_arena_160_scenarios", |b| {
         b.iter(|| black_box(run_scenarios(&loaded.map, &scenarios)));
     });
 }
 
 fn load_large_map(c: &mut Criterion) {
-    let Ok(map) = random_obstacles(4096, 4096, 0.2, 1) else { return };
+    let Ok(map) = random_obstacles(4096, 4096, 0.2, 1) else {
+        return;
+    };
     let Ok(dir) = tempfile::tempdir() else { return };
     let mut group = c.benchmark_group("load_4096x4096");
-    group.sample_size(10).measurement_time(Duration::from_secs(10));
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(10));
     for file_name in ["map.json", "map.map", "map.yaml"] {
         let path = dir.path().join(file_name);
         if save_map(&map, &path).is_err() {

@@ -4,6 +4,7 @@
 //! Data flows one way: **map → planner → path → gait plan → simulation → rendering/export**.
 //! Each module below knows only the stages before it.
 
+pub mod app;
 pub mod cli;
 pub mod export;
 pub mod fsutil;
@@ -11,5 +12,6 @@ pub mod gait;
 pub mod map;
 pub mod path;
 pub mod plan;
+pub mod render;
 pub mod rng;
 pub mod robot;

@@ -1,4 +1,4 @@
-//! The `diaco` binary: the command line, and (later) the desktop app when no subcommand is given.
+//! The `diaco` binary: the command line, and the desktop app when no subcommand is given.
 
 use std::process::ExitCode;
 

@@ -2,28 +2,30 @@
 //! conversion, and the malformed-input corpus (every bad file exits 2 with a message that names
 //! the file and the problem, never a panic).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails loudly on a broken fixture"
+)]
 
-fn diaco(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_diaco"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the diaco binary runs")
-}
+use std::process::Output;
+
+mod common;
+use common::{diaco, repo};
 
 fn stdout_json(output: &Output) -> serde_json::Value {
     serde_json::from_slice(&output.stdout).expect("stdout is one JSON object")
 }
 
-fn repo(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
-}
-
 #[test]
 fn plan_json_reports_the_literature_optimum() {
-    let output = diaco(&["plan", "maps/liu2017-20x20.json", "--algo", "astar", "--json"]);
+    let output = diaco(&[
+        "plan",
+        "maps/liu2017-20x20.json",
+        "--algo",
+        "astar",
+        "--json",
+    ]);
     assert!(output.status.success(), "{output:?}");
     let json = stdout_json(&output);
     assert_eq!(json["algorithm"], "astar");
@@ -72,11 +74,19 @@ fn no_path_exits_3() {
 #[test]
 fn usage_errors_exit_2() {
     assert_eq!(diaco(&["plan"]).status.code(), Some(2));
-    assert_eq!(diaco(&["plan", "maps/liu2017-20x20.json", "--start", "x"]).status.code(), Some(2));
+    assert_eq!(
+        diaco(&["plan", "maps/liu2017-20x20.json", "--start", "x"])
+            .status
+            .code(),
+        Some(2)
+    );
     let on_obstacle = diaco(&["plan", "maps/liu2017-20x20.json", "--goal", "16,1"]);
     assert_eq!(on_obstacle.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&on_obstacle.stderr);
-    assert!(stderr.contains("--goal") && stderr.contains("obstacle"), "{stderr}");
+    assert!(
+        stderr.contains("--goal") && stderr.contains("obstacle"),
+        "{stderr}"
+    );
     assert_eq!(diaco(&["no-such-command"]).status.code(), Some(2));
     assert!(diaco(&["--help"]).status.success());
 }
@@ -87,7 +97,12 @@ fn plan_exports_csv_and_json() {
     let csv = dir.path().join("p.csv");
     let json = dir.path().join("p.json");
     for out in [&csv, &json] {
-        let output = diaco(&["plan", "maps/pillars-20x20.json", "--out", out.to_str().unwrap()]);
+        let output = diaco(&[
+            "plan",
+            "maps/pillars-20x20.json",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
         assert!(output.status.success(), "{output:?}");
     }
     let text = std::fs::read_to_string(&csv).unwrap();
@@ -98,7 +113,10 @@ fn plan_exports_csv_and_json() {
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(file["format"], "diaco-path");
     assert_eq!(file["map"], "pillars-20x20");
-    assert_eq!(file["cells"].as_array().unwrap().len(), text.lines().count() - 1);
+    assert_eq!(
+        file["cells"].as_array().unwrap().len(),
+        text.lines().count() - 1
+    );
     assert!(file["waypoints"].as_array().unwrap().len() >= 2);
     let bad = diaco(&["plan", "maps/pillars-20x20.json", "--out", "p.txt"]);
     assert_eq!(bad.status.code(), Some(2));
@@ -107,7 +125,11 @@ fn plan_exports_csv_and_json() {
 #[test]
 fn scen_reproduces_every_optimum() {
     for (map, scen, count) in [
-        ("maps/movingai/arena.map", "maps/movingai/arena.map.scen", 160),
+        (
+            "maps/movingai/arena.map",
+            "maps/movingai/arena.map.scen",
+            160,
+        ),
         (
             "maps/movingai/random-32-32-10.map",
             "maps/movingai/random-32-32-10-random-1.scen",
@@ -121,7 +143,11 @@ fn scen_reproduces_every_optimum() {
         assert_eq!(json["mismatched"], 0);
         assert!(json["max_abs_error"].as_f64().unwrap() < 1e-4);
         // The warning about guessed endpoints would be noise here: scenarios bring their own.
-        assert!(output.stderr.is_empty(), "{}", String::from_utf8_lossy(&output.stderr));
+        assert!(
+            output.stderr.is_empty(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
     }
     let limited = diaco(&[
         "scen",
@@ -139,7 +165,12 @@ fn scen_with_a_wrong_optimum_exits_1() {
     let dir = tempfile::tempdir().unwrap();
     let scen = dir.path().join("wrong.scen");
     std::fs::write(&scen, "version 1\n0\tarena.map\t49\t49\t1\t11\t1\t12\t2\n").unwrap();
-    let output = diaco(&["scen", "maps/movingai/arena.map", scen.to_str().unwrap(), "--json"]);
+    let output = diaco(&[
+        "scen",
+        "maps/movingai/arena.map",
+        scen.to_str().unwrap(),
+        "--json",
+    ]);
     assert_eq!(output.status.code(), Some(1), "{output:?}");
     assert_eq!(stdout_json(&output)["mismatched"], 1);
 }
@@ -154,7 +185,8 @@ fn movingai_to_json_and_back_keeps_every_cell() {
     let output = diaco(&["convert", json.to_str().unwrap(), back.to_str().unwrap()]);
     assert!(output.status.success(), "{output:?}");
     let options = diaco::map::formats::LoadOptions::default();
-    let original = diaco::map::formats::load_map(&repo("maps/movingai/arena.map"), &options).unwrap();
+    let original =
+        diaco::map::formats::load_map(&repo("maps/movingai/arena.map"), &options).unwrap();
     let round_trip = diaco::map::formats::load_map(&back, &options).unwrap();
     assert_eq!(original.map.obstacle_mask(), round_trip.map.obstacle_mask());
     assert_eq!(original.map.width(), round_trip.map.width());
@@ -176,8 +208,8 @@ fn ros_map_converts_with_resolution_and_origin() {
         "9,9",
     ]);
     assert!(output.status.success(), "{output:?}");
-    let map = diaco::map::formats::diaco_json::parse(&std::fs::read_to_string(&json).unwrap())
-        .unwrap();
+    let map =
+        diaco::map::formats::diaco_json::parse(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(map.cell_size_m(), 0.1);
     assert_eq!(map.origin_m(), Some([2.0, 3.0, 1.0]));
     assert_eq!(map.start(), diaco::map::Cell::new(0, 9));
@@ -200,7 +232,9 @@ fn every_malformed_file_is_refused_cleanly() {
             "aux" => continue,
             "map" => diaco(&["plan", &path, "--json"]),
             _ => {
-                let map = kind.strip_prefix("scen:").expect("kind is map, aux or scen:MAP");
+                let map = kind
+                    .strip_prefix("scen:")
+                    .expect("kind is map, aux or scen:MAP");
                 diaco(&["scen", map, &path, "--json"])
             }
         };
@@ -212,16 +246,31 @@ fn every_malformed_file_is_refused_cleanly() {
             .lines()
             .find(|l| l.starts_with("error: "))
             .unwrap_or_else(|| panic!("{file}: no error line in {stderr:?}"));
-        assert!(error_line.contains(file), "{file}: the message must name the file: {error_line}");
-        assert!(error_line.contains(expected), "{file}: expected {expected:?} in {error_line}");
-        assert!(output.stdout.is_empty(), "{file}: nothing on stdout on failure");
+        assert!(
+            error_line.contains(file),
+            "{file}: the message must name the file: {error_line}"
+        );
+        assert!(
+            error_line.contains(expected),
+            "{file}: expected {expected:?} in {error_line}"
+        );
+        assert!(
+            output.stdout.is_empty(),
+            "{file}: nothing on stdout on failure"
+        );
     }
-    assert!(checked >= 25, "the corpus must hold at least 25 bad files, has {checked}");
+    assert!(
+        checked >= 25,
+        "the corpus must hold at least 25 bad files, has {checked}"
+    );
     let mut present: Vec<String> = std::fs::read_dir(&bad_dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     present.sort();
     listed.sort();
-    assert_eq!(present, listed, "every file in tests/data/bad must be in MANIFEST.tsv");
+    assert_eq!(
+        present, listed,
+        "every file in tests/data/bad must be in MANIFEST.tsv"
+    );
 }

@@ -1,6 +1,12 @@
 //! Map formats: save ∘ load = id for every writable format (property-tested on random maps),
 //! the ROS map_server oracle, and the literature maps' published optima.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails loudly on a broken fixture"
+)]
+
 use diaco::map::formats::ros::{decode_occupancy, parse_meta};
 use diaco::map::formats::{LoadOptions, MapFormat, load_map, save_map};
 use diaco::map::generate::random_obstacles;
@@ -8,9 +14,8 @@ use diaco::map::{Cell, GridMap, MoveRule};
 use diaco::plan::astar::astar;
 use proptest::prelude::*;
 
-fn repo(path: &str) -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
-}
+mod common;
+use common::repo;
 
 fn random_map(width: usize, height: usize, density: f64, seed: u64) -> GridMap {
     let mut map = random_obstacles(width, height, density, seed).unwrap();
@@ -109,16 +114,29 @@ fn literature_maps_reach_their_published_optima() {
             serde_json::from_str(&std::fs::read_to_string(&source).unwrap()).unwrap();
         let literature = load_map(&source, &LoadOptions::default()).unwrap();
         assert_eq!(literature.format, MapFormat::Literature);
-        let shipped = load_map(&repo(&format!("maps/{name}.json")), &LoadOptions::default())
-            .unwrap();
-        assert!(shipped.map.same_layout(&literature.map), "maps/{name}.json differs from its source");
+        let shipped =
+            load_map(&repo(&format!("maps/{name}.json")), &LoadOptions::default()).unwrap();
+        assert!(
+            shipped.map.same_layout(&literature.map),
+            "maps/{name}.json differs from its source"
+        );
         let map = &shipped.map;
         for (rule, optimum) in [
-            (MoveRule::NoCornerCutting, optima.optimal_length_no_corner_cutting),
-            (MoveRule::CornerCutting, optima.optimal_length_with_corner_cutting),
+            (
+                MoveRule::NoCornerCutting,
+                optima.optimal_length_no_corner_cutting,
+            ),
+            (
+                MoveRule::CornerCutting,
+                optima.optimal_length_with_corner_cutting,
+            ),
         ] {
             let path = astar(map, map.start(), map.goal(), rule).unwrap();
-            assert!((path.length - optimum).abs() < 1e-5, "{name} {rule:?}: {}", path.length);
+            assert!(
+                (path.length - optimum).abs() < 1e-5,
+                "{name} {rule:?}: {}",
+                path.length
+            );
         }
     }
 }

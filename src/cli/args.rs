@@ -69,7 +69,10 @@ impl MapArgs {
         let warn = |text: &str| eprintln!("warning: {}: {text}", self.map.display());
         loaded.warnings.iter().for_each(|w| warn(w));
         let has_override = self.start.is_some() || self.goal.is_some();
-        if let Some(note) = loaded.endpoints_note().filter(|_| uses_endpoints && !has_override) {
+        if let Some(note) = loaded
+            .endpoints_note()
+            .filter(|_| uses_endpoints && !has_override)
+        {
             warn(&note);
         }
         let mut map = loaded.map;

@@ -4,8 +4,12 @@
 //! stderr), 3 no path exists, 1 anything else.
 
 mod args;
+mod compare;
 mod convert;
+mod gait;
+mod gui;
 mod plan;
+mod robot;
 mod scen;
 
 use std::process::ExitCode;
@@ -34,6 +38,14 @@ pub enum Command {
     Scen(scen::ScenArgs),
     /// Convert a map between formats (chosen by the file extensions).
     Convert(convert::ConvertArgs),
+    /// Run ACO, DIACO and its ablations on many seeds and compare their convergence.
+    Compare(compare::CompareArgs),
+    /// Plan the trot and steering gait along a path (or a preset) and export its timeline.
+    Gait(gait::GaitArgs),
+    /// Print the robot model and export it as URDF.
+    Robot(robot::RobotArgs),
+    /// Open DIACO Studio, the desktop app (also what `diaco` alone does).
+    Gui(gui::GuiArgs),
 }
 
 /// A failed command, with the exit code it maps to.
@@ -73,14 +85,11 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Plan(args)) => plan::run(&args),
         Some(Command::Scen(args)) => scen::run(&args),
         Some(Command::Convert(args)) => convert::run(&args),
-        None => {
-            use clap::CommandFactory as _;
-            Cli::command()
-                .print_help()
-                .map_err(|e| CliError::Failed(e.to_string()))?;
-            println!();
-            Ok(())
-        }
+        Some(Command::Compare(args)) => compare::run(&args),
+        Some(Command::Gait(args)) => gait::run(&args),
+        Some(Command::Robot(args)) => robot::run(&args),
+        Some(Command::Gui(args)) => gui::run(&args),
+        None => gui::run(&gui::GuiArgs { map: None }),
     }
 }
 

@@ -1,4 +1,6 @@
-//! `diaco plan MAP`: plans one path and prints or exports it.
+//! `diaco plan MAP`: plans one path and prints or exports it. With `--algo aco|diaco|diaco+`
+//! it runs the ant colony and reports its convergence; given a run file instead of a map it
+//! re-runs the saved run and checks that it reproduces.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -7,8 +9,14 @@ use clap::{Args, ValueEnum};
 use serde_json::json;
 
 use crate::export::path::{PathProvenance, write_path};
-use crate::map::MoveRule;
+use crate::map::formats::read_text;
+use crate::map::{GridMap, MoveRule};
+use crate::plan::GridPath;
 use crate::plan::astar::astar;
+use crate::plan::colony::Colony;
+use crate::plan::metrics::RunMetrics;
+use crate::plan::params::{Parameters, Switches};
+use crate::plan::run_file::RunFile;
 
 use super::{CliError, MapArgs, print_json};
 
@@ -17,6 +25,13 @@ use super::{CliError, MapArgs, print_json};
 pub enum Algorithm {
     /// A* with the octile heuristic: the optimal path, the reference for every other planner.
     Astar,
+    /// Classic ant colony optimisation (every DIACO switch off).
+    Aco,
+    /// DIACO as in the paper: its six improvements on.
+    Diaco,
+    /// DIACO with our path straightening and dead-end backtracking as well.
+    #[value(name = "diaco+")]
+    DiacoPlus,
 }
 
 impl Algorithm {
@@ -24,56 +39,369 @@ impl Algorithm {
     pub fn name(self) -> &'static str {
         match self {
             Algorithm::Astar => "astar",
+            Algorithm::Aco => "aco",
+            Algorithm::Diaco => "diaco",
+            Algorithm::DiacoPlus => "diaco+",
         }
+    }
+}
+
+/// The ant colony flags shared by `plan` and `compare`.
+#[derive(Debug, Clone, Default, Args)]
+pub struct ColonyArgs {
+    /// Ants per iteration (m; default 50).
+    #[arg(long, value_name = "N")]
+    pub ants: Option<usize>,
+    /// Iterations (K; default 200).
+    #[arg(long, value_name = "K")]
+    pub iters: Option<usize>,
+    /// Set any planner parameter, e.g. `--set beta=5 --set switches.straighten=true`
+    /// (repeatable; applied last).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl ColonyArgs {
+    /// Whether any flag was given.
+    pub fn is_given(&self) -> bool {
+        self.ants.is_some() || self.iters.is_some() || !self.set.is_empty()
+    }
+
+    /// The parameters of the algorithm `name` with these flags applied in order: the preset,
+    /// `switches` (if given), `--ants`, `--iters`, corner cutting, then every `--set`.
+    pub fn parameters(
+        &self,
+        name: &str,
+        switches: Option<Switches>,
+        corner_cutting: bool,
+    ) -> Result<Parameters, CliError> {
+        let bad = |flag: &str, error: &dyn std::fmt::Display| {
+            CliError::BadInput(format!("{flag}: {error}"))
+        };
+        let mut params = Parameters::for_algorithm(name).map_err(|e| bad("--algo", &e))?;
+        if let Some(switches) = switches {
+            params.switches = switches;
+        }
+        if let Some(ants) = self.ants {
+            params.ants = ants;
+        }
+        if let Some(iterations) = self.iters {
+            params.iterations = iterations;
+        }
+        params.allow_corner_cutting |= corner_cutting;
+        params.validate().map_err(|e| {
+            let flag = if self.ants.is_some() || self.iters.is_some() {
+                "--ants/--iters"
+            } else {
+                "parameters"
+            };
+            bad(flag, &e)
+        })?;
+        for assignment in &self.set {
+            params
+                .set_text(assignment)
+                .map_err(|e| bad(&format!("--set {assignment}"), &e))?;
+        }
+        Ok(params)
     }
 }
 
 /// Arguments of `diaco plan`.
 #[derive(Debug, Args)]
 pub struct PlanArgs {
-    /// The map and its start/goal flags.
+    /// The map and its start/goal flags. A run file (`diaco-run` JSON) instead re-runs it.
     #[command(flatten)]
     pub map: MapArgs,
-    /// The planner.
-    #[arg(long, value_enum, default_value_t = Algorithm::Astar)]
-    pub algo: Algorithm,
+    /// The planner (default astar).
+    #[arg(long, value_enum)]
+    pub algo: Option<Algorithm>,
     /// Allow diagonal moves past obstacle corners (the classic MATLAB rule; off by default).
     #[arg(long)]
     pub corner_cutting: bool,
+    /// The ant colony's flags.
+    #[command(flatten)]
+    pub colony: ColonyArgs,
+    /// The random seed of the ant colony (default 1).
+    #[arg(long, value_name = "S")]
+    pub seed: Option<u64>,
+    /// Which DIACO switches are on: a comma-separated list of init, heuristic, beta_decay,
+    /// deposit, best_worst, diffusion, straighten, backtrack — or all, or none
+    /// (default: the algorithm's preset).
+    #[arg(long, value_name = "LIST|all|none")]
+    pub switches: Option<String>,
     /// Print one JSON object instead of a summary.
     #[arg(long)]
     pub json: bool,
     /// Write the path to this file: .json (cells, grid numbers, waypoints) or .csv.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    /// Save the whole ant colony run (map, parameters, seed, history) to this JSON file.
+    #[arg(long, value_name = "FILE")]
+    pub save_run: Option<PathBuf>,
+}
+
+impl PlanArgs {
+    /// The colony-only flags that were given, for messages that refuse them.
+    fn colony_flags_given(&self) -> Vec<&'static str> {
+        let flags = [
+            ("--ants", self.colony.ants.is_some()),
+            ("--iters", self.colony.iters.is_some()),
+            ("--set", !self.colony.set.is_empty()),
+            ("--seed", self.seed.is_some()),
+            ("--switches", self.switches.is_some()),
+            ("--save-run", self.save_run.is_some()),
+        ];
+        flags
+            .into_iter()
+            .filter(|&(_, given)| given)
+            .map(|(flag, _)| flag)
+            .collect()
+    }
+
+    /// The saved run, when the map argument is a run file.
+    fn run_file(&self) -> Result<Option<RunFile>, CliError> {
+        let path = &self.map.map;
+        let is_json = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+        if !is_json || !path.is_file() {
+            return Ok(None);
+        }
+        let text = read_text(path)?;
+        if !RunFile::is_run_file(&text) {
+            return Ok(None);
+        }
+        Ok(Some(RunFile::load(path)?))
+    }
 }
 
 /// Runs `diaco plan`.
 pub fn run(args: &PlanArgs) -> Result<(), CliError> {
+    if let Some(saved) = args.run_file()? {
+        return replay(args, &saved);
+    }
     let map = args.map.load()?;
+    let algorithm = args.algo.unwrap_or(Algorithm::Astar);
+    if algorithm == Algorithm::Astar {
+        let refused = args.colony_flags_given();
+        if !refused.is_empty() {
+            return Err(CliError::BadInput(format!(
+                "{} apply only to --algo aco, diaco or diaco+",
+                refused.join(", ")
+            )));
+        }
+        return plan_astar(args, &map);
+    }
+    let switches = args
+        .switches
+        .as_deref()
+        .map(Switches::parse_list)
+        .transpose()
+        .map_err(|e| CliError::BadInput(format!("--switches: {e}")))?;
+    let params = args
+        .colony
+        .parameters(algorithm.name(), switches, args.corner_cutting)?;
+    plan_colony(
+        args,
+        &map,
+        algorithm.name(),
+        &params,
+        args.seed.unwrap_or(1),
+        None,
+    )
+}
+
+/// Re-runs a saved run and reports whether it reproduced (exit 1 if not).
+fn replay(args: &PlanArgs, saved: &RunFile) -> Result<(), CliError> {
+    let mut refused = args.colony_flags_given();
+    refused.retain(|&flag| flag != "--save-run");
+    let fixed = [
+        ("--algo", args.algo.is_some()),
+        ("--start", args.map.start.is_some()),
+        ("--goal", args.map.goal.is_some()),
+        ("--corner-cutting", args.corner_cutting),
+    ];
+    refused.extend(fixed.into_iter().filter(|&(_, g)| g).map(|(flag, _)| flag));
+    if !refused.is_empty() {
+        return Err(CliError::BadInput(format!(
+            "{}: a run file fixes the map, algorithm, parameters and seed; drop {}",
+            args.map.map.display(),
+            refused.join(", ")
+        )));
+    }
+    plan_colony(
+        args,
+        &saved.map,
+        &saved.algorithm,
+        &saved.parameters,
+        saved.seed,
+        Some(saved),
+    )
+}
+
+fn plan_astar(args: &PlanArgs, map: &GridMap) -> Result<(), CliError> {
     let rule = MoveRule::from_corner_cutting(args.corner_cutting);
     let began = Instant::now();
-    let path = match args.algo {
-        Algorithm::Astar => astar(&map, map.start(), map.goal(), rule),
-    };
+    let path = astar(map, map.start(), map.goal(), rule);
     let elapsed_ms = began.elapsed().as_secs_f64() * 1e3;
     let provenance = PathProvenance {
-        algorithm: args.algo.name().to_owned(),
+        algorithm: Algorithm::Astar.name().to_owned(),
         parameters: json!({ "allow_corner_cutting": args.corner_cutting }),
         seed: None,
     };
+    report(
+        args,
+        map,
+        path.as_ref(),
+        &provenance,
+        elapsed_ms,
+        serde_json::Map::new(),
+        "",
+    )
+}
+
+fn plan_colony(
+    args: &PlanArgs,
+    map: &GridMap,
+    name: &str,
+    params: &Parameters,
+    seed: u64,
+    saved: Option<&RunFile>,
+) -> Result<(), CliError> {
+    let colony = Colony::new(map, params.clone()).map_err(|e| CliError::BadInput(e.to_string()))?;
+    let Some(optimum) = astar(map, map.start(), map.goal(), params.move_rule()) else {
+        // A* proves there is no path: the ants would only exhaust their step limits.
+        return Err(CliError::NoPath(format!(
+            "{}: no path from start {} to goal {} (A* finds none, so the colony does not run)",
+            args.map.map.display(),
+            map.start(),
+            map.goal()
+        )));
+    };
+    let optimal_length = optimum.length;
+    let began = Instant::now();
+    let result = colony.run(seed);
+    let elapsed_ms = began.elapsed().as_secs_f64() * 1e3;
+    let metrics = RunMetrics::of(&result.history, Some(optimal_length));
+    let provenance = PathProvenance {
+        algorithm: name.to_owned(),
+        parameters: serde_json::to_value(params).map_err(|e| CliError::Failed(e.to_string()))?,
+        seed: Some(seed),
+    };
+    let history: Vec<serde_json::Value> = result
+        .history
+        .iterations
+        .iter()
+        .map(|record| {
+            json!({
+                "iteration": record.iteration,
+                "best": record.best,
+                "mean": record.mean,
+                "worst": record.worst,
+                "successes": record.successes,
+                "best_so_far": record.best_so_far,
+            })
+        })
+        .collect();
+    let reproduced = saved.map(|saved| saved.reproduced_by(&result));
+    let mut extra = json!({
+        "seed": seed,
+        "ants": params.ants,
+        "iterations": params.iterations,
+        "switches": params.switches.names(),
+        "parameters": provenance.parameters,
+        "first_best_iter": metrics.first_best_iter,
+        "stable_iter": metrics.stable_iter,
+        "optimal": metrics.optimal,
+        "optimal_length": optimal_length,
+        "gap_pct": metrics.gap_pct,
+        "ant_steps": result.ant_steps,
+        "history": history,
+    });
+    if let (Some(reproduced), Some(fields)) = (reproduced, extra.as_object_mut()) {
+        fields.insert("reproduced".to_owned(), json!(reproduced));
+    }
+    let show = |value: Option<usize>| value.map_or_else(|| "never".to_owned(), |v| v.to_string());
+    let mut summary = format!(
+        "; seed {seed}, {} ants × {} iterations; first best at iteration {}, stable from {}; {}",
+        params.ants,
+        params.iterations,
+        show(metrics.first_best_iter),
+        show(metrics.stable_iter),
+        if metrics.optimal == Some(true) {
+            "optimal".to_owned()
+        } else {
+            format!("A* optimum {optimal_length:.6}")
+        }
+    );
+    if let Some(reproduced) = reproduced {
+        summary.push_str(if reproduced {
+            "; reproduces the run file"
+        } else {
+            "; DOES NOT reproduce the run file"
+        });
+    }
+    if let Some(path) = &args.save_run {
+        let file = RunFile {
+            algorithm: name.to_owned(),
+            seed,
+            parameters: params.clone(),
+            map: map.clone(),
+            optimal_length: Some(optimal_length),
+            result: result.clone(),
+        };
+        file.save(path)?;
+        eprintln!("wrote {}", path.display());
+    }
+    let fields = match extra {
+        serde_json::Value::Object(fields) => fields,
+        _ => serde_json::Map::new(),
+    };
+    report(
+        args,
+        map,
+        result.best.as_ref(),
+        &provenance,
+        elapsed_ms,
+        fields,
+        &summary,
+    )?;
+    match (reproduced, saved) {
+        (Some(false), Some(_)) => Err(CliError::Failed(format!(
+            "{}: the re-run differs from the saved run",
+            args.map.map.display()
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// Prints the result (JSON or one line), exports the path, and maps "no path" to exit 3.
+fn report(
+    args: &PlanArgs,
+    map: &GridMap,
+    path: Option<&GridPath>,
+    provenance: &PathProvenance,
+    elapsed_ms: f64,
+    extra: serde_json::Map<String, serde_json::Value>,
+    summary: &str,
+) -> Result<(), CliError> {
     if args.json {
-        print_json(&json!({
+        let mut value = json!({
             "algorithm": provenance.algorithm,
             "map": map.name(),
             "start": map.start(),
             "goal": map.goal(),
             "found": path.is_some(),
-            "length": path.as_ref().map(|p| p.length),
-            "path": path.as_ref().map(|p| p.cells.clone()).unwrap_or_default(),
-            "grid_numbers": path.as_ref().map(|p| p.grid_numbers(&map)).unwrap_or_default(),
+            "length": path.map(|p| p.length),
+            "path": path.map(|p| p.cells.clone()).unwrap_or_default(),
+            "grid_numbers": path.map(|p| p.grid_numbers(map)).unwrap_or_default(),
             "elapsed_ms": elapsed_ms,
-        }))?;
+        });
+        if let Some(fields) = value.as_object_mut() {
+            fields.extend(extra);
+        }
+        print_json(&value)?;
     }
     let Some(path) = path else {
         return Err(CliError::NoPath(format!(
@@ -85,7 +413,7 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     };
     if !args.json {
         println!(
-            "{}: {} path of length {:.6} ({} cells) from {} to {} in {elapsed_ms:.3} ms",
+            "{}: {} path of length {:.6} ({} cells) from {} to {} in {elapsed_ms:.3} ms{summary}",
             map.name(),
             provenance.algorithm,
             path.length,
@@ -95,7 +423,7 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         );
     }
     if let Some(out) = &args.out {
-        write_path(out, &map, &path, &provenance)?;
+        write_path(out, map, path, provenance)?;
         eprintln!("wrote {}", out.display());
     }
     Ok(())

@@ -42,6 +42,12 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
     }
     let report = match args.algo {
         Algorithm::Astar => run_scenarios(&map, &scenarios),
+        other => {
+            return Err(CliError::BadInput(format!(
+                "scen checks optimal lengths, so it runs astar only, not {}",
+                other.name()
+            )));
+        }
     }
     .map_err(|e| FileError::parse(&args.scen, e))?;
     if args.json {

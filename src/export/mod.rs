@@ -1,4 +1,5 @@
-//! Writers for what users take out of DIACO Studio: paths (and, later, gaits, simulation logs
+//! Writers for what users take out of DIACO Studio: paths, gaits (and, later, simulation logs
 //! and statistics). Every writer goes through [`crate::fsutil::write_atomic`].
 
+pub mod gait;
 pub mod path;

@@ -171,7 +171,8 @@ impl<'map> AStar<'map> {
                 let next_index = (index as isize + dr * stride + dc) as usize;
                 let next_state = &mut self.state[next_index];
                 let g = current.g + direction.step_length();
-                let improves = next_state.stamp < reached || (next_state.stamp == reached && g < next_state.g);
+                let improves =
+                    next_state.stamp < reached || (next_state.stamp == reached && g < next_state.g);
                 if improves {
                     *next_state = CellState {
                         g,

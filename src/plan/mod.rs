@@ -1,6 +1,16 @@
-//! Path planners on grid maps: the A* optimality oracle (and, later, ACO and DIACO).
+//! Path planners on grid maps: the A* optimality oracle, and classic ACO and DIACO (one ant
+//! colony engine with switches), their run history, convergence metrics and run files.
 
+pub mod apf;
 pub mod astar;
+pub mod batch;
+pub mod colony;
+pub mod diffusion;
+pub mod graph;
+pub mod history;
+pub mod metrics;
+pub mod params;
+pub mod run_file;
 pub mod scenarios;
 
 use serde::{Deserialize, Serialize};

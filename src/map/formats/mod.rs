@@ -173,7 +173,10 @@ pub fn load_map(path: &Path, options: &LoadOptions) -> Result<LoadedMap, FileErr
             (map, format)
         }
     };
-    let endpoints_guessed = matches!(format, MapFormat::MovingAi | MapFormat::Ros | MapFormat::Png);
+    let endpoints_guessed = matches!(
+        format,
+        MapFormat::MovingAi | MapFormat::Ros | MapFormat::Png
+    );
     Ok(LoadedMap {
         map,
         format,

@@ -276,8 +276,8 @@ pub fn decode_occupancy(yaml_path: &Path, meta: &RosMapMeta) -> Result<Occupancy
             ParseError::at(
                 meta.image_line,
                 format!(
-                "image {:?} cannot be read: {}",
-                meta.image,
+                    "image {:?} cannot be read: {}",
+                    meta.image,
                     FileError::io(&image_path, &e).reason
                 ),
             ),
@@ -286,7 +286,10 @@ pub fn decode_occupancy(yaml_path: &Path, meta: &RosMapMeta) -> Result<Occupancy
     let parse_error = |e: ParseError| {
         FileError::parse(
             yaml_path,
-            ParseError::at(meta.image_line, format!("image {:?}: {}", meta.image, e.reason)),
+            ParseError::at(
+                meta.image_line,
+                format!("image {:?}: {}", meta.image, e.reason),
+            ),
         )
     };
     // Grey value and alpha per pixel, top row first.

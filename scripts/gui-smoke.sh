@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# End-to-end check of the real app: starts `diaco` under Xvfb, waits for its window, clicks
+# Run, takes a screenshot and checks that it is not blank.
+# Usage: scripts/gui-smoke.sh [BINARY] [OUT.png]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+binary=${1:-target/debug/diaco}
+shot=${2:-target/gui-smoke.png}
+display=:${DIACO_SMOKE_DISPLAY:-97}
+work=$(mktemp -d)
+cleanup() {
+  [ -n "${app_pid:-}" ] && kill "$app_pid" 2>/dev/null || true
+  [ -n "${xvfb_pid:-}" ] && kill "$xvfb_pid" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 50); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
+
+# A fresh home, so settings and autosave of the person running this are left alone.
+HOME="$work" XDG_DATA_HOME="$work/data" XDG_CONFIG_HOME="$work/config" DISPLAY="$display" \
+  "$binary" gui >"$work/app.log" 2>&1 &
+app_pid=$!
+
+window=""
+for _ in $(seq 300); do
+  window=$(DISPLAY="$display" xdotool search --name "DIACO Studio" 2>/dev/null | head -n1 || true)
+  [ -n "$window" ] && break
+  if ! kill -0 "$app_pid" 2>/dev/null; then
+    echo "error: the app exited before showing a window:" >&2
+    cat "$work/app.log" >&2
+    exit 1
+  fi
+  sleep 0.1
+done
+if [ -z "$window" ]; then
+  echo "error: no DIACO Studio window after 30 s" >&2
+  cat "$work/app.log" >&2
+  exit 1
+fi
+sleep 2
+# The Run button sits in the planner panel on the left (see README, "The desktop app").
+# Without a window manager the window sits at the origin, so window and screen coordinates agree.
+DISPLAY="$display" xdotool mousemove "${DIACO_RUN_X:-27}" "${DIACO_RUN_Y:-130}"
+sleep 0.5
+DISPLAY="$display" xdotool mousedown 1
+sleep 0.2
+DISPLAY="$display" xdotool mouseup 1
+sleep 8
+mkdir -p "$(dirname "$shot")"
+DISPLAY="$display" xwd -root -silent | convert xwd:- "$shot"
+colours=$(convert "$shot" -format %k info:)
+if [ "$colours" -lt 1000 ]; then
+  echo "error: the screenshot $shot has only $colours colours: the window looks blank or Run drew no heat map" >&2
+  exit 1
+fi
+if ! kill -0 "$app_pid" 2>/dev/null; then
+  echo "error: the app died after Run was clicked:" >&2
+  cat "$work/app.log" >&2
+  exit 1
+fi
+echo "gui smoke: window up, Run clicked, screenshot $shot has $colours colours"

@@ -1,0 +1,399 @@
+//! The eframe application: lays out the panels, routes keyboard shortcuts, dropped files and
+//! the close button, keeps playback and autosave ticking, and persists settings.
+
+use std::time::{Duration, Instant};
+
+use super::studio::{Algorithm, Pending, Studio, Tool};
+use super::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
+use super::ui::map_view::{MapCanvas, map_canvas_ui};
+use super::ui::menu::{MapShape, MenuRequest, menu_bar_ui};
+use super::ui::planner_panel::planner_panel_ui;
+use super::ui::plot::{Curve, PlotStyle, convergence_plot_ui};
+use super::ui::scene::editor_scene;
+use super::ui::status::status_bar_ui;
+use super::ui::timeline::timeline_ui;
+use super::ui::toolbar::toolbar_ui;
+use crate::render::layers::LayerSet;
+use crate::render::raster::{fit_cell_px, rasterise};
+
+/// The key under which settings persist between launches.
+const SETTINGS_KEY: &str = "diaco-studio-settings";
+/// How often unsaved changes are written to the autosave file.
+const AUTOSAVE_EVERY: Duration = Duration::from_secs(20);
+
+/// What persists between launches.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Settings {
+    /// Recently opened files, newest first.
+    pub recent: Vec<std::path::PathBuf>,
+    /// The layers switched on.
+    pub layers: LayerSet,
+    /// The chosen tool.
+    pub tool: Tool,
+    /// Brush radius.
+    pub brush: usize,
+    /// The chosen planner.
+    pub algorithm: Algorithm,
+    /// The seed.
+    pub seed: u64,
+    /// Playback speed (iterations per second).
+    pub speed: f64,
+}
+
+/// The main views.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Tab {
+    /// Map editor and single planner run.
+    #[default]
+    Editor,
+    /// ACO and DIACO side by side.
+    Compare,
+}
+
+/// DIACO Studio as an eframe app.
+pub struct DiacoApp {
+    /// All state and actions.
+    pub studio: Studio,
+    /// The shown view.
+    pub tab: Tab,
+    canvas: MapCanvas,
+    compare_canvases: CompareCanvases,
+    shape: MapShape,
+    last_autosave: Instant,
+    frame_ms: f32,
+    /// Whether the status bar shows the frame time (the debug overlay, F12).
+    pub show_frame_time: bool,
+}
+
+impl DiacoApp {
+    /// An app around `studio`, restoring settings from `storage` when given.
+    pub fn new(mut studio: Studio, storage: Option<&dyn eframe::Storage>) -> Self {
+        if let Some(settings) = storage.and_then(|s| eframe::get_value::<Settings>(s, SETTINGS_KEY))
+        {
+            studio.recent = settings.recent;
+            studio.layers = settings.layers;
+            studio.tool = settings.tool;
+            studio.brush = settings.brush;
+            studio.planner.algorithm = settings.algorithm;
+            studio.planner.seed = settings.seed;
+            studio.timeline.speed = settings.speed;
+        }
+        studio.check_recovery();
+        Self {
+            studio,
+            tab: Tab::default(),
+            canvas: MapCanvas::default(),
+            compare_canvases: CompareCanvases::default(),
+            shape: MapShape::default(),
+            last_autosave: Instant::now(),
+            frame_ms: 0.0,
+            show_frame_time: false,
+        }
+    }
+
+    /// The editor's map canvas (where each cell is on screen).
+    pub fn canvas(&self) -> &MapCanvas {
+        &self.canvas
+    }
+
+    fn settings(&self) -> Settings {
+        let s = &self.studio;
+        Settings {
+            recent: s.recent.clone(),
+            layers: s.layers,
+            tool: s.tool,
+            brush: s.brush,
+            algorithm: s.planner.algorithm,
+            seed: s.planner.seed,
+            speed: s.timeline.speed,
+        }
+    }
+
+    fn shortcuts(&mut self, ctx: &egui::Context) {
+        use egui::{Key, KeyboardShortcut, Modifiers};
+        let studio = &mut self.studio;
+        let shortcut = |modifiers, key| KeyboardShortcut::new(modifiers, key);
+        ctx.input_mut(|i| {
+            if i.consume_shortcut(&shortcut(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z)) {
+                studio.redo();
+            }
+            if i.consume_shortcut(&shortcut(Modifiers::COMMAND, Key::Z)) {
+                studio.undo();
+            }
+            if i.consume_shortcut(&shortcut(Modifiers::COMMAND, Key::S)) {
+                studio.save();
+            }
+            if i.consume_shortcut(&shortcut(Modifiers::COMMAND, Key::O)) {
+                studio.open_dialog();
+            }
+            if i.consume_shortcut(&shortcut(Modifiers::COMMAND, Key::N)) {
+                let shape = self.shape;
+                if let Ok(map) = crate::map::GridMap::new("untitled", shape.width, shape.height) {
+                    studio.request_replace(map);
+                }
+            }
+        });
+        if ctx.egui_wants_keyboard_input() {
+            return;
+        }
+        ctx.input_mut(|i| {
+            let mut pressed = |key| i.consume_key(Modifiers::NONE, key);
+            if pressed(Key::Space) {
+                studio.toggle_play();
+            }
+            if pressed(Key::ArrowRight) {
+                studio.scrub(1);
+            }
+            if pressed(Key::ArrowLeft) {
+                studio.scrub(-1);
+            }
+            if pressed(Key::Home) {
+                studio.timeline.shown = Some(1);
+            }
+            if pressed(Key::End) {
+                studio.timeline.shown = None;
+            }
+            if pressed(Key::Delete) {
+                studio.clear_selection();
+            }
+            for (key, tool) in [
+                (Key::B, Tool::Paint),
+                (Key::E, Tool::Erase),
+                (Key::R, Tool::Rectangle),
+                (Key::F, Tool::Fill),
+                (Key::S, Tool::Start),
+                (Key::G, Tool::Goal),
+                (Key::V, Tool::Select),
+            ] {
+                if pressed(key) {
+                    studio.tool = tool;
+                }
+            }
+            if pressed(Key::OpenBracket) {
+                studio.brush = studio.brush.saturating_sub(1);
+            }
+            if pressed(Key::F12) {
+                self.show_frame_time = !self.show_frame_time;
+            }
+            if pressed(Key::CloseBracket) {
+                studio.brush = (studio.brush + 1).min(10);
+            }
+        });
+    }
+
+    fn prompts_ui(&mut self, ctx: &egui::Context) {
+        let studio = &mut self.studio;
+        if studio.pending.is_some() {
+            let modal = egui::Modal::new(egui::Id::unique("discard-changes")).show(ctx, |ui| {
+                ui.heading("Discard unsaved changes?");
+                ui.label(format!(
+                    "{} has changes that are not saved.",
+                    studio.doc.title()
+                ));
+                ui.horizontal(|ui| {
+                    if ui.button("Discard").clicked() {
+                        studio.confirm_pending();
+                    }
+                    if ui.button("Cancel").clicked() {
+                        studio.pending = None;
+                    }
+                });
+            });
+            if modal.should_close() {
+                studio.pending = None;
+            }
+        } else if let Some(map) = studio.recovered.clone() {
+            egui::Modal::new(egui::Id::unique("recover-autosave")).show(ctx, |ui| {
+                ui.heading("Recover unsaved map?");
+                ui.label(format!(
+                    "DIACO Studio did not close cleanly last time. An autosave of \"{}\" ({}×{}) was found.",
+                    map.name(),
+                    map.width(),
+                    map.height()
+                ));
+                ui.horizontal(|ui| {
+                    if ui.button("Recover").clicked() {
+                        studio.recovered = None;
+                        studio.doc = super::document::MapDocument::new(*map);
+                        studio.doc.dirty = true;
+                    }
+                    if ui.button("Discard autosave").clicked() {
+                        studio.recovered = None;
+                        studio.remove_autosave();
+                    }
+                });
+            });
+        }
+    }
+
+    fn editor_ui(&mut self, ui: &mut egui::Ui) {
+        let scene = editor_scene(&mut self.studio);
+        egui::Panel::right("convergence")
+            .resizable(true)
+            .default_size(320.0)
+            .show(ui, |ui| {
+                if let Some(legend) = &scene.legend {
+                    ui.label(format!(
+                        "{}: {} … {} ({:?})",
+                        legend.label,
+                        crate::render::raster::short_number(legend.range.min),
+                        crate::render::raster::short_number(legend.range.max),
+                        legend.range.scale
+                    ));
+                    legend_bar_ui(ui);
+                }
+                ui.heading("Convergence");
+                let optimum = self.studio.optimal_path().map(|p| p.length);
+                let shown = self.studio.timeline.current(self.studio.frames_available());
+                match &self.studio.planner.session {
+                    Some(session) => {
+                        let curve = Curve {
+                            name: self.studio.planner.algorithm.label(),
+                            session,
+                        };
+                        convergence_plot_ui(
+                            ui,
+                            "convergence",
+                            &[curve],
+                            optimum,
+                            shown,
+                            PlotStyle::BestAndMean,
+                        );
+                    }
+                    None => {
+                        ui.label("Run ACO or DIACO to see the best and mean length per iteration.");
+                    }
+                }
+            });
+        egui::CentralPanel::default().show(ui, |ui| {
+            toolbar_ui(ui, &mut self.studio);
+            map_canvas_ui(ui, &mut self.studio, &mut self.canvas, &scene);
+        });
+    }
+
+    fn export_image(&mut self) {
+        let scene = editor_scene(&mut self.studio);
+        let cell_px = fit_cell_px(&scene, 1600, 1600).max(4);
+        let image = rasterise(&scene, cell_px);
+        self.studio.export_image(&image);
+    }
+}
+
+/// A horizontal viridis bar for the legend.
+fn legend_bar_ui(ui: &mut egui::Ui) {
+    let (rect, _) =
+        ui.allocate_exact_size(egui::vec2(ui.available_width(), 12.0), egui::Sense::hover());
+    let steps = 64;
+    for step in 0..steps {
+        let t = step as f64 / (steps - 1) as f64;
+        let [r, g, b, _] = crate::render::colormap::viridis(t);
+        let x0 = rect.left() + rect.width() * step as f32 / steps as f32;
+        let x1 = rect.left() + rect.width() * (step + 1) as f32 / steps as f32;
+        ui.painter().rect_filled(
+            egui::Rect::from_x_y_ranges(x0..=x1, rect.y_range()),
+            0.0,
+            egui::Color32::from_rgb(r, g, b),
+        );
+    }
+}
+
+impl eframe::App for DiacoApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let began = Instant::now();
+        let ctx = ui.ctx().clone();
+        self.studio.poll();
+        let dt = ctx.input(|i| f64::from(i.stable_dt).min(0.1));
+        self.studio.advance_playback(dt);
+        self.shortcuts(&ctx);
+        let dropped: Vec<std::path::PathBuf> = ctx.input(|i| {
+            i.raw
+                .dropped_files
+                .iter()
+                .map(|f| f.path().to_owned())
+                .collect()
+        });
+        if let Some(path) = dropped.into_iter().next() {
+            self.studio.request_open(path);
+        }
+        if ctx.input(|i| i.viewport().close_requested())
+            && self.studio.doc.dirty
+            && !self.studio.quit_confirmed
+        {
+            ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
+            self.studio.pending = Some(Pending::Quit);
+        }
+        if self.studio.quit_confirmed {
+            self.studio.remove_autosave();
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+        ctx.send_viewport_cmd(egui::ViewportCommand::Title(format!(
+            "DIACO Studio — {}",
+            self.studio.doc.title()
+        )));
+
+        egui::Panel::top("menu").show(ui, |ui| {
+            let request = menu_bar_ui(ui, &mut self.studio, &mut self.shape);
+            match request {
+                MenuRequest::ExportImage => self.export_image(),
+                MenuRequest::FitView => self.canvas.cell_px = 0.0,
+                MenuRequest::None => {}
+            }
+            ui.horizontal(|ui| {
+                ui.selectable_value(&mut self.tab, Tab::Editor, "Editor");
+                ui.selectable_value(&mut self.tab, Tab::Compare, "Compare & teach");
+            });
+        });
+        egui::Panel::bottom("status").show(ui, |ui| {
+            timeline_ui(ui, &mut self.studio);
+            status_bar_ui(
+                ui,
+                &self.studio,
+                self.show_frame_time.then_some(self.frame_ms),
+            );
+        });
+        egui::Panel::left("planner")
+            .resizable(true)
+            .default_size(280.0)
+            .show(ui, |ui| match self.tab {
+                Tab::Editor => planner_panel_ui(ui, &mut self.studio),
+                Tab::Compare => {
+                    egui::ScrollArea::vertical().show(ui, |ui| teaching_ui(ui, &mut self.studio));
+                }
+            });
+        match self.tab {
+            Tab::Editor => self.editor_ui(ui),
+            Tab::Compare => {
+                egui::CentralPanel::default().show(ui, |ui| {
+                    compare_view_ui(ui, &mut self.studio, &mut self.compare_canvases);
+                });
+            }
+        }
+        self.prompts_ui(&ctx);
+
+        if self.last_autosave.elapsed() >= AUTOSAVE_EVERY {
+            self.studio.autosave();
+            self.last_autosave = Instant::now();
+        }
+        if self.studio.is_busy() || self.studio.timeline.playing {
+            ctx.request_repaint();
+        }
+        let elapsed_ms = began.elapsed().as_secs_f32() * 1e3;
+        self.frame_ms = if self.frame_ms == 0.0 {
+            elapsed_ms
+        } else {
+            0.9 * self.frame_ms + 0.1 * elapsed_ms
+        };
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, SETTINGS_KEY, &self.settings());
+    }
+
+    fn on_exit(&mut self) {
+        if !self.studio.doc.dirty {
+            self.studio.remove_autosave();
+        } else {
+            self.studio.autosave();
+        }
+    }
+}

@@ -1,0 +1,96 @@
+//! File dialogs behind a small interface, so tests never open a window.
+
+use std::path::{Path, PathBuf};
+
+/// What a file dialog is for, which decides its title and filters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DialogPurpose {
+    /// Open or import a map.
+    OpenMap,
+    /// Save a map in our format (or MovingAI / ROS by extension).
+    SaveMap,
+    /// Save a path (JSON or CSV).
+    ExportPath,
+    /// Save a run (JSON).
+    ExportRun,
+    /// Save the convergence curve (CSV).
+    ExportConvergence,
+    /// Save a picture of the map view (PNG).
+    ExportImage,
+}
+
+impl DialogPurpose {
+    /// The dialog's title.
+    pub fn title(self) -> &'static str {
+        match self {
+            DialogPurpose::OpenMap => "Open or import a map",
+            DialogPurpose::SaveMap => "Save map",
+            DialogPurpose::ExportPath => "Export path",
+            DialogPurpose::ExportRun => "Export run",
+            DialogPurpose::ExportConvergence => "Export convergence curve",
+            DialogPurpose::ExportImage => "Export map image",
+        }
+    }
+
+    /// `(filter name, extensions)` pairs offered by the dialog.
+    pub fn filters(self) -> &'static [(&'static str, &'static [&'static str])] {
+        match self {
+            DialogPurpose::OpenMap => &[
+                ("All maps", &["json", "map", "yaml", "yml", "png"]),
+                ("DIACO map", &["json"]),
+                ("MovingAI map", &["map"]),
+                ("ROS map", &["yaml", "yml"]),
+                ("Image", &["png"]),
+            ],
+            DialogPurpose::SaveMap => &[
+                ("DIACO map", &["json"]),
+                ("MovingAI map", &["map"]),
+                ("ROS map", &["yaml"]),
+            ],
+            DialogPurpose::ExportPath => &[("Path JSON", &["json"]), ("Path CSV", &["csv"])],
+            DialogPurpose::ExportRun => &[("Run JSON", &["json"])],
+            DialogPurpose::ExportConvergence => &[("CSV", &["csv"])],
+            DialogPurpose::ExportImage => &[("PNG image", &["png"])],
+        }
+    }
+}
+
+/// Asks the user for files.
+pub trait FileDialogs {
+    /// A file to read, or `None` when the user cancelled.
+    fn pick_open(&mut self, purpose: DialogPurpose) -> Option<PathBuf>;
+    /// A file to write, starting from `suggested`, or `None` when the user cancelled.
+    fn pick_save(&mut self, purpose: DialogPurpose, suggested: &Path) -> Option<PathBuf>;
+}
+
+/// The platform's native dialogs (rfd). Where no desktop portal answers (Xvfb, a bare X
+/// server), the dialog returns nothing and the app falls back to the path field of its
+/// file menu.
+#[derive(Debug, Default)]
+pub struct NativeDialogs;
+
+impl NativeDialogs {
+    fn dialog(purpose: DialogPurpose) -> rfd::FileDialog {
+        purpose.filters().iter().fold(
+            rfd::FileDialog::new().set_title(purpose.title()),
+            |d, (name, ext)| d.add_filter(*name, ext),
+        )
+    }
+}
+
+impl FileDialogs for NativeDialogs {
+    fn pick_open(&mut self, purpose: DialogPurpose) -> Option<PathBuf> {
+        Self::dialog(purpose).pick_file()
+    }
+
+    fn pick_save(&mut self, purpose: DialogPurpose, suggested: &Path) -> Option<PathBuf> {
+        let mut dialog = Self::dialog(purpose);
+        if let Some(dir) = suggested.parent().filter(|d| !d.as_os_str().is_empty()) {
+            dialog = dialog.set_directory(dir);
+        }
+        if let Some(name) = suggested.file_name().and_then(|n| n.to_str()) {
+            dialog = dialog.set_file_name(name);
+        }
+        dialog.save_file()
+    }
+}

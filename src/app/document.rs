@@ -1,0 +1,208 @@
+//! The map being edited: its file, unsaved changes, undo history and a revision number that
+//! every change bumps (runs on an older revision are stale).
+
+use std::path::{Path, PathBuf};
+
+use super::edit::{Edit, EditHistory};
+use crate::map::formats::{LoadOptions, MapFormat, load_map, save_map};
+use crate::map::{Cell, FileError, GridMap};
+
+/// One open map.
+#[derive(Debug, Clone)]
+pub struct MapDocument {
+    map: GridMap,
+    /// Where the map is saved, in a writable format; `None` for new and imported maps.
+    pub path: Option<PathBuf>,
+    /// Whether there are changes since the last save.
+    pub dirty: bool,
+    revision: u64,
+    history: EditHistory,
+    stroke: Vec<(Cell, bool, bool)>,
+}
+
+impl MapDocument {
+    /// A document for a map that has no file yet.
+    pub fn new(map: GridMap) -> Self {
+        Self {
+            map,
+            path: None,
+            dirty: false,
+            revision: 0,
+            history: EditHistory::default(),
+            stroke: Vec::new(),
+        }
+    }
+
+    /// Opens or imports a map file. Files in a format we write become the document's file;
+    /// imports (PNG, literature JSON) must be saved under a new name.
+    pub fn open(path: &Path) -> Result<(Self, Vec<String>), FileError> {
+        let loaded = load_map(path, &LoadOptions::default())?;
+        let mut warnings = loaded.warnings.clone();
+        warnings.extend(loaded.endpoints_note());
+        let mut document = Self::new(loaded.map);
+        if loaded.format == MapFormat::DiacoJson {
+            document.path = Some(path.to_owned());
+        }
+        Ok((document, warnings))
+    }
+
+    /// Saves to `path` (format by extension), atomically; it becomes the document's file when
+    /// the format keeps everything (our JSON).
+    pub fn save_as(&mut self, path: &Path) -> Result<(), FileError> {
+        save_map(&self.map, path)?;
+        if MapFormat::from_extension(path) == Some(MapFormat::DiacoJson) {
+            self.path = Some(path.to_owned());
+            self.dirty = false;
+        }
+        Ok(())
+    }
+
+    /// The map.
+    pub fn map(&self) -> &GridMap {
+        &self.map
+    }
+
+    /// Bumped by every change; a run remembers the revision it planned on.
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    fn changed(&mut self) {
+        self.revision += 1;
+        self.dirty = true;
+    }
+
+    /// Paints cells as part of the current brush stroke (start and goal are never painted
+    /// over). The stroke becomes one undo step at [`Self::end_stroke`].
+    pub fn paint(&mut self, cells: impl IntoIterator<Item = Cell>, blocked: bool) {
+        let (start, goal) = (self.map.start(), self.map.goal());
+        let mut any = false;
+        for cell in cells {
+            if !self.map.contains(cell) || cell == start || cell == goal {
+                continue;
+            }
+            let before = self.map.is_blocked(cell);
+            if before != blocked {
+                self.map.set_blocked(cell, blocked);
+                self.stroke.push((cell, before, blocked));
+                any = true;
+            }
+        }
+        if any {
+            self.changed();
+        }
+    }
+
+    /// Ends the brush stroke: everything painted since the last call is one undo step.
+    pub fn end_stroke(&mut self) {
+        let stroke = std::mem::take(&mut self.stroke);
+        self.history.record(Edit::Cells(stroke));
+    }
+
+    /// Moves start and goal to free cells; returns whether anything changed.
+    pub fn set_endpoints(&mut self, start: Cell, goal: Cell) -> bool {
+        let before = (self.map.start(), self.map.goal());
+        if before == (start, goal) || self.map.is_blocked(start) || self.map.is_blocked(goal) {
+            return false;
+        }
+        // Goal first when the new start sits on the old goal, and the other way round.
+        let mut trial = self.map.clone();
+        let ok = trial.set_start(start).is_ok() && trial.set_goal(goal).is_ok();
+        if !ok {
+            return false;
+        }
+        self.map = trial;
+        self.history.record(Edit::Endpoints {
+            before,
+            after: (start, goal),
+        });
+        self.changed();
+        true
+    }
+
+    /// Replaces the whole map (new, resize, random, clear) as one undo step.
+    pub fn replace(&mut self, map: GridMap) {
+        let before = Box::new(std::mem::replace(&mut self.map, map));
+        self.history.record(Edit::Replace {
+            before,
+            after: Box::new(self.map.clone()),
+        });
+        self.changed();
+    }
+
+    /// Undoes the last edit.
+    pub fn undo(&mut self) -> bool {
+        self.end_stroke();
+        let done = self.history.undo(&mut self.map);
+        if done {
+            self.changed();
+        }
+        done
+    }
+
+    /// Redoes the last undone edit.
+    pub fn redo(&mut self) -> bool {
+        let done = self.history.redo(&mut self.map);
+        if done {
+            self.changed();
+        }
+        done
+    }
+
+    /// Whether undo has something to do.
+    pub fn can_undo(&self) -> bool {
+        self.history.can_undo() || !self.stroke.is_empty()
+    }
+
+    /// Whether redo has something to do.
+    pub fn can_redo(&self) -> bool {
+        self.history.can_redo()
+    }
+
+    /// The name shown in the title bar.
+    pub fn title(&self) -> String {
+        let name = self
+            .path
+            .as_deref()
+            .and_then(|p| p.file_name())
+            .and_then(|n| n.to_str())
+            .map_or_else(|| self.map.name().to_owned(), str::to_owned);
+        if self.dirty {
+            format!("{name} •")
+        } else {
+            name
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stroke_is_one_undo_step_and_spares_the_endpoints() {
+        let mut doc = MapDocument::new(GridMap::new("t", 5, 5).unwrap());
+        doc.paint([Cell::new(0, 0), Cell::new(1, 0)], true);
+        doc.paint([Cell::new(2, 0)], true);
+        doc.end_stroke();
+        assert!(doc.map().is_free(Cell::new(0, 0)), "start is never painted");
+        assert_eq!(doc.map().obstacle_count(), 2);
+        assert!(doc.dirty);
+        assert!(doc.undo());
+        assert_eq!(doc.map().obstacle_count(), 0);
+        assert!(doc.redo());
+        assert_eq!(doc.map().obstacle_count(), 2);
+    }
+
+    #[test]
+    fn endpoints_refuse_obstacles() {
+        let mut doc = MapDocument::new(GridMap::new("t", 5, 5).unwrap());
+        doc.paint([Cell::new(2, 2)], true);
+        doc.end_stroke();
+        assert!(!doc.set_endpoints(Cell::new(2, 2), Cell::new(4, 4)));
+        assert!(doc.set_endpoints(Cell::new(4, 4), Cell::new(0, 0)));
+        assert_eq!(doc.map().start(), Cell::new(4, 4));
+        assert!(doc.undo());
+        assert_eq!(doc.map().start(), Cell::new(0, 0));
+    }
+}

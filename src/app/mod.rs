@@ -1,0 +1,62 @@
+//! DIACO Studio, the desktop app (eframe/egui with the wgpu renderer): map editor, live
+//! pheromone view, ACO vs DIACO side by side. Logic lives in [`studio`], drawing in [`ui`].
+
+#[expect(
+    clippy::module_inception,
+    reason = "the eframe App type, beside its state"
+)]
+pub mod app;
+pub mod dialogs;
+pub mod document;
+pub mod edit;
+pub mod planner;
+pub mod studio;
+pub mod teaching;
+pub mod ui;
+
+use std::path::Path;
+use std::sync::Arc;
+
+use crate::map::GridMap;
+
+/// The app's identifier for settings and autosave.
+pub const APP_ID: &str = "diaco-studio";
+
+/// Opens the app window on `map_path`, or on the built-in default map. Blocks until the
+/// window closes.
+pub fn run_native(map_path: Option<&Path>) -> Result<(), String> {
+    let default_map = crate::map::default_map().map_err(|e| e.to_string())?;
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([640.0, 400.0])
+            .with_drag_and_drop(true)
+            .with_title("DIACO Studio"),
+        ..Default::default()
+    };
+    let path = map_path.map(Path::to_owned);
+    eframe::run_native(
+        "DIACO Studio",
+        options,
+        Box::new(move |cc| {
+            let ctx = cc.egui_ctx.clone();
+            let wake: Arc<dyn Fn() + Send + Sync> = Arc::new(move || ctx.request_repaint());
+            let mut studio =
+                studio::Studio::new(default_map, Box::new(dialogs::NativeDialogs), wake);
+            studio.autosave_path = eframe::storage_dir(APP_ID).map(|d| d.join("autosave.json"));
+            if let Some(path) = &path {
+                studio.open_now(path);
+            }
+            let mut app = app::DiacoApp::new(studio, cc.storage);
+            app.show_frame_time = std::env::var_os("DIACO_FRAME_TIME").is_some();
+            Ok(Box::new(app))
+        }),
+    )
+    .map_err(|e| format!("could not open the window: {e}"))
+}
+
+/// A studio on `map` whose dialogs are given and whose worker wake-ups do nothing: for
+/// headless use and tests.
+pub fn headless_studio(map: GridMap, dialogs: Box<dyn dialogs::FileDialogs>) -> studio::Studio {
+    studio::Studio::new(map, dialogs, Arc::new(|| {}))
+}

@@ -1,0 +1,312 @@
+//! Planning off the UI thread: a worker runs the colony iteration by iteration and sends each
+//! iteration back; the UI keeps every frame so the timeline can scrub back. Run, pause, step
+//! and cancel are messages, so the UI never waits for the planner.
+
+use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
+use std::thread::JoinHandle;
+
+use crate::map::{Cell, GridMap};
+use crate::plan::colony::{Colony, RunResult};
+use crate::plan::history::IterationRecord;
+use crate::plan::params::Parameters;
+
+/// What the UI tells the worker.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Command {
+    /// Run iterations until paused or done.
+    Run,
+    /// Stop after the current iteration.
+    Pause,
+    /// Run exactly one iteration.
+    Step,
+}
+
+/// One iteration as the UI shows it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// The iteration's statistics and best/worst paths.
+    pub record: IterationRecord,
+    /// The pheromone after the iteration, per cell (`f32` halves the memory of long runs).
+    pub pheromone: Vec<f32>,
+    /// The best path found so far.
+    pub best_so_far: Vec<Cell>,
+    /// The paths of every ant that reached the goal (kept for recent frames only on large
+    /// maps, see [`ANT_PATH_HISTORY_CELLS`]).
+    pub ant_paths: Vec<Vec<Cell>>,
+}
+
+/// On maps with more cells than this, only the newest frame keeps its ants' paths.
+pub const ANT_PATH_HISTORY_CELLS: usize = 10_000;
+
+/// What the worker tells the UI.
+#[derive(Debug)]
+enum Update {
+    /// The colony is set up: initial pheromone, heuristic, forces and diffusion kernel.
+    Ready(Box<ColonyView>),
+    /// One more iteration.
+    Iteration(Box<Frame>),
+    /// All iterations ran; the whole run, for saving.
+    Finished(Box<RunResult>),
+    /// The parameters or the map were refused.
+    Failed(String),
+}
+
+/// The parts of a colony that depend only on the map and the parameters, for the layers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ColonyView {
+    /// τ(0) per cell.
+    pub initial_pheromone: Vec<f64>,
+    /// η of a straight step onto each cell.
+    pub heuristic: Vec<f64>,
+    /// The potential-field force per cell, if the diffusion switch is on.
+    pub forces: Option<Vec<[f64; 2]>>,
+    /// Each cell's diffusion fan as `(target, weight)`, if the diffusion switch is on.
+    pub kernels: Option<Vec<Vec<(Cell, f64)>>>,
+}
+
+/// Where a session stands.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum SessionState {
+    /// Waiting for Run or Step.
+    Paused,
+    /// Iterating.
+    Running,
+    /// Every iteration ran.
+    Finished,
+    /// The worker refused the run; the message says why.
+    Failed(String),
+}
+
+/// A planner run in the background, with every frame it sent so far.
+pub struct PlannerSession {
+    commands: Sender<Command>,
+    updates: Receiver<Update>,
+    worker: Option<JoinHandle<()>>,
+    /// What the colony looks like before the first iteration.
+    pub view: Option<ColonyView>,
+    /// Every iteration received, in order.
+    pub frames: Vec<Frame>,
+    /// The iteration count the run will reach.
+    pub iterations: usize,
+    /// Where the run stands.
+    pub state: SessionState,
+    /// The finished run (best path, full history), once every iteration ran.
+    pub result: Option<RunResult>,
+}
+
+impl std::fmt::Debug for PlannerSession {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PlannerSession")
+            .field("frames", &self.frames.len())
+            .field("state", &self.state)
+            .finish_non_exhaustive()
+    }
+}
+
+impl PlannerSession {
+    /// Starts a paused session for `map` with `params` and `seed`; `wake` is called whenever
+    /// the worker has something new (the app asks egui to repaint).
+    pub fn start(
+        map: GridMap,
+        params: Parameters,
+        seed: u64,
+        wake: impl Fn() + Send + 'static,
+    ) -> Self {
+        let (command_tx, command_rx) = mpsc::channel();
+        let (update_tx, update_rx) = mpsc::channel();
+        let iterations = params.iterations;
+        let worker = std::thread::Builder::new()
+            .name("diaco-planner".to_owned())
+            .spawn(move || work(&map, params, seed, &command_rx, &update_tx, &wake))
+            .ok();
+        let state = if worker.is_some() {
+            SessionState::Paused
+        } else {
+            SessionState::Failed("could not start the planner thread".to_owned())
+        };
+        Self {
+            commands: command_tx,
+            updates: update_rx,
+            worker,
+            view: None,
+            frames: Vec::new(),
+            iterations,
+            state,
+            result: None,
+        }
+    }
+
+    /// Takes in whatever the worker sent since the last call; returns whether anything came.
+    pub fn poll(&mut self) -> bool {
+        let mut changed = false;
+        loop {
+            match self.updates.try_recv() {
+                Ok(Update::Ready(view)) => self.view = Some(*view),
+                Ok(Update::Iteration(frame)) => {
+                    if frame.pheromone.len() > ANT_PATH_HISTORY_CELLS
+                        && let Some(previous) = self.frames.last_mut()
+                    {
+                        previous.ant_paths = Vec::new();
+                    }
+                    self.frames.push(*frame);
+                }
+                Ok(Update::Finished(result)) => {
+                    self.state = SessionState::Finished;
+                    self.result = Some(*result);
+                }
+                Ok(Update::Failed(message)) => self.state = SessionState::Failed(message),
+                Err(TryRecvError::Empty | TryRecvError::Disconnected) => break,
+            }
+            changed = true;
+        }
+        changed
+    }
+
+    fn send(&mut self, command: Command, state: SessionState) {
+        if matches!(self.state, SessionState::Finished | SessionState::Failed(_)) {
+            return;
+        }
+        if self.commands.send(command).is_ok() {
+            self.state = state;
+        }
+    }
+
+    /// Runs until paused or finished.
+    pub fn run(&mut self) {
+        self.send(Command::Run, SessionState::Running);
+    }
+
+    /// Pauses after the current iteration.
+    pub fn pause(&mut self) {
+        self.send(Command::Pause, SessionState::Paused);
+    }
+
+    /// Runs one iteration.
+    pub fn step(&mut self) {
+        self.send(Command::Step, SessionState::Paused);
+    }
+
+    /// Whether the worker is iterating.
+    pub fn is_running(&self) -> bool {
+        self.state == SessionState::Running
+    }
+
+    /// Blocks until the worker has sent `frames` frames or stopped: for tests and the CLI.
+    pub fn wait_for_frames(&mut self, frames: usize, timeout: std::time::Duration) -> bool {
+        let deadline = std::time::Instant::now() + timeout;
+        while self.frames.len() < frames && std::time::Instant::now() < deadline {
+            self.poll();
+            if matches!(self.state, SessionState::Finished | SessionState::Failed(_)) {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(2));
+        }
+        self.poll();
+        self.frames.len() >= frames
+    }
+}
+
+impl Drop for PlannerSession {
+    /// Cancels the run: dropping the command channel stops the worker after its current
+    /// iteration. The thread is not joined, so the UI never waits for that iteration.
+    fn drop(&mut self) {
+        drop(self.worker.take());
+    }
+}
+
+fn view_of(colony: &Colony<'_>, map: &GridMap) -> ColonyView {
+    let forces = colony.force_field().map(|field| {
+        (0..map.len())
+            .map(|index| field.force_at_index(index))
+            .collect()
+    });
+    let kernels = colony.diffusion_kernel().map(|kernel| {
+        (0..map.len())
+            .map(|index| kernel.of_cell(map.cell_at(index)))
+            .collect()
+    });
+    ColonyView {
+        initial_pheromone: colony.initial_pheromone().to_vec(),
+        heuristic: colony.heuristic_field(),
+        forces,
+        kernels,
+    }
+}
+
+/// The worker: sets the colony up, then iterates on command. It ends when the UI drops its
+/// end of the command channel (cancel) or after the last iteration.
+fn work(
+    map: &GridMap,
+    params: Parameters,
+    seed: u64,
+    commands: &Receiver<Command>,
+    updates: &Sender<Update>,
+    wake: &dyn Fn(),
+) {
+    let send = |update: Update| {
+        let delivered = updates.send(update).is_ok();
+        wake();
+        delivered
+    };
+    let colony = match Colony::new(map, params) {
+        Ok(colony) => colony,
+        Err(error) => {
+            send(Update::Failed(error.to_string()));
+            return;
+        }
+    };
+    if !send(Update::Ready(Box::new(view_of(&colony, map)))) {
+        return;
+    }
+    let mut run = colony.start(seed);
+    let mut running = false;
+    loop {
+        let command = if running {
+            match commands.try_recv() {
+                Ok(command) => Some(command),
+                Err(TryRecvError::Empty) => None,
+                Err(TryRecvError::Disconnected) => return,
+            }
+        } else {
+            match commands.recv() {
+                Ok(command) => Some(command),
+                Err(_) => return,
+            }
+        };
+        let step_once = match command {
+            Some(Command::Run) => {
+                running = true;
+                true
+            }
+            Some(Command::Pause) => {
+                running = false;
+                false
+            }
+            Some(Command::Step) => {
+                running = false;
+                true
+            }
+            None => true,
+        };
+        if !step_once {
+            continue;
+        }
+        let Some(record) = run.step().cloned() else {
+            send(Update::Finished(Box::new(run.finish())));
+            return;
+        };
+        let frame = Frame {
+            pheromone: run.pheromone().iter().map(|&v| v as f32).collect(),
+            best_so_far: run.best_path_cells(),
+            ant_paths: run.last_ant_paths(),
+            record,
+        };
+        if !send(Update::Iteration(Box::new(frame))) {
+            return;
+        }
+        if run.iterations_done() >= colony.params().iterations {
+            send(Update::Finished(Box::new(run.finish())));
+            return;
+        }
+    }
+}

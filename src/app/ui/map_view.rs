@@ -1,0 +1,347 @@
+//! The map canvas: draws a [`MapScene`] with egui (the heat map as a nearest-filtered
+//! texture), and turns mouse input into edits with the chosen tool. Scroll to zoom, drag with
+//! the middle or right button to pan.
+
+use egui::{Color32, Pos2, Rect, Sense, Shape, Stroke, Vec2};
+
+use crate::app::studio::{Studio, Tool};
+use crate::map::Cell;
+use crate::render::colormap::Rgba;
+use crate::render::layers::{MapScene, Primitive};
+
+/// Zoom, pan and the cached heat-map texture of one map canvas.
+pub struct MapCanvas {
+    /// Pixels per cell; 0 until the first frame fits the map.
+    pub cell_px: f32,
+    /// Offset of the map's upper-left corner from the canvas' upper-left corner.
+    pub pan: Vec2,
+    texture: Option<egui::TextureHandle>,
+    texture_colors: Vec<Rgba>,
+    /// A marker being dragged: `true` for the start, `false` for the goal.
+    dragging_marker: Option<bool>,
+    /// Where the canvas was drawn last frame, in screen points.
+    pub last_rect: Rect,
+}
+
+impl Default for MapCanvas {
+    fn default() -> Self {
+        Self {
+            cell_px: 0.0,
+            pan: Vec2::ZERO,
+            texture: None,
+            texture_colors: Vec::new(),
+            dragging_marker: None,
+            last_rect: Rect::NOTHING,
+        }
+    }
+}
+
+fn color(rgba: Rgba) -> Color32 {
+    Color32::from_rgba_unmultiplied(rgba[0], rgba[1], rgba[2], rgba[3])
+}
+
+impl MapCanvas {
+    /// Fits the whole map into `size`.
+    pub fn fit(&mut self, size: Vec2, width: usize, height: usize) {
+        let cell_px = (size.x / width.max(1) as f32).min(size.y / height.max(1) as f32);
+        self.cell_px = cell_px.max(0.05);
+        self.pan = (size - Vec2::new(width as f32, height as f32) * self.cell_px) / 2.0;
+    }
+
+    fn to_screen(&self, origin: Pos2, point: [f64; 2]) -> Pos2 {
+        origin + self.pan + Vec2::new(point[0] as f32, point[1] as f32) * self.cell_px
+    }
+
+    /// The screen position of a cell's centre as last drawn.
+    pub fn screen_centre(&self, cell: Cell) -> Pos2 {
+        self.to_screen(
+            self.last_rect.min,
+            [cell.col as f64 + 0.5, cell.row as f64 + 0.5],
+        )
+    }
+
+    /// The cell under a screen position, if it lies on the map.
+    pub fn cell_at(&self, origin: Pos2, pos: Pos2, width: usize, height: usize) -> Option<Cell> {
+        let local = (pos - origin - self.pan) / self.cell_px;
+        if local.x < 0.0 || local.y < 0.0 {
+            return None;
+        }
+        let (col, row) = (local.x as usize, local.y as usize);
+        (col < width && row < height).then_some(Cell::new(col, row))
+    }
+
+    fn upload(&mut self, ctx: &egui::Context, width: usize, height: usize, colors: &[Rgba]) {
+        if self.texture.is_some() && self.texture_colors == colors {
+            return;
+        }
+        let bytes: Vec<u8> = colors.iter().flatten().copied().collect();
+        let image = egui::ColorImage::from_rgba_unmultiplied([width, height], &bytes);
+        match &mut self.texture {
+            Some(texture) if texture.size() == [width, height] => {
+                texture.set(image, egui::TextureOptions::NEAREST);
+            }
+            _ => {
+                self.texture =
+                    Some(ctx.load_texture("map-cells", image, egui::TextureOptions::NEAREST));
+            }
+        }
+        self.texture_colors = colors.to_vec();
+    }
+
+    /// Draws `scene` into `rect` with `painter`.
+    pub fn paint(&mut self, ui: &egui::Ui, painter: &egui::Painter, rect: Rect, scene: &MapScene) {
+        self.last_rect = rect;
+        let origin = rect.min;
+        let px = self.cell_px;
+        let map_rect = Rect::from_min_size(
+            origin + self.pan,
+            Vec2::new(scene.width as f32, scene.height as f32) * px,
+        );
+        for primitive in &scene.primitives {
+            match primitive {
+                Primitive::Cells { colors } => {
+                    self.upload(ui.ctx(), scene.width, scene.height, colors);
+                    if let Some(texture) = &self.texture {
+                        painter.image(
+                            texture.id(),
+                            map_rect,
+                            Rect::from_min_max(Pos2::ZERO, Pos2::new(1.0, 1.0)),
+                            Color32::WHITE,
+                        );
+                    }
+                }
+                Primitive::GridLines { color: rgba } => {
+                    if px < 6.0 {
+                        continue;
+                    }
+                    let stroke = Stroke::new(1.0, color(*rgba));
+                    let visible = map_rect.intersect(rect);
+                    for col in 0..=scene.width {
+                        let x = map_rect.min.x + col as f32 * px;
+                        if x >= visible.min.x && x <= visible.max.x {
+                            painter.vline(x, visible.y_range(), stroke);
+                        }
+                    }
+                    for row in 0..=scene.height {
+                        let y = map_rect.min.y + row as f32 * px;
+                        if y >= visible.min.y && y <= visible.max.y {
+                            painter.hline(visible.x_range(), y, stroke);
+                        }
+                    }
+                }
+                Primitive::Polyline {
+                    points,
+                    width,
+                    color: rgba,
+                } => {
+                    let points = points.iter().map(|&p| self.to_screen(origin, p)).collect();
+                    painter.add(Shape::line(
+                        points,
+                        Stroke::new((*width as f32 * px).max(1.0), color(*rgba)),
+                    ));
+                }
+                Primitive::Disc {
+                    centre,
+                    radius,
+                    color: rgba,
+                } => {
+                    painter.circle_filled(
+                        self.to_screen(origin, *centre),
+                        (*radius as f32 * px).max(2.0),
+                        color(*rgba),
+                    );
+                }
+                Primitive::Arrow {
+                    from,
+                    to,
+                    width,
+                    color: rgba,
+                } => {
+                    let (a, b) = (self.to_screen(origin, *from), self.to_screen(origin, *to));
+                    painter.arrow(
+                        a,
+                        b - a,
+                        Stroke::new((*width as f32 * px).max(1.0), color(*rgba)),
+                    );
+                }
+                Primitive::CellFill { cell, color: rgba } => {
+                    let min = self.to_screen(origin, [cell.col as f64, cell.row as f64]);
+                    painter.rect_filled(
+                        Rect::from_min_size(min, Vec2::splat(px)),
+                        0.0,
+                        color(*rgba),
+                    );
+                }
+                Primitive::Label {
+                    at,
+                    text,
+                    size,
+                    color: rgba,
+                } => {
+                    let height = *size as f32 * px;
+                    let pos = self.to_screen(origin, *at);
+                    if height >= 7.0 && rect.contains(pos) {
+                        painter.text(
+                            pos,
+                            egui::Align2::CENTER_CENTER,
+                            text,
+                            egui::FontId::monospace(height),
+                            color(*rgba),
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The map canvas of the editor: draws the scene and applies the tool under the mouse.
+pub fn map_canvas_ui(
+    ui: &mut egui::Ui,
+    studio: &mut Studio,
+    canvas: &mut MapCanvas,
+    scene: &MapScene,
+) {
+    let size = ui.available_size().max(Vec2::splat(64.0));
+    let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Map canvas"));
+    let rect = response.rect;
+    let (width, height) = (scene.width, scene.height);
+    // Fit on the first frame and whenever the canvas changes size (window or panel resized).
+    if canvas.cell_px <= 0.0 || canvas.last_rect.size() != rect.size() {
+        canvas.fit(rect.size(), width, height);
+    }
+    painter.rect_filled(rect, 0.0, ui.visuals().extreme_bg_color);
+    // Zoom about the pointer.
+    if response.hovered() {
+        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        let factor = zoom * (scroll / 400.0).exp();
+        if (factor - 1.0).abs() > 1e-4
+            && let Some(pointer) = response.hover_pos()
+        {
+            let before = (pointer - rect.min - canvas.pan) / canvas.cell_px;
+            canvas.cell_px = (canvas.cell_px * factor).clamp(0.05, 200.0);
+            canvas.pan = pointer - rect.min - before * canvas.cell_px;
+        }
+    }
+    if response.dragged_by(egui::PointerButton::Middle)
+        || response.dragged_by(egui::PointerButton::Secondary)
+    {
+        canvas.pan += response.drag_delta();
+    }
+    let painter = painter.with_clip_rect(rect);
+    canvas.paint(ui, &painter, rect, scene);
+    let pointer_cell = response
+        .interact_pointer_pos()
+        .or(response.hover_pos())
+        .and_then(|pos| canvas.cell_at(rect.min, pos, width, height));
+    studio.hovered = response
+        .hover_pos()
+        .and_then(|pos| canvas.cell_at(rect.min, pos, width, height));
+    if let Some((a, b)) = studio.selection.or_else(|| {
+        matches!(studio.tool, Tool::Rectangle | Tool::Select)
+            .then_some(())
+            .and(studio.drag_anchor.zip(pointer_cell))
+    }) {
+        let min = canvas.to_screen(rect.min, [a.col.min(b.col) as f64, a.row.min(b.row) as f64]);
+        let max = canvas.to_screen(
+            rect.min,
+            [a.col.max(b.col) as f64 + 1.0, a.row.max(b.row) as f64 + 1.0],
+        );
+        painter.rect_stroke(
+            Rect::from_min_max(min, max),
+            0.0,
+            Stroke::new(2.0, Color32::from_rgb(60, 140, 255)),
+            egui::StrokeKind::Inside,
+        );
+    }
+    apply_tool(ui, studio, canvas, &response, pointer_cell);
+}
+
+fn apply_tool(
+    ui: &egui::Ui,
+    studio: &mut Studio,
+    canvas: &mut MapCanvas,
+    response: &egui::Response,
+    cell: Option<Cell>,
+) {
+    let primary_down =
+        response.is_pointer_button_down_on() && ui.input(|i| i.pointer.primary_down());
+    let pressed = response.drag_started_by(egui::PointerButton::Primary)
+        || (response.clicked() && studio.drag_anchor.is_none());
+    let released = response.drag_stopped_by(egui::PointerButton::Primary) || response.clicked();
+    let shift = ui.input(|i| i.modifiers.shift);
+    let Some(cell) = cell else {
+        if released {
+            studio.doc.end_stroke();
+            studio.drag_anchor = None;
+            canvas.dragging_marker = None;
+        }
+        return;
+    };
+    let map = studio.doc.map();
+    let (start, goal) = (map.start(), map.goal());
+    if pressed && canvas.dragging_marker.is_none() && (cell == start || cell == goal) {
+        canvas.dragging_marker = Some(cell == start);
+    }
+    if let Some(is_start) = canvas.dragging_marker {
+        if primary_down || released {
+            let (s, g) = if is_start {
+                (cell, goal)
+            } else {
+                (start, cell)
+            };
+            if s != g {
+                studio.doc.set_endpoints(s, g);
+            }
+        }
+        if released {
+            canvas.dragging_marker = None;
+        }
+        return;
+    }
+    match studio.tool {
+        Tool::Paint | Tool::Erase => {
+            if primary_down || response.clicked() {
+                let cells = studio.brush_cells(cell);
+                studio.doc.paint(cells, studio.tool == Tool::Paint);
+            }
+            if released {
+                studio.doc.end_stroke();
+            }
+        }
+        Tool::Rectangle | Tool::Select => {
+            if pressed {
+                studio.drag_anchor = Some(cell);
+                studio.selection = None;
+            }
+            if released && let Some(anchor) = studio.drag_anchor.take() {
+                if studio.tool == Tool::Rectangle {
+                    studio.doc.paint(Studio::rect_cells(anchor, cell), !shift);
+                    studio.doc.end_stroke();
+                } else {
+                    studio.selection = Some((anchor, cell));
+                }
+            }
+        }
+        Tool::Fill => {
+            if response.clicked() {
+                studio.flood_fill(cell);
+            }
+        }
+        Tool::Start => {
+            if response.clicked() && cell != goal && !studio.doc.set_endpoints(cell, goal) {
+                studio.fail(format!(
+                    "The start must be on a free cell; {cell} is an obstacle"
+                ));
+            }
+        }
+        Tool::Goal => {
+            if response.clicked() && cell != start && !studio.doc.set_endpoints(start, cell) {
+                studio.fail(format!(
+                    "The goal must be on a free cell; {cell} is an obstacle"
+                ));
+            }
+        }
+    }
+}

@@ -1,0 +1,219 @@
+//! The menu bar: File (new, open, recent, save, import, exports), Edit (undo, redo, map
+//! operations) and View (layers).
+
+use std::path::PathBuf;
+
+use crate::app::studio::Studio;
+use crate::map::GridMap;
+use crate::map::generate::random_obstacles;
+use crate::render::colormap::Scale;
+use crate::render::layers::FieldLayer;
+
+/// Parameters of the New / Resize / Random dialogs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapShape {
+    /// Width in cells.
+    pub width: usize,
+    /// Height in cells.
+    pub height: usize,
+    /// Obstacle density for a random map.
+    pub density: f64,
+    /// Seed for a random map.
+    pub seed: u64,
+}
+
+impl Default for MapShape {
+    fn default() -> Self {
+        Self {
+            width: 20,
+            height: 20,
+            density: 0.2,
+            seed: 1,
+        }
+    }
+}
+
+/// What the menu asked for that the app (not the studio) must do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MenuRequest {
+    /// Nothing.
+    None,
+    /// Write a PNG of the map view.
+    ExportImage,
+    /// Fit the map into the canvas.
+    FitView,
+}
+
+fn shape_ui(ui: &mut egui::Ui, shape: &mut MapShape, with_random: bool) {
+    ui.horizontal(|ui| {
+        let label = ui.label("Width");
+        ui.add(egui::DragValue::new(&mut shape.width).range(1..=crate::map::MAX_SIDE))
+            .labelled_by(label.id);
+        let label = ui.label("Height");
+        ui.add(egui::DragValue::new(&mut shape.height).range(1..=crate::map::MAX_SIDE))
+            .labelled_by(label.id);
+    });
+    if with_random {
+        ui.add(egui::Slider::new(&mut shape.density, 0.0..=0.6).text("density"));
+        ui.horizontal(|ui| {
+            let label = ui.label("Seed");
+            ui.add(egui::DragValue::new(&mut shape.seed))
+                .labelled_by(label.id);
+        });
+    }
+}
+
+/// The menu bar.
+pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape) -> MenuRequest {
+    let mut request = MenuRequest::None;
+    egui::MenuBar::new().ui(ui, |ui| {
+        ui.menu_button("File", |ui| {
+            ui.menu_button("New map…", |ui| {
+                shape_ui(ui, shape, false);
+                if ui.button("Create").clicked() {
+                    match GridMap::new("untitled", shape.width, shape.height) {
+                        Ok(map) => studio.request_replace(map),
+                        Err(error) => studio.fail(error.to_string()),
+                    }
+                    ui.close();
+                }
+            });
+            if ui.button("Open… (Ctrl+O)").clicked() {
+                studio.open_dialog();
+                ui.close();
+            }
+            if ui
+                .button("Import…")
+                .on_hover_text("MovingAI .map, ROS .yaml, PNG image or literature JSON")
+                .clicked()
+            {
+                studio.open_dialog();
+                ui.close();
+            }
+            ui.menu_button("Open recent", |ui| {
+                if studio.recent.is_empty() {
+                    ui.label("No recent files");
+                }
+                for path in studio.recent.clone() {
+                    if ui.button(path.display().to_string()).clicked() {
+                        studio.request_open(path);
+                        ui.close();
+                    }
+                }
+            });
+            ui.horizontal(|ui| {
+                let label = ui.label("Path");
+                ui.add(egui::TextEdit::singleline(&mut studio.typed_path).desired_width(180.0))
+                    .labelled_by(label.id)
+                    .on_hover_text("Type a path here where no file dialog opens (e.g. under Xvfb)");
+                if ui.button("Open path").clicked() {
+                    let path = PathBuf::from(studio.typed_path.trim());
+                    studio.request_open(path);
+                    ui.close();
+                }
+                if ui.button("Save to path").clicked() {
+                    let path = PathBuf::from(studio.typed_path.trim());
+                    studio.save_to(&path);
+                    ui.close();
+                }
+            });
+            ui.separator();
+            if ui.button("Save (Ctrl+S)").clicked() {
+                studio.save();
+                ui.close();
+            }
+            if ui.button("Save as…").clicked() {
+                studio.save_as();
+                ui.close();
+            }
+            ui.separator();
+            if ui.button("Export path…").clicked() {
+                studio.export_path();
+                ui.close();
+            }
+            if ui.button("Export run…").clicked() {
+                studio.export_run();
+                ui.close();
+            }
+            if ui.button("Export convergence CSV…").clicked() {
+                studio.export_convergence();
+                ui.close();
+            }
+            if ui.button("Export map image…").clicked() {
+                request = MenuRequest::ExportImage;
+                ui.close();
+            }
+        });
+        ui.menu_button("Edit", |ui| {
+            if ui
+                .add_enabled(studio.doc.can_undo(), egui::Button::new("Undo (Ctrl+Z)"))
+                .clicked()
+            {
+                studio.undo();
+            }
+            if ui
+                .add_enabled(
+                    studio.doc.can_redo(),
+                    egui::Button::new("Redo (Ctrl+Shift+Z)"),
+                )
+                .clicked()
+            {
+                studio.redo();
+            }
+            ui.separator();
+            ui.menu_button("Resize…", |ui| {
+                shape_ui(ui, shape, false);
+                if ui.button("Resize").clicked() {
+                    studio.resize(shape.width, shape.height);
+                    ui.close();
+                }
+            });
+            ui.menu_button("Random obstacles…", |ui| {
+                shape_ui(ui, shape, true);
+                if ui.button("Generate").clicked() {
+                    match random_obstacles(shape.width, shape.height, shape.density, shape.seed) {
+                        Ok(map) => studio.doc.replace(map),
+                        Err(error) => studio.fail(error.to_string()),
+                    }
+                    ui.close();
+                }
+            });
+            if ui.button("Clear obstacles").clicked() {
+                studio.clear_obstacles();
+                ui.close();
+            }
+        });
+        ui.menu_button("View", |ui| {
+            let layers = &mut studio.layers;
+            ui.label("Heat map");
+            for field in FieldLayer::ALL {
+                ui.radio_value(&mut layers.field, field, field.label());
+            }
+            ui.horizontal(|ui| {
+                ui.radio_value(&mut layers.scale, Scale::Linear, "linear");
+                ui.radio_value(&mut layers.scale, Scale::Log, "log");
+            });
+            ui.separator();
+            ui.checkbox(&mut layers.grid_lines, "Grid lines");
+            ui.checkbox(&mut layers.grid_numbers, "Grid numbers")
+                .on_hover_text("The paper's n = row·W + col + 1 (maps up to 200×200)");
+            ui.checkbox(&mut layers.force_arrows, "Potential-field arrows")
+                .on_hover_text("F = F_att + F_rep at each cell (needs the diffusion switch)");
+            ui.checkbox(
+                &mut layers.diffusion_kernel,
+                "Diffusion fan of the hovered cell",
+            );
+            ui.checkbox(&mut layers.ant_paths, "All ant paths of the iteration");
+            ui.checkbox(&mut layers.iteration_best, "Iteration best path");
+            ui.checkbox(&mut layers.iteration_worst, "Iteration worst path");
+            ui.checkbox(&mut layers.best_so_far, "Best path so far");
+            ui.checkbox(&mut layers.optimal, "A* optimal path");
+            ui.separator();
+            if ui.button("Fit map to view").clicked() {
+                request = MenuRequest::FitView;
+                ui.close();
+            }
+        });
+    });
+    request
+}

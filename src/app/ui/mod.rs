@@ -1,0 +1,12 @@
+//! Everything the app draws, one file per panel; each `*_ui` function draws one part and
+//! calls into [`crate::app::studio::Studio`] for every action.
+
+pub mod compare_view;
+pub mod map_view;
+pub mod menu;
+pub mod planner_panel;
+pub mod plot;
+pub mod scene;
+pub mod status;
+pub mod timeline;
+pub mod toolbar;

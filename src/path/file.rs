@@ -1,0 +1,95 @@
+//! Reading a path saved by `diaco plan --out path.json` (`format: "diaco-path"`, version 1).
+//! The file names its map only by name, so the caller supplies the map; the cells are checked
+//! against it.
+
+use std::path::Path;
+
+use serde::Deserialize;
+
+use crate::map::formats::diaco_json::check_header;
+use crate::map::formats::read_text;
+use crate::map::{Cell, FileError, GridMap, ParseError};
+
+/// The value of the `format` field of a path file.
+pub const FORMAT_TAG: &str = "diaco-path";
+/// The only version this build reads.
+pub const VERSION: u32 = 1;
+
+/// What a path file holds that a gait needs.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct PathFile {
+    /// The name of the map the path was planned on.
+    pub map: String,
+    /// The cells from start to goal.
+    pub cells: Vec<Cell>,
+}
+
+/// Reads a path file and checks that its cells form a walk of free, neighbouring cells on
+/// `map`.
+pub fn read_path_file(path: &Path, map: &GridMap) -> Result<PathFile, FileError> {
+    let text = read_text(path)?;
+    let fail = |error: ParseError| FileError::parse(path, error);
+    check_header(&text, FORMAT_TAG, VERSION).map_err(fail)?;
+    let file: PathFile =
+        serde_json::from_str(&text).map_err(|e| fail(ParseError::at(e.line(), e.to_string())))?;
+    check_cells(&file.cells, map).map_err(|reason| FileError::whole(path, reason))?;
+    Ok(file)
+}
+
+fn check_cells(cells: &[Cell], map: &GridMap) -> Result<(), String> {
+    if cells.is_empty() {
+        return Err("the path has no cells".to_owned());
+    }
+    for (index, &cell) in cells.iter().enumerate() {
+        if !map.contains(cell) {
+            return Err(format!(
+                "cell {index} {cell} is outside the {}×{} map {:?}",
+                map.width(),
+                map.height(),
+                map.name()
+            ));
+        }
+        if map.is_blocked(cell) {
+            return Err(format!(
+                "cell {index} {cell} is an obstacle on map {:?}",
+                map.name()
+            ));
+        }
+    }
+    for (index, pair) in cells.windows(2).enumerate() {
+        let (a, b) = (pair[0], pair[1]);
+        if a.col.abs_diff(b.col).max(a.row.abs_diff(b.row)) != 1 {
+            return Err(format!(
+                "step {} from {a} to {b} is not a move to a neighbouring cell",
+                index + 1
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cells_must_be_free_neighbours_on_the_map() {
+        let mut map = GridMap::new("t", 4, 4).unwrap();
+        map.set_blocked(Cell::new(2, 2), true);
+        let ok = [Cell::new(0, 0), Cell::new(1, 1), Cell::new(1, 2)];
+        assert_eq!(check_cells(&ok, &map), Ok(()));
+        assert!(check_cells(&[], &map).is_err());
+        let jump = [Cell::new(0, 0), Cell::new(2, 0)];
+        assert!(check_cells(&jump, &map).unwrap_err().contains("step 1"));
+        let repeat = [Cell::new(0, 0), Cell::new(0, 0)];
+        assert!(check_cells(&repeat, &map).is_err());
+        let blocked = [Cell::new(1, 1), Cell::new(2, 2)];
+        assert!(
+            check_cells(&blocked, &map)
+                .unwrap_err()
+                .contains("obstacle")
+        );
+        let outside = [Cell::new(9, 0)];
+        assert!(check_cells(&outside, &map).unwrap_err().contains("outside"));
+    }
+}

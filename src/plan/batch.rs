@@ -1,0 +1,112 @@
+//! Many runs at once: each algorithm of a comparison on seeds 1..=N, on every core (rayon),
+//! with a progress counter and a cancel flag that a GUI or a progress bar can watch. The
+//! outcomes come back in (algorithm, seed) order whatever the thread count, so statistics are
+//! deterministic.
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::Instant;
+
+use rayon::prelude::*;
+
+use super::colony::{Colony, ColonyError};
+use super::metrics::{RunMetrics, RunOutcome};
+use super::params::Parameters;
+use crate::map::GridMap;
+
+/// How far a batch got, shared with whoever shows it; setting `cancel` stops it early.
+#[derive(Debug, Default)]
+pub struct BatchProgress {
+    /// Runs finished so far.
+    pub done: AtomicUsize,
+    /// Runs in the batch.
+    pub total: AtomicUsize,
+    /// Set to stop: runs not yet started are skipped.
+    pub cancel: AtomicBool,
+}
+
+impl BatchProgress {
+    /// The finished share in `[0, 1]`.
+    pub fn fraction(&self) -> f32 {
+        let total = self.total.load(Ordering::Relaxed).max(1);
+        self.done.load(Ordering::Relaxed) as f32 / total as f32
+    }
+}
+
+/// Runs every parameter set on seeds `1..=seeds`, on the current rayon pool, calling
+/// `on_run` after each run (from worker threads). Returns the outcomes of each parameter set
+/// in seed order, or `None` if the batch was cancelled.
+pub fn run_batch(
+    map: &GridMap,
+    params: &[Parameters],
+    seeds: u64,
+    optimum: Option<f64>,
+    progress: &BatchProgress,
+    on_run: &(dyn Fn() + Sync),
+) -> Result<Option<Vec<Vec<RunOutcome>>>, ColonyError> {
+    let colonies = params
+        .iter()
+        .map(|p| Colony::new(map, p.clone()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let tasks: Vec<(usize, u64)> = (0..colonies.len())
+        .flat_map(|algo| (1..=seeds).map(move |seed| (algo, seed)))
+        .collect();
+    progress.total.store(tasks.len(), Ordering::Relaxed);
+    let outcomes: Vec<Option<(usize, RunOutcome)>> = tasks
+        .par_iter()
+        .map(|&(algo, seed)| {
+            if progress.cancel.load(Ordering::Relaxed) {
+                return None;
+            }
+            let started = Instant::now();
+            let result = colonies[algo].run(seed);
+            let elapsed_ms = started.elapsed().as_secs_f64() * 1e3;
+            progress.done.fetch_add(1, Ordering::Relaxed);
+            on_run();
+            Some((
+                algo,
+                RunOutcome {
+                    seed,
+                    metrics: RunMetrics::of(&result.history, optimum),
+                    elapsed_ms,
+                },
+            ))
+        })
+        .collect();
+    if progress.cancel.load(Ordering::Relaxed) {
+        return Ok(None);
+    }
+    let mut grouped = vec![Vec::with_capacity(seeds as usize); colonies.len()];
+    for (algo, outcome) in outcomes.into_iter().flatten() {
+        grouped[algo].push(outcome);
+    }
+    Ok(Some(grouped))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn outcomes_are_in_seed_order_and_cancel_stops() {
+        let map = crate::map::default_map().unwrap();
+        let mut params = Parameters::for_algorithm("diaco").unwrap();
+        params.iterations = 5;
+        params.ants = 5;
+        let progress = BatchProgress::default();
+        let outcomes = run_batch(&map, &[params.clone()], 4, None, &progress, &|| {})
+            .unwrap()
+            .unwrap();
+        assert_eq!(
+            outcomes[0].iter().map(|o| o.seed).collect::<Vec<_>>(),
+            [1, 2, 3, 4]
+        );
+        assert_eq!(progress.done.load(Ordering::Relaxed), 4);
+        let cancelled = BatchProgress::default();
+        cancelled.cancel.store(true, Ordering::Relaxed);
+        assert!(
+            run_batch(&map, &[params], 4, None, &cancelled, &|| {})
+                .unwrap()
+                .is_none()
+        );
+    }
+}

@@ -1,0 +1,672 @@
+//! Every parameter of the ant colony planners in one place: the defaults (SPEC §2–§3, tuned as
+//! the README says), validation with messages that name the problem, the switches that turn
+//! DIACO into classic ACO one piece at a time, the named algorithms (presets and ablations) and
+//! `NAME=VALUE` editing for the command line and the GUI.
+
+use serde::{Deserialize, Serialize};
+
+/// Why a parameter set, a switch list or an algorithm name was refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ParamError {
+    /// A parameter value outside its allowed range.
+    #[error("parameter {name} = {value} is out of range: expected {expected}")]
+    OutOfRange {
+        /// The parameter's name.
+        name: &'static str,
+        /// The refused value, as text.
+        value: String,
+        /// The allowed range in words.
+        expected: &'static str,
+    },
+    /// A `NAME=VALUE` whose name is not a parameter.
+    #[error("unknown parameter {name:?} (known: {known})")]
+    UnknownName {
+        /// The name given.
+        name: String,
+        /// Every known name, comma separated.
+        known: String,
+    },
+    /// A `NAME=VALUE` whose value does not parse as the parameter's type.
+    #[error("parameter {name}: cannot use {value:?}, expected {expected}")]
+    BadValue {
+        /// The parameter's name.
+        name: String,
+        /// The refused value.
+        value: String,
+        /// What a value of this parameter looks like.
+        expected: String,
+    },
+    /// A `NAME=VALUE` setting without the `=`.
+    #[error("expected NAME=VALUE, found {0:?}")]
+    MissingEquals(String),
+    /// A switch name that does not exist.
+    #[error("unknown switch {name:?} (known: {known}, or all / none)")]
+    UnknownSwitch {
+        /// The name given.
+        name: String,
+        /// Every switch name, comma separated.
+        known: String,
+    },
+    /// An algorithm name that is neither a preset nor an ablation.
+    #[error("unknown algorithm {name:?} (known: {known})")]
+    UnknownAlgorithm {
+        /// The name given.
+        name: String,
+        /// Every algorithm name, comma separated.
+        known: String,
+    },
+}
+
+/// The heuristic of classic ACO, used while the `heuristic` switch is off (SPEC §2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HeuristicKind {
+    /// `η_ij = 1 / d_ij`: the paper's classic ACO, which knows only the step length.
+    Step,
+    /// `η_ij = 1 / d_jG`: the common MATLAB baseline. It is infinite at the goal, so an ant next
+    /// to the goal always steps onto it (the limit of eq. 1).
+    Goal,
+    /// `η_ij = 1 / (ω1·d_ij + ω2·d_jG)`: DIACO's goal-aware heuristic (SPEC §3.2).
+    Weighted,
+}
+
+/// One on/off improvement of DIACO over classic ACO: the paper's six and our two (SPEC §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Switch {
+    /// §3.1 non-uniform initial pheromone.
+    Init,
+    /// §3.2 goal-aware heuristic.
+    Heuristic,
+    /// §3.3 decreasing heuristic factor β(k).
+    BetaDecay,
+    /// §3.4 obstacle-aware deposit.
+    Deposit,
+    /// §3.5 best/worst global update with a growing gain and the τ_min floor.
+    BestWorst,
+    /// §3.6 pheromone diffusion guided by the potential field.
+    Diffusion,
+    /// §3.7 (ours) path straightening before the deposit.
+    Straighten,
+    /// §2 / §3.7 (ours) `dead_end = backtrack`: a stuck ant steps back instead of dying.
+    Backtrack,
+}
+
+impl Switch {
+    /// Every switch, the paper's six first.
+    pub const ALL: [Switch; 8] = [
+        Switch::Init,
+        Switch::Heuristic,
+        Switch::BetaDecay,
+        Switch::Deposit,
+        Switch::BestWorst,
+        Switch::Diffusion,
+        Switch::Straighten,
+        Switch::Backtrack,
+    ];
+
+    /// The paper's six switches (the faithful `diaco` preset).
+    pub const PAPER: [Switch; 6] = [
+        Switch::Init,
+        Switch::Heuristic,
+        Switch::BetaDecay,
+        Switch::Deposit,
+        Switch::BestWorst,
+        Switch::Diffusion,
+    ];
+
+    /// The name used on the command line, in files and in ablation names.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Switch::Init => "init",
+            Switch::Heuristic => "heuristic",
+            Switch::BetaDecay => "beta_decay",
+            Switch::Deposit => "deposit",
+            Switch::BestWorst => "best_worst",
+            Switch::Diffusion => "diffusion",
+            Switch::Straighten => "straighten",
+            Switch::Backtrack => "backtrack",
+        }
+    }
+
+    /// The switch called `name` (`-` and `_` are interchangeable).
+    pub fn from_name(name: &str) -> Result<Self, ParamError> {
+        let wanted = name.trim().replace('-', "_");
+        Self::ALL
+            .into_iter()
+            .find(|switch| switch.name() == wanted)
+            .ok_or_else(|| ParamError::UnknownSwitch {
+                name: name.to_owned(),
+                known: Self::ALL.map(Switch::name).join(", "),
+            })
+    }
+}
+
+/// Which improvements are on. All off is classic ACO (SPEC §2); the paper's six on is DIACO.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Switches {
+    /// §3.1 non-uniform initial pheromone.
+    pub init: bool,
+    /// §3.2 goal-aware heuristic.
+    pub heuristic: bool,
+    /// §3.3 decreasing heuristic factor.
+    pub beta_decay: bool,
+    /// §3.4 obstacle-aware deposit.
+    pub deposit: bool,
+    /// §3.5 best/worst global update and the τ_min floor.
+    pub best_worst: bool,
+    /// §3.6 potential-field-guided diffusion.
+    pub diffusion: bool,
+    /// §3.7 (ours) path straightening.
+    pub straighten: bool,
+    /// §3.7 (ours) backtracking out of dead ends instead of discarding the ant.
+    pub backtrack: bool,
+}
+
+impl Switches {
+    /// Every switch off: classic ACO.
+    pub const NONE: Switches = Switches {
+        init: false,
+        heuristic: false,
+        beta_decay: false,
+        deposit: false,
+        best_worst: false,
+        diffusion: false,
+        straighten: false,
+        backtrack: false,
+    };
+
+    /// Exactly the listed switches on.
+    pub fn only(list: &[Switch]) -> Self {
+        let mut switches = Self::NONE;
+        for &switch in list {
+            switches.set(switch, true);
+        }
+        switches
+    }
+
+    /// Whether `switch` is on.
+    pub const fn get(&self, switch: Switch) -> bool {
+        match switch {
+            Switch::Init => self.init,
+            Switch::Heuristic => self.heuristic,
+            Switch::BetaDecay => self.beta_decay,
+            Switch::Deposit => self.deposit,
+            Switch::BestWorst => self.best_worst,
+            Switch::Diffusion => self.diffusion,
+            Switch::Straighten => self.straighten,
+            Switch::Backtrack => self.backtrack,
+        }
+    }
+
+    /// Turns `switch` on or off.
+    pub fn set(&mut self, switch: Switch, on: bool) {
+        let slot = match switch {
+            Switch::Init => &mut self.init,
+            Switch::Heuristic => &mut self.heuristic,
+            Switch::BetaDecay => &mut self.beta_decay,
+            Switch::Deposit => &mut self.deposit,
+            Switch::BestWorst => &mut self.best_worst,
+            Switch::Diffusion => &mut self.diffusion,
+            Switch::Straighten => &mut self.straighten,
+            Switch::Backtrack => &mut self.backtrack,
+        };
+        *slot = on;
+    }
+
+    /// The names of the switches that are on, in [`Switch::ALL`] order.
+    pub fn names(&self) -> Vec<&'static str> {
+        Switch::ALL
+            .into_iter()
+            .filter(|&switch| self.get(switch))
+            .map(Switch::name)
+            .collect()
+    }
+
+    /// Parses a `--switches` value: `all`, `none`, or a comma-separated list of switch names.
+    pub fn parse_list(text: &str) -> Result<Self, ParamError> {
+        match text.trim() {
+            "all" => Ok(Self::only(&Switch::ALL)),
+            "none" | "" => Ok(Self::NONE),
+            list => {
+                let mut switches = Self::NONE;
+                for name in list.split(',').filter(|name| !name.trim().is_empty()) {
+                    switches.set(Switch::from_name(name)?, true);
+                }
+                Ok(switches)
+            }
+        }
+    }
+}
+
+/// The algorithms `plan` and `compare` know by name: the three presets, then one ablation per
+/// paper switch (`diaco` with that switch off).
+pub const ALGORITHM_NAMES: [&str; 9] = [
+    "aco",
+    "diaco",
+    "diaco+",
+    "diaco-no-init",
+    "diaco-no-heuristic",
+    "diaco-no-beta-decay",
+    "diaco-no-deposit",
+    "diaco-no-best-worst",
+    "diaco-no-diffusion",
+];
+
+/// The switches of a named algorithm: `aco` (none), `diaco` (the paper's six), `diaco+` (all
+/// eight) or an ablation `diaco-no-SWITCH` (the paper's six less one).
+pub fn algorithm_switches(name: &str) -> Result<Switches, ParamError> {
+    let unknown = || ParamError::UnknownAlgorithm {
+        name: name.to_owned(),
+        known: ALGORITHM_NAMES.join(", "),
+    };
+    match name {
+        "aco" => Ok(Switches::NONE),
+        "diaco" => Ok(Switches::only(&Switch::PAPER)),
+        "diaco+" => Ok(Switches::only(&Switch::ALL)),
+        _ => {
+            let removed = name.strip_prefix("diaco-no-").ok_or_else(unknown)?;
+            let removed = Switch::from_name(removed).map_err(|_| unknown())?;
+            if !Switch::PAPER.contains(&removed) {
+                return Err(unknown());
+            }
+            let mut switches = Switches::only(&Switch::PAPER);
+            switches.set(removed, false);
+            Ok(switches)
+        }
+    }
+}
+
+/// Every parameter of ACO and DIACO with its default. Lengths are in cell units.
+///
+/// This struct is the one place where defaults live; the README's table of defaults and the
+/// GUI's editor are both read from it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Parameters {
+    /// m, the number of ants per iteration.
+    pub ants: usize,
+    /// K, the number of iterations.
+    pub iterations: usize,
+    /// α, the weight of pheromone in the transition probability (eq. 1).
+    pub alpha: f64,
+    /// β0, the weight of the heuristic (eq. 1); with `beta_decay` the value at k = 0.
+    pub beta: f64,
+    /// ρ, the evaporation rate of eq. 3.
+    pub rho: f64,
+    /// Q, the deposit constant of eq. 2.
+    pub q: f64,
+    /// τ0, the initial pheromone.
+    pub tau0: f64,
+    /// The heuristic while the `heuristic` switch is off.
+    pub aco_heuristic: HeuristicKind,
+    /// ω1, the weight of the step length in DIACO's heuristic (must be > 0).
+    pub omega1: f64,
+    /// ω2, the weight of the distance to the goal in DIACO's heuristic.
+    pub omega2: f64,
+    /// ξ, how far β decays over the run: β(K) → β0·(1 − ξ).
+    pub xi: f64,
+    /// μ, how much obstacles around a cell reduce its deposit.
+    pub mu: f64,
+    /// λ0, the best/worst gain at the first iteration.
+    pub lambda0: f64,
+    /// λ1, the best/worst gain at the last iteration.
+    pub lambda1: f64,
+    /// τ_min / τ0, the floor of the best/worst update.
+    pub tau_min_ratio: f64,
+    /// δ, the diffusion trigger: diffuse from i only if `N_exit(i)/8 ≥ δ`.
+    pub delta: f64,
+    /// How many of the eight sectors the diffusion fan spans: 1, 3 or 5.
+    pub fan: u8,
+    /// γ, the diffusion constant of eq. 11.
+    pub gamma: f64,
+    /// r_max, the diffusion range in cells.
+    pub r_max: f64,
+    /// K_a, the attractive constant of the potential field.
+    pub k_a: f64,
+    /// K_r, the repulsive constant of the potential field.
+    pub k_r: f64,
+    /// ρ0, the range of the obstacles' repulsion in cells.
+    pub rho0: f64,
+    /// ε, the dead-point threshold: `|F| < ε·K_a` gets a unit push toward the goal.
+    pub epsilon: f64,
+    /// Allow diagonal moves past obstacle corners (the classic MATLAB rule).
+    pub allow_corner_cutting: bool,
+    /// Which improvements are on.
+    pub switches: Switches,
+}
+
+impl Default for Parameters {
+    /// The defaults of SPEC §2–§3 as tuned on the shipped maps (see the README), with the
+    /// paper's six switches on.
+    fn default() -> Self {
+        Self {
+            ants: 50,
+            iterations: 200,
+            alpha: 1.0,
+            beta: 7.0,
+            rho: 0.3,
+            q: 1.0,
+            tau0: 1.0,
+            aco_heuristic: HeuristicKind::Step,
+            omega1: 1.0,
+            omega2: 1.0,
+            xi: 0.5,
+            mu: 0.5,
+            lambda0: 0.5,
+            lambda1: 10.0,
+            tau_min_ratio: 0.01,
+            delta: 0.5,
+            fan: 3,
+            gamma: 0.3,
+            r_max: 2.0,
+            k_a: 1.0,
+            k_r: 4.0,
+            rho0: 2.0,
+            epsilon: 1e-3,
+            allow_corner_cutting: false,
+            switches: Switches::only(&Switch::PAPER),
+        }
+    }
+}
+
+/// The largest number of ants per iteration we accept.
+pub const MAX_ANTS: usize = 100_000;
+/// The largest number of iterations we accept.
+pub const MAX_ITERATIONS: usize = 1_000_000;
+
+impl Parameters {
+    /// The defaults with the switches of the algorithm called `name` (see [`ALGORITHM_NAMES`]).
+    pub fn for_algorithm(name: &str) -> Result<Self, ParamError> {
+        Ok(Self {
+            switches: algorithm_switches(name)?,
+            ..Self::default()
+        })
+    }
+
+    /// The move rule these parameters plan under.
+    pub fn move_rule(&self) -> crate::map::MoveRule {
+        crate::map::MoveRule::from_corner_cutting(self.allow_corner_cutting)
+    }
+
+    /// τ_min, the pheromone floor of the best/worst update.
+    pub fn tau_min(&self) -> f64 {
+        self.tau_min_ratio * self.tau0
+    }
+
+    /// The heuristic in use: DIACO's weighted one when the switch is on, else `aco_heuristic`.
+    pub fn heuristic_kind(&self) -> HeuristicKind {
+        if self.switches.heuristic {
+            HeuristicKind::Weighted
+        } else {
+            self.aco_heuristic
+        }
+    }
+
+    /// Checks every value against its allowed range; the first problem is reported by name.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let count = |name: &'static str, value: usize, max: usize, expected: &'static str| {
+            if (1..=max).contains(&value) {
+                Ok(())
+            } else {
+                Err(ParamError::OutOfRange {
+                    name,
+                    value: value.to_string(),
+                    expected,
+                })
+            }
+        };
+        count(
+            "ants",
+            self.ants,
+            MAX_ANTS,
+            "a whole number from 1 to 100000",
+        )?;
+        count(
+            "iterations",
+            self.iterations,
+            MAX_ITERATIONS,
+            "a whole number from 1 to 1000000",
+        )?;
+        type Check = fn(f64) -> bool;
+        let at_least_zero: Check = |v| v >= 0.0;
+        let positive: Check = |v| v > 0.0;
+        let unit: Check = |v| (0.0..=1.0).contains(&v);
+        let ranges: [(&'static str, f64, Check, &'static str); 19] = [
+            (
+                "alpha",
+                self.alpha,
+                |v| (0.0..=20.0).contains(&v),
+                "0 ≤ α ≤ 20",
+            ),
+            (
+                "beta",
+                self.beta,
+                |v| (0.0..=20.0).contains(&v),
+                "0 ≤ β ≤ 20",
+            ),
+            ("rho", self.rho, unit, "0 ≤ ρ ≤ 1"),
+            ("q", self.q, positive, "Q > 0"),
+            ("tau0", self.tau0, positive, "τ0 > 0"),
+            (
+                "omega1",
+                self.omega1,
+                positive,
+                "ω1 > 0 (η must be finite at the goal)",
+            ),
+            ("omega2", self.omega2, at_least_zero, "ω2 ≥ 0"),
+            ("xi", self.xi, |v| (0.0..1.0).contains(&v), "0 ≤ ξ < 1"),
+            ("mu", self.mu, unit, "0 ≤ μ ≤ 1"),
+            ("lambda0", self.lambda0, at_least_zero, "λ0 ≥ 0"),
+            ("lambda1", self.lambda1, at_least_zero, "λ1 ≥ 0"),
+            (
+                "tau_min_ratio",
+                self.tau_min_ratio,
+                unit,
+                "0 ≤ τ_min/τ0 ≤ 1",
+            ),
+            ("delta", self.delta, unit, "0 ≤ δ ≤ 1"),
+            ("gamma", self.gamma, at_least_zero, "γ ≥ 0"),
+            (
+                "r_max",
+                self.r_max,
+                |v| v > 0.0 && v <= 8.0,
+                "0 < r_max ≤ 8 cells",
+            ),
+            ("k_a", self.k_a, positive, "K_a > 0"),
+            ("k_r", self.k_r, at_least_zero, "K_r ≥ 0"),
+            (
+                "rho0",
+                self.rho0,
+                |v| v > 0.0 && v <= 16.0,
+                "0 < ρ0 ≤ 16 cells",
+            ),
+            ("epsilon", self.epsilon, at_least_zero, "ε ≥ 0"),
+        ];
+        for (name, value, check, expected) in ranges {
+            if !(value.is_finite() && check(value)) {
+                return Err(ParamError::OutOfRange {
+                    name,
+                    value: value.to_string(),
+                    expected,
+                });
+            }
+        }
+        if ![1, 3, 5].contains(&self.fan) {
+            return Err(ParamError::OutOfRange {
+                name: "fan",
+                value: self.fan.to_string(),
+                expected: "1, 3 or 5 sectors",
+            });
+        }
+        Ok(())
+    }
+
+    /// Every name [`Parameters::set`] accepts, in declaration order; switches as `switches.NAME`.
+    pub fn names() -> Vec<String> {
+        let mut names = Vec::new();
+        if let Ok(serde_json::Value::Object(fields)) = serde_json::to_value(Self::default()) {
+            for (name, value) in fields {
+                match value {
+                    serde_json::Value::Object(inner) => {
+                        names.extend(inner.keys().map(|key| format!("{name}.{key}")));
+                    }
+                    _ => names.push(name),
+                }
+            }
+        }
+        names
+    }
+
+    /// Sets one parameter from `NAME=VALUE` text (a switch as `switches.NAME` or just `NAME`),
+    /// then validates the whole set.
+    pub fn set_text(&mut self, assignment: &str) -> Result<(), ParamError> {
+        let Some((name, value)) = assignment.split_once('=') else {
+            return Err(ParamError::MissingEquals(assignment.to_owned()));
+        };
+        self.set(name.trim(), value.trim())
+    }
+
+    /// Sets the parameter `name` to the value written as `value`, then validates the whole set.
+    /// Numbers, `true`/`false` (also `on`/`off`, `1`/`0`) and enum names are accepted according
+    /// to the parameter's type.
+    pub fn set(&mut self, name: &str, value: &str) -> Result<(), ParamError> {
+        let unknown = || ParamError::UnknownName {
+            name: name.to_owned(),
+            known: Self::names().join(", "),
+        };
+        let bad_value = |expected: &str| ParamError::BadValue {
+            name: name.to_owned(),
+            value: value.to_owned(),
+            expected: expected.to_owned(),
+        };
+        let mut tree = serde_json::to_value(&*self).map_err(|_| unknown())?;
+        let path: Vec<&str> = match name.split_once('.') {
+            Some((outer, inner)) => vec![outer, inner],
+            None if tree.get(name).is_some() => vec![name],
+            None => vec!["switches", name],
+        };
+        let mut slot = &mut tree;
+        for key in &path {
+            slot = slot.get_mut(*key).ok_or_else(unknown)?;
+        }
+        let new_value = match slot {
+            serde_json::Value::Bool(_) => match value.to_ascii_lowercase().as_str() {
+                "true" | "on" | "1" | "yes" => serde_json::Value::Bool(true),
+                "false" | "off" | "0" | "no" => serde_json::Value::Bool(false),
+                _ => return Err(bad_value("true or false")),
+            },
+            serde_json::Value::Number(number) if number.is_u64() => value
+                .parse::<u64>()
+                .map(serde_json::Value::from)
+                .map_err(|_| bad_value("a non-negative whole number"))?,
+            serde_json::Value::Number(_) => {
+                let parsed: f64 = value.parse().map_err(|_| bad_value("a number"))?;
+                serde_json::Number::from_f64(parsed)
+                    .map(serde_json::Value::Number)
+                    .ok_or_else(|| bad_value("a finite number"))?
+            }
+            serde_json::Value::String(_) => serde_json::Value::String(value.to_owned()),
+            _ => return Err(unknown()),
+        };
+        *slot = new_value;
+        let updated: Self = serde_json::from_value(tree).map_err(|e| {
+            let reason = e.to_string();
+            bad_value(
+                reason
+                    .split_once("expected ")
+                    .map_or(reason.as_str(), |(_, expected)| expected),
+            )
+        })?;
+        updated.validate()?;
+        *self = updated;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_paper_switches_on() {
+        let params = Parameters::default();
+        assert!(params.validate().is_ok());
+        assert_eq!(params.switches, algorithm_switches("diaco").unwrap());
+        assert_eq!(params.tau_min(), 0.01);
+    }
+
+    #[test]
+    fn presets_and_ablations() {
+        assert_eq!(algorithm_switches("aco").unwrap(), Switches::NONE);
+        let plus = algorithm_switches("diaco+").unwrap();
+        assert!(plus.straighten && plus.backtrack && plus.diffusion);
+        for name in ALGORITHM_NAMES {
+            assert!(algorithm_switches(name).is_ok(), "{name}");
+        }
+        let ablation = algorithm_switches("diaco-no-beta-decay").unwrap();
+        assert!(!ablation.beta_decay && ablation.init && !ablation.straighten);
+        assert_eq!(
+            Switches::only(&Switch::PAPER).names().len() - 1,
+            ablation.names().len()
+        );
+        assert!(algorithm_switches("diaco-no-straighten").is_err());
+        assert!(algorithm_switches("ant").is_err());
+    }
+
+    #[test]
+    fn switch_lists() {
+        assert_eq!(
+            Switches::parse_list("all").unwrap(),
+            Switches::only(&Switch::ALL)
+        );
+        assert_eq!(Switches::parse_list("none").unwrap(), Switches::NONE);
+        let some = Switches::parse_list("init, beta-decay").unwrap();
+        assert!(some.init && some.beta_decay && !some.heuristic);
+        let error = Switches::parse_list("init,warp").unwrap_err();
+        assert!(error.to_string().contains("warp"), "{error}");
+    }
+
+    #[test]
+    fn set_parses_by_type_and_validates() {
+        let mut params = Parameters::default();
+        params.set_text("beta=5.5").unwrap();
+        assert_eq!(params.beta, 5.5);
+        params.set_text("ants=12").unwrap();
+        assert_eq!(params.ants, 12);
+        params.set_text("switches.straighten=on").unwrap();
+        assert!(params.switches.straighten);
+        params.set_text("init=false").unwrap();
+        assert!(!params.switches.init);
+        params.set_text("aco_heuristic=goal").unwrap();
+        assert_eq!(params.aco_heuristic, HeuristicKind::Goal);
+        let before = params.clone();
+        for bad in [
+            "beta",
+            "warp=1",
+            "ants=-3",
+            "ants=0",
+            "rho=1.5",
+            "xi=1",
+            "fan=2",
+            "alpha=abc",
+            "aco_heuristic=smell",
+            "switches.init=maybe",
+            "omega1=0",
+            "gamma=NaN",
+        ] {
+            let error = params.set_text(bad).unwrap_err();
+            assert!(!error.to_string().is_empty(), "{bad}");
+        }
+        assert_eq!(params, before, "a refused setting changes nothing");
+        let error = params.set_text("rho=1.5").unwrap_err();
+        assert!(error.to_string().contains("rho"), "{error}");
+    }
+
+    #[test]
+    fn names_cover_switches() {
+        let names = Parameters::names();
+        assert!(names.contains(&"beta".to_owned()));
+        assert!(names.contains(&"switches.diffusion".to_owned()));
+    }
+}

@@ -1,0 +1,436 @@
+//! The map view as a display list: cells, a scalar field (pheromone, τ(0), η) as a heat map
+//! with its legend, force arrows, a diffusion fan, paths and the start and goal markers.
+//!
+//! [`compose`] is the one place that decides what the map view shows. The app draws the
+//! resulting [`MapScene`] with egui and the command line rasterises it with
+//! [`super::raster`], so a PNG export is the very picture on screen. Coordinates are in cell
+//! units: cell `(c, r)` covers `[c, c+1] × [r, r+1]`, y grows downward.
+
+use super::colormap::{Rgba, Scale, ValueRange, viridis};
+use crate::map::{Cell, GridMap};
+
+/// Colour of free cells.
+pub const FREE: Rgba = [246, 246, 244, 255];
+/// Colour of obstacle cells on the plain map.
+pub const OBSTACLE: Rgba = [44, 44, 52, 255];
+/// Colour of obstacle cells under a heat map: a grey that viridis never takes.
+pub const OBSTACLE_OVER_HEAT: Rgba = [150, 150, 150, 255];
+/// Colour of grid lines.
+pub const GRID: Rgba = [0, 0, 0, 40];
+/// Colour of the start marker.
+pub const START: Rgba = [46, 160, 67, 255];
+/// Colour of the goal marker.
+pub const GOAL: Rgba = [214, 48, 49, 255];
+
+/// A point in cell units.
+pub type Point = [f64; 2];
+
+/// One thing to draw.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Primitive {
+    /// One colour per cell, row-major over the whole map: the background.
+    Cells {
+        /// `width × height` colours.
+        colors: Vec<Rgba>,
+    },
+    /// Lines between all cells.
+    GridLines {
+        /// Line colour.
+        color: Rgba,
+    },
+    /// A line through points, `width` in cells.
+    Polyline {
+        /// The points.
+        points: Vec<Point>,
+        /// Stroke width in cells.
+        width: f64,
+        /// Stroke colour.
+        color: Rgba,
+    },
+    /// A filled disc.
+    Disc {
+        /// Centre.
+        centre: Point,
+        /// Radius in cells.
+        radius: f64,
+        /// Fill colour.
+        color: Rgba,
+    },
+    /// An arrow from `from` to `to`.
+    Arrow {
+        /// Tail.
+        from: Point,
+        /// Head.
+        to: Point,
+        /// Stroke width in cells.
+        width: f64,
+        /// Colour.
+        color: Rgba,
+    },
+    /// A filled rectangle over one cell, e.g. a diffusion weight.
+    CellFill {
+        /// The cell.
+        cell: Cell,
+        /// Fill colour (usually translucent).
+        color: Rgba,
+    },
+    /// Text centred at a point, `size` its height in cells.
+    Label {
+        /// Centre of the text.
+        at: Point,
+        /// The text.
+        text: String,
+        /// Height in cells.
+        size: f64,
+        /// Colour.
+        color: Rgba,
+    },
+}
+
+/// The colour scale of the heat map, shown beside the map.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Legend {
+    /// What the colours mean (`pheromone τ`, …).
+    pub label: String,
+    /// The value range and scale.
+    pub range: ValueRange,
+}
+
+/// The map view: primitives in drawing order, and the legend of the heat map if one is shown.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapScene {
+    /// Map width in cells.
+    pub width: usize,
+    /// Map height in cells.
+    pub height: usize,
+    /// What to draw, back to front.
+    pub primitives: Vec<Primitive>,
+    /// The heat map's legend.
+    pub legend: Option<Legend>,
+}
+
+/// Which scalar field colours the free cells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum FieldLayer {
+    /// Plain map.
+    #[default]
+    None,
+    /// The pheromone τ of the shown iteration.
+    Pheromone,
+    /// The initial pheromone τ(0).
+    InitialPheromone,
+    /// The heuristic η of moving into each cell.
+    Heuristic,
+}
+
+impl FieldLayer {
+    /// Every field layer, for menus.
+    pub const ALL: [FieldLayer; 4] = [
+        FieldLayer::None,
+        FieldLayer::Pheromone,
+        FieldLayer::InitialPheromone,
+        FieldLayer::Heuristic,
+    ];
+
+    /// A short name for menus and legends.
+    pub fn label(self) -> &'static str {
+        match self {
+            FieldLayer::None => "none",
+            FieldLayer::Pheromone => "pheromone τ",
+            FieldLayer::InitialPheromone => "initial pheromone τ(0)",
+            FieldLayer::Heuristic => "heuristic η",
+        }
+    }
+}
+
+/// The layers a user switched on.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct LayerSet {
+    /// The heat map.
+    pub field: FieldLayer,
+    /// Linear or logarithmic heat map.
+    pub scale: Scale,
+    /// Lines between cells.
+    pub grid_lines: bool,
+    /// Paper grid numbers in the cells.
+    pub grid_numbers: bool,
+    /// Artificial potential field arrows.
+    pub force_arrows: bool,
+    /// The diffusion fan of the hovered cell.
+    pub diffusion_kernel: bool,
+    /// Every ant path of the shown iteration.
+    pub ant_paths: bool,
+    /// The shown iteration's best path.
+    pub iteration_best: bool,
+    /// The shown iteration's worst path.
+    pub iteration_worst: bool,
+    /// The best path found so far.
+    pub best_so_far: bool,
+    /// The A* optimal path.
+    pub optimal: bool,
+}
+
+impl Default for LayerSet {
+    fn default() -> Self {
+        Self {
+            field: FieldLayer::Pheromone,
+            scale: Scale::Log,
+            grid_lines: true,
+            grid_numbers: false,
+            force_arrows: false,
+            diffusion_kernel: false,
+            ant_paths: false,
+            iteration_best: true,
+            iteration_worst: false,
+            best_so_far: true,
+            optimal: true,
+        }
+    }
+}
+
+/// What a path layer is, which decides its colour and width.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PathStyle {
+    /// One ant's path (thin, translucent).
+    Ant,
+    /// The iteration's best path.
+    IterationBest,
+    /// The iteration's worst path.
+    IterationWorst,
+    /// The best path so far.
+    BestSoFar,
+    /// The A* optimum.
+    Optimal,
+}
+
+impl PathStyle {
+    /// Colour and stroke width in cells.
+    pub fn stroke(self) -> (Rgba, f64) {
+        match self {
+            PathStyle::Ant => ([90, 90, 90, 60], 0.06),
+            PathStyle::IterationBest => ([255, 140, 0, 230], 0.16),
+            PathStyle::IterationWorst => ([200, 40, 160, 200], 0.12),
+            PathStyle::BestSoFar => ([230, 60, 30, 255], 0.22),
+            PathStyle::Optimal => ([0, 170, 220, 220], 0.12),
+        }
+    }
+}
+
+/// Everything the layers may show, each part optional.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SceneData<'a> {
+    /// Pheromone of the shown iteration, one value per cell.
+    pub pheromone: Option<&'a [f64]>,
+    /// Initial pheromone τ(0), one value per cell.
+    pub initial_pheromone: Option<&'a [f64]>,
+    /// Heuristic η of moving into each cell, one value per cell.
+    pub heuristic: Option<&'a [f64]>,
+    /// The potential-field force at each cell, `[F_x, F_y]` in world axes (y north).
+    pub forces: Option<&'a [[f64; 2]]>,
+    /// A cell and its diffusion fan: `(target cell, weight)` pairs.
+    pub kernel: Option<(Cell, &'a [(Cell, f64)])>,
+    /// Every ant path of the shown iteration.
+    pub ant_paths: &'a [Vec<Cell>],
+    /// The shown iteration's best path.
+    pub iteration_best: Option<&'a [Cell]>,
+    /// The shown iteration's worst path.
+    pub iteration_worst: Option<&'a [Cell]>,
+    /// The best path so far.
+    pub best_so_far: Option<&'a [Cell]>,
+    /// The A* optimum.
+    pub optimal: Option<&'a [Cell]>,
+}
+
+fn centre(cell: Cell) -> Point {
+    [cell.col as f64 + 0.5, cell.row as f64 + 0.5]
+}
+
+/// Builds the map view for `map` with the `layers` switched on, from whatever `data` holds.
+pub fn compose(map: &GridMap, data: &SceneData<'_>, layers: &LayerSet) -> MapScene {
+    let mut primitives = Vec::new();
+    let field = match layers.field {
+        FieldLayer::None => None,
+        FieldLayer::Pheromone => data.pheromone,
+        FieldLayer::InitialPheromone => data.initial_pheromone,
+        FieldLayer::Heuristic => data.heuristic,
+    }
+    .filter(|values| values.len() == map.len());
+    let free_values = |values: &'_ [f64]| {
+        values
+            .iter()
+            .zip(map.obstacle_mask())
+            .filter(|&(_, &blocked)| !blocked)
+            .map(|(&v, _)| v)
+            .collect::<Vec<f64>>()
+    };
+    let range = field.and_then(|values| ValueRange::of(free_values(values), layers.scale));
+    let colors = map
+        .obstacle_mask()
+        .iter()
+        .enumerate()
+        .map(|(index, &blocked)| match (blocked, field, range) {
+            (true, Some(_), Some(_)) => OBSTACLE_OVER_HEAT,
+            (true, _, _) => OBSTACLE,
+            (false, Some(values), Some(range)) => viridis(range.normalise(values[index])),
+            _ => FREE,
+        })
+        .collect();
+    primitives.push(Primitive::Cells { colors });
+    if layers.grid_lines {
+        primitives.push(Primitive::GridLines { color: GRID });
+    }
+    if layers.grid_numbers {
+        for index in 0..map.len() {
+            let cell = map.cell_at(index);
+            primitives.push(Primitive::Label {
+                at: centre(cell),
+                text: map.grid_number(cell).to_string(),
+                size: 0.28,
+                color: if map.is_blocked(cell) {
+                    [200, 200, 200, 255]
+                } else {
+                    [30, 30, 30, 200]
+                },
+            });
+        }
+    }
+    if layers.diffusion_kernel
+        && let Some((source, fan)) = data.kernel
+    {
+        let max_weight = fan.iter().map(|&(_, w)| w).fold(0.0, f64::max);
+        for &(cell, weight) in fan {
+            let alpha = if max_weight > 0.0 {
+                60.0 + 170.0 * weight / max_weight
+            } else {
+                60.0
+            };
+            primitives.push(Primitive::CellFill {
+                cell,
+                color: [255, 255, 255, alpha as u8],
+            });
+        }
+        primitives.push(Primitive::Disc {
+            centre: centre(source),
+            radius: 0.2,
+            color: [255, 255, 255, 255],
+        });
+    }
+    if layers.force_arrows
+        && let Some(forces) = data.forces.filter(|f| f.len() == map.len())
+    {
+        for (index, &[fx, fy]) in forces.iter().enumerate() {
+            let cell = map.cell_at(index);
+            let norm = fx.hypot(fy);
+            if map.is_blocked(cell) || norm.is_nan() || norm <= 0.0 {
+                continue;
+            }
+            // Screen y grows downward, the force's y points north.
+            let [cx, cy] = centre(cell);
+            let (ux, uy) = (fx / norm * 0.4, -fy / norm * 0.4);
+            primitives.push(Primitive::Arrow {
+                from: [cx - ux, cy - uy],
+                to: [cx + ux, cy + uy],
+                width: 0.05,
+                color: [255, 255, 255, 200],
+            });
+        }
+    }
+    let mut path = |cells: Option<&[Cell]>, on: bool, style: PathStyle| {
+        let Some(cells) = cells.filter(|c| on && c.len() > 1) else {
+            return;
+        };
+        let (color, width) = style.stroke();
+        primitives.push(Primitive::Polyline {
+            points: cells.iter().map(|&c| centre(c)).collect(),
+            width,
+            color,
+        });
+    };
+    for ant in data.ant_paths {
+        path(Some(ant), layers.ant_paths, PathStyle::Ant);
+    }
+    path(data.optimal, layers.optimal, PathStyle::Optimal);
+    path(
+        data.iteration_worst,
+        layers.iteration_worst,
+        PathStyle::IterationWorst,
+    );
+    path(
+        data.iteration_best,
+        layers.iteration_best,
+        PathStyle::IterationBest,
+    );
+    path(data.best_so_far, layers.best_so_far, PathStyle::BestSoFar);
+    for (cell, color) in [(map.start(), START), (map.goal(), GOAL)] {
+        primitives.push(Primitive::Disc {
+            centre: centre(cell),
+            radius: 0.36,
+            color,
+        });
+    }
+    MapScene {
+        width: map.width(),
+        height: map.height(),
+        primitives,
+        legend: range.map(|range| Legend {
+            label: layers.field.label().to_owned(),
+            range,
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn obstacles_stay_dark_under_the_heat_map() {
+        let mut map = GridMap::new("t", 3, 1).unwrap();
+        map.set_blocked(Cell::new(1, 0), true);
+        let pheromone = [1.0, 50.0, 2.0];
+        let data = SceneData {
+            pheromone: Some(&pheromone),
+            ..SceneData::default()
+        };
+        let layers = LayerSet {
+            scale: Scale::Linear,
+            ..LayerSet::default()
+        };
+        let scene = compose(&map, &data, &layers);
+        let Primitive::Cells { colors } = &scene.primitives[0] else {
+            panic!("cells come first");
+        };
+        assert_eq!(colors[1], OBSTACLE_OVER_HEAT);
+        assert_eq!(colors[0], viridis(0.0));
+        assert_eq!(colors[2], viridis(1.0));
+        let legend = scene.legend.unwrap();
+        assert_eq!((legend.range.min, legend.range.max), (1.0, 2.0));
+    }
+
+    #[test]
+    fn paths_need_their_layer() {
+        let map = GridMap::new("t", 3, 3).unwrap();
+        let best = [Cell::new(0, 0), Cell::new(1, 1)];
+        let data = SceneData {
+            best_so_far: Some(&best),
+            ..SceneData::default()
+        };
+        let on = compose(&map, &data, &LayerSet::default());
+        let off = compose(
+            &map,
+            &data,
+            &LayerSet {
+                best_so_far: false,
+                ..LayerSet::default()
+            },
+        );
+        let lines = |s: &MapScene| {
+            s.primitives
+                .iter()
+                .filter(|p| matches!(p, Primitive::Polyline { .. }))
+                .count()
+        };
+        assert_eq!(lines(&on), 1);
+        assert_eq!(lines(&off), 0);
+    }
+}
