@@ -18,7 +18,7 @@ if ! dpkg -s $need >/dev/null 2>&1; then
   [ "$(id -u)" = 0 ] || sudo=sudo
   export DEBIAN_FRONTEND=noninteractive
   $sudo apt-get update -q
-  $sudo apt-get install -y -q --no-install-recommends $need
+  $sudo apt-get install -y -q $need
 fi
 # One rasteriser for every snapshot, made and compared alike.
 export WGPU_BACKEND=vulkan

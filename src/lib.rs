@@ -15,3 +15,4 @@ pub mod plan;
 pub mod render;
 pub mod rng;
 pub mod robot;
+pub mod sim;

@@ -11,6 +11,7 @@ mod gui;
 mod plan;
 mod robot;
 mod scen;
+mod simulate;
 
 use std::process::ExitCode;
 
@@ -44,6 +45,8 @@ pub enum Command {
     Gait(gait::GaitArgs),
     /// Print the robot model and export it as URDF.
     Robot(robot::RobotArgs),
+    /// Walk a gait plan (a preset or a map's planned path) in the Rapier3D simulation.
+    Simulate(simulate::SimulateArgs),
     /// Open DIACO Studio, the desktop app (also what `diaco` alone does).
     Gui(gui::GuiArgs),
 }
@@ -88,6 +91,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Compare(args)) => compare::run(&args),
         Some(Command::Gait(args)) => gait::run(&args),
         Some(Command::Robot(args)) => robot::run(&args),
+        Some(Command::Simulate(args)) => simulate::run(&args),
         Some(Command::Gui(args)) => gui::run(&args),
         None => gui::run(&gui::GuiArgs { map: None }),
     }

@@ -3,3 +3,4 @@
 
 pub mod gait;
 pub mod path;
+pub mod sim;

@@ -1,0 +1,252 @@
+//! `diaco simulate`: walks a gait plan — one of the paper's presets, or the DIACO (or A*) path
+//! on a map — in the Rapier3D simulation, prints a summary and writes the recorded channels.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde_json::json;
+
+use crate::export::sim::{summary_json, write_sim_csv, write_sim_json};
+use crate::gait::preset::{self, Preset, STEERING_TURN_DEG};
+use crate::gait::{GaitParams, plan_along_path};
+use crate::map::{GridMap, MoveRule};
+use crate::plan::astar::astar;
+use crate::plan::colony::Colony;
+use crate::plan::params::Parameters;
+use crate::sim::{SimConfig, SimError, Summary, simulate};
+
+use super::robot::load_robot;
+use super::{CellArg, CliError, MapArgs, print_json};
+
+/// Simulated seconds above which a progress bar is shown.
+const PROGRESS_ABOVE_S: f64 = 30.0;
+
+/// The planners whose path `diaco simulate` walks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SimPlanner {
+    /// DIACO with the paper's six improvements (default parameters).
+    Diaco,
+    /// A*: the optimal grid path.
+    Astar,
+}
+
+/// Arguments of `diaco simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// One of the paper's experiments: steering (four 22.5° cycles in place, no feedback) or
+    /// avoidance (T_sw = T_st = 5 s along the DIACO path on the built-in map, feedback on).
+    #[arg(long, value_name = "NAME", value_parser = parse_preset, required_unless_present = "map")]
+    pub preset: Option<Preset>,
+    /// Walk the planned path on this map (with --preset avoidance it replaces the built-in map).
+    #[arg(long, value_name = "MAP")]
+    pub map: Option<PathBuf>,
+    /// Start cell as COL,ROW (with --map).
+    #[arg(long, value_name = "C,R", requires = "map")]
+    pub start: Option<CellArg>,
+    /// Goal cell as COL,ROW (with --map).
+    #[arg(long, value_name = "C,R", requires = "map")]
+    pub goal: Option<CellArg>,
+    /// The planner of the path.
+    #[arg(long, value_enum, default_value_t = SimPlanner::Diaco)]
+    pub algo: SimPlanner,
+    /// Seed of the DIACO colony.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Set a gait or simulation parameter, NAME=VALUE (repeatable). Gait: swing_s, stance_s,
+    /// stride_m, step_height_m, max_turn_deg, turn, shortcut, clearance_m, rate_hz, and with
+    /// --preset steering turn_deg. Simulation: step_s, solver_iterations, kp, kd, friction,
+    /// record_hz, motors, foot_spring, foot_shape (sphere|box), feedback, feedback_gain, duration_s (0: whole plan).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub settings: Vec<String>,
+    /// A robot model file (`format: "diaco-robot"`) instead of the built-in one.
+    #[arg(long, value_name = "FILE")]
+    pub robot: Option<PathBuf>,
+    /// Write the recorded channels as CSV to this file.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Write the summary as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    pub json_out: Option<PathBuf>,
+    /// Print the summary as JSON on stdout instead of a line of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn parse_preset(name: &str) -> Result<Preset, String> {
+    Preset::from_name(name).ok_or_else(|| {
+        let names: Vec<&str> = Preset::ALL.iter().map(|preset| preset.name()).collect();
+        format!("unknown preset {name:?} (known: {})", names.join(", "))
+    })
+}
+
+/// A bad setting or an unsampleable plan comes from the user's input: bad input.
+impl From<SimError> for CliError {
+    fn from(error: SimError) -> Self {
+        match error {
+            SimError::Build => CliError::Failed(error.to_string()),
+            _ => CliError::BadInput(error.to_string()),
+        }
+    }
+}
+
+/// Runs `diaco simulate`.
+pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
+    let robot = load_robot(args.robot.as_deref())?;
+    let steering = args.preset == Some(Preset::Steering);
+    let mut params = args.preset.map_or_else(GaitParams::default, Preset::params);
+    let mut config = SimConfig {
+        feedback: !steering,
+        foot_spring: robot.foot_spring.enabled,
+        ..SimConfig::default()
+    };
+    let mut turn_deg = STEERING_TURN_DEG;
+    for setting in &args.settings {
+        let Some((name, value)) = setting.split_once('=') else {
+            return Err(CliError::BadInput(format!(
+                "--set {setting:?}: expected NAME=VALUE"
+            )));
+        };
+        let name = name.trim();
+        if name == "turn_deg" {
+            if !steering {
+                return Err(CliError::BadInput(
+                    "--set turn_deg applies only to --preset steering".to_owned(),
+                ));
+            }
+            turn_deg = value.trim().parse().map_err(|_| {
+                CliError::BadInput(format!(
+                    "--set turn_deg: expected a number, found {value:?}"
+                ))
+            })?;
+        } else if !config.set(name, value)? {
+            if !GaitParams::NAMES.contains(&name) {
+                return Err(CliError::BadInput(format!(
+                    "--set {name}: unknown parameter (gait: {}, turn_deg; simulation: {})",
+                    GaitParams::NAMES.join(", "),
+                    SimConfig::NAMES.join(", ")
+                )));
+            }
+            params.set(name, value)?;
+        }
+    }
+    params.validate()?;
+    config.validate()?;
+    let (plan, map, source) = if steering {
+        if args.map.is_some() {
+            return Err(CliError::BadInput(
+                "--preset steering turns in place and takes no --map".to_owned(),
+            ));
+        }
+        let plan = preset::steering(&robot, &params, turn_deg.to_radians())?;
+        (
+            plan,
+            None,
+            json!({ "preset": "steering", "turn_deg": turn_deg }),
+        )
+    } else {
+        let map = load_map(args)?;
+        let cells = plan_route(&map, args)?;
+        let plan = plan_along_path(&robot, &params, &map, &cells)?;
+        let source = json!({
+            "preset": args.preset.map(Preset::name),
+            "map": map.name(),
+            "map_file": args.map.as_ref().map(|p| p.display().to_string()),
+            "algorithm": match args.algo { SimPlanner::Diaco => "diaco", SimPlanner::Astar => "astar" },
+            "seed": args.seed,
+        });
+        (plan, Some(map), source)
+    };
+    let horizon_s = config.horizon_s(&plan);
+    let target = if horizon_s > PROGRESS_ABOVE_S {
+        ProgressDrawTarget::stderr()
+    } else {
+        ProgressDrawTarget::hidden()
+    };
+    let bar = ProgressBar::with_draw_target(Some(horizon_s.ceil() as u64), target);
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} s simulated, {elapsed} ({eta} left)")
+    {
+        bar.set_style(style);
+    }
+    let run = simulate(&plan, map.as_ref(), &config, &mut |t_s| {
+        bar.set_position(t_s as u64);
+    })?;
+    bar.finish_and_clear();
+    if let Some(out) = &args.out {
+        write_sim_csv(out, &run.records)?;
+        eprintln!("wrote {}", out.display());
+    }
+    if let Some(out) = &args.json_out {
+        write_sim_json(out, &run.summary, &config, &source)?;
+        eprintln!("wrote {}", out.display());
+    }
+    if args.json {
+        print_json(&summary_json(&run.summary, &config, &source))
+    } else {
+        println!("{}", one_line(&run.summary));
+        Ok(())
+    }
+}
+
+/// The summary in one line of text.
+fn one_line(s: &Summary) -> String {
+    let goal = match s.reached_goal {
+        Some(true) => ", reached the goal",
+        Some(false) => ", missed the goal",
+        None => "",
+    };
+    format!(
+        "simulate: {:?} after {:.1} s; yaw {:.1}° of {:.1}° commanded; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{goal}; real-time factor {:.1}",
+        s.status,
+        s.sim_time_s,
+        s.achieved_yaw_deg,
+        s.commanded_yaw_deg,
+        s.max_tilt_deg,
+        s.min_body_height_m,
+        s.max_body_height_m,
+        s.obstacle_contacts,
+        s.max_path_deviation_m,
+        s.mean_path_deviation_m,
+        s.real_time_factor
+    )
+}
+
+/// The map of `--map`, or the avoidance preset's built-in one.
+fn load_map(args: &SimulateArgs) -> Result<GridMap, CliError> {
+    match &args.map {
+        Some(path) => Ok(MapArgs {
+            map: path.clone(),
+            start: args.start,
+            goal: args.goal,
+            threshold: 128,
+        }
+        .load()?),
+        None => preset::avoidance_map().map_err(|e| {
+            CliError::Failed(format!(
+                "the avoidance preset's built-in map is invalid: {e}"
+            ))
+        }),
+    }
+}
+
+/// The grid path from the map's start to its goal with the chosen planner.
+fn plan_route(map: &GridMap, args: &SimulateArgs) -> Result<Vec<crate::map::Cell>, CliError> {
+    let best = match args.algo {
+        SimPlanner::Diaco => {
+            Colony::new(map, Parameters::default())
+                .map_err(|e| CliError::BadInput(e.to_string()))?
+                .run(args.seed)
+                .best
+        }
+        SimPlanner::Astar => astar(map, map.start(), map.goal(), MoveRule::NoCornerCutting),
+    };
+    best.map(|path| path.cells).ok_or_else(|| {
+        CliError::NoPath(format!(
+            "{}: no path from start {} to goal {}",
+            map.name(),
+            map.start(),
+            map.goal()
+        ))
+    })
+}

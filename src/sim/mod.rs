@@ -1,0 +1,418 @@
+//! The Rapier3D simulation of the quadruped walking a gait plan (SPEC §7): world, multibody
+//! robot, controller, recorder and summary.
+//!
+//! [`simulate`] builds a fresh world (Z up, gravity −9.81 m/s², ground and the map's obstacles
+//! as merged boxes), the robot as a multibody posed at the plan's first sample, then steps at a
+//! fixed `step_s`, sending the plan's joint targets to force-based position motors. It records
+//! at `record_hz` and ends at the plan's end, at `duration_s`, at a fall (body below half the
+//! nominal height or tilted beyond 45°) or at a non-finite state — never with a panic. Runs are
+//! deterministic: the same inputs give bit-identical records.
+
+mod controller;
+mod quadruped;
+mod record;
+pub mod world;
+
+use std::time::Instant;
+
+use rapier3d::prelude::*;
+use serde::Serialize;
+
+use crate::gait::{GaitError, GaitPlan};
+use crate::map::{Cell, GridMap};
+use crate::path::Waypoint;
+use crate::robot::Leg;
+
+use controller::{Controller, PlanarPose};
+use quadruped::Quadruped;
+pub use record::{CycleYaw, FinalPose, Record, Status, Summary};
+use record::{RunTotals, summarise};
+
+/// Two shapes closer than this touch, metres (rapier also keeps predictive contacts a few
+/// millimetres apart, which a foot just above the ground is not).
+const TOUCH_DISTANCE_M: f32 = 0.001;
+/// A tilt beyond this ends the run as a fall, radians (45°).
+const FALL_TILT_RAD: f64 = std::f64::consts::FRAC_PI_4;
+/// A body below this fraction of the nominal height ends the run as a fall.
+const FALL_HEIGHT_FRACTION: f64 = 0.5;
+
+/// The collision shape of a foot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FootShape {
+    /// A sphere of the robot file's foot radius (the model's shape).
+    Sphere,
+    /// A cube whose half side is the foot radius, aligned with the shank: a flat sole, to see
+    /// how much the results depend on the contact model.
+    Box,
+}
+
+/// Every setting of a run, with the names `--set` takes.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SimConfig {
+    /// Fixed physics step, seconds.
+    pub step_s: f64,
+    /// Solver iterations per step.
+    pub solver_iterations: usize,
+    /// Motor stiffness, N·m/rad (force-based position motors).
+    pub kp: f64,
+    /// Motor damping, N·m·s/rad.
+    pub kd: f64,
+    /// Friction coefficient of the ground, obstacles and robot.
+    pub friction: f64,
+    /// Recording rate, hertz (at least 50).
+    pub record_hz: f64,
+    /// Whether the joint motors are on (off: the robot collapses).
+    pub motors: bool,
+    /// Whether the prismatic spring-damper before each foot is simulated.
+    pub foot_spring: bool,
+    /// The foot's collision shape.
+    pub foot_shape: FootShape,
+    /// Whether heading and position feedback re-aims the next phases.
+    pub feedback: bool,
+    /// Fraction of the pose error the feedback removes per phase.
+    pub feedback_gain: f64,
+    /// Simulate at most this long, seconds (0: the whole plan).
+    pub duration_s: f64,
+}
+
+impl Default for SimConfig {
+    /// 1/240 s, 8 iterations, kp 3000, kd 30, friction 0.9, 60 Hz, motors on, no foot
+    /// spring, sphere feet, no feedback.
+    fn default() -> Self {
+        Self {
+            step_s: 1.0 / 240.0,
+            solver_iterations: 8,
+            kp: 3000.0,
+            kd: 30.0,
+            friction: 0.9,
+            record_hz: 60.0,
+            motors: true,
+            foot_spring: false,
+            foot_shape: FootShape::Sphere,
+            feedback: false,
+            feedback_gain: 0.5,
+            duration_s: 0.0,
+        }
+    }
+}
+
+/// Why a simulation could not run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    /// A setting is unknown or out of its range.
+    #[error("simulation parameter {name}: {reason}")]
+    Parameter {
+        /// The setting's name.
+        name: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// The plan could not be sampled.
+    #[error(transparent)]
+    Gait(#[from] GaitError),
+    /// Rapier refused a joint of the robot.
+    #[error("the robot could not be built as a multibody")]
+    Build,
+}
+
+impl SimConfig {
+    /// The names `--set` accepts.
+    pub const NAMES: [&'static str; 12] = [
+        "step_s",
+        "solver_iterations",
+        "kp",
+        "kd",
+        "friction",
+        "record_hz",
+        "motors",
+        "foot_spring",
+        "foot_shape",
+        "feedback",
+        "feedback_gain",
+        "duration_s",
+    ];
+
+    /// Sets one setting from its text form; `Ok(false)` if `name` is not a simulation setting.
+    pub fn set(&mut self, name: &str, value: &str) -> Result<bool, SimError> {
+        let bad = |reason: String| SimError::Parameter {
+            name: name.to_owned(),
+            reason,
+        };
+        let number = || {
+            value
+                .trim()
+                .parse::<f64>()
+                .map_err(|_| bad(format!("expected a number, found {value:?}")))
+        };
+        let switch = || match value.trim() {
+            "true" | "on" | "yes" | "1" => Ok(true),
+            "false" | "off" | "no" | "0" => Ok(false),
+            _ => Err(bad(format!("expected on or off, found {value:?}"))),
+        };
+        match name {
+            "step_s" => self.step_s = number()?,
+            "solver_iterations" => {
+                self.solver_iterations = value
+                    .trim()
+                    .parse()
+                    .map_err(|_| bad(format!("expected a whole number, found {value:?}")))?;
+            }
+            "kp" => self.kp = number()?,
+            "kd" => self.kd = number()?,
+            "friction" => self.friction = number()?,
+            "record_hz" => self.record_hz = number()?,
+            "motors" => self.motors = switch()?,
+            "foot_spring" => self.foot_spring = switch()?,
+            "foot_shape" => {
+                self.foot_shape = match value.trim() {
+                    "sphere" => FootShape::Sphere,
+                    "box" => FootShape::Box,
+                    _ => return Err(bad(format!("expected sphere or box, found {value:?}"))),
+                }
+            }
+            "feedback" => self.feedback = switch()?,
+            "feedback_gain" => self.feedback_gain = number()?,
+            "duration_s" => self.duration_s = number()?,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+
+    /// How long a run of `plan` lasts: the plan, or `duration_s` if that is shorter.
+    pub fn horizon_s(&self, plan: &GaitPlan) -> f64 {
+        if self.duration_s > 0.0 {
+            self.duration_s.min(plan.duration_s())
+        } else {
+            plan.duration_s()
+        }
+    }
+
+    /// Checks every setting's range.
+    pub fn validate(&self) -> Result<(), SimError> {
+        let check = |name: &str, value: f64, ok: bool, range: &str| {
+            if value.is_finite() && ok {
+                Ok(())
+            } else {
+                Err(SimError::Parameter {
+                    name: name.to_owned(),
+                    reason: format!("{value} is outside {range}"),
+                })
+            }
+        };
+        check(
+            "step_s",
+            self.step_s,
+            self.step_s > 0.0 && self.step_s <= 0.02,
+            "(0, 0.02] s",
+        )?;
+        let iterations = self.solver_iterations as f64;
+        check(
+            "solver_iterations",
+            iterations,
+            (1..=100).contains(&self.solver_iterations),
+            "[1, 100]",
+        )?;
+        check("kp", self.kp, self.kp >= 0.0, "[0, ∞) N·m/rad")?;
+        check("kd", self.kd, self.kd >= 0.0, "[0, ∞) N·m·s/rad")?;
+        check("friction", self.friction, self.friction >= 0.0, "[0, ∞)")?;
+        let rate_ok = self.record_hz >= 50.0 && self.record_hz <= 1.0 / self.step_s + 1e-9;
+        check("record_hz", self.record_hz, rate_ok, "[50, 1/step_s] Hz")?;
+        let gain_ok = (0.0..=1.0).contains(&self.feedback_gain);
+        check("feedback_gain", self.feedback_gain, gain_ok, "[0, 1]")?;
+        check(
+            "duration_s",
+            self.duration_s,
+            self.duration_s >= 0.0,
+            "[0, ∞) s",
+        )
+    }
+}
+
+/// A finished run: the recorded channels and the summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimRun {
+    /// The records, in time order.
+    pub records: Vec<Record>,
+    /// The summary.
+    pub summary: Summary,
+}
+
+/// Whether a contact pair really touches.
+fn touches(pair: &ContactPair) -> bool {
+    pair.find_deepest_contact()
+        .is_some_and(|(_, contact)| contact.dist <= TOUCH_DISTANCE_M)
+}
+
+/// The distance from `p` to the polyline through `route`, metres.
+fn distance_to_route_m(route: &[Waypoint], p: [f64; 2]) -> f64 {
+    route
+        .windows(2)
+        .map(|pair| {
+            let (a, b) = ([pair[0].x_m, pair[0].y_m], [pair[1].x_m, pair[1].y_m]);
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len_sq = dx * dx + dy * dy;
+            let u = if len_sq > 0.0 {
+                (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len_sq).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            (p[0] - a[0] - u * dx).hypot(p[1] - a[1] - u * dy)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The map cell under a world point, if it lies on the map.
+fn cell_under(map: &GridMap, p: [f64; 2]) -> Option<Cell> {
+    let s = map.cell_size_m();
+    let (col, up) = ((p[0] / s).floor(), (p[1] / s).floor());
+    let height = map.height() as f64;
+    if col < 0.0 || up < 0.0 || col >= map.width() as f64 || up >= height {
+        return None;
+    }
+    Some(Cell {
+        col: col as usize,
+        row: (height - 1.0 - up) as usize,
+    })
+}
+
+/// Simulates `plan` on `map` (or on flat ground), calling `progress` with the simulated time
+/// at every record.
+pub fn simulate(
+    plan: &GaitPlan,
+    map: Option<&GridMap>,
+    config: &SimConfig,
+    progress: &mut dyn FnMut(f64),
+) -> Result<SimRun, SimError> {
+    config.validate()?;
+    let robot = plan.robot();
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::new(0.0, 0.0, -9.81);
+    world.integration_parameters.dt = config.step_s as f32;
+    world.integration_parameters.num_solver_iterations = config.solver_iterations;
+    let scene = world::build_scene(&mut world, map, config.friction);
+    let start = plan.sample_at(0.0)?;
+    let quadruped = Quadruped::build(&mut world, robot, start.body, &start.joints, config)
+        .ok_or(SimError::Build)?;
+    let mut controller = Controller::new(plan, config);
+    let end_s = config.horizon_s(plan);
+    let steps = (end_s / config.step_s).round() as u64;
+    let record_every = ((1.0 / (config.step_s * config.record_hz)).floor() as u64).max(1);
+    let nominal_m = robot.nominal_height_m;
+    let mut records = Vec::with_capacity((steps / record_every + 1) as usize);
+    let mut totals = RunTotals {
+        status: Status::Completed,
+        max_tilt_rad: 0.0,
+        min_height_m: f64::INFINITY,
+        max_height_m: f64::NEG_INFINITY,
+        obstacle_onsets: 0,
+        reached_goal: None,
+        sim_time_s: 0.0,
+        wall_time_s: 0.0,
+        steps: 0,
+    };
+    let mut touching = vec![false; quadruped.parts.len()];
+    let mut yaw_unwrapped_rad = start.body.yaw_rad;
+    let clock = Instant::now();
+    for step in 0..=steps {
+        let t_s = step as f64 * config.step_s;
+        let Some(body) = world.bodies.get(quadruped.body) else {
+            return Err(SimError::Build);
+        };
+        let position = body.translation();
+        let rotation = *body.rotation();
+        let (yaw, pitch, roll) = rotation.to_euler(glam::EulerRot::ZYX);
+        let up = rotation * Vector::Z;
+        let tilt_rad = f64::from(up.z.clamp(-1.0, 1.0)).acos();
+        let yaw_rate = f64::from(body.angvel().z);
+        yaw_unwrapped_rad += crate::path::wrap_angle_rad(f64::from(yaw) - yaw_unwrapped_rad);
+        let z_m = f64::from(position.z);
+        if !(position.is_finite() && rotation.is_finite() && yaw_rate.is_finite()) {
+            totals.status = Status::NonFinite;
+            break;
+        }
+        totals.max_tilt_rad = totals.max_tilt_rad.max(tilt_rad);
+        totals.min_height_m = totals.min_height_m.min(z_m);
+        totals.max_height_m = totals.max_height_m.max(z_m);
+        let sample = plan.sample_at(t_s)?;
+        let actual = PlanarPose {
+            x_m: f64::from(position.x),
+            y_m: f64::from(position.y),
+            yaw_rad: yaw_unwrapped_rad,
+        };
+        let targets = controller.targets(&sample, actual);
+        let fell = z_m < FALL_HEIGHT_FRACTION * nominal_m || tilt_rad > FALL_TILT_RAD;
+        if step % record_every == 0 || fell || step == steps {
+            let com_m = quadruped.centre_of_mass_m(&world);
+            let mut obstacle_contacts = 0;
+            for (part, was) in quadruped.parts.iter().zip(touching.iter_mut()) {
+                let now = world.narrow_phase.contact_pairs_with(*part).any(|pair| {
+                    let other = if pair.collider1 == *part {
+                        pair.collider2
+                    } else {
+                        pair.collider1
+                    };
+                    touches(pair) && scene.obstacles.contains(&other)
+                });
+                if now && !*was {
+                    totals.obstacle_onsets += 1;
+                }
+                obstacle_contacts += u32::from(now);
+                *was = now;
+            }
+            let foot_contact = Leg::ALL.map(|leg| {
+                world
+                    .narrow_phase
+                    .contact_pair(quadruped.feet[leg.index()], scene.ground)
+                    .is_some_and(touches)
+            });
+            let com_xy = [com_m[0], com_m[1]];
+            let path_deviation_m = if plan.route().len() >= 2 {
+                distance_to_route_m(plan.route(), com_xy)
+            } else {
+                (com_xy[0] - sample.body.x_m).hypot(com_xy[1] - sample.body.y_m)
+            };
+            records.push(Record {
+                t_s,
+                body_m: [actual.x_m, actual.y_m, z_m],
+                roll_rad: f64::from(roll),
+                pitch_rad: f64::from(pitch),
+                yaw_rad: yaw_unwrapped_rad,
+                yaw_rate_rad_per_s: yaw_rate,
+                com_m,
+                foot_contact,
+                target: targets,
+                measured: quadruped.joint_angles(&world),
+                obstacle_contacts,
+                path_deviation_m,
+            });
+            progress(t_s);
+        }
+        totals.sim_time_s = t_s;
+        if fell {
+            totals.status = Status::Fell;
+            break;
+        }
+        if step == steps {
+            break;
+        }
+        quadruped.set_targets(&mut world, &targets, config);
+        world.step();
+        totals.steps += 1;
+    }
+    totals.wall_time_s = clock.elapsed().as_secs_f64();
+    totals.reached_goal = map.map(|map| {
+        records
+            .last()
+            .and_then(|r| cell_under(map, [r.com_m[0], r.com_m[1]]))
+            == Some(map.goal())
+    });
+    let summary = summarise(
+        plan,
+        &records,
+        &totals,
+        config.step_s,
+        config.solver_iterations,
+    );
+    Ok(SimRun { records, summary })
+}

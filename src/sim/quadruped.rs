@@ -1,0 +1,281 @@
+//! The quadruped as a rapier multibody rooted at the body: per leg a hip-swing revolute about
+//! x, hip-pitch and knee revolutes about y with force-based position motors, capsule thigh and
+//! shank, a sphere foot, and optionally the paper's prismatic spring-damper before the foot.
+
+use rapier3d::prelude::*;
+
+use super::{FootShape, SimConfig};
+use crate::gait::BodyPose;
+use crate::robot::{Joint, JointAngles, Leg, Robot};
+
+/// Gap left between a link's capsule and the joints at its ends, in metres, so the capsules
+/// never reach below the foot sphere.
+const LINK_END_GAP_M: f64 = 0.03;
+
+/// The robot in the world: handles of its bodies, joints and colliders.
+pub(super) struct Quadruped {
+    /// The body (the multibody's root).
+    pub body: RigidBodyHandle,
+    /// Every rigid body of the robot.
+    pub bodies: Vec<RigidBodyHandle>,
+    /// The three motor joints of each leg, in [`Leg::ALL`] × [`Joint::ALL`] order.
+    pub joints: [[MultibodyJointHandle; 3]; 4],
+    /// The foot colliders, in [`Leg::ALL`] order.
+    pub feet: [ColliderHandle; 4],
+    /// Every other collider of the robot (body, hip links, thighs, shanks).
+    pub parts: Vec<ColliderHandle>,
+}
+
+/// A revolute joint with the configured motor model and this joint's torque limit.
+fn revolute(
+    axis: Vector,
+    anchor1: Vector,
+    robot: &Robot,
+    leg: Leg,
+    joint: Joint,
+    config: &SimConfig,
+) -> RevoluteJointBuilder {
+    let [lo, hi] = robot.joint_range_rad(leg, joint);
+    let builder = RevoluteJointBuilder::new(axis)
+        .local_anchor1(anchor1)
+        .local_anchor2(Vector::ZERO)
+        .limits([lo as f32, hi as f32])
+        .contacts_enabled(false);
+    if config.motors {
+        builder
+            .motor_model(MotorModel::ForceBased)
+            .motor_position(0.0, config.kp as f32, config.kd as f32)
+            .motor_max_force(robot.joint_spec(joint).torque_n_m as f32)
+    } else {
+        builder
+    }
+}
+
+/// The robot's colliders meet only the scene's (self-contacts are never even computed).
+pub(super) const ROBOT_GROUPS: InteractionGroups =
+    InteractionGroups::new(Group::GROUP_1, Group::GROUP_2, InteractionTestMode::And);
+
+/// A dynamic link body at the origin (the multibody places it), never sleeping.
+fn link_body() -> RigidBodyBuilder {
+    RigidBodyBuilder::dynamic().can_sleep(false)
+}
+
+/// A capsule along −z from `LINK_END_GAP_M` below its joint to `LINK_END_GAP_M` above the
+/// next one.
+fn link_collider(length_m: f64, radius_m: f64, mass_kg: f64, friction: f64) -> ColliderBuilder {
+    let half_m = (length_m / 2.0 - LINK_END_GAP_M).max(0.0);
+    ColliderBuilder::capsule_z(half_m as f32, radius_m as f32)
+        .translation(Vector::new(0.0, 0.0, (-length_m / 2.0) as f32))
+        .mass(mass_kg as f32)
+        .friction(friction as f32)
+        .collision_groups(ROBOT_GROUPS)
+}
+
+impl Quadruped {
+    /// Builds the robot standing at `pose` with the joint angles `q0`.
+    pub(super) fn build(
+        world: &mut PhysicsWorld,
+        robot: &Robot,
+        pose: BodyPose,
+        q0: &[JointAngles; 4],
+        config: &SimConfig,
+    ) -> Option<Quadruped> {
+        let friction = config.friction;
+        let [bx, by, bz] = robot.body.size_m;
+        let (body, body_collider) = world.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(
+                    pose.x_m as f32,
+                    pose.y_m as f32,
+                    pose.z_m as f32,
+                ))
+                .rotation(Vector::new(0.0, 0.0, pose.yaw_rad as f32))
+                .can_sleep(false),
+            ColliderBuilder::cuboid((bx / 2.0) as f32, (by / 2.0) as f32, (bz / 2.0) as f32)
+                .mass(robot.body.mass_kg as f32)
+                .friction(friction as f32)
+                .collision_groups(ROBOT_GROUPS),
+        );
+        let mut bodies = vec![body];
+        let mut parts = vec![body_collider];
+        let mut joints = Vec::with_capacity(4);
+        let mut feet = Vec::with_capacity(4);
+        for leg in Leg::ALL {
+            let hip = robot.mount(leg).hip_m;
+            let hip_anchor = Vector::new(hip.x as f32, hip.y as f32, hip.z as f32);
+            let (hip_link, hip_collider) = world.insert(
+                link_body(),
+                ColliderBuilder::ball(robot.hip_link.radius_m as f32)
+                    .mass(robot.hip_link.mass_kg as f32)
+                    .friction(friction as f32)
+                    .collision_groups(ROBOT_GROUPS),
+            );
+            let (thigh, thigh_collider) = world.insert(
+                link_body(),
+                link_collider(
+                    robot.thigh.length_m,
+                    robot.thigh.radius_m,
+                    robot.thigh.mass_kg,
+                    friction,
+                ),
+            );
+            let (shank, shank_collider) = world.insert(
+                link_body(),
+                link_collider(
+                    robot.shank.length_m,
+                    robot.shank.radius_m,
+                    robot.shank.mass_kg,
+                    friction,
+                ),
+            );
+            let knee_anchor = Vector::new(0.0, 0.0, -robot.thigh.length_m as f32);
+            let foot_anchor = Vector::new(0.0, 0.0, -robot.shank.length_m as f32);
+            let spec = [
+                (body, hip_link, Vector::X, hip_anchor, Joint::HipSwing),
+                (hip_link, thigh, Vector::Y, Vector::ZERO, Joint::HipPitch),
+                (thigh, shank, Vector::Y, knee_anchor, Joint::Knee),
+            ];
+            let mut leg_joints = Vec::with_capacity(3);
+            for (parent, child, axis, anchor, joint) in spec {
+                leg_joints.push(world.insert_multibody_joint(
+                    parent,
+                    child,
+                    revolute(axis, anchor, robot, leg, joint, config),
+                )?);
+            }
+            let radius = robot.foot.radius_m as f32;
+            let foot_shape = match config.foot_shape {
+                FootShape::Sphere => ColliderBuilder::ball(radius),
+                FootShape::Box => ColliderBuilder::cuboid(radius, radius, radius),
+            }
+            .mass(robot.foot.mass_kg as f32)
+            .friction(friction as f32)
+            .collision_groups(ROBOT_GROUPS);
+            let foot = if config.foot_spring {
+                let (foot_body, foot) = world.insert(link_body(), foot_shape);
+                let spring = &robot.foot_spring;
+                let travel = spring.travel_m as f32;
+                world.insert_multibody_joint(
+                    shank,
+                    foot_body,
+                    PrismaticJointBuilder::new(Vector::Z)
+                        .local_anchor1(foot_anchor)
+                        .local_anchor2(Vector::ZERO)
+                        .limits([-travel, travel])
+                        .motor_model(MotorModel::ForceBased)
+                        .motor_position(
+                            0.0,
+                            spring.stiffness_n_per_m as f32,
+                            spring.damping_n_s_per_m as f32,
+                        )
+                        .contacts_enabled(false),
+                )?;
+                bodies.push(foot_body);
+                foot
+            } else {
+                world.colliders.insert_with_parent(
+                    foot_shape.translation(foot_anchor),
+                    shank,
+                    &mut world.bodies,
+                )
+            };
+            bodies.extend([hip_link, thigh, shank]);
+            parts.extend([hip_collider, thigh_collider, shank_collider]);
+            joints.push(<[MultibodyJointHandle; 3]>::try_from(leg_joints).ok()?);
+            feet.push(foot);
+        }
+        let quadruped = Quadruped {
+            body,
+            bodies,
+            joints: joints.try_into().ok()?,
+            feet: feet.try_into().ok()?,
+            parts,
+        };
+        quadruped.pose_joints(world, q0);
+        Some(quadruped)
+    }
+
+    /// Puts every joint at `q0` (multibody links start at zero angles whatever the builders
+    /// said), switches self-contacts off and updates the link bodies.
+    fn pose_joints(&self, world: &mut PhysicsWorld, q0: &[JointAngles; 4]) {
+        for leg in Leg::ALL {
+            for (j, joint) in Joint::ALL.into_iter().enumerate() {
+                if let Some((mb, link)) =
+                    world.multibody_joints.get_mut(self.joints[leg.index()][j])
+                    && let Some(link) = mb.link_mut(link)
+                {
+                    link.joint
+                        .apply_displacement(&[q0[leg.index()].get(joint) as f32]);
+                }
+            }
+        }
+        if let Some((mb, _)) = world.multibody_joints.get_mut(self.joints[0][0]) {
+            mb.set_self_contacts_enabled(false);
+            mb.forward_kinematics(&world.bodies, true);
+            mb.update_rigid_bodies(&mut world.bodies, true);
+        }
+    }
+
+    /// Sets the motor targets of the twelve joints.
+    pub(super) fn set_targets(
+        &self,
+        world: &mut PhysicsWorld,
+        q: &[JointAngles; 4],
+        config: &SimConfig,
+    ) {
+        if !config.motors {
+            return;
+        }
+        for leg in Leg::ALL {
+            for (j, joint) in Joint::ALL.into_iter().enumerate() {
+                if let Some((mb, link)) =
+                    world.multibody_joints.get_mut(self.joints[leg.index()][j])
+                    && let Some(link) = mb.link_mut(link)
+                {
+                    link.joint.data.set_motor_position(
+                        JointAxis::AngX,
+                        q[leg.index()].get(joint) as f32,
+                        config.kp as f32,
+                        config.kd as f32,
+                    );
+                }
+            }
+        }
+    }
+
+    /// The measured joint angles.
+    pub(super) fn joint_angles(&self, world: &PhysicsWorld) -> [JointAngles; 4] {
+        let angle = |handle: MultibodyJointHandle| {
+            world
+                .multibody_joints
+                .get(handle)
+                .and_then(|(mb, link)| mb.link(link))
+                .map_or(f64::NAN, |link| f64::from(link.joint.coords()[3]))
+        };
+        Leg::ALL.map(|leg| {
+            let [swing, pitch, knee] = self.joints[leg.index()];
+            JointAngles {
+                hip_swing_rad: angle(swing),
+                hip_pitch_rad: angle(pitch),
+                knee_rad: angle(knee),
+            }
+        })
+    }
+
+    /// The whole robot's centre of mass in the world, metres.
+    pub(super) fn centre_of_mass_m(&self, world: &PhysicsWorld) -> [f64; 3] {
+        let (mut sum, mut mass) = ([0.0f64; 3], 0.0f64);
+        for &handle in &self.bodies {
+            if let Some(rb) = world.bodies.get(handle) {
+                let (m, c) = (f64::from(rb.mass()), rb.center_of_mass());
+                sum = [
+                    sum[0] + m * f64::from(c.x),
+                    sum[1] + m * f64::from(c.y),
+                    sum[2] + m * f64::from(c.z),
+                ];
+                mass += m;
+            }
+        }
+        sum.map(|s| s / mass)
+    }
+}

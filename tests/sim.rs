@@ -1,0 +1,183 @@
+//! The Rapier3D simulation (SPEC §7) on short horizons: steering turns the right way by about
+//! the commanded angle, runs are bit-identical, a robot without motors falls, every shipped
+//! map's avoidance plan stays finite, feet touch the ground mostly in support phases, and the
+//! `diaco simulate` command line.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails loudly on a broken fixture"
+)]
+
+use std::process::Command;
+
+use diaco::export::sim::sim_csv;
+use diaco::gait::preset::{self, Preset};
+use diaco::gait::{GaitParams, GaitPlan, plan_along_path};
+use diaco::map::{MoveRule, formats::diaco_json};
+use diaco::plan::astar::astar;
+use diaco::robot::Robot;
+use diaco::sim::{SimConfig, SimRun, Status, simulate};
+
+/// One 22.5° steering cycle with 1 s phases: 4 s in all.
+fn short_steering() -> GaitPlan {
+    let robot = Robot::builtin().unwrap();
+    let params = GaitParams {
+        swing_s: 1.0,
+        stance_s: 1.0,
+        ..Preset::Steering.params()
+    };
+    preset::steering(&robot, &params, 22.5f64.to_radians()).unwrap()
+}
+
+fn run(plan: &GaitPlan, config: &SimConfig) -> SimRun {
+    simulate(plan, None, config, &mut |_| {}).unwrap()
+}
+
+#[test]
+fn a_steering_cycle_turns_left_by_about_the_commanded_angle_and_feet_touch_in_support() {
+    let plan = short_steering();
+    let sim = run(&plan, &SimConfig::default());
+    let summary = &sim.summary;
+    assert_eq!(summary.status, Status::Completed, "{summary:?}");
+    assert!((summary.commanded_yaw_deg - 22.5).abs() < 1e-9);
+    let achieved = summary.per_cycle_yaw_deg[0].unwrap();
+    assert!((15.0..30.0).contains(&achieved), "achieved {achieved}°");
+    let nominal = summary.nominal_height_m;
+    assert!(summary.min_body_height_m > 0.85 * nominal, "{summary:?}");
+    // Feet in swing are mostly off the ground (a swing foot is within 4 mm of it for the first
+    // and last tenth of its swing); feet in support are mostly on it.
+    let (mut swing, mut swing_touching, mut support, mut support_touching) = (0, 0, 0, 0);
+    for record in &sim.records {
+        let planned = plan.sample_at(record.t_s).unwrap().contact;
+        for (planned, touching) in planned.into_iter().zip(record.foot_contact) {
+            if planned {
+                support += 1;
+                support_touching += usize::from(touching);
+            } else {
+                swing += 1;
+                swing_touching += usize::from(touching);
+            }
+        }
+    }
+    assert!(swing > 0 && support > 0);
+    assert!(
+        swing_touching * 3 < swing,
+        "{swing_touching} of {swing} swing samples touch"
+    );
+    assert!(
+        support_touching * 5 > support * 4,
+        "{support_touching} of {support} support samples touch"
+    );
+}
+
+#[test]
+fn the_same_inputs_give_a_bit_identical_log() {
+    let plan = short_steering();
+    let config = SimConfig {
+        duration_s: 1.5,
+        ..SimConfig::default()
+    };
+    let (a, b) = (run(&plan, &config), run(&plan, &config));
+    assert_eq!(a.records, b.records);
+    assert_eq!(sim_csv(&a.records), sim_csv(&b.records));
+}
+
+#[test]
+fn without_motors_the_robot_collapses_and_the_run_reports_a_fall() {
+    let plan = short_steering();
+    let config = SimConfig {
+        motors: false,
+        ..SimConfig::default()
+    };
+    let sim = run(&plan, &config);
+    assert_eq!(sim.summary.status, Status::Fell);
+    assert!(sim.summary.fell);
+    assert!(sim.summary.sim_time_s < 3.0, "{}", sim.summary.sim_time_s);
+}
+
+#[test]
+fn every_shipped_map_s_avoidance_plan_stays_finite_on_a_short_horizon() {
+    let robot = Robot::builtin().unwrap();
+    let params = Preset::Avoidance.params();
+    let config = SimConfig {
+        duration_s: 1.0,
+        feedback: true,
+        ..SimConfig::default()
+    };
+    let mut maps = 0;
+    for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/maps")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|ext| ext != "json") {
+            continue;
+        }
+        let map = diaco_json::parse(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let path_cells = astar(&map, map.start(), map.goal(), MoveRule::NoCornerCutting)
+            .unwrap()
+            .cells;
+        let plan = plan_along_path(&robot, &params, &map, &path_cells).unwrap();
+        let sim = simulate(&plan, Some(&map), &config, &mut |_| {}).unwrap();
+        assert_eq!(sim.summary.status, Status::Completed, "{}", path.display());
+        for record in &sim.records {
+            let values = record.body_m.into_iter().chain(record.com_m).chain([
+                record.roll_rad,
+                record.pitch_rad,
+                record.yaw_rad,
+                record.yaw_rate_rad_per_s,
+            ]);
+            assert!(values.into_iter().all(f64::is_finite), "{}", path.display());
+        }
+        maps += 1;
+    }
+    assert!(maps >= 3, "only {maps} maps");
+}
+
+#[test]
+fn the_command_line_prints_the_summary_and_rejects_bad_settings() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("sim.csv");
+    let output = Command::new(env!("CARGO_BIN_EXE_diaco"))
+        .args([
+            "simulate",
+            "--preset",
+            "steering",
+            "--set",
+            "duration_s=0.25",
+            "--json",
+            "--out",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    for field in [
+        "commanded_yaw_deg",
+        "achieved_yaw_deg",
+        "per_cycle_yaw_deg",
+        "fell",
+        "obstacle_contacts",
+        "reached_goal",
+        "max_path_deviation_m",
+        "sim_time_s",
+        "wall_time_s",
+        "real_time_factor",
+    ] {
+        assert!(json.get(field).is_some(), "{field} missing");
+    }
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("t_s,body_x_m"));
+    assert!(text.lines().count() > 10);
+    for bad in ["step_s=0", "kp=-1", "bogus=1", "motors=maybe"] {
+        let output = Command::new(env!("CARGO_BIN_EXE_diaco"))
+            .args(["simulate", "--preset", "steering", "--set", bad])
+            .output()
+            .unwrap();
+        assert_eq!(output.status.code(), Some(2), "{bad}");
+        assert!(!output.stderr.is_empty());
+    }
+}
