@@ -3,10 +3,13 @@
 use std::path::PathBuf;
 use std::str::FromStr;
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 
 use crate::map::formats::{LoadOptions, load_map};
-use crate::map::{Cell, FileError, GridMap};
+use crate::map::{Cell, FileError, GridMap, MoveRule};
+use crate::plan::astar::astar;
+use crate::plan::colony::Colony;
+use crate::plan::params::Parameters;
 
 use super::CliError;
 
@@ -89,6 +92,63 @@ impl MapArgs {
         }
         Ok(map)
     }
+}
+
+/// The planners whose path `diaco gait` and `diaco simulate` walk.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RouteAlgorithm {
+    /// A*: the optimal grid path.
+    Astar,
+    /// DIACO with the paper's six improvements (seeded by --seed).
+    Diaco,
+    /// DIACO with ours too (straightening, backtracking): the optimum in almost every run.
+    #[value(name = "diaco+")]
+    DiacoPlus,
+}
+
+impl RouteAlgorithm {
+    /// The name used in the JSON output.
+    pub fn name(self) -> &'static str {
+        match self {
+            RouteAlgorithm::Astar => "astar",
+            RouteAlgorithm::Diaco => "diaco",
+            RouteAlgorithm::DiacoPlus => "diaco+",
+        }
+    }
+}
+
+/// The grid path from the map's start to its goal with the chosen planner.
+pub fn plan_route(
+    map: &GridMap,
+    algo: RouteAlgorithm,
+    seed: u64,
+    corner_cutting: bool,
+) -> Result<Vec<Cell>, CliError> {
+    let path = match algo {
+        RouteAlgorithm::Astar => astar(
+            map,
+            map.start(),
+            map.goal(),
+            MoveRule::from_corner_cutting(corner_cutting),
+        ),
+        RouteAlgorithm::Diaco | RouteAlgorithm::DiacoPlus => {
+            let mut params = Parameters::for_algorithm(algo.name())
+                .map_err(|e| CliError::BadInput(e.to_string()))?;
+            params.allow_corner_cutting = corner_cutting;
+            Colony::new(map, params)
+                .map_err(|e| CliError::BadInput(format!("{}: {e}", map.name())))?
+                .run(seed)
+                .best
+        }
+    };
+    path.map(|path| path.cells).ok_or_else(|| {
+        CliError::NoPath(format!(
+            "{}: no path from start {} to goal {}",
+            map.name(),
+            map.start(),
+            map.goal()
+        ))
+    })
 }
 
 #[cfg(test)]

@@ -3,44 +3,18 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use serde_json::json;
 
 use crate::export::gait::{write_gait_csv, write_gait_json};
 use crate::gait::preset::{self, Preset, STEERING_TURN_DEG};
 use crate::gait::{GaitError, GaitParams, GaitPlan, plan_along_path};
-use crate::map::{Cell, GridMap, MoveRule};
 use crate::path::read_path_file;
-use crate::plan::astar::astar;
-use crate::plan::colony::Colony;
-use crate::plan::params::Parameters;
 use crate::robot::Robot;
 
+use super::args::{RouteAlgorithm, plan_route};
 use super::robot::load_robot;
 use super::{CellArg, CliError, MapArgs};
-
-/// The planners `diaco gait --map` can walk the path of.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum RouteAlgorithm {
-    /// A*: the optimal grid path.
-    Astar,
-    /// DIACO with the paper's six improvements (seeded by --seed).
-    Diaco,
-    /// DIACO with ours too (straightening, backtracking): the optimum in almost every run.
-    #[value(name = "diaco+")]
-    DiacoPlus,
-}
-
-impl RouteAlgorithm {
-    /// The name used in the JSON output.
-    pub fn name(self) -> &'static str {
-        match self {
-            RouteAlgorithm::Astar => "astar",
-            RouteAlgorithm::Diaco => "diaco",
-            RouteAlgorithm::DiacoPlus => "diaco+",
-        }
-    }
-}
 
 /// Arguments of `diaco gait`.
 #[derive(Debug, Args)]
@@ -211,38 +185,4 @@ fn walk_a_path(
     };
     let plan = plan_along_path(robot, params, &map, &cells)?;
     Ok((plan, source))
-}
-
-/// The grid path from the map's start to its goal with the chosen planner.
-fn plan_route(
-    map: &GridMap,
-    algo: RouteAlgorithm,
-    seed: u64,
-    corner_cutting: bool,
-) -> Result<Vec<Cell>, CliError> {
-    let path = match algo {
-        RouteAlgorithm::Astar => astar(
-            map,
-            map.start(),
-            map.goal(),
-            MoveRule::from_corner_cutting(corner_cutting),
-        ),
-        RouteAlgorithm::Diaco | RouteAlgorithm::DiacoPlus => {
-            let mut params = Parameters::for_algorithm(algo.name())
-                .map_err(|e| CliError::BadInput(e.to_string()))?;
-            params.allow_corner_cutting = corner_cutting;
-            Colony::new(map, params)
-                .map_err(|e| CliError::BadInput(format!("{}: {e}", map.name())))?
-                .run(seed)
-                .best
-        }
-    };
-    path.map(|path| path.cells).ok_or_else(|| {
-        CliError::NoPath(format!(
-            "{}: no path from start {} to goal {}",
-            map.name(),
-            map.start(),
-            map.goal()
-        ))
-    })
 }

@@ -3,33 +3,22 @@
 
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
 
 use crate::export::sim::{summary_json, write_sim_csv, write_sim_json};
 use crate::gait::preset::{self, Preset, STEERING_TURN_DEG};
 use crate::gait::{GaitParams, plan_along_path};
-use crate::map::{GridMap, MoveRule};
-use crate::plan::astar::astar;
-use crate::plan::colony::Colony;
-use crate::plan::params::Parameters;
+use crate::map::GridMap;
 use crate::sim::{SimConfig, SimError, Summary, simulate};
 
+use super::args::{RouteAlgorithm, plan_route};
 use super::robot::load_robot;
 use super::{CellArg, CliError, MapArgs, print_json};
 
 /// Simulated seconds above which a progress bar is shown.
 const PROGRESS_ABOVE_S: f64 = 30.0;
-
-/// The planners whose path `diaco simulate` walks.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum SimPlanner {
-    /// DIACO with the paper's six improvements (default parameters).
-    Diaco,
-    /// A*: the optimal grid path.
-    Astar,
-}
 
 /// Arguments of `diaco simulate`.
 #[derive(Debug, Args)]
@@ -48,8 +37,8 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "C,R", requires = "map")]
     pub goal: Option<CellArg>,
     /// The planner of the path.
-    #[arg(long, value_enum, default_value_t = SimPlanner::Diaco)]
-    pub algo: SimPlanner,
+    #[arg(long, value_enum, default_value_t = RouteAlgorithm::Diaco)]
+    pub algo: RouteAlgorithm,
     /// Seed of the DIACO colony.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -146,13 +135,13 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         )
     } else {
         let map = load_map(args)?;
-        let cells = plan_route(&map, args)?;
+        let cells = plan_route(&map, args.algo, args.seed, false)?;
         let plan = plan_along_path(&robot, &params, &map, &cells)?;
         let source = json!({
             "preset": args.preset.map(Preset::name),
             "map": map.name(),
             "map_file": args.map.as_ref().map(|p| p.display().to_string()),
-            "algorithm": match args.algo { SimPlanner::Diaco => "diaco", SimPlanner::Astar => "astar" },
+            "algorithm": args.algo.name(),
             "seed": args.seed,
         });
         (plan, Some(map), source)
@@ -228,25 +217,4 @@ fn load_map(args: &SimulateArgs) -> Result<GridMap, CliError> {
             ))
         }),
     }
-}
-
-/// The grid path from the map's start to its goal with the chosen planner.
-fn plan_route(map: &GridMap, args: &SimulateArgs) -> Result<Vec<crate::map::Cell>, CliError> {
-    let best = match args.algo {
-        SimPlanner::Diaco => {
-            Colony::new(map, Parameters::default())
-                .map_err(|e| CliError::BadInput(e.to_string()))?
-                .run(args.seed)
-                .best
-        }
-        SimPlanner::Astar => astar(map, map.start(), map.goal(), MoveRule::NoCornerCutting),
-    };
-    best.map(|path| path.cells).ok_or_else(|| {
-        CliError::NoPath(format!(
-            "{}: no path from start {} to goal {}",
-            map.name(),
-            map.start(),
-            map.goal()
-        ))
-    })
 }
