@@ -11,7 +11,7 @@ use super::planner::{Frame, PlannerSession, SessionState};
 use crate::export::path::{PathProvenance, write_path};
 use crate::fsutil::write_atomic;
 use crate::map::formats::diaco_json;
-use crate::map::{Cell, FileError, GridMap};
+use crate::map::{Cell, FileError, GridMap, MoveRule};
 use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::batch::{BatchProgress, run_batch};
@@ -279,7 +279,8 @@ pub struct Studio {
     pub wake: Arc<dyn Fn() + Send + Sync>,
     /// Set once the user agreed to quit without saving.
     pub quit_confirmed: bool,
-    optimal: Option<(u64, Option<GridPath>)>,
+    /// The A* optimum, with the revision and move rule it was computed for.
+    optimal: Option<(u64, MoveRule, Option<GridPath>)>,
 }
 
 /// The most recent files remembered.
@@ -600,20 +601,21 @@ impl Studio {
         }
     }
 
-    /// The A* optimum on the current map, computed once per revision.
+    /// The A* optimum on the current map under the panel's move rule, computed once per
+    /// revision and rule.
     pub fn optimal_path(&mut self) -> Option<&GridPath> {
         let revision = self.doc.revision();
-        if self.optimal.as_ref().is_none_or(|(r, _)| *r != revision) {
+        let rule = self.planner.params.move_rule();
+        if self
+            .optimal
+            .as_ref()
+            .is_none_or(|(r, m, _)| (*r, *m) != (revision, rule))
+        {
             let map = self.doc.map();
-            let path = astar(
-                map,
-                map.start(),
-                map.goal(),
-                self.planner.params.move_rule(),
-            );
-            self.optimal = Some((revision, path));
+            let path = astar(map, map.start(), map.goal(), rule);
+            self.optimal = Some((revision, rule, path));
         }
-        self.optimal.as_ref().and_then(|(_, p)| p.as_ref())
+        self.optimal.as_ref().and_then(|(_, _, p)| p.as_ref())
     }
 
     // ----- planning ------------------------------------------------------------------------
@@ -640,13 +642,7 @@ impl Studio {
     /// Starts (or resumes) planning: A* at once, ACO/DIACO in the background.
     pub fn run(&mut self) {
         if self.planner.algorithm == Algorithm::Astar {
-            let map = self.doc.map();
-            let path = astar(
-                map,
-                map.start(),
-                map.goal(),
-                self.planner.params.move_rule(),
-            );
+            let path = self.optimal_path().cloned();
             match &path {
                 Some(p) => self.inform(format!("A*: length {:.4}", p.length)),
                 None => self.fail("A*: no path from start to goal"),
