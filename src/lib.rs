@@ -15,4 +15,5 @@ pub mod plan;
 pub mod render;
 pub mod rng;
 pub mod robot;
+pub mod settings;
 pub mod sim;

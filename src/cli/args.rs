@@ -94,6 +94,25 @@ impl MapArgs {
     }
 }
 
+/// One `--set NAME=VALUE`, split and trimmed.
+pub fn split_setting(setting: &str) -> Result<(&str, &str), CliError> {
+    setting
+        .split_once('=')
+        .map(|(name, value)| (name.trim(), value.trim()))
+        .ok_or_else(|| CliError::BadInput(format!("--set {setting:?}: expected NAME=VALUE")))
+}
+
+/// The value of `--set turn_deg=…`, the total turn of the `steering` preset (the only preset
+/// that takes it).
+pub fn steering_turn_deg(value: &str, steering: bool) -> Result<f64, CliError> {
+    if !steering {
+        return Err(CliError::BadInput(
+            "--set turn_deg applies only to --preset steering".to_owned(),
+        ));
+    }
+    crate::settings::number(value).map_err(|e| CliError::BadInput(format!("--set turn_deg: {e}")))
+}
+
 /// The planners whose path `diaco gait` and `diaco simulate` walk.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum RouteAlgorithm {

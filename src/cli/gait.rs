@@ -12,7 +12,7 @@ use crate::gait::{GaitError, GaitParams, GaitPlan, plan_along_path};
 use crate::path::read_path_file;
 use crate::robot::Robot;
 
-use super::args::{RouteAlgorithm, plan_route};
+use super::args::{RouteAlgorithm, plan_route, split_setting, steering_turn_deg};
 use super::robot::load_robot;
 use super::{CellArg, CliError, MapArgs};
 
@@ -82,24 +82,11 @@ pub fn run(args: &GaitArgs) -> Result<(), CliError> {
     let mut params = args.preset.map_or_else(GaitParams::default, Preset::params);
     let mut turn_deg = STEERING_TURN_DEG;
     for setting in &args.settings {
-        let Some((name, value)) = setting.split_once('=') else {
-            return Err(CliError::BadInput(format!(
-                "--set {setting:?}: expected NAME=VALUE"
-            )));
-        };
-        if name.trim() == "turn_deg" {
-            if args.preset != Some(Preset::Steering) {
-                return Err(CliError::BadInput(
-                    "--set turn_deg applies only to --preset steering".to_owned(),
-                ));
-            }
-            turn_deg = value.trim().parse().map_err(|_| {
-                CliError::BadInput(format!(
-                    "--set turn_deg: expected a number, found {value:?}"
-                ))
-            })?;
+        let (name, value) = split_setting(setting)?;
+        if name == "turn_deg" {
+            turn_deg = steering_turn_deg(value, args.preset == Some(Preset::Steering))?;
         } else {
-            params.set(name.trim(), value)?;
+            params.set(name, value)?;
         }
     }
     params.validate()?;

@@ -13,7 +13,7 @@ use crate::gait::{GaitParams, plan_along_path};
 use crate::map::GridMap;
 use crate::sim::{SimConfig, SimError, Summary, simulate};
 
-use super::args::{RouteAlgorithm, plan_route};
+use super::args::{RouteAlgorithm, plan_route, split_setting, steering_turn_deg};
 use super::robot::load_robot;
 use super::{CellArg, CliError, MapArgs, print_json};
 
@@ -91,23 +91,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     };
     let mut turn_deg = STEERING_TURN_DEG;
     for setting in &args.settings {
-        let Some((name, value)) = setting.split_once('=') else {
-            return Err(CliError::BadInput(format!(
-                "--set {setting:?}: expected NAME=VALUE"
-            )));
-        };
-        let name = name.trim();
+        let (name, value) = split_setting(setting)?;
         if name == "turn_deg" {
-            if !steering {
-                return Err(CliError::BadInput(
-                    "--set turn_deg applies only to --preset steering".to_owned(),
-                ));
-            }
-            turn_deg = value.trim().parse().map_err(|_| {
-                CliError::BadInput(format!(
-                    "--set turn_deg: expected a number, found {value:?}"
-                ))
-            })?;
+            turn_deg = steering_turn_deg(value, steering)?;
         } else if !config.set(name, value)? {
             if !GaitParams::NAMES.contains(&name) {
                 return Err(CliError::BadInput(format!(

@@ -97,12 +97,7 @@ impl GaitParams {
             name: name.to_owned(),
             reason,
         };
-        let number = || {
-            value
-                .trim()
-                .parse::<f64>()
-                .map_err(|_| bad(format!("expected a number, found {value:?}")))
-        };
+        let number = || crate::settings::number(value).map_err(bad);
         match name {
             "swing_s" => self.swing_s = number()?,
             "stance_s" => self.stance_s = number()?,
@@ -122,13 +117,7 @@ impl GaitParams {
                     }
                 }
             }
-            "shortcut" => {
-                self.shortcut = match value.trim() {
-                    "true" | "on" | "yes" | "1" => true,
-                    "false" | "off" | "no" | "0" => false,
-                    _ => return Err(bad(format!("expected true or false, found {value:?}"))),
-                }
-            }
+            "shortcut" => self.shortcut = crate::settings::switch(value).map_err(bad)?,
             _ => {
                 return Err(bad(format!(
                     "unknown parameter (known: {})",

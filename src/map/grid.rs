@@ -351,15 +351,7 @@ pub fn path_length(path: &[Cell]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn map_from(rows: &[&str]) -> GridMap {
-        let width = rows[0].len();
-        let mask = rows
-            .iter()
-            .flat_map(|row| row.bytes().map(|b| b == b'@'))
-            .collect();
-        GridMap::from_mask("t", width, rows.len(), mask).unwrap()
-    }
+    use crate::map::map_from_rows;
 
     #[test]
     fn grid_numbers_follow_the_paper() {
@@ -383,7 +375,7 @@ mod tests {
 
     #[test]
     fn corner_cutting_rule() {
-        let map = map_from(&["..", "@."]);
+        let map = map_from_rows(&["..", "@."]);
         let from = Cell::new(0, 0);
         let moves: Vec<Cell> = map
             .neighbours(from, MoveRule::NoCornerCutting)
@@ -399,7 +391,7 @@ mod tests {
 
     #[test]
     fn n_exit_counts_off_map_as_blocked() {
-        let map = map_from(&["...", ".@.", "..."]);
+        let map = map_from_rows(&["...", ".@.", "..."]);
         assert_eq!(map.n_exit(Cell::new(0, 0)), 2);
         assert_eq!(map.n_exit(Cell::new(1, 1)), 8);
         assert_eq!(map.n_exit(Cell::new(1, 0)), 4);
@@ -415,7 +407,7 @@ mod tests {
 
     #[test]
     fn endpoints_must_be_free_and_inside() {
-        let mut map = map_from(&["..", "@."]);
+        let mut map = map_from_rows(&["..", "@."]);
         assert!(map.set_start(Cell::new(0, 1)).is_err());
         assert!(map.set_goal(Cell::new(2, 0)).is_err());
         assert!(map.set_goal(Cell::new(1, 0)).is_ok());

@@ -19,6 +19,16 @@ pub fn default_map() -> Result<GridMap, ParseError> {
     formats::diaco_json::parse(DEFAULT_MAP_JSON)
 }
 
+/// Maps drawn as text for unit tests: `.` free, `@` obstacle, one string per row.
+#[cfg(test)]
+pub(crate) fn map_from_rows(rows: &[&str]) -> GridMap {
+    let mask = rows
+        .iter()
+        .flat_map(|row| row.bytes().map(|b| b == b'@'))
+        .collect();
+    GridMap::from_mask("t", rows[0].len(), rows.len(), mask).unwrap()
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

@@ -221,15 +221,8 @@ pub fn astar(map: &GridMap, start: Cell, goal: Cell, rule: MoveRule) -> Option<G
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::map::map_from_rows;
     use crate::map::path_length;
-
-    fn map_from(rows: &[&str]) -> GridMap {
-        let mask = rows
-            .iter()
-            .flat_map(|row| row.bytes().map(|b| b == b'@'))
-            .collect();
-        GridMap::from_mask("t", rows[0].len(), rows.len(), mask).unwrap()
-    }
 
     #[test]
     fn open_grid_is_octile() {
@@ -241,7 +234,7 @@ mod tests {
 
     #[test]
     fn corner_cutting_changes_the_optimum() {
-        let map = map_from(&[".@", ".."]);
+        let map = map_from_rows(&[".@", ".."]);
         let strict = astar(
             &map,
             Cell::new(0, 0),
@@ -260,13 +253,13 @@ mod tests {
 
     #[test]
     fn walled_goal_has_no_path() {
-        let map = map_from(&["..@.", "..@.", "..@."]);
+        let map = map_from_rows(&["..@.", "..@.", "..@."]);
         assert!(astar(&map, Cell::new(0, 0), Cell::new(3, 0), MoveRule::default()).is_none());
     }
 
     #[test]
     fn reused_search_gives_the_same_answers() {
-        let map = map_from(&["....", ".@@.", "...."]);
+        let map = map_from_rows(&["....", ".@@.", "...."]);
         let mut search = AStar::new(&map, MoveRule::default());
         let first = search.find(Cell::new(0, 0), Cell::new(3, 2));
         let second = search.find(Cell::new(0, 0), Cell::new(3, 2));

@@ -829,18 +829,11 @@ impl ColonyRun<'_, '_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::map::map_from_rows;
     use crate::map::{Cell, MoveRule, path_length};
     use crate::plan::params::{Switch, Switches, algorithm_switches};
 
     const SQRT_2: f64 = std::f64::consts::SQRT_2;
-
-    fn map_from(rows: &[&str]) -> GridMap {
-        let mask = rows
-            .iter()
-            .flat_map(|row| row.bytes().map(|b| b == b'@'))
-            .collect();
-        GridMap::from_mask("t", rows[0].len(), rows.len(), mask).unwrap()
-    }
 
     fn small(switches: Switches) -> Parameters {
         Parameters {
@@ -909,7 +902,7 @@ mod tests {
         // Two corridors of different length from S to G: the best path is raised by
         // λ·m·Q/L_best, the worst (off the best) lowered by λ·m·Q/L_worst, and nothing falls
         // below τ_min.
-        let map = map_from(&["......", ".@@@@.", "......"]);
+        let map = map_from_rows(&["......", ".@@@@.", "......"]);
         let params = Parameters {
             ants: 4,
             iterations: 1,
@@ -993,7 +986,7 @@ mod tests {
 
     #[test]
     fn same_seed_same_run_and_seeds_differ() {
-        let map = map_from(&["........", ".@@@@@..", "......@.", ".@@@..@.", "...@...."]);
+        let map = map_from_rows(&["........", ".@@@@@..", "......@.", ".@@@..@.", "...@...."]);
         let colony = Colony::new(&map, small(algorithm_switches("diaco").unwrap())).unwrap();
         let first = colony.run(11);
         assert_eq!(first, colony.run(11));
@@ -1033,7 +1026,7 @@ mod tests {
     fn dead_ends_discard_or_backtrack() {
         // A cul-de-sac to the right of the start: discarded ants die in it, backtracking
         // ants come back out.
-        let map = map_from(&["..@@@", ".@...", ".@.@.", "...@."]);
+        let map = map_from_rows(&["..@@@", ".@...", ".@.@.", "...@."]);
         let mut map = map;
         map.set_goal(Cell::new(4, 3)).unwrap();
         for switches in [Switches::NONE, Switches::only(&[Switch::Backtrack])] {

@@ -551,11 +551,9 @@ impl Parameters {
             slot = slot.get_mut(*key).ok_or_else(unknown)?;
         }
         let new_value = match slot {
-            serde_json::Value::Bool(_) => match value.to_ascii_lowercase().as_str() {
-                "true" | "on" | "1" | "yes" => serde_json::Value::Bool(true),
-                "false" | "off" | "0" | "no" => serde_json::Value::Bool(false),
-                _ => return Err(bad_value("true or false")),
-            },
+            serde_json::Value::Bool(_) => crate::settings::switch(value)
+                .map(serde_json::Value::Bool)
+                .map_err(|_| bad_value("on or off"))?,
             serde_json::Value::Number(number) if number.is_u64() => value
                 .parse::<u64>()
                 .map(serde_json::Value::from)

@@ -139,24 +139,14 @@ impl SimConfig {
             name: name.to_owned(),
             reason,
         };
-        let number = || {
-            value
-                .trim()
-                .parse::<f64>()
-                .map_err(|_| bad(format!("expected a number, found {value:?}")))
-        };
-        let switch = || match value.trim() {
-            "true" | "on" | "yes" | "1" => Ok(true),
-            "false" | "off" | "no" | "0" => Ok(false),
-            _ => Err(bad(format!("expected on or off, found {value:?}"))),
-        };
+        let number = || crate::settings::number(value).map_err(bad);
+        let switch = || crate::settings::switch(value).map_err(bad);
         match name {
             "step_s" => self.step_s = number()?,
             "solver_iterations" => {
-                self.solver_iterations = value
-                    .trim()
-                    .parse()
-                    .map_err(|_| bad(format!("expected a whole number, found {value:?}")))?;
+                let iterations = crate::settings::count(value).map_err(bad)?;
+                self.solver_iterations = usize::try_from(iterations)
+                    .map_err(|_| bad(format!("{iterations} is too many solver iterations")))?;
             }
             "kp" => self.kp = number()?,
             "kd" => self.kd = number()?,
