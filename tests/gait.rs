@@ -111,7 +111,18 @@ fn avoidance_preset_equals_walking_the_saved_path_of_the_same_map() {
         "ends on the goal cell: {stdout}"
     );
     let map = "maps/liu2017-20x20.json";
-    let (code, _, stderr) = diaco(&["plan", map, "--out", text(&path_json)]);
+    // The preset walks the DIACO path of seed 1; plan the same one.
+    let plan = [
+        "plan",
+        map,
+        "--algo",
+        "diaco",
+        "--seed",
+        "1",
+        "--out",
+        text(&path_json),
+    ];
+    let (code, _, stderr) = diaco(&plan);
     assert_eq!(code, 0, "{stderr}");
     let mut args = vec!["gait", "--preset", "avoidance", "--map", map];
     args.extend(["--path", text(&path_json), "--out", text(&path_csv)]);

@@ -30,7 +30,7 @@ pub struct GaitArgs {
     #[arg(long, value_name = "C,R", requires = "map")]
     pub goal: Option<CellArg>,
     /// The planner of the path.
-    #[arg(long, value_enum, default_value_t = RouteAlgorithm::Astar)]
+    #[arg(long, value_enum, default_value_t = RouteAlgorithm::Diaco)]
     pub algo: RouteAlgorithm,
     /// The random seed of the DIACO planners.
     #[arg(long, default_value_t = 1)]
