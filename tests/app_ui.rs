@@ -363,3 +363,22 @@ fn snapshot_of_the_compare_view() {
     compare_both(&mut harness, 8, 20);
     harness.snapshot("compare_view");
 }
+
+#[test]
+fn a_dialog_that_returns_nothing_points_to_the_path_field() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    let before = harness.state().studio.doc.map().clone();
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    harness.run_steps(2);
+    let studio = &harness.state().studio;
+    let message = studio
+        .message
+        .as_ref()
+        .expect("the user is told what happened");
+    assert!(
+        !message.is_error && message.text.contains("File > Path"),
+        "{}",
+        message.text
+    );
+    assert_eq!(studio.doc.map(), &before);
+}

@@ -283,6 +283,9 @@ pub struct Studio {
     optimal: Option<(u64, MoveRule, Option<GridPath>)>,
 }
 
+/// What the status bar says when a file dialog returns nothing.
+const NO_FILE_CHOSEN: &str = "No file chosen (if no dialog appeared, type a path in File > Path)";
+
 /// The most recent files remembered.
 const MAX_RECENT: usize = 10;
 
@@ -342,6 +345,26 @@ impl Studio {
 
     // ----- files -------------------------------------------------------------------------
 
+    /// Asks the dialog for a file to read; when it returns none, says where else to go, since
+    /// where no desktop portal answers (Xvfb, a bare X server) no dialog appears at all.
+    fn pick_open(&mut self, purpose: DialogPurpose) -> Option<PathBuf> {
+        let picked = self.dialogs.pick_open(purpose);
+        if picked.is_none() {
+            self.inform(NO_FILE_CHOSEN);
+        }
+        picked
+    }
+
+    /// Asks the dialog for a file to write, starting from `suggested`; like [`Self::pick_open`]
+    /// when none comes back.
+    fn pick_save(&mut self, purpose: DialogPurpose, suggested: &Path) -> Option<PathBuf> {
+        let picked = self.dialogs.pick_save(purpose, suggested);
+        if picked.is_none() {
+            self.inform(NO_FILE_CHOSEN);
+        }
+        picked
+    }
+
     /// Opens a file now, or asks first when there are unsaved changes.
     pub fn request_open(&mut self, path: PathBuf) {
         if self.doc.dirty {
@@ -353,7 +376,7 @@ impl Studio {
 
     /// Asks the dialog for a file to open.
     pub fn open_dialog(&mut self) {
-        if let Some(path) = self.dialogs.pick_open(DialogPurpose::OpenMap) {
+        if let Some(path) = self.pick_open(DialogPurpose::OpenMap) {
             self.request_open(path);
         }
     }
@@ -426,7 +449,7 @@ impl Studio {
     /// Asks for a file and saves there.
     pub fn save_as(&mut self) {
         let suggested = PathBuf::from(format!("{}.json", self.doc.map().name()));
-        if let Some(path) = self.dialogs.pick_save(DialogPurpose::SaveMap, &suggested) {
+        if let Some(path) = self.pick_save(DialogPurpose::SaveMap, &suggested) {
             self.save_to(&path);
         }
     }
@@ -941,10 +964,7 @@ impl Studio {
             return;
         };
         let suggested = PathBuf::from(format!("{}-path.json", self.doc.map().name()));
-        let Some(out) = self
-            .dialogs
-            .pick_save(DialogPurpose::ExportPath, &suggested)
-        else {
+        let Some(out) = self.pick_save(DialogPurpose::ExportPath, &suggested) else {
             return;
         };
         let result = write_path(&out, self.doc.map(), &path, &provenance);
@@ -971,7 +991,7 @@ impl Studio {
             result,
         };
         let suggested = PathBuf::from(format!("{}-run.json", self.doc.map().name()));
-        let Some(out) = self.dialogs.pick_save(DialogPurpose::ExportRun, &suggested) else {
+        let Some(out) = self.pick_save(DialogPurpose::ExportRun, &suggested) else {
             return;
         };
         let result = run.save(&out);
@@ -999,10 +1019,7 @@ impl Studio {
             ));
         }
         let suggested = PathBuf::from(format!("{}-convergence.csv", self.doc.map().name()));
-        let Some(out) = self
-            .dialogs
-            .pick_save(DialogPurpose::ExportConvergence, &suggested)
-        else {
+        let Some(out) = self.pick_save(DialogPurpose::ExportConvergence, &suggested) else {
             return;
         };
         let result = write_atomic(&out, csv.as_bytes()).map_err(|e| FileError::io(&out, &e));
@@ -1012,10 +1029,7 @@ impl Studio {
     /// Exports a PNG of the map view with the layers switched on.
     pub fn export_image(&mut self, image: &image::RgbaImage) {
         let suggested = PathBuf::from(format!("{}.png", self.doc.map().name()));
-        let Some(out) = self
-            .dialogs
-            .pick_save(DialogPurpose::ExportImage, &suggested)
-        else {
+        let Some(out) = self.pick_save(DialogPurpose::ExportImage, &suggested) else {
             return;
         };
         let mut bytes = Vec::new();
