@@ -2,15 +2,21 @@
 //! UI thread's own work per frame: polling the planner, composing the layers, the heat-map
 //! texture, the plot and the widgets):
 //! - a frame while DIACO plans a 200×200 map in the background;
-//! - a frame of scrubbing the timeline of a finished 500-iteration run on a 100×100 map.
+//! - a frame of scrubbing the timeline of a finished 500-iteration run on a 100×100 map;
+//! - Robot tab, the `avoidance` walk (DIACO's path on the built-in map, 1560 s), plots and
+//!   top-down view visible: a frame scrubbing the planned gait (156 k samples), and — with the
+//!   simulation log of `diaco simulate --preset avoidance --out avoid.csv` given in
+//!   `DIACO_BENCH_SIM_LOG` (94 k records; simulating it takes minutes, so it is not done here)
+//!   — a frame playing it back at 50× and a frame scrubbing it.
 //!
-//! Run with `cargo bench --bench app`.
+//! Run with `cargo bench --bench app`, or
+//! `DIACO_BENCH_SIM_LOG=avoid.csv cargo bench --bench app -- robot` for the Robot tab.
 
 use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use diaco::app::app::DiacoApp;
+use diaco::app::app::{DiacoApp, Tab};
 use diaco::app::dialogs::{DialogPurpose, FileDialogs};
 use diaco::app::headless_studio;
 use diaco::map::generate::random_obstacles;
@@ -80,5 +86,111 @@ fn frame_while_scrubbing(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, frame_while_planning, frame_while_scrubbing);
+/// The app in the Robot tab with the avoidance preset's gait checked (DIACO planned first).
+fn app_with_avoidance_gait() -> Option<Harness<'static, DiacoApp>> {
+    let map = diaco::map::default_map().ok()?;
+    let studio = headless_studio(map, Box::new(NoDialogs));
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.state_mut().tab = Tab::Robot;
+    harness.run_steps(2);
+    let studio = &mut harness.state_mut().studio;
+    studio.apply_robot_preset(diaco::gait::preset::Preset::Avoidance);
+    let iterations = studio.planner.params.iterations;
+    if !studio
+        .planner
+        .session
+        .as_mut()?
+        .wait_for_frames(iterations, Duration::from_secs(600))
+    {
+        return None;
+    }
+    for _ in 0..3 {
+        harness.step();
+        harness
+            .state_mut()
+            .studio
+            .robot
+            .wait_for_check(Duration::from_secs(600));
+    }
+    harness.state().studio.robot.current_gait()?;
+    harness.step();
+    Some(harness)
+}
+
+/// Scrubs: each frame shows another time of the walk.
+fn scrub_frames(c: &mut Criterion, name: &str, harness: &mut Harness<'static, DiacoApp>) {
+    let end_s = harness.state().studio.robot.shown().end_s();
+    let mut t_s = 0.0;
+    c.bench_function(name, |b| {
+        b.iter(|| {
+            t_s = (t_s + 37.3) % end_s;
+            harness.state_mut().studio.robot_seek(t_s);
+            harness.step();
+        });
+    });
+}
+
+fn robot_frames(c: &mut Criterion) {
+    let Some(mut harness) = app_with_avoidance_gait() else {
+        eprintln!("robot benchmarks skipped: the avoidance gait could not be planned");
+        return;
+    };
+    scrub_frames(
+        c,
+        "robot_frame_scrubbing_avoidance_plan_1560s",
+        &mut harness,
+    );
+    let Some(log) = std::env::var_os("DIACO_BENCH_SIM_LOG") else {
+        eprintln!(
+            "robot log benchmarks skipped: set DIACO_BENCH_SIM_LOG to the CSV of `diaco simulate --preset avoidance --out FILE`"
+        );
+        return;
+    };
+    harness
+        .state_mut()
+        .studio
+        .load_simulation_log(std::path::Path::new(&log));
+    harness.step();
+    let records = harness
+        .state()
+        .studio
+        .robot
+        .simulation
+        .as_ref()
+        .map_or(0, |s| s.records.len());
+    if records == 0 {
+        eprintln!(
+            "robot log benchmarks skipped: {:?} did not load",
+            harness.state().studio.message
+        );
+        return;
+    }
+    scrub_frames(c, "robot_frame_scrubbing_avoidance_log_1560s", &mut harness);
+    // The worst frame: every plot decimates its lines afresh (as when zooming or panning).
+    c.bench_function("robot_frame_redecimating_avoidance_log_1560s", |b| {
+        b.iter(|| {
+            harness.state_mut().studio.robot.walk_revision += 1;
+            harness.step();
+        });
+    });
+    let playback = &mut harness.state_mut().studio.robot.playback;
+    playback.speed = 50.0;
+    playback.looping = true;
+    playback.playing = true;
+    c.bench_function("robot_frame_playing_avoidance_log_1560s", |b| {
+        b.iter(|| {
+            harness.step();
+            black_box(harness.state().studio.robot.playback.t_s);
+        });
+    });
+}
+
+criterion_group!(
+    benches,
+    frame_while_planning,
+    frame_while_scrubbing,
+    robot_frames
+);
 criterion_main!(benches);

@@ -231,10 +231,11 @@ fn every_malformed_file_is_refused_cleanly() {
         let output = match kind {
             "aux" => continue,
             "map" => diaco(&["plan", &path, "--json"]),
+            "gait" => diaco(&["simulate", "--gait", &path, "--json"]),
             _ => {
                 let map = kind
                     .strip_prefix("scen:")
-                    .expect("kind is map, aux or scen:MAP");
+                    .expect("kind is map, gait, aux or scen:MAP");
                 diaco(&["scen", map, &path, "--json"])
             }
         };

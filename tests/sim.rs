@@ -181,3 +181,69 @@ fn the_command_line_prints_the_summary_and_rejects_bad_settings() {
         assert!(!output.stderr.is_empty());
     }
 }
+
+#[test]
+fn a_gait_file_walks_exactly_like_the_command_that_planned_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let diaco = |args: &[&str]| {
+        let output = Command::new(env!("CARGO_BIN_EXE_diaco"))
+            .current_dir(dir.path())
+            .args(args)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+        (output.status.code(), stderr)
+    };
+    let (code, stderr) = diaco(&[
+        "gait",
+        "--preset",
+        "avoidance",
+        "--out",
+        "gait.csv",
+        "--json-out",
+        "gait.json",
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let short = "duration_s=0.5";
+    let (code, stderr) = diaco(&[
+        "simulate",
+        "--preset",
+        "avoidance",
+        "--set",
+        short,
+        "--out",
+        "preset.csv",
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let map = env!("CARGO_MANIFEST_DIR").to_owned() + "/maps/liu2017-20x20.json";
+    let (code, stderr) = diaco(&[
+        "simulate",
+        "--gait",
+        "gait.json",
+        "--map",
+        &map,
+        "--set",
+        short,
+        "--out",
+        "file.csv",
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let read = |name: &str| std::fs::read(dir.path().join(name)).unwrap();
+    assert!(read("file.csv") == read("preset.csv"), "the logs differ");
+
+    let text = String::from_utf8(read("gait.json")).unwrap();
+    let edited = text.replacen("\"stance_s\": 5.0", "\"stance_s\": 6.0", 1);
+    std::fs::write(dir.path().join("edited.json"), edited).unwrap();
+    let (code, stderr) = diaco(&["simulate", "--gait", "edited.json"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("error: edited.json: \"schedule\"[0] does not follow"),
+        "{stderr}"
+    );
+    let (code, stderr) = diaco(&["simulate", "--gait", "gait.json", "--set", "swing_s=3"]);
+    assert_eq!(code, Some(2), "{stderr}");
+    assert!(
+        stderr.contains("the gait comes from gait.json as it is"),
+        "{stderr}"
+    );
+}

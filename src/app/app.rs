@@ -9,9 +9,12 @@ use super::ui::map_view::{MapCanvas, map_canvas_ui};
 use super::ui::menu::{MapShape, MenuRequest, menu_bar_ui};
 use super::ui::planner_panel::planner_panel_ui;
 use super::ui::plot::{Curve, PlotStyle, convergence_plot_ui};
+use super::ui::robot_panel::robot_panel_ui;
+use super::ui::robot_plots::{RobotPlots, robot_plots_ui};
+use super::ui::robot_view::robot_view_area;
 use super::ui::scene::editor_scene;
 use super::ui::status::status_bar_ui;
-use super::ui::timeline::timeline_ui;
+use super::ui::timeline::{robot_timeline_ui, timeline_ui};
 use super::ui::toolbar::toolbar_ui;
 use crate::render::layers::LayerSet;
 use crate::render::raster::{fit_cell_px, rasterise};
@@ -48,6 +51,8 @@ pub enum Tab {
     Editor,
     /// ACO and DIACO side by side.
     Compare,
+    /// The robot walking the path: gait, simulation, playback, plots, exports.
+    Robot,
 }
 
 /// DIACO Studio as an eframe app.
@@ -58,6 +63,7 @@ pub struct DiacoApp {
     pub tab: Tab,
     canvas: MapCanvas,
     compare_canvases: CompareCanvases,
+    robot_plots: RobotPlots,
     shape: MapShape,
     last_autosave: Instant,
     frame_ms: f32,
@@ -84,6 +90,7 @@ impl DiacoApp {
             tab: Tab::default(),
             canvas: MapCanvas::default(),
             compare_canvases: CompareCanvases::default(),
+            robot_plots: RobotPlots::default(),
             shape: MapShape::default(),
             last_autosave: Instant::now(),
             frame_ms: 0.0,
@@ -112,6 +119,7 @@ impl DiacoApp {
     fn shortcuts(&mut self, ctx: &egui::Context) {
         use egui::{Key, KeyboardShortcut, Modifiers};
         let studio = &mut self.studio;
+        let tab = &mut self.tab;
         let shortcut = |modifiers, key| KeyboardShortcut::new(modifiers, key);
         ctx.input_mut(|i| {
             if i.consume_shortcut(&shortcut(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z)) {
@@ -132,7 +140,27 @@ impl DiacoApp {
                     studio.request_replace(map);
                 }
             }
+            for (key, to) in [
+                (Key::Num1, Tab::Editor),
+                (Key::Num2, Tab::Compare),
+                (Key::Num3, Tab::Robot),
+            ] {
+                if i.consume_shortcut(&shortcut(Modifiers::COMMAND, key)) {
+                    *tab = to;
+                }
+            }
+            if *tab == Tab::Robot && i.consume_shortcut(&shortcut(Modifiers::COMMAND, Key::Enter)) {
+                studio.simulate_walk();
+            }
         });
+        if *tab == Tab::Robot {
+            // The playback keys win over a focused button or slider (Enter still presses a
+            // focused button); only a text field keeps its keys.
+            if !ctx.text_edit_focused() {
+                Self::robot_shortcuts(ctx, studio);
+            }
+            return;
+        }
         if ctx.egui_wants_keyboard_input() {
             return;
         }
@@ -177,6 +205,52 @@ impl DiacoApp {
             }
             if pressed(Key::CloseBracket) {
                 studio.brush = (studio.brush + 1).min(10);
+            }
+        });
+    }
+
+    /// The Robot tab's keys: Space plays, Left/Right step a sample (with Shift a second),
+    /// Home/End, L loops, - and + halve and double the speed, Esc cancels the simulation.
+    fn robot_shortcuts(ctx: &egui::Context, studio: &mut Studio) {
+        use egui::{Key, Modifiers};
+        let t_s = studio.robot.playback.t_s;
+        ctx.input_mut(|i| {
+            // Shift first: a plain key pattern also matches with Shift held.
+            if i.consume_key(Modifiers::SHIFT, Key::ArrowRight) {
+                studio.robot_seek(t_s + 1.0);
+            }
+            if i.consume_key(Modifiers::SHIFT, Key::ArrowLeft) {
+                studio.robot_seek(t_s - 1.0);
+            }
+            let mut pressed = |key| i.consume_key(Modifiers::NONE, key);
+            if pressed(Key::Space) {
+                studio.robot_toggle_play();
+            }
+            if pressed(Key::ArrowRight) {
+                studio.robot_step(1);
+            }
+            if pressed(Key::ArrowLeft) {
+                studio.robot_step(-1);
+            }
+            if pressed(Key::Home) {
+                studio.robot_seek(0.0);
+            }
+            if pressed(Key::End) {
+                studio.robot_seek(f64::INFINITY);
+            }
+            if pressed(Key::L) {
+                studio.robot.playback.looping = !studio.robot.playback.looping;
+            }
+            let speeds = crate::app::robot::SPEED_RANGE;
+            let speed = &mut studio.robot.playback.speed;
+            if pressed(Key::Minus) {
+                *speed = (*speed / 2.0).clamp(*speeds.start(), *speeds.end());
+            }
+            if pressed(Key::Plus) || pressed(Key::Equals) {
+                *speed = (*speed * 2.0).clamp(*speeds.start(), *speeds.end());
+            }
+            if studio.robot.simulating() && pressed(Key::Escape) {
+                studio.cancel_simulation();
             }
         });
     }
@@ -271,6 +345,16 @@ impl DiacoApp {
         });
     }
 
+    fn robot_ui(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::right("robot-plots")
+            .resizable(true)
+            .default_size(440.0)
+            .show(ui, |ui| {
+                robot_plots_ui(ui, &mut self.studio, &mut self.robot_plots);
+            });
+        egui::CentralPanel::default().show(ui, |ui| robot_view_area(ui, &mut self.studio));
+    }
+
     fn export_image(&mut self) {
         let scene = editor_scene(&mut self.studio);
         let cell_px = fit_cell_px(&scene, 1600, 1600).max(4);
@@ -304,6 +388,7 @@ impl eframe::App for DiacoApp {
         self.studio.poll();
         let dt = ctx.input(|i| f64::from(i.stable_dt).min(0.1));
         self.studio.advance_playback(dt);
+        self.studio.advance_robot_playback(dt);
         self.shortcuts(&ctx);
         let dropped: Vec<std::path::PathBuf> = ctx.input(|i| {
             i.raw
@@ -336,19 +421,31 @@ impl eframe::App for DiacoApp {
             match request {
                 MenuRequest::ExportImage => self.export_image(),
                 MenuRequest::FitView => self.canvas.cell_px = 0.0,
+                MenuRequest::ShowRobot => self.tab = Tab::Robot,
                 MenuRequest::None => {}
             }
             ui.horizontal(|ui| {
                 ui.selectable_value(&mut self.tab, Tab::Editor, "Editor");
                 ui.selectable_value(&mut self.tab, Tab::Compare, "Compare & teach");
+                ui.selectable_value(&mut self.tab, Tab::Robot, "Robot")
+                    .on_hover_text("Walk the path: gait, simulation, playback, plots (Ctrl+3)");
             });
         });
+        if self.tab == Tab::Robot {
+            // Nothing on the map is hovered while the map is not shown.
+            self.studio.hovered = None;
+        }
         egui::Panel::bottom("status").show(ui, |ui| {
-            timeline_ui(ui, &mut self.studio);
+            if self.tab == Tab::Robot {
+                robot_timeline_ui(ui, &mut self.studio);
+            } else {
+                timeline_ui(ui, &mut self.studio);
+            }
             status_bar_ui(
                 ui,
                 &self.studio,
                 self.show_frame_time.then_some(self.frame_ms),
+                self.tab != Tab::Robot,
             );
         });
         egui::Panel::left("planner")
@@ -359,6 +456,7 @@ impl eframe::App for DiacoApp {
                 Tab::Compare => {
                     egui::ScrollArea::vertical().show(ui, |ui| teaching_ui(ui, &mut self.studio));
                 }
+                Tab::Robot => robot_panel_ui(ui, &mut self.studio),
             });
         match self.tab {
             Tab::Editor => self.editor_ui(ui),
@@ -367,6 +465,7 @@ impl eframe::App for DiacoApp {
                     compare_view_ui(ui, &mut self.studio, &mut self.compare_canvases);
                 });
             }
+            Tab::Robot => self.robot_ui(ui),
         }
         self.prompts_ui(&ctx);
 
@@ -374,7 +473,10 @@ impl eframe::App for DiacoApp {
             self.studio.autosave();
             self.last_autosave = Instant::now();
         }
-        if self.studio.is_busy() || self.studio.timeline.playing {
+        if self.studio.is_busy()
+            || self.studio.timeline.playing
+            || self.studio.robot.playback.playing
+        {
             ctx.request_repaint();
         }
         let elapsed_ms = began.elapsed().as_secs_f32() * 1e3;

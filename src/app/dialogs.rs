@@ -17,6 +17,18 @@ pub enum DialogPurpose {
     ExportConvergence,
     /// Save a picture of the map view (PNG).
     ExportImage,
+    /// Save the gait timeline (CSV).
+    ExportGaitCsv,
+    /// Save the gait plan (JSON).
+    ExportGaitJson,
+    /// Save the simulation records (CSV).
+    ExportSimCsv,
+    /// Save the simulation summary (JSON).
+    ExportSimJson,
+    /// Save the robot model (URDF).
+    ExportUrdf,
+    /// Open a simulation log (CSV of `diaco simulate --out`).
+    OpenSimLog,
 }
 
 impl DialogPurpose {
@@ -29,6 +41,12 @@ impl DialogPurpose {
             DialogPurpose::ExportRun => "Export run",
             DialogPurpose::ExportConvergence => "Export convergence curve",
             DialogPurpose::ExportImage => "Export map image",
+            DialogPurpose::ExportGaitCsv => "Export gait timeline",
+            DialogPurpose::ExportGaitJson => "Export gait plan",
+            DialogPurpose::ExportSimCsv => "Export simulation records",
+            DialogPurpose::ExportSimJson => "Export simulation summary",
+            DialogPurpose::ExportUrdf => "Export robot URDF",
+            DialogPurpose::OpenSimLog => "Open simulation log",
         }
     }
 
@@ -51,6 +69,10 @@ impl DialogPurpose {
             DialogPurpose::ExportRun => &[("Run JSON", &["json"])],
             DialogPurpose::ExportConvergence => &[("CSV", &["csv"])],
             DialogPurpose::ExportImage => &[("PNG image", &["png"])],
+            DialogPurpose::ExportGaitCsv | DialogPurpose::ExportSimCsv => &[("CSV", &["csv"])],
+            DialogPurpose::OpenSimLog => &[("Simulation CSV", &["csv"])],
+            DialogPurpose::ExportGaitJson | DialogPurpose::ExportSimJson => &[("JSON", &["json"])],
+            DialogPurpose::ExportUrdf => &[("URDF", &["urdf"])],
         }
     }
 }

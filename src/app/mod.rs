@@ -1,15 +1,19 @@
 //! DIACO Studio, the desktop app (eframe/egui with the wgpu renderer): map editor, live
-//! pheromone view, ACO vs DIACO side by side. Logic lives in [`studio`], drawing in [`ui`].
+//! pheromone view, ACO vs DIACO side by side, and the robot walking the path (gait,
+//! simulation, playback, plots, exports). Logic lives in [`studio`], drawing in [`ui`].
 
 #[expect(
     clippy::module_inception,
     reason = "the eframe App type, beside its state"
 )]
 pub mod app;
+pub mod channels;
 pub mod dialogs;
 pub mod document;
 pub mod edit;
 pub mod planner;
+pub mod robot;
+pub mod simulation;
 pub mod studio;
 pub mod teaching;
 pub mod ui;

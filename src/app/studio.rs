@@ -8,6 +8,7 @@ use std::sync::mpsc::Receiver;
 use super::dialogs::{DialogPurpose, FileDialogs};
 use super::document::MapDocument;
 use super::planner::{Frame, PlannerSession, SessionState};
+use super::robot::RobotState;
 use crate::export::path::{PathProvenance, write_path};
 use crate::fsutil::write_atomic;
 use crate::map::formats::diaco_json;
@@ -261,6 +262,8 @@ pub struct Studio {
     pub timeline: Timeline,
     /// The compare view.
     pub compare: CompareState,
+    /// The Robot tab: gait, simulation, playback.
+    pub robot: RobotState,
     /// The last message for the user.
     pub message: Option<Message>,
     /// Waiting for "discard unsaved changes?".
@@ -314,6 +317,7 @@ impl Studio {
             },
             timeline: Timeline::default(),
             compare: CompareState::default(),
+            robot: RobotState::default(),
             message: None,
             pending: None,
             recent: Vec::new(),
@@ -347,7 +351,7 @@ impl Studio {
 
     /// Asks the dialog for a file to read; when it returns none, says where else to go, since
     /// where no desktop portal answers (Xvfb, a bare X server) no dialog appears at all.
-    fn pick_open(&mut self, purpose: DialogPurpose) -> Option<PathBuf> {
+    pub(super) fn pick_open(&mut self, purpose: DialogPurpose) -> Option<PathBuf> {
         let picked = self.dialogs.pick_open(purpose);
         if picked.is_none() {
             self.inform(NO_FILE_CHOSEN);
@@ -357,7 +361,11 @@ impl Studio {
 
     /// Asks the dialog for a file to write, starting from `suggested`; like [`Self::pick_open`]
     /// when none comes back.
-    fn pick_save(&mut self, purpose: DialogPurpose, suggested: &Path) -> Option<PathBuf> {
+    pub(super) fn pick_save(
+        &mut self,
+        purpose: DialogPurpose,
+        suggested: &Path,
+    ) -> Option<PathBuf> {
         let picked = self.dialogs.pick_save(purpose, suggested);
         if picked.is_none() {
             self.inform(NO_FILE_CHOSEN);
@@ -436,6 +444,7 @@ impl Studio {
         self.timeline = Timeline::default();
         self.selection = None;
         self.optimal = None;
+        self.robot.map_generation += 1;
     }
 
     /// Saves to the document's file, or asks for one.
@@ -815,6 +824,17 @@ impl Studio {
         if let Some(job) = &mut self.compare.stats {
             changed |= job.poll();
         }
+        let simulating = self.robot.simulating();
+        changed |= self.robot.poll();
+        if simulating
+            && let Some(summary) = self.robot.simulation.as_ref().and_then(|s| s.summary())
+        {
+            let text = format!(
+                "Simulation ended ({:?}) after {:.1} s",
+                summary.status, summary.sim_time_s
+            );
+            self.inform(text);
+        }
         changed
     }
 
@@ -841,7 +861,10 @@ impl Studio {
 
     /// Whether any background work is going on (the UI keeps repainting meanwhile).
     pub fn is_busy(&self) -> bool {
-        self.planners_running() || self.stats_running()
+        self.planners_running()
+            || self.stats_running()
+            || self.robot.checking()
+            || self.robot.simulating()
     }
 
     /// The frame the timeline shows in the planner view.
@@ -1043,7 +1066,7 @@ impl Studio {
         self.report_write(&out, result);
     }
 
-    fn report_write(&mut self, out: &Path, result: Result<(), FileError>) {
+    pub(super) fn report_write(&mut self, out: &Path, result: Result<(), FileError>) {
         match result {
             Ok(()) => self.inform(format!("Wrote {}", out.display())),
             Err(error) => self.fail(format!("Could not write: {error}")),

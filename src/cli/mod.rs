@@ -9,6 +9,7 @@ mod convert;
 mod gait;
 mod gui;
 mod plan;
+mod render;
 mod robot;
 mod scen;
 mod simulate;
@@ -47,6 +48,10 @@ pub enum Command {
     Robot(robot::RobotArgs),
     /// Walk a gait plan (a preset or a map's planned path) in the Rapier3D simulation.
     Simulate(simulate::SimulateArgs),
+    /// Render the 3D scene (map, path, robot) to PNG without a window: one frame or a sequence.
+    Render(render::RenderArgs),
+    /// Render the map with its layers (pheromone, paths, ...) to PNG without a window.
+    RenderMap(render::RenderMapArgs),
     /// Open DIACO Studio, the desktop app (also what `diaco` alone does).
     Gui(gui::GuiArgs),
 }
@@ -92,6 +97,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Gait(args)) => gait::run(&args),
         Some(Command::Robot(args)) => robot::run(&args),
         Some(Command::Simulate(args)) => simulate::run(&args),
+        Some(Command::Render(args)) => render::run(&args),
+        Some(Command::RenderMap(args)) => render::run_map(&args),
         Some(Command::Gui(args)) => gui::run(&args),
         None => gui::run(&gui::GuiArgs { map: None }),
     }

@@ -7,6 +7,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
 
+use crate::export::gait::read_gait_json;
 use crate::export::sim::{summary_json, write_sim_csv, write_sim_json};
 use crate::gait::preset::{self, Preset, STEERING_TURN_DEG};
 use crate::gait::{GaitParams, plan_along_path};
@@ -25,13 +26,24 @@ const PROGRESS_ABOVE_S: f64 = 30.0;
 pub struct SimulateArgs {
     /// One of the paper's experiments: steering (four 22.5° cycles in place, no feedback) or
     /// avoidance (T_sw = T_st = 5 s along the DIACO path on the built-in map, feedback on).
-    #[arg(long, value_name = "NAME", value_parser = parse_preset, required_unless_present = "map")]
+    #[arg(
+        long,
+        value_name = "NAME",
+        value_parser = parse_preset,
+        required_unless_present_any = ["map", "gait"],
+        conflicts_with = "gait"
+    )]
     pub preset: Option<Preset>,
-    /// Walk the planned path on this map (with --preset avoidance it replaces the built-in map).
+    /// Walk this gait file (`diaco gait --json-out`) as it is; with --map its obstacles stand
+    /// on the ground and the goal is checked, without it the ground is flat.
+    #[arg(long, value_name = "FILE")]
+    pub gait: Option<PathBuf>,
+    /// Walk the planned path on this map (with --preset avoidance it replaces the built-in map;
+    /// with --gait it only places the obstacles and the goal).
     #[arg(long, value_name = "MAP")]
     pub map: Option<PathBuf>,
     /// Start cell as COL,ROW (with --map).
-    #[arg(long, value_name = "C,R", requires = "map")]
+    #[arg(long, value_name = "C,R", requires = "map", conflicts_with = "gait")]
     pub start: Option<CellArg>,
     /// Goal cell as COL,ROW (with --map).
     #[arg(long, value_name = "C,R", requires = "map")]
@@ -83,15 +95,31 @@ impl From<SimError> for CliError {
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let robot = load_robot(args.robot.as_deref())?;
     let steering = args.preset == Some(Preset::Steering);
+    let gait_file = match &args.gait {
+        Some(path) => Some((path, read_gait_json(path, &robot)?)),
+        None => None,
+    };
     let mut params = args.preset.map_or_else(GaitParams::default, Preset::params);
     let mut config = SimConfig {
-        feedback: !steering,
+        // Feedback follows a route: the avoidance walk, a map's path, a gait file with one.
+        feedback: gait_file
+            .as_ref()
+            .map_or(!steering, |(_, plan)| !plan.route().is_empty()),
         foot_spring: robot.foot_spring.enabled,
         ..SimConfig::default()
     };
     let mut turn_deg = STEERING_TURN_DEG;
     for setting in &args.settings {
         let (name, value) = split_setting(setting)?;
+        if let (Some((path, _)), true) = (
+            &gait_file,
+            GaitParams::NAMES.contains(&name) || name == "turn_deg",
+        ) {
+            return Err(CliError::BadInput(format!(
+                "--set {name}: the gait comes from {} as it is; change it with diaco gait --set",
+                path.display()
+            )));
+        }
         if name == "turn_deg" {
             turn_deg = steering_turn_deg(value, steering)?;
         } else if !config.set(name, value)? {
@@ -107,7 +135,18 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     }
     params.validate()?;
     config.validate()?;
-    let (plan, map, source) = if steering {
+    let (plan, map, source) = if let Some((path, plan)) = gait_file {
+        let map = match &args.map {
+            Some(_) => Some(load_map(args)?),
+            None => None,
+        };
+        let source = json!({
+            "gait_file": path.display().to_string(),
+            "map": map.as_ref().map(GridMap::name),
+            "map_file": args.map.as_ref().map(|p| p.display().to_string()),
+        });
+        (plan, map, source)
+    } else if steering {
         if args.map.is_some() {
             return Err(CliError::BadInput(
                 "--preset steering turns in place and takes no --map".to_owned(),

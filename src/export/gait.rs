@@ -2,17 +2,28 @@
 //! foot centres in the body frame `<LEG>_foot_x/y/z` for each leg, the twelve joints
 //! `<LEG>_hip_swing,<LEG>_hip_pitch,<LEG>_knee` (rad) and the contacts `<LEG>_contact` (0/1),
 //! legs in the order RF, RH, LH, LF — and the plan as JSON (`format: "diaco-gait"`, version 1)
-//! with the parameters, the cycle schedule and the phases.
+//! with the parameters, the cycle schedule and the phases — which [`read_gait_json`] reads
+//! back into the same plan, so `diaco simulate --gait` walks exactly what was exported.
 
 use std::fmt::Write as _;
 use std::path::Path;
 
+use serde::Deserialize;
 use serde_json::json;
 
+use super::table::{flag, for_each_row};
 use crate::fsutil;
-use crate::gait::{GaitPlan, GaitSample, Pair};
-use crate::map::FileError;
-use crate::robot::{Joint, Leg};
+use crate::gait::{BodyPose, GaitParams, GaitPlan, GaitSample, MAX_SAMPLES, Motion, Pair};
+use crate::map::formats::diaco_json::{check_header, json_error};
+use crate::map::formats::read_text;
+use crate::map::{FileError, ParseError};
+use crate::path::{PathMetrics, Waypoint};
+use crate::robot::{Joint, JointAngles, Leg, Robot, Vec3};
+
+/// The `format` tag of a gait file.
+pub const FORMAT_TAG: &str = "diaco-gait";
+/// The gait file version this build writes and reads.
+pub const VERSION: u32 = 1;
 
 /// Decimal places of every number in the CSV: micrometres and microradians.
 pub const CSV_DECIMALS: usize = 6;
@@ -75,6 +86,53 @@ pub fn gait_csv(timeline: &[GaitSample]) -> String {
     out
 }
 
+/// What the reader calls the file in its errors.
+const WHAT: &str = "a gait timeline of `diaco gait --out`";
+
+/// Reads the samples back from the CSV text of [`gait_csv`]; the world feet follow from the
+/// body pose and the body-frame feet.
+pub fn parse_gait_csv(text: &str) -> Result<Vec<GaitSample>, ParseError> {
+    let header = csv_header();
+    let mut samples = Vec::new();
+    for_each_row(text, &header, WHAT, |_, v| {
+        let body = BodyPose {
+            x_m: v[1],
+            y_m: v[2],
+            z_m: v[3],
+            yaw_rad: v[4],
+        };
+        let world_from_body = body.world_from_body();
+        let feet_body_m: [Vec3; 4] =
+            std::array::from_fn(|i| Vec3::new(v[5 + 3 * i], v[6 + 3 * i], v[7 + 3 * i]));
+        let joints = std::array::from_fn(|i| JointAngles {
+            hip_swing_rad: v[17 + 3 * i],
+            hip_pitch_rad: v[18 + 3 * i],
+            knee_rad: v[19 + 3 * i],
+        });
+        let mut contact = [false; 4];
+        for leg in Leg::ALL {
+            let i = leg.index();
+            contact[i] = flag(&format!("{leg}_contact"), v[29 + i])?;
+        }
+        samples.push(GaitSample {
+            t_s: v[0],
+            body,
+            feet_world_m: feet_body_m.map(|foot| world_from_body.apply(foot)),
+            feet_body_m,
+            joints,
+            contact,
+        });
+        Ok(())
+    })?;
+    Ok(samples)
+}
+
+/// Reads a gait timeline written by [`write_gait_csv`] (at most
+/// [`fsutil::MAX_INPUT_BYTES`]); errors name the file and line.
+pub fn read_gait_csv(path: &Path) -> Result<Vec<GaitSample>, FileError> {
+    parse_gait_csv(&read_text(path)?).map_err(|e| FileError::parse(path, e))
+}
+
 /// The plan as JSON: where it came from (`source`, chosen by the caller), the robot's name,
 /// the parameters, timing, legs and pairs, the nominal feet, the route and its metrics, the
 /// schedule and the phases.
@@ -82,8 +140,8 @@ pub fn gait_json(plan: &GaitPlan, source: &serde_json::Value) -> String {
     let robot = plan.robot();
     let pairs = [Pair::LfRh, Pair::RfLh];
     let value = json!({
-        "format": "diaco-gait",
-        "version": 1,
+        "format": FORMAT_TAG,
+        "version": VERSION,
         "source": source,
         "robot": robot.name,
         "parameters": plan.params(),
@@ -121,6 +179,187 @@ pub fn write_gait_json(
     fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
 }
 
+/// The parts of a gait file that decide the plan; the rest (timing, phases' poses, metrics
+/// of the samples) follows from them and is checked against the rebuilt plan.
+#[derive(Deserialize)]
+struct StoredGait {
+    robot: String,
+    parameters: GaitParams,
+    nominal_feet_body_m: [[f64; 3]; 4],
+    initial_pose: BodyPose,
+    route: Vec<Waypoint>,
+    route_metrics: Option<PathMetrics>,
+    schedule: Vec<StoredEntry>,
+    phases: Vec<StoredPhase>,
+}
+
+/// One schedule entry as stored.
+#[derive(Deserialize)]
+struct StoredEntry {
+    #[serde(flatten)]
+    motion: Motion,
+    start_s: f64,
+    end_s: f64,
+    body_end: BodyPose,
+}
+
+/// What a stored phase says about the plan: which pair swings.
+#[derive(Deserialize)]
+struct StoredPhase {
+    swing: Option<Pair>,
+}
+
+/// Times and poses agree with the rebuilt plan to a micrometre (the file keeps every digit, so
+/// only an edit makes them differ).
+const REPLAY_TOLERANCE: f64 = 1e-6;
+
+/// Parses a gait file's text into its plan for `robot`: the schedule is laid out again with
+/// the stored parameters from the stored initial pose, and every entry's times and end pose,
+/// and every phase's swinging pair, must match what the file says.
+pub fn parse_gait_json(text: &str, robot: &Robot) -> Result<GaitPlan, ParseError> {
+    check_header(text, FORMAT_TAG, VERSION)?;
+    let stored: StoredGait = serde_json::from_str(text).map_err(|e| json_error(&e))?;
+    if stored.robot != robot.name {
+        return Err(ParseError::whole(format!(
+            "the gait was planned for the robot {:?}, not {:?}; pass its model file with --robot",
+            stored.robot, robot.name
+        )));
+    }
+    for leg in Leg::ALL {
+        let foot = robot.nominal_foot_m(leg);
+        let [x, y, z] = stored.nominal_feet_body_m[leg.index()];
+        let within = |d: f64| d.abs() <= REPLAY_TOLERANCE;
+        if ![foot.x - x, foot.y - y, foot.z - z].into_iter().all(within) {
+            return Err(ParseError::whole(format!(
+                "\"nominal_feet_body_m\": the {leg} foot differs from the robot {:?}; the gait was planned for another model",
+                robot.name
+            )));
+        }
+    }
+    stored
+        .parameters
+        .validate()
+        .map_err(|e| ParseError::whole(format!("\"parameters\": {e}")))?;
+    let first_swing = stored
+        .phases
+        .iter()
+        .find_map(|phase| phase.swing)
+        .unwrap_or(Pair::LfRh);
+    let motions: Vec<(Motion, f64)> = stored
+        .schedule
+        .iter()
+        .map(|entry| (entry.motion, entry.end_s - entry.start_s))
+        .collect();
+    let plan = GaitPlan::replay(
+        robot,
+        &stored.parameters,
+        stored.initial_pose,
+        first_swing,
+        &motions,
+        stored.route,
+        stored.route_metrics,
+    )
+    .map_err(|e| ParseError::whole(e.to_string()))?;
+    if plan.sample_count() > MAX_SAMPLES {
+        return Err(ParseError::whole(format!(
+            "the gait lasts {:.0} s, more than the {MAX_SAMPLES} samples a timeline may hold",
+            plan.duration_s()
+        )));
+    }
+    check_replay(&plan, &stored.schedule, &stored.phases)?;
+    Ok(plan)
+}
+
+/// Fails, naming the first entry or phase, where the rebuilt plan differs from the file.
+fn check_replay(
+    plan: &GaitPlan,
+    schedule: &[StoredEntry],
+    phases: &[StoredPhase],
+) -> Result<(), ParseError> {
+    let close = |a: f64, b: f64| (a - b).abs() <= REPLAY_TOLERANCE;
+    let same_pose = |a: &BodyPose, b: &BodyPose| {
+        close(a.x_m, b.x_m)
+            && close(a.y_m, b.y_m)
+            && close(a.z_m, b.z_m)
+            && close(a.yaw_rad, b.yaw_rad)
+    };
+    let inconsistent = |what: String| {
+        ParseError::whole(format!(
+            "{what} does not follow from \"parameters\" and the motions before it (was the file edited? change parameters with diaco gait --set instead)"
+        ))
+    };
+    if plan.schedule().len() != schedule.len() {
+        return Err(inconsistent(format!(
+            "\"schedule\" has {} entries where {} are laid out: it",
+            schedule.len(),
+            plan.schedule().len()
+        )));
+    }
+    for (index, (rebuilt, stored)) in plan.schedule().iter().zip(schedule).enumerate() {
+        let same = same_motion(&rebuilt.motion, &stored.motion)
+            && close(rebuilt.start_s, stored.start_s)
+            && close(rebuilt.end_s, stored.end_s)
+            && same_pose(&rebuilt.body_end, &stored.body_end);
+        if !same {
+            return Err(inconsistent(format!("\"schedule\"[{index}]")));
+        }
+    }
+    if plan.phases().len() != phases.len() {
+        return Err(inconsistent(format!(
+            "\"phases\" has {} entries where {} are laid out: it",
+            phases.len(),
+            plan.phases().len()
+        )));
+    }
+    for (index, (rebuilt, stored)) in plan.phases().iter().zip(phases).enumerate() {
+        if rebuilt.swing != stored.swing {
+            return Err(inconsistent(format!("\"phases\"[{index}].swing")));
+        }
+    }
+    Ok(())
+}
+
+/// Whether two motions are the same kind with the same numbers, to [`REPLAY_TOLERANCE`].
+fn same_motion(a: &Motion, b: &Motion) -> bool {
+    let close = |x: &[f64], y: &[f64]| {
+        x.iter()
+            .zip(y)
+            .all(|(x, y)| (x - y).abs() <= REPLAY_TOLERANCE)
+    };
+    match (a, b) {
+        (
+            Motion::Walk {
+                distance_m: d1,
+                stride_m: s1,
+            },
+            Motion::Walk {
+                distance_m: d2,
+                stride_m: s2,
+            },
+        ) => close(&[*d1, *s1], &[*d2, *s2]),
+        (
+            Motion::Steer {
+                turn_rad: t1,
+                forward_m: f1,
+                lateral_m: l1,
+            },
+            Motion::Steer {
+                turn_rad: t2,
+                forward_m: f2,
+                lateral_m: l2,
+            },
+        ) => close(&[*t1, *f1, *l1], &[*t2, *f2, *l2]),
+        (Motion::StepInPlace, Motion::StepInPlace) | (Motion::Stand, Motion::Stand) => true,
+        _ => false,
+    }
+}
+
+/// Reads a gait file (`format: "diaco-gait"`) into its plan for `robot`.
+pub fn read_gait_json(path: &Path, robot: &Robot) -> Result<GaitPlan, FileError> {
+    let text = read_text(path)?;
+    parse_gait_json(&text, robot).map_err(|e| FileError::parse(path, e))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -152,6 +391,33 @@ mod tests {
     }
 
     #[test]
+    fn csv_reads_back_to_its_decimals() {
+        let robot = Robot::builtin().unwrap();
+        let params = preset::Preset::Steering.params();
+        let plan = preset::steering(&robot, &params, 1.0).unwrap();
+        let timeline = plan.timeline().unwrap();
+        let back = parse_gait_csv(&gait_csv(&timeline)).unwrap();
+        assert_eq!(back.len(), timeline.len());
+        for (read, written) in back.iter().zip(&timeline) {
+            assert_eq!(read.contact, written.contact);
+            assert!((read.body.yaw_rad - written.body.yaw_rad).abs() <= 5e-7);
+            for leg in Leg::ALL {
+                let i = leg.index();
+                let error = (read.feet_world_m[i] - written.feet_world_m[i]).length();
+                assert!(error < 1e-5, "{leg} at {}: {error}", written.t_s);
+                assert!((read.joints[i].knee_rad - written.joints[i].knee_rad).abs() <= 5e-7);
+            }
+        }
+        let text = gait_csv(&timeline[..1]);
+        assert!(
+            parse_gait_csv(&text.replace(",1,", ",x,"))
+                .unwrap_err()
+                .to_string()
+                .starts_with("2: ")
+        );
+    }
+
+    #[test]
     fn json_names_the_schedule_and_the_parameters() {
         let robot = Robot::builtin().unwrap();
         let params = preset::Preset::Steering.params();
@@ -166,5 +432,53 @@ mod tests {
         assert_eq!(schedule[1]["kind"], "steer");
         assert_eq!(schedule[5]["kind"], "stand");
         assert_eq!(value["phases"][0]["swing"], "RF-LH");
+    }
+
+    /// The plan of the avoidance preset along the A* route of its map.
+    fn route_plan(robot: &Robot) -> GaitPlan {
+        let map = preset::avoidance_map().unwrap();
+        let rule = crate::map::MoveRule::default();
+        let cells = crate::plan::astar::astar(&map, map.start(), map.goal(), rule)
+            .unwrap()
+            .cells;
+        crate::gait::plan_along_path(robot, &preset::Preset::Avoidance.params(), &map, &cells)
+            .unwrap()
+    }
+
+    #[test]
+    fn a_gait_file_reads_back_into_the_same_plan() {
+        let robot = Robot::builtin().unwrap();
+        let steering = preset::steering(&robot, &preset::Preset::Steering.params(), 1.0).unwrap();
+        for plan in [steering, route_plan(&robot)] {
+            let text = gait_json(&plan, &json!({}));
+            assert_eq!(parse_gait_json(&text, &robot).unwrap(), plan);
+        }
+    }
+
+    #[test]
+    fn an_edited_or_foreign_gait_file_is_refused_with_the_reason() {
+        let robot = Robot::builtin().unwrap();
+        let text = gait_json(&route_plan(&robot), &json!({}));
+        let error = |text: &str| parse_gait_json(text, &robot).unwrap_err().to_string();
+        let edited = text.replacen("\"swing_s\": 5.0", "\"swing_s\": 4.0", 1);
+        assert!(error(&edited).contains("\"schedule\"[0] does not follow"));
+        let renamed = text.replacen(&format!("{:?}", robot.name), "\"other\"", 1);
+        assert!(error(&renamed).contains("planned for the robot \"other\""));
+        let newer = text.replacen("\"version\": 1", "\"version\": 2", 1);
+        assert!(error(&newer).contains("unsupported version 2"));
+        let bad_range = text.replacen("\"stride_m\": 0.25", "\"stride_m\": -1.0", 1);
+        assert!(error(&bad_range).contains("\"parameters\": gait parameter stride_m"));
+        let stand = gait_json(
+            &preset::steering(&robot, &preset::Preset::Steering.params(), 1.0).unwrap(),
+            &json!({}),
+        );
+        let value: serde_json::Value = serde_json::from_str(&stand).unwrap();
+        let last = value["schedule"].as_array().unwrap().len() - 1;
+        let mut forever = value.clone();
+        forever["schedule"][last]["end_s"] = json!(1e12);
+        assert!(error(&forever.to_string()).contains("more than the 2000000 samples"));
+        let mut dropped = value;
+        dropped["phases"].as_array_mut().unwrap().pop();
+        assert!(error(&dropped.to_string()).contains("\"phases\" has"));
     }
 }

@@ -1,4 +1,5 @@
-//! Simulation export (SPEC §8): the recorded channels as CSV and the summary as JSON.
+//! Simulation export (SPEC §8): the recorded channels as CSV and the summary as JSON;
+//! [`read_sim_csv`] reads the CSV back (the app plays a `diaco simulate --out` log back).
 //!
 //! CSV columns: `t_s, body_x_m, body_y_m, body_z_m, roll_rad, pitch_rad, yaw_rad,
 //! yaw_rate_rad_per_s, com_x_m, com_y_m, com_z_m`, then `<LEG>_contact` (0/1), the twelve
@@ -11,9 +12,10 @@ use std::path::Path;
 
 use serde_json::json;
 
+use super::table;
 use crate::fsutil;
-use crate::map::FileError;
-use crate::robot::{Joint, Leg};
+use crate::map::{FileError, ParseError};
+use crate::robot::{Joint, JointAngles, Leg};
 use crate::sim::{Record, SimConfig, Summary};
 
 /// The CSV header line (without the newline).
@@ -116,4 +118,99 @@ pub fn write_sim_json(
     let text = serde_json::to_string_pretty(&summary_json(summary, config, source))
         .map_err(|e| FileError::whole(out, e.to_string()))?;
     fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
+}
+
+/// Reads the records back from a CSV written by [`write_sim_csv`] (or `diaco simulate --out`):
+/// the header must be the one this build writes; a bad line is reported with its number.
+pub fn read_sim_csv(path: &Path) -> Result<Vec<Record>, FileError> {
+    let bytes = fsutil::read_bounded(path).map_err(|e| FileError::io(path, &e))?;
+    let text = std::str::from_utf8(&bytes).map_err(|_| FileError::whole(path, "not UTF-8 text"))?;
+    parse_sim_csv(text).map_err(|e| FileError::parse(path, e))
+}
+
+/// Parses the records of a simulation CSV.
+fn parse_sim_csv(text: &str) -> Result<Vec<Record>, ParseError> {
+    let mut records = Vec::new();
+    table::for_each_row(text, &csv_header(), "a simulation CSV", |_, v| {
+        let joints = |first: usize| -> [JointAngles; 4] {
+            std::array::from_fn(|leg| {
+                let at = first + 3 * leg;
+                JointAngles {
+                    hip_swing_rad: v[at],
+                    hip_pitch_rad: v[at + 1],
+                    knee_rad: v[at + 2],
+                }
+            })
+        };
+        let mut foot_contact = [false; 4];
+        for (leg, contact) in Leg::ALL.iter().zip(&mut foot_contact) {
+            *contact = table::flag(&format!("{leg}_contact"), v[11 + leg.index()])?;
+        }
+        let obstacles = v[39];
+        if obstacles < 0.0 || obstacles.fract() != 0.0 || obstacles > f64::from(u32::MAX) {
+            return Err(format!("obstacle_contacts: {obstacles} is not a count"));
+        }
+        records.push(Record {
+            t_s: v[0],
+            body_m: [v[1], v[2], v[3]],
+            roll_rad: v[4],
+            pitch_rad: v[5],
+            yaw_rad: v[6],
+            yaw_rate_rad_per_s: v[7],
+            com_m: [v[8], v[9], v[10]],
+            foot_contact,
+            target: joints(15),
+            measured: joints(27),
+            obstacle_contacts: obstacles as u32,
+            path_deviation_m: v[40],
+        });
+        Ok(())
+    })?;
+    Ok(records)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(t_s: f64) -> Record {
+        let q = |k: f64| JointAngles {
+            hip_swing_rad: 0.1 * k,
+            hip_pitch_rad: 0.7 + k / 3.0,
+            knee_rad: -1.5 - k / 7.0,
+        };
+        Record {
+            t_s,
+            body_m: [1.0 / 3.0, -2.5, 0.45],
+            roll_rad: 0.01,
+            pitch_rad: -0.02,
+            yaw_rad: 1.234_567_890_123,
+            yaw_rate_rad_per_s: -0.5,
+            com_m: [0.3, 0.2, 0.4],
+            foot_contact: [true, false, true, false],
+            target: [q(1.0), q(2.0), q(3.0), q(4.0)],
+            measured: [q(5.0), q(6.0), q(7.0), q(8.0)],
+            obstacle_contacts: 2,
+            path_deviation_m: 0.0125,
+        }
+    }
+
+    #[test]
+    fn csv_round_trips_bit_for_bit() {
+        let records = vec![record(0.0), record(1.0 / 60.0)];
+        let back = parse_sim_csv(&sim_csv(&records)).unwrap();
+        assert_eq!(back, records);
+        assert_eq!(csv_header().split(',').count(), 41);
+    }
+
+    #[test]
+    fn bad_csv_names_the_line() {
+        let text = sim_csv(&[record(0.0)]);
+        let broken = text.replacen(",0.45,", ",x,", 1);
+        assert_eq!(parse_sim_csv(&broken).unwrap_err().line, Some(2));
+        let contact = text.replacen(",1,0,1,0,", ",1,0,2,0,", 1);
+        assert_eq!(parse_sim_csv(&contact).unwrap_err().line, Some(2));
+        assert!(parse_sim_csv(&format!("{}\n1,2,3\n", csv_header())).is_err());
+        assert!(parse_sim_csv("t,x\n1,2\n").is_err());
+    }
 }

@@ -14,7 +14,7 @@ mod profile;
 mod route;
 mod timeline;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::robot::{IkError, Leg};
 
@@ -26,7 +26,7 @@ pub use route::plan_along_path;
 pub use timeline::{GaitSample, MAX_SAMPLES};
 
 /// A diagonal pair of legs, the unit that swings together in a trot.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Pair {
     /// Left front and right hind.
     #[serde(rename = "LF-RH")]
@@ -50,6 +50,19 @@ impl Pair {
         match self {
             Pair::LfRh => Pair::RfLh,
             Pair::RfLh => Pair::LfRh,
+        }
+    }
+
+    /// The pair that swings first in a steering cycle turning by `turn_rad` (ours; SPEC §6.3
+    /// leaves it open): the one whose front foot moves outwards — LF-RH turning left, RF-LH
+    /// turning right — so that foot lands where it catches the body as it rocks over the
+    /// support diagonal. With the other pair first, the front foot moves inwards and right
+    /// turns tipped the simulated robot over.
+    pub fn leading_turn(turn_rad: f64) -> Pair {
+        if turn_rad >= 0.0 {
+            Pair::LfRh
+        } else {
+            Pair::RfLh
         }
     }
 

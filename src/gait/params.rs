@@ -1,11 +1,11 @@
 //! The gait parameters, their defaults (paper §5.2), ranges, and `--set NAME=VALUE` parsing.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::GaitError;
 
 /// How a corner of the path is turned.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum TurnMode {
     /// Stop at the corner and turn on the spot (the paper's experiment).
@@ -17,7 +17,8 @@ pub enum TurnMode {
 }
 
 /// Every parameter of the gait, with the names `--set` takes.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct GaitParams {
     /// Swing time `T_sw` of a pair, in seconds.
     pub swing_s: f64,

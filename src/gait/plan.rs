@@ -7,7 +7,7 @@
 
 use std::ops::Range;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::params::GaitParams;
 use super::pose::BodyPose;
@@ -20,7 +20,7 @@ use crate::robot::{Leg, Robot, Vec3};
 pub const MAX_PHASES: usize = 1_000_000;
 
 /// What a schedule entry does.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Motion {
     /// A straight trot from the nominal stance to the nominal stance: a half step, whole steps,
@@ -164,6 +164,64 @@ impl GaitPlan {
             .iter()
             .filter(|entry| matches!(entry.motion, Motion::Steer { .. }))
             .count()
+    }
+}
+
+impl GaitPlan {
+    /// Rebuilds a plan from the motions of its schedule, as a gait file stores them: the robot
+    /// stands nominally at `initial_pose`, `first_swing` swings first, and each motion is laid
+    /// out again exactly as the planner did (a stand lasts its `f64`, which the other motions
+    /// ignore). Non-finite or negative motions are refused with the index of the entry.
+    pub fn replay(
+        robot: &Robot,
+        params: &GaitParams,
+        initial_pose: BodyPose,
+        first_swing: Pair,
+        motions: &[(Motion, f64)],
+        route: Vec<Waypoint>,
+        route_metrics: Option<PathMetrics>,
+    ) -> Result<GaitPlan, GaitError> {
+        let mut builder = Builder::new(robot, params, initial_pose, first_swing)?;
+        for (index, &(motion, duration_s)) in motions.iter().enumerate() {
+            let bad = |reason: &str| GaitError::Parameter {
+                name: format!("schedule[{index}]"),
+                reason: reason.to_owned(),
+            };
+            match motion {
+                Motion::Walk { distance_m, .. } => {
+                    if !(distance_m.is_finite() && distance_m >= 0.0) {
+                        return Err(bad("a walk needs a finite distance of at least 0 m"));
+                    }
+                    builder.walk(distance_m)?;
+                }
+                Motion::Steer {
+                    turn_rad,
+                    forward_m,
+                    lateral_m,
+                } => {
+                    if ![turn_rad, forward_m, lateral_m]
+                        .iter()
+                        .all(|v| v.is_finite())
+                    {
+                        return Err(bad("a steering cycle needs a finite turn and displacement"));
+                    }
+                    builder.reserve(2.0)?;
+                    builder.steer(turn_rad, forward_m, lateral_m);
+                }
+                Motion::StepInPlace => {
+                    builder.reserve(1.0)?;
+                    builder.step_in_place();
+                }
+                Motion::Stand => {
+                    if !(duration_s.is_finite() && duration_s > 0.0) {
+                        return Err(bad("a stand needs a finite, positive duration"));
+                    }
+                    builder.reserve(1.0)?;
+                    builder.stand(duration_s);
+                }
+            }
+        }
+        Ok(builder.finish(route, route_metrics))
     }
 }
 
@@ -349,6 +407,9 @@ impl<'a> Builder<'a> {
             forward_m,
             lateral_m,
         };
+        if turn_rad != 0.0 {
+            self.next_swing = Pair::leading_turn(turn_rad);
+        }
         self.entry(motion, |builder| {
             let origin = builder.pose;
             let halfway = origin.moved(forward_m / 2.0, lateral_m / 2.0, turn_rad / 2.0);
@@ -451,6 +512,44 @@ mod tests {
         (0..4)
             .map(|i| (feet_m[i][0] - nominal[i][0]).hypot(feet_m[i][1] - nominal[i][1]))
             .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn every_steering_cycle_leads_with_the_pair_whose_front_foot_moves_outwards() {
+        let robot = robot();
+        let params = GaitParams::default();
+        for (turn_rad, leading) in [(1.2, Pair::LfRh), (-1.2, Pair::RfLh)] {
+            for first in [Pair::LfRh, Pair::RfLh] {
+                let mut builder = Builder::new(&robot, &params, start(&robot), first).unwrap();
+                builder.walk(0.5).unwrap();
+                builder.turn(turn_rad, 0.0).unwrap();
+                let plan = builder.finish(Vec::new(), None);
+                let steering = plan
+                    .schedule()
+                    .iter()
+                    .filter(|entry| matches!(entry.motion, Motion::Steer { .. }));
+                for entry in steering {
+                    let swings: Vec<_> = plan.phases()[entry.phases.clone()]
+                        .iter()
+                        .map(|phase| phase.swing)
+                        .collect();
+                    assert_eq!(swings, [Some(leading), Some(leading.other())]);
+                }
+                // The leading front foot moves outwards: left for a left turn.
+                let cycle = &plan.phases()[plan.schedule()[1].phases.start];
+                let front = leading.legs()[0];
+                let [from, to] = [
+                    cycle.feet_start_m[front.index()],
+                    cycle.feet_end_m[front.index()],
+                ];
+                let (sin, cos) = cycle.body_start.yaw_rad.sin_cos();
+                let left_m = -sin * (to[0] - from[0]) + cos * (to[1] - from[1]);
+                assert!(
+                    left_m * turn_rad > 0.0,
+                    "{front} moved {left_m} m to the left"
+                );
+            }
+        }
     }
 
     #[test]

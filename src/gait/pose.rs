@@ -1,13 +1,13 @@
 //! The body pose in the plane (the gait keeps the body level and at constant height) and the
 //! rigid transforms between the body and the world frame.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::robot::Vec3;
 
 /// Where the body is: position of the body-frame origin in world metres and heading.
 /// `yaw_rad` is unwrapped — after four 22.5° steering cycles it reads π/2, not a wrapped value.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct BodyPose {
     /// World X (east) in metres.
     pub x_m: f64,

@@ -47,23 +47,15 @@ impl Preset {
     pub fn params(self) -> GaitParams {
         match self {
             Preset::Steering => GaitParams::default(),
-            // A 4 cm step instead of the trot's 8 cm: in the simulation the slow two-foot
-            // support rocks the body toward the swinging front foot, and in a right turn that
-            // foot steps inward, so the 8 cm step tipped the robot over in its first right
-            // turn (t = 177.6 s); at 4 cm the whole route walks (README, "Simulation").
             Preset::Avoidance => GaitParams {
                 swing_s: 5.0,
                 stance_s: 5.0,
                 stride_m: 0.25,
-                step_height_m: AVOIDANCE_STEP_HEIGHT_M,
                 ..GaitParams::default()
             },
         }
     }
 }
-
-/// The step height of the `avoidance` preset, in metres.
-pub const AVOIDANCE_STEP_HEIGHT_M: f64 = 0.04;
 
 /// The `steering` experiment: one phase of RF-LH stepping in place with LF-RH in support,
 /// then `turn_rad` turned in place in steering cycles of at most `θ_max`, then one phase of

@@ -1,13 +1,13 @@
 //! Metrics of a robot path: length, turns, turning angles and clearance.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::Waypoint;
 use super::clearance::segment_clearance_m;
 use crate::map::GridMap;
 
 /// What a robot path asks of the robot.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PathMetrics {
     /// Number of waypoints (start, corners, goal).
     pub waypoints: usize,

@@ -5,7 +5,7 @@ mod clearance;
 mod file;
 mod metrics;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::map::{Cell, GridMap};
 
@@ -15,7 +15,7 @@ pub use metrics::{PathMetrics, metrics, wrap_angle_rad};
 
 /// A corner of the robot path: a cell centre in world metres and the heading of the segment
 /// that leaves it (the last waypoint keeps the heading of the segment that reaches it).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Waypoint {
     /// The grid cell of the waypoint.
     pub cell: Cell,

@@ -138,14 +138,30 @@ impl Robot {
 
     /// Forward kinematics: the foot centre of `leg` in the body frame for joint angles `q`.
     pub fn leg_fk(&self, leg: Leg, q: JointAngles) -> Vec3 {
+        let [_, _, foot] = self.leg_chain_fk(leg, q);
+        foot
+    }
+
+    /// Forward kinematics of the whole leg: the hip, the knee and the foot centre of `leg` in
+    /// the body frame for joint angles `q` (what a renderer draws the links between).
+    pub fn leg_chain_fk(&self, leg: Leg, q: JointAngles) -> [Vec3; 3] {
         let (thigh, shank) = (self.thigh.length_m, self.shank.length_m);
         let pitch = q.hip_pitch_rad;
         let shank_pitch = q.hip_pitch_rad + q.knee_rad;
         // In the leg plane (after the hip swing): forward and downward components.
-        let forward = -thigh * pitch.sin() - shank * shank_pitch.sin();
-        let down = -thigh * pitch.cos() - shank * shank_pitch.cos();
+        let knee_forward = -thigh * pitch.sin();
+        let knee_down = -thigh * pitch.cos();
+        let forward = knee_forward - shank * shank_pitch.sin();
+        let down = knee_down - shank * shank_pitch.cos();
         let (sin_swing, cos_swing) = q.hip_swing_rad.sin_cos();
-        self.mount(leg).hip_m + Vec3::new(forward, -sin_swing * down, cos_swing * down)
+        let hip = self.mount(leg).hip_m;
+        let in_plane =
+            |forward: f64, down: f64| hip + Vec3::new(forward, -sin_swing * down, cos_swing * down);
+        [
+            hip,
+            in_plane(knee_forward, knee_down),
+            in_plane(forward, down),
+        ]
     }
 }
 

@@ -13,6 +13,7 @@ mod quadruped;
 mod record;
 pub mod world;
 
+use std::ops::ControlFlow;
 use std::time::Instant;
 
 use rapier3d::prelude::*;
@@ -274,6 +275,21 @@ pub fn simulate(
     config: &SimConfig,
     progress: &mut dyn FnMut(f64),
 ) -> Result<SimRun, SimError> {
+    simulate_with(plan, map, config, &mut |record| {
+        progress(record.t_s);
+        ControlFlow::Continue(())
+    })
+}
+
+/// Simulates like [`simulate`], handing each record to `on_record` as soon as it is taken (the
+/// app streams them to its plots). `ControlFlow::Break` stops the run at that record with
+/// [`Status::Stopped`]; what was recorded until then is returned and summarised.
+pub fn simulate_with(
+    plan: &GaitPlan,
+    map: Option<&GridMap>,
+    config: &SimConfig,
+    on_record: &mut dyn FnMut(&Record) -> ControlFlow<()>,
+) -> Result<SimRun, SimError> {
     config.validate()?;
     let robot = plan.robot();
     let mut world = PhysicsWorld::new();
@@ -289,7 +305,9 @@ pub fn simulate(
     let steps = (end_s / config.step_s).round() as u64;
     let record_every = ((1.0 / (config.step_s * config.record_hz)).floor() as u64).max(1);
     let nominal_m = robot.nominal_height_m;
-    let mut records = Vec::with_capacity((steps / record_every + 1) as usize);
+    // Reserve for the whole run, but never more than an hour of records up front.
+    let expected_records = (steps / record_every + 1).min((3600.0 * config.record_hz) as u64);
+    let mut records = Vec::with_capacity(expected_records as usize);
     let mut totals = RunTotals {
         status: Status::Completed,
         max_tilt_rad: 0.0,
@@ -376,14 +394,16 @@ pub fn simulate(
                 obstacle_contacts,
                 path_deviation_m,
             });
-            progress(t_s);
+            if records.last().is_some_and(|r| on_record(r).is_break()) {
+                totals.status = Status::Stopped;
+            }
         }
         totals.sim_time_s = t_s;
         if fell {
             totals.status = Status::Fell;
             break;
         }
-        if step == steps {
+        if step == steps || totals.status == Status::Stopped {
             break;
         }
         quadruped.set_targets(&mut world, &targets, config);

@@ -45,6 +45,8 @@ pub enum Status {
     Fell,
     /// The physics produced a non-finite state.
     NonFinite,
+    /// The caller stopped the run before its end (the app's Cancel).
+    Stopped,
 }
 
 /// Commanded and achieved yaw of one steering cycle.

@@ -1,5 +1,5 @@
-//! The menu bar: File (new, open, recent, save, import, exports), Edit (undo, redo, map
-//! operations) and View (layers).
+//! The menu bar: File (new, open, recent, save, import, exports, the Robot tab's files), Edit
+//! (undo, redo, map operations) and View (layers).
 
 use std::path::PathBuf;
 
@@ -42,6 +42,8 @@ pub enum MenuRequest {
     ExportImage,
     /// Fit the map into the canvas.
     FitView,
+    /// Show the Robot tab (a simulation log was opened).
+    ShowRobot,
 }
 
 fn shape_ui(ui: &mut egui::Ui, shape: &mut MapShape, with_random: bool) {
@@ -60,6 +62,48 @@ fn shape_ui(ui: &mut egui::Ui, shape: &mut MapShape, with_random: bool) {
             ui.add(egui::DragValue::new(&mut shape.seed))
                 .labelled_by(label.id);
         });
+    }
+}
+
+/// The Robot tab's files: a simulation log to play back, and the walk's exports.
+fn robot_files_ui(ui: &mut egui::Ui, studio: &mut Studio, request: &mut MenuRequest) {
+    if ui
+        .button("Open simulation log...")
+        .on_hover_text("A CSV of diaco simulate --out, played back in the Robot tab")
+        .clicked()
+    {
+        studio.open_simulation_log();
+        if studio.robot.simulation.is_some() {
+            *request = MenuRequest::ShowRobot;
+        }
+        ui.close();
+    }
+    if ui
+        .button("Open simulation log at Path")
+        .on_hover_text("The simulation CSV named in the Path field above (where no dialog opens)")
+        .clicked()
+    {
+        let path = PathBuf::from(studio.typed_path.trim());
+        studio.load_simulation_log(&path);
+        if studio.robot.simulation.is_some() {
+            *request = MenuRequest::ShowRobot;
+        }
+        ui.close();
+    }
+    /// A menu entry and what it does.
+    type Export = (&'static str, fn(&mut Studio));
+    let exports: [Export; 5] = [
+        ("Export gait CSV...", |s| s.export_gait(false)),
+        ("Export gait JSON...", |s| s.export_gait(true)),
+        ("Export simulation CSV...", |s| s.export_simulation(false)),
+        ("Export simulation JSON...", |s| s.export_simulation(true)),
+        ("Export robot URDF...", Studio::export_urdf),
+    ];
+    for (label, export) in exports {
+        if ui.button(label).clicked() {
+            export(studio);
+            ui.close();
+        }
     }
 }
 
@@ -143,6 +187,8 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
                 request = MenuRequest::ExportImage;
                 ui.close();
             }
+            ui.separator();
+            robot_files_ui(ui, studio, &mut request);
         });
         ui.menu_button("Edit", |ui| {
             if ui

@@ -1,6 +1,7 @@
 //! The planner panel: algorithm, every parameter with its formula as a tooltip, the DIACO
 //! switches, seed, and Run / Pause / Step / Reset.
 
+use super::widgets::drag_row;
 use crate::app::studio::{Algorithm, Studio};
 use crate::app::teaching::{param_doc, switch_text};
 use crate::plan::params::{Parameters, Switch};
@@ -15,19 +16,14 @@ fn number_row<T: egui::emath::Numeric>(
 ) -> bool {
     let doc = param_doc(name);
     let label = doc.map_or(name, |d| d.symbol);
-    let mut changed = false;
-    ui.horizontal(|ui| {
-        let label_response = ui.label(format!("{label} ({name})"));
-        let response = ui
-            .add(egui::DragValue::new(value).range(range).speed(speed))
-            .labelled_by(label_response.id);
-        let response = match doc {
-            Some(doc) => response.on_hover_text(doc.text),
-            None => response,
-        };
-        changed = response.changed();
-    });
-    changed
+    drag_row(
+        ui,
+        &format!("{label} ({name})"),
+        value,
+        range,
+        speed,
+        doc.map(|d| d.text),
+    )
 }
 
 fn parameters_ui(ui: &mut egui::Ui, params: &mut Parameters) -> bool {

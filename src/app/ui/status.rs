@@ -4,8 +4,9 @@
 use crate::app::studio::Studio;
 use crate::render::raster::short_number;
 
-/// The status bar; `frame_ms` is shown when the frame-time overlay is on.
-pub fn status_bar_ui(ui: &mut egui::Ui, studio: &Studio, frame_ms: Option<f32>) {
+/// The status bar; `frame_ms` is shown when the frame-time overlay is on; `map_shown` says
+/// whether there is a map to hover (not in the Robot tab).
+pub fn status_bar_ui(ui: &mut egui::Ui, studio: &Studio, frame_ms: Option<f32>, map_shown: bool) {
     ui.horizontal(|ui| {
         if let Some(cell) = studio.hovered {
             let map = studio.doc.map();
@@ -38,7 +39,7 @@ pub fn status_bar_ui(ui: &mut egui::Ui, studio: &Studio, frame_ms: Option<f32>) 
                 }
             }
             ui.monospace(parts.join("  ·  "));
-        } else {
+        } else if map_shown {
             ui.label("Hover a cell for its grid number, τ, η, N_exit and force");
         }
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {

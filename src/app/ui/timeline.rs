@@ -1,4 +1,5 @@
-//! The iteration timeline: play, pause, step, scrub back to any iteration, playback speed.
+//! The timelines: the planner's iterations (play, pause, step, scrub back to any iteration,
+//! playback speed) and the Robot tab's walk (play, pause, step, scrub, speed, loop).
 
 use crate::app::studio::Studio;
 
@@ -57,4 +58,79 @@ pub fn timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         )
         .on_hover_text("Playback speed");
     });
+}
+
+/// The playback bar of the Robot tab: play, pause, step, first/last, scrub, speed and loop,
+/// and the robot's pose at the playback time.
+pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    let end_s = studio.robot.shown().end_s();
+    ui.horizontal(|ui| {
+        let playing = studio.robot.playback.playing;
+        if ui
+            .button(if playing { "Pause playback" } else { "Play" })
+            .on_hover_text("Play or pause the walk (Space)")
+            .clicked()
+        {
+            studio.robot_toggle_play();
+        }
+        if ui.button("|<").on_hover_text("Start (Home)").clicked() {
+            studio.robot_seek(0.0);
+        }
+        if ui
+            .button("<")
+            .on_hover_text("One sample back (Left; Shift+Left: 1 s)")
+            .clicked()
+        {
+            studio.robot_step(-1);
+        }
+        if ui
+            .button(">")
+            .on_hover_text("One sample on (Right; Shift+Right: 1 s)")
+            .clicked()
+        {
+            studio.robot_step(1);
+        }
+        if ui.button(">|").on_hover_text("End (End)").clicked() {
+            studio.robot_seek(f64::INFINITY);
+        }
+        let mut t_s = studio.robot.playback.t_s.min(end_s);
+        ui.add_enabled_ui(end_s > 0.0, |ui| {
+            // No rounding options: a slider that rounds writes the value back every frame.
+            let slider = egui::Slider::new(&mut t_s, 0.0..=end_s.max(0.0)).text("time (s)");
+            if ui.add(slider).changed() {
+                studio.robot_seek(t_s);
+            }
+        });
+        ui.add(
+            egui::Slider::new(
+                &mut studio.robot.playback.speed,
+                crate::app::robot::SPEED_RANGE,
+            )
+            .logarithmic(true)
+            .text("x real time"),
+        )
+        .on_hover_text("Playback speed, 0.1 to 50 times real time (- and + halve and double it)");
+        ui.checkbox(&mut studio.robot.playback.looping, "Loop")
+            .on_hover_text("Start over at the end (L)");
+    });
+    let Some(frame) = studio.robot.frame() else {
+        ui.label("No walk to play yet.");
+        return;
+    };
+    let feet: Vec<&str> = crate::robot::Leg::ALL
+        .iter()
+        .filter(|leg| frame.contact[leg.index()])
+        .map(|leg| leg.name())
+        .collect();
+    let [x, y, z] = frame.body_m;
+    ui.monospace(format!(
+        "{} t {:.2} / {:.2} s | body ({x:.3}, {y:.3}, {z:.3}) m | yaw {:.1} roll {:.1} pitch {:.1} deg | feet down: {}",
+        if frame.simulated { "simulated" } else { "planned" },
+        frame.t_s,
+        end_s,
+        frame.yaw_rad.to_degrees(),
+        frame.roll_rad.to_degrees(),
+        frame.pitch_rad.to_degrees(),
+        if feet.is_empty() { "none".to_owned() } else { feet.join(" ") }
+    ));
 }

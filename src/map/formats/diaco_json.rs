@@ -41,7 +41,8 @@ struct Header {
     version: Option<serde_json::Value>,
 }
 
-fn json_error(error: &serde_json::Error) -> ParseError {
+/// A serde_json error as a parse error on its line, without serde's " at line L column C" tail.
+pub fn json_error(error: &serde_json::Error) -> ParseError {
     let reason = error.to_string();
     // serde_json appends " at line L column C"; we report the line ourselves.
     let reason = match reason.rfind(" at line ") {

@@ -1,0 +1,236 @@
+//! Simulating off the UI thread: a worker walks the gait in the Rapier3D world and streams the
+//! records back in batches, so the plots fill while it runs; Cancel raises a flag the worker
+//! reads at every record. The UI never joins or waits for the worker.
+
+use std::ops::ControlFlow;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, Receiver, TryRecvError};
+use std::time::{Duration, Instant};
+
+use super::channels::Channels;
+use super::robot::PlannedGait;
+use crate::sim::{Record, SimConfig, Summary, simulate_with};
+
+/// How often the worker sends what it recorded.
+const BATCH_EVERY: Duration = Duration::from_millis(50);
+
+/// What the worker tells the UI.
+enum Update {
+    /// Records taken since the last batch.
+    Records(Vec<Record>),
+    /// The run ended (completed, fell, stopped) with this summary, or could not run.
+    Done(Result<Box<Summary>, String>),
+}
+
+/// Where a simulation stands.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimState {
+    /// The worker is simulating.
+    Running,
+    /// The run ended; the summary's status says how (completed, fell, stopped by Cancel).
+    Finished(Box<Summary>),
+    /// A log read from a CSV file: records only, no summary.
+    Loaded(PathBuf),
+    /// The simulation refused to run; the message says why.
+    Failed(String),
+}
+
+/// The link to a running worker.
+struct Worker {
+    updates: Receiver<Update>,
+    cancel: Arc<AtomicBool>,
+}
+
+/// A simulated (or loaded) walk: its records as they arrive, as plot channels too, and the
+/// gait it walked.
+pub struct Simulation {
+    /// The gait that was simulated (for a loaded log: the gait shown when it was loaded).
+    pub gait: Option<Arc<PlannedGait>>,
+    /// The settings of the run.
+    pub config: SimConfig,
+    /// How long the run will last, simulated seconds.
+    pub horizon_s: f64,
+    /// Every record received, in time order.
+    pub records: Vec<Record>,
+    /// The same records as plot columns.
+    pub channels: Channels,
+    /// Where the run stands.
+    pub state: SimState,
+    worker: Option<Worker>,
+}
+
+impl std::fmt::Debug for Simulation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Simulation")
+            .field("records", &self.records.len())
+            .field("state", &self.state)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Simulation {
+    /// Starts simulating `gait` with `config` on a worker thread; `wake` is called whenever the
+    /// worker has news (the app asks egui to repaint).
+    pub fn start(
+        gait: Arc<PlannedGait>,
+        config: SimConfig,
+        wake: Arc<dyn Fn() + Send + Sync>,
+    ) -> Self {
+        let (sender, updates) = mpsc::channel();
+        let cancel = Arc::new(AtomicBool::new(false));
+        let horizon_s = config.horizon_s(&gait.plan);
+        let worker_gait = gait.clone();
+        let worker_cancel = cancel.clone();
+        let spawned = std::thread::Builder::new()
+            .name("diaco-simulation".to_owned())
+            .spawn(move || {
+                let mut batch = Vec::new();
+                let mut sent_at = Instant::now();
+                let result = simulate_with(
+                    &worker_gait.plan,
+                    worker_gait.map.as_ref(),
+                    &config,
+                    &mut |record| {
+                        batch.push(*record);
+                        if sent_at.elapsed() >= BATCH_EVERY {
+                            // A closed channel means the UI dropped the run: stop too.
+                            if sender
+                                .send(Update::Records(std::mem::take(&mut batch)))
+                                .is_err()
+                            {
+                                return ControlFlow::Break(());
+                            }
+                            wake();
+                            sent_at = Instant::now();
+                        }
+                        if worker_cancel.load(Ordering::Relaxed) {
+                            ControlFlow::Break(())
+                        } else {
+                            ControlFlow::Continue(())
+                        }
+                    },
+                );
+                let _ = sender.send(Update::Records(batch));
+                let done = result
+                    .map(|run| Box::new(run.summary))
+                    .map_err(|e| e.to_string());
+                let _ = sender.send(Update::Done(done));
+                wake();
+            });
+        let (state, worker) = match spawned {
+            Ok(_) => (SimState::Running, Some(Worker { updates, cancel })),
+            Err(_) => (
+                SimState::Failed("could not start the simulation thread".to_owned()),
+                None,
+            ),
+        };
+        Self {
+            gait: Some(gait),
+            config,
+            horizon_s,
+            records: Vec::new(),
+            channels: Channels::default(),
+            state,
+            worker,
+        }
+    }
+
+    /// A finished log read from `path`, shown with `gait` (the gait on screen when it was
+    /// loaded, which may or may not be the one it walked).
+    pub fn loaded(path: PathBuf, records: Vec<Record>, gait: Option<Arc<PlannedGait>>) -> Self {
+        let mut channels = Channels::default();
+        channels.extend_records(&records);
+        Self {
+            gait,
+            config: SimConfig::default(),
+            horizon_s: channels.end_s(),
+            records,
+            channels,
+            state: SimState::Loaded(path),
+            worker: None,
+        }
+    }
+
+    /// Takes in whatever the worker sent since the last call; returns whether anything came.
+    pub fn poll(&mut self) -> bool {
+        let Some(worker) = &self.worker else {
+            return false;
+        };
+        let mut changed = false;
+        loop {
+            match worker.updates.try_recv() {
+                Ok(Update::Records(records)) => {
+                    self.channels.extend_records(&records);
+                    self.records.extend(records);
+                }
+                Ok(Update::Done(Ok(summary))) => self.state = SimState::Finished(summary),
+                Ok(Update::Done(Err(message))) => self.state = SimState::Failed(message),
+                Err(TryRecvError::Empty) => break,
+                Err(TryRecvError::Disconnected) => {
+                    self.worker = None;
+                    if self.state == SimState::Running {
+                        self.state = SimState::Failed("the simulation thread stopped".to_owned());
+                    }
+                    break;
+                }
+            }
+            changed = true;
+        }
+        changed
+    }
+
+    /// Asks the worker to stop at its next record; the run then ends as stopped, with what it
+    /// recorded so far.
+    pub fn cancel(&self) {
+        if let Some(worker) = &self.worker {
+            worker.cancel.store(true, Ordering::Relaxed);
+        }
+    }
+
+    /// Whether the worker is still simulating.
+    pub fn is_running(&self) -> bool {
+        self.state == SimState::Running
+    }
+
+    /// Simulated seconds received so far.
+    pub fn simulated_s(&self) -> f64 {
+        self.channels.end_s()
+    }
+
+    /// The fraction of the horizon simulated so far.
+    pub fn progress(&self) -> f32 {
+        if self.horizon_s > 0.0 {
+            (self.simulated_s() / self.horizon_s).clamp(0.0, 1.0) as f32
+        } else {
+            1.0
+        }
+    }
+
+    /// The summary of a finished run.
+    pub fn summary(&self) -> Option<&Summary> {
+        match &self.state {
+            SimState::Finished(summary) => Some(summary),
+            _ => None,
+        }
+    }
+
+    /// Blocks until the run has ended or `timeout` passed: for tests and benchmarks.
+    pub fn wait(&mut self, timeout: Duration) -> bool {
+        let deadline = Instant::now() + timeout;
+        while self.is_running() && Instant::now() < deadline {
+            self.poll();
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        self.poll();
+        !self.is_running()
+    }
+}
+
+impl Drop for Simulation {
+    /// Dropping a run cancels it; the thread is not joined, so the UI never waits for it.
+    fn drop(&mut self) {
+        self.cancel();
+    }
+}

@@ -1,0 +1,381 @@
+//! The Robot tab's panel: what is walked, the paper's two presets, every gait parameter with
+//! its meaning as a tooltip, the simulation settings, the gait check, Simulate / Cancel with
+//! progress, the run's summary and the exports.
+
+use super::widgets::drag_row;
+use crate::app::robot::WalkSource;
+use crate::app::simulation::SimState;
+use crate::app::studio::Studio;
+use crate::gait::preset::Preset;
+use crate::gait::{GaitParams, TurnMode};
+use crate::sim::Summary;
+
+/// The gait parameters; returns whether one changed.
+fn gait_params_ui(ui: &mut egui::Ui, params: &mut GaitParams) -> bool {
+    let mut changed = false;
+    changed |= drag_row(
+        ui,
+        "T_sw swing (s)",
+        &mut params.swing_s,
+        0.01..=3600.0,
+        0.05,
+        Some("swing_s: how long a diagonal pair swings, s. Paper 5.2: 2 s, 5.3: 5 s."),
+    );
+    changed |= drag_row(
+        ui,
+        "T_st support (s)",
+        &mut params.stance_s,
+        0.01..=3600.0,
+        0.05,
+        Some(
+            "stance_s: support time of a pair, s; at least T_sw (the rest of each phase all four feet stand).",
+        ),
+    );
+    changed |= drag_row(
+        ui,
+        "S stride (m)",
+        &mut params.stride_m,
+        0.001..=2.0,
+        0.005,
+        Some(
+            "stride_m: body advance per straight cycle, m (an upper bound: a segment is split into equal cycles). Too long a stride takes a foot out of reach.",
+        ),
+    );
+    changed |= drag_row(
+        ui,
+        "H step height (m)",
+        &mut params.step_height_m,
+        0.001..=0.6,
+        0.002,
+        Some(
+            "step_height_m: apex of a swinging foot above the ground, m. The avoidance preset steps 0.04 m: at the trot's 0.08 m the robot tips over in right turns (README, Simulation).",
+        ),
+    );
+    changed |= drag_row(
+        ui,
+        "theta_max (deg)",
+        &mut params.max_turn_deg,
+        0.1..=90.0,
+        0.1,
+        Some(
+            "max_turn_deg: largest turn of one steering cycle; a corner of d_psi takes ceil(|d_psi| / theta_max) cycles of d_psi / n each (paper 5.2: 22.5 deg).",
+        ),
+    );
+    ui.horizontal(|ui| {
+        let label = ui.label("Turns");
+        egui::ComboBox::from_id_salt("turn-mode")
+            .selected_text(match params.turn {
+                TurnMode::InPlace => "in place",
+                TurnMode::Blended => "blended",
+            })
+            .show_ui(ui, |ui| {
+                changed |= ui
+                    .selectable_value(&mut params.turn, TurnMode::InPlace, "in place")
+                    .on_hover_text("Stop at each corner and turn on the spot (the paper)")
+                    .changed();
+                changed |= ui
+                    .selectable_value(&mut params.turn, TurnMode::Blended, "blended")
+                    .on_hover_text("Arcs of radius S / theta_max where both segments have room and the arc keeps the clearance; elsewhere in place")
+                    .changed();
+            })
+            .response
+            .labelled_by(label.id)
+            .on_hover_text("turn: how a corner of the path is turned");
+    });
+    changed |= ui
+        .checkbox(&mut params.shortcut, "Shortcut the path (ours)")
+        .on_hover_text("shortcut: drop waypoints of the grid path while the straight segment keeps clearance_m from every obstacle (SPEC 5)")
+        .changed();
+    changed |= drag_row(
+        ui,
+        "clearance (m)",
+        &mut params.clearance_m,
+        0.0..=2.0,
+        0.01,
+        Some(
+            "clearance_m: kept by the shortcut and by blended arcs, m (default: half the body width + 0.10 m).",
+        ),
+    );
+    changed |= drag_row(
+        ui,
+        "rate (Hz)",
+        &mut params.rate_hz,
+        1.0..=1000.0,
+        1.0,
+        Some(
+            "rate_hz: samples per second of the gait timeline (the gait CSV and the playback of the plan).",
+        ),
+    );
+    changed
+}
+
+/// The run's summary, a line per figure.
+fn summary_ui(ui: &mut egui::Ui, summary: &Summary) {
+    let status = match summary.status {
+        crate::sim::Status::Completed => "completed",
+        crate::sim::Status::Fell => "fell",
+        crate::sim::Status::NonFinite => "non-finite state",
+        crate::sim::Status::Stopped => "cancelled",
+    };
+    // The real-time factor depends on the machine: a tooltip, so pictures of the tab compare.
+    ui.label(format!(
+        "{status} after {:.1} s simulated",
+        summary.sim_time_s
+    ))
+    .on_hover_text(format!(
+        "real-time factor {:.1} ({} physics steps of {} s, {} solver iterations)",
+        summary.real_time_factor, summary.steps, summary.step_s, summary.solver_iterations
+    ));
+    let ratio = summary
+        .yaw_ratio_percent
+        .map_or_else(String::new, |r| format!(" ({r:.1} %)"));
+    ui.label(format!(
+        "yaw {:.1} of {:.1} deg commanded{ratio}",
+        summary.achieved_yaw_deg, summary.commanded_yaw_deg
+    ));
+    if !summary.per_cycle_yaw_deg.is_empty() {
+        let cycles: Vec<String> = summary
+            .per_cycle_yaw_deg
+            .iter()
+            .take(8)
+            .map(|c| c.map_or_else(|| "-".to_owned(), |d| format!("{d:.1}")))
+            .collect();
+        let more = if summary.per_cycle_yaw_deg.len() > 8 {
+            ", ..."
+        } else {
+            ""
+        };
+        ui.label(format!("per cycle: {}{more} deg", cycles.join(", ")));
+    }
+    ui.label(format!(
+        "max tilt {:.1} deg; body {:.3} to {:.3} m (nominal {:.2})",
+        summary.max_tilt_deg,
+        summary.min_body_height_m,
+        summary.max_body_height_m,
+        summary.nominal_height_m
+    ));
+    ui.label(format!(
+        "path deviation max {:.3} m, mean {:.3} m; {} obstacle contacts",
+        summary.max_path_deviation_m, summary.mean_path_deviation_m, summary.obstacle_contacts
+    ));
+    if let Some(reached) = summary.reached_goal {
+        ui.label(if reached {
+            "the CoM reached the goal cell"
+        } else {
+            "the CoM did not reach the goal cell"
+        });
+    }
+}
+
+/// The simulation settings.
+fn sim_settings_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    let robot = &mut studio.robot;
+    ui.heading("Simulation");
+    drag_row(
+        ui,
+        "horizon (s)",
+        &mut robot.horizon_s,
+        0.0..=100_000.0,
+        0.5,
+        Some(
+            "duration_s: simulate at most this long, s (0: the whole plan). The 1560 s avoidance walk takes minutes; a few seconds give a quick look.",
+        ),
+    );
+    ui.checkbox(&mut robot.feedback, "Heading and position feedback")
+        .on_hover_text("feedback (ours): at each swing phase half of the body's pose error against the plan is removed by moving the support feet. Off in the steering preset, which measures the raw gait.");
+    ui.checkbox(&mut robot.foot_spring, "Foot springs")
+        .on_hover_text("foot_spring: the paper's passive spring-damper before each foot (20 kN/m, 400 N s/m); off by default, it costs yaw and speed");
+}
+
+/// Simulate, Cancel, the progress and the summary.
+fn simulation_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    let robot = &studio.robot;
+    let can_simulate = robot.current_gait().is_some() && !robot.simulating();
+    ui.horizontal(|ui| {
+        if ui
+            .add_enabled(can_simulate, egui::Button::new("Simulate"))
+            .on_hover_text(
+                "Walk the checked gait in the Rapier3D world, in the background (Ctrl+Enter)",
+            )
+            .on_disabled_hover_text(
+                "Needs a gait that passed its check (and no simulation running)",
+            )
+            .clicked()
+        {
+            studio.simulate_walk();
+        }
+        if ui
+            .add_enabled(studio.robot.simulating(), egui::Button::new("Cancel"))
+            .on_hover_text("Stop the simulation; what it recorded stays (Esc)")
+            .clicked()
+        {
+            studio.cancel_simulation();
+        }
+        if studio.robot.simulation.is_some()
+            && !studio.robot.simulating()
+            && ui
+                .button("Clear")
+                .on_hover_text("Forget the simulation and show the planned gait again")
+                .clicked()
+        {
+            studio.discard_simulation();
+        }
+    });
+    let stale = studio.robot.simulation_is_stale();
+    let Some(sim) = &studio.robot.simulation else {
+        return;
+    };
+    match &sim.state {
+        SimState::Running => {
+            ui.add(egui::ProgressBar::new(sim.progress()).text(format!(
+                "{:.1} / {:.1} s simulated",
+                sim.simulated_s(),
+                sim.horizon_s
+            )));
+        }
+        SimState::Finished(summary) => summary_ui(ui, summary),
+        SimState::Loaded(path) => {
+            ui.label(format!(
+                "log {} ({} records, {:.1} s)",
+                path.display(),
+                sim.records.len(),
+                sim.simulated_s()
+            ));
+        }
+        SimState::Failed(message) => {
+            ui.colored_label(ui.visuals().error_fg_color, message);
+        }
+    }
+    if stale {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            "The panel changed since this simulation: Simulate walks the new gait.",
+        );
+    }
+}
+
+/// The exports of the Robot tab.
+fn exports_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    ui.heading("Export");
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("Gait CSV")
+            .on_hover_text("The gait timeline: body pose, feet, twelve joints, contacts (SPEC 8)")
+            .clicked()
+        {
+            studio.export_gait(false);
+        }
+        if ui
+            .button("Gait JSON")
+            .on_hover_text("The gait plan: parameters, route, cycle schedule and phases")
+            .clicked()
+        {
+            studio.export_gait(true);
+        }
+        if ui
+            .button("Simulation CSV")
+            .on_hover_text("Every recorded channel of the simulation")
+            .clicked()
+        {
+            studio.export_simulation(false);
+        }
+        if ui
+            .button("Simulation JSON")
+            .on_hover_text("The simulation's summary with its settings")
+            .clicked()
+        {
+            studio.export_simulation(true);
+        }
+        if ui
+            .button("Robot URDF")
+            .on_hover_text("The robot model for RViz, Foxglove or rerun")
+            .clicked()
+        {
+            studio.export_urdf();
+        }
+    });
+}
+
+/// The whole Robot panel.
+pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    ui.heading("Walk the robot");
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Presets:");
+        if ui
+            .button("Steering (paper 5.2)")
+            .on_hover_text("T_sw = T_st = 2 s: 2 s stepping in place, four 22.5 deg steering cycles in place, 2 s standing; no feedback")
+            .clicked()
+        {
+            studio.apply_robot_preset(Preset::Steering);
+        }
+        if ui
+            .button("Avoidance (paper 5.3)")
+            .on_hover_text("T_sw = T_st = 5 s, stride 0.25 m, step 0.04 m along the current path (DIACO plans one if there is none); feedback on")
+            .clicked()
+        {
+            studio.apply_robot_preset(Preset::Avoidance);
+        }
+    });
+    ui.horizontal(|ui| {
+        let source = &mut studio.robot.source;
+        ui.radio_value(source, WalkSource::Path, "Walk the path")
+            .on_hover_text(
+                "The planner's current path: the A* path, or the best path of the ACO / DIACO run",
+            );
+        ui.radio_value(source, WalkSource::Steering, "Steer in place")
+            .on_hover_text("The paper's steering experiment on flat ground");
+    });
+    studio.sync_robot();
+    gait_status_ui(ui, studio);
+    simulation_ui(ui, studio);
+    ui.separator();
+    egui::ScrollArea::vertical().show(ui, |ui| {
+        ui.heading("Gait");
+        gait_params_ui(ui, &mut studio.robot.params);
+        if studio.robot.source == WalkSource::Steering {
+            drag_row(
+                ui,
+                "total turn (deg)",
+                &mut studio.robot.turn_deg,
+                -720.0..=720.0,
+                0.5,
+                Some("turn_deg: the steering experiment's whole turn, in cycles of at most theta_max (paper: 90 deg)"),
+            );
+        }
+        if ui
+            .button("Default gait")
+            .on_hover_text("The trot of paper 5.2: 2 s phases, 0.25 m stride, 0.08 m step, 22.5 deg")
+            .clicked()
+        {
+            studio.robot.params = GaitParams::default();
+        }
+        ui.separator();
+        sim_settings_ui(ui, studio);
+        ui.separator();
+        exports_ui(ui, studio);
+    });
+}
+
+/// Whether the gait passed its check, and the plan's figures.
+fn gait_status_ui(ui: &mut egui::Ui, studio: &Studio) {
+    let robot = &studio.robot;
+    if let Some(problem) = robot.gait_problem() {
+        ui.colored_label(ui.visuals().error_fg_color, problem.to_owned());
+    } else if let Some(gait) = robot.current_gait() {
+        let plan = &gait.plan;
+        ui.label(format!(
+            "Gait OK: {:.1} s, {} steering cycles, {} samples",
+            plan.duration_s(),
+            plan.steering_cycles(),
+            gait.timeline.len()
+        ));
+    } else {
+        ui.label("Checking the gait (IK and joint limits of every sample)...");
+    }
+    if robot.source == WalkSource::Path && studio.planners_running() {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            "The planner is still running: the path may change.",
+        );
+    }
+}

@@ -1,0 +1,174 @@
+//! The central area of the Robot tab: where the 3D view of the walk goes (issue 7's wgpu
+//! renderer, through an egui-wgpu paint callback). Until it is wired in, the area shows the
+//! walk from above: the map's obstacles, the planned path, the CoM track up to the playback
+//! time over it (the paper's Figure 16) and the robot's body and feet at that time.
+
+use egui::Color32;
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, Points, Polygon};
+
+use super::robot_plots::{CURSOR, LEG_COLORS, MEASURED, PLANNED, legend};
+use crate::app::channels::thin_track;
+use crate::app::robot::RobotFrame;
+use crate::app::studio::Studio;
+use crate::map::{Cell, GridMap};
+use crate::robot::{Leg, Robot};
+
+/// The most points a ground track is drawn with.
+const TRACK_POINTS: usize = 4000;
+/// The most obstacle rectangles drawn (larger maps are shown without their obstacles).
+const MAX_OBSTACLE_RUNS: usize = 5000;
+
+/// The central area of the Robot tab.
+///
+/// **The 3D view goes here** (lead, issue 7): replace the call to [`top_down_plot_ui`] with
+/// the renderer's paint callback over `ui.available_rect_before_wrap()`, fed from
+/// `studio.robot.frame()` (the pose, joints and contacts at the playback time),
+/// `studio.robot.shown()` (the gait's map and route, the recorded CoM channels for the trail)
+/// and `studio.robot.playback`; then move [`top_down_plot_ui`] into the plot column
+/// (`robot_plots_ui`) so Figure 16 stays on screen.
+pub fn robot_view_area(ui: &mut egui::Ui, studio: &mut Studio) {
+    top_down_plot_ui(ui, studio);
+}
+
+/// The map's obstacles as rectangles, one per horizontal run of blocked cells, in metres.
+fn obstacle_runs(map: &GridMap) -> Vec<[[f64; 2]; 2]> {
+    let s = map.cell_size_m();
+    let height = map.height() as f64;
+    let mut runs = Vec::new();
+    for row in 0..map.height() {
+        let mut col = 0;
+        while col < map.width() {
+            if !map.is_blocked(Cell::new(col, row)) {
+                col += 1;
+                continue;
+            }
+            let first = col;
+            while col < map.width() && map.is_blocked(Cell::new(col, row)) {
+                col += 1;
+            }
+            let top = (height - row as f64) * s;
+            runs.push([[first as f64 * s, top - s], [col as f64 * s, top]]);
+            if runs.len() > MAX_OBSTACLE_RUNS {
+                return Vec::new();
+            }
+        }
+    }
+    runs
+}
+
+/// The body outline and the feet of `robot` at `frame`, seen from above (yaw only).
+fn footprint(robot: &Robot, frame: &RobotFrame) -> (Vec<[f64; 2]>, [[f64; 2]; 4]) {
+    let (sin, cos) = frame.yaw_rad.sin_cos();
+    let [bx, by, _] = frame.body_m;
+    let world = |x: f64, y: f64| [bx + cos * x - sin * y, by + sin * x + cos * y];
+    let [length, width, _] = robot.body.size_m;
+    let (hx, hy) = (length / 2.0, width / 2.0);
+    let outline = vec![
+        world(hx, hy),
+        world(-hx, hy),
+        world(-hx, -hy),
+        world(hx, -hy),
+        world(hx, hy),
+        world(hx, 0.0),
+        world(0.0, 0.0),
+    ];
+    let feet = Leg::ALL.map(|leg| {
+        let foot = robot.leg_fk(leg, frame.joints[leg.index()]);
+        world(foot.x, foot.y)
+    });
+    (outline, feet)
+}
+
+/// The walk from above (lines drawn as they are: egui_plot's band aggregation is for time
+/// series and fills the area under a ground track): obstacles, the planned path, the planned body path, the CoM track up
+/// to the playback time, and the robot there.
+pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    let robot = &studio.robot;
+    let shown = robot.shown();
+    let Some(gait) = shown.gait else {
+        ui.centered_and_justified(|ui| {
+            ui.label(robot.gait_problem().unwrap_or("Checking the gait..."));
+        });
+        return;
+    };
+    let frame = robot.frame();
+    let recorded = shown
+        .simulation
+        .map(|s| &s.channels)
+        .filter(|c| !c.is_empty());
+    Plot::new("robot-top-down")
+        .data_aspect(1.0)
+        .legend(legend())
+        .x_axis_label("x (m), east")
+        .y_axis_label("y (m), north")
+        .show(ui, |plot| {
+            if let Some(map) = &gait.map {
+                for [min, max] in obstacle_runs(map) {
+                    let corners = vec![min, [max[0], min[1]], max, [min[0], max[1]]];
+                    plot.polygon(
+                        Polygon::new("obstacles", PlotPoints::from(corners))
+                            .fill_color(Color32::from_gray(90))
+                            .stroke(egui::Stroke::NONE),
+                    );
+                }
+            }
+            let route: Vec<[f64; 2]> = gait
+                .plan
+                .route()
+                .iter()
+                .map(crate::path::Waypoint::position_m)
+                .collect();
+            if !route.is_empty() {
+                plot.line(
+                    Line::new("planned path", PlotPoints::from(route))
+                        .allow_band(false)
+                        .color(Color32::from_rgb(44, 160, 44))
+                        .width(2.0),
+                );
+            }
+            let planned = &gait.channels;
+            plot.line(
+                Line::new(
+                    "planned body",
+                    PlotPoints::from(thin_track(
+                        &planned.x_m,
+                        &planned.y_m,
+                        planned.len(),
+                        TRACK_POINTS,
+                    )),
+                )
+                .color(PLANNED)
+                .allow_band(false)
+                .style(LineStyle::dashed_dense()),
+            );
+            if let Some(c) = recorded {
+                let until = c.index_at(studio.robot.playback.t_s);
+                plot.line(
+                    Line::new(
+                        "CoM track",
+                        PlotPoints::from(thin_track(&c.x_m, &c.y_m, until, TRACK_POINTS)),
+                    )
+                    .color(MEASURED)
+                    .allow_band(false)
+                    .width(2.0),
+                );
+            }
+            if let (Some(frame), Ok(model)) = (&frame, &studio.robot.robot) {
+                let (outline, feet) = footprint(model, frame);
+                plot.line(
+                    Line::new("robot", PlotPoints::from(outline))
+                        .color(CURSOR)
+                        .allow_band(false),
+                );
+                for (leg, foot) in Leg::ALL.into_iter().zip(feet) {
+                    let down = frame.contact[leg.index()];
+                    plot.points(
+                        Points::new(leg.name(), PlotPoints::from(vec![foot]))
+                            .radius(if down { 5.0 } else { 3.0 })
+                            .filled(down)
+                            .color(LEG_COLORS[leg.index()]),
+                    );
+                }
+            }
+        });
+}

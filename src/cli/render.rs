@@ -1,0 +1,510 @@
+//! `diaco render` (the 3D scene to PNG, one frame or a numbered sequence) and
+//! `diaco render-map` (the map with its layers to PNG), both on wgpu without a window.
+
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
+use std::time::Instant;
+
+use clap::{Args, ValueEnum};
+
+use crate::export::gait::read_gait_csv;
+use crate::export::sim::read_sim_csv;
+use crate::gait::{GaitParams, plan_along_path};
+use crate::map::{Cell, GridMap};
+use crate::path::read_path_file;
+use crate::plan::astar::astar;
+use crate::plan::colony::Colony;
+use crate::plan::params::Parameters;
+use crate::plan::run_file::RunFile;
+use crate::render::camera::Camera;
+use crate::render::colormap::Scale;
+use crate::render::gpu::{MAX_SIDE_PX, RenderError, write_png};
+use crate::render::layers::{FieldLayer, LayerSet, SceneData, compose};
+use crate::render::map_shapes::fit_cell_px;
+use crate::render::offscreen::Offscreen;
+use crate::render::scene3d::{Motion, Scene3d};
+
+use super::args::{RouteAlgorithm, plan_route};
+use super::robot::load_robot;
+use super::{CellArg, CliError, MapArgs};
+
+/// The most frames one `--frames` sequence may write.
+pub const MAX_FRAMES: usize = 100_000;
+
+/// A picture size given as `WIDTHxHEIGHT`, each side within `1..=8192` pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Size(pub [u32; 2]);
+
+impl FromStr for Size {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let Some((w, h)) = text.split_once(['x', 'X']) else {
+            return Err(format!("expected WIDTHxHEIGHT, found {text:?}"));
+        };
+        let side = |part: &str| {
+            part.trim()
+                .parse::<u32>()
+                .ok()
+                .filter(|side| (1..=MAX_SIDE_PX).contains(side))
+                .ok_or_else(|| format!("{part:?} is not a side of 1..={MAX_SIDE_PX} pixels"))
+        };
+        Ok(Size([side(w)?, side(h)?]))
+    }
+}
+
+/// Times `START:END:STEP` in seconds: START, START + STEP, … up to END.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frames {
+    /// The first time.
+    pub start_s: f64,
+    /// The last time (included when a step lands on it).
+    pub end_s: f64,
+    /// The step.
+    pub step_s: f64,
+}
+
+impl Frames {
+    /// The number of frames.
+    pub fn count(&self) -> usize {
+        ((self.end_s - self.start_s) / self.step_s + 1e-9).floor() as usize + 1
+    }
+
+    /// The time of frame `k`.
+    pub fn time_s(&self, k: usize) -> f64 {
+        self.start_s + k as f64 * self.step_s
+    }
+}
+
+impl FromStr for Frames {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let parts: Vec<&str> = text.split(':').collect();
+        let [start, end, step] = parts[..] else {
+            return Err(format!(
+                "expected START:END:STEP in seconds, found {text:?}"
+            ));
+        };
+        let number = |part: &str| {
+            crate::settings::number(part)
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| format!("{part:?} is not a finite number of seconds"))
+        };
+        let frames = Frames {
+            start_s: number(start)?,
+            end_s: number(end)?,
+            step_s: number(step)?,
+        };
+        if frames.step_s <= 0.0 {
+            return Err(format!("STEP must be positive, found {step}"));
+        }
+        if frames.end_s < frames.start_s {
+            return Err(format!("END {end} comes before START {start}"));
+        }
+        if (frames.end_s - frames.start_s) / frames.step_s >= MAX_FRAMES as f64 {
+            return Err(format!("more than {MAX_FRAMES} frames"));
+        }
+        Ok(frames)
+    }
+}
+
+/// Arguments of `diaco render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The map to show: its ground, grid and obstacle boxes.
+    #[arg(long, value_name = "MAP")]
+    pub map: PathBuf,
+    /// Start cell as COL,ROW.
+    #[arg(long, value_name = "C,R")]
+    pub start: Option<CellArg>,
+    /// Goal cell as COL,ROW.
+    #[arg(long, value_name = "C,R")]
+    pub goal: Option<CellArg>,
+    /// Pose the robot from this simulation log (`diaco simulate --out`): measured joints, body
+    /// roll and pitch, the CoM trail.
+    #[arg(long, value_name = "FILE", conflicts_with = "gait")]
+    pub sim: Option<PathBuf>,
+    /// Pose the robot from this gait timeline (`diaco gait --out`). Without --sim or --gait
+    /// the gait is planned along the path with the default parameters.
+    #[arg(long, value_name = "FILE")]
+    pub gait: Option<PathBuf>,
+    /// Draw this saved path (`diaco plan --out path.json`) instead of planning one.
+    #[arg(long, value_name = "FILE")]
+    pub path: Option<PathBuf>,
+    /// The planner of the drawn path (use the one the log was made with).
+    #[arg(long, value_enum, default_value_t = RouteAlgorithm::Diaco)]
+    pub algo: RouteAlgorithm,
+    /// Seed of the DIACO planners.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// A robot model file (`format: "diaco-robot"`) instead of the built-in one.
+    #[arg(long, value_name = "FILE")]
+    pub robot: Option<PathBuf>,
+    /// The time shown, seconds (clamped to the log).
+    #[arg(
+        long,
+        value_name = "T",
+        default_value_t = 0.0,
+        conflicts_with = "frames"
+    )]
+    pub time: f64,
+    /// Picture size in pixels.
+    #[arg(long, value_name = "WxH", default_value = "1280x720")]
+    pub size: Size,
+    /// orbit:AZ,EL[,DIST] (degrees counter-clockwise from east, degrees above the ground,
+    /// metres from the map centre; DIST fits the map when left out), orbit (the default
+    /// orbit:-65,40) or follow (behind the body).
+    #[arg(long, value_name = "CAMERA", default_value = "orbit")]
+    pub camera: String,
+    /// Render a sequence at START:END:STEP seconds into --out-dir (frame_00000.png, …).
+    #[arg(long, value_name = "START:END:STEP", requires = "out_dir")]
+    pub frames: Option<Frames>,
+    /// The PNG of one frame.
+    #[arg(
+        long,
+        value_name = "FILE",
+        required_unless_present = "frames",
+        conflicts_with = "frames"
+    )]
+    pub out: Option<PathBuf>,
+    /// The directory of a --frames sequence (created if missing).
+    #[arg(long, value_name = "DIR", requires = "frames")]
+    pub out_dir: Option<PathBuf>,
+}
+
+/// A render failure is the machine's (no adapter, a GPU error), except a bad size.
+impl From<RenderError> for CliError {
+    fn from(error: RenderError) -> Self {
+        match error {
+            RenderError::Size { .. } => CliError::BadInput(error.to_string()),
+            _ => CliError::Failed(error.to_string()),
+        }
+    }
+}
+
+/// Opens the device, timing it.
+fn open_device() -> Result<(Offscreen, f64), CliError> {
+    let started = Instant::now();
+    let offscreen = Offscreen::new()?;
+    Ok((offscreen, started.elapsed().as_secs_f64()))
+}
+
+/// Runs `diaco render`.
+pub fn run(args: &RenderArgs) -> Result<(), CliError> {
+    if !args.time.is_finite() {
+        return Err(CliError::BadInput(format!(
+            "--time {}: not a finite number of seconds",
+            args.time
+        )));
+    }
+    let robot = load_robot(args.robot.as_deref())?;
+    let map = MapArgs {
+        map: args.map.clone(),
+        start: args.start,
+        goal: args.goal,
+        threshold: 128,
+    }
+    .load()?;
+    let cells = match &args.path {
+        Some(file) => read_path_file(file, &map)?.cells,
+        None => plan_route(&map, args.algo, args.seed, false)?,
+    };
+    let motion = match (&args.sim, &args.gait) {
+        (Some(sim), _) => Motion::Sim(read_sim_csv(sim)?),
+        (None, Some(gait)) => Motion::Gait(read_gait_csv(gait)?),
+        (None, None) => {
+            Motion::Gait(plan_along_path(&robot, &GaitParams::default(), &map, &cells)?.timeline()?)
+        }
+    };
+    let mut scene = Scene3d::new(&map, &cells);
+    let camera = Camera::parse(&args.camera, &scene)
+        .map_err(|e| CliError::BadInput(format!("--camera: {e}")))?;
+    let (mut offscreen, device_s) = open_device()?;
+    let size = args.size.0;
+    let started = Instant::now();
+    let frames = match (&args.frames, &args.out_dir, &args.out) {
+        (Some(frames), Some(dir), _) => {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| CliError::Failed(format!("{}: {e}", dir.display())))?;
+            for k in 0..frames.count() {
+                scene.show(&robot, &motion, frames.time_s(k));
+                let image = offscreen.render_scene(&scene, &camera, size)?;
+                write_png(&dir.join(format!("frame_{k:05}.png")), &image)?;
+            }
+            eprintln!("wrote {} frames to {}", frames.count(), dir.display());
+            frames.count()
+        }
+        (_, _, Some(out)) => {
+            scene.show(&robot, &motion, args.time);
+            let image = offscreen.render_scene(&scene, &camera, size)?;
+            write_png(out, &image)?;
+            eprintln!("wrote {}", out.display());
+            1
+        }
+        _ => {
+            return Err(CliError::BadInput(
+                "give --out FILE, or --frames START:END:STEP with --out-dir DIR".to_owned(),
+            ));
+        }
+    };
+    let total_s = started.elapsed().as_secs_f64();
+    println!(
+        "render: {frames} frame(s) of {}x{} on {}; device {:.2} s, {:.1} ms per frame (with PNG)",
+        size[0],
+        size[1],
+        offscreen.gpu().describe(),
+        device_s,
+        1000.0 * total_s / frames as f64
+    );
+    Ok(())
+}
+
+/// A layer of `diaco render-map --layers`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LayerName {
+    /// The pheromone of the shown iteration as a heat map (τ(0) without --run).
+    Pheromone,
+    /// The initial pheromone τ(0) as a heat map.
+    Tau0,
+    /// The heuristic η as a heat map.
+    Eta,
+    /// Lines between cells.
+    Grid,
+    /// Paper grid numbers in the cells.
+    Numbers,
+    /// The artificial potential field's arrows.
+    Apf,
+    /// The iteration's best path, the best so far and the A* optimum.
+    Paths,
+    /// The shown iteration's best path.
+    Best,
+    /// The shown iteration's worst path.
+    Worst,
+    /// The best path found up to the shown iteration.
+    BestSoFar,
+    /// The A* optimal path.
+    Optimal,
+}
+
+/// Linear or logarithmic heat map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ScaleName {
+    /// Linear.
+    Linear,
+    /// Logarithmic.
+    Log,
+}
+
+/// Arguments of `diaco render-map`.
+#[derive(Debug, Args)]
+pub struct RenderMapArgs {
+    /// The map.
+    #[command(flatten)]
+    pub map: MapArgs,
+    /// Show this run (`diaco plan --save-run run.json`) on the map: its pheromone and paths.
+    #[arg(long, value_name = "FILE")]
+    pub run: Option<PathBuf>,
+    /// The iteration shown, from 1 (default: the last).
+    #[arg(long, value_name = "K", requires = "run")]
+    pub iter: Option<usize>,
+    /// The layers, comma-separated: at most one of pheromone, tau0, eta; and grid, numbers,
+    /// apf, paths (= best, best-so-far, optimal), best, worst, best-so-far, optimal.
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "pheromone,grid,paths"
+    )]
+    pub layers: Vec<LayerName>,
+    /// The heat map's scale.
+    #[arg(long, value_enum, default_value_t = ScaleName::Log)]
+    pub scale: ScaleName,
+    /// The largest picture, map and legend, in pixels (cells stay square).
+    #[arg(long, value_name = "WxH", default_value = "1024x1024")]
+    pub size: Size,
+    /// The PNG to write.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+}
+
+/// The layer switches of `--layers` and `--scale`.
+fn layer_set(names: &[LayerName], scale: ScaleName) -> Result<LayerSet, CliError> {
+    let fields: Vec<FieldLayer> = names
+        .iter()
+        .filter_map(|name| match name {
+            LayerName::Pheromone => Some(FieldLayer::Pheromone),
+            LayerName::Tau0 => Some(FieldLayer::InitialPheromone),
+            LayerName::Eta => Some(FieldLayer::Heuristic),
+            _ => None,
+        })
+        .collect();
+    if fields.len() > 1 {
+        return Err(CliError::BadInput(
+            "--layers: at most one of pheromone, tau0, eta".to_owned(),
+        ));
+    }
+    let has = |name: LayerName| names.contains(&name);
+    Ok(LayerSet {
+        field: fields.first().copied().unwrap_or(FieldLayer::None),
+        scale: match scale {
+            ScaleName::Linear => Scale::Linear,
+            ScaleName::Log => Scale::Log,
+        },
+        grid_lines: has(LayerName::Grid),
+        grid_numbers: has(LayerName::Numbers),
+        force_arrows: has(LayerName::Apf),
+        diffusion_kernel: false,
+        ant_paths: false,
+        iteration_best: has(LayerName::Best) || has(LayerName::Paths),
+        iteration_worst: has(LayerName::Worst),
+        best_so_far: has(LayerName::BestSoFar) || has(LayerName::Paths),
+        optimal: has(LayerName::Optimal) || has(LayerName::Paths),
+    })
+}
+
+/// What a run shows at one iteration.
+struct RunView {
+    pheromone: Vec<f64>,
+    best: Vec<Cell>,
+    worst: Vec<Cell>,
+    best_so_far: Vec<Cell>,
+}
+
+/// The pheromone and paths of `run` after iteration `iter` (default: the last).
+fn run_view(run: &RunFile, file: &Path, iter: Option<usize>) -> Result<RunView, CliError> {
+    let history = &run.result.history;
+    let last = history.iterations.len();
+    let k = iter.unwrap_or(last);
+    if !(1..=last).contains(&k) {
+        return Err(CliError::BadInput(format!(
+            "--iter {k}: {} has iterations 1..={last}",
+            file.display()
+        )));
+    }
+    let snapshot = history
+        .snapshots
+        .iter()
+        .rfind(|s| s.iteration <= k)
+        .ok_or_else(|| CliError::BadInput(format!("{}: no pheromone snapshot", file.display())))?;
+    if snapshot.iteration != k {
+        eprintln!(
+            "warning: {}: the file keeps every {}th pheromone snapshot; showing the pheromone after iteration {}",
+            file.display(),
+            history.snapshot_stride,
+            snapshot.iteration
+        );
+    }
+    let shown = &history.iterations[..k];
+    let record = &shown[k - 1];
+    // The best so far is the first iteration's best path among the shortest.
+    let best_so_far = shown
+        .iter()
+        .filter_map(|r| r.best.map(|length| (length, &r.best_path)))
+        .fold(
+            None,
+            |best: Option<(f64, &Vec<Cell>)>, (length, path)| match best {
+                Some((shortest, _)) if shortest <= length => best,
+                _ => Some((length, path)),
+            },
+        )
+        .map(|(_, path)| path.clone())
+        .unwrap_or_default();
+    Ok(RunView {
+        pheromone: snapshot.values.iter().map(|&v| f64::from(v)).collect(),
+        best: record.best_path.clone(),
+        worst: record.worst_path.clone(),
+        best_so_far,
+    })
+}
+
+/// Runs `diaco render-map`.
+pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
+    let layers = layer_set(&args.layers, args.scale)?;
+    let map: GridMap = args.map.load()?;
+    let run = args.run.as_deref().map(RunFile::load).transpose()?;
+    if let (Some(run), Some(file)) = (&run, &args.run)
+        && !run.map.same_layout(&map)
+    {
+        return Err(CliError::BadInput(format!(
+            "{}: the run was made on another map than {} (cells, start, goal or cell size differ)",
+            file.display(),
+            args.map.map.display()
+        )));
+    }
+    let params = match &run {
+        Some(run) => run.parameters.clone(),
+        None => Parameters::for_algorithm("diaco").map_err(|e| CliError::Failed(e.to_string()))?,
+    };
+    let colony = Colony::new(&map, params.clone())
+        .map_err(|e| CliError::BadInput(format!("{}: {e}", map.name())))?;
+    let forces: Option<Vec<[f64; 2]>> = colony
+        .force_field()
+        .map(|field| (0..map.len()).map(|i| field.force_at_index(i)).collect());
+    let heuristic = colony.heuristic_field();
+    let view = match (&run, &args.run) {
+        (Some(run), Some(file)) => Some(run_view(run, file, args.iter)?),
+        _ => None,
+    };
+    let optimal = astar(&map, map.start(), map.goal(), params.move_rule()).map(|p| p.cells);
+    let data = SceneData {
+        pheromone: Some(
+            view.as_ref()
+                .map_or(colony.initial_pheromone(), |v| v.pheromone.as_slice()),
+        ),
+        initial_pheromone: Some(colony.initial_pheromone()),
+        heuristic: Some(&heuristic),
+        forces: forces.as_deref(),
+        kernel: None,
+        ant_paths: &[],
+        iteration_best: view.as_ref().map(|v| v.best.as_slice()),
+        iteration_worst: view.as_ref().map(|v| v.worst.as_slice()),
+        best_so_far: view.as_ref().map(|v| v.best_so_far.as_slice()),
+        optimal: optimal.as_deref(),
+    };
+    let scene = compose(&map, &data, &layers);
+    let [width, height] = args.size.0;
+    let (offscreen, device_s) = open_device()?;
+    let started = Instant::now();
+    let image = offscreen.render_map(&scene, fit_cell_px(&scene, width, height))?;
+    write_png(&args.out, &image)?;
+    eprintln!("wrote {}", args.out.display());
+    println!(
+        "render-map: {}x{} on {}; device {:.2} s, {:.1} ms (with PNG)",
+        image.width(),
+        image.height(),
+        offscreen.gpu().describe(),
+        device_s,
+        1000.0 * started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_and_frame_ranges_parse() {
+        assert_eq!("640x360".parse::<Size>(), Ok(Size([640, 360])));
+        assert!("0x10".parse::<Size>().is_err());
+        assert!("9000x10".parse::<Size>().is_err());
+        assert!("640".parse::<Size>().is_err());
+        let frames: Frames = "0:9.9:0.1".parse().unwrap();
+        assert_eq!(frames.count(), 100);
+        assert!((frames.time_s(99) - 9.9).abs() < 1e-9);
+        assert_eq!("2:2:1".parse::<Frames>().unwrap().count(), 1);
+        for bad in ["1:0:1", "0:1:0", "0:1", "0:x:1", "0:1e9:1e-9"] {
+            assert!(bad.parse::<Frames>().is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn one_field_layer_at_most() {
+        let set = layer_set(&[LayerName::Eta, LayerName::Paths], ScaleName::Linear).unwrap();
+        assert_eq!(set.field, FieldLayer::Heuristic);
+        assert!(set.optimal && set.best_so_far && !set.iteration_worst && !set.grid_lines);
+        assert!(layer_set(&[LayerName::Eta, LayerName::Tau0], ScaleName::Log).is_err());
+    }
+}

@@ -1,0 +1,349 @@
+//! The map picture as pixel shapes: the one layout of a [`MapScene`] — cell size, where the
+//! legend goes, arrow heads, the 3×5 bitmap font, the legend bar — reduced to two shapes that
+//! both rasterisers draw the same way: integer rectangles and anti-aliased capsules (a disc is
+//! a capsule of length zero).
+//!
+//! [`super::raster`] fills them on the CPU and [`super::map_gpu`] draws each as a quad on wgpu
+//! whose fragment shader computes the very coverage the CPU does, so `diaco render-map`, the
+//! app's PNG export and the on-screen map are one drawing.
+
+use super::colormap::{Rgba, viridis};
+use super::layers::{MapScene, Point, Primitive};
+
+/// Width of the legend strip in pixels, when the scene has a legend.
+pub const LEGEND_WIDTH_PX: u32 = 84;
+
+/// The largest picture we make, per side, so a huge map cannot ask for gigabytes.
+pub const MAX_IMAGE_SIDE_PX: u32 = 8192;
+
+/// The smallest picture height, so the legend always has room for its labels.
+const MIN_HEIGHT_PX: u32 = 80;
+
+/// Colour of the legend's numbers.
+const LEGEND_TEXT: Rgba = [20, 20, 20, 255];
+
+/// One thing to fill, in pixels (x right, y down, the picture's top-left corner at 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shape {
+    /// The pixels `min[0]..max[0]` × `min[1]..max[1]`, fully covered.
+    Rect {
+        /// Top-left pixel (inclusive).
+        min: [i64; 2],
+        /// Bottom-right pixel (exclusive).
+        max: [i64; 2],
+        /// Colour.
+        color: Rgba,
+    },
+    /// Every pixel whose centre lies within `half_width` of the segment `a`–`b`, with a
+    /// one-pixel soft edge: coverage `half_width + 0.5 − distance`, clamped to `[0, 1]`.
+    Capsule {
+        /// One end, pixels.
+        a: [f64; 2],
+        /// The other end, pixels (equal to `a` for a disc).
+        b: [f64; 2],
+        /// Half the stroke width (or the radius), pixels.
+        half_width: f64,
+        /// Colour.
+        color: Rgba,
+    },
+}
+
+/// How a scene is laid out in pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MapLayout {
+    /// Pixels per cell.
+    pub cell_px: u32,
+    /// Width of the map part, pixels.
+    pub map_width_px: u32,
+    /// Height of the map part, pixels.
+    pub map_height_px: u32,
+    /// Width of the whole picture (map and legend), pixels.
+    pub width_px: u32,
+    /// Height of the whole picture, pixels.
+    pub height_px: u32,
+}
+
+fn legend_width_px(scene: &MapScene) -> u32 {
+    if scene.legend.is_some() {
+        LEGEND_WIDTH_PX
+    } else {
+        0
+    }
+}
+
+/// How many pixels one cell gets so the map fits `max_width_px × max_height_px` (at least 1).
+pub fn fit_cell_px(scene: &MapScene, max_width_px: u32, max_height_px: u32) -> u32 {
+    let by_width = max_width_px.saturating_sub(legend_width_px(scene)) / scene.width.max(1) as u32;
+    let by_height = max_height_px / scene.height.max(1) as u32;
+    by_width.min(by_height).max(1)
+}
+
+impl MapLayout {
+    /// The layout with `cell_px` pixels per cell, clamped so the picture stays within
+    /// [`MAX_IMAGE_SIDE_PX`]; the legend goes to the right of the map.
+    pub fn new(scene: &MapScene, cell_px: u32) -> Self {
+        let longest = scene.width.max(scene.height).max(1) as u32;
+        let cell_px = cell_px
+            .clamp(1, (MAX_IMAGE_SIDE_PX - LEGEND_WIDTH_PX) / longest)
+            .max(1);
+        let map_width_px = scene.width as u32 * cell_px;
+        let map_height_px = scene.height as u32 * cell_px;
+        Self {
+            cell_px,
+            map_width_px,
+            map_height_px,
+            width_px: map_width_px + legend_width_px(scene),
+            height_px: map_height_px.max(MIN_HEIGHT_PX),
+        }
+    }
+}
+
+/// The scene as shapes in drawing order (back to front), laid out by `layout`. The picture's
+/// background is white.
+pub fn shapes(scene: &MapScene, layout: &MapLayout) -> Vec<Shape> {
+    let mut out = Shapes {
+        shapes: Vec::new(),
+        scale: f64::from(layout.cell_px),
+    };
+    for primitive in &scene.primitives {
+        out.primitive(primitive, scene);
+    }
+    if let Some(legend) = &scene.legend {
+        out.legend(
+            layout.map_width_px,
+            layout.height_px,
+            legend.range.min,
+            legend.range.max,
+        );
+    }
+    out.shapes
+}
+
+struct Shapes {
+    shapes: Vec<Shape>,
+    /// Pixels per cell.
+    scale: f64,
+}
+
+impl Shapes {
+    fn rect(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, color: Rgba) {
+        self.shapes.push(Shape::Rect {
+            min: [x0.round() as i64, y0.round() as i64],
+            max: [x1.round() as i64, y1.round() as i64],
+            color,
+        });
+    }
+
+    /// A stroke between two points in cell units, at least one pixel wide.
+    fn segment(&mut self, a: Point, b: Point, width_px: f64, color: Rgba) {
+        let s = self.scale;
+        self.shapes.push(Shape::Capsule {
+            a: [a[0] * s, a[1] * s],
+            b: [b[0] * s, b[1] * s],
+            half_width: (width_px / 2.0).max(0.5),
+            color,
+        });
+    }
+
+    fn disc(&mut self, centre: Point, radius_px: f64, color: Rgba) {
+        let c = [centre[0] * self.scale, centre[1] * self.scale];
+        self.shapes.push(Shape::Capsule {
+            a: c,
+            b: c,
+            half_width: radius_px,
+            color,
+        });
+    }
+
+    fn text(&mut self, centre_px: Point, text: &str, height_px: f64, color: Rgba) {
+        let dot = font_dot(height_px);
+        let advance = 4.0 * dot;
+        let width = text_width(text, height_px);
+        let left = centre_px[0] - width / 2.0;
+        let top = centre_px[1] - 2.5 * dot;
+        for (index, ch) in text.chars().enumerate() {
+            let Some(rows) = glyph(ch) else { continue };
+            for (row, bits) in rows.iter().enumerate() {
+                for col in 0..3 {
+                    if bits & (0b100 >> col) != 0 {
+                        let x = left + index as f64 * advance + col as f64 * dot;
+                        let y = top + row as f64 * dot;
+                        self.rect(x, y, x + dot, y + dot, color);
+                    }
+                }
+            }
+        }
+    }
+
+    fn primitive(&mut self, primitive: &Primitive, scene: &MapScene) {
+        let s = self.scale;
+        match primitive {
+            Primitive::Cells { colors } => {
+                for (index, &color) in colors.iter().enumerate() {
+                    let (col, row) = ((index % scene.width) as f64, (index / scene.width) as f64);
+                    self.rect(col * s, row * s, (col + 1.0) * s, (row + 1.0) * s, color);
+                }
+            }
+            Primitive::GridLines { color } => {
+                if s < 4.0 {
+                    return;
+                }
+                let (w, h) = (scene.width as f64 * s, scene.height as f64 * s);
+                for col in 0..=scene.width {
+                    let x = col as f64 * s;
+                    self.rect(x, 0.0, x + 1.0, h, *color);
+                }
+                for row in 0..=scene.height {
+                    let y = row as f64 * s;
+                    self.rect(0.0, y, w, y + 1.0, *color);
+                }
+            }
+            Primitive::Polyline {
+                points,
+                width,
+                color,
+            } => {
+                for pair in points.windows(2) {
+                    self.segment(pair[0], pair[1], width * s, *color);
+                }
+            }
+            Primitive::Disc {
+                centre,
+                radius,
+                color,
+            } => self.disc(*centre, radius * s, *color),
+            Primitive::Arrow {
+                from,
+                to,
+                width,
+                color,
+            } => {
+                self.segment(*from, *to, width * s, *color);
+                let (dx, dy) = (to[0] - from[0], to[1] - from[1]);
+                let head = 0.35;
+                let (sin, cos) = 150f64.to_radians().sin_cos();
+                for side in [-1.0, 1.0] {
+                    let sn = side * sin;
+                    let tip = [
+                        to[0] + (dx * cos - dy * sn) * head,
+                        to[1] + (dx * sn + dy * cos) * head,
+                    ];
+                    self.segment(*to, tip, width * s, *color);
+                }
+            }
+            Primitive::CellFill { cell, color } => {
+                let (col, row) = (cell.col as f64, cell.row as f64);
+                self.rect(col * s, row * s, (col + 1.0) * s, (row + 1.0) * s, *color);
+            }
+            Primitive::Label {
+                at,
+                text,
+                size,
+                color,
+            } => {
+                if size * s >= 5.0 {
+                    self.text([at[0] * s, at[1] * s], text, size * s, *color);
+                }
+            }
+        }
+    }
+
+    /// The viridis bar (maximum on top) and its two end values, right of the map.
+    fn legend(&mut self, left: u32, height: u32, min: f64, max: f64) {
+        let (bar_left, bar_right) = (f64::from(left) + 8.0, f64::from(left) + 24.0);
+        let (top, bottom) = (20.0, f64::from(height) - 20.0);
+        let mut y = top;
+        while y < bottom {
+            let t = 1.0 - (y - top) / (bottom - top);
+            self.rect(bar_left, y, bar_right, y + 1.0, viridis(t));
+            y += 1.0;
+        }
+        // Left-aligned just right of the bar; seven characters fit the strip.
+        for (value, y) in [(max, top - 10.0), (min, bottom + 10.0)] {
+            let text = short_number(value);
+            let width = text_width(&text, 10.0);
+            self.text([bar_right + 4.0 + width / 2.0, y], &text, 10.0, LEGEND_TEXT);
+        }
+    }
+}
+
+/// The side of one dot of the bitmap font for text `height_px` high (five dots).
+fn font_dot(height_px: f64) -> f64 {
+    (height_px / 5.0).floor().max(1.0)
+}
+
+/// The width of `text` in the bitmap font, pixels (three dots a glyph, one between glyphs).
+fn text_width(text: &str, height_px: f64) -> f64 {
+    4.0 * font_dot(height_px) * text.chars().count() as f64 - font_dot(height_px)
+}
+
+/// A number in at most about six characters of the bitmap font.
+pub fn short_number(value: f64) -> String {
+    if value != 0.0 && (value.abs() >= 1e4 || value.abs() < 1e-2) {
+        format!("{value:.1e}")
+    } else {
+        format!("{value:.2}")
+    }
+}
+
+/// The 3×5 bitmap of a character (one row a byte, bit 2 the leftmost column).
+fn glyph(ch: char) -> Option<[u8; 5]> {
+    Some(match ch {
+        '0' => [0b111, 0b101, 0b101, 0b101, 0b111],
+        '1' => [0b010, 0b110, 0b010, 0b010, 0b111],
+        '2' => [0b111, 0b001, 0b111, 0b100, 0b111],
+        '3' => [0b111, 0b001, 0b111, 0b001, 0b111],
+        '4' => [0b101, 0b101, 0b111, 0b001, 0b001],
+        '5' => [0b111, 0b100, 0b111, 0b001, 0b111],
+        '6' => [0b111, 0b100, 0b111, 0b101, 0b111],
+        '7' => [0b111, 0b001, 0b010, 0b010, 0b010],
+        '8' => [0b111, 0b101, 0b111, 0b101, 0b111],
+        '9' => [0b111, 0b101, 0b111, 0b001, 0b111],
+        '.' => [0b000, 0b000, 0b000, 0b000, 0b010],
+        '-' => [0b000, 0b000, 0b111, 0b000, 0b000],
+        '+' => [0b000, 0b010, 0b111, 0b010, 0b000],
+        'e' => [0b000, 0b111, 0b111, 0b100, 0b111],
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::GridMap;
+    use crate::render::layers::{LayerSet, SceneData, compose};
+
+    #[test]
+    fn layout_is_bounded_and_leaves_room_for_the_legend() {
+        let map = GridMap::new("t", 2000, 1).unwrap();
+        let scene = compose(&map, &SceneData::default(), &LayerSet::default());
+        assert_eq!(fit_cell_px(&scene, 800, 800), 1);
+        let layout = MapLayout::new(&scene, 50);
+        assert!(layout.width_px <= MAX_IMAGE_SIDE_PX && layout.height_px <= MAX_IMAGE_SIDE_PX);
+        assert_eq!(layout.height_px, MIN_HEIGHT_PX);
+    }
+
+    #[test]
+    fn discs_are_capsules_of_length_zero_and_cells_whole_pixels() {
+        let map = GridMap::new("t", 2, 2).unwrap();
+        let layers = LayerSet {
+            grid_lines: false,
+            ..LayerSet::default()
+        };
+        let scene = compose(&map, &SceneData::default(), &layers);
+        let layout = MapLayout::new(&scene, 10);
+        let shapes = shapes(&scene, &layout);
+        assert_eq!(
+            shapes[0],
+            Shape::Rect {
+                min: [0, 0],
+                max: [10, 10],
+                color: crate::render::layers::FREE
+            }
+        );
+        let Some(Shape::Capsule { a, b, .. }) = shapes.last() else {
+            panic!("the goal marker comes last");
+        };
+        assert_eq!((a, b), (&[15.0, 15.0], &[15.0, 15.0]));
+    }
+}

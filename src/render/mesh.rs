@@ -1,0 +1,322 @@
+//! The 3D scene as triangles: [`build`] turns a [`Scene3d`] into one vertex list (position,
+//! normal, linear colour) for the scene shader. The ground comes first and casts no shadow;
+//! everything after [`Mesh::casters_from`] does.
+
+use glam::{DVec3, Quat, Vec3};
+
+use super::colormap::Rgba;
+use super::layers::{GOAL, PathStyle, START};
+use super::scene3d::{RobotPose, Scene3d};
+
+/// Floats per vertex: position (3), normal (3), colour (4, linear RGBA).
+pub const FLOATS_PER_VERTEX: usize = 10;
+
+/// How far the ground reaches beyond the map, in cells (at least a metre).
+const GROUND_MARGIN_CELLS: f64 = 2.0;
+/// The most grid lines drawn per side; denser grids draw every n-th line.
+const MAX_GRID_LINES: usize = 200;
+/// Heights of the layers lying on the ground, metres (apart, so they never fight in depth).
+const GRID_Z_M: f64 = 0.003;
+const MARKER_Z_M: f64 = 0.005;
+const PATH_Z_M: f64 = 0.007;
+const CONTACT_Z_M: f64 = 0.009;
+
+const GROUND: Rgba = [196, 200, 192, 255];
+const FLOOR: Rgba = super::layers::FREE;
+const GRID_LINE: Rgba = [168, 170, 166, 255];
+const OBSTACLE: Rgba = [98, 102, 122, 255];
+const TRAIL: Rgba = [20, 110, 230, 255];
+const BODY: Rgba = [70, 128, 180, 255];
+const BODY_FRONT: Rgba = [250, 200, 40, 255];
+const HIP: Rgba = [64, 64, 70, 255];
+const THIGH: Rgba = [214, 214, 220, 255];
+const SHANK: Rgba = [176, 178, 190, 255];
+const FOOT_IN_CONTACT: Rgba = START;
+const FOOT_IN_SWING: Rgba = [255, 150, 0, 255];
+const CONTACT_MARKER: Rgba = [46, 160, 67, 200];
+
+/// Triangles, three vertices each, [`FLOATS_PER_VERTEX`] floats a vertex.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Mesh {
+    /// The vertex data.
+    pub floats: Vec<f32>,
+    /// The first vertex of the shadow casters (everything before it lies on the ground).
+    pub casters_from: u32,
+}
+
+/// An sRGB colour as linear RGBA.
+pub(super) fn linear(color: Rgba) -> [f32; 4] {
+    let channel = |c: u8| {
+        let c = f32::from(c) / 255.0;
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    [
+        channel(color[0]),
+        channel(color[1]),
+        channel(color[2]),
+        f32::from(color[3]) / 255.0,
+    ]
+}
+
+fn v3(p: [f64; 3]) -> Vec3 {
+    DVec3::from_array(p).as_vec3()
+}
+
+impl Mesh {
+    /// The number of vertices.
+    pub fn vertex_count(&self) -> u32 {
+        (self.floats.len() / FLOATS_PER_VERTEX) as u32
+    }
+
+    fn vertex(&mut self, position: Vec3, normal: Vec3, color: [f32; 4]) {
+        self.floats.extend_from_slice(&position.to_array());
+        self.floats.extend_from_slice(&normal.to_array());
+        self.floats.extend_from_slice(&color);
+    }
+
+    /// A flat quad `a b c d` (in order around it) facing `normal`.
+    fn quad(&mut self, [a, b, c, d]: [Vec3; 4], normal: Vec3, color: Rgba) {
+        let color = linear(color);
+        for p in [a, b, c, a, c, d] {
+            self.vertex(p, normal, color);
+        }
+    }
+
+    /// A horizontal rectangle at height `z`.
+    fn ground_rect(&mut self, min: [f64; 2], max: [f64; 2], z: f64, color: Rgba) {
+        let z = z as f32;
+        let (x0, y0, x1, y1) = (min[0] as f32, min[1] as f32, max[0] as f32, max[1] as f32);
+        self.quad(
+            [
+                Vec3::new(x0, y0, z),
+                Vec3::new(x1, y0, z),
+                Vec3::new(x1, y1, z),
+                Vec3::new(x0, y1, z),
+            ],
+            Vec3::Z,
+            color,
+        );
+    }
+
+    /// A horizontal disc.
+    fn disc(&mut self, centre: Vec3, radius: f32, color: Rgba) {
+        const SIDES: usize = 24;
+        let color = linear(color);
+        let at = |k: usize| {
+            let a = k as f32 / SIDES as f32 * std::f32::consts::TAU;
+            centre + Vec3::new(a.cos(), a.sin(), 0.0) * radius
+        };
+        for k in 0..SIDES {
+            self.vertex(centre, Vec3::Z, color);
+            self.vertex(at(k), Vec3::Z, color);
+            self.vertex(at(k + 1), Vec3::Z, color);
+        }
+    }
+
+    /// A box of half-extents `half` turned by `rotation` about its `centre`.
+    fn cuboid(&mut self, centre: Vec3, half: Vec3, rotation: Quat, color: Rgba) {
+        let axes = [Vec3::X, Vec3::Y, Vec3::Z].map(|axis| rotation * axis);
+        let half = half.to_array();
+        for (i, &axis) in axes.iter().enumerate() {
+            let (u, v) = (axes[(i + 1) % 3], axes[(i + 2) % 3]);
+            let (hu, hv) = (half[(i + 1) % 3], half[(i + 2) % 3]);
+            for sign in [1.0f32, -1.0] {
+                let normal = axis * sign;
+                let c = centre + normal * half[i];
+                self.quad(
+                    [
+                        c - u * hu - v * hv,
+                        c + u * hu - v * hv,
+                        c + u * hu + v * hv,
+                        c - u * hu + v * hv,
+                    ],
+                    normal,
+                    color,
+                );
+            }
+        }
+    }
+
+    /// An open tube of `radius` from `a` to `b`, `sides` facets, smooth normals.
+    fn tube(&mut self, a: Vec3, b: Vec3, radius: f32, sides: usize, color: Rgba) {
+        let axis = b - a;
+        if axis.length_squared() <= 0.0 {
+            return;
+        }
+        let (u, v) = axis.normalize().any_orthonormal_pair();
+        let color = linear(color);
+        let ring = |k: usize| {
+            let angle = k as f32 / sides as f32 * std::f32::consts::TAU;
+            u * angle.cos() + v * angle.sin()
+        };
+        for k in 0..sides {
+            let (n0, n1) = (ring(k), ring(k + 1));
+            let corners = [
+                (a + n0 * radius, n0),
+                (b + n0 * radius, n0),
+                (b + n1 * radius, n1),
+                (a + n1 * radius, n1),
+            ];
+            for index in [0, 1, 2, 0, 2, 3] {
+                let (p, n) = corners[index];
+                self.vertex(p, n, color);
+            }
+        }
+    }
+
+    /// A sphere, 8 stacks of 12 slices.
+    fn sphere(&mut self, centre: Vec3, radius: f32, color: Rgba) {
+        const STACKS: usize = 8;
+        const SLICES: usize = 12;
+        let color = linear(color);
+        let normal = |stack: usize, slice: usize| {
+            let polar = stack as f32 / STACKS as f32 * std::f32::consts::PI;
+            let azimuth = slice as f32 / SLICES as f32 * std::f32::consts::TAU;
+            Vec3::new(
+                polar.sin() * azimuth.cos(),
+                polar.sin() * azimuth.sin(),
+                polar.cos(),
+            )
+        };
+        for stack in 0..STACKS {
+            for slice in 0..SLICES {
+                let corners = [
+                    normal(stack, slice),
+                    normal(stack + 1, slice),
+                    normal(stack + 1, slice + 1),
+                    normal(stack, slice + 1),
+                ];
+                for index in [0, 1, 2, 0, 2, 3] {
+                    let n = corners[index];
+                    self.vertex(centre + n * radius, n, color);
+                }
+            }
+        }
+    }
+
+    /// A flat band of `width` along `points` at height `z`, with round joins.
+    fn ribbon(&mut self, points: &[[f64; 2]], width: f64, z: f64, color: Rgba) {
+        let at = |p: [f64; 2]| Vec3::new(p[0] as f32, p[1] as f32, z as f32);
+        let half = (width / 2.0) as f32;
+        for pair in points.windows(2) {
+            let (a, b) = (at(pair[0]), at(pair[1]));
+            let along = (b - a).normalize_or_zero();
+            let side = Vec3::new(-along.y, along.x, 0.0) * half;
+            self.quad([a - side, b - side, b + side, a + side], Vec3::Z, color);
+        }
+        for &p in points {
+            self.disc(at(p), half, color);
+        }
+    }
+
+    /// The robot: body box with a marker at its front, hip spheres, thigh and shank links,
+    /// feet coloured by contact, and a marker on the ground under each foot in contact.
+    fn robot(&mut self, pose: &RobotPose) {
+        let rotation = pose.rotation().as_quat();
+        let body = v3(pose.body_m);
+        let half = DVec3::from_array(pose.body_size_m).as_vec3() / 2.0;
+        self.cuboid(body, half, rotation, BODY);
+        let front = body + rotation * Vec3::new(half.x, 0.0, half.z * 0.5);
+        self.cuboid(
+            front,
+            Vec3::new(0.01, half.y * 0.5, half.z * 0.3),
+            rotation,
+            BODY_FRONT,
+        );
+        for (leg, &[hip, knee, foot]) in pose.legs_m.iter().enumerate() {
+            let (hip, knee, foot) = (v3(hip), v3(knee), v3(foot));
+            self.sphere(hip, pose.hip_radius_m as f32, HIP);
+            self.tube(hip, knee, pose.thigh_radius_m as f32, 12, THIGH);
+            self.sphere(knee, pose.thigh_radius_m as f32, THIGH);
+            self.tube(knee, foot, pose.shank_radius_m as f32, 12, SHANK);
+            let in_contact = pose.contact[leg];
+            let foot_color = if in_contact {
+                FOOT_IN_CONTACT
+            } else {
+                FOOT_IN_SWING
+            };
+            self.sphere(foot, pose.foot_radius_m as f32, foot_color);
+            if in_contact {
+                let marker = Vec3::new(foot.x, foot.y, CONTACT_Z_M as f32);
+                self.disc(marker, (pose.foot_radius_m * 3.0) as f32, CONTACT_MARKER);
+            }
+        }
+    }
+}
+
+/// The whole scene as triangles.
+pub fn build(scene: &Scene3d) -> Mesh {
+    let mut mesh = Mesh::default();
+    let [w, h] = scene.size_m;
+    let s = scene.cell_size_m;
+    let margin = (GROUND_MARGIN_CELLS * s).max(1.0);
+    mesh.ground_rect([-margin, -margin], [w + margin, h + margin], -0.01, GROUND);
+    mesh.ground_rect([0.0, 0.0], [w, h], 0.0, FLOOR);
+    let line = (0.03 * s).clamp(0.005, 0.05);
+    let [cols, rows] = scene.cells;
+    let every = |n: usize| n.div_ceil(MAX_GRID_LINES).max(1);
+    for col in (0..=cols).step_by(every(cols)) {
+        let x = col as f64 * s;
+        mesh.ground_rect(
+            [x - line / 2.0, 0.0],
+            [x + line / 2.0, h],
+            GRID_Z_M,
+            GRID_LINE,
+        );
+    }
+    for row in (0..=rows).step_by(every(rows)) {
+        let y = row as f64 * s;
+        mesh.ground_rect(
+            [0.0, y - line / 2.0],
+            [w, y + line / 2.0],
+            GRID_Z_M,
+            GRID_LINE,
+        );
+    }
+    for (centre, color) in [(scene.start_m, START), (scene.goal_m, GOAL)] {
+        let at = Vec3::new(centre[0] as f32, centre[1] as f32, MARKER_Z_M as f32);
+        mesh.disc(at, (0.36 * s) as f32, color);
+    }
+    let (path_color, path_width) = PathStyle::BestSoFar.stroke();
+    mesh.ribbon(&scene.path_m, path_width * s, PATH_Z_M, path_color);
+    mesh.casters_from = mesh.vertex_count();
+    for obstacle in &scene.obstacles {
+        let (lo, hi) = (v3(obstacle.min_m), v3(obstacle.max_m));
+        mesh.cuboid((lo + hi) / 2.0, (hi - lo) / 2.0, Quat::IDENTITY, OBSTACLE);
+    }
+    for pair in scene.trail_m.windows(2) {
+        mesh.tube(v3(pair[0]), v3(pair[1]), 0.015, 6, TRAIL);
+    }
+    if let Some(pose) = &scene.robot {
+        mesh.robot(pose);
+    }
+    mesh
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::{Cell, GridMap};
+
+    #[test]
+    fn ground_first_then_casters_and_whole_triangles() {
+        let mut map = GridMap::new("t", 3, 3).unwrap();
+        map.set_blocked(Cell::new(1, 1), true);
+        let scene = Scene3d::new(&map, &[Cell::new(0, 0), Cell::new(0, 2)]);
+        let mesh = build(&scene);
+        assert_eq!(mesh.floats.len() % (3 * FLOATS_PER_VERTEX), 0);
+        // One box of 12 triangles casts shadows.
+        assert_eq!(mesh.vertex_count() - mesh.casters_from, 36);
+        assert!(mesh.floats.iter().all(|f| f.is_finite()));
+    }
+
+    #[test]
+    fn srgb_colours_become_linear() {
+        assert_eq!(linear([255, 0, 255, 255]), [1.0, 0.0, 1.0, 1.0]);
+        assert!((linear([188, 188, 188, 255])[0] - 0.5).abs() < 0.01);
+    }
+}

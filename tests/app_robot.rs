@@ -1,0 +1,420 @@
+//! The Robot tab driven headless through egui_kittest and AccessKit: the steering preset
+//! simulated over a short horizon in the background, playback that advances, loops and
+//! follows the speed, scrubbing that changes the pose, Cancel, a gait out of the legs' reach
+//! refused before anything is simulated, the avoidance preset planning DIACO's path in one
+//! click, the path of the planner walked on its map, every export written through a scripted
+//! file dialog (and the simulation log read back), and a small image snapshot of the tab.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails loudly on a broken fixture"
+)]
+
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use diaco::app::app::{DiacoApp, Tab};
+use diaco::app::dialogs::{DialogPurpose, FileDialogs};
+use diaco::app::headless_studio;
+use diaco::app::simulation::SimState;
+use diaco::app::studio::Algorithm;
+use diaco::map::{Cell, GridMap};
+use diaco::sim::Status;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+
+/// File dialogs that answer from queues the test fills.
+#[derive(Clone, Default)]
+struct ScriptedDialogs {
+    opens: Arc<Mutex<VecDeque<PathBuf>>>,
+    saves: Arc<Mutex<VecDeque<PathBuf>>>,
+}
+
+impl FileDialogs for ScriptedDialogs {
+    fn pick_open(&mut self, _purpose: DialogPurpose) -> Option<PathBuf> {
+        self.opens.lock().unwrap().pop_front()
+    }
+
+    fn pick_save(&mut self, _purpose: DialogPurpose, _suggested: &Path) -> Option<PathBuf> {
+        self.saves.lock().unwrap().pop_front()
+    }
+}
+
+/// Ten by eight cells with a wall in column 5 from row 1 to row 5.
+fn small_map() -> GridMap {
+    let mut map = GridMap::new("small", 10, 8).unwrap();
+    for row in 1..6 {
+        map.set_blocked(Cell::new(5, row), true);
+    }
+    map
+}
+
+fn harness_of(map: GridMap, dialogs: ScriptedDialogs, wgpu: bool) -> Harness<'static, DiacoApp> {
+    let studio = headless_studio(map, Box::new(dialogs));
+    let builder = Harness::builder().with_size(if wgpu {
+        egui::vec2(960.0, 600.0)
+    } else {
+        egui::vec2(1280.0, 800.0)
+    });
+    let builder = if wgpu { builder.wgpu() } else { builder };
+    let mut harness = builder.build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.set_render_cursor(false);
+    harness.run_steps(2);
+    harness
+}
+
+fn harness(map: GridMap, dialogs: ScriptedDialogs) -> Harness<'static, DiacoApp> {
+    harness_of(map, dialogs, false)
+}
+
+/// Runs frames until `done` holds (or a minute passed, which fails the test).
+fn run_until(
+    harness: &mut Harness<'static, DiacoApp>,
+    what: &str,
+    done: impl Fn(&DiacoApp) -> bool,
+) {
+    let deadline = Instant::now() + Duration::from_secs(120);
+    while !done(harness.state()) {
+        assert!(Instant::now() < deadline, "timed out waiting for {what}");
+        std::thread::sleep(Duration::from_millis(10));
+        harness.run_steps(1);
+    }
+    harness.run_steps(1);
+}
+
+fn open_robot_tab(harness: &mut Harness<'static, DiacoApp>) {
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Button, "Robot")
+        .click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().tab, Tab::Robot);
+}
+
+/// Opens the Robot tab, picks the steering preset, and simulates its first `horizon_s`
+/// seconds through the Simulate button.
+fn simulate_steering(harness: &mut Harness<'static, DiacoApp>, horizon_s: f64) {
+    open_robot_tab(harness);
+    harness.get_by_label("Steering (paper 5.2)").click();
+    harness.run_steps(1);
+    run_until(harness, "the gait check", |app| {
+        app.studio.robot.current_gait().is_some()
+    });
+    harness.state_mut().studio.robot.horizon_s = horizon_s;
+    harness.get_by_label("Simulate").click();
+    harness.run_steps(1);
+    assert!(harness.state().studio.robot.simulation.is_some());
+    run_until(harness, "the simulation", |app| {
+        !app.studio.robot.simulating()
+    });
+}
+
+/// Scrolls the panel to the button labelled `label` and clicks it.
+fn click_in_panel(harness: &mut Harness<'static, DiacoApp>, label: &str) {
+    harness.get_by_label(label).scroll_to_me();
+    harness.run_steps(1);
+    harness.get_by_label(label).click_accesskit();
+    harness.run_steps(1);
+}
+
+fn playback_s(harness: &Harness<'static, DiacoApp>) -> f64 {
+    harness.state().studio.robot.playback.t_s
+}
+
+#[test]
+fn steering_preset_simulates_in_the_background_and_plays_back() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    simulate_steering(&mut harness, 2.0);
+    let robot = &harness.state().studio.robot;
+    let sim = robot.simulation.as_ref().unwrap();
+    let summary = sim.summary().expect("the run finished");
+    assert_eq!(summary.status, Status::Completed);
+    assert!(
+        (summary.sim_time_s - 2.0).abs() < 0.01,
+        "{}",
+        summary.sim_time_s
+    );
+    assert!(sim.records.len() >= 100, "60 Hz for 2 s");
+    assert_eq!(sim.channels.len(), sim.records.len());
+    assert!(!robot.feedback, "the steering preset measures the raw gait");
+    harness.get_by_label("Body yaw (paper Figure 12)");
+    harness.get_by_label("Gait diagram: feet on the ground (simulated)");
+
+    // Space plays: each headless frame is 0.1 s of real time.
+    assert_eq!(playback_s(&harness), 0.0);
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(5);
+    let played = playback_s(&harness);
+    assert!(played > 0.0 && played <= 0.5, "{played}");
+    // Ten times faster.
+    harness.state_mut().studio.robot.playback.speed = 10.0;
+    harness.run_steps(1);
+    assert!(playback_s(&harness) > played + 0.9);
+    // At the end it stops, or with Loop starts over.
+    harness.run_steps(2);
+    let end = harness.state().studio.robot.shown().end_s();
+    assert_eq!(playback_s(&harness), end);
+    assert!(!harness.state().studio.robot.playback.playing);
+    harness.get_by_label("Loop").click();
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(4);
+    assert!(harness.state().studio.robot.playback.playing);
+    assert!(playback_s(&harness) < end);
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(1);
+    assert!(!harness.state().studio.robot.playback.playing);
+}
+
+#[test]
+fn scrubbing_changes_the_pose() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    simulate_steering(&mut harness, 1.5);
+    harness.key_press(egui::Key::Home);
+    harness.run_steps(1);
+    let first = harness.state().studio.robot.frame().unwrap();
+    assert!(first.simulated && first.t_s == 0.0);
+    for _ in 0..30 {
+        harness.key_press(egui::Key::ArrowRight);
+        harness.run_steps(1);
+    }
+    let later = harness.state().studio.robot.frame().unwrap();
+    assert!(
+        (later.t_s - 0.5).abs() < 1e-6,
+        "30 samples at 60 Hz: {}",
+        later.t_s
+    );
+    assert_ne!(later.joints, first.joints, "the legs moved");
+    assert_ne!(later.body_m, first.body_m, "the body moved");
+    harness.key_press(egui::Key::End);
+    harness.run_steps(1);
+    let last = harness.state().studio.robot.frame().unwrap();
+    assert_eq!(last.t_s, harness.state().studio.robot.shown().end_s());
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowLeft);
+    harness.run_steps(1);
+    assert!((playback_s(&harness) - (last.t_s - 1.0)).abs() < 1e-9);
+}
+
+#[test]
+fn cancel_stops_a_running_simulation() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    open_robot_tab(&mut harness);
+    harness.get_by_label("Steering (paper 5.2)").click();
+    harness.run_steps(1);
+    run_until(&mut harness, "the gait check", |app| {
+        app.studio.robot.current_gait().is_some()
+    });
+    harness.get_by_label("Simulate").click();
+    harness.run_steps(1);
+    run_until(&mut harness, "the first records", |app| {
+        app.studio
+            .robot
+            .simulation
+            .as_ref()
+            .is_some_and(|s| !s.records.is_empty())
+    });
+    harness.get_by_label("Cancel").click();
+    harness.run_steps(1);
+    run_until(&mut harness, "the cancel", |app| {
+        !app.studio.robot.simulating()
+    });
+    let sim = harness.state().studio.robot.simulation.as_ref().unwrap();
+    let summary = sim.summary().unwrap();
+    assert_eq!(summary.status, Status::Stopped);
+    assert!(summary.sim_time_s < 20.0);
+    assert!(!sim.records.is_empty(), "what was recorded stays");
+}
+
+#[test]
+fn a_gait_out_of_reach_is_refused_before_simulating() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.state_mut().studio.planner.algorithm = Algorithm::Astar;
+    harness.get_by_label("Run").click();
+    harness.run_steps(1);
+    open_robot_tab(&mut harness);
+    harness.state_mut().studio.robot.params.stride_m = 2.0;
+    harness.run_steps(1);
+    run_until(&mut harness, "the gait check", |app| {
+        app.studio.robot.gait_problem().is_some()
+    });
+    let problem = harness
+        .state()
+        .studio
+        .robot
+        .gait_problem()
+        .unwrap()
+        .to_owned();
+    assert!(problem.contains("stride_m"), "{problem}");
+    harness.state_mut().studio.simulate_walk();
+    harness.run_steps(1);
+    let studio = &harness.state().studio;
+    assert!(studio.robot.simulation.is_none(), "nothing was simulated");
+    let message = studio.message.as_ref().unwrap();
+    assert!(
+        message.is_error && message.text.contains("Cannot simulate"),
+        "{}",
+        message.text
+    );
+}
+
+#[test]
+fn the_planned_path_is_walked_on_its_map() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.state_mut().studio.planner.algorithm = Algorithm::Astar;
+    harness.get_by_label("Run").click();
+    harness.run_steps(1);
+    open_robot_tab(&mut harness);
+    run_until(&mut harness, "the gait check", |app| {
+        app.studio.robot.current_gait().is_some()
+    });
+    let gait = harness.state().studio.robot.current_gait().unwrap().clone();
+    assert!(gait.plan.route().len() >= 2 && gait.map.is_some());
+    // Before simulating, the playback shows the plan.
+    harness.key_press(egui::Key::End);
+    harness.run_steps(1);
+    let end = harness.state().studio.robot.frame().unwrap();
+    assert!(!end.simulated);
+    let [goal_x, goal_y] = small_map().centre_m(small_map().goal());
+    assert!((end.body_m[0] - goal_x).abs() < 1e-6 && (end.body_m[1] - goal_y).abs() < 1e-6);
+    harness.state_mut().studio.robot.horizon_s = 1.0;
+    harness.get_by_label("Simulate").click();
+    harness.run_steps(1);
+    run_until(&mut harness, "the simulation", |app| {
+        !app.studio.robot.simulating()
+    });
+    let sim = harness.state().studio.robot.simulation.as_ref().unwrap();
+    let [start_x, start_y] = small_map().centre_m(small_map().start());
+    let com = sim.records[0].com_m;
+    assert!((com[0] - start_x).hypot(com[1] - start_y) < 0.1, "{com:?}");
+    assert!(
+        sim.config.feedback,
+        "a path walk is steered back onto its path"
+    );
+    // Another planner setting is another path: the simulation is marked stale.
+    harness.state_mut().studio.robot.params.shortcut = true;
+    harness.run_steps(2);
+    assert!(harness.state().studio.robot.simulation_is_stale());
+}
+
+#[test]
+fn the_avoidance_preset_plans_diacos_path_in_one_click() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    open_robot_tab(&mut harness);
+    harness.get_by_label("Avoidance (paper 5.3)").click();
+    harness.run_steps(1);
+    assert!(
+        harness.state().studio.planner.session.is_some(),
+        "DIACO runs"
+    );
+    run_until(&mut harness, "the DIACO run", |app| {
+        app.studio
+            .planner
+            .session
+            .as_ref()
+            .is_some_and(|s| s.result.is_some())
+    });
+    run_until(&mut harness, "the gait check", |app| {
+        app.studio.robot.current_gait().is_some()
+    });
+    let gait = harness.state().studio.robot.current_gait().unwrap().clone();
+    // The same walk as `diaco simulate --preset avoidance` (README: 1560 s, 26 cycles).
+    assert_eq!(gait.plan.duration_s(), 1560.0);
+    assert_eq!(gait.plan.steering_cycles(), 26);
+    assert_eq!(gait.source["preset"], "avoidance");
+}
+
+#[test]
+fn exports_write_files_through_the_dialog() {
+    let dir = tempfile::tempdir().unwrap();
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness(diaco::map::default_map().unwrap(), dialogs.clone());
+    simulate_steering(&mut harness, 1.0);
+    let files = [
+        ("Gait CSV", "gait.csv"),
+        ("Gait JSON", "gait.json"),
+        ("Simulation CSV", "sim.csv"),
+        ("Simulation JSON", "sim.json"),
+        ("Robot URDF", "robot.urdf"),
+    ];
+    for (button, name) in files {
+        dialogs
+            .saves
+            .lock()
+            .unwrap()
+            .push_back(dir.path().join(name));
+        click_in_panel(&mut harness, button);
+        let message = harness.state().studio.message.clone();
+        assert!(dir.path().join(name).exists(), "{button} wrote {name}: {message:?}");
+    }
+    let read = |name: &str| std::fs::read_to_string(dir.path().join(name)).unwrap();
+    assert_eq!(
+        read("gait.csv").lines().next().unwrap(),
+        diaco::export::gait::csv_header()
+    );
+    let gait: serde_json::Value = serde_json::from_str(&read("gait.json")).unwrap();
+    assert_eq!(gait["format"], "diaco-gait");
+    assert_eq!(gait["source"]["preset"], "steering");
+    let sim: serde_json::Value = serde_json::from_str(&read("sim.json")).unwrap();
+    assert_eq!(sim["format"], "diaco-sim");
+    assert_eq!(sim["status"], "completed");
+    assert!(read("robot.urdf").contains("<robot"));
+    let records = diaco::export::sim::read_sim_csv(&dir.path().join("sim.csv")).unwrap();
+    let simulated = harness
+        .state()
+        .studio
+        .robot
+        .simulation
+        .as_ref()
+        .unwrap()
+        .records
+        .clone();
+    assert_eq!(records, simulated, "the CSV holds every record exactly");
+
+    // The log opens again for playback.
+    dialogs
+        .opens
+        .lock()
+        .unwrap()
+        .push_back(dir.path().join("sim.csv"));
+    harness.state_mut().studio.open_simulation_log();
+    harness.run_steps(1);
+    let sim = harness.state().studio.robot.simulation.as_ref().unwrap();
+    assert!(matches!(sim.state, SimState::Loaded(_)));
+    assert_eq!(sim.records, simulated);
+    // A log has no summary to export.
+    dialogs
+        .saves
+        .lock()
+        .unwrap()
+        .push_back(dir.path().join("again.json"));
+    click_in_panel(&mut harness, "Simulation JSON");
+    assert!(!dir.path().join("again.json").exists());
+    assert!(harness.state().studio.message.as_ref().unwrap().is_error);
+}
+
+#[test]
+fn snapshot_of_the_robot_tab() {
+    let mut harness = harness_of(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+        true,
+    );
+    simulate_steering(&mut harness, 2.0);
+    harness.state_mut().studio.robot_seek(1.0);
+    harness.run_steps(3);
+    harness.snapshot("robot_tab");
+}
+
