@@ -38,9 +38,9 @@ fn frames(c: &mut Criterion) {
         }
     };
     eprintln!("adapter: {}", offscreen.gpu().describe());
-    let motion = Motion::Gait(timeline);
+    let motion = Motion::Gait(&timeline);
     let mut scene = Scene3d::new(&map, &path.cells);
-    scene.show(&robot, &motion, 60.0);
+    scene.show(&robot, motion, 60.0);
     let camera = Camera::overview(&scene);
     for (name, size) in [
         ("render_scene_1280x720", [1280, 720]),

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # End-to-end check of the real app: starts `diaco` under Xvfb, waits for its window, clicks
-# Run, takes a screenshot and checks that it is not blank.
+# Run, takes a screenshot and checks that it is not blank; then opens the Robot tab (Ctrl+3),
+# picks the steering preset, starts Simulate (Ctrl+Enter), plays the walk back (Space) and
+# takes a second screenshot (OUT-robot.png), which must show the plots.
 # Usage: scripts/gui-smoke.sh [BINARY] [OUT.png]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 binary=${1:-target/debug/diaco}
 shot=${2:-target/gui-smoke.png}
+robot_shot=${shot%.png}-robot.png
 display=:${DIACO_SMOKE_DISPLAY:-97}
 work=$(mktemp -d)
 cleanup() {
@@ -61,4 +64,33 @@ if ! kill -0 "$app_pid" 2>/dev/null; then
   cat "$work/app.log" >&2
   exit 1
 fi
-echo "gui smoke: window up, Run clicked, screenshot $shot has $colours colours"
+
+# The Robot tab by keyboard; the steering preset button sits under the panel's heading.
+DISPLAY="$display" xdotool windowfocus "$window" 2>/dev/null || true
+DISPLAY="$display" xdotool key ctrl+3
+sleep 1
+DISPLAY="$display" xdotool mousemove "${DIACO_STEERING_X:-127}" "${DIACO_STEERING_Y:-85}"
+sleep 0.3
+DISPLAY="$display" xdotool mousedown 1
+sleep 0.2
+DISPLAY="$display" xdotool mouseup 1
+# The gait is checked in the background, then simulated in the background and played back.
+sleep 3
+DISPLAY="$display" xdotool key ctrl+Return
+sleep "${DIACO_SIMULATE_S:-10}"
+DISPLAY="$display" xdotool key space
+sleep 2
+DISPLAY="$display" xwd -root -silent | convert xwd:- "$robot_shot"
+robot_colours=$(convert "$robot_shot" -format %k info:)
+if ! kill -0 "$app_pid" 2>/dev/null; then
+  echo "error: the app died in the Robot tab:" >&2
+  cat "$work/app.log" >&2
+  exit 1
+fi
+# The plots' lines and legends in the right-hand column differ from a blank panel's grey.
+plots=$(convert "$robot_shot" -crop 340x600+930+50 -format %k info:)
+if [ "$robot_colours" -lt 500 ] || [ "$plots" -lt 50 ]; then
+  echo "error: the Robot tab screenshot $robot_shot looks empty ($robot_colours colours, $plots in the plots)" >&2
+  exit 1
+fi
+echo "gui smoke: window up, Run clicked, screenshot $shot has $colours colours; Robot tab simulated, $robot_shot has $robot_colours colours ($plots in the plots)"

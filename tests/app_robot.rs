@@ -3,7 +3,8 @@
 //! follows the speed, scrubbing that changes the pose, Cancel, a gait out of the legs' reach
 //! refused before anything is simulated, the avoidance preset planning DIACO's path in one
 //! click, the path of the planner walked on its map, every export written through a scripted
-//! file dialog (and the simulation log read back), and a small image snapshot of the tab.
+//! file dialog (and the simulation log read back), the tabs switched by keyboard, undo and
+//! redo of the gait parameters, and a small image snapshot of the tab.
 
 #![allow(
     clippy::unwrap_used,
@@ -60,7 +61,12 @@ fn harness_of(map: GridMap, dialogs: ScriptedDialogs, wgpu: bool) -> Harness<'st
         egui::vec2(1280.0, 800.0)
     });
     let builder = if wgpu { builder.wgpu() } else { builder };
-    let mut harness = builder.build_eframe(|_cc| DiacoApp::new(studio, None));
+    let mut harness = builder.build_eframe(|cc| {
+        if wgpu {
+            diaco::render::egui_view::install(cc, 0);
+        }
+        DiacoApp::new(studio, None)
+    });
     harness.set_render_cursor(false);
     harness.run_steps(2);
     harness
@@ -357,7 +363,10 @@ fn exports_write_files_through_the_dialog() {
             .push_back(dir.path().join(name));
         click_in_panel(&mut harness, button);
         let message = harness.state().studio.message.clone();
-        assert!(dir.path().join(name).exists(), "{button} wrote {name}: {message:?}");
+        assert!(
+            dir.path().join(name).exists(),
+            "{button} wrote {name}: {message:?}"
+        );
     }
     let read = |name: &str| std::fs::read_to_string(dir.path().join(name)).unwrap();
     assert_eq!(
@@ -406,6 +415,75 @@ fn exports_write_files_through_the_dialog() {
 }
 
 #[test]
+fn the_3d_view_exports_a_frame_and_the_walk_as_pngs() {
+    let dir = tempfile::tempdir().unwrap();
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness_of(diaco::map::default_map().unwrap(), dialogs.clone(), true);
+    simulate_steering(&mut harness, 1.0);
+    harness.state_mut().studio.robot_seek(0.5);
+    harness.run_steps(2);
+    let view = harness.get_by_label("3D view").rect();
+    assert!(view.width() > 100.0 && view.height() > 100.0, "{view:?}");
+    let before = harness.state().studio.robot.camera.unwrap();
+    harness.drag_at(view.center());
+    harness.hover_at(view.center() + egui::vec2(60.0, 0.0));
+    harness.event(egui::Event::PointerButton {
+        pos: view.center() + egui::vec2(60.0, 0.0),
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.run_steps(2);
+    let after = harness.state().studio.robot.camera.unwrap();
+    assert!(
+        after.azimuth_deg != before.azimuth_deg,
+        "a drag orbits the camera"
+    );
+
+    let wait_for_export = |harness: &mut Harness<'static, DiacoApp>| {
+        run_until(harness, "the export", |app| {
+            app.studio.robot.frame_export.is_none()
+        });
+        let message = harness.state().studio.message.clone().unwrap();
+        assert!(!message.is_error, "{}", message.text);
+    };
+    dialogs
+        .saves
+        .lock()
+        .unwrap()
+        .push_back(dir.path().join("frame.png"));
+    click_in_panel(&mut harness, "3D view PNG");
+    wait_for_export(&mut harness);
+    let frame = image::open(dir.path().join("frame.png"))
+        .unwrap()
+        .to_rgba8();
+    assert_eq!(frame.dimensions(), (1280, 720));
+    let first = *frame.get_pixel(0, 0);
+    assert!(
+        frame.pixels().any(|p| *p != first),
+        "the frame is not blank"
+    );
+
+    dialogs
+        .saves
+        .lock()
+        .unwrap()
+        .push_back(dir.path().join("walk.png"));
+    click_in_panel(&mut harness, "Walk as PNG frames");
+    wait_for_export(&mut harness);
+    let end_s = harness.state().studio.robot.shown().end_s();
+    let frames = diaco::app::robot_scene::sequence_times_s(end_s).len();
+    assert_eq!(frames, 3, "0, 0.5 and 1 s of the 1 s walk");
+    for k in 0..frames {
+        assert!(
+            dir.path().join(format!("walk_{k:05}.png")).exists(),
+            "frame {k}"
+        );
+    }
+    assert!(!dir.path().join(format!("walk_{frames:05}.png")).exists());
+}
+
+#[test]
 fn snapshot_of_the_robot_tab() {
     let mut harness = harness_of(
         diaco::map::default_map().unwrap(),
@@ -418,3 +496,100 @@ fn snapshot_of_the_robot_tab() {
     harness.snapshot("robot_tab");
 }
 
+#[test]
+fn tabs_switch_by_keyboard() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    for (key, tab) in [
+        (egui::Key::Num3, Tab::Robot),
+        (egui::Key::Num2, Tab::Compare),
+        (egui::Key::Num1, Tab::Editor),
+    ] {
+        harness.key_press_modifiers(egui::Modifiers::COMMAND, key);
+        harness.run_steps(1);
+        assert_eq!(harness.state().tab, tab);
+    }
+    // Without a path the Robot tab says how to get one.
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Num3);
+    harness.run_steps(2);
+    let problem = harness
+        .state()
+        .studio
+        .robot
+        .gait_problem()
+        .unwrap()
+        .to_owned();
+    assert!(problem.starts_with("No path yet"), "{problem}");
+}
+
+#[test]
+fn gait_parameter_edits_undo_and_redo() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    open_robot_tab(&mut harness);
+    harness.state_mut().studio.robot.params.stride_m = 0.2;
+    harness.run_steps(1);
+    harness.get_by_label("Steering (paper 5.2)").click();
+    harness.run_steps(2);
+    let map = harness.state().studio.doc.map().clone();
+    let undo = |harness: &mut Harness<'static, DiacoApp>, shift: bool| {
+        let modifiers = if shift {
+            egui::Modifiers::COMMAND | egui::Modifiers::SHIFT
+        } else {
+            egui::Modifiers::COMMAND
+        };
+        harness.key_press_modifiers(modifiers, egui::Key::Z);
+        harness.run_steps(1);
+        harness.state().studio.robot.params
+    };
+    assert_eq!(
+        undo(&mut harness, false).stride_m,
+        0.2,
+        "the preset is undone"
+    );
+    assert_eq!(undo(&mut harness, false).stride_m, 0.25, "then the stride");
+    assert!(!harness.state().studio.robot.can_undo_params());
+    assert_eq!(undo(&mut harness, true).stride_m, 0.2, "redo");
+    assert_eq!(
+        undo(&mut harness, true),
+        diaco::gait::preset::Preset::Steering.params()
+    );
+    assert_eq!(
+        harness.state().studio.doc.map(),
+        &map,
+        "Ctrl+Z in the Robot tab leaves the map alone"
+    );
+}
+
+#[test]
+fn a_log_opens_from_the_path_typed_in_the_file_menu() {
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("walk.csv");
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness(diaco::map::default_map().unwrap(), dialogs.clone());
+    simulate_steering(&mut harness, 0.5);
+    dialogs.saves.lock().unwrap().push_back(log.clone());
+    click_in_panel(&mut harness, "Simulation CSV");
+    harness.state_mut().studio.discard_simulation();
+    harness.state_mut().tab = Tab::Editor;
+    harness.run_steps(1);
+    // Where no dialog opens: type the path into File > Path and open it from there.
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label("Path").click();
+    harness.run_steps(1);
+    harness
+        .get_by_label("Path")
+        .type_text(&log.display().to_string());
+    harness.run_steps(1);
+    harness.get_by_label("Open simulation log at Path").click();
+    harness.run_steps(2);
+    let app = harness.state();
+    assert_eq!(app.tab, Tab::Robot, "the log is shown in the Robot tab");
+    let sim = app
+        .studio
+        .robot
+        .simulation
+        .as_ref()
+        .expect("the log opened");
+    assert!(matches!(sim.state, SimState::Loaded(_)));
+    assert_eq!(sim.records.len(), 31, "0.5 s at 60 Hz");
+}

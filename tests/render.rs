@@ -75,9 +75,10 @@ fn small_scene(t_s: f64) -> Scene3d {
         .cells;
     let robot = Robot::builtin().unwrap();
     let plan = plan_along_path(&robot, &GaitParams::default(), &map, &path).unwrap();
-    let motion = Motion::Gait(plan.timeline().unwrap());
+    let timeline = plan.timeline().unwrap();
+    let motion = Motion::Gait(&timeline);
     let mut scene = Scene3d::new(&map, &path);
-    scene.show(&robot, &motion, t_s);
+    scene.show(&robot, motion, t_s);
     scene
 }
 

@@ -41,6 +41,17 @@ pub struct Settings {
     pub seed: u64,
     /// Playback speed (iterations per second).
     pub speed: f64,
+    /// The Robot tab's playback speed, times real time (absent in older settings: 1).
+    #[serde(default = "real_time")]
+    pub robot_speed: f64,
+    /// Whether the Robot tab's playback loops.
+    #[serde(default)]
+    pub robot_loop: bool,
+}
+
+/// Playback at real time, for settings saved before the Robot tab.
+fn real_time() -> f64 {
+    1.0
 }
 
 /// The main views.
@@ -83,6 +94,8 @@ impl DiacoApp {
             studio.planner.algorithm = settings.algorithm;
             studio.planner.seed = settings.seed;
             studio.timeline.speed = settings.speed;
+            studio.robot.playback.speed = settings.robot_speed;
+            studio.robot.playback.looping = settings.robot_loop;
         }
         studio.check_recovery();
         Self {
@@ -113,6 +126,8 @@ impl DiacoApp {
             algorithm: s.planner.algorithm,
             seed: s.planner.seed,
             speed: s.timeline.speed,
+            robot_speed: s.robot.playback.speed,
+            robot_loop: s.robot.playback.looping,
         }
     }
 
@@ -122,11 +137,20 @@ impl DiacoApp {
         let tab = &mut self.tab;
         let shortcut = |modifiers, key| KeyboardShortcut::new(modifiers, key);
         ctx.input_mut(|i| {
+            // In the Robot tab, undo and redo act on the gait parameters it shows.
             if i.consume_shortcut(&shortcut(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z)) {
-                studio.redo();
+                if *tab == Tab::Robot {
+                    studio.robot.redo_params();
+                } else {
+                    studio.redo();
+                }
             }
             if i.consume_shortcut(&shortcut(Modifiers::COMMAND, Key::Z)) {
-                studio.undo();
+                if *tab == Tab::Robot {
+                    studio.robot.undo_params();
+                } else {
+                    studio.undo();
+                }
             }
             if i.consume_shortcut(&shortcut(Modifiers::COMMAND, Key::S)) {
                 studio.save();
@@ -215,22 +239,22 @@ impl DiacoApp {
         use egui::{Key, Modifiers};
         let t_s = studio.robot.playback.t_s;
         ctx.input_mut(|i| {
-            // Shift first: a plain key pattern also matches with Shift held.
-            if i.consume_key(Modifiers::SHIFT, Key::ArrowRight) {
-                studio.robot_seek(t_s + 1.0);
+            // Shift first: a plain key pattern also matches with Shift held. Keys repeated
+            // within one frame all count.
+            let mut count = |modifiers, key| i.count_and_consume_key(modifiers, key) as isize;
+            let seconds =
+                count(Modifiers::SHIFT, Key::ArrowRight) - count(Modifiers::SHIFT, Key::ArrowLeft);
+            if seconds != 0 {
+                studio.robot_seek(t_s + seconds as f64);
             }
-            if i.consume_key(Modifiers::SHIFT, Key::ArrowLeft) {
-                studio.robot_seek(t_s - 1.0);
+            let samples =
+                count(Modifiers::NONE, Key::ArrowRight) - count(Modifiers::NONE, Key::ArrowLeft);
+            if samples != 0 {
+                studio.robot_step(samples);
             }
             let mut pressed = |key| i.consume_key(Modifiers::NONE, key);
             if pressed(Key::Space) {
                 studio.robot_toggle_play();
-            }
-            if pressed(Key::ArrowRight) {
-                studio.robot_step(1);
-            }
-            if pressed(Key::ArrowLeft) {
-                studio.robot_step(-1);
             }
             if pressed(Key::Home) {
                 studio.robot_seek(0.0);

@@ -136,15 +136,14 @@ pub fn decimate(
         out.extend((first..last).map(|i| [t[i], y[i]]));
         return;
     }
-    let width = (to - from) / columns as f64;
-    let column_of =
-        |time: f64| (((time - from) / width).floor().max(-1.0) as i64).min(columns as i64);
+    let per_s = columns as f64 / (to - from);
     let mut i = first;
     while i < last {
-        let column = column_of(t[i]);
+        // The column's right edge; the inner loop only compares times with it.
+        let edge = from + (((t[i] - from) * per_s).floor() + 1.0) / per_s;
         let (mut low, mut high) = (i, i);
         let mut j = i + 1;
-        while j < last && column_of(t[j]) == column {
+        while j < last && t[j] < edge {
             if y[j] < y[low] {
                 low = j;
             }

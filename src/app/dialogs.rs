@@ -29,6 +29,10 @@ pub enum DialogPurpose {
     ExportUrdf,
     /// Open a simulation log (CSV of `diaco simulate --out`).
     OpenSimLog,
+    /// Save the 3D view at the playback time (PNG).
+    ExportFrame,
+    /// Name a PNG sequence of the walk (its frames are numbered after the name).
+    ExportFrameSequence,
 }
 
 impl DialogPurpose {
@@ -47,6 +51,8 @@ impl DialogPurpose {
             DialogPurpose::ExportSimJson => "Export simulation summary",
             DialogPurpose::ExportUrdf => "Export robot URDF",
             DialogPurpose::OpenSimLog => "Open simulation log",
+            DialogPurpose::ExportFrame => "Export 3D view",
+            DialogPurpose::ExportFrameSequence => "Export the walk as PNG frames",
         }
     }
 
@@ -68,7 +74,9 @@ impl DialogPurpose {
             DialogPurpose::ExportPath => &[("Path JSON", &["json"]), ("Path CSV", &["csv"])],
             DialogPurpose::ExportRun => &[("Run JSON", &["json"])],
             DialogPurpose::ExportConvergence => &[("CSV", &["csv"])],
-            DialogPurpose::ExportImage => &[("PNG image", &["png"])],
+            DialogPurpose::ExportImage
+            | DialogPurpose::ExportFrame
+            | DialogPurpose::ExportFrameSequence => &[("PNG image", &["png"])],
             DialogPurpose::ExportGaitCsv | DialogPurpose::ExportSimCsv => &[("CSV", &["csv"])],
             DialogPurpose::OpenSimLog => &[("Simulation CSV", &["csv"])],
             DialogPurpose::ExportGaitJson | DialogPurpose::ExportSimJson => &[("JSON", &["json"])],

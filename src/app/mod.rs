@@ -13,6 +13,7 @@ pub mod document;
 pub mod edit;
 pub mod planner;
 pub mod robot;
+pub mod robot_scene;
 pub mod simulation;
 pub mod studio;
 pub mod teaching;
@@ -38,6 +39,7 @@ pub fn run_native(map_path: Option<&Path>) -> Result<(), String> {
             .with_title("DIACO Studio"),
         ..Default::default()
     };
+    let options_msaa = u32::from(options.multisampling);
     let path = map_path.map(Path::to_owned);
     eframe::run_native(
         "DIACO Studio",
@@ -51,6 +53,7 @@ pub fn run_native(map_path: Option<&Path>) -> Result<(), String> {
             if let Some(path) = &path {
                 studio.open_now(path);
             }
+            crate::render::egui_view::install(cc, options_msaa);
             let mut app = app::DiacoApp::new(studio, cc.storage);
             app.show_frame_time = std::env::var_os("DIACO_FRAME_TIME").is_some();
             Ok(Box::new(app))

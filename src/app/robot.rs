@@ -11,6 +11,7 @@ use serde_json::json;
 
 use super::channels::Channels;
 use super::dialogs::DialogPurpose;
+use super::robot_scene::FrameExport;
 use super::simulation::Simulation;
 use super::studio::Studio;
 use crate::export::gait::{write_gait_csv, write_gait_json};
@@ -20,6 +21,8 @@ use crate::fsutil::write_atomic;
 use crate::gait::preset::{self, Preset, STEERING_TURN_DEG};
 use crate::gait::{GaitParams, GaitPlan, GaitSample, plan_along_path};
 use crate::map::{Cell, FileError, GridMap};
+use crate::render::camera::Camera;
+use crate::render::scene3d::Scene3d;
 use crate::robot::urdf::to_urdf;
 use crate::robot::{Joint, JointAngles, Leg, Robot};
 use crate::sim::SimConfig;
@@ -228,6 +231,18 @@ impl ShownWalk<'_> {
     }
 }
 
+/// The most gait-parameter edits that can be undone.
+const MAX_UNDO: usize = 100;
+
+/// The undo history of the gait parameters.
+#[derive(Debug, Default)]
+struct ParamHistory {
+    /// The parameters of the last undo step.
+    committed: Option<GaitParams>,
+    undo: Vec<GaitParams>,
+    redo: Vec<GaitParams>,
+}
+
 /// Everything the Robot tab holds.
 #[derive(Debug)]
 pub struct RobotState {
@@ -259,7 +274,14 @@ pub struct RobotState {
     pub map_generation: u64,
     /// Bumped whenever the shown walk changes (plot caches key on it).
     pub walk_revision: u64,
+    /// The 3D view's camera (placed over the whole scene when a walk first shows).
+    pub camera: Option<Camera>,
+    /// A PNG export of the 3D view running in the background.
+    pub frame_export: Option<FrameExport>,
+    /// The 3D scene of the shown walk, for the `walk_revision` it was built for.
+    pub(super) scene: Option<(u64, Scene3d)>,
     check: Option<RunningCheck>,
+    history: ParamHistory,
 }
 
 impl Default for RobotState {
@@ -282,7 +304,11 @@ impl Default for RobotState {
             joint: (Leg::RF, Joint::HipPitch),
             map_generation: 0,
             walk_revision: 0,
+            camera: None,
+            frame_export: None,
+            scene: None,
             check: None,
+            history: ParamHistory::default(),
         }
     }
 }
@@ -345,8 +371,13 @@ impl RobotState {
 
     /// The robot at the playback time.
     pub fn frame(&self) -> Option<RobotFrame> {
+        self.frame_at(self.playback.t_s)
+    }
+
+    /// The robot at `t_s` of the shown walk: the last record (or planned sample) at or before
+    /// it. For a PNG sequence, step `t_s` through `self.shown().channels()`' times.
+    pub fn frame_at(&self, t_s: f64) -> Option<RobotFrame> {
         let shown = self.shown();
-        let t_s = self.playback.t_s;
         if let Some(sim) = shown.simulation {
             let record = sim.records.get(sim.channels.index_at(t_s))?;
             return Some(RobotFrame {
@@ -426,6 +457,56 @@ impl RobotState {
             duration_s: self.horizon_s,
             ..SimConfig::default()
         }
+    }
+
+    /// Makes the gait parameters one undo step once they changed and `settled` (no drag going
+    /// on), so dragging a value is one step, not one per frame.
+    pub fn commit_params(&mut self, settled: bool) {
+        let history = &mut self.history;
+        match history.committed {
+            None => history.committed = Some(self.params),
+            Some(committed) if committed != self.params && settled => {
+                history.undo.push(committed);
+                if history.undo.len() > MAX_UNDO {
+                    history.undo.remove(0);
+                }
+                history.redo.clear();
+                history.committed = Some(self.params);
+            }
+            Some(_) => {}
+        }
+    }
+
+    /// Goes back to the gait parameters before the last change; returns whether there was one.
+    pub fn undo_params(&mut self) -> bool {
+        let Some(previous) = self.history.undo.pop() else {
+            return false;
+        };
+        self.history.redo.push(self.params);
+        self.params = previous;
+        self.history.committed = Some(previous);
+        true
+    }
+
+    /// Redoes the last undone change of the gait parameters; returns whether there was one.
+    pub fn redo_params(&mut self) -> bool {
+        let Some(next) = self.history.redo.pop() else {
+            return false;
+        };
+        self.history.undo.push(self.params);
+        self.params = next;
+        self.history.committed = Some(next);
+        true
+    }
+
+    /// Whether a change of the gait parameters can be undone.
+    pub fn can_undo_params(&self) -> bool {
+        !self.history.undo.is_empty()
+    }
+
+    /// Whether an undone change of the gait parameters can be redone.
+    pub fn can_redo_params(&self) -> bool {
+        !self.history.redo.is_empty()
     }
 
     /// Puts one of the paper's experiments into the panel.
@@ -628,7 +709,7 @@ impl Studio {
         gait
     }
 
-    fn walk_name(&self) -> String {
+    pub(super) fn walk_name(&self) -> String {
         match self.robot.source {
             WalkSource::Steering => "steering".to_owned(),
             WalkSource::Path => self.doc.map().name().to_owned(),

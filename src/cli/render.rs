@@ -211,12 +211,18 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
         Some(file) => read_path_file(file, &map)?.cells,
         None => plan_route(&map, args.algo, args.seed, false)?,
     };
-    let motion = match (&args.sim, &args.gait) {
-        (Some(sim), _) => Motion::Sim(read_sim_csv(sim)?),
-        (None, Some(gait)) => Motion::Gait(read_gait_csv(gait)?),
-        (None, None) => {
-            Motion::Gait(plan_along_path(&robot, &GaitParams::default(), &map, &cells)?.timeline()?)
-        }
+    let (records, samples) = match (&args.sim, &args.gait) {
+        (Some(sim), _) => (read_sim_csv(sim)?, Vec::new()),
+        (None, Some(gait)) => (Vec::new(), read_gait_csv(gait)?),
+        (None, None) => (
+            Vec::new(),
+            plan_along_path(&robot, &GaitParams::default(), &map, &cells)?.timeline()?,
+        ),
+    };
+    let motion = if args.sim.is_some() {
+        Motion::Sim(&records)
+    } else {
+        Motion::Gait(&samples)
     };
     let mut scene = Scene3d::new(&map, &cells);
     let camera = Camera::parse(&args.camera, &scene)
@@ -229,7 +235,7 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
             std::fs::create_dir_all(dir)
                 .map_err(|e| CliError::Failed(format!("{}: {e}", dir.display())))?;
             for k in 0..frames.count() {
-                scene.show(&robot, &motion, frames.time_s(k));
+                scene.show(&robot, motion, frames.time_s(k));
                 let image = offscreen.render_scene(&scene, &camera, size)?;
                 write_png(&dir.join(format!("frame_{k:05}.png")), &image)?;
             }
@@ -237,7 +243,7 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
             frames.count()
         }
         (_, _, Some(out)) => {
-            scene.show(&robot, &motion, args.time);
+            scene.show(&robot, motion, args.time);
             let image = offscreen.render_scene(&scene, &camera, size)?;
             write_png(out, &image)?;
             eprintln!("wrote {}", out.display());

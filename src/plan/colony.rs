@@ -792,10 +792,10 @@ fn straighten(
 impl Colony<'_> {
     /// The heuristic η of a straight step onto each cell (0 on obstacles), row-major.
     pub fn heuristic_field(&self) -> Vec<f64> {
-        self.ln_eta[0]
+        self.ln_eta
             .iter()
             .zip(&self.free)
-            .map(|(&ln_eta, &free)| if free { ln_eta.exp() } else { 0.0 })
+            .map(|(&[straight, _], &free)| if free { straight.exp() } else { 0.0 })
             .collect()
     }
 }
@@ -895,6 +895,32 @@ mod tests {
     fn evaporation_formula() {
         assert_eq!(evaporate(2.0, 0.3, 0.5), 0.7 * 2.0 + 0.5);
         assert_eq!(evaporate(2.0, 1.0, 0.0), 0.0);
+    }
+
+    #[test]
+    fn heuristic_field_has_one_value_per_cell_rising_toward_the_goal() {
+        let map = map_from_rows(&["......", ".@@@@.", "......"]);
+        let params = Parameters {
+            switches: algorithm_switches("diaco").unwrap(),
+            ..Parameters::default()
+        };
+        let colony = Colony::new(&map, params.clone()).unwrap();
+        let field = colony.heuristic_field();
+        assert_eq!(field.len(), map.len());
+        let goal = map.goal();
+        for (i, &eta) in field.iter().enumerate() {
+            let cell = map.cell_at(i);
+            if !map.is_free(cell) {
+                assert_eq!(eta, 0.0);
+                continue;
+            }
+            let d_jg = (cell.col as f64 - goal.col as f64).hypot(cell.row as f64 - goal.row as f64);
+            let expected = 1.0 / (params.omega1 + params.omega2 * d_jg);
+            assert!(
+                (eta - expected).abs() < 1e-12,
+                "{cell:?}: {eta} vs {expected}"
+            );
+        }
     }
 
     #[test]

@@ -18,7 +18,7 @@
 //! let mut camera = Camera::overview(&scene);
 //!
 //! // Every frame, in the tab's UI:
-//! scene.show(&robot, &motion, t_s);        // the robot and the trail at time t
+//! scene.show(&robot, motion, t_s);        // the robot and the trail at time t
 //! follow_checkbox_ui(ui, &scene, &mut camera);
 //! let response = scene_view(ui, &scene, &mut camera);
 //! ```
@@ -32,7 +32,7 @@ use std::collections::HashMap;
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, ScreenDescriptor, wgpu};
 
 use super::camera::Camera;
-use super::gpu::MAX_SIDE_PX;
+use super::gpu::{MAX_SIDE_PX, texture_sampler_layout};
 use super::mesh::{self, Mesh};
 use super::scene_renderer::{SceneRenderer, SceneTargets, frame_globals};
 use super::scene3d::Scene3d;
@@ -77,27 +77,12 @@ pub fn install(cc: &eframe::CreationContext<'_>, egui_msaa_samples: u32) -> bool
         label: Some("composite.wgsl"),
         source: wgpu::ShaderSource::Wgsl(COMPOSITE_SHADER.into()),
     });
-    let composite_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("scene composite"),
-        entries: &[
-            wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                    view_dimension: wgpu::TextureViewDimension::D2,
-                    multisampled: false,
-                },
-                count: None,
-            },
-            wgpu::BindGroupLayoutEntry {
-                binding: 1,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                count: None,
-            },
-        ],
-    });
+    let composite_layout = texture_sampler_layout(
+        device,
+        "scene composite",
+        wgpu::TextureSampleType::Float { filterable: true },
+        wgpu::SamplerBindingType::Filtering,
+    );
     let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some("scene composite"),
         bind_group_layouts: &[Some(&composite_layout)],

@@ -251,33 +251,43 @@ impl Mesh {
 /// The whole scene as triangles.
 pub fn build(scene: &Scene3d) -> Mesh {
     let mut mesh = Mesh::default();
-    let [w, h] = scene.size_m;
+    let [x0, y0] = scene.origin_m;
+    let [x1, y1] = [x0 + scene.size_m[0], y0 + scene.size_m[1]];
     let s = scene.cell_size_m;
     let margin = (GROUND_MARGIN_CELLS * s).max(1.0);
-    mesh.ground_rect([-margin, -margin], [w + margin, h + margin], -0.01, GROUND);
-    mesh.ground_rect([0.0, 0.0], [w, h], 0.0, FLOOR);
+    mesh.ground_rect(
+        [x0 - margin, y0 - margin],
+        [x1 + margin, y1 + margin],
+        -0.01,
+        GROUND,
+    );
+    mesh.ground_rect([x0, y0], [x1, y1], 0.0, FLOOR);
     let line = (0.03 * s).clamp(0.005, 0.05);
     let [cols, rows] = scene.cells;
     let every = |n: usize| n.div_ceil(MAX_GRID_LINES).max(1);
     for col in (0..=cols).step_by(every(cols)) {
-        let x = col as f64 * s;
+        let x = x0 + col as f64 * s;
         mesh.ground_rect(
-            [x - line / 2.0, 0.0],
-            [x + line / 2.0, h],
+            [x - line / 2.0, y0],
+            [x + line / 2.0, y1],
             GRID_Z_M,
             GRID_LINE,
         );
     }
     for row in (0..=rows).step_by(every(rows)) {
-        let y = row as f64 * s;
+        let y = y0 + row as f64 * s;
         mesh.ground_rect(
-            [0.0, y - line / 2.0],
-            [w, y + line / 2.0],
+            [x0, y - line / 2.0],
+            [x1, y + line / 2.0],
             GRID_Z_M,
             GRID_LINE,
         );
     }
-    for (centre, color) in [(scene.start_m, START), (scene.goal_m, GOAL)] {
+    for (centre, color) in scene
+        .endpoints_m
+        .into_iter()
+        .flat_map(|[start, goal]| [(start, START), (goal, GOAL)])
+    {
         let at = Vec3::new(centre[0] as f32, centre[1] as f32, MARKER_Z_M as f32);
         mesh.disc(at, (0.36 * s) as f32, color);
     }

@@ -87,17 +87,17 @@ impl RobotPose {
 }
 
 /// Where the robot's pose over time comes from.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Motion {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Motion<'a> {
     /// A gait timeline (planned, or read back from `diaco gait --out`): the body stays level,
     /// the joints are the plan's targets, the trail is the body's track.
-    Gait(Vec<GaitSample>),
+    Gait(&'a [GaitSample]),
     /// A simulation log (`diaco simulate --out`): the measured joints, the body's roll and
     /// pitch, the whole-robot CoM as the trail.
-    Sim(Vec<Record>),
+    Sim(&'a [Record]),
 }
 
-impl Motion {
+impl Motion<'_> {
     /// The time of the last sample, seconds (0 when empty).
     pub fn end_s(&self) -> f64 {
         match self {
@@ -169,6 +169,9 @@ impl Motion {
 /// Everything the 3D view draws.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene3d {
+    /// The world position of the map's south-west corner, metres (the origin for a map; a
+    /// flat ground is centred where the robot walks).
+    pub origin_m: [f64; 2],
     /// The map's extent in metres (width east, height north); the ground covers it and more.
     pub size_m: [f64; 2],
     /// Side of one cell, metres.
@@ -177,10 +180,8 @@ pub struct Scene3d {
     pub cells: [usize; 2],
     /// The obstacle cells merged into boxes of [`OBSTACLE_HEIGHT_M`], as the simulation has them.
     pub obstacles: Vec<Obstacle>,
-    /// Centre of the start cell, metres.
-    pub start_m: [f64; 2],
-    /// Centre of the goal cell, metres.
-    pub goal_m: [f64; 2],
+    /// Centres of the start and goal cells, metres (none on a flat ground).
+    pub endpoints_m: Option<[[f64; 2]; 2]>,
     /// The planned path on the ground, metres.
     pub path_m: Vec<[f64; 2]>,
     /// The CoM trail up to the shown time, metres.
@@ -206,12 +207,12 @@ impl Scene3d {
             })
             .collect();
         Self {
+            origin_m: [0.0, 0.0],
             size_m: [map.width() as f64 * s, height as f64 * s],
             cell_size_m: s,
             cells: [map.width(), height],
             obstacles,
-            start_m: map.centre_m(map.start()),
-            goal_m: map.centre_m(map.goal()),
+            endpoints_m: Some([map.centre_m(map.start()), map.centre_m(map.goal())]),
             path_m: path.iter().map(|&cell| map.centre_m(cell)).collect(),
             trail_m: Vec::new(),
             robot: None,
@@ -219,14 +220,35 @@ impl Scene3d {
     }
 
     /// Shows `motion` at `t_s`: the robot posed there and the trail up to it.
-    pub fn show(&mut self, robot: &Robot, motion: &Motion, t_s: f64) {
+    pub fn show(&mut self, robot: &Robot, motion: Motion<'_>, t_s: f64) {
         self.robot = motion.pose_at(robot, t_s);
         self.trail_m = motion.trail_until(t_s);
     }
 
+    /// A flat ground without obstacles or a path: `cells × cells` squares of `cell_size_m`
+    /// centred on `centre_m` (for a walk without a map, such as the steering experiment).
+    pub fn flat(centre_m: [f64; 2], cells: usize, cell_size_m: f64) -> Self {
+        let side_m = cells as f64 * cell_size_m;
+        Self {
+            origin_m: [centre_m[0] - side_m / 2.0, centre_m[1] - side_m / 2.0],
+            size_m: [side_m, side_m],
+            cell_size_m,
+            cells: [cells, cells],
+            obstacles: Vec::new(),
+            endpoints_m: None,
+            path_m: Vec::new(),
+            trail_m: Vec::new(),
+            robot: None,
+        }
+    }
+
     /// The centre of the map on the ground, metres.
     pub fn centre_m(&self) -> [f64; 3] {
-        [self.size_m[0] / 2.0, self.size_m[1] / 2.0, 0.0]
+        [
+            self.origin_m[0] + self.size_m[0] / 2.0,
+            self.origin_m[1] + self.size_m[1] / 2.0,
+            0.0,
+        ]
     }
 
     /// Half the map's diagonal, metres (at least one metre): the radius the views frame.
@@ -244,7 +266,8 @@ mod tests {
     fn legs_are_posed_by_forward_kinematics_in_the_world() {
         let robot = Robot::builtin().unwrap();
         let plan = preset::steering(&robot, &Preset::Steering.params(), 1.0).unwrap();
-        let motion = Motion::Gait(plan.timeline().unwrap());
+        let timeline = plan.timeline().unwrap();
+        let motion = Motion::Gait(&timeline);
         let sample = plan.sample_at(1.0).unwrap();
         let pose = motion.pose_at(&robot, 1.0).unwrap();
         for leg in Leg::ALL {
@@ -265,14 +288,14 @@ mod tests {
                 ..GaitSample::default()
             })
             .collect();
-        let motion = Motion::Gait(samples);
+        let motion = Motion::Gait(&samples);
         let robot = Robot::builtin().unwrap();
         assert!(motion.pose_at(&robot, -5.0).is_some());
         assert_eq!(motion.trail_until(-1.0).len(), 1);
         assert_eq!(motion.trail_until(0.05).len(), 6);
         let long = motion.trail_until(1e9);
         assert!(long.len() <= MAX_TRAIL_POINTS, "{}", long.len());
-        assert!(Motion::Sim(Vec::new()).pose_at(&robot, 0.0).is_none());
+        assert!(Motion::Sim(&[]).pose_at(&robot, 0.0).is_none());
     }
 
     #[test]

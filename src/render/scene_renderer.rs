@@ -7,7 +7,7 @@ use eframe::egui_wgpu::wgpu;
 use glam::{DVec3, Mat4};
 
 use super::camera::Camera;
-use super::gpu::{color_texture, f32_bytes};
+use super::gpu::{color_texture, f32_bytes, texture_2d, texture_sampler_layout};
 use super::mesh::{FLOATS_PER_VERTEX, Mesh, linear};
 use super::scene3d::Scene3d;
 
@@ -78,27 +78,15 @@ impl SceneTargets {
 fn depth_texture(
     device: &wgpu::Device,
     label: &str,
-    [width, height]: [u32; 2],
+    size: [u32; 2],
     samples: u32,
 ) -> wgpu::Texture {
-    device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(label),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: samples,
-        dimension: wgpu::TextureDimension::D2,
-        format: DEPTH_FORMAT,
-        usage: if samples > 1 {
-            wgpu::TextureUsages::RENDER_ATTACHMENT
-        } else {
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING
-        },
-        view_formats: &[],
-    })
+    let usage = if samples > 1 {
+        wgpu::TextureUsages::RENDER_ATTACHMENT
+    } else {
+        wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING
+    };
+    texture_2d(device, label, size, DEPTH_FORMAT, samples, usage)
 }
 
 /// The uniform block of the scene shader for `camera` on `scene` in a `width × height` view:
@@ -168,27 +156,12 @@ impl SceneRenderer {
                 count: None,
             }],
         });
-        let shadow_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("scene shadow map"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Depth,
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
-                    count: None,
-                },
-            ],
-        });
+        let shadow_layout = texture_sampler_layout(
+            device,
+            "scene shadow map",
+            wgpu::TextureSampleType::Depth,
+            wgpu::SamplerBindingType::Comparison,
+        );
         let globals = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("scene globals"),
             size: GLOBALS_BYTES,

@@ -92,12 +92,14 @@ fn robot_files_ui(ui: &mut egui::Ui, studio: &mut Studio, request: &mut MenuRequ
     }
     /// A menu entry and what it does.
     type Export = (&'static str, fn(&mut Studio));
-    let exports: [Export; 5] = [
+    let exports: [Export; 7] = [
         ("Export gait CSV...", |s| s.export_gait(false)),
         ("Export gait JSON...", |s| s.export_gait(true)),
         ("Export simulation CSV...", |s| s.export_simulation(false)),
         ("Export simulation JSON...", |s| s.export_simulation(true)),
         ("Export robot URDF...", Studio::export_urdf),
+        ("Export 3D view PNG...", Studio::export_frame_png),
+        ("Export walk as PNG frames...", Studio::export_walk_pngs),
     ];
     for (label, export) in exports {
         if ui.button(label).clicked() {
@@ -111,85 +113,93 @@ fn robot_files_ui(ui: &mut egui::Ui, studio: &mut Studio, request: &mut MenuRequ
 pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape) -> MenuRequest {
     let mut request = MenuRequest::None;
     egui::MenuBar::new().ui(ui, |ui| {
-        ui.menu_button("File", |ui| {
-            ui.menu_button("New map…", |ui| {
-                shape_ui(ui, shape, false);
-                if ui.button("Create").clicked() {
-                    match GridMap::new("untitled", shape.width, shape.height) {
-                        Ok(map) => studio.request_replace(map),
-                        Err(error) => studio.fail(error.to_string()),
+        // Clicks inside keep the File menu open, so its Path field can be typed in; every
+        // entry closes it itself.
+        let file_menu = egui::containers::menu::MenuConfig::new()
+            .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside);
+        egui::containers::menu::MenuButton::new("File")
+            .config(file_menu)
+            .ui(ui, |ui| {
+                ui.menu_button("New map…", |ui| {
+                    shape_ui(ui, shape, false);
+                    if ui.button("Create").clicked() {
+                        match GridMap::new("untitled", shape.width, shape.height) {
+                            Ok(map) => studio.request_replace(map),
+                            Err(error) => studio.fail(error.to_string()),
+                        }
+                        ui.close();
                     }
+                });
+                if ui.button("Open… (Ctrl+O)").clicked() {
+                    studio.open_dialog();
                     ui.close();
                 }
-            });
-            if ui.button("Open… (Ctrl+O)").clicked() {
-                studio.open_dialog();
-                ui.close();
-            }
-            if ui
-                .button("Import…")
-                .on_hover_text("MovingAI .map, ROS .yaml, PNG image or literature JSON")
-                .clicked()
-            {
-                studio.open_dialog();
-                ui.close();
-            }
-            ui.menu_button("Open recent", |ui| {
-                if studio.recent.is_empty() {
-                    ui.label("No recent files");
+                if ui
+                    .button("Import…")
+                    .on_hover_text("MovingAI .map, ROS .yaml, PNG image or literature JSON")
+                    .clicked()
+                {
+                    studio.open_dialog();
+                    ui.close();
                 }
-                for path in studio.recent.clone() {
-                    if ui.button(path.display().to_string()).clicked() {
+                ui.menu_button("Open recent", |ui| {
+                    if studio.recent.is_empty() {
+                        ui.label("No recent files");
+                    }
+                    for path in studio.recent.clone() {
+                        if ui.button(path.display().to_string()).clicked() {
+                            studio.request_open(path);
+                            ui.close();
+                        }
+                    }
+                });
+                ui.horizontal(|ui| {
+                    let label = ui.label("Path");
+                    ui.add(egui::TextEdit::singleline(&mut studio.typed_path).desired_width(180.0))
+                        .labelled_by(label.id)
+                        .on_hover_text(
+                            "Type a path here where no file dialog opens (e.g. under Xvfb)",
+                        );
+                    if ui.button("Open path").clicked() {
+                        let path = PathBuf::from(studio.typed_path.trim());
                         studio.request_open(path);
                         ui.close();
                     }
-                }
-            });
-            ui.horizontal(|ui| {
-                let label = ui.label("Path");
-                ui.add(egui::TextEdit::singleline(&mut studio.typed_path).desired_width(180.0))
-                    .labelled_by(label.id)
-                    .on_hover_text("Type a path here where no file dialog opens (e.g. under Xvfb)");
-                if ui.button("Open path").clicked() {
-                    let path = PathBuf::from(studio.typed_path.trim());
-                    studio.request_open(path);
+                    if ui.button("Save to path").clicked() {
+                        let path = PathBuf::from(studio.typed_path.trim());
+                        studio.save_to(&path);
+                        ui.close();
+                    }
+                });
+                ui.separator();
+                if ui.button("Save (Ctrl+S)").clicked() {
+                    studio.save();
                     ui.close();
                 }
-                if ui.button("Save to path").clicked() {
-                    let path = PathBuf::from(studio.typed_path.trim());
-                    studio.save_to(&path);
+                if ui.button("Save as…").clicked() {
+                    studio.save_as();
                     ui.close();
                 }
+                ui.separator();
+                if ui.button("Export path…").clicked() {
+                    studio.export_path();
+                    ui.close();
+                }
+                if ui.button("Export run…").clicked() {
+                    studio.export_run();
+                    ui.close();
+                }
+                if ui.button("Export convergence CSV…").clicked() {
+                    studio.export_convergence();
+                    ui.close();
+                }
+                if ui.button("Export map image…").clicked() {
+                    request = MenuRequest::ExportImage;
+                    ui.close();
+                }
+                ui.separator();
+                robot_files_ui(ui, studio, &mut request);
             });
-            ui.separator();
-            if ui.button("Save (Ctrl+S)").clicked() {
-                studio.save();
-                ui.close();
-            }
-            if ui.button("Save as…").clicked() {
-                studio.save_as();
-                ui.close();
-            }
-            ui.separator();
-            if ui.button("Export path…").clicked() {
-                studio.export_path();
-                ui.close();
-            }
-            if ui.button("Export run…").clicked() {
-                studio.export_run();
-                ui.close();
-            }
-            if ui.button("Export convergence CSV…").clicked() {
-                studio.export_convergence();
-                ui.close();
-            }
-            if ui.button("Export map image…").clicked() {
-                request = MenuRequest::ExportImage;
-                ui.close();
-            }
-            ui.separator();
-            robot_files_ui(ui, studio, &mut request);
-        });
         ui.menu_button("Edit", |ui| {
             if ui
                 .add_enabled(studio.doc.can_undo(), egui::Button::new("Undo (Ctrl+Z)"))

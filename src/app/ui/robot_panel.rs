@@ -47,9 +47,7 @@ fn gait_params_ui(ui: &mut egui::Ui, params: &mut GaitParams) -> bool {
         &mut params.step_height_m,
         0.001..=0.6,
         0.002,
-        Some(
-            "step_height_m: apex of a swinging foot above the ground, m. The avoidance preset steps 0.04 m: at the trot's 0.08 m the robot tips over in right turns (README, Simulation).",
-        ),
+        Some("step_height_m: apex of a swinging foot above the ground, m (the trot: 0.08 m)."),
     );
     changed |= drag_row(
         ui,
@@ -293,7 +291,34 @@ fn exports_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         {
             studio.export_urdf();
         }
+        if ui
+            .button("3D view PNG")
+            .on_hover_text("The 3D view at the playback time, 1280 x 720, with the view's camera")
+            .clicked()
+        {
+            studio.export_frame_png();
+        }
+        if ui
+            .button("Walk as PNG frames")
+            .on_hover_text("The whole walk in the 3D view as numbered PNGs (name_00000.png ...), one every 0.5 s of the walk, at most 2000, for a video")
+            .clicked()
+        {
+            studio.export_walk_pngs();
+        }
     });
+    if let Some(export) = &studio.robot.frame_export {
+        let done = export.done as f32 / export.total.max(1) as f32;
+        ui.horizontal(|ui| {
+            ui.add(
+                egui::ProgressBar::new(done)
+                    .text(format!("{} / {} frames", export.done, export.total))
+                    .desired_width(160.0),
+            );
+            if ui.button("Cancel export").clicked() {
+                export.cancel();
+            }
+        });
+    }
 }
 
 /// The whole Robot panel.
@@ -310,7 +335,7 @@ pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         }
         if ui
             .button("Avoidance (paper 5.3)")
-            .on_hover_text("T_sw = T_st = 5 s, stride 0.25 m, step 0.04 m along the current path (DIACO plans one if there is none); feedback on")
+            .on_hover_text("T_sw = T_st = 5 s, stride 0.25 m along the current path (DIACO plans one if there is none); feedback on")
             .clicked()
         {
             studio.apply_robot_preset(Preset::Avoidance);
@@ -325,6 +350,8 @@ pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         ui.radio_value(source, WalkSource::Steering, "Steer in place")
             .on_hover_text("The paper's steering experiment on flat ground");
     });
+    let settled = !ui.input(|i| i.pointer.any_down());
+    studio.robot.commit_params(settled);
     studio.sync_robot();
     gait_status_ui(ui, studio);
     simulation_ui(ui, studio);
@@ -342,13 +369,30 @@ pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 Some("turn_deg: the steering experiment's whole turn, in cycles of at most theta_max (paper: 90 deg)"),
             );
         }
-        if ui
-            .button("Default gait")
-            .on_hover_text("The trot of paper 5.2: 2 s phases, 0.25 m stride, 0.08 m step, 22.5 deg")
-            .clicked()
-        {
-            studio.robot.params = GaitParams::default();
-        }
+        ui.horizontal(|ui| {
+            if ui
+                .button("Default gait")
+                .on_hover_text("The trot of paper 5.2: 2 s phases, 0.25 m stride, 0.08 m step, 22.5 deg")
+                .clicked()
+            {
+                studio.robot.params = GaitParams::default();
+            }
+            let robot = &mut studio.robot;
+            if ui
+                .add_enabled(robot.can_undo_params(), egui::Button::new("Undo"))
+                .on_hover_text("The gait parameters before the last change (Ctrl+Z in this tab)")
+                .clicked()
+            {
+                robot.undo_params();
+            }
+            if ui
+                .add_enabled(robot.can_redo_params(), egui::Button::new("Redo"))
+                .on_hover_text("Redo the change undone (Ctrl+Shift+Z in this tab)")
+                .clicked()
+            {
+                robot.redo_params();
+            }
+        });
         ui.separator();
         sim_settings_ui(ui, studio);
         ui.separator();

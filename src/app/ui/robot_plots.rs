@@ -124,6 +124,10 @@ fn nice_step(x: f64) -> f64 {
 
 /// Grid steps of about a quarter of the visible range (1-2-5 steps), so a plot a few hundred
 /// pixels wide still labels its axis: egui_plot's powers of ten leave 640 s with one label.
+#[expect(
+    clippy::needless_pass_by_value,
+    reason = "the signature uniform_grid_spacer asks for"
+)]
 fn quarter_steps(input: GridInput) -> [f64; 3] {
     let large = nice_step((input.bounds.1 - input.bounds.0).abs() / 4.0);
     [large, large / 2.0, large / 10.0]
@@ -171,6 +175,11 @@ fn time_plot_ui(
         .include_x(0.0)
         .include_x(extent_s)
         .x_grid_spacer(uniform_grid_spacer(quarter_steps))
+        .x_axis_formatter(|mark, _| {
+            // As many decimals as the step needs (0.5 s steps read 0.5, not 0).
+            let decimals = (-mark.step_size.log10()).ceil().max(0.0) as usize;
+            format!("{:.decimals$}", mark.value)
+        })
         .x_axis_label("time (s)")
         .y_axis_label(y_label)
         .allow_scroll(false)

@@ -1,7 +1,7 @@
-//! The central area of the Robot tab: where the 3D view of the walk goes (issue 7's wgpu
-//! renderer, through an egui-wgpu paint callback). Until it is wired in, the area shows the
-//! walk from above: the map's obstacles, the planned path, the CoM track up to the playback
-//! time over it (the paper's Figure 16) and the robot's body and feet at that time.
+//! The central area of the Robot tab: the walk in 3D (the wgpu renderer of `render::egui_view`
+//! through an egui-wgpu paint callback) above the walk seen from above — the map's obstacles,
+//! the planned path, the CoM track up to the playback time over it (the paper's Figure 16) and
+//! the robot's body and feet at that time.
 
 use egui::Color32;
 use egui_plot::{Line, LineStyle, Plot, PlotPoints, Points, Polygon};
@@ -11,22 +11,44 @@ use crate::app::channels::thin_track;
 use crate::app::robot::RobotFrame;
 use crate::app::studio::Studio;
 use crate::map::{Cell, GridMap};
+use crate::render::egui_view::{follow_checkbox_ui, scene_view};
 use crate::robot::{Leg, Robot};
 
 /// The most points a ground track is drawn with.
 const TRACK_POINTS: usize = 4000;
 /// The most obstacle rectangles drawn (larger maps are shown without their obstacles).
 const MAX_OBSTACLE_RUNS: usize = 5000;
+/// The share of the area's height the 3D view takes; the view from above gets the rest.
+const VIEW_3D_SHARE: f32 = 0.6;
+/// How the mouse moves the 3D camera.
+const CAMERA_HINT: &str =
+    "drag: orbit | right or shift-drag: pan | scroll: zoom | double-click: whole map";
 
-/// The central area of the Robot tab.
-///
-/// **The 3D view goes here** (lead, issue 7): replace the call to [`top_down_plot_ui`] with
-/// the renderer's paint callback over `ui.available_rect_before_wrap()`, fed from
-/// `studio.robot.frame()` (the pose, joints and contacts at the playback time),
-/// `studio.robot.shown()` (the gait's map and route, the recorded CoM channels for the trail)
-/// and `studio.robot.playback`; then move [`top_down_plot_ui`] into the plot column
-/// (`robot_plots_ui`) so Figure 16 stays on screen.
+/// The central area of the Robot tab: the 3D view, then the walk from above.
 pub fn robot_view_area(ui: &mut egui::Ui, studio: &mut Studio) {
+    let size = egui::vec2(
+        ui.available_width(),
+        (ui.available_height() * VIEW_3D_SHARE).max(120.0),
+    );
+    let waiting = studio
+        .robot
+        .gait_problem()
+        .unwrap_or("Checking the gait...")
+        .to_owned();
+    ui.allocate_ui(size, |ui| match studio.robot.scene_and_camera() {
+        Some((scene, camera)) => {
+            ui.horizontal(|ui| {
+                follow_checkbox_ui(ui, scene, camera);
+                ui.add(egui::Label::new(egui::RichText::new(CAMERA_HINT).weak()).truncate())
+                    .on_hover_text(CAMERA_HINT);
+            });
+            scene_view(ui, scene, camera);
+        }
+        None => {
+            ui.centered_and_justified(|ui| ui.label(waiting));
+        }
+    });
+    ui.separator();
     top_down_plot_ui(ui, studio);
 }
 
@@ -98,7 +120,7 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         .filter(|c| !c.is_empty());
     Plot::new("robot-top-down")
         .data_aspect(1.0)
-        .legend(legend())
+        .legend(legend().position(egui_plot::Corner::RightBottom))
         .x_axis_label("x (m), east")
         .y_axis_label("y (m), north")
         .show(ui, |plot| {
