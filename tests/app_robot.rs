@@ -12,46 +12,20 @@
     reason = "a test fails loudly on a broken fixture"
 )]
 
-use std::collections::VecDeque;
-use std::path::{Path, PathBuf};
-use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use diaco::app::app::{DiacoApp, Tab};
-use diaco::app::dialogs::{DialogPurpose, FileDialogs};
 use diaco::app::headless_studio;
 use diaco::app::simulation::SimState;
 use diaco::app::studio::Algorithm;
-use diaco::map::{Cell, GridMap};
+use diaco::map::GridMap;
 use diaco::sim::Status;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-/// File dialogs that answer from queues the test fills.
-#[derive(Clone, Default)]
-struct ScriptedDialogs {
-    opens: Arc<Mutex<VecDeque<PathBuf>>>,
-    saves: Arc<Mutex<VecDeque<PathBuf>>>,
-}
+mod common;
 
-impl FileDialogs for ScriptedDialogs {
-    fn pick_open(&mut self, _purpose: DialogPurpose) -> Option<PathBuf> {
-        self.opens.lock().unwrap().pop_front()
-    }
-
-    fn pick_save(&mut self, _purpose: DialogPurpose, _suggested: &Path) -> Option<PathBuf> {
-        self.saves.lock().unwrap().pop_front()
-    }
-}
-
-/// Ten by eight cells with a wall in column 5 from row 1 to row 5.
-fn small_map() -> GridMap {
-    let mut map = GridMap::new("small", 10, 8).unwrap();
-    for row in 1..6 {
-        map.set_blocked(Cell::new(5, row), true);
-    }
-    map
-}
+use common::app::{ScriptedDialogs, small_map};
 
 fn harness_of(map: GridMap, dialogs: ScriptedDialogs, wgpu: bool) -> Harness<'static, DiacoApp> {
     let studio = headless_studio(map, Box::new(dialogs));

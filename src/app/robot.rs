@@ -773,15 +773,22 @@ impl Studio {
         self.report_write(&out, result);
     }
 
-    /// Exports the robot model as URDF (for RViz, Foxglove or rerun).
-    pub fn export_urdf(&mut self) {
-        let robot = match &self.robot.robot {
-            Ok(robot) => robot.clone(),
+    /// A copy of the robot model, or `None` after saying why it is unusable.
+    pub(super) fn robot_model(&mut self) -> Option<Robot> {
+        match &self.robot.robot {
+            Ok(robot) => Some(robot.clone()),
             Err(message) => {
                 let message = message.clone();
                 self.fail(message);
-                return;
+                None
             }
+        }
+    }
+
+    /// Exports the robot model as URDF (for RViz, Foxglove or rerun).
+    pub fn export_urdf(&mut self) {
+        let Some(robot) = self.robot_model() else {
+            return;
         };
         let suggested = PathBuf::from(format!("{}.urdf", robot.name));
         let Some(out) = self.pick_save(DialogPurpose::ExportUrdf, &suggested) else {

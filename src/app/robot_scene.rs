@@ -247,13 +247,8 @@ impl Studio {
             self.fail("The simulation is still running: wait for it or cancel it first");
             return;
         }
-        let robot = match &self.robot.robot {
-            Ok(robot) => robot.clone(),
-            Err(message) => {
-                let message = message.clone();
-                self.fail(message);
-                return;
-            }
+        let Some(robot) = self.robot_model() else {
+            return;
         };
         let Some((scene, camera)) = self.robot.scene_and_camera() else {
             self.fail("No walk to draw yet: plan a path or choose the steering experiment");

@@ -6,6 +6,8 @@
     reason = "each test file uses the helpers it needs; the others are unused there"
 )]
 
+pub mod app;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
