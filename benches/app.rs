@@ -3,8 +3,9 @@
 //! texture, the plot and the widgets):
 //! - a frame while DIACO plans a 200×200 map in the background;
 //! - a frame of scrubbing the timeline of a finished 500-iteration run on a 100×100 map;
-//! - Robot tab, the `avoidance` walk (DIACO's path on the built-in map, 1560 s), plots and
-//!   top-down view visible: a frame scrubbing the planned gait (156 k samples), and — with the
+//! - Robot tab, the `avoidance` walk (DIACO's path on the built-in map, 1560 s), plots, the
+//!   3D view (the harness has wgpu here, so the view builds its triangles each frame; the GPU
+//!   work is egui's render pass, not measured) and the top-down view visible: a frame scrubbing the planned gait (156 k samples), and — with the
 //!   simulation log of `diaco simulate --preset avoidance --out avoid.csv` given in
 //!   `DIACO_BENCH_SIM_LOG` (94 k records; simulating it takes minutes, so it is not done here)
 //!   — a frame playing it back at 50× and a frame scrubbing it.
@@ -90,9 +91,14 @@ fn frame_while_scrubbing(c: &mut Criterion) {
 fn app_with_avoidance_gait() -> Option<Harness<'static, DiacoApp>> {
     let map = diaco::map::default_map().ok()?;
     let studio = headless_studio(map, Box::new(NoDialogs));
+    // With wgpu, so the 3D view builds its triangles every frame as in the app.
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
-        .build_eframe(|_cc| DiacoApp::new(studio, None));
+        .wgpu()
+        .build_eframe(|cc| {
+            diaco::render::egui_view::install(cc, 0);
+            DiacoApp::new(studio, None)
+        });
     harness.state_mut().tab = Tab::Robot;
     harness.run_steps(2);
     let studio = &mut harness.state_mut().studio;

@@ -57,8 +57,8 @@ impl Camera {
         elevation_deg: f64,
         distance_m: Option<f64>,
     ) -> Self {
-        // Close enough that the map fills most of a 16:9 view seen from 40° up.
-        let fit = 0.8 * scene.radius_m() / (FOV_Y_DEG.to_radians() / 2.0).tan();
+        // Far enough that the whole map, corners included, fits a 16:9 view seen from 40° up.
+        let fit = 1.1 * scene.radius_m() / (FOV_Y_DEG.to_radians() / 2.0).tan();
         Self {
             target_m: scene.centre_m(),
             azimuth_deg,
