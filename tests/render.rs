@@ -159,63 +159,49 @@ fn the_map_on_the_gpu_is_the_cpu_picture_and_matches_its_snapshot() {
     egui_kittest::image_snapshot(&gpu_image, "render_map_layers");
 }
 
+/// Runs `diaco` with `args` and fails the test, with its stderr, unless it succeeds.
+fn diaco_ok(args: &[&str]) {
+    let output = common::diaco(args);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
 #[test]
 fn the_cli_renders_frames_of_the_requested_size() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("frame.png");
-    let output = common::diaco(&[
-        "render",
-        "--map",
-        "maps/liu2017-20x20.json",
-        "--algo",
-        "astar",
+    let path = |name: &str| dir.path().join(name).to_str().unwrap().to_owned();
+    let map = ["--map", "maps/liu2017-20x20.json", "--algo", "astar"];
+    let single = [
         "--time",
         "20",
         "--size",
         "320x200",
         "--camera",
         "orbit:-90,50,30",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    ];
+    let out = path("frame.png");
+    diaco_ok(&[&["render"][..], &map, &single, &["--out", &out]].concat());
     let image = image::open(&out).unwrap().to_rgba8();
     assert_eq!(image.dimensions(), (320, 200));
     assert!(common_colours(&image) >= 4, "not blank");
 
     let frames = dir.path().join("frames");
-    let output = common::diaco(&[
-        "render",
-        "--map",
-        "maps/liu2017-20x20.json",
-        "--algo",
-        "astar",
-        "--frames",
-        "0:1:0.5",
-        "--size",
-        "64x48",
-        "--camera",
-        "follow",
-        "--out-dir",
-        frames.to_str().unwrap(),
-    ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    let sequence = [
+        "--frames", "0:1:0.5", "--size", "64x48", "--camera", "follow",
+    ];
+    let out_dir = path("frames");
+    diaco_ok(&[&["render"][..], &map, &sequence, &["--out-dir", &out_dir]].concat());
     for k in 0..3 {
         let frame = image::open(frames.join(format!("frame_{k:05}.png"))).unwrap();
         assert_eq!((frame.width(), frame.height()), (64, 48));
     }
     assert!(!frames.join("frame_00003.png").exists());
 
-    let map_png = dir.path().join("map.png");
-    let output = common::diaco(&[
+    let map_png = path("map.png");
+    diaco_ok(&[
         "render-map",
         "maps/liu2017-20x20.json",
         "--layers",
@@ -223,13 +209,8 @@ fn the_cli_renders_frames_of_the_requested_size() {
         "--size",
         "400x400",
         "--out",
-        map_png.to_str().unwrap(),
+        &map_png,
     ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
     let map_image = image::open(&map_png).unwrap();
     assert!(map_image.width() <= 400 && map_image.height() <= 400);
 }
