@@ -277,6 +277,147 @@ pub fn algorithm_switches(name: &str) -> Result<Switches, ParamError> {
     }
 }
 
+/// A real-valued parameter: its `--set` name, where it lives in [`Parameters`], the values it
+/// may take and how the app's drag field steps it. The one place a range is written down: the
+/// checks of [`Parameters::validate`] and the app's fields both read it.
+#[derive(Debug, Clone, Copy)]
+pub struct RealParameter {
+    /// The name `--set` and the app use.
+    pub name: &'static str,
+    /// Reads the field in [`Parameters`].
+    pub get: fn(&Parameters) -> f64,
+    /// The field in [`Parameters`], for editing.
+    pub field: fn(&mut Parameters) -> &mut f64,
+    /// The smallest allowed value (itself refused when `min_excluded`).
+    pub min: f64,
+    /// Whether `min` itself is refused.
+    pub min_excluded: bool,
+    /// The largest allowed value (itself refused when `max_excluded`; infinite: no bound).
+    pub max: f64,
+    /// Whether `max` itself is refused.
+    pub max_excluded: bool,
+    /// The range in words, for messages.
+    pub expected: &'static str,
+    /// How far the app's drag field moves the value per point.
+    pub drag_step: f64,
+}
+
+impl RealParameter {
+    /// Whether `value` is finite and within the range.
+    pub fn allows(&self, value: f64) -> bool {
+        let above = if self.min_excluded {
+            value > self.min
+        } else {
+            value >= self.min
+        };
+        let below = if self.max_excluded {
+            value < self.max
+        } else {
+            value <= self.max
+        };
+        value.is_finite() && above && below
+    }
+
+    /// The closed range a drag field may cover: excluded ends pulled in by a millionth, an
+    /// unbounded end left open.
+    pub fn drag_range(&self) -> std::ops::RangeInclusive<f64> {
+        let inset = 1e-6;
+        let lo = if self.min_excluded {
+            self.min + inset
+        } else {
+            self.min
+        };
+        let hi = if self.max_excluded {
+            self.max - inset
+        } else {
+            self.max
+        };
+        lo..=hi
+    }
+}
+
+/// How many of [`REAL_PARAMETERS`] belong to classic ACO (§2); the rest are DIACO's (§3).
+pub const CLASSIC_REAL_PARAMETERS: usize = 5;
+
+/// Builds a [`RealParameter`] row of [`REAL_PARAMETERS`].
+macro_rules! real {
+    ($name:literal, $field:ident, $min:expr, $min_ex:expr, $max:expr, $max_ex:expr, $expected:literal, $step:expr) => {
+        RealParameter {
+            name: $name,
+            get: |p| p.$field,
+            field: |p| &mut p.$field,
+            min: $min,
+            min_excluded: $min_ex,
+            max: $max,
+            max_excluded: $max_ex,
+            expected: $expected,
+            drag_step: $step,
+        }
+    };
+}
+
+/// Every real-valued parameter with its range, classic ACO's first.
+pub const REAL_PARAMETERS: [RealParameter; 19] = {
+    const INF: f64 = f64::INFINITY;
+    [
+        real!("alpha", alpha, 0.0, false, 20.0, false, "0 ≤ α ≤ 20", 0.05),
+        real!("beta", beta, 0.0, false, 20.0, false, "0 ≤ β ≤ 20", 0.1),
+        real!("rho", rho, 0.0, false, 1.0, false, "0 ≤ ρ ≤ 1", 0.01),
+        real!("q", q, 0.0, true, INF, false, "Q > 0", 0.1),
+        real!("tau0", tau0, 0.0, true, INF, false, "τ0 > 0", 0.1),
+        real!(
+            "omega1",
+            omega1,
+            0.0,
+            true,
+            INF,
+            false,
+            "ω1 > 0 (η must be finite at the goal)",
+            0.05
+        ),
+        real!("omega2", omega2, 0.0, false, INF, false, "ω2 ≥ 0", 0.05),
+        real!("xi", xi, 0.0, false, 1.0, true, "0 ≤ ξ < 1", 0.01),
+        real!("mu", mu, 0.0, false, 1.0, false, "0 ≤ μ ≤ 1", 0.01),
+        real!("lambda0", lambda0, 0.0, false, INF, false, "λ0 ≥ 0", 0.01),
+        real!("lambda1", lambda1, 0.0, false, INF, false, "λ1 ≥ 0", 0.01),
+        real!(
+            "tau_min_ratio",
+            tau_min_ratio,
+            0.0,
+            false,
+            1.0,
+            false,
+            "0 ≤ τ_min/τ0 ≤ 1",
+            0.001
+        ),
+        real!("delta", delta, 0.0, false, 1.0, false, "0 ≤ δ ≤ 1", 0.01),
+        real!("gamma", gamma, 0.0, false, INF, false, "γ ≥ 0", 0.01),
+        real!(
+            "r_max",
+            r_max,
+            0.0,
+            true,
+            8.0,
+            false,
+            "0 < r_max ≤ 8 cells",
+            0.05
+        ),
+        real!("k_a", k_a, 0.0, true, INF, false, "K_a > 0", 0.05),
+        real!("k_r", k_r, 0.0, false, INF, false, "K_r ≥ 0", 0.05),
+        real!(
+            "rho0",
+            rho0,
+            0.0,
+            true,
+            16.0,
+            false,
+            "0 < ρ0 ≤ 16 cells",
+            0.05
+        ),
+        real!("epsilon", epsilon, 0.0, false, INF, false, "ε ≥ 0", 0.0001),
+    ]
+};
+
 /// Every parameter of ACO and DIACO with its default. Lengths are in cell units.
 ///
 /// This struct is the one place where defaults live; the README's table of defaults and the
@@ -428,67 +569,13 @@ impl Parameters {
             MAX_ITERATIONS,
             "a whole number from 1 to 1000000",
         )?;
-        type Check = fn(f64) -> bool;
-        let at_least_zero: Check = |v| v >= 0.0;
-        let positive: Check = |v| v > 0.0;
-        let unit: Check = |v| (0.0..=1.0).contains(&v);
-        let ranges: [(&'static str, f64, Check, &'static str); 19] = [
-            (
-                "alpha",
-                self.alpha,
-                |v| (0.0..=20.0).contains(&v),
-                "0 ≤ α ≤ 20",
-            ),
-            (
-                "beta",
-                self.beta,
-                |v| (0.0..=20.0).contains(&v),
-                "0 ≤ β ≤ 20",
-            ),
-            ("rho", self.rho, unit, "0 ≤ ρ ≤ 1"),
-            ("q", self.q, positive, "Q > 0"),
-            ("tau0", self.tau0, positive, "τ0 > 0"),
-            (
-                "omega1",
-                self.omega1,
-                positive,
-                "ω1 > 0 (η must be finite at the goal)",
-            ),
-            ("omega2", self.omega2, at_least_zero, "ω2 ≥ 0"),
-            ("xi", self.xi, |v| (0.0..1.0).contains(&v), "0 ≤ ξ < 1"),
-            ("mu", self.mu, unit, "0 ≤ μ ≤ 1"),
-            ("lambda0", self.lambda0, at_least_zero, "λ0 ≥ 0"),
-            ("lambda1", self.lambda1, at_least_zero, "λ1 ≥ 0"),
-            (
-                "tau_min_ratio",
-                self.tau_min_ratio,
-                unit,
-                "0 ≤ τ_min/τ0 ≤ 1",
-            ),
-            ("delta", self.delta, unit, "0 ≤ δ ≤ 1"),
-            ("gamma", self.gamma, at_least_zero, "γ ≥ 0"),
-            (
-                "r_max",
-                self.r_max,
-                |v| v > 0.0 && v <= 8.0,
-                "0 < r_max ≤ 8 cells",
-            ),
-            ("k_a", self.k_a, positive, "K_a > 0"),
-            ("k_r", self.k_r, at_least_zero, "K_r ≥ 0"),
-            (
-                "rho0",
-                self.rho0,
-                |v| v > 0.0 && v <= 16.0,
-                "0 < ρ0 ≤ 16 cells",
-            ),
-            ("epsilon", self.epsilon, at_least_zero, "ε ≥ 0"),
-        ];
-        for (name, value, check, expected) in ranges {
-            if !(value.is_finite() && check(value)) {
+        for real in REAL_PARAMETERS {
+            let value = (real.get)(self);
+            if !real.allows(value) {
                 return Err(ParamError::OutOfRange {
-                    name,
+                    name: real.name,
                     value: value.to_string(),
-                    expected,
+                    expected: real.expected,
                 });
             }
         }
@@ -585,6 +672,25 @@ impl Parameters {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_real_parameter_default_and_drag_end_is_allowed() {
+        let defaults = Parameters::default();
+        for real in REAL_PARAMETERS {
+            assert!(real.allows((real.get)(&defaults)), "{} default", real.name);
+            let range = real.drag_range();
+            for end in [*range.start(), *range.end()] {
+                assert!(
+                    end.is_infinite() || real.allows(end),
+                    "{} drag end {end}",
+                    real.name
+                );
+            }
+            let mut params = defaults.clone();
+            *(real.field)(&mut params) = if real.min_excluded { real.min } else { -1.0 };
+            assert!(params.validate().is_err(), "{} below its range", real.name);
+        }
+    }
 
     #[test]
     fn defaults_are_valid_and_paper_switches_on() {

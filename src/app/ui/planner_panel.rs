@@ -4,7 +4,9 @@
 use super::widgets::drag_row;
 use crate::app::studio::{Algorithm, Studio};
 use crate::app::teaching::{param_doc, switch_text};
-use crate::plan::params::{Parameters, Switch};
+use crate::plan::params::{
+    CLASSIC_REAL_PARAMETERS, Parameters, REAL_PARAMETERS, RealParameter, Switch,
+};
 
 /// A labelled number field with the parameter's formula as tooltip.
 fn number_row<T: egui::emath::Numeric>(
@@ -26,38 +28,26 @@ fn number_row<T: egui::emath::Numeric>(
     )
 }
 
+/// A drag row for each of `reals`, within the range `Parameters::validate` allows.
+fn real_rows(ui: &mut egui::Ui, params: &mut Parameters, reals: &[RealParameter]) -> bool {
+    let mut changed = false;
+    for real in reals {
+        let (range, step) = (real.drag_range(), real.drag_step);
+        changed |= number_row(ui, real.name, (real.field)(params), range, step);
+    }
+    changed
+}
+
 fn parameters_ui(ui: &mut egui::Ui, params: &mut Parameters) -> bool {
     let mut changed = false;
     changed |= number_row(ui, "ants", &mut params.ants, 1..=2000, 1.0);
     changed |= number_row(ui, "iterations", &mut params.iterations, 1..=5000, 1.0);
-    changed |= number_row(ui, "alpha", &mut params.alpha, 0.0..=10.0, 0.05);
-    changed |= number_row(ui, "beta", &mut params.beta, 0.0..=20.0, 0.1);
-    changed |= number_row(ui, "rho", &mut params.rho, 0.0..=1.0, 0.01);
-    changed |= number_row(ui, "q", &mut params.q, 0.0..=1000.0, 0.1);
-    changed |= number_row(ui, "tau0", &mut params.tau0, 1e-6..=1000.0, 0.1);
+    let (classic, diaco) = REAL_PARAMETERS.split_at(CLASSIC_REAL_PARAMETERS);
+    changed |= real_rows(ui, params, classic);
     egui::CollapsingHeader::new("DIACO constants")
         .default_open(false)
         .show(ui, |ui| {
-            changed |= number_row(ui, "omega1", &mut params.omega1, 1e-6..=10.0, 0.05);
-            changed |= number_row(ui, "omega2", &mut params.omega2, 0.0..=10.0, 0.05);
-            changed |= number_row(ui, "xi", &mut params.xi, 0.0..=0.99, 0.01);
-            changed |= number_row(ui, "mu", &mut params.mu, 0.0..=1.0, 0.01);
-            changed |= number_row(ui, "lambda0", &mut params.lambda0, 0.0..=10.0, 0.01);
-            changed |= number_row(ui, "lambda1", &mut params.lambda1, 0.0..=10.0, 0.01);
-            changed |= number_row(
-                ui,
-                "tau_min_ratio",
-                &mut params.tau_min_ratio,
-                0.0..=1.0,
-                0.001,
-            );
-            changed |= number_row(ui, "delta", &mut params.delta, 0.0..=1.0, 0.01);
-            changed |= number_row(ui, "gamma", &mut params.gamma, 0.0..=10.0, 0.01);
-            changed |= number_row(ui, "r_max", &mut params.r_max, 0.0..=10.0, 0.05);
-            changed |= number_row(ui, "k_a", &mut params.k_a, 0.0..=100.0, 0.05);
-            changed |= number_row(ui, "k_r", &mut params.k_r, 0.0..=100.0, 0.05);
-            changed |= number_row(ui, "rho0", &mut params.rho0, 0.0..=10.0, 0.05);
-            changed |= number_row(ui, "epsilon", &mut params.epsilon, 0.0..=1.0, 0.0001);
+            changed |= real_rows(ui, params, diaco);
             changed |= number_row(ui, "fan", &mut params.fan, 1..=5, 2.0);
         });
     changed |= ui
