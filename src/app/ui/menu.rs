@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use super::robot_panel::ROBOT_EXPORTS;
 use crate::app::studio::Studio;
 use crate::map::GridMap;
 use crate::map::generate::random_obstacles;
@@ -90,20 +91,13 @@ fn robot_files_ui(ui: &mut egui::Ui, studio: &mut Studio, request: &mut MenuRequ
         }
         ui.close();
     }
-    /// A menu entry and what it does.
-    type Export = (&'static str, fn(&mut Studio));
-    let exports: [Export; 7] = [
-        ("Export gait CSV...", |s| s.export_gait(false)),
-        ("Export gait JSON...", |s| s.export_gait(true)),
-        ("Export simulation CSV...", |s| s.export_simulation(false)),
-        ("Export simulation JSON...", |s| s.export_simulation(true)),
-        ("Export robot URDF...", Studio::export_urdf),
-        ("Export 3D view PNG...", Studio::export_frame_png),
-        ("Export walk as PNG frames...", Studio::export_walk_pngs),
-    ];
-    for (label, export) in exports {
-        if ui.button(label).clicked() {
-            export(studio);
+    for export in ROBOT_EXPORTS {
+        if ui
+            .button(format!("Export {}...", export.what))
+            .on_hover_text(export.help)
+            .clicked()
+        {
+            (export.run)(studio);
             ui.close();
         }
     }

@@ -253,57 +253,75 @@ fn simulation_ui(ui: &mut egui::Ui, studio: &mut Studio) {
 }
 
 /// The exports of the Robot tab.
+/// One export of the Robot tab, offered in its panel and in the File menu.
+pub struct RobotExport {
+    /// The panel's button.
+    pub button: &'static str,
+    /// What the File menu's "Export ..." entry names.
+    pub what: &'static str,
+    /// The tooltip.
+    pub help: &'static str,
+    /// What it does.
+    pub run: fn(&mut Studio),
+}
+
+/// Every export of the Robot tab, in the order they are offered.
+pub const ROBOT_EXPORTS: [RobotExport; 7] = [
+    RobotExport {
+        button: "Gait CSV",
+        what: "gait CSV",
+        help: "The gait timeline: body pose, feet, twelve joints, contacts (SPEC 8)",
+        run: |s| s.export_gait(false),
+    },
+    RobotExport {
+        button: "Gait JSON",
+        what: "gait JSON",
+        help: "The gait plan: parameters, route, cycle schedule and phases",
+        run: |s| s.export_gait(true),
+    },
+    RobotExport {
+        button: "Simulation CSV",
+        what: "simulation CSV",
+        help: "Every recorded channel of the simulation",
+        run: |s| s.export_simulation(false),
+    },
+    RobotExport {
+        button: "Simulation JSON",
+        what: "simulation JSON",
+        help: "The simulation's summary with its settings",
+        run: |s| s.export_simulation(true),
+    },
+    RobotExport {
+        button: "Robot URDF",
+        what: "robot URDF",
+        help: "The robot model for RViz, Foxglove or rerun",
+        run: Studio::export_urdf,
+    },
+    RobotExport {
+        button: "3D view PNG",
+        what: "3D view PNG",
+        help: "The 3D view at the playback time, 1280 x 720, with the view's camera",
+        run: Studio::export_frame_png,
+    },
+    RobotExport {
+        button: "Walk as PNG frames",
+        what: "walk as PNG frames",
+        help: "The whole walk in the 3D view as numbered PNGs (name_00000.png ...) beside the chosen file, for a video",
+        run: Studio::export_walk_pngs,
+    },
+];
+
 fn exports_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.heading("Export");
     ui.horizontal_wrapped(|ui| {
-        if ui
-            .button("Gait CSV")
-            .on_hover_text("The gait timeline: body pose, feet, twelve joints, contacts (SPEC 8)")
-            .clicked()
-        {
-            studio.export_gait(false);
-        }
-        if ui
-            .button("Gait JSON")
-            .on_hover_text("The gait plan: parameters, route, cycle schedule and phases")
-            .clicked()
-        {
-            studio.export_gait(true);
-        }
-        if ui
-            .button("Simulation CSV")
-            .on_hover_text("Every recorded channel of the simulation")
-            .clicked()
-        {
-            studio.export_simulation(false);
-        }
-        if ui
-            .button("Simulation JSON")
-            .on_hover_text("The simulation's summary with its settings")
-            .clicked()
-        {
-            studio.export_simulation(true);
-        }
-        if ui
-            .button("Robot URDF")
-            .on_hover_text("The robot model for RViz, Foxglove or rerun")
-            .clicked()
-        {
-            studio.export_urdf();
-        }
-        if ui
-            .button("3D view PNG")
-            .on_hover_text("The 3D view at the playback time, 1280 x 720, with the view's camera")
-            .clicked()
-        {
-            studio.export_frame_png();
-        }
-        if ui
-            .button("Walk as PNG frames")
-            .on_hover_text("The whole walk in the 3D view as numbered PNGs (name_00000.png ...), one every 0.5 s of the walk, at most 2000, for a video")
-            .clicked()
-        {
-            studio.export_walk_pngs();
+        for export in ROBOT_EXPORTS {
+            if ui
+                .button(export.button)
+                .on_hover_text(export.help)
+                .clicked()
+            {
+                (export.run)(studio);
+            }
         }
     });
     if let Some(export) = &studio.robot.frame_export {
