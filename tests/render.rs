@@ -244,15 +244,6 @@ fn the_cli_refuses_bad_input_with_exit_code_2() {
             "--out-dir",
             out,
         ],
-        vec![
-            "render",
-            "--map",
-            map,
-            "--sim",
-            bad_log.to_str().unwrap(),
-            "--out",
-            out,
-        ],
         vec!["render-map", map, "--layers", "eta,tau0", "--out", out],
     ] {
         let output = common::diaco(&args);
@@ -268,6 +259,8 @@ fn the_cli_refuses_bad_input_with_exit_code_2() {
         "--out",
         out,
     ]);
+    assert_eq!(output.status.code(), Some(2), "a bad --sim log");
+    assert!(!std::path::Path::new(out).exists(), "a bad --sim log");
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(
         stderr.contains(&format!("{}:1: not a simulation", bad_log.display())),
