@@ -146,41 +146,51 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             .map_err(|e| CliError::from(FileError::io(path, &e)))?;
         eprintln!("wrote {}", path.display());
     }
-    let threads = pool.current_num_threads();
+    let comparison = Comparison {
+        map: &map,
+        seeds: args.seeds,
+        optimal_length,
+        entries: &entries,
+        threads: pool.current_num_threads(),
+        wall_ms,
+    };
     if args.json {
-        print_json(&summary_json(
-            args,
-            &map,
-            optimal_length,
-            &entries,
-            threads,
-            wall_ms,
-        ))
+        print_json(&comparison.json())
     } else {
-        print!(
-            "{}",
-            summary_table(args, &map, optimal_length, &entries, threads, wall_ms)
-        );
+        print!("{}", comparison.table());
         Ok(())
     }
+}
+
+/// A finished comparison: every algorithm's runs on one map, and how they were run.
+struct Comparison<'a> {
+    map: &'a GridMap,
+    seeds: u64,
+    optimal_length: f64,
+    entries: &'a [Entry],
+    threads: usize,
+    wall_ms: f64,
 }
 
 fn statistics(entry: &Entry) -> Statistics {
     Statistics::of(&entry.outcomes, entry.params.iterations)
 }
 
-fn summary_json(
-    args: &CompareArgs,
-    map: &GridMap,
-    optimal_length: f64,
-    entries: &[Entry],
-    threads: usize,
-    wall_ms: f64,
-) -> serde_json::Value {
-    let spread = |spread: Option<crate::plan::metrics::Spread>| {
-        spread.map(|s| json!({ "median": s.median, "mean": s.mean, "p90": s.p90 }))
-    };
-    let algorithms: serde_json::Map<String, serde_json::Value> = entries
+impl Comparison<'_> {
+    /// The summary as JSON (`algorithms` keyed by name, beside `map` and `optimal_length`).
+    fn json(&self) -> serde_json::Value {
+        let Self {
+            map,
+            seeds,
+            optimal_length,
+            entries,
+            threads,
+            wall_ms,
+        } = *self;
+        let spread = |spread: Option<crate::plan::metrics::Spread>| {
+            spread.map(|s| json!({ "median": s.median, "mean": s.mean, "p90": s.p90 }))
+        };
+        let algorithms: serde_json::Map<String, serde_json::Value> = entries
         .iter()
         .map(|entry| {
             let stats = statistics(entry);
@@ -199,79 +209,82 @@ fn summary_json(
             (entry.name.clone(), value)
         })
         .collect();
-    let first = entries.first().map(|e| &e.params);
-    json!({
-        "map": map.name(),
-        "optimal_length": optimal_length,
-        "seeds": args.seeds,
-        "ants": first.map(|p| p.ants),
-        "iterations": first.map(|p| p.iterations),
-        "threads": threads,
-        "wall_ms": wall_ms,
-        "order": entries.iter().map(|e| e.name.clone()).collect::<Vec<_>>(),
-        "algorithms": algorithms,
-    })
-}
+        let first = entries.first().map(|e| &e.params);
+        json!({
+            "map": map.name(),
+            "optimal_length": optimal_length,
+            "seeds": seeds,
+            "ants": first.map(|p| p.ants),
+            "iterations": first.map(|p| p.iterations),
+            "threads": threads,
+            "wall_ms": wall_ms,
+            "order": entries.iter().map(|e| e.name.clone()).collect::<Vec<_>>(),
+            "algorithms": algorithms,
+        })
+    }
 
-fn summary_table(
-    args: &CompareArgs,
-    map: &GridMap,
-    optimal_length: f64,
-    entries: &[Entry],
-    threads: usize,
-    wall_ms: f64,
-) -> String {
-    let mut text = String::new();
-    let first = entries.first().map(|e| &e.params);
-    let _ = writeln!(
-        text,
-        "{}: A* optimum {optimal_length:.4}; {} seeds, {} ants × {} iterations, {threads} threads, {:.1} s",
-        map.name(),
-        args.seeds,
-        first.map_or(0, |p| p.ants),
-        first.map_or(0, |p| p.iterations),
-        wall_ms / 1e3
-    );
-    let _ = writeln!(
-        text,
-        "{:<22} {:>7} {:>7} {:>22} {:>22} {:>20} {:>7} {:>9}",
-        "algorithm",
-        "success",
-        "optimal",
-        "first_best med/mean/p90",
-        "stable med/mean/p90",
-        "length mean±std (min)",
-        "gap %",
-        "ms/run"
-    );
-    let triple = |spread: Option<crate::plan::metrics::Spread>| {
-        spread.map_or_else(
-            || "-".to_owned(),
-            |s| format!("{:.0}/{:.1}/{:.0}", s.median, s.mean, s.p90),
-        )
-    };
-    for entry in entries {
-        let stats = statistics(entry);
-        let length = stats.best_length.map_or_else(
-            || "-".to_owned(),
-            |l| format!("{:.2}±{:.2} ({:.2})", l.mean, l.std, l.min),
+    /// The summary as a table of text, one line per algorithm.
+    fn table(&self) -> String {
+        let Self {
+            map,
+            seeds,
+            optimal_length,
+            entries,
+            threads,
+            wall_ms,
+        } = *self;
+        let mut text = String::new();
+        let first = entries.first().map(|e| &e.params);
+        let _ = writeln!(
+            text,
+            "{}: A* optimum {optimal_length:.4}; {} seeds, {} ants × {} iterations, {threads} threads, {:.1} s",
+            map.name(),
+            seeds,
+            first.map_or(0, |p| p.ants),
+            first.map_or(0, |p| p.iterations),
+            wall_ms / 1e3
         );
         let _ = writeln!(
             text,
-            "{:<22} {:>6.0}% {:>6.0}% {:>22} {:>22} {:>20} {:>7} {:>9.2}",
-            entry.name,
-            100.0 * stats.success_rate,
-            100.0 * stats.optimal_rate,
-            triple(stats.first_best_iter),
-            triple(stats.stable_iter),
-            length,
-            stats
-                .gap_pct_mean
-                .map_or_else(|| "-".to_owned(), |g| format!("{g:.2}")),
-            stats.elapsed_ms_median
+            "{:<22} {:>7} {:>7} {:>22} {:>22} {:>20} {:>7} {:>9}",
+            "algorithm",
+            "success",
+            "optimal",
+            "first_best med/mean/p90",
+            "stable med/mean/p90",
+            "length mean±std (min)",
+            "gap %",
+            "ms/run"
         );
+        let triple = |spread: Option<crate::plan::metrics::Spread>| {
+            spread.map_or_else(
+                || "-".to_owned(),
+                |s| format!("{:.0}/{:.1}/{:.0}", s.median, s.mean, s.p90),
+            )
+        };
+        for entry in entries {
+            let stats = statistics(entry);
+            let length = stats.best_length.map_or_else(
+                || "-".to_owned(),
+                |l| format!("{:.2}±{:.2} ({:.2})", l.mean, l.std, l.min),
+            );
+            let _ = writeln!(
+                text,
+                "{:<22} {:>6.0}% {:>6.0}% {:>22} {:>22} {:>20} {:>7} {:>9.2}",
+                entry.name,
+                100.0 * stats.success_rate,
+                100.0 * stats.optimal_rate,
+                triple(stats.first_best_iter),
+                triple(stats.stable_iter),
+                length,
+                stats
+                    .gap_pct_mean
+                    .map_or_else(|| "-".to_owned(), |g| format!("{g:.2}")),
+                stats.elapsed_ms_median
+            );
+        }
+        text
     }
-    text
 }
 
 fn runs_csv(entries: &[Entry]) -> String {
