@@ -46,11 +46,23 @@ fi
 sleep 2
 # The Run button sits in the planner panel on the left (see README, "The desktop app").
 # Without a window manager the window sits at the origin, so window and screen coordinates agree.
-DISPLAY="$display" xdotool mousemove "${DIACO_RUN_X:-27}" "${DIACO_RUN_Y:-130}"
-sleep 0.5
-DISPLAY="$display" xdotool mousedown 1
-sleep 0.2
-DISPLAY="$display" xdotool mouseup 1
+# A slow click at X Y: egui sees the pointer arrive, press and release in separate frames.
+click() {
+  DISPLAY="$display" xdotool mousemove "$1" "$2"
+  sleep 0.4
+  DISPLAY="$display" xdotool mousedown 1
+  sleep 0.2
+  DISPLAY="$display" xdotool mouseup 1
+}
+# Fails, with the app's log, if the app is no longer running after "$1".
+still_running() {
+  if ! kill -0 "$app_pid" 2>/dev/null; then
+    echo "error: the app died $1:" >&2
+    cat "$work/app.log" >&2
+    exit 1
+  fi
+}
+click "${DIACO_RUN_X:-27}" "${DIACO_RUN_Y:-130}"
 sleep 8
 mkdir -p "$(dirname "$shot")"
 DISPLAY="$display" xwd -root -silent | convert xwd:- "$shot"
@@ -59,21 +71,13 @@ if [ "$colours" -lt 1000 ]; then
   echo "error: the screenshot $shot has only $colours colours: the window looks blank or Run drew no heat map" >&2
   exit 1
 fi
-if ! kill -0 "$app_pid" 2>/dev/null; then
-  echo "error: the app died after Run was clicked:" >&2
-  cat "$work/app.log" >&2
-  exit 1
-fi
+still_running "after Run was clicked"
 
 # The Robot tab by keyboard; the steering preset button sits under the panel's heading.
 DISPLAY="$display" xdotool windowfocus "$window" 2>/dev/null || true
 DISPLAY="$display" xdotool key ctrl+3
 sleep 1
-DISPLAY="$display" xdotool mousemove "${DIACO_STEERING_X:-127}" "${DIACO_STEERING_Y:-85}"
-sleep 0.3
-DISPLAY="$display" xdotool mousedown 1
-sleep 0.2
-DISPLAY="$display" xdotool mouseup 1
+click "${DIACO_STEERING_X:-127}" "${DIACO_STEERING_Y:-85}"
 # The gait is checked in the background, then simulated in the background and played back.
 sleep 3
 DISPLAY="$display" xdotool key ctrl+Return
@@ -82,11 +86,7 @@ DISPLAY="$display" xdotool key space
 sleep 2
 DISPLAY="$display" xwd -root -silent | convert xwd:- "$robot_shot"
 robot_colours=$(convert "$robot_shot" -format %k info:)
-if ! kill -0 "$app_pid" 2>/dev/null; then
-  echo "error: the app died in the Robot tab:" >&2
-  cat "$work/app.log" >&2
-  exit 1
-fi
+still_running "in the Robot tab"
 # The plots' lines and legends in the right-hand column differ from a blank panel's grey.
 plots=$(convert "$robot_shot" -crop 340x600+930+50 -format %k info:)
 if [ "$robot_colours" -lt 500 ] || [ "$plots" -lt 50 ]; then
