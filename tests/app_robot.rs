@@ -50,6 +50,14 @@ fn harness(map: GridMap, dialogs: ScriptedDialogs) -> Harness<'static, DiacoApp>
     harness_of(map, dialogs, false)
 }
 
+/// The app on the built-in map, with dialogs that answer nothing.
+fn on_default_map() -> Harness<'static, DiacoApp> {
+    harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    )
+}
+
 /// Runs frames until `done` holds (or a minute passed, which fails the test).
 fn run_until(
     harness: &mut Harness<'static, DiacoApp>,
@@ -105,10 +113,7 @@ fn playback_s(harness: &Harness<'static, DiacoApp>) -> f64 {
 
 #[test]
 fn steering_preset_simulates_in_the_background_and_plays_back() {
-    let mut harness = harness(
-        diaco::map::default_map().unwrap(),
-        ScriptedDialogs::default(),
-    );
+    let mut harness = on_default_map();
     simulate_steering(&mut harness, 2.0);
     let robot = &harness.state().studio.robot;
     let sim = robot.simulation.as_ref().unwrap();
@@ -152,10 +157,7 @@ fn steering_preset_simulates_in_the_background_and_plays_back() {
 
 #[test]
 fn scrubbing_changes_the_pose() {
-    let mut harness = harness(
-        diaco::map::default_map().unwrap(),
-        ScriptedDialogs::default(),
-    );
+    let mut harness = on_default_map();
     simulate_steering(&mut harness, 1.5);
     harness.key_press(egui::Key::Home);
     harness.run_steps(1);
@@ -184,10 +186,7 @@ fn scrubbing_changes_the_pose() {
 
 #[test]
 fn cancel_stops_a_running_simulation() {
-    let mut harness = harness(
-        diaco::map::default_map().unwrap(),
-        ScriptedDialogs::default(),
-    );
+    let mut harness = on_default_map();
     open_robot_tab(&mut harness);
     harness.get_by_label("Steering (paper 5.2)").click();
     harness.run_steps(1);
@@ -288,10 +287,7 @@ fn the_planned_path_is_walked_on_its_map() {
 
 #[test]
 fn the_avoidance_preset_plans_diacos_path_in_one_click() {
-    let mut harness = harness(
-        diaco::map::default_map().unwrap(),
-        ScriptedDialogs::default(),
-    );
+    let mut harness = on_default_map();
     open_robot_tab(&mut harness);
     harness.get_by_label("Avoidance (paper 5.3)").click();
     harness.run_steps(1);
