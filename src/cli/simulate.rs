@@ -111,10 +111,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let mut turn_deg = STEERING_TURN_DEG;
     for setting in &args.settings {
         let (name, value) = split_setting(setting)?;
-        if let (Some((path, _)), true) = (
-            &gait_file,
-            GaitParams::NAMES.contains(&name) || name == "turn_deg",
-        ) {
+        let gait_setting = GaitParams::NAMES.contains(&name) || name == "turn_deg";
+        if let Some((path, _)) = &gait_file
+            && gait_setting
+        {
             return Err(CliError::BadInput(format!(
                 "--set {name}: the gait comes from {} as it is; change it with diaco gait --set",
                 path.display()
