@@ -1,7 +1,8 @@
 //! Frame times of the desktop app, headless (egui_kittest without a renderer, so this is the
 //! UI thread's own work per frame: polling the planner, composing the layers, the heat-map
 //! texture, the plot and the widgets):
-//! - a frame while DIACO plans a 200×200 map in the background;
+//! - a frame while DIACO plans a 200×200 map in the background, and while `diaco+` plans a
+//!   1024×1024 one;
 //! - a frame of scrubbing the timeline of a finished 500-iteration run on a 100×100 map;
 //! - Robot tab, the `avoidance` walk (DIACO's path on the built-in map, 1560 s), plots, the
 //!   3D view (the harness has wgpu here, so the view builds its triangles each frame; the GPU
@@ -57,6 +58,25 @@ fn frame_while_planning(c: &mut Criterion) {
     };
     harness.state_mut().studio.run();
     c.bench_function("app_frame_while_planning_200x200", |b| {
+        b.iter(|| {
+            harness.step();
+            black_box(harness.state().studio.frames_available());
+        });
+    });
+}
+
+/// The same on a 1024 × 1024 map with `diaco+`: every new iteration repaints a heat map of a
+/// million cells.
+fn frame_while_planning_large(c: &mut Criterion) {
+    let Some(mut harness) = app_on_random_map(1024, 5000) else {
+        return;
+    };
+    let studio = &mut harness.state_mut().studio;
+    studio.planner.algorithm = diaco::app::studio::Algorithm::Diaco;
+    studio.planner.params.switches = diaco::plan::params::plus_switches();
+    studio.planner.params.switches.early_stop = false;
+    studio.run();
+    c.bench_function("app_frame_while_planning_1024x1024", |b| {
         b.iter(|| {
             harness.step();
             black_box(harness.state().studio.frames_available());
@@ -196,6 +216,7 @@ fn robot_frames(c: &mut Criterion) {
 criterion_group!(
     benches,
     frame_while_planning,
+    frame_while_planning_large,
     frame_while_scrubbing,
     robot_frames
 );

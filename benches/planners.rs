@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the ant colony planners: one DIACO run and one ACO run of 50 ants ×
-//! 200 iterations on the Liu 2017 20×20 map, the ant steps per second of each, and how a run
-//! scales on 32×32, 128×128 and 256×256 random maps.
+//! 200 iterations on the Liu 2017 20×20 map, the ant steps per second of each, how a run
+//! scales on 32×32, 128×128 and 256×256 random maps, and one whole `diaco+` run (50 × 200) on
+//! the shipped 256×256 city map and the 512×512 maze (`-- large`).
 
 use std::hint::black_box;
 use std::path::Path;
@@ -17,8 +18,10 @@ use diaco::plan::params::Parameters;
 /// The seed of every benchmark run.
 const SEED: u64 = 1;
 
-fn liu2017() -> GridMap {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/liu2017-20x20.json");
+fn shipped_map(name: &str) -> GridMap {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("maps")
+        .join(name);
     match load_map(&path, &LoadOptions::default()) {
         Ok(loaded) => loaded.map,
         Err(error) => panic!("cannot load the benchmark map: {error}"),
@@ -41,7 +44,7 @@ fn colony<'map>(map: &'map GridMap, algorithm: &str, iterations: usize) -> Colon
 
 /// One whole run of each preset on the Liu 2017 map, with its ant steps as throughput.
 fn liu2017_runs(c: &mut Criterion) {
-    let map = liu2017();
+    let map = shipped_map("liu2017-20x20.json");
     let mut group = c.benchmark_group("liu2017-20x20 50x200");
     group.sample_size(20);
     for algorithm in ["aco", "diaco", "diaco+"] {
@@ -90,5 +93,20 @@ fn scaling(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, liu2017_runs, scaling);
+/// One whole `diaco+` run (50 ants × 200 iterations, the defaults) on the large shipped maps.
+fn large_maps(c: &mut Criterion) {
+    let mut group = c.benchmark_group("large diaco+ 50x200");
+    group.sample_size(10);
+    group.measurement_time(Duration::from_secs(10));
+    for name in ["boston-0-256", "maze-512-c32"] {
+        let map = shipped_map(&format!("large/{name}.json"));
+        let colony = colony(&map, "diaco+", 200);
+        group.bench_function(BenchmarkId::new("run", name), |b| {
+            b.iter(|| black_box(colony.run(black_box(SEED))));
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, liu2017_runs, scaling, large_maps);
 criterion_main!(benches);

@@ -81,10 +81,10 @@ fn plan_is_deterministic_and_switches_none_is_aco() {
             "plan", LIU, "--algo", algo, "--ants", "6", "--iters", "5", "--json",
         ];
         args.extend_from_slice(extra);
-        // ACO may find no path in so short a run (exit 3); its JSON is printed either way.
+        // ACO may find no path in so short a run (exit 4); its JSON is printed either way.
         let output = diaco(&args);
         assert!(
-            matches!(output.status.code(), Some(0 | 3)),
+            matches!(output.status.code(), Some(0 | 4)),
             "{}",
             stderr_of(&output)
         );
@@ -228,6 +228,44 @@ fn no_path_exits_3() {
         "compare", &map, "--seeds", "1", "--ants", "3", "--iters", "2",
     ]);
     assert_eq!(compare.status.code(), Some(3), "{}", stderr_of(&compare));
+}
+
+/// On the corridors map every discarding ant dies in a pocket although A* finds a path: exit
+/// 4 with the SPEC's message (not "no path", exit 3), the JSON still printed, and `compare`
+/// counts such runs as failures; `diaco+` finds the optimum there.
+#[test]
+fn no_ant_arriving_exits_4_and_says_a_path_exists() {
+    let corridors = "maps/corridors-20x20.json";
+    let plan = diaco(&[
+        "plan", corridors, "--algo", "diaco", "--ants", "5", "--iters", "3", "--json",
+    ]);
+    assert_eq!(plan.status.code(), Some(4), "{}", stderr_of(&plan));
+    let stderr = stderr_of(&plan);
+    assert!(
+        stderr.contains(
+            "error: maps/corridors-20x20.json: no ant reached the goal in 3 iterations \
+             (A* finds a path of length 83.727922)"
+        ),
+        "{stderr}"
+    );
+    assert!(stderr.contains("hint: "), "{stderr}");
+    let value: Value = serde_json::from_slice(&plan.stdout).expect("one JSON object");
+    assert_eq!(value["found"], Value::Bool(false));
+    let compare = json_of(&diaco(&[
+        "compare",
+        corridors,
+        "--seeds",
+        "2",
+        "--ants",
+        "5",
+        "--iters",
+        "3",
+        "--algos",
+        "diaco,diaco+",
+        "--json",
+    ]));
+    assert_eq!(compare["algorithms"]["diaco"]["success_rate"], 0.0);
+    assert_eq!(compare["algorithms"]["diaco+"]["optimal_rate"], 1.0);
 }
 
 #[test]

@@ -26,7 +26,9 @@ enum Command {
 pub struct Frame {
     /// The iteration's statistics and best/worst paths.
     pub record: IterationRecord,
-    /// The pheromone after the iteration, per cell (`f32` halves the memory of long runs).
+    /// The pheromone after the iteration, per cell (`f32` halves the memory of long runs);
+    /// empty where a large map keeps only every few frames' (see
+    /// [`PlannerSession::pheromone_at`]).
     pub pheromone: Vec<f32>,
     /// The best path found so far.
     pub best_so_far: Vec<Cell>,
@@ -37,6 +39,13 @@ pub struct Frame {
 
 /// On maps with more cells than this, only the newest frame keeps its ants' paths.
 pub const ANT_PATH_HISTORY_CELLS: usize = 10_000;
+
+/// The frames keep their pheromone every this many iterations (and the newest always), so a
+/// long run on a 1024 × 1024 map stays within the history's memory budget; the timeline shows
+/// the nearest earlier kept pheromone in between.
+fn pheromone_stride(cells: usize, iterations: usize) -> usize {
+    crate::plan::history::snapshot_stride(cells, iterations).max(1)
+}
 
 /// What the worker tells the UI.
 #[derive(Debug)]
@@ -86,8 +95,10 @@ pub struct PlannerSession {
     pub view: Option<ColonyView>,
     /// Every iteration received, in order.
     pub frames: Vec<Frame>,
-    /// The iteration count the run will reach.
+    /// The iteration count the run will reach (fewer when the early stop ends it).
     pub iterations: usize,
+    /// Frames keep their pheromone at multiples of this iteration stride.
+    pheromone_stride: usize,
     /// Where the run stands.
     pub state: SessionState,
     /// The finished run (best path, full history), once every iteration ran.
@@ -115,6 +126,7 @@ impl PlannerSession {
         let (command_tx, command_rx) = mpsc::channel();
         let (update_tx, update_rx) = mpsc::channel();
         let iterations = params.iterations;
+        let pheromone_stride = pheromone_stride(map.len(), iterations);
         let worker = std::thread::Builder::new()
             .name("diaco-planner".to_owned())
             .spawn(move || work(&map, params, seed, &command_rx, &update_tx, &wake))
@@ -131,6 +143,7 @@ impl PlannerSession {
             view: None,
             frames: Vec::new(),
             iterations,
+            pheromone_stride,
             state,
             result: None,
         }
@@ -143,15 +156,23 @@ impl PlannerSession {
             match self.updates.try_recv() {
                 Ok(Update::Ready(view)) => self.view = Some(*view),
                 Ok(Update::Iteration(frame)) => {
-                    if frame.pheromone.len() > ANT_PATH_HISTORY_CELLS
-                        && let Some(previous) = self.frames.last_mut()
-                    {
-                        previous.ant_paths = Vec::new();
+                    if let Some(previous) = self.frames.last_mut() {
+                        if frame.pheromone.len() > ANT_PATH_HISTORY_CELLS {
+                            previous.ant_paths = Vec::new();
+                        }
+                        if !previous
+                            .record
+                            .iteration
+                            .is_multiple_of(self.pheromone_stride)
+                        {
+                            previous.pheromone = Vec::new();
+                        }
                     }
                     self.frames.push(*frame);
                 }
                 Ok(Update::Finished(result)) => {
                     self.state = SessionState::Finished;
+                    self.iterations = result.history.iterations.len();
                     self.result = Some(*result);
                 }
                 Ok(Update::Failed(message)) => self.state = SessionState::Failed(message),
@@ -184,6 +205,17 @@ impl PlannerSession {
     /// Runs one iteration.
     pub fn step(&mut self) {
         self.send(Command::Step, SessionState::Paused);
+    }
+
+    /// The pheromone to show at `frame` (from 1): its own, or on a large map the newest
+    /// earlier frame's that was kept; `None` before the first frame.
+    pub fn pheromone_at(&self, frame: usize) -> Option<&[f32]> {
+        self.frames
+            .get(..frame.min(self.frames.len()))?
+            .iter()
+            .rev()
+            .find(|frame| !frame.pheromone.is_empty())
+            .map(|frame| frame.pheromone.as_slice())
     }
 
     /// Whether the worker is iterating.
@@ -304,7 +336,7 @@ fn work(
         if !send(Update::Iteration(Box::new(frame))) {
             return;
         }
-        if run.iterations_done() >= colony.params().iterations {
+        if run.iterations_done() >= colony.params().iterations || run.stopped_early() {
             send(Update::Finished(Box::new(run.finish())));
             return;
         }

@@ -15,7 +15,7 @@ pub struct ParamDoc {
 }
 
 /// Every numeric parameter of the planners, in the order the panel shows them.
-pub const PARAMS: [ParamDoc; 22] = [
+pub const PARAMS: [ParamDoc; 26] = [
     ParamDoc {
         name: "ants",
         symbol: "m",
@@ -126,6 +126,26 @@ pub const PARAMS: [ParamDoc; 22] = [
         symbol: "fan",
         text: "Sectors in the diffusion fan (eqs. 9–10): 1, 3 or 5 of the eight 45° areas, centred on the direction of the food vector p_G − p_i.",
     },
+    ParamDoc {
+        name: "kappa",
+        symbol: "κ",
+        text: "Contrast of the progress heuristic (ours): η_ij = exp(−κ·(d_ij + h_j − h_i)), h the distance to the goal. A step that makes no progress is e^(−κβ) times less likely than one straight toward the goal, near the goal and 500 cells away alike.",
+    },
+    ParamDoc {
+        name: "step_factor",
+        symbol: "s",
+        text: "Step budget (ours): with step_budget an ant may take ⌈s·L_SG⌉ steps (moves and backtracks), L_SG the obstacle-aware S–G distance, instead of W·H.",
+    },
+    ParamDoc {
+        name: "patience",
+        symbol: "N",
+        text: "Early stop (ours): with early_stop the run ends once the best path has not become shorter for N iterations.",
+    },
+    ParamDoc {
+        name: "mmas_ratio",
+        symbol: "τ_min/τ_max",
+        text: "MAX–MIN bounds (ours, after Stützle & Hoos 2000): with max_min every free cell's τ is kept in [τ_min, τ_max], τ_max = (1 + λ(k))·m·Q/(ρ·L_best), τ_min = this ratio · τ_max.",
+    },
 ];
 
 /// The tooltip of the parameter `name`, if it has one.
@@ -159,6 +179,24 @@ pub fn switch_text(switch: Switch) -> &'static str {
         }
         Switch::Backtrack => {
             "Backtracking (ours). An ant in a dead end steps back and marks the cell dead instead of dying, so fewer ants are lost in traps."
+        }
+        Switch::Geodesic => {
+            "Obstacle-aware distances (ours, as in A*-guided ant colonies). d_jG, d_Sj and d_SG in the heuristic and in τ(0) are the lengths of the shortest legal paths (one Dijkstra from G, one from S), not straight lines, so walls no longer hide the way round them. Cells that cannot reach G are never entered."
+        }
+        Switch::Progress => {
+            "Progress heuristic (ours). η_ij = exp(−κ·(d_ij + h_j − h_i)) scores a step by what it costs beyond the progress it makes toward G (h: distance to G). DIACO's 1/(ω1·d_ij + ω2·d_jG) differs by well under 1 % between neighbours 200 cells from G; this one keeps the same contrast everywhere."
+        }
+        Switch::FillDeadEnds => {
+            "Dead-end filling (ours, after the maze-solving method). Before the ants start, every cell whose neighbours stay one move apart without it is made a wall, again and again: pockets and dead-end corridors fill up, and no shortest path gets longer."
+        }
+        Switch::MaxMin => {
+            "MAX–MIN bounds (ours, after Stützle & Hoos 2000). τ stays between τ_min = ratio·τ_max and τ_max = (1 + λ)·m·Q/(ρ·L_best), so no cell is ruled out and none runs away."
+        }
+        Switch::StepBudget => {
+            "Step budget (ours). An ant may take s·L_SG steps (L_SG the obstacle-aware S–G distance) instead of W·H, so lost ants stop early on large maps."
+        }
+        Switch::EarlyStop => {
+            "Early stop (ours). The run ends once the best path has not become shorter for `patience` iterations."
         }
     }
 }

@@ -154,10 +154,22 @@ pub fn plan_route(
             let mut params = Parameters::for_algorithm(algo.name())
                 .map_err(|e| CliError::BadInput(e.to_string()))?;
             params.allow_corner_cutting = corner_cutting;
-            Colony::new(map, params)
+            let result = Colony::new(map, params.clone())
                 .map_err(|e| CliError::BadInput(format!("{}: {e}", map.name())))?
-                .run(seed)
-                .best
+                .run(seed);
+            if result.best.is_none()
+                && let Some(optimum) = astar(map, map.start(), map.goal(), params.move_rule())
+            {
+                return Err(CliError::NoAntArrived(format!(
+                    "{}: {}",
+                    map.name(),
+                    crate::plan::colony::no_ant_arrived(
+                        result.history.iterations.len(),
+                        optimum.length
+                    )
+                )));
+            }
+            result.best
         }
     };
     path.map(|path| path.cells).ok_or_else(|| {

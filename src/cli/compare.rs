@@ -31,9 +31,11 @@ pub struct CompareArgs {
     /// The ant colony's flags, applied to every algorithm.
     #[command(flatten)]
     pub colony: ColonyArgs,
-    /// Comma-separated algorithms: aco, diaco, diaco+, and the ablations diaco-no-init,
+    /// Comma-separated algorithms: aco, diaco, diaco+, the paper's ablations diaco-no-init,
     /// diaco-no-heuristic, diaco-no-beta-decay, diaco-no-deposit, diaco-no-best-worst,
-    /// diaco-no-diffusion — or all.
+    /// diaco-no-diffusion, and ours diaco+-no-straighten, diaco+-no-backtrack,
+    /// diaco+-no-geodesic, diaco+-no-progress, diaco+-no-fill-dead-ends, diaco+-no-step-budget,
+    /// diaco+-no-early-stop — or all.
     #[arg(long, default_value = "aco,diaco,diaco+", value_name = "LIST|all")]
     pub algos: String,
     /// Worker threads (default: every core).

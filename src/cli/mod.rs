@@ -1,12 +1,13 @@
 //! The `diaco` command line: one file per subcommand, exit codes shared by all of them.
 //!
 //! Exit codes: 0 success, 2 bad input or usage (one line `error: FILE:LINE: reason` on
-//! stderr), 3 no path exists, 1 anything else.
+//! stderr), 3 no path exists, 4 a path exists but no ant found it, 1 anything else.
 
 mod args;
 mod compare;
 mod convert;
 mod gait;
+mod generate;
 mod gui;
 mod plan;
 mod render;
@@ -40,6 +41,8 @@ pub enum Command {
     Scen(scen::ScenArgs),
     /// Convert a map between formats (chosen by the file extensions).
     Convert(convert::ConvertArgs),
+    /// Write a seeded maze (corridors of any width) or random-obstacle map.
+    Generate(generate::GenerateArgs),
     /// Run ACO, DIACO and its ablations on many seeds and compare their convergence.
     Compare(compare::CompareArgs),
     /// Plan the trot and steering gait along a path (or a preset) and export its timeline.
@@ -62,9 +65,12 @@ pub enum CliError {
     /// Bad input or usage: exit code 2.
     #[error("{0}")]
     BadInput(String),
-    /// The planner found no path: exit code 3.
+    /// No path exists (A* proves it): exit code 3.
     #[error("{0}")]
     NoPath(String),
+    /// A path exists but the colony found none within its iterations: exit code 4.
+    #[error("{0}")]
+    NoAntArrived(String),
     /// Anything else: exit code 1.
     #[error("{0}")]
     Failed(String),
@@ -76,6 +82,7 @@ impl CliError {
         match self {
             CliError::BadInput(_) => ExitCode::from(2),
             CliError::NoPath(_) => ExitCode::from(3),
+            CliError::NoAntArrived(_) => ExitCode::from(4),
             CliError::Failed(_) => ExitCode::from(1),
         }
     }
@@ -93,6 +100,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Plan(args)) => plan::run(&args),
         Some(Command::Scen(args)) => scen::run(&args),
         Some(Command::Convert(args)) => convert::run(&args),
+        Some(Command::Generate(args)) => generate::run(&args),
         Some(Command::Compare(args)) => compare::run(&args),
         Some(Command::Gait(args)) => gait::run(&args),
         Some(Command::Robot(args)) => robot::run(&args),

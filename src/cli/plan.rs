@@ -358,7 +358,7 @@ fn plan_colony(
         serde_json::Value::Object(fields) => fields,
         _ => serde_json::Map::new(),
     };
-    report(
+    let reported = report(
         args,
         map,
         result.best.as_ref(),
@@ -366,7 +366,16 @@ fn plan_colony(
         elapsed_ms,
         fields,
         &summary,
-    )?;
+    );
+    if result.best.is_none() {
+        eprintln!("hint: {}", crate::plan::colony::NO_ANT_ARRIVED_HINT);
+        return Err(CliError::NoAntArrived(format!(
+            "{}: {}",
+            args.map.map.display(),
+            crate::plan::colony::no_ant_arrived(result.history.iterations.len(), optimal_length)
+        )));
+    }
+    reported?;
     match (reproduced, saved) {
         (Some(false), Some(_)) => Err(CliError::Failed(format!(
             "{}: the re-run differs from the saved run",

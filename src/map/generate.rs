@@ -79,6 +79,31 @@ pub fn maze(width: usize, height: usize, seed: u64) -> Result<GridMap, MapError>
     Ok(map)
 }
 
+/// A perfect maze whose corridors and walls are `corridor` cells wide: [`maze`] on a coarse
+/// grid of `⌈W/corridor⌉ × ⌈H/corridor⌉` cells, each coarse cell drawn as a `corridor ×
+/// corridor` block (cut off at the map's edge). Start is the upper-left free cell, goal the
+/// lower-right one — the large-map benchmark of the README ("Large maps").
+pub fn wide_maze(
+    width: usize,
+    height: usize,
+    corridor: usize,
+    seed: u64,
+) -> Result<GridMap, MapError> {
+    let (width, height) = super::grid::check_size(width as u64, height as u64)?;
+    let corridor = corridor.clamp(1, width.min(height));
+    let coarse = maze(width.div_ceil(corridor), height.div_ceil(corridor), seed)?;
+    let mask = (0..width * height)
+        .map(|index| {
+            let (col, row) = (index % width, index / width);
+            coarse.is_blocked(Cell::new(col / corridor, row / corridor))
+        })
+        .collect();
+    let name = format!("maze-{width}x{height}-c{corridor}-{seed}");
+    let mut map = GridMap::from_mask(name, width, height, mask)?;
+    map.place_default_endpoints()?;
+    Ok(map)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -100,6 +125,17 @@ mod tests {
         let map = maze(41, 31, 5).unwrap();
         assert_eq!(map.start(), Cell::new(0, 0));
         assert_eq!(map.goal(), Cell::new(40, 30));
+        let path = astar(&map, map.start(), map.goal(), MoveRule::NoCornerCutting);
+        assert!(path.is_some());
+    }
+
+    #[test]
+    fn wide_maze_scales_the_corridors() {
+        let map = wide_maze(64, 48, 8, 3).unwrap();
+        assert_eq!((map.width(), map.height()), (64, 48));
+        assert_eq!(map.start(), Cell::new(0, 0));
+        // The whole first block is one corridor cell of the coarse maze.
+        assert!((0..8).all(|i| map.is_free(Cell::new(i, 7 - i))));
         let path = astar(&map, map.start(), map.goal(), MoveRule::NoCornerCutting);
         assert!(path.is_some());
     }

@@ -2,6 +2,7 @@
 
 mod cell;
 mod error;
+pub mod examples;
 pub mod formats;
 pub mod generate;
 mod grid;

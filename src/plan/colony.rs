@@ -18,6 +18,7 @@ use super::GridPath;
 use super::apf::ForceField;
 use super::diffusion::DiffusionKernel;
 use super::graph::MoveGraph;
+use super::guidance::{band_factors, band_of, distance_field, fill_dead_ends, progress_ln_eta};
 use super::history::{History, IterationRecord};
 use super::params::{HeuristicKind, ParamError, Parameters};
 
@@ -41,7 +42,9 @@ fn euclid(width: usize, a: usize, b: usize) -> f64 {
 
 /// Initial pheromone of a free cell j. Classic ACO: `τ0`. With the `init` switch (SPEC §3.1):
 /// `τ0 · (N_exit(j)/8) · d_SG / (d_Sj + d_jG)` — more near the straight segment S–G and away
-/// from obstacles. Where `d_Sj + d_jG` is 0 (start = goal = j) the distance factor is 1.
+/// from obstacles. Where `d_Sj + d_jG` is 0 (start = goal = j) the distance factor is 1; where
+/// it is not finite (obstacle-aware distances on a map whose start cannot reach its goal) it
+/// is 0.
 pub fn initial_pheromone(
     tau0: f64,
     n_exit: u8,
@@ -55,6 +58,11 @@ pub fn initial_pheromone(
     }
     let detour = d_sj + d_jg;
     let closeness = if detour > 0.0 { d_sg / detour } else { 1.0 };
+    let closeness = if closeness.is_finite() {
+        closeness
+    } else {
+        0.0
+    };
     tau0 * (f64::from(n_exit) / 8.0) * closeness
 }
 
@@ -117,6 +125,18 @@ pub fn evaporate(tau: f64, rho: f64, deposit: f64) -> f64 {
     (1.0 - rho) * tau + deposit
 }
 
+/// What a run that no ant finished says, the same words in the CLI (exit 4) and the app:
+/// `no ant reached the goal in K iterations (A* finds a path of length L)`.
+pub fn no_ant_arrived(iterations: usize, optimal_length: f64) -> String {
+    format!(
+        "no ant reached the goal in {iterations} iterations (A* finds a path of length {optimal_length:.6})"
+    )
+}
+
+/// What to try when no ant reached the goal.
+pub const NO_ANT_ARRIVED_HINT: &str = "the faithful colonies lose their ants in dead ends and on large maps; try the diaco+ preset \
+(backtracking, obstacle-aware distances, the progress heuristic), or turn on `backtrack` and `geodesic`, or give more iterations";
+
 /// Maps with at least this many cells walk the ants of an iteration on every core; smaller
 /// maps walk them on one, where a run is too short to gain from threads.
 pub const PARALLEL_ANTS_MIN_CELLS: usize = 64 * 64;
@@ -132,8 +152,12 @@ fn ant_stream(k: usize, ant: usize) -> u64 {
 #[derive(Debug, Clone)]
 pub struct Colony<'map> {
     map: &'map GridMap,
+    /// The map with its dead ends filled, when `fill_dead_ends` is on: what the ants walk on.
+    filled: Option<(GridMap, usize)>,
     params: Parameters,
     graph: MoveGraph,
+    /// The band of each cell's goal distance, when the progress heuristic is on.
+    bands: Option<Vec<u32>>,
     field: Option<ForceField>,
     kernel: Option<DiffusionKernel>,
     /// `ln η` of a step onto each cell: `[straight, diagonal]`.
@@ -153,20 +177,44 @@ impl<'map> Colony<'map> {
     pub fn new(map: &'map GridMap, params: Parameters) -> Result<Self, ColonyError> {
         params.validate()?;
         map.validate()?;
+        let switches = params.switches;
+        let filled = switches
+            .fill_dead_ends
+            .then(|| fill_dead_ends(map, params.move_rule(), &[map.start(), map.goal()]));
+        let walked = filled.as_ref().map_or(map, |(filled, _)| filled);
         let width = map.width();
         let start = map.index(map.start());
         let goal = map.index(map.goal());
-        let graph = MoveGraph::new(map, params.move_rule());
+        let graph = MoveGraph::new(walked, params.move_rule());
         let kind = params.heuristic_kind();
-        let d_sg = euclid(width, start, goal);
         let cells = 0..map.len();
-        let free: Vec<bool> = cells.clone().map(|i| map.is_free(map.cell_at(i))).collect();
+        let goal_field =
+            (switches.geodesic || switches.step_budget).then(|| distance_field(&graph, goal));
+        let start_field =
+            (switches.geodesic && switches.init).then(|| distance_field(&graph, start));
+        let geodesic = |field: &Option<Vec<f64>>, from: usize, j: usize| match field {
+            Some(field) if switches.geodesic => field[j],
+            _ => euclid(width, from, j),
+        };
+        let goal_distance: Vec<f64> = cells
+            .clone()
+            .map(|j| geodesic(&goal_field, goal, j))
+            .collect();
+        // A cell from which the goal cannot be reached is a wall for the ants.
+        let free: Vec<bool> = cells
+            .clone()
+            .map(|i| walked.is_free(walked.cell_at(i)) && goal_distance[i].is_finite())
+            .collect();
         let ln_eta = cells
             .clone()
             .map(|j| {
-                let d_jg = euclid(width, j, goal);
+                let d_jg = goal_distance[j];
                 [1.0, std::f64::consts::SQRT_2].map(|step| {
-                    if kind == HeuristicKind::Goal && j == goal {
+                    if !free[j] {
+                        0.0
+                    } else if switches.progress {
+                        progress_ln_eta(params.kappa, step, d_jg)
+                    } else if kind == HeuristicKind::Goal && j == goal {
                         0.0
                     } else {
                         heuristic(kind, step, d_jg, params.omega1, params.omega2).ln()
@@ -174,11 +222,18 @@ impl<'map> Colony<'map> {
                 })
             })
             .collect();
-        let n_exit: Vec<u8> = cells.clone().map(|i| map.n_exit(map.cell_at(i))).collect();
+        let bands = switches
+            .progress
+            .then(|| goal_distance.iter().map(|&h| band_of(h)).collect());
+        let n_exit: Vec<u8> = cells
+            .clone()
+            .map(|i| walked.n_exit(walked.cell_at(i)))
+            .collect();
         let deposit_factor = n_exit
             .iter()
-            .map(|&exits| deposit_amount(1.0, 1.0, 8 - exits, params.mu, params.switches.deposit))
+            .map(|&exits| deposit_amount(1.0, 1.0, 8 - exits, params.mu, switches.deposit))
             .collect();
+        let d_sg = geodesic(&goal_field, goal, start);
         let initial_tau = cells
             .clone()
             .map(|j| {
@@ -188,26 +243,36 @@ impl<'map> Colony<'map> {
                 initial_pheromone(
                     params.tau0,
                     n_exit[j],
-                    euclid(width, start, j),
-                    euclid(width, j, goal),
+                    geodesic(&start_field, start, j),
+                    goal_distance[j],
                     d_sg,
-                    params.switches.init,
+                    switches.init,
                 )
             })
             .collect();
-        let (field, kernel) = if params.switches.diffusion {
-            let field = ForceField::new(map, &params);
-            let kernel = DiffusionKernel::new(map, &params, &field);
+        let (field, kernel) = if switches.diffusion {
+            let field = ForceField::new(walked, &params);
+            let kernel = DiffusionKernel::new(walked, &params, &field);
             (Some(field), Some(kernel))
         } else {
             (None, None)
         };
+        let shortest = goal_field
+            .as_ref()
+            .map_or(f64::INFINITY, |field| field[start]);
+        let step_limit = if switches.step_budget && shortest.is_finite() {
+            ((params.step_factor * shortest).ceil() as usize).clamp(1, map.len())
+        } else {
+            map.len()
+        };
         Ok(Self {
             map,
-            goal_absorbs: kind == HeuristicKind::Goal && params.beta > 0.0,
-            step_limit: map.len(),
+            filled,
+            goal_absorbs: kind == HeuristicKind::Goal && params.beta > 0.0 && !switches.progress,
+            step_limit,
             params,
             graph,
+            bands,
             field,
             kernel,
             ln_eta,
@@ -244,22 +309,52 @@ impl<'map> Colony<'map> {
         &self.initial_tau
     }
 
-    /// The most steps (moves and backtracks) one ant may take: `W·H`.
+    /// The most steps (moves and backtracks) one ant may take: `W·H`, or with `step_budget`
+    /// `⌈s·L_SG⌉` (at most `W·H`).
     pub fn step_limit(&self) -> usize {
         self.step_limit
+    }
+
+    /// Whether the ants may enter cell `index`: free, not filled, and (with `geodesic`) one
+    /// from which the goal can be reached.
+    pub fn is_walkable(&self, index: usize) -> bool {
+        self.free[index]
+    }
+
+    /// How many cells dead-end filling turned into walls (0 with the switch off).
+    pub fn filled_cells(&self) -> usize {
+        self.filled.as_ref().map_or(0, |(_, count)| *count)
+    }
+
+    /// The map the ants walk on: the map itself, or with `fill_dead_ends` the filled copy.
+    pub fn walked_map(&self) -> &GridMap {
+        self.filled.as_ref().map_or(self.map, |(filled, _)| filled)
     }
 
     /// One ant's walk from start with this iteration's `weights`: returns whether it reached
     /// the goal (its cells in `scratch.path`) and how many steps it took. The roulette wheel runs in two passes over the (at most eight) moves,
     /// clockwise from north: one sums the weights of the moves not in the taboo list, the
     /// other stops where the running sum first exceeds the random draw.
-    fn walk(
+    ///
+    /// With the progress heuristic each weight is also multiplied by the factor of the band
+    /// difference between the target and the current cell (see [`progress_ln_eta`]).
+    fn walk(&self, weights: &Weights, scratch: &mut AntScratch, rng: &mut Pcg32) -> (bool, usize) {
+        match &self.bands {
+            Some(bands) => self.walk_with::<true>(weights, bands, scratch, rng),
+            None => self.walk_with::<false>(weights, &[], scratch, rng),
+        }
+    }
+
+    /// [`Colony::walk`], with or without band factors.
+    fn walk_with<const BANDED: bool>(
         &self,
-        weights: &[[f64; 2]],
+        weights: &Weights,
+        bands: &[u32],
         scratch: &mut AntScratch,
         rng: &mut Pcg32,
     ) -> (bool, usize) {
         let colony = self;
+        let (factors, weights) = (weights.band_factors, weights.per_cell.as_slice());
         let graph = &colony.graph;
         let backtrack = colony.params.switches.backtrack;
         scratch.next_ant();
@@ -291,7 +386,11 @@ impl<'map> Colony<'map> {
                     current
                 };
                 let allowed = taboo[target] != stamp;
-                let weight = weights[target][direction & 1];
+                let mut weight = weights[target][direction & 1];
+                if BANDED {
+                    let delta = bands[target].wrapping_add(1).wrapping_sub(bands[current]);
+                    weight *= factors[(delta as usize).min(2)];
+                }
                 total += if allowed { weight } else { 0.0 };
                 *running = total;
                 open |= u8::from(allowed) << direction;
@@ -370,6 +469,15 @@ impl<'map> Colony<'map> {
     }
 }
 
+/// The transition weights of one iteration: `τ_j^α · η^β(k)` of a straight and a diagonal
+/// step onto every cell and, for the progress heuristic, the factors of a step into the band
+/// below, the same band and the band above.
+#[derive(Debug, Clone)]
+struct Weights {
+    per_cell: Vec<[f64; 2]>,
+    band_factors: [f64; 3],
+}
+
 /// What a finished run returns.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunResult {
@@ -438,9 +546,15 @@ pub struct ColonyRun<'colony, 'map> {
     /// `η^β(k)` of a straight and a diagonal step onto each cell.
     eta_pow: Vec<[f64; 2]>,
     eta_beta: f64,
-    /// `τ_j^α · η^β(k)` of a straight and a diagonal step onto each cell.
-    weights: Vec<[f64; 2]>,
+    /// This iteration's transition weights.
+    weights: Weights,
+    /// The last iteration whose best path was shorter than every earlier one (0: none yet).
+    last_improvement: usize,
+    /// Set when the early stop ended the run before K iterations.
+    stopped: bool,
     scratch: AntScratch,
+    /// One scratch per share of the ants walked in parallel on large maps.
+    parallel_scratch: Vec<AntScratch>,
     ant_cells: Vec<u32>,
     ant_paths: Vec<AntPath>,
     best_marks: Vec<u32>,
@@ -465,8 +579,14 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             deposit: vec![0.0; cells],
             eta_pow: vec![[0.0; 2]; cells],
             eta_beta: f64::NAN,
-            weights: vec![[0.0; 2]; cells],
+            weights: Weights {
+                per_cell: vec![[0.0; 2]; cells],
+                band_factors: [1.0; 3],
+            },
+            last_improvement: 0,
+            stopped: false,
             scratch: AntScratch::new(cells),
+            parallel_scratch: Vec::new(),
             ant_cells: Vec::new(),
             ant_paths: Vec::with_capacity(colony.params.ants),
             best_marks: vec![0; cells],
@@ -495,7 +615,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
     pub fn step(&mut self) -> Option<&IterationRecord> {
         let params = &self.colony.params;
         let k = self.next_iteration;
-        if k >= params.iterations {
+        if k >= params.iterations || self.stopped {
             return None;
         }
         self.prepare_weights(k);
@@ -517,13 +637,24 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             }
         }
         self.update_pheromone(k);
+        if params.switches.max_min {
+            self.apply_max_min(k);
+        }
         self.next_iteration += 1;
         let record = self.record(k + 1);
         self.history.push(record);
-        if self.history.wants_snapshot(k + 1, params.iterations) {
+        self.stopped = params.switches.early_stop
+            && k + 1 < params.iterations
+            && k + 1 - self.last_improvement >= params.patience;
+        if self.stopped || self.history.wants_snapshot(k + 1, params.iterations) {
             self.history.push_snapshot(k + 1, &self.tau);
         }
         self.history.iterations.last()
+    }
+
+    /// Whether the early stop ended the run before its K iterations.
+    pub fn stopped_early(&self) -> bool {
+        self.stopped
     }
 
     /// The finished run. Iterations not yet stepped are run first.
@@ -554,6 +685,9 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             params.switches.beta_decay,
         );
         if beta.to_bits() != self.eta_beta.to_bits() {
+            if colony.bands.is_some() {
+                self.weights.band_factors = band_factors(beta, params.kappa);
+            }
             for ((power, logs), &free) in self
                 .eta_pow
                 .iter_mut()
@@ -569,6 +703,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         let alpha = params.alpha;
         let cells = self
             .weights
+            .per_cell
             .iter_mut()
             .zip(&self.eta_pow)
             .zip(&self.tau)
@@ -598,24 +733,36 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
     /// is the same as walking them one by one.
     fn walk_ants_in_parallel(&mut self, k: usize) {
         let colony = self.colony;
-        let (seed, weights, cells) = (self.seed, &self.weights, colony.map.len());
-        let walks: Vec<(Option<Vec<u32>>, usize)> = (0..colony.params.ants)
-            .into_par_iter()
-            .map_init(
-                || AntScratch::new(cells),
-                |scratch, ant| {
-                    let mut rng = Pcg32::new(seed, ant_stream(k, ant));
-                    let (reached, steps) = colony.walk(weights, scratch, &mut rng);
-                    let path = reached.then(|| {
-                        let mut path = Vec::new();
-                        colony.append_final_path(scratch, &mut path);
-                        path
-                    });
-                    (path, steps)
-                },
-            )
+        let (seed, ants, cells) = (self.seed, colony.params.ants, colony.map.len());
+        // One share of the ants per thread, each with a scratch kept for the whole run, so no
+        // iteration allocates and clears taboo lists the size of the map.
+        let shares = rayon::current_num_threads().clamp(1, ants);
+        if self.parallel_scratch.len() < shares {
+            self.parallel_scratch
+                .resize_with(shares, || AntScratch::new(cells));
+        }
+        let per_share = ants.div_ceil(shares);
+        let weights = &self.weights;
+        let walks: Vec<Vec<(Option<Vec<u32>>, usize)>> = self.parallel_scratch[..shares]
+            .par_iter_mut()
+            .enumerate()
+            .map(|(share, scratch)| {
+                let first = share * per_share;
+                (first..(first + per_share).min(ants))
+                    .map(|ant| {
+                        let mut rng = Pcg32::new(seed, ant_stream(k, ant));
+                        let (reached, steps) = colony.walk(weights, scratch, &mut rng);
+                        let path = reached.then(|| {
+                            let mut path = Vec::new();
+                            colony.append_final_path(scratch, &mut path);
+                            path
+                        });
+                        (path, steps)
+                    })
+                    .collect()
+            })
             .collect();
-        for (path, steps) in walks {
+        for (path, steps) in walks.into_iter().flatten() {
             self.ant_steps += steps as u64;
             if let Some(path) = path {
                 let begin = self.ant_cells.len();
@@ -674,6 +821,38 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         }
     }
 
+    /// The MAX–MIN bounds (ours, after Stützle and Hoos 2000): `τ_max = (1 + λ(k))·m·Q/(ρ·L_bs)`,
+    /// the level the best-so-far path would settle at if every ant took it (λ only with
+    /// `best_worst`), and `τ_min = mmas_ratio·τ_max`.
+    fn apply_max_min(&mut self, k: usize) {
+        let colony = self.colony;
+        let params = &colony.params;
+        let iteration_best = self.best_ant().map(|ant| ant.length);
+        let best_so_far = self.best.as_ref().map(|(length, _)| *length);
+        let Some(length) = [iteration_best, best_so_far]
+            .into_iter()
+            .flatten()
+            .reduce(f64::min)
+        else {
+            return;
+        };
+        if length <= 0.0 || params.rho <= 0.0 {
+            return;
+        }
+        let gain = if params.switches.best_worst {
+            gain_at(params.lambda0, params.lambda1, k, params.iterations)
+        } else {
+            0.0
+        };
+        let ceiling = (1.0 + gain) * params.ants as f64 * params.q / (params.rho * length);
+        let floor = params.mmas_ratio * ceiling;
+        for (tau, &free) in self.tau.iter_mut().zip(&colony.free) {
+            if free {
+                *tau = tau.clamp(floor, ceiling);
+            }
+        }
+    }
+
     /// The first ant with the shortest path this iteration.
     fn best_ant(&self) -> Option<AntPath> {
         self.ant_paths
@@ -705,6 +884,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
                 .is_none_or(|(length, _)| ant.length < *length);
             if improves {
                 self.best = Some((ant.length, self.ant_cells[ant.begin..ant.end].to_vec()));
+                self.last_improvement = iteration;
             }
         }
         let cells_of = |ant: Option<AntPath>| {
@@ -1109,7 +1289,7 @@ mod tests {
         fn pheromone_stays_sane_and_paths_stay_legal(
             map_seed in 0u64..1000,
             density in 0.0f64..0.35,
-            switch_bits in 0u8..=255,
+            switch_bits in 0u16..(1 << 14),
             corner_cutting: bool,
             run_seed in 0u64..1000,
         ) {
@@ -1135,7 +1315,7 @@ mod tests {
             while run.step().is_some() {
                 for (index, &tau) in run.pheromone().iter().enumerate() {
                     proptest::prop_assert!(tau.is_finite() && tau >= 0.0);
-                    if switches.best_worst && map.is_free(map.cell_at(index)) {
+                    if switches.best_worst && colony.is_walkable(index) {
                         proptest::prop_assert!(tau >= params.tau_min());
                     }
                 }
@@ -1151,6 +1331,139 @@ mod tests {
                 proptest::prop_assert!((best.length - path_length(&best.cells)).abs() < 1e-9);
                 let optimum = crate::plan::astar::astar(&map, map.start(), map.goal(), rule);
                 proptest::prop_assert!(optimum.is_some_and(|o| best.length >= o.length - 1e-9));
+            }
+        }
+    }
+
+    /// `diaco+` on a maze far larger than the 20×20 maps, where the faithful colonies lose
+    /// their ants: the obstacle-aware progress heuristic leads them along the corridors.
+    #[test]
+    fn diaco_plus_finds_the_optimum_in_a_wide_maze_where_diaco_fails() {
+        let map = crate::map::generate::wide_maze(96, 96, 6, 2).unwrap();
+        let rule = MoveRule::NoCornerCutting;
+        let optimum = crate::plan::astar::astar(&map, map.start(), map.goal(), rule).unwrap();
+        let plus = Parameters {
+            ants: 10,
+            iterations: 20,
+            ..Parameters::for_algorithm("diaco+").unwrap()
+        };
+        let result = Colony::new(&map, plus).unwrap().run(1);
+        let best = result.best.unwrap();
+        assert!(
+            best.length <= optimum.length * 1.01,
+            "{} vs {}",
+            best.length,
+            optimum.length
+        );
+        let faithful = Parameters {
+            ants: 10,
+            iterations: 5,
+            ..Parameters::for_algorithm("diaco").unwrap()
+        };
+        assert!(Colony::new(&map, faithful).unwrap().run(1).best.is_none());
+    }
+
+    #[test]
+    fn early_stop_ends_the_run_after_patience_iterations_without_progress() {
+        let map = crate::map::default_map().unwrap();
+        let params = Parameters {
+            ants: 10,
+            iterations: 200,
+            patience: 5,
+            switches: Switches::only(&[Switch::Heuristic, Switch::Backtrack, Switch::EarlyStop]),
+            ..Parameters::default()
+        };
+        let colony = Colony::new(&map, params).unwrap();
+        let mut run = colony.start(4);
+        while run.step().is_some() {}
+        assert!(run.stopped_early());
+        let history = run.history();
+        let last = history.iterations.len();
+        assert!(last < 200);
+        let mut previous = None;
+        let mut last_gain = 0;
+        for record in &history.iterations {
+            if record.best_so_far != previous {
+                last_gain = record.iteration;
+            }
+            previous = record.best_so_far;
+        }
+        assert_eq!(
+            last,
+            last_gain + 5,
+            "stops 5 iterations after the last gain"
+        );
+        assert_eq!(history.snapshots.last().unwrap().iteration, last);
+        let again = colony.run(4);
+        assert_eq!(again.history, *history, "an early stop is deterministic");
+    }
+
+    #[test]
+    fn step_budget_scales_with_the_obstacle_aware_distance() {
+        let map = crate::map::default_map().unwrap();
+        let params = Parameters {
+            step_factor: 2.5,
+            switches: Switches::only(&[Switch::StepBudget]),
+            ..Parameters::default()
+        };
+        let colony = Colony::new(&map, params).unwrap();
+        let optimum =
+            crate::plan::astar::astar(&map, map.start(), map.goal(), MoveRule::NoCornerCutting)
+                .unwrap()
+                .length;
+        assert_eq!(colony.step_limit(), (2.5 * optimum).ceil() as usize);
+        let unlimited = Colony::new(&map, Parameters::default()).unwrap();
+        assert_eq!(unlimited.step_limit(), map.len());
+    }
+
+    #[test]
+    fn max_min_keeps_pheromone_within_its_bounds() {
+        let map = crate::map::default_map().unwrap();
+        let params = Parameters {
+            ants: 10,
+            iterations: 15,
+            switches: Switches::only(&[Switch::Heuristic, Switch::MaxMin, Switch::Backtrack]),
+            ..Parameters::default()
+        };
+        let colony = Colony::new(&map, params.clone()).unwrap();
+        let mut run = colony.start(2);
+        while let Some(record) = run.step() {
+            let Some(best) = record.best_so_far else {
+                continue;
+            };
+            let ceiling = params.ants as f64 * params.q / (params.rho * best);
+            let floor = params.mmas_ratio * ceiling;
+            for (index, &tau) in run.pheromone().iter().enumerate() {
+                if map.is_free(map.cell_at(index)) {
+                    assert!(
+                        tau >= floor * (1.0 - 1e-12) && tau <= ceiling * (1.0 + 1e-12),
+                        "{tau}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn filled_cells_are_never_entered_and_geodesic_init_favours_the_route() {
+        let map = map_from_rows(&["..........", ".@@@@@@@..", ".@.@.@.@..", ".........."]);
+        let params = Parameters {
+            ants: 10,
+            iterations: 5,
+            ..Parameters::for_algorithm("diaco+").unwrap()
+        };
+        let colony = Colony::new(&map, params).unwrap();
+        assert!(colony.filled_cells() > 0);
+        let walked = colony.walked_map();
+        let result = colony.run(3);
+        for record in &result.history.iterations {
+            for cell in record.best_path.iter().chain(&record.worst_path) {
+                assert!(walked.is_free(*cell), "{cell} was filled");
+            }
+        }
+        for (index, &tau) in colony.initial_pheromone().iter().enumerate() {
+            if walked.is_blocked(walked.cell_at(index)) {
+                assert_eq!(tau, 0.0);
             }
         }
     }

@@ -7,6 +7,7 @@ pub mod batch;
 pub mod colony;
 pub mod diffusion;
 pub mod graph;
+pub mod guidance;
 pub mod history;
 pub mod metrics;
 pub mod params;

@@ -89,11 +89,26 @@ pub enum Switch {
     Straighten,
     /// §2 / §3.7 (ours) `dead_end = backtrack`: a stuck ant steps back instead of dying.
     Backtrack,
+    /// (ours) obstacle-aware distances: `d_jG`, `d_Sj` and `d_SG` are shortest legal path
+    /// lengths (one Dijkstra from the goal and one from the start) instead of straight lines.
+    Geodesic,
+    /// (ours) the progress heuristic `η_ij = exp(−κ·(d_ij + h_j − h_i))`, whose contrast
+    /// between neighbours does not fade with the distance to the goal.
+    Progress,
+    /// (ours) dead-end filling before the ants start: cells no shortest path uses are walls.
+    FillDeadEnds,
+    /// (ours) MAX–MIN bounds on the pheromone (Stützle and Hoos 2000).
+    MaxMin,
+    /// (ours) a step limit of `s·L_SG` per ant (`L_SG` the obstacle-aware S–G distance)
+    /// instead of `W·H`.
+    StepBudget,
+    /// (ours) stop once the best path has not improved for `patience` iterations.
+    EarlyStop,
 }
 
 impl Switch {
     /// Every switch, the paper's six first.
-    pub const ALL: [Switch; 8] = [
+    pub const ALL: [Switch; 14] = [
         Switch::Init,
         Switch::Heuristic,
         Switch::BetaDecay,
@@ -102,6 +117,24 @@ impl Switch {
         Switch::Diffusion,
         Switch::Straighten,
         Switch::Backtrack,
+        Switch::Geodesic,
+        Switch::Progress,
+        Switch::FillDeadEnds,
+        Switch::MaxMin,
+        Switch::StepBudget,
+        Switch::EarlyStop,
+    ];
+
+    /// Our switches that `diaco+` adds to the paper's six (see the README's "Large maps" for
+    /// what each buys on which maps); each has its ablation `diaco+-no-NAME`.
+    pub const PLUS: [Switch; 7] = [
+        Switch::Straighten,
+        Switch::Backtrack,
+        Switch::Geodesic,
+        Switch::Progress,
+        Switch::FillDeadEnds,
+        Switch::StepBudget,
+        Switch::EarlyStop,
     ];
 
     /// The paper's six switches (the faithful `diaco` preset).
@@ -125,6 +158,12 @@ impl Switch {
             Switch::Diffusion => "diffusion",
             Switch::Straighten => "straighten",
             Switch::Backtrack => "backtrack",
+            Switch::Geodesic => "geodesic",
+            Switch::Progress => "progress",
+            Switch::FillDeadEnds => "fill_dead_ends",
+            Switch::MaxMin => "max_min",
+            Switch::StepBudget => "step_budget",
+            Switch::EarlyStop => "early_stop",
         }
     }
 
@@ -161,6 +200,18 @@ pub struct Switches {
     pub straighten: bool,
     /// §3.7 (ours) backtracking out of dead ends instead of discarding the ant.
     pub backtrack: bool,
+    /// (ours) obstacle-aware distances in the heuristic and the initial pheromone.
+    pub geodesic: bool,
+    /// (ours) the progress heuristic.
+    pub progress: bool,
+    /// (ours) dead-end filling before the ants start.
+    pub fill_dead_ends: bool,
+    /// (ours) MAX–MIN pheromone bounds.
+    pub max_min: bool,
+    /// (ours) a step limit that scales with the S–G distance.
+    pub step_budget: bool,
+    /// (ours) stop once the best path has not improved for `patience` iterations.
+    pub early_stop: bool,
 }
 
 impl Switches {
@@ -174,6 +225,12 @@ impl Switches {
         diffusion: false,
         straighten: false,
         backtrack: false,
+        geodesic: false,
+        progress: false,
+        fill_dead_ends: false,
+        max_min: false,
+        step_budget: false,
+        early_stop: false,
     };
 
     /// Exactly the listed switches on.
@@ -196,6 +253,12 @@ impl Switches {
             Switch::Diffusion => self.diffusion,
             Switch::Straighten => self.straighten,
             Switch::Backtrack => self.backtrack,
+            Switch::Geodesic => self.geodesic,
+            Switch::Progress => self.progress,
+            Switch::FillDeadEnds => self.fill_dead_ends,
+            Switch::MaxMin => self.max_min,
+            Switch::StepBudget => self.step_budget,
+            Switch::EarlyStop => self.early_stop,
         }
     }
 
@@ -210,6 +273,12 @@ impl Switches {
             Switch::Diffusion => &mut self.diffusion,
             Switch::Straighten => &mut self.straighten,
             Switch::Backtrack => &mut self.backtrack,
+            Switch::Geodesic => &mut self.geodesic,
+            Switch::Progress => &mut self.progress,
+            Switch::FillDeadEnds => &mut self.fill_dead_ends,
+            Switch::MaxMin => &mut self.max_min,
+            Switch::StepBudget => &mut self.step_budget,
+            Switch::EarlyStop => &mut self.early_stop,
         };
         *slot = on;
     }
@@ -239,9 +308,10 @@ impl Switches {
     }
 }
 
-/// The algorithms `plan` and `compare` know by name: the three presets, then one ablation per
-/// paper switch (`diaco` with that switch off).
-pub const ALGORITHM_NAMES: [&str; 9] = [
+/// The algorithms `plan` and `compare` know by name: the three presets, one ablation per paper
+/// switch (`diaco` with that switch off), then one per switch `diaco+` adds (`diaco+` with that
+/// switch off).
+pub const ALGORITHM_NAMES: [&str; 16] = [
     "aco",
     "diaco",
     "diaco+",
@@ -251,29 +321,48 @@ pub const ALGORITHM_NAMES: [&str; 9] = [
     "diaco-no-deposit",
     "diaco-no-best-worst",
     "diaco-no-diffusion",
+    "diaco+-no-straighten",
+    "diaco+-no-backtrack",
+    "diaco+-no-geodesic",
+    "diaco+-no-progress",
+    "diaco+-no-fill-dead-ends",
+    "diaco+-no-step-budget",
+    "diaco+-no-early-stop",
 ];
 
-/// The switches of a named algorithm: `aco` (none), `diaco` (the paper's six), `diaco+` (all
-/// eight) or an ablation `diaco-no-SWITCH` (the paper's six less one).
+/// The switches of `diaco+`: the paper's six and [`Switch::PLUS`].
+pub fn plus_switches() -> Switches {
+    let mut switches = Switches::only(&Switch::PAPER);
+    for switch in Switch::PLUS {
+        switches.set(switch, true);
+    }
+    switches
+}
+
+/// The switches of a named algorithm: `aco` (none), `diaco` (the paper's six), `diaco+` (those
+/// and [`Switch::PLUS`]), an ablation `diaco-no-SWITCH` (the paper's six less one) or
+/// `diaco+-no-SWITCH` (`diaco+` less one of its switches).
 pub fn algorithm_switches(name: &str) -> Result<Switches, ParamError> {
     let unknown = || ParamError::UnknownAlgorithm {
         name: name.to_owned(),
         known: ALGORITHM_NAMES.join(", "),
     };
+    let less_one = |prefix: &str, base: Switches| {
+        let removed = name.strip_prefix(prefix).ok_or_else(unknown)?;
+        let removed = Switch::from_name(removed).map_err(|_| unknown())?;
+        if !base.get(removed) {
+            return Err(unknown());
+        }
+        let mut switches = base;
+        switches.set(removed, false);
+        Ok(switches)
+    };
     match name {
         "aco" => Ok(Switches::NONE),
         "diaco" => Ok(Switches::only(&Switch::PAPER)),
-        "diaco+" => Ok(Switches::only(&Switch::ALL)),
-        _ => {
-            let removed = name.strip_prefix("diaco-no-").ok_or_else(unknown)?;
-            let removed = Switch::from_name(removed).map_err(|_| unknown())?;
-            if !Switch::PAPER.contains(&removed) {
-                return Err(unknown());
-            }
-            let mut switches = Switches::only(&Switch::PAPER);
-            switches.set(removed, false);
-            Ok(switches)
-        }
+        "diaco+" => Ok(plus_switches()),
+        _ if name.starts_with("diaco+-no-") => less_one("diaco+-no-", plus_switches()),
+        _ => less_one("diaco-no-", Switches::only(&Switch::PAPER)),
     }
 }
 
@@ -336,8 +425,12 @@ impl RealParameter {
     }
 }
 
-/// How many of [`REAL_PARAMETERS`] belong to classic ACO (§2); the rest are DIACO's (§3).
+/// How many of [`REAL_PARAMETERS`] belong to classic ACO (§2); the rest are DIACO's (§3) and
+/// then ours ([`OUR_REAL_PARAMETERS`]).
 pub const CLASSIC_REAL_PARAMETERS: usize = 5;
+
+/// How many of [`REAL_PARAMETERS`], at its end, belong to our large-map switches.
+pub const OUR_REAL_PARAMETERS: usize = 3;
 
 /// Builds a [`RealParameter`] row of [`REAL_PARAMETERS`].
 macro_rules! real {
@@ -356,8 +449,8 @@ macro_rules! real {
     };
 }
 
-/// Every real-valued parameter with its range, classic ACO's first.
-pub const REAL_PARAMETERS: [RealParameter; 19] = {
+/// Every real-valued parameter with its range, classic ACO's first, DIACO's, then ours.
+pub const REAL_PARAMETERS: [RealParameter; 22] = {
     const INF: f64 = f64::INFINITY;
     [
         real!("alpha", alpha, 0.0, false, 20.0, false, "0 ≤ α ≤ 20", 0.05),
@@ -415,6 +508,27 @@ pub const REAL_PARAMETERS: [RealParameter; 19] = {
             0.05
         ),
         real!("epsilon", epsilon, 0.0, false, INF, false, "ε ≥ 0", 0.0001),
+        real!("kappa", kappa, 0.0, true, 5.0, false, "0 < κ ≤ 5", 0.01),
+        real!(
+            "step_factor",
+            step_factor,
+            1.0,
+            false,
+            1000.0,
+            false,
+            "1 ≤ s ≤ 1000",
+            0.1
+        ),
+        real!(
+            "mmas_ratio",
+            mmas_ratio,
+            0.0,
+            true,
+            1.0,
+            true,
+            "0 < τ_min/τ_max < 1",
+            0.001
+        ),
     ]
 };
 
@@ -469,8 +583,17 @@ pub struct Parameters {
     pub k_r: f64,
     /// ρ0, the range of the obstacles' repulsion in cells.
     pub rho0: f64,
-    /// ε, the dead-point threshold: `|F| < ε·K_a` gets a unit push toward the goal.
+    /// ε, the dead-point threshold: `|F| < ε·K_a` gets a push of size K_a toward the goal.
     pub epsilon: f64,
+    /// κ, the contrast of the progress heuristic (ours): `η_ij = exp(−κ·(d_ij + h_j − h_i))`.
+    pub kappa: f64,
+    /// s, the step budget (ours): an ant may take `s·L_SG` steps, `L_SG` the obstacle-aware
+    /// S–G distance.
+    pub step_factor: f64,
+    /// The patience of the early stop (ours): iterations without a shorter best path.
+    pub patience: usize,
+    /// τ_min / τ_max of the MAX–MIN bounds (ours).
+    pub mmas_ratio: f64,
     /// Allow diagonal moves past obstacle corners (the classic MATLAB rule).
     pub allow_corner_cutting: bool,
     /// Which improvements are on.
@@ -505,6 +628,10 @@ impl Default for Parameters {
             k_r: 4.0,
             rho0: 2.0,
             epsilon: 1e-3,
+            kappa: 1.0,
+            step_factor: 4.0,
+            patience: 50,
+            mmas_ratio: 0.01,
             allow_corner_cutting: false,
             switches: Switches::only(&Switch::PAPER),
         }
@@ -566,6 +693,12 @@ impl Parameters {
         count(
             "iterations",
             self.iterations,
+            MAX_ITERATIONS,
+            "a whole number from 1 to 1000000",
+        )?;
+        count(
+            "patience",
+            self.patience,
             MAX_ITERATIONS,
             "a whole number from 1 to 1000000",
         )?;
@@ -705,6 +838,14 @@ mod tests {
         assert_eq!(algorithm_switches("aco").unwrap(), Switches::NONE);
         let plus = algorithm_switches("diaco+").unwrap();
         assert!(plus.straighten && plus.backtrack && plus.diffusion);
+        for switch in Switch::PLUS {
+            assert!(plus.get(switch), "{}", switch.name());
+            let ablation = format!("diaco+-no-{}", switch.name().replace('_', "-"));
+            let less = algorithm_switches(&ablation).unwrap();
+            assert!(!less.get(switch) && less.init, "{ablation}");
+            assert!(ALGORITHM_NAMES.contains(&ablation.as_str()), "{ablation}");
+        }
+        assert!(algorithm_switches("diaco+-no-max-min").is_err());
         for name in ALGORITHM_NAMES {
             assert!(algorithm_switches(name).is_ok(), "{name}");
         }

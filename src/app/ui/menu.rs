@@ -136,6 +136,21 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
                     studio.open_dialog();
                     ui.close();
                 }
+                ui.menu_button("Examples", |ui| {
+                    for example in crate::map::examples::EXAMPLES {
+                        if ui
+                            .button(example.label)
+                            .on_hover_text(example.about)
+                            .clicked()
+                        {
+                            match example.load() {
+                                Ok(map) => studio.request_replace(map),
+                                Err(error) => studio.fail(error.to_string()),
+                            }
+                            ui.close();
+                        }
+                    }
+                });
                 ui.menu_button("Open recent", |ui| {
                     if studio.recent.is_empty() {
                         ui.label("No recent files");

@@ -5,7 +5,7 @@ use super::widgets::drag_row;
 use crate::app::studio::{Algorithm, Studio};
 use crate::app::teaching::{param_doc, switch_text};
 use crate::plan::params::{
-    CLASSIC_REAL_PARAMETERS, Parameters, REAL_PARAMETERS, RealParameter, Switch,
+    CLASSIC_REAL_PARAMETERS, Parameters, REAL_PARAMETERS, RealParameter, Switch, algorithm_switches,
 };
 
 /// A labelled number field with the parameter's formula as tooltip.
@@ -49,6 +49,7 @@ fn parameters_ui(ui: &mut egui::Ui, params: &mut Parameters) -> bool {
         .show(ui, |ui| {
             changed |= real_rows(ui, params, diaco);
             changed |= number_row(ui, "fan", &mut params.fan, 1..=5, 2.0);
+            changed |= number_row(ui, "patience", &mut params.patience, 1..=5000, 1.0);
         });
     changed |= ui
         .checkbox(&mut params.allow_corner_cutting, "Allow corner cutting")
@@ -149,7 +150,22 @@ pub fn planner_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     egui::ScrollArea::vertical().show(ui, |ui| {
         let is_aco = studio.planner.algorithm == Algorithm::Aco;
         if studio.planner.algorithm != Algorithm::Astar {
-            ui.label("Switches");
+            ui.horizontal(|ui| {
+                ui.label("Switches");
+                ui.add_enabled_ui(!is_aco, |ui| {
+                    for (preset, tip) in [
+                        ("diaco", "The paper's six improvements (faithful DIACO)."),
+                        ("diaco+", "The paper's six and ours: straightening, backtracking, obstacle-aware distances, the progress heuristic, dead-end filling, the step budget and the early stop — the colony for large maps."),
+                    ] {
+                        if ui.small_button(preset).on_hover_text(tip).clicked()
+                            && let Ok(switches) = algorithm_switches(preset)
+                        {
+                            studio.planner.params.switches = switches;
+                            changed = true;
+                        }
+                    }
+                });
+            });
             changed |= switches_ui(ui, &mut studio.planner.params, !is_aco);
             ui.separator();
             changed |= parameters_ui(ui, &mut studio.planner.params);

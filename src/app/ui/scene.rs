@@ -14,8 +14,9 @@ pub fn session_scene(
     hovered: Option<Cell>,
     optimal: Option<&[Cell]>,
 ) -> MapScene {
-    let pheromone: Option<Vec<f64>> =
-        frame.map(|f| f.pheromone.iter().map(|&v| f64::from(v)).collect());
+    let pheromone: Option<Vec<f64>> = frame
+        .and_then(|f| session.pheromone_at(f.record.iteration))
+        .map(|values| values.iter().map(|&v| f64::from(v)).collect());
     let view = session.view.as_ref();
     let kernel = view
         .and_then(|v| v.kernels.as_ref())

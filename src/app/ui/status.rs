@@ -19,11 +19,15 @@ pub fn status_bar_ui(ui: &mut egui::Ui, studio: &Studio, frame_ms: Option<f32>, 
             if map.is_blocked(cell) {
                 parts.push("obstacle".to_owned());
             }
-            if let Some(frame) = studio.shown_frame() {
-                parts.push(format!(
-                    "τ {}",
-                    short_number(f64::from(frame.pheromone[index]))
-                ));
+            let shown_tau = studio.shown_frame().and_then(|frame| {
+                let session = studio.planner.session.as_ref()?;
+                session
+                    .pheromone_at(frame.record.iteration)?
+                    .get(index)
+                    .copied()
+            });
+            if let Some(tau) = shown_tau {
+                parts.push(format!("τ {}", short_number(f64::from(tau))));
             }
             if let Some(view) = studio
                 .planner
