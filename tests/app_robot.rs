@@ -1,6 +1,8 @@
 //! The Robot tab driven headless through egui_kittest and AccessKit: the steering preset
-//! simulated over a short horizon in the background, playback that advances, loops and
-//! follows the speed, scrubbing that changes the pose, Cancel, a gait out of the legs' reach
+//! simulated over a short horizon in the background, playback that follows a (fake) wall
+//! clock whatever the frame rate, loops and follows the speed, the 3D view opening close on
+//! the robot or over the whole map and following it on one key, the expected wall time of a
+//! simulation, scrubbing that changes the pose, Cancel, a gait out of the legs' reach
 //! refused before anything is simulated, the avoidance preset planning DIACO's path in one
 //! click, the path of the planner walked on its map, every export written through a scripted
 //! file dialog (and the simulation log read back), the tabs switched by keyboard, undo and
@@ -12,10 +14,12 @@
     reason = "a test fails loudly on a broken fixture"
 )]
 
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use diaco::app::app::{DiacoApp, Tab};
 use diaco::app::headless_studio;
+use diaco::app::robot::Clock;
 use diaco::app::simulation::SimState;
 use diaco::app::studio::Algorithm;
 use diaco::map::GridMap;
@@ -111,6 +115,29 @@ fn playback_s(harness: &Harness<'static, DiacoApp>) -> f64 {
     harness.state().studio.robot.playback.t_s
 }
 
+/// A wall clock that moves only when the test says so.
+#[derive(Debug, Default)]
+struct FakeClock(Mutex<f64>);
+
+impl Clock for FakeClock {
+    fn now_s(&self) -> f64 {
+        *self.0.lock().unwrap()
+    }
+}
+
+impl FakeClock {
+    /// Puts the fake clock in the Robot tab's playback.
+    fn install(harness: &mut Harness<'static, DiacoApp>) -> Arc<Self> {
+        let clock = Arc::new(Self::default());
+        harness.state_mut().studio.robot.clock = clock.clone();
+        clock
+    }
+
+    fn pass(&self, seconds: f64) {
+        *self.0.lock().unwrap() += seconds;
+    }
+}
+
 #[test]
 fn steering_preset_simulates_in_the_background_and_plays_back() {
     let mut harness = on_default_map();
@@ -127,29 +154,73 @@ fn steering_preset_simulates_in_the_background_and_plays_back() {
     assert!(sim.records.len() >= 100, "60 Hz for 2 s");
     assert_eq!(sim.channels.len(), sim.records.len());
     assert!(!robot.feedback, "the steering preset measures the raw gait");
+    // The next run's wall time is reckoned from the rate this one measured.
+    let rate = robot
+        .measured_real_time_factor
+        .expect("the run measured its rate");
+    let expected_s = robot.expected_wall_s().unwrap();
+    assert!(rate > 0.0 && (expected_s - 2.0 / rate).abs() < 1e-9);
+    assert!(
+        harness
+            .query_by_label_contains("Simulate takes about")
+            .is_some()
+    );
     harness.get_by_label("Body yaw (paper Figure 12)");
     harness.get_by_label("Gait diagram: feet on the ground (simulated)");
 
-    // Space plays: each headless frame is 0.1 s of real time.
+    // Space plays by the wall clock: 0.3 s later the walk is 0.3 s on, however many frames
+    // were drawn in between (one, five, or a hundred at a fast frame rate).
+    let clock = FakeClock::install(&mut harness);
     assert_eq!(playback_s(&harness), 0.0);
     harness.key_press(egui::Key::Space);
+    harness.run_steps(3);
+    assert_eq!(playback_s(&harness), 0.0, "no time passed");
+    clock.pass(0.3);
     harness.run_steps(5);
+    assert!(
+        (playback_s(&harness) - 0.3).abs() < 1e-9,
+        "{}",
+        playback_s(&harness)
+    );
+    for _ in 0..100 {
+        clock.pass(0.002);
+        harness.run_steps(1);
+    }
+    assert!(
+        (playback_s(&harness) - 0.5).abs() < 1e-9,
+        "{}",
+        playback_s(&harness)
+    );
+    clock.pass(0.25);
+    harness.run_steps(1);
     let played = playback_s(&harness);
-    assert!(played > 0.0 && played <= 0.5, "{played}");
+    assert!((played - 0.75).abs() < 1e-9, "a slow frame: {played}");
     // Ten times faster.
     harness.state_mut().studio.robot.playback.speed = 10.0;
+    clock.pass(0.1);
     harness.run_steps(1);
-    assert!(playback_s(&harness) > played + 0.9);
+    assert!((playback_s(&harness) - (played + 1.0)).abs() < 1e-9);
     // At the end it stops, or with Loop starts over.
+    clock.pass(1.0);
     harness.run_steps(2);
     let end = harness.state().studio.robot.shown().end_s();
     assert_eq!(playback_s(&harness), end);
     assert!(!harness.state().studio.robot.playback.playing);
     harness.get_by_label("Loop").click();
     harness.key_press(egui::Key::Space);
-    harness.run_steps(4);
+    harness.run_steps(1);
+    clock.pass(0.25);
+    harness.run_steps(1);
     assert!(harness.state().studio.robot.playback.playing);
-    assert!(playback_s(&harness) < end);
+    let looped = 2.5 % end;
+    assert!(
+        (playback_s(&harness) - looped).abs() < 1e-9,
+        "from the start, looped"
+    );
+    clock.pass(0.1);
+    harness.run_steps(1);
+    assert!(harness.state().studio.robot.playback.playing);
+    assert!((playback_s(&harness) - (looped + 1.0)).abs() < 1e-9);
     harness.key_press(egui::Key::Space);
     harness.run_steps(1);
     assert!(!harness.state().studio.robot.playback.playing);
@@ -182,6 +253,46 @@ fn scrubbing_changes_the_pose() {
     harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowLeft);
     harness.run_steps(1);
     assert!((playback_s(&harness) - (last.t_s - 1.0)).abs() < 1e-9);
+}
+
+#[test]
+fn the_3d_view_opens_close_on_a_robot_turning_on_the_spot_and_over_a_whole_map() {
+    let mut harness = on_default_map();
+    open_robot_tab(&mut harness);
+    harness.get_by_label("Steering (paper 5.2)").click();
+    harness.run_steps(1);
+    run_until(&mut harness, "the gait check", |app| {
+        app.studio.robot.camera.is_some()
+    });
+    let close = harness.state().studio.robot.camera.unwrap();
+    let body = harness.state().studio.robot.frame().unwrap().body_m;
+    let to_body = (close.target_m[0] - body[0]).hypot(close.target_m[1] - body[1]);
+    assert!(to_body < 1e-6 && close.distance_m < 2.5, "{close:?}");
+    // F follows the robot and F again lets it go.
+    harness.key_press(egui::Key::F);
+    harness.run_steps(1);
+    assert!(harness.state().studio.robot.camera.unwrap().follow);
+    harness.key_press(egui::Key::F);
+    harness.run_steps(1);
+    assert!(!harness.state().studio.robot.camera.unwrap().follow);
+
+    // The avoidance walk opens over the whole 20 m map.
+    harness.get_by_label("Avoidance (paper 5.3)").click();
+    harness.run_steps(1);
+    run_until(&mut harness, "the avoidance gait", |app| {
+        app.studio
+            .robot
+            .current_gait()
+            .is_some_and(|g| g.map.is_some())
+            && app.studio.robot.camera.is_some()
+    });
+    let overview = harness.state().studio.robot.camera.unwrap();
+    let map = harness.state().studio.doc.map().clone();
+    let side_m = map.width() as f64 * map.cell_size_m();
+    assert!(
+        (overview.target_m[0] - side_m / 2.0).abs() < 1e-6 && overview.distance_m > side_m,
+        "{overview:?}"
+    );
 }
 
 #[test]
@@ -462,6 +573,8 @@ fn snapshot_of_the_robot_tab() {
     );
     simulate_steering(&mut harness, 2.0);
     harness.state_mut().studio.robot_seek(1.0);
+    // The expected wall time depends on the machine: left out, so pictures compare.
+    harness.state_mut().studio.robot.measured_real_time_factor = None;
     harness.run_steps(3);
     harness.snapshot("robot_tab");
 }

@@ -1,7 +1,8 @@
 //! The Rapier3D simulation (SPEC §7) on short horizons: steering turns the right way by about
-//! the commanded angle, runs are bit-identical, a robot without motors falls, every shipped
-//! map's avoidance plan stays finite, feet touch the ground mostly in support phases, and the
-//! `diaco simulate` command line.
+//! the commanded angle, the whole steering preset turns 95–105 % of its 90° on average over a
+//! small ensemble of motor stiffness and friction, runs are bit-identical, a robot without
+//! motors falls, every shipped map's avoidance plan stays finite, feet touch the ground mostly
+//! in support phases, and the `diaco simulate` command line.
 
 #![allow(
     clippy::unwrap_used,
@@ -69,6 +70,51 @@ fn a_steering_cycle_turns_left_by_about_the_commanded_angle_and_feet_touch_in_su
         support_touching * 5 > support * 4,
         "{support_touching} of {support} support samples touch"
     );
+}
+
+#[test]
+fn the_steering_preset_turns_95_to_105_percent_over_an_ensemble_of_kp_and_friction() {
+    // One run's yaw moves by a few percent with kp ± 10 or friction ± 0.01 (the model's own
+    // numerical spread, README "Simulation"), so the band holds for the ensemble's mean, and
+    // every member stays near it and upright.
+    let robot = Robot::builtin().unwrap();
+    let plan = preset::steering(&robot, &Preset::Steering.params(), 90f64.to_radians()).unwrap();
+    let ensemble = [
+        (2990.0, 0.89),
+        (2990.0, 0.91),
+        (3010.0, 0.89),
+        (3010.0, 0.91),
+    ];
+    let percents: Vec<f64> = std::thread::scope(|scope| {
+        let runs: Vec<_> = ensemble
+            .iter()
+            .map(|&(kp, friction)| {
+                let config = SimConfig {
+                    kp,
+                    friction,
+                    ..SimConfig::default()
+                };
+                let plan = &plan;
+                scope.spawn(move || run(plan, &config).summary)
+            })
+            .collect();
+        runs.into_iter()
+            .map(|run| {
+                let summary = run.join().unwrap();
+                assert_eq!(summary.status, Status::Completed, "{summary:?}");
+                assert!(summary.max_tilt_deg < 25.0, "{summary:?}");
+                summary.yaw_ratio_percent.unwrap()
+            })
+            .collect()
+    });
+    let mean = percents.iter().sum::<f64>() / percents.len() as f64;
+    assert!(
+        (95.0..=105.0).contains(&mean),
+        "mean {mean:.1} % of {percents:?}"
+    );
+    for percent in &percents {
+        assert!((90.0..=110.0).contains(percent), "{percents:?}");
+    }
 }
 
 #[test]
@@ -166,13 +212,63 @@ fn the_command_line_prints_the_summary_and_rejects_bad_settings() {
         "sim_time_s",
         "wall_time_s",
         "real_time_factor",
+        "substeps",
+        "solver_iterations",
     ] {
         assert!(json.get(field).is_some(), "{field} missing");
     }
+    let speed = String::from_utf8_lossy(&output.stderr);
+    assert!(speed.contains("× real time"), "{speed}");
+    // The settings before one substep of eight iterations are one --set each away.
+    let output = Command::new(env!("CARGO_BIN_EXE_diaco"))
+        .args(["simulate", "--preset", "steering", "--json"])
+        .args(["--set", "duration_s=0.1", "--set", "substeps=8"])
+        .args([
+            "--set",
+            "solver_iterations=1",
+            "--set",
+            "contact_recycling=on",
+        ])
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(
+        (
+            json["substeps"].as_u64(),
+            json["solver_iterations"].as_u64()
+        ),
+        (Some(8), Some(1))
+    );
+    assert_eq!(json["settings"]["contact_recycling"], true);
+    // Foot springs get the finer substeps they need, unless the counts are set.
+    let counts = |extra: &[&str]| {
+        let output = Command::new(env!("CARGO_BIN_EXE_diaco"))
+            .args(["simulate", "--preset", "steering", "--json"])
+            .args(["--set", "duration_s=0.05", "--set", "foot_spring=on"])
+            .args(extra)
+            .output()
+            .unwrap();
+        let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+        (
+            json["substeps"].as_u64(),
+            json["solver_iterations"].as_u64(),
+        )
+    };
+    assert_eq!(counts(&[]), (Some(4), Some(2)));
+    assert_eq!(counts(&["--set", "substeps=1"]), (Some(1), Some(2)));
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.starts_with("t_s,body_x_m"));
     assert!(text.lines().count() > 10);
-    for bad in ["step_s=0", "kp=-1", "bogus=1", "motors=maybe"] {
+    for bad in [
+        "step_s=0",
+        "kp=-1",
+        "bogus=1",
+        "motors=maybe",
+        "substeps=0",
+        "solver_iterations=101",
+        "contact_recycling=2",
+    ] {
         let output = Command::new(env!("CARGO_BIN_EXE_diaco"))
             .args(["simulate", "--preset", "steering", "--set", bad])
             .output()

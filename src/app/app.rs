@@ -234,7 +234,8 @@ impl DiacoApp {
     }
 
     /// The Robot tab's keys: Space plays, Left/Right step a sample (with Shift a second),
-    /// Home/End, L loops, - and + halve and double the speed, Esc cancels the simulation.
+    /// Home/End, L loops, F follows the robot, - and + halve and double the speed, Esc
+    /// cancels the simulation.
     fn robot_shortcuts(ctx: &egui::Context, studio: &mut Studio) {
         use egui::{Key, Modifiers};
         let t_s = studio.robot.playback.t_s;
@@ -264,6 +265,9 @@ impl DiacoApp {
             }
             if pressed(Key::L) {
                 studio.robot.playback.looping = !studio.robot.playback.looping;
+            }
+            if pressed(Key::F) {
+                studio.robot.toggle_follow();
             }
             let speeds = crate::app::robot::SPEED_RANGE;
             let speed = &mut studio.robot.playback.speed;
@@ -412,7 +416,7 @@ impl eframe::App for DiacoApp {
         self.studio.poll();
         let dt = ctx.input(|i| f64::from(i.stable_dt).min(0.1));
         self.studio.advance_playback(dt);
-        self.studio.advance_robot_playback(dt);
+        self.studio.advance_robot_playback();
         self.shortcuts(&ctx);
         let dropped: Vec<std::path::PathBuf> = ctx.input(|i| {
             i.raw

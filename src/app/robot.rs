@@ -139,7 +139,34 @@ struct RunningCheck {
     receiver: Receiver<Result<PlannedGait, String>>,
 }
 
-/// The playback clock of the Robot tab.
+/// The wall clock the playback follows.
+pub trait Clock: std::fmt::Debug + Send + Sync {
+    /// Seconds since an origin of the clock's own; never decreases.
+    fn now_s(&self) -> f64;
+}
+
+/// The machine's monotonic clock, counted from when it was made.
+#[derive(Debug, Clone, Copy)]
+pub struct SystemClock {
+    origin: std::time::Instant,
+}
+
+impl Default for SystemClock {
+    fn default() -> Self {
+        Self {
+            origin: std::time::Instant::now(),
+        }
+    }
+}
+
+impl Clock for SystemClock {
+    fn now_s(&self) -> f64 {
+        self.origin.elapsed().as_secs_f64()
+    }
+}
+
+/// The playback clock of the Robot tab: while playing it moves by the wall-clock time between
+/// two ticks times the speed, however many frames were drawn between them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Playback {
     /// The time shown, seconds.
@@ -150,6 +177,8 @@ pub struct Playback {
     pub speed: f64,
     /// Whether playback starts over at the end.
     pub looping: bool,
+    /// The wall clock at the last tick while playing (`None`: the next tick starts counting).
+    last_tick_s: Option<f64>,
 }
 
 impl Default for Playback {
@@ -159,17 +188,29 @@ impl Default for Playback {
             playing: false,
             speed: 1.0,
             looping: false,
+            last_tick_s: None,
         }
     }
 }
 
 impl Playback {
-    /// Advances the clock by `dt_s` of real time on a walk that lasts `end_s`.
-    pub fn advance(&mut self, dt_s: f64, end_s: f64) {
+    /// Starts playing at the wall-clock time `now_s` (seconds of a [`Clock`]).
+    pub fn play(&mut self, now_s: f64) {
+        self.playing = true;
+        self.last_tick_s = Some(now_s);
+    }
+
+    /// Moves the clock on to the wall-clock time `now_s` on a walk that lasts `end_s`: by the
+    /// time since the last tick (or since [`Playback::play`]) times the speed. A clock set
+    /// playing without `play` starts counting at its first tick.
+    pub fn tick(&mut self, now_s: f64, end_s: f64) {
         if !self.playing {
+            self.last_tick_s = None;
             return;
         }
-        self.t_s += dt_s * self.speed.clamp(*SPEED_RANGE.start(), *SPEED_RANGE.end());
+        let elapsed_s = self.last_tick_s.map_or(0.0, |last| (now_s - last).max(0.0));
+        self.last_tick_s = Some(now_s);
+        self.t_s += elapsed_s * self.speed.clamp(*SPEED_RANGE.start(), *SPEED_RANGE.end());
         if self.t_s >= end_s {
             if self.looping && end_s > 0.0 {
                 self.t_s %= end_s;
@@ -266,8 +307,13 @@ pub struct RobotState {
     pub wanted: Result<GaitRequest, String>,
     /// The current simulation (or loaded log).
     pub simulation: Option<Simulation>,
+    /// Simulated over wall-clock seconds of the latest simulation run in this session: what
+    /// the panel's expected wall time of the next run is reckoned from.
+    pub measured_real_time_factor: Option<f64>,
     /// The playback clock.
     pub playback: Playback,
+    /// The wall clock the playback follows (the system's; tests put in their own).
+    pub clock: Arc<dyn Clock>,
     /// The joint the joint-angle plot shows.
     pub joint: (Leg, Joint),
     /// Bumped whenever the map is replaced, so a path on another map is another path.
@@ -300,7 +346,9 @@ impl Default for RobotState {
             gait: None,
             wanted: Err(NO_PATH.to_owned()),
             simulation: None,
+            measured_real_time_factor: None,
             playback: Playback::default(),
+            clock: Arc::new(SystemClock::default()),
             joint: (Leg::RF, Joint::HipPitch),
             map_generation: 0,
             walk_revision: 0,
@@ -430,8 +478,13 @@ impl RobotState {
                 Err(mpsc::TryRecvError::Empty) => {}
             }
         }
-        if let Some(sim) = &mut self.simulation {
-            changed |= sim.poll();
+        if let Some(sim) = &mut self.simulation
+            && sim.poll()
+        {
+            changed = true;
+            if let Some(rate) = sim.real_time_factor() {
+                self.measured_real_time_factor = Some(rate);
+            }
         }
         if changed {
             self.walk_revision += 1;
@@ -447,6 +500,13 @@ impl RobotState {
             std::thread::sleep(std::time::Duration::from_millis(5));
         }
         self.check.is_none()
+    }
+
+    /// The wall-clock seconds a simulation of the current gait should take at the rate the
+    /// latest run measured (`None` before a run, or without a checked gait).
+    pub fn expected_wall_s(&self) -> Option<f64> {
+        let plan = &self.current_gait()?.plan;
+        Some(self.sim_config().horizon_s(plan) / self.measured_real_time_factor?)
     }
 
     /// The simulation settings of the panel.
@@ -645,10 +705,11 @@ impl Studio {
         self.robot.walk_revision += 1;
     }
 
-    /// Advances the Robot tab's playback by `dt_s` seconds of real time.
-    pub fn advance_robot_playback(&mut self, dt_s: f64) {
+    /// Moves the Robot tab's playback on by the wall-clock time since the last frame.
+    pub fn advance_robot_playback(&mut self) {
         let end_s = self.robot.shown().end_s();
-        self.robot.playback.advance(dt_s, end_s);
+        let now_s = self.robot.clock.now_s();
+        self.robot.playback.tick(now_s, end_s);
     }
 
     /// Space in the Robot tab: plays or pauses (from the start when at the end).
@@ -661,7 +722,7 @@ impl Studio {
             if playback.t_s >= end_s {
                 playback.t_s = 0.0;
             }
-            playback.playing = true;
+            playback.play(self.robot.clock.now_s());
         }
     }
 

@@ -55,8 +55,9 @@ fn motion<'a>(shown: &ShownWalk<'a>) -> Option<Motion<'a>> {
 }
 
 impl RobotState {
-    /// The 3D scene of the shown walk at the playback time, with the view's camera (placed
-    /// over the whole scene the first time); `None` before there is a walk or a robot.
+    /// The 3D scene of the shown walk at the playback time, with the view's camera (the first
+    /// time: over the whole map for a walk on a map, close on the robot for a walk on the
+    /// spot); `None` before there is a walk or a robot.
     pub fn scene_and_camera(&mut self) -> Option<(&Scene3d, &mut Camera)> {
         let revision = self.walk_revision;
         let previous = self.scene.take();
@@ -75,10 +76,25 @@ impl RobotState {
             }
         };
         let robot = self.robot.as_ref().ok()?;
-        scene.show(robot, motion(&self.shown())?, self.playback.t_s);
-        let camera = self.camera.get_or_insert_with(|| Camera::overview(&scene));
+        let shown = self.shown();
+        scene.show(robot, motion(&shown)?, self.playback.t_s);
+        let on_a_map = shown.gait.is_some_and(|gait| gait.map.is_some());
+        let camera = self.camera.get_or_insert_with(|| {
+            if on_a_map {
+                Camera::overview(&scene)
+            } else {
+                Camera::close_up(&scene)
+            }
+        });
         let (_, scene) = self.scene.insert((key, scene));
         Some((scene, camera))
+    }
+
+    /// Switches the 3D view's follow camera on or off (F); nothing before the view is shown.
+    pub fn toggle_follow(&mut self) {
+        if let (Some(camera), Some((_, scene))) = (&mut self.camera, &self.scene) {
+            camera.set_follow(scene, !camera.follow);
+        }
     }
 }
 

@@ -18,8 +18,8 @@ const BATCH_EVERY: Duration = Duration::from_millis(50);
 
 /// What the worker tells the UI.
 enum Update {
-    /// Records taken since the last batch.
-    Records(Vec<Record>),
+    /// Records taken since the last batch, and the wall-clock seconds the run has taken so far.
+    Records(Vec<Record>, f64),
     /// The run ended (completed, fell, stopped) with this summary, or could not run.
     Done(Result<Box<Summary>, String>),
 }
@@ -58,6 +58,8 @@ pub struct Simulation {
     pub channels: Channels,
     /// Where the run stands.
     pub state: SimState,
+    /// Wall-clock seconds the run took until its last batch of records (0 for a loaded log).
+    pub wall_s: f64,
     worker: Option<Worker>,
 }
 
@@ -87,7 +89,8 @@ impl Simulation {
             .name("diaco-simulation".to_owned())
             .spawn(move || {
                 let mut batch = Vec::new();
-                let mut sent_at = Instant::now();
+                let started = Instant::now();
+                let mut sent_at = started;
                 let result = simulate_with(
                     &worker_gait.plan,
                     worker_gait.map.as_ref(),
@@ -96,10 +99,9 @@ impl Simulation {
                         batch.push(*record);
                         if sent_at.elapsed() >= BATCH_EVERY {
                             // A closed channel means the UI dropped the run: stop too.
-                            if sender
-                                .send(Update::Records(std::mem::take(&mut batch)))
-                                .is_err()
-                            {
+                            let records = std::mem::take(&mut batch);
+                            let wall_s = started.elapsed().as_secs_f64();
+                            if sender.send(Update::Records(records, wall_s)).is_err() {
                                 return ControlFlow::Break(());
                             }
                             wake();
@@ -112,7 +114,7 @@ impl Simulation {
                         }
                     },
                 );
-                let _ = sender.send(Update::Records(batch));
+                let _ = sender.send(Update::Records(batch, started.elapsed().as_secs_f64()));
                 let done = result
                     .map(|run| Box::new(run.summary))
                     .map_err(|e| e.to_string());
@@ -133,6 +135,7 @@ impl Simulation {
             records: Vec::new(),
             channels: Channels::default(),
             state,
+            wall_s: 0.0,
             worker,
         }
     }
@@ -149,6 +152,7 @@ impl Simulation {
             records,
             channels,
             state: SimState::Loaded(path),
+            wall_s: 0.0,
             worker: None,
         }
     }
@@ -161,9 +165,10 @@ impl Simulation {
         let mut changed = false;
         loop {
             match worker.updates.try_recv() {
-                Ok(Update::Records(records)) => {
+                Ok(Update::Records(records, wall_s)) => {
                     self.channels.extend_records(&records);
                     self.records.extend(records);
+                    self.wall_s = wall_s;
                 }
                 Ok(Update::Done(Ok(summary))) => self.state = SimState::Finished(summary),
                 Ok(Update::Done(Err(message))) => self.state = SimState::Failed(message),
@@ -206,6 +211,18 @@ impl Simulation {
         } else {
             1.0
         }
+    }
+
+    /// Simulated over wall-clock seconds so far (`None` until a first batch came in).
+    pub fn real_time_factor(&self) -> Option<f64> {
+        let simulated_s = self.simulated_s();
+        (self.wall_s > 0.0 && simulated_s > 0.0).then(|| simulated_s / self.wall_s)
+    }
+
+    /// Wall-clock seconds the rest of the run should take at the rate measured so far.
+    pub fn remaining_wall_s(&self) -> Option<f64> {
+        let rate = self.real_time_factor()?;
+        Some((self.horizon_s - self.simulated_s()).max(0.0) / rate)
     }
 
     /// The summary of a finished run.

@@ -56,8 +56,11 @@ pub struct SimulateArgs {
     pub seed: u64,
     /// Set a gait or simulation parameter, NAME=VALUE (repeatable). Gait: swing_s, stance_s,
     /// stride_m, step_height_m, max_turn_deg, turn, shortcut, clearance_m, rate_hz, and with
-    /// --preset steering turn_deg. Simulation: step_s, solver_iterations, kp, kd, friction,
-    /// record_hz, motors, foot_spring, foot_shape (sphere|box), feedback, feedback_gain, duration_s (0: whole plan).
+    /// --preset steering turn_deg. Simulation: step_s, substeps, solver_iterations (per
+    /// substep; unless set 1 × 8, or 4 × 2 with foot springs), contact_recycling, kp, kd,
+    /// friction, record_hz, motors, foot_spring, foot_shape (sphere|box), feedback,
+    /// feedback_gain, duration_s (0: whole plan). The settings before 1 substep of 8
+    /// iterations was the default: substeps=8, solver_iterations=1, contact_recycling=on.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub settings: Vec<String>,
     /// A robot model file (`format: "diaco-robot"`) instead of the built-in one.
@@ -196,11 +199,26 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         eprintln!("wrote {}", out.display());
     }
     if args.json {
-        print_json(&summary_json(&run.summary, &config, &source))
+        print_json(&summary_json(&run.summary, &config, &source))?;
     } else {
         println!("{}", one_line(&run.summary));
-        Ok(())
     }
+    eprintln!("{}", speed_line(&run.summary));
+    Ok(())
+}
+
+/// How fast the run went, for the end of the output (on stderr, so `--json` stays JSON).
+fn speed_line(s: &Summary) -> String {
+    format!(
+        "simulate: {:.1} s simulated in {:.1} s: {:.1}× real time ({} steps of {:.5} s, {} substep(s) × {} solver iterations)",
+        s.sim_time_s,
+        s.wall_time_s,
+        s.real_time_factor,
+        s.steps,
+        s.step_s,
+        s.substeps,
+        s.solver_iterations
+    )
 }
 
 /// The summary in one line of text.
@@ -211,7 +229,7 @@ fn one_line(s: &Summary) -> String {
         None => "",
     };
     format!(
-        "simulate: {:?} after {:.1} s; yaw {:.1}° of {:.1}° commanded; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{goal}; real-time factor {:.1}",
+        "simulate: {:?} after {:.1} s; yaw {:.1}° of {:.1}° commanded; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{goal}",
         s.status,
         s.sim_time_s,
         s.achieved_yaw_deg,
@@ -222,7 +240,6 @@ fn one_line(s: &Summary) -> String {
         s.obstacle_contacts,
         s.max_path_deviation_m,
         s.mean_path_deviation_m,
-        s.real_time_factor
     )
 }
 

@@ -18,6 +18,10 @@ pub const FOV_Y_DEG: f64 = 45.0;
 pub const DEFAULT_AZIMUTH_DEG: f64 = -65.0;
 /// Default orbit elevation, degrees.
 pub const DEFAULT_ELEVATION_DEG: f64 = 40.0;
+/// Close-up elevation, degrees: low enough to see the legs move.
+pub const CLOSE_UP_ELEVATION_DEG: f64 = 25.0;
+/// How much wider than the robot a close-up frames, as a factor of its radius.
+const CLOSE_UP_MARGIN: f64 = 1.2;
 /// Follow camera azimuth relative to the body heading, degrees: behind, a little to the right.
 pub const FOLLOW_AZIMUTH_DEG: f64 = 200.0;
 /// Follow camera elevation, degrees.
@@ -48,6 +52,37 @@ impl Camera {
     /// The default orbit around the centre of `scene`, far enough to see all of it.
     pub fn overview(scene: &Scene3d) -> Self {
         Self::orbit(scene, DEFAULT_AZIMUTH_DEG, DEFAULT_ELEVATION_DEG, None)
+    }
+
+    /// The default orbit around the robot of `scene`, just far enough to see all of it (the
+    /// overview while the scene has no robot): the opening view of a walk on the spot.
+    pub fn close_up(scene: &Scene3d) -> Self {
+        let Some(robot) = &scene.robot else {
+            return Self::overview(scene);
+        };
+        let [x, y, z] = robot.body_m;
+        // Halfway down to the ground, so the body and the feet both stay in the frame.
+        let target = DVec3::new(x, y, z / 2.0);
+        let [hx, hy, hz] = robot.body_size_m.map(|side| side / 2.0);
+        let (body, rotation) = (DVec3::from_array(robot.body_m), robot.rotation());
+        let body_corners = (0..8).map(|k: u8| {
+            let sign = |bit: u8| if k & bit == 0 { -1.0 } else { 1.0 };
+            body + rotation * DVec3::new(sign(1) * hx, sign(2) * hy, sign(4) * hz)
+        });
+        let leg_points = robot.legs_m.iter().flatten().map(|&p| DVec3::from_array(p));
+        let radius_m = body_corners
+            .chain(leg_points)
+            .map(|p| (p - target).length())
+            .fold(robot.foot_radius_m, f64::max)
+            + robot.foot_radius_m;
+        Self {
+            target_m: target.to_array(),
+            azimuth_deg: DEFAULT_AZIMUTH_DEG,
+            elevation_deg: CLOSE_UP_ELEVATION_DEG,
+            distance_m: (CLOSE_UP_MARGIN * radius_m / (FOV_Y_DEG.to_radians() / 2.0).tan())
+                .clamp(DISTANCE_RANGE_M[0], DISTANCE_RANGE_M[1]),
+            follow: false,
+        }
     }
 
     /// An orbit around the centre of `scene`; `distance_m: None` fits the whole map.
@@ -250,6 +285,28 @@ mod tests {
         ] {
             assert!(Camera::parse(bad, &scene).is_err(), "{bad}");
         }
+    }
+
+    #[test]
+    fn a_close_up_frames_the_robot_and_nothing_much_more() {
+        let robot = crate::robot::Robot::builtin().unwrap();
+        let params = crate::gait::preset::Preset::Steering.params();
+        let plan = crate::gait::preset::steering(&robot, &params, 1.0).unwrap();
+        let timeline = plan.timeline().unwrap();
+        let mut scene = Scene3d::flat([0.0, 0.0], 8, 0.5);
+        assert_eq!(Camera::close_up(&scene), Camera::overview(&scene));
+        scene.show(&robot, crate::render::scene3d::Motion::Gait(&timeline), 0.0);
+        let close = Camera::close_up(&scene);
+        let body = scene.robot.unwrap().body_m;
+        assert!((close.target_m[0] - body[0]).abs() < 1e-9);
+        assert!((close.target_m[1] - body[1]).abs() < 1e-9);
+        // The 0.8 m robot fills most of the view's height: about 1.5 m away.
+        assert!(
+            (1.0..2.5).contains(&close.distance_m),
+            "{}",
+            close.distance_m
+        );
+        assert!(close.distance_m < Camera::overview(&scene).distance_m / 3.0);
     }
 
     #[test]

@@ -156,7 +156,11 @@ pub fn install(cc: &eframe::CreationContext<'_>, egui_msaa_samples: u32) -> bool
 /// A checkbox that switches the follow camera on and off.
 pub fn follow_checkbox_ui(ui: &mut egui::Ui, scene: &Scene3d, camera: &mut Camera) {
     let mut follow = camera.follow;
-    if ui.checkbox(&mut follow, "Follow robot").changed() {
+    if ui
+        .checkbox(&mut follow, "Follow robot")
+        .on_hover_text("Keep the camera behind the body (F in the Robot tab)")
+        .changed()
+    {
         camera.set_follow(scene, follow);
     }
 }

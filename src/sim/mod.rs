@@ -3,7 +3,12 @@
 //!
 //! [`simulate`] builds a fresh world (Z up, gravity −9.81 m/s², ground and the map's obstacles
 //! as merged boxes), the robot as a multibody posed at the plan's first sample, then steps at a
-//! fixed `step_s`, sending the plan's joint targets to force-based position motors. It records
+//! fixed `step_s`, sending the plan's joint targets to force-based position motors. Each step
+//! is `substeps` solver substeps of `solver_iterations` PGS iterations each (rapier's
+//! `num_solver_iterations` and `num_internal_pgs_iterations`): the multibody's mass matrix is
+//! rebuilt and factorised once per substep, so the default of one substep with eight
+//! iterations costs about a sixth of eight substeps with one (README, "Simulation"); the stiff
+//! foot springs, when on, take four substeps of two. It records
 //! at `record_hz` and ends at the plan's end, at `duration_s`, at a fall (body below half the
 //! nominal height or tilted beyond 45°) or at a non-finite state — never with a panic. Runs are
 //! deterministic: the same inputs give bit-identical records.
@@ -53,8 +58,16 @@ pub enum FootShape {
 pub struct SimConfig {
     /// Fixed physics step, seconds.
     pub step_s: f64,
-    /// Solver iterations per step.
-    pub solver_iterations: usize,
+    /// Solver substeps per step (rapier's `num_solver_iterations`): each one rebuilds the
+    /// multibody's mass matrix and integrates a fraction of the step. `None`: chosen for the
+    /// feet (see [`SimConfig::solver_counts`]).
+    pub substeps: Option<usize>,
+    /// Projected Gauss–Seidel iterations per substep (rapier's `num_internal_pgs_iterations`).
+    /// `None`: chosen for the feet.
+    pub solver_iterations: Option<usize>,
+    /// Whether rapier may keep a contact pair's points until the bodies moved 5 cm (rapier's
+    /// `contact_recycling`; off: every contact is recomputed every step).
+    pub contact_recycling: bool,
     /// Motor stiffness, N·m/rad (force-based position motors).
     pub kp: f64,
     /// Motor damping, N·m·s/rad.
@@ -78,12 +91,14 @@ pub struct SimConfig {
 }
 
 impl Default for SimConfig {
-    /// 1/240 s, 8 iterations, kp 3000, kd 30, friction 0.9, 60 Hz, motors on, no foot
-    /// spring, sphere feet, no feedback.
+    /// 1/240 s, the solver counts chosen for the feet, no contact recycling, kp 3000, kd 30,
+    /// friction 0.9, 60 Hz, motors on, no foot spring, sphere feet, no feedback.
     fn default() -> Self {
         Self {
             step_s: 1.0 / 240.0,
-            solver_iterations: 8,
+            substeps: None,
+            solver_iterations: None,
+            contact_recycling: false,
             kp: 3000.0,
             kd: 30.0,
             friction: 0.9,
@@ -118,10 +133,34 @@ pub enum SimError {
 }
 
 impl SimConfig {
+    /// Substeps and solver iterations per substep that rigid feet get unless set: one substep
+    /// of eight iterations (the steering preset turns 100 ± 4 % of its 90°, README).
+    pub const RIGID_FEET_SOLVER: (usize, usize) = (1, 8);
+    /// Those foot springs get unless set: four substeps of two iterations, so a substep lasts
+    /// about a tenth of the built-in spring's 10 ms period (with one substep the spring is too
+    /// stiff for the step and the steering preset turns only 78 %).
+    pub const SPRING_FEET_SOLVER: (usize, usize) = (4, 2);
+
+    /// The substeps per step and the solver iterations per substep a run uses: those set, or
+    /// those chosen for the feet ([`Self::RIGID_FEET_SOLVER`], [`Self::SPRING_FEET_SOLVER`]).
+    pub fn solver_counts(&self) -> (usize, usize) {
+        let (substeps, iterations) = if self.foot_spring {
+            Self::SPRING_FEET_SOLVER
+        } else {
+            Self::RIGID_FEET_SOLVER
+        };
+        (
+            self.substeps.unwrap_or(substeps),
+            self.solver_iterations.unwrap_or(iterations),
+        )
+    }
+
     /// The names `--set` accepts.
-    pub const NAMES: [&'static str; 12] = [
+    pub const NAMES: [&'static str; 14] = [
         "step_s",
+        "substeps",
         "solver_iterations",
+        "contact_recycling",
         "kp",
         "kd",
         "friction",
@@ -142,13 +181,15 @@ impl SimConfig {
         };
         let number = || crate::settings::number(value).map_err(bad);
         let switch = || crate::settings::switch(value).map_err(bad);
+        let count = || {
+            let count = crate::settings::count(value).map_err(bad)?;
+            usize::try_from(count).map_err(|_| bad(format!("{count} is too many")))
+        };
         match name {
             "step_s" => self.step_s = number()?,
-            "solver_iterations" => {
-                let iterations = crate::settings::count(value).map_err(bad)?;
-                self.solver_iterations = usize::try_from(iterations)
-                    .map_err(|_| bad(format!("{iterations} is too many solver iterations")))?;
-            }
+            "substeps" => self.substeps = Some(count()?),
+            "solver_iterations" => self.solver_iterations = Some(count()?),
+            "contact_recycling" => self.contact_recycling = switch()?,
             "kp" => self.kp = number()?,
             "kd" => self.kd = number()?,
             "friction" => self.friction = number()?,
@@ -197,13 +238,10 @@ impl SimConfig {
             self.step_s > 0.0 && self.step_s <= 0.02,
             "(0, 0.02] s",
         )?;
-        let iterations = self.solver_iterations as f64;
-        check(
-            "solver_iterations",
-            iterations,
-            (1..=100).contains(&self.solver_iterations),
-            "[1, 100]",
-        )?;
+        let (substeps, iterations) = self.solver_counts();
+        for (name, count) in [("substeps", substeps), ("solver_iterations", iterations)] {
+            check(name, count as f64, (1..=100).contains(&count), "[1, 100]")?;
+        }
         check("kp", self.kp, self.kp >= 0.0, "[0, ∞) N·m/rad")?;
         check("kd", self.kd, self.kd >= 0.0, "[0, ∞) N·m·s/rad")?;
         check("friction", self.friction, self.friction >= 0.0, "[0, ∞)")?;
@@ -294,8 +332,13 @@ pub fn simulate_with(
     let robot = plan.robot();
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::new(0.0, 0.0, -9.81);
-    world.integration_parameters.dt = config.step_s as f32;
-    world.integration_parameters.num_solver_iterations = config.solver_iterations;
+    let parameters = &mut world.integration_parameters;
+    parameters.dt = config.step_s as f32;
+    (
+        parameters.num_solver_iterations,
+        parameters.num_internal_pgs_iterations,
+    ) = config.solver_counts();
+    parameters.contact_recycling = config.contact_recycling;
     let scene = world::build_scene(&mut world, map, config.friction);
     let start = plan.sample_at(0.0)?;
     let quadruped = Quadruped::build(&mut world, robot, start.body, &start.joints, config)
@@ -417,12 +460,6 @@ pub fn simulate_with(
             .and_then(|r| cell_under(map, [r.com_m[0], r.com_m[1]]))
             == Some(map.goal())
     });
-    let summary = summarise(
-        plan,
-        &records,
-        &totals,
-        config.step_s,
-        config.solver_iterations,
-    );
+    let summary = summarise(plan, &records, &totals, config);
     Ok(SimRun { records, summary })
 }

@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 
+use super::SimConfig;
 use crate::gait::{GaitPlan, Motion};
 use crate::robot::JointAngles;
 
@@ -122,7 +123,9 @@ pub struct Summary {
     pub real_time_factor: f64,
     /// Physics step, seconds.
     pub step_s: f64,
-    /// Solver iterations per step.
+    /// Solver substeps per step.
+    pub substeps: usize,
+    /// Solver iterations per substep.
     pub solver_iterations: usize,
     /// Physics steps taken.
     pub steps: u64,
@@ -162,8 +165,7 @@ pub(super) fn summarise(
     plan: &GaitPlan,
     records: &[Record],
     totals: &RunTotals,
-    step_s: f64,
-    solver_iterations: usize,
+    config: &SimConfig,
 ) -> Summary {
     let cycles: Vec<CycleYaw> = plan
         .schedule()
@@ -216,6 +218,7 @@ pub(super) fn summarise(
             yaw_deg: r.yaw_rad.to_degrees(),
         },
     );
+    let (substeps, solver_iterations) = config.solver_counts();
     Summary {
         status: totals.status,
         fell: totals.status == Status::Fell,
@@ -241,7 +244,8 @@ pub(super) fn summarise(
         } else {
             0.0
         },
-        step_s,
+        step_s: config.step_s,
+        substeps,
         solver_iterations,
         steps: totals.steps,
     }

@@ -121,8 +121,13 @@ fn summary_ui(ui: &mut egui::Ui, summary: &Summary) {
         summary.sim_time_s
     ))
     .on_hover_text(format!(
-        "real-time factor {:.1} ({} physics steps of {} s, {} solver iterations)",
-        summary.real_time_factor, summary.steps, summary.step_s, summary.solver_iterations
+        "{:.1} s of wall time, {:.1}x real time ({} physics steps of {:.5} s, {} substep(s) of {} solver iterations)",
+        summary.wall_time_s,
+        summary.real_time_factor,
+        summary.steps,
+        summary.step_s,
+        summary.substeps,
+        summary.solver_iterations
     ));
     let ratio = summary
         .yaw_ratio_percent
@@ -162,6 +167,18 @@ fn summary_ui(ui: &mut egui::Ui, summary: &Summary) {
         } else {
             "the CoM did not reach the goal cell"
         });
+    }
+}
+
+/// A wall-clock time to read at a glance: `0.4 s`, `12 s`, `3 min 05 s`.
+fn wall_time(seconds: f64) -> String {
+    let whole = seconds.max(0.0).round() as u64;
+    if seconds < 9.95 {
+        format!("{:.1} s", seconds.max(0.0))
+    } else if whole < 60 {
+        format!("{whole} s")
+    } else {
+        format!("{} min {:02} s", whole / 60, whole % 60)
     }
 }
 
@@ -219,14 +236,30 @@ fn simulation_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             studio.discard_simulation();
         }
     });
-    let stale = studio.robot.simulation_is_stale();
-    let Some(sim) = &studio.robot.simulation else {
+    let robot = &studio.robot;
+    if !robot.simulating()
+        && let (Some(wall_s), Some(rate)) =
+            (robot.expected_wall_s(), robot.measured_real_time_factor)
+    {
+        ui.label(format!(
+            "Simulate takes about {} here ({rate:.0}x real time, as the last run)",
+            wall_time(wall_s)
+        ));
+    }
+    let stale = robot.simulation_is_stale();
+    let Some(sim) = &robot.simulation else {
         return;
     };
     match &sim.state {
         SimState::Running => {
+            let pace = match (sim.real_time_factor(), sim.remaining_wall_s()) {
+                (Some(rate), Some(left_s)) => {
+                    format!(", {rate:.0}x real time, about {} left", wall_time(left_s))
+                }
+                _ => String::new(),
+            };
             ui.add(egui::ProgressBar::new(sim.progress()).text(format!(
-                "{:.1} / {:.1} s simulated",
+                "{:.1} / {:.1} s simulated{pace}",
                 sim.simulated_s(),
                 sim.horizon_s
             )));

@@ -22,7 +22,7 @@ const MAX_OBSTACLE_RUNS: usize = 5000;
 const VIEW_3D_SHARE: f32 = 0.6;
 /// How the mouse moves the 3D camera.
 const CAMERA_HINT: &str =
-    "drag: orbit | right or shift-drag: pan | scroll: zoom | double-click: whole map";
+    "drag: orbit | right or shift-drag: pan | scroll: zoom | double-click: whole map | F: follow";
 
 /// The central area of the Robot tab: the 3D view, then the walk from above.
 pub fn robot_view_area(ui: &mut egui::Ui, studio: &mut Studio) {
