@@ -155,11 +155,17 @@ fn steering_preset_simulates_in_the_background_and_plays_back() {
     assert_eq!(sim.channels.len(), sim.records.len());
     assert!(!robot.feedback, "the steering preset measures the raw gait");
     // The next run's wall time is reckoned from the rate this one measured.
-    let rate = robot
-        .measured_real_time_factor
-        .expect("the run measured its rate");
-    let expected_s = robot.expected_wall_s().unwrap();
-    assert!(rate > 0.0 && (expected_s - 2.0 / rate).abs() < 1e-9);
+    let rate = robot.measured_rate.expect("the run measured its rate");
+    let (expected_s, factor) = robot.expected_wall_s().unwrap();
+    assert_eq!(factor, rate.real_time_factor);
+    assert!(factor > 0.0 && (expected_s - 2.0 / factor).abs() < 1e-9);
+    // A walk of another kind is not reckoned from it.
+    let mut on_a_map = rate;
+    on_a_map.source = diaco::app::robot::WalkSource::Path;
+    harness.state_mut().studio.robot.measured_rate = Some(on_a_map);
+    assert!(harness.state().studio.robot.expected_wall_s().is_none());
+    harness.state_mut().studio.robot.measured_rate = Some(rate);
+    harness.run_steps(1);
     assert!(
         harness
             .query_by_label_contains("Simulate takes about")
@@ -574,7 +580,7 @@ fn snapshot_of_the_robot_tab() {
     simulate_steering(&mut harness, 2.0);
     harness.state_mut().studio.robot_seek(1.0);
     // The expected wall time depends on the machine: left out, so pictures compare.
-    harness.state_mut().studio.robot.measured_real_time_factor = None;
+    harness.state_mut().studio.robot.measured_rate = None;
     harness.run_steps(3);
     harness.snapshot("robot_tab");
 }

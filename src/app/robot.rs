@@ -272,6 +272,17 @@ impl ShownWalk<'_> {
     }
 }
 
+/// The real-time factor a simulation run measured, with what it walked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeasuredRate {
+    /// What was walked (a path on a map, or the steering experiment on flat ground).
+    pub source: WalkSource,
+    /// Whether the foot springs were simulated.
+    pub foot_spring: bool,
+    /// Simulated over wall-clock seconds.
+    pub real_time_factor: f64,
+}
+
 /// The most gait-parameter edits that can be undone.
 const MAX_UNDO: usize = 100;
 
@@ -307,9 +318,9 @@ pub struct RobotState {
     pub wanted: Result<GaitRequest, String>,
     /// The current simulation (or loaded log).
     pub simulation: Option<Simulation>,
-    /// Simulated over wall-clock seconds of the latest simulation run in this session: what
-    /// the panel's expected wall time of the next run is reckoned from.
-    pub measured_real_time_factor: Option<f64>,
+    /// The real-time factor the latest simulation run of this session measured: what the
+    /// panel's expected wall time of the next run of the same kind is reckoned from.
+    pub measured_rate: Option<MeasuredRate>,
     /// The playback clock.
     pub playback: Playback,
     /// The wall clock the playback follows (the system's; tests put in their own).
@@ -346,7 +357,7 @@ impl Default for RobotState {
             gait: None,
             wanted: Err(NO_PATH.to_owned()),
             simulation: None,
-            measured_real_time_factor: None,
+            measured_rate: None,
             playback: Playback::default(),
             clock: Arc::new(SystemClock::default()),
             joint: (Leg::RF, Joint::HipPitch),
@@ -482,8 +493,12 @@ impl RobotState {
             && sim.poll()
         {
             changed = true;
-            if let Some(rate) = sim.real_time_factor() {
-                self.measured_real_time_factor = Some(rate);
+            if let (Some(real_time_factor), Some(gait)) = (sim.real_time_factor(), &sim.gait) {
+                self.measured_rate = Some(MeasuredRate {
+                    source: gait.request.source,
+                    foot_spring: sim.config.foot_spring,
+                    real_time_factor,
+                });
             }
         }
         if changed {
@@ -502,11 +517,19 @@ impl RobotState {
         self.check.is_none()
     }
 
-    /// The wall-clock seconds a simulation of the current gait should take at the rate the
-    /// latest run measured (`None` before a run, or without a checked gait).
-    pub fn expected_wall_s(&self) -> Option<f64> {
+    /// The wall-clock seconds a simulation of the current gait should take, and the
+    /// real-time factor that says so: the latest run's, if it walked the same kind of walk
+    /// (on a map or on the spot) with the same feet (springs cost several times the time).
+    pub fn expected_wall_s(&self) -> Option<(f64, f64)> {
         let plan = &self.current_gait()?.plan;
-        Some(self.sim_config().horizon_s(plan) / self.measured_real_time_factor?)
+        let config = self.sim_config();
+        let rate = self
+            .measured_rate
+            .filter(|rate| rate.source == self.source && rate.foot_spring == config.foot_spring)?;
+        Some((
+            config.horizon_s(plan) / rate.real_time_factor,
+            rate.real_time_factor,
+        ))
     }
 
     /// The simulation settings of the panel.

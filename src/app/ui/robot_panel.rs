@@ -238,8 +238,7 @@ fn simulation_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     });
     let robot = &studio.robot;
     if !robot.simulating()
-        && let (Some(wall_s), Some(rate)) =
-            (robot.expected_wall_s(), robot.measured_real_time_factor)
+        && let Some((wall_s, rate)) = robot.expected_wall_s()
     {
         ui.label(format!(
             "Simulate takes about {} here ({rate:.0}x real time, as the last run)",
