@@ -139,7 +139,34 @@ struct RunningCheck {
     receiver: Receiver<Result<PlannedGait, String>>,
 }
 
-/// The playback clock of the Robot tab.
+/// The wall clock the playback follows.
+pub trait Clock: std::fmt::Debug + Send + Sync {
+    /// Seconds since an origin of the clock's own; never decreases.
+    fn now_s(&self) -> f64;
+}
+
+/// The machine's monotonic clock, counted from when it was made.
+#[derive(Debug, Clone, Copy)]
+pub struct SystemClock {
+    origin: std::time::Instant,
+}
+
+impl Default for SystemClock {
+    fn default() -> Self {
+        Self {
+            origin: std::time::Instant::now(),
+        }
+    }
+}
+
+impl Clock for SystemClock {
+    fn now_s(&self) -> f64 {
+        self.origin.elapsed().as_secs_f64()
+    }
+}
+
+/// The playback clock of the Robot tab: while playing it moves by the wall-clock time between
+/// two ticks times the speed, however many frames were drawn between them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Playback {
     /// The time shown, seconds.
@@ -150,6 +177,8 @@ pub struct Playback {
     pub speed: f64,
     /// Whether playback starts over at the end.
     pub looping: bool,
+    /// The wall clock at the last tick while playing (`None`: the next tick starts counting).
+    last_tick_s: Option<f64>,
 }
 
 impl Default for Playback {
@@ -159,17 +188,29 @@ impl Default for Playback {
             playing: false,
             speed: 1.0,
             looping: false,
+            last_tick_s: None,
         }
     }
 }
 
 impl Playback {
-    /// Advances the clock by `dt_s` of real time on a walk that lasts `end_s`.
-    pub fn advance(&mut self, dt_s: f64, end_s: f64) {
+    /// Starts playing at the wall-clock time `now_s` (seconds of a [`Clock`]).
+    pub fn play(&mut self, now_s: f64) {
+        self.playing = true;
+        self.last_tick_s = Some(now_s);
+    }
+
+    /// Moves the clock on to the wall-clock time `now_s` on a walk that lasts `end_s`: by the
+    /// time since the last tick (or since [`Playback::play`]) times the speed. A clock set
+    /// playing without `play` starts counting at its first tick.
+    pub fn tick(&mut self, now_s: f64, end_s: f64) {
         if !self.playing {
+            self.last_tick_s = None;
             return;
         }
-        self.t_s += dt_s * self.speed.clamp(*SPEED_RANGE.start(), *SPEED_RANGE.end());
+        let elapsed_s = self.last_tick_s.map_or(0.0, |last| (now_s - last).max(0.0));
+        self.last_tick_s = Some(now_s);
+        self.t_s += elapsed_s * self.speed.clamp(*SPEED_RANGE.start(), *SPEED_RANGE.end());
         if self.t_s >= end_s {
             if self.looping && end_s > 0.0 {
                 self.t_s %= end_s;
@@ -231,6 +272,17 @@ impl ShownWalk<'_> {
     }
 }
 
+/// The real-time factor a simulation run measured, with what it walked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeasuredRate {
+    /// What was walked (a path on a map, or the steering experiment on flat ground).
+    pub source: WalkSource,
+    /// Whether the foot springs were simulated.
+    pub foot_spring: bool,
+    /// Simulated over wall-clock seconds.
+    pub real_time_factor: f64,
+}
+
 /// The most gait-parameter edits that can be undone.
 const MAX_UNDO: usize = 100;
 
@@ -266,8 +318,13 @@ pub struct RobotState {
     pub wanted: Result<GaitRequest, String>,
     /// The current simulation (or loaded log).
     pub simulation: Option<Simulation>,
+    /// The real-time factor the latest simulation run of this session measured: what the
+    /// panel's expected wall time of the next run of the same kind is reckoned from.
+    pub measured_rate: Option<MeasuredRate>,
     /// The playback clock.
     pub playback: Playback,
+    /// The wall clock the playback follows (the system's; tests put in their own).
+    pub clock: Arc<dyn Clock>,
     /// The joint the joint-angle plot shows.
     pub joint: (Leg, Joint),
     /// Bumped whenever the map is replaced, so a path on another map is another path.
@@ -300,7 +357,9 @@ impl Default for RobotState {
             gait: None,
             wanted: Err(NO_PATH.to_owned()),
             simulation: None,
+            measured_rate: None,
             playback: Playback::default(),
+            clock: Arc::new(SystemClock::default()),
             joint: (Leg::RF, Joint::HipPitch),
             map_generation: 0,
             walk_revision: 0,
@@ -430,8 +489,17 @@ impl RobotState {
                 Err(mpsc::TryRecvError::Empty) => {}
             }
         }
-        if let Some(sim) = &mut self.simulation {
-            changed |= sim.poll();
+        if let Some(sim) = &mut self.simulation
+            && sim.poll()
+        {
+            changed = true;
+            if let (Some(real_time_factor), Some(gait)) = (sim.real_time_factor(), &sim.gait) {
+                self.measured_rate = Some(MeasuredRate {
+                    source: gait.request.source,
+                    foot_spring: sim.config.foot_spring,
+                    real_time_factor,
+                });
+            }
         }
         if changed {
             self.walk_revision += 1;
@@ -447,6 +515,21 @@ impl RobotState {
             std::thread::sleep(std::time::Duration::from_millis(5));
         }
         self.check.is_none()
+    }
+
+    /// The wall-clock seconds a simulation of the current gait should take, and the
+    /// real-time factor that says so: the latest run's, if it walked the same kind of walk
+    /// (on a map or on the spot) with the same feet (springs cost several times the time).
+    pub fn expected_wall_s(&self) -> Option<(f64, f64)> {
+        let plan = &self.current_gait()?.plan;
+        let config = self.sim_config();
+        let rate = self
+            .measured_rate
+            .filter(|rate| rate.source == self.source && rate.foot_spring == config.foot_spring)?;
+        Some((
+            config.horizon_s(plan) / rate.real_time_factor,
+            rate.real_time_factor,
+        ))
     }
 
     /// The simulation settings of the panel.
@@ -645,10 +728,11 @@ impl Studio {
         self.robot.walk_revision += 1;
     }
 
-    /// Advances the Robot tab's playback by `dt_s` seconds of real time.
-    pub fn advance_robot_playback(&mut self, dt_s: f64) {
+    /// Moves the Robot tab's playback on by the wall-clock time since the last frame.
+    pub fn advance_robot_playback(&mut self) {
         let end_s = self.robot.shown().end_s();
-        self.robot.playback.advance(dt_s, end_s);
+        let now_s = self.robot.clock.now_s();
+        self.robot.playback.tick(now_s, end_s);
     }
 
     /// Space in the Robot tab: plays or pauses (from the start when at the end).
@@ -661,7 +745,7 @@ impl Studio {
             if playback.t_s >= end_s {
                 playback.t_s = 0.0;
             }
-            playback.playing = true;
+            playback.play(self.robot.clock.now_s());
         }
     }
 
