@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# End-to-end check of the real app: starts `diaco` under Xvfb, waits for its window, clicks
-# Run, takes a screenshot and checks that it is not blank; then opens the Robot tab (Ctrl+3),
-# picks the steering preset, starts Simulate (Ctrl+Enter), plays the walk back (Space) and
-# takes a second screenshot (OUT-robot.png), which must show the plots.
+# End-to-end check of the real app under Xvfb, as a new user without a desktop portal: starts
+# `diaco`, clicks Run and checks the screenshot is not blank; exports the path through the
+# in-app file dialog (File ▸ Export path…, then Save: the system dialog cannot open here, so
+# the app's own opens) and checks the JSON; opens the Robot tab (Ctrl+3), picks the steering
+# preset, exports the gait CSV through the same dialog and checks it; simulates
+# (Ctrl+Enter), exports the simulation CSV, plays the walk back (Space) and takes a second
+# screenshot (OUT-robot.png), which must show the plots.
 # Usage: scripts/gui-smoke.sh [BINARY] [OUT.png]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-binary=${1:-target/debug/diaco}
-shot=${2:-target/gui-smoke.png}
+binary=$(realpath "${1:-target/debug/diaco}")
+shot=$(realpath -m "${2:-target/gui-smoke.png}")
 robot_shot=${shot%.png}-robot.png
 display=:${DIACO_SMOKE_DISPLAY:-97}
 work=$(mktemp -d)
+exports="$work/exports"
+mkdir -p "$exports"
 cleanup() {
   [ -n "${app_pid:-}" ] && kill "$app_pid" 2>/dev/null || true
   [ -n "${xvfb_pid:-}" ] && kill "$xvfb_pid" 2>/dev/null || true
@@ -22,9 +27,11 @@ Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
 xvfb_pid=$!
 for _ in $(seq 50); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
 
-# A fresh home, so settings and autosave of the person running this are left alone.
-HOME="$work" XDG_DATA_HOME="$work/data" XDG_CONFIG_HOME="$work/config" DISPLAY="$display" \
-  "$binary" gui >"$work/app.log" 2>&1 &
+# A fresh home, so settings and autosave of the person running this are left alone; the
+# working folder is where the in-app dialog starts, so the exports land in $exports. No
+# session bus: the system file dialog cannot open, as on a bare X server.
+(cd "$exports" && exec env -u DBUS_SESSION_BUS_ADDRESS HOME="$work" XDG_DATA_HOME="$work/data" \
+  XDG_CONFIG_HOME="$work/config" DISPLAY="$display" "$binary" gui >"$work/app.log" 2>&1) &
 app_pid=$!
 
 window=""
@@ -44,8 +51,8 @@ if [ -z "$window" ]; then
   exit 1
 fi
 sleep 2
-# The Run button sits in the planner panel on the left (see README, "The desktop app").
-# Without a window manager the window sits at the origin, so window and screen coordinates agree.
+# Without a window manager the window sits at the origin, so window and screen coordinates
+# agree. The places clicked are those of the 1280×800 window (see README, "The desktop app").
 # A slow click at X Y: egui sees the pointer arrive, press and release in separate frames.
 click() {
   DISPLAY="$display" xdotool mousemove "$1" "$2"
@@ -53,6 +60,7 @@ click() {
   DISPLAY="$display" xdotool mousedown 1
   sleep 0.2
   DISPLAY="$display" xdotool mouseup 1
+  sleep 0.6
 }
 # Fails, with the app's log, if the app is no longer running after "$1".
 still_running() {
@@ -62,10 +70,32 @@ still_running() {
     exit 1
   fi
 }
+screenshot() {
+  DISPLAY="$display" xwd -root -silent | convert xwd:- "$1"
+}
+# Waits up to 10 s for a file matching the glob "$1" and prints its name; fails naming "$2".
+exported() {
+  for _ in $(seq 100); do
+    for file in $1; do
+      [ -s "$file" ] && { echo "$file"; return 0; }
+    done
+    sleep 0.1
+  done
+  screenshot "${shot%.png}-failed.png"
+  echo "error: no $2 was written through the in-app dialog (screen: ${shot%.png}-failed.png)" >&2
+  cat "$work/app.log" >&2
+  exit 1
+}
+# The in-app dialog's Save button (the dialog is centred in the window).
+save_in_dialog() {
+  click "${DIACO_DIALOG_SAVE_X:-882}" "${DIACO_DIALOG_SAVE_Y:-594}"
+}
+
+# The Run button sits in the planner panel on the left.
 click "${DIACO_RUN_X:-27}" "${DIACO_RUN_Y:-130}"
 sleep 8
 mkdir -p "$(dirname "$shot")"
-DISPLAY="$display" xwd -root -silent | convert xwd:- "$shot"
+screenshot "$shot"
 colours=$(convert "$shot" -format %k info:)
 if [ "$colours" -lt 1000 ]; then
   echo "error: the screenshot $shot has only $colours colours: the window looks blank or Run drew no heat map" >&2
@@ -73,18 +103,36 @@ if [ "$colours" -lt 1000 ]; then
 fi
 still_running "after Run was clicked"
 
+# File ▸ Export path…, then Save in the in-app dialog.
+click "${DIACO_FILE_X:-18}" "${DIACO_FILE_Y:-12}"
+click "${DIACO_EXPORT_PATH_X:-60}" "${DIACO_EXPORT_PATH_Y:-262}"
+save_in_dialog
+path_file=$(exported "$exports/*-path.json" "path JSON")
+grep -q '"cells"' "$path_file" || { echo "error: $path_file holds no cells" >&2; exit 1; }
+still_running "after the path export"
+
 # The Robot tab by keyboard; the steering preset button sits under the panel's heading.
 DISPLAY="$display" xdotool windowfocus "$window" 2>/dev/null || true
 DISPLAY="$display" xdotool key ctrl+3
 sleep 1
 click "${DIACO_STEERING_X:-127}" "${DIACO_STEERING_Y:-85}"
-# The gait is checked in the background, then simulated in the background and played back.
+# The gait is checked in the background; then export its timeline through the dialog.
 sleep 3
+click "${DIACO_EXPORT_GAIT_X:-52}" "${DIACO_EXPORT_GAIT_Y:-700}"
+save_in_dialog
+gait_file=$(exported "$exports/*-gait.csv" "gait CSV")
+[ "$(wc -l <"$gait_file")" -gt 10 ] || { echo "error: $gait_file is too short" >&2; exit 1; }
+still_running "after the gait export"
+
 DISPLAY="$display" xdotool key ctrl+Return
 sleep "${DIACO_SIMULATE_S:-10}"
+click "${DIACO_EXPORT_SIM_X:-240}" "${DIACO_EXPORT_SIM_Y:-700}"
+save_in_dialog
+sim_file=$(exported "$exports/*-sim.csv" "simulation CSV")
+[ "$(wc -l <"$sim_file")" -gt 10 ] || { echo "error: $sim_file is too short" >&2; exit 1; }
 DISPLAY="$display" xdotool key space
 sleep 2
-DISPLAY="$display" xwd -root -silent | convert xwd:- "$robot_shot"
+screenshot "$robot_shot"
 robot_colours=$(convert "$robot_shot" -format %k info:)
 still_running "in the Robot tab"
 # The plots' lines and legends in the right-hand column differ from a blank panel's grey.
@@ -93,4 +141,4 @@ if [ "$robot_colours" -lt 500 ] || [ "$plots" -lt 50 ]; then
   echo "error: the Robot tab screenshot $robot_shot looks empty ($robot_colours colours, $plots in the plots)" >&2
   exit 1
 fi
-echo "gui smoke: window up, Run clicked, screenshot $shot has $colours colours; Robot tab simulated, $robot_shot has $robot_colours colours ($plots in the plots)"
+echo "gui smoke: window up, Run clicked ($colours colours in $shot); through the in-app dialog wrote $(basename "$path_file"), $(basename "$gait_file") ($(wc -l <"$gait_file") lines) and $(basename "$sim_file") ($(wc -l <"$sim_file") lines); Robot tab simulated, $robot_shot has $robot_colours colours ($plots in the plots)"

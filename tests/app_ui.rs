@@ -340,21 +340,272 @@ fn snapshot_of_the_compare_view() {
     harness.snapshot("compare_view");
 }
 
-#[test]
-fn a_dialog_that_returns_nothing_points_to_the_path_field() {
-    let mut harness = harness(small_map(), ScriptedDialogs::default());
-    let before = harness.state().studio.doc.map().clone();
-    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+/// Presses at `from`, moves to `to` in one event (a fast drag), and releases there.
+fn fast_drag(harness: &mut Harness<'static, DiacoApp>, from: Cell, to: Cell) {
+    let (a, b) = {
+        let canvas = harness.state().canvas();
+        (canvas.screen_centre(from), canvas.screen_centre(to))
+    };
+    harness.hover_at(a);
+    harness.run_steps(1);
+    harness.drag_at(a);
+    harness.run_steps(1);
+    harness.hover_at(b);
+    harness.run_steps(1);
+    harness.event(egui::Event::PointerButton {
+        pos: b,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
     harness.run_steps(2);
-    let studio = &harness.state().studio;
-    let message = studio
-        .message
-        .as_ref()
-        .expect("the user is told what happened");
+}
+
+#[test]
+fn a_fast_drag_paints_every_cell_between_the_two_pointer_positions() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    fast_drag(&mut harness, Cell::new(1, 6), Cell::new(8, 7));
+    let map = harness.state().studio.doc.map();
+    for cell in diaco::app::edit::line_cells(Cell::new(1, 6), Cell::new(8, 7)) {
+        assert!(
+            map.is_blocked(cell) || cell == map.goal(),
+            "{cell} was skipped"
+        );
+    }
     assert!(
-        !message.is_error && message.text.contains("File > Path"),
+        (1..=8).all(|col| (6..=7).any(|row| map.is_blocked(Cell::new(col, row)))),
+        "a column of the stroke is free"
+    );
+}
+
+/// The in-app file dialog of the harness, in `dir` (the native dialog answers nothing at
+/// once, as where no desktop portal runs).
+fn in_app_harness(map: GridMap, dir: &Path) -> Harness<'static, DiacoApp> {
+    let mut harness = harness(map, ScriptedDialogs::default());
+    harness.state_mut().studio.dialog_dir = Some(dir.to_owned());
+    harness
+}
+
+#[test]
+fn the_in_app_dialog_exports_the_path_and_opens_a_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut harness = in_app_harness(small_map(), dir.path());
+    harness.state_mut().studio.planner.algorithm = diaco::app::studio::Algorithm::Astar;
+    harness.get_by_label("Run").click();
+    harness.run_steps(2);
+    // File ▸ Export path… : no native dialog answers, so the app's own opens.
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label("Export path…").click();
+    harness.run_steps(3);
+    assert!(harness.state().studio.in_app_dialog);
+    harness.get_by_label("Save").click();
+    harness.run_steps(3);
+    let written = dir.path().join("small-path.json");
+    let text = std::fs::read_to_string(&written).expect("the path file is written");
+    assert!(text.contains("\"astar\""), "{text}");
+    let message = harness.state().studio.current_message().unwrap();
+    assert!(message.text.starts_with("Wrote"), "{}", message.text);
+
+    // Open a map through the same dialog: pick the file in the list, press Open.
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/pillars-20x20.json"),
+        dir.path().join("pillars.json"),
+    )
+    .unwrap();
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    harness.run_steps(3);
+    harness.get_by_label_contains("pillars.json").click();
+    harness.run_steps(2);
+    harness.get_by_label("Open").click();
+    harness.run_steps(3);
+    assert_eq!(harness.state().studio.doc.map().width(), 20);
+    assert_eq!(
+        harness.state().studio.recent.first(),
+        Some(&dir.path().join("pillars.json"))
+    );
+}
+
+#[test]
+fn cancelling_the_in_app_dialog_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut harness = in_app_harness(small_map(), dir.path());
+    harness.state_mut().studio.save_as();
+    harness.run_steps(3);
+    harness.get_by_label("Cancel").click();
+    harness.run_steps(3);
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    let message = harness.state().studio.current_message().unwrap();
+    assert_eq!(message.text, diaco::app::studio::NO_FILE_CHOSEN);
+}
+
+#[test]
+fn the_status_bar_shows_one_message_and_the_log_keeps_all() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.state_mut().studio.fail("First problem");
+    harness.state_mut().studio.inform("Second news");
+    harness.run_steps(2);
+    assert!(harness.query_by_label("First problem").is_none());
+    harness.get_by_label("Second news");
+    // An error stays until the next action, which clears it.
+    harness.state_mut().studio.fail("Third problem");
+    harness.run_steps(2);
+    harness.get_by_label("Third problem");
+    harness.key_press(egui::Key::B);
+    harness.run_steps(2);
+    assert!(harness.query_by_label("Third problem").is_none());
+    // View ▸ Messages lists them all.
+    harness.get_by_label("View").click();
+    harness.run_steps(2);
+    harness.get_by_label("Messages").click();
+    harness.run_steps(2);
+    for text in ["First problem", "Second news", "Third problem"] {
+        harness.get_by_label_contains(text);
+    }
+}
+
+#[test]
+fn a_movingai_map_opens_fitted_with_gui_wording() {
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness(small_map(), dialogs.clone());
+    let map = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/movingai/random-32-32-10.map");
+    dialogs.opens.lock().unwrap().push_back(map);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::O);
+    harness.run_steps(3);
+    let app = harness.state();
+    let (w, h) = (app.studio.doc.map().width(), app.studio.doc.map().height());
+    assert_eq!((w, h), (32, 32));
+    let canvas = app.canvas();
+    for cell in [Cell::new(0, 0), Cell::new(w - 1, h - 1)] {
+        assert!(
+            canvas.last_rect.contains(canvas.screen_centre(cell)),
+            "{cell} is off screen"
+        );
+    }
+    let message = app.studio.current_message().unwrap();
+    assert!(
+        message.text.contains("Start and Goal tools") && !message.text.contains("--start"),
         "{}",
         message.text
     );
-    assert_eq!(studio.doc.map(), &before);
+}
+
+#[test]
+fn the_click_that_closes_a_menu_does_not_paint() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.get_by_label("View").click();
+    harness.run_steps(2);
+    let cell = Cell::new(2, 3);
+    click_cell(&mut harness, cell);
+    assert!(
+        harness.state().studio.doc.map().is_free(cell),
+        "the click only closed the menu"
+    );
+    assert!(
+        harness.query_by_label("Messages").is_none(),
+        "the menu closed"
+    );
+    click_cell(&mut harness, cell);
+    assert!(harness.state().studio.doc.map().is_blocked(cell));
+}
+
+/// Runs the planner panel's algorithm to the end.
+fn run_to_end(harness: &mut Harness<'static, DiacoApp>, iterations: usize) {
+    harness.get_by_label("Run").click();
+    harness.run_steps(1);
+    wait_frames(harness, iterations);
+    harness.run_steps(2);
+}
+
+#[test]
+fn space_on_a_stale_run_runs_anew_and_undo_makes_it_current_again() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.state_mut().studio.planner.params.iterations = 5;
+    harness.state_mut().studio.planner.params.ants = 5;
+    run_to_end(&mut harness, 5);
+    click_cell(&mut harness, Cell::new(2, 2));
+    assert!(harness.state().studio.planner_is_stale());
+    harness.get_by_label_contains("The map changed since this run");
+    // Undo back to the map that was run: the run is current again.
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert!(!harness.state().studio.planner_is_stale());
+    // Edit again; Space runs on the edited map instead of playing the old run back.
+    click_cell(&mut harness, Cell::new(2, 2));
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(1);
+    let studio = &harness.state().studio;
+    assert!(!studio.planner_is_stale());
+    assert!(!studio.timeline.playing, "Space ran, it did not play back");
+    let basis = studio.planner.session_basis.as_ref().unwrap();
+    assert!(basis.map.is_blocked(Cell::new(2, 2)));
+}
+
+#[test]
+fn a_switch_toggled_after_a_run_keeps_the_run_and_the_layout() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.state_mut().studio.planner.params.iterations = 5;
+    harness.state_mut().studio.planner.params.ants = 5;
+    let before = harness.get_by_label("heuristic").rect();
+    run_to_end(&mut harness, 5);
+    assert_eq!(
+        harness.get_by_label("heuristic").rect(),
+        before,
+        "the switches moved"
+    );
+    harness.get_by_label("best length");
+    let report = harness.state_mut().studio.run_report();
+    assert!(report.best.is_some() && report.gap_pct.is_some() && report.found_in.is_some());
+    harness.get_by_label("heuristic").click();
+    harness.run_steps(2);
+    let studio = &harness.state().studio;
+    assert_eq!(
+        studio.planner.session.as_ref().unwrap().frames.len(),
+        5,
+        "the run is kept"
+    );
+    assert_eq!(
+        studio.planner_staleness(),
+        Some(diaco::app::studio::Staleness::SettingsChanged)
+    );
+    harness.get_by_label_contains("The settings changed since this run");
+    harness.get_by_label("Reset").click();
+    harness.run_steps(2);
+    assert_eq!(
+        harness.get_by_label("heuristic").rect(),
+        before,
+        "the switches moved"
+    );
+}
+
+#[test]
+fn classic_aco_in_the_corridors_says_no_ant_arrived_and_what_to_try() {
+    let corridors = diaco::map::formats::load_map(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/corridors-20x20.json"),
+        &diaco::map::formats::LoadOptions::default(),
+    )
+    .unwrap()
+    .map;
+    let mut harness = harness(corridors, ScriptedDialogs::default());
+    let studio = &mut harness.state_mut().studio;
+    studio.planner.algorithm = diaco::app::studio::Algorithm::Aco;
+    studio.planner.params.iterations = 20;
+    studio.planner.params.ants = 20;
+    run_to_end(&mut harness, 20);
+    let optimum = harness.state_mut().studio.optimal_path().unwrap().length;
+    let expected = diaco::app::run_report::no_ant_reached(20, optimum);
+    let notice = harness.state_mut().studio.run_report().notice.unwrap();
+    assert!(notice.text.contains(&expected), "{}", notice.text);
+    assert!(notice.text.contains("backtrack"), "{}", notice.text);
+    // The planner panel and the status bar both say it.
+    let shown = harness
+        .query_all_by_label_contains("no ant reached the goal in 20 iterations")
+        .count();
+    assert_eq!(shown, 2);
+    let message = harness.state().studio.current_message().unwrap();
+    assert!(
+        message.is_error && message.text.contains(&expected),
+        "{}",
+        message.text
+    );
 }

@@ -3,8 +3,10 @@
 
 use std::time::{Duration, Instant};
 
+use super::dialogs::DialogPurpose;
 use super::studio::{Algorithm, Pending, Studio, Tool};
 use super::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
+use super::ui::file_dialog::InAppDialog;
 use super::ui::map_view::{MapCanvas, map_canvas_ui};
 use super::ui::menu::{MapShape, MenuRequest, menu_bar_ui};
 use super::ui::planner_panel::planner_panel_ui;
@@ -12,8 +14,8 @@ use super::ui::plot::{Curve, PlotStyle, convergence_plot_ui};
 use super::ui::robot_panel::robot_panel_ui;
 use super::ui::robot_plots::{RobotPlots, robot_plots_ui};
 use super::ui::robot_view::robot_view_area;
-use super::ui::scene::editor_scene;
-use super::ui::status::status_bar_ui;
+use super::ui::scene::{diffusion_caption, editor_scene};
+use super::ui::status::{messages_window_ui, status_bar_ui};
 use super::ui::timeline::{robot_timeline_ui, timeline_ui};
 use super::ui::toolbar::toolbar_ui;
 use crate::render::layers::LayerSet;
@@ -76,6 +78,15 @@ pub struct DiacoApp {
     compare_canvases: CompareCanvases,
     robot_plots: RobotPlots,
     shape: MapShape,
+    file_dialog: InAppDialog,
+    /// Whether the click catcher is up (see [`DiacoApp::catch_menu_clicks`]).
+    catching_clicks: bool,
+    /// Where the panels under the menu bar are, as last drawn.
+    below_menu: egui::Rect,
+    /// The map the canvases were fitted to: `(map generation, width, height)`.
+    fitted_to: (u64, usize, usize),
+    /// Whether the message log window (View ▸ Messages) is open.
+    pub show_messages: bool,
     last_autosave: Instant,
     frame_ms: f32,
     /// Whether the status bar shows the frame time (the debug overlay, F12).
@@ -105,6 +116,11 @@ impl DiacoApp {
             compare_canvases: CompareCanvases::default(),
             robot_plots: RobotPlots::default(),
             shape: MapShape::default(),
+            file_dialog: InAppDialog::default(),
+            fitted_to: (0, 0, 0),
+            catching_clicks: false,
+            below_menu: egui::Rect::NOTHING,
+            show_messages: false,
             last_autosave: Instant::now(),
             frame_ms: 0.0,
             show_frame_time: false,
@@ -133,6 +149,10 @@ impl DiacoApp {
 
     fn shortcuts(&mut self, ctx: &egui::Context) {
         use egui::{Key, KeyboardShortcut, Modifiers};
+        if self.file_dialog.is_open() {
+            // The keys belong to the file dialog (Esc cancels it, Enter confirms a name).
+            return;
+        }
         let studio = &mut self.studio;
         let tab = &mut self.tab;
         let shortcut = |modifiers, key| KeyboardShortcut::new(modifiers, key);
@@ -191,7 +211,7 @@ impl DiacoApp {
         ctx.input_mut(|i| {
             let mut pressed = |key| i.consume_key(Modifiers::NONE, key);
             if pressed(Key::Space) {
-                studio.toggle_play();
+                studio.toggle_play(*tab == Tab::Compare);
             }
             if pressed(Key::ArrowRight) {
                 studio.scrub(1);
@@ -366,6 +386,9 @@ impl DiacoApp {
         egui::CentralPanel::default().show(ui, |ui| {
             toolbar_ui(ui, &mut self.studio);
             map_canvas_ui(ui, &mut self.studio, &mut self.canvas, &scene);
+            if let Some(caption) = diffusion_caption(&self.studio) {
+                caption_ui(ui, self.canvas.last_rect, &caption);
+            }
         });
     }
 
@@ -379,12 +402,82 @@ impl DiacoApp {
         egui::CentralPanel::default().show(ui, |ui| robot_view_area(ui, &mut self.studio));
     }
 
+    /// While a menu is open, a transparent layer over the panels (under the menus) takes the
+    /// click that closes the menu, and the drag that may follow, so it does not also paint a
+    /// cell or press a button underneath.
+    fn catch_menu_clicks(&mut self, ctx: &egui::Context) {
+        let held = ctx.input(|i| i.pointer.any_down());
+        self.catching_clicks = egui::Popup::is_any_open(ctx) || (self.catching_clicks && held);
+        if !self.catching_clicks || !self.below_menu.is_positive() {
+            return;
+        }
+        let rect = self.below_menu;
+        egui::Area::new(egui::Id::unique("menu-click-catcher"))
+            .order(egui::Order::Middle)
+            .fixed_pos(rect.min)
+            .show(ctx, |ui| {
+                ui.allocate_rect(
+                    egui::Rect::from_min_size(ui.min_rect().min, rect.size()),
+                    egui::Sense::click_and_drag(),
+                );
+            });
+    }
+
+    /// Fits every map view to a map that was opened or replaced, or whose size changed, so
+    /// the whole map shows (zoom and pan stay otherwise).
+    fn fit_new_map(&mut self) {
+        let map = self.studio.doc.map();
+        let now = (self.studio.robot.map_generation, map.width(), map.height());
+        if now != self.fitted_to {
+            self.fitted_to = now;
+            self.canvas.cell_px = 0.0;
+            self.compare_canvases.aco.cell_px = 0.0;
+            self.compare_canvases.diaco.cell_px = 0.0;
+        }
+    }
+
+    /// Shows the in-app file dialog; when the user chose a file, runs the action that asked.
+    fn file_dialog_ui(&mut self, ctx: &egui::Context) {
+        let Some(purpose) = self.file_dialog.ui(ctx, &mut self.studio) else {
+            return;
+        };
+        if !self.studio.resume_file_action(purpose) {
+            self.export_image();
+        }
+        if purpose == DialogPurpose::OpenSimLog && self.studio.robot.simulation.is_some() {
+            self.tab = Tab::Robot;
+        }
+    }
+
     fn export_image(&mut self) {
         let scene = editor_scene(&mut self.studio);
         let cell_px = fit_cell_px(&scene, 1600, 1600).max(4);
         let image = rasterise(&scene, cell_px);
         self.studio.export_image(&image);
     }
+}
+
+/// `text` on a dark band along the bottom of `rect` (over the map, so the map does not move
+/// when the caption comes and goes).
+fn caption_ui(ui: &egui::Ui, rect: egui::Rect, text: &str) {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let galley = ui.painter().layout(
+        text.to_owned(),
+        font,
+        egui::Color32::WHITE,
+        (rect.width() - 16.0).max(40.0),
+    );
+    let band = egui::Rect::from_min_max(
+        egui::pos2(rect.left(), rect.bottom() - galley.size().y - 8.0),
+        rect.max,
+    );
+    let painter = ui.painter().with_clip_rect(rect);
+    painter.rect_filled(band, 0.0, egui::Color32::from_black_alpha(190));
+    painter.galley(
+        band.min + egui::vec2(8.0, 4.0),
+        galley,
+        egui::Color32::WHITE,
+    );
 }
 
 /// A horizontal viridis bar for the legend.
@@ -409,6 +502,18 @@ impl eframe::App for DiacoApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let began = Instant::now();
         let ctx = ui.ctx().clone();
+        // A click or a key is the user's next action: the message shown has been seen.
+        if ctx.input(|i| {
+            i.events.iter().any(|e| {
+                matches!(
+                    e,
+                    egui::Event::PointerButton { pressed: true, .. }
+                        | egui::Event::Key { pressed: true, .. }
+                )
+            })
+        }) {
+            self.studio.acknowledge_message();
+        }
         self.studio.poll();
         let dt = ctx.input(|i| f64::from(i.stable_dt).min(0.1));
         self.studio.advance_playback(dt);
@@ -440,10 +545,11 @@ impl eframe::App for DiacoApp {
             self.studio.doc.title()
         )));
 
-        egui::Panel::top("menu").show(ui, |ui| {
+        let menu_panel = egui::Panel::top("menu").show(ui, |ui| {
             let request = menu_bar_ui(ui, &mut self.studio, &mut self.shape);
             match request {
                 MenuRequest::ExportImage => self.export_image(),
+                MenuRequest::ShowMessages => self.show_messages = true,
                 MenuRequest::FitView => self.canvas.cell_px = 0.0,
                 MenuRequest::ShowRobot => self.tab = Tab::Robot,
                 MenuRequest::None => {}
@@ -455,6 +561,12 @@ impl eframe::App for DiacoApp {
                     .on_hover_text("Walk the path: gait, simulation, playback, plots (Ctrl+3)");
             });
         });
+        let screen = ctx.content_rect();
+        self.below_menu = egui::Rect::from_min_max(
+            egui::pos2(screen.min.x, menu_panel.response.rect.max.y),
+            screen.max,
+        );
+        self.fit_new_map();
         if self.tab == Tab::Robot {
             // Nothing on the map is hovered while the map is not shown.
             self.studio.hovered = None;
@@ -463,7 +575,7 @@ impl eframe::App for DiacoApp {
             if self.tab == Tab::Robot {
                 robot_timeline_ui(ui, &mut self.studio);
             } else {
-                timeline_ui(ui, &mut self.studio);
+                timeline_ui(ui, &mut self.studio, self.tab == Tab::Compare);
             }
             status_bar_ui(
                 ui,
@@ -491,6 +603,9 @@ impl eframe::App for DiacoApp {
             }
             Tab::Robot => self.robot_ui(ui),
         }
+        self.file_dialog_ui(&ctx);
+        self.catch_menu_clicks(&ctx);
+        messages_window_ui(&ctx, &self.studio, &mut self.show_messages);
         self.prompts_ui(&ctx);
 
         if self.last_autosave.elapsed() >= AUTOSAVE_EVERY {

@@ -1,4 +1,6 @@
-//! File dialogs behind a small interface, so tests never open a window.
+//! File dialogs: the platform's native dialog behind a small interface (so tests never open a
+//! window), and what the in-app dialog (`ui::file_dialog`, the fallback where no native dialog
+//! answers) needs to know about each purpose.
 
 use std::path::{Path, PathBuf};
 
@@ -56,6 +58,36 @@ impl DialogPurpose {
         }
     }
 
+    /// Whether the dialog names a file to write (a save dialog) rather than one to read.
+    pub fn is_save(self) -> bool {
+        !matches!(self, DialogPurpose::OpenMap | DialogPurpose::OpenSimLog)
+    }
+
+    /// Whether a file named `path` is one this dialog lists (its extension is in a filter).
+    pub fn accepts(self, path: &Path) -> bool {
+        let Some(extension) = path.extension().and_then(|e| e.to_str()) else {
+            return false;
+        };
+        self.filters()
+            .iter()
+            .flat_map(|(_, extensions)| extensions.iter())
+            .any(|e| e.eq_ignore_ascii_case(extension))
+    }
+
+    /// `path` with the first filter's extension added when it has none the dialog accepts
+    /// (a save dialog where the user typed a bare name).
+    pub fn with_extension(self, path: PathBuf) -> PathBuf {
+        match self.filters().first().and_then(|(_, e)| e.first()) {
+            Some(extension) if !self.accepts(&path) => {
+                let mut name = path.into_os_string();
+                name.push(".");
+                name.push(extension);
+                PathBuf::from(name)
+            }
+            _ => path,
+        }
+    }
+
     /// `(filter name, extensions)` pairs offered by the dialog.
     pub fn filters(self) -> &'static [(&'static str, &'static [&'static str])] {
         match self {
@@ -93,9 +125,18 @@ pub trait FileDialogs {
     fn pick_save(&mut self, purpose: DialogPurpose, suggested: &Path) -> Option<PathBuf>;
 }
 
+/// A file dialog the studio wants the app to show in its own window (the in-app dialog).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DialogRequest {
+    /// What the file is for.
+    pub purpose: DialogPurpose,
+    /// The suggested file name of a save dialog.
+    pub suggested: Option<PathBuf>,
+}
+
 /// The platform's native dialogs (rfd). Where no desktop portal answers (Xvfb, a bare X
-/// server), the dialog returns nothing and the app falls back to the path field of its
-/// file menu.
+/// server, many tiling window managers), the dialog returns nothing at once and the studio
+/// falls back to the in-app dialog.
 #[derive(Debug, Default)]
 pub struct NativeDialogs;
 
@@ -122,5 +163,26 @@ impl FileDialogs for NativeDialogs {
             dialog = dialog.set_file_name(name);
         }
         dialog.save_file()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bare_save_name_gets_the_first_extension_and_open_lists_only_its_formats() {
+        let export = DialogPurpose::ExportPath;
+        assert_eq!(
+            export.with_extension(PathBuf::from("out")),
+            PathBuf::from("out.json")
+        );
+        assert_eq!(
+            export.with_extension(PathBuf::from("out.CSV")),
+            PathBuf::from("out.CSV")
+        );
+        assert!(DialogPurpose::OpenMap.accepts(Path::new("a/b.map")));
+        assert!(!DialogPurpose::OpenMap.accepts(Path::new("a/b.csv")));
+        assert!(DialogPurpose::ExportGaitCsv.is_save() && !DialogPurpose::OpenSimLog.is_save());
     }
 }

@@ -3,6 +3,38 @@
 
 use crate::map::{Cell, GridMap};
 
+/// The cells of a brush stroke from `a` to `b`, both included: Bresenham's line, with a
+/// side cell added at each diagonal step so the stroke is 4-connected (a painted wall has
+/// no diagonal gap an ant could slip through). A fast drag reports pointer positions many
+/// cells apart; painting this line between them leaves no cell out.
+pub fn line_cells(a: Cell, b: Cell) -> Vec<Cell> {
+    let (mut col, mut row) = (a.col as isize, a.row as isize);
+    let (end_col, end_row) = (b.col as isize, b.row as isize);
+    let (dc, dr) = ((end_col - col).abs(), -(end_row - row).abs());
+    let (step_c, step_r) = ((end_col - col).signum(), (end_row - row).signum());
+    let mut error = dc + dr;
+    let mut cells = vec![a];
+    while (col, row) != (end_col, end_row) {
+        let twice = 2 * error;
+        let move_col = twice >= dr;
+        let move_row = twice <= dc;
+        if move_col {
+            error += dr;
+            col += step_c;
+        }
+        if move_row {
+            if move_col {
+                // The side cell of a diagonal step (coordinates stay in 0..=max(a, b)).
+                cells.push(Cell::new(col as usize, row as usize));
+            }
+            error += dc;
+            row += step_r;
+        }
+        cells.push(Cell::new(col as usize, row as usize));
+    }
+    cells
+}
+
 /// One undoable change of a map.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Edit {
@@ -112,6 +144,25 @@ impl EditHistory {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_stroke_line_is_four_connected_and_covers_every_column() {
+        let (a, b) = (Cell::new(1, 2), Cell::new(17, 7));
+        let cells = line_cells(a, b);
+        assert_eq!((cells[0], *cells.last().unwrap()), (a, b));
+        for pair in cells.windows(2) {
+            let step = pair[0].col.abs_diff(pair[1].col) + pair[0].row.abs_diff(pair[1].row);
+            assert_eq!(step, 1, "{pair:?} is not a side step");
+        }
+        for col in 1..=17 {
+            assert!(
+                cells.iter().any(|c| c.col == col),
+                "column {col} is skipped"
+            );
+        }
+        assert_eq!(line_cells(b, b), vec![b]);
+        assert_eq!(line_cells(Cell::new(3, 3), Cell::new(3, 0)).len(), 4);
+    }
 
     #[test]
     fn undo_and_redo_restore_cells_and_endpoints() {

@@ -14,6 +14,7 @@ pub mod edit;
 pub mod planner;
 pub mod robot;
 pub mod robot_scene;
+pub mod run_report;
 pub mod simulation;
 pub mod studio;
 pub mod teaching;

@@ -4,8 +4,9 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::mpsc::Receiver;
+use std::time::{Duration, Instant};
 
-use super::dialogs::{DialogPurpose, FileDialogs};
+use super::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
 use super::document::MapDocument;
 use super::planner::{Frame, PlannerSession, SessionState};
 use super::robot::RobotState;
@@ -46,14 +47,22 @@ impl Algorithm {
     }
 }
 
-/// A line for the status bar or a dialog: information or an error.
+/// A line for the status bar and the message log: information or an error.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Message {
     /// The text.
     pub text: String,
     /// Whether it reports a failure.
     pub is_error: bool,
+    /// When it was given.
+    pub at: Instant,
 }
+
+/// How long an information line stays in the status bar (errors stay until the next action).
+pub const INFO_SHOWN: Duration = Duration::from_secs(6);
+
+/// The most messages the log (View ▸ Messages) keeps.
+const MAX_LOGGED: usize = 200;
 
 /// What waits for the user to confirm discarding unsaved changes.
 #[derive(Debug, Clone, PartialEq)]
@@ -138,12 +147,50 @@ pub struct PlannerState {
     pub params: Parameters,
     /// The random seed.
     pub seed: u64,
-    /// The current ACO/DIACO run, if any.
+    /// The current ACO/DIACO run, if any. A finished run stays (marked stale) after the map
+    /// or the settings change, until the next Run.
     pub session: Option<PlannerSession>,
-    /// The document revision the session planned on.
-    pub session_revision: u64,
+    /// What the session planned on, to tell whether it still matches.
+    pub session_basis: Option<RunBasis>,
+    /// Whether the status bar was told how the session ended.
+    pub end_told: bool,
     /// The A* result of the last A* run.
     pub astar_result: Option<(u64, Option<GridPath>)>,
+}
+
+/// What a run planned on: the map (compared cell by cell, so undoing back to it makes the run
+/// current again), the parameters it ran with and the seed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunBasis {
+    /// The document revision then; the same revision is the same map, without comparing.
+    pub revision: u64,
+    /// The map.
+    pub map: GridMap,
+    /// The parameters (for ACO, with every switch off).
+    pub params: Parameters,
+    /// The seed.
+    pub seed: u64,
+}
+
+/// Why a run no longer matches what the panel and the map show.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Staleness {
+    /// The map was edited since.
+    MapChanged,
+    /// The algorithm, a parameter, a switch or the seed changed since.
+    SettingsChanged,
+}
+
+impl Staleness {
+    /// What the panel says.
+    pub fn text(self) -> &'static str {
+        match self {
+            Staleness::MapChanged => "The map changed since this run: Run (Space) plans anew.",
+            Staleness::SettingsChanged => {
+                "The settings changed since this run: Run (Space) plans anew."
+            }
+        }
+    }
 }
 
 /// The iteration timeline shared by the planner views.
@@ -186,8 +233,10 @@ impl Timeline {
 pub struct CompareState {
     /// `[ACO, DIACO]` sessions.
     pub sessions: Option<[PlannerSession; 2]>,
-    /// The document revision they planned on.
-    pub revision: u64,
+    /// What they planned on (the DIACO side's parameters).
+    pub basis: Option<RunBasis>,
+    /// Whether both heat maps share one colour scale (the union of their ranges).
+    pub shared_scale: bool,
     /// How many seeds the statistics table runs.
     pub stats_seeds: u64,
     /// The statistics table being computed or shown.
@@ -198,7 +247,8 @@ impl Default for CompareState {
     fn default() -> Self {
         Self {
             sessions: None,
-            revision: 0,
+            basis: None,
+            shared_scale: false,
             stats_seeds: 20,
             stats: None,
         }
@@ -264,8 +314,10 @@ pub struct Studio {
     pub compare: CompareState,
     /// The Robot tab: gait, simulation, playback.
     pub robot: RobotState,
-    /// The last message for the user.
+    /// The message the status bar shows (see [`Studio::current_message`]).
     pub message: Option<Message>,
+    /// Every message given, oldest first (View ▸ Messages).
+    pub messages: Vec<Message>,
     /// Waiting for "discard unsaved changes?".
     pub pending: Option<Pending>,
     /// Recently opened files, newest first.
@@ -274,10 +326,20 @@ pub struct Studio {
     pub autosave_path: Option<PathBuf>,
     /// The autosave found at start-up, offered for recovery.
     pub recovered: Option<Box<GridMap>>,
-    /// The path typed in the file menu (the fallback where no native dialog answers).
+    /// The path typed in the file menu.
     pub typed_path: String,
-    /// The file dialogs (native in the app, scripted in tests).
+    /// The native file dialogs (rfd in the app, scripted in tests).
     pub dialogs: Box<dyn FileDialogs>,
+    /// Whether files are chosen in the in-app dialog instead of the native one: switched on
+    /// by the user (File menu), or by the studio when a native dialog came back empty at once
+    /// (no desktop portal answered).
+    pub in_app_dialog: bool,
+    /// The in-app dialog the app should open next.
+    pub dialog_request: Option<DialogRequest>,
+    /// The file the in-app dialog returned, waiting for the action that asked for it.
+    pub chosen_file: Option<(DialogPurpose, PathBuf)>,
+    /// The folder the in-app dialog starts in (the last one a file was chosen in).
+    pub dialog_dir: Option<PathBuf>,
     /// Wakes the UI when a background worker has news.
     pub wake: Arc<dyn Fn() + Send + Sync>,
     /// Set once the user agreed to quit without saving.
@@ -286,8 +348,12 @@ pub struct Studio {
     optimal: Option<(u64, MoveRule, Option<GridPath>)>,
 }
 
-/// What the status bar says when a file dialog returns nothing.
-const NO_FILE_CHOSEN: &str = "No file chosen (if no dialog appeared, type a path in File > Path)";
+/// What the status bar says when the user cancels a file dialog.
+pub const NO_FILE_CHOSEN: &str = "No file chosen";
+
+/// A native dialog that answers faster than this did not wait for a person: no desktop
+/// portal answered, so the in-app dialog takes over.
+const NATIVE_DIALOG_MIN: Duration = Duration::from_millis(400);
 
 /// The most recent files remembered.
 const MAX_RECENT: usize = 10;
@@ -312,65 +378,137 @@ impl Studio {
                 params: Parameters::default(),
                 seed: 1,
                 session: None,
-                session_revision: 0,
+                session_basis: None,
+                end_told: false,
                 astar_result: None,
             },
             timeline: Timeline::default(),
             compare: CompareState::default(),
             robot: RobotState::default(),
             message: None,
+            messages: Vec::new(),
             pending: None,
             recent: Vec::new(),
             autosave_path: None,
             recovered: None,
             typed_path: String::new(),
             dialogs,
+            in_app_dialog: false,
+            dialog_request: None,
+            chosen_file: None,
+            dialog_dir: None,
             wake,
             quit_confirmed: false,
             optimal: None,
         }
     }
 
-    /// Shows an information line.
-    pub fn inform(&mut self, text: impl Into<String>) {
-        self.message = Some(Message {
-            text: text.into(),
-            is_error: false,
-        });
+    fn tell(&mut self, text: String, is_error: bool) {
+        let message = Message {
+            text,
+            is_error,
+            at: Instant::now(),
+        };
+        if self.messages.len() >= MAX_LOGGED {
+            self.messages.remove(0);
+        }
+        self.messages.push(message.clone());
+        self.message = Some(message);
     }
 
-    /// Shows an error; nothing else changes, so the current map is never lost.
+    /// Shows an information line for [`INFO_SHOWN`] and logs it.
+    pub fn inform(&mut self, text: impl Into<String>) {
+        self.tell(text.into(), false);
+    }
+
+    /// Shows an error until the next action and logs it; nothing else changes, so the current
+    /// map is never lost.
     pub fn fail(&mut self, text: impl Into<String>) {
-        self.message = Some(Message {
-            text: text.into(),
-            is_error: true,
-        });
+        self.tell(text.into(), true);
+    }
+
+    /// The message the status bar shows now: the newest, unless it is information older than
+    /// [`INFO_SHOWN`].
+    pub fn current_message(&self) -> Option<&Message> {
+        self.message
+            .as_ref()
+            .filter(|m| m.is_error || m.at.elapsed() < INFO_SHOWN)
+    }
+
+    /// The user acted (a click or a key): the shown message has been seen, so it goes (it
+    /// stays in the log). Called before the action runs, so the action's own message shows.
+    pub fn acknowledge_message(&mut self) {
+        self.message = None;
     }
 
     // ----- files -------------------------------------------------------------------------
 
-    /// Asks the dialog for a file to read; when it returns none, says where else to go, since
-    /// where no desktop portal answers (Xvfb, a bare X server) no dialog appears at all.
+    /// Asks for a file to read. The in-app dialog answers over later frames: then this returns
+    /// `None`, and once the user chose, the app calls the action again ([`Self::resume_file_action`])
+    /// and this returns the chosen file.
     pub(super) fn pick_open(&mut self, purpose: DialogPurpose) -> Option<PathBuf> {
-        let picked = self.dialogs.pick_open(purpose);
-        if picked.is_none() {
-            self.inform(NO_FILE_CHOSEN);
-        }
-        picked
+        self.pick(purpose, None)
     }
 
-    /// Asks the dialog for a file to write, starting from `suggested`; like [`Self::pick_open`]
-    /// when none comes back.
+    /// Asks for a file to write, starting from `suggested`; like [`Self::pick_open`].
     pub(super) fn pick_save(
         &mut self,
         purpose: DialogPurpose,
         suggested: &Path,
     ) -> Option<PathBuf> {
-        let picked = self.dialogs.pick_save(purpose, suggested);
-        if picked.is_none() {
-            self.inform(NO_FILE_CHOSEN);
+        self.pick(purpose, Some(suggested))
+    }
+
+    fn pick(&mut self, purpose: DialogPurpose, suggested: Option<&Path>) -> Option<PathBuf> {
+        if let Some((chosen_for, path)) = self.chosen_file.take()
+            && chosen_for == purpose
+        {
+            return Some(path);
         }
-        picked
+        if !self.in_app_dialog {
+            let asked = Instant::now();
+            let picked = match suggested {
+                Some(suggested) => self.dialogs.pick_save(purpose, suggested),
+                None => self.dialogs.pick_open(purpose),
+            };
+            if picked.is_some() {
+                return picked;
+            }
+            if asked.elapsed() >= NATIVE_DIALOG_MIN {
+                self.inform(NO_FILE_CHOSEN);
+                return None;
+            }
+            // No dialog was shown at all: choose files in the app from now on.
+            self.in_app_dialog = true;
+        }
+        self.dialog_request = Some(DialogRequest {
+            purpose,
+            suggested: suggested.map(Path::to_owned),
+        });
+        None
+    }
+
+    /// Runs again the action that asked the in-app dialog for a file of `purpose`, now that
+    /// [`Self::chosen_file`] holds the answer. The map image is the app's: it returns `false`
+    /// for it and the app exports the image itself.
+    pub fn resume_file_action(&mut self, purpose: DialogPurpose) -> bool {
+        match purpose {
+            DialogPurpose::OpenMap => self.open_dialog(),
+            DialogPurpose::SaveMap => self.save_as(),
+            DialogPurpose::ExportPath => self.export_path(),
+            DialogPurpose::ExportRun => self.export_run(),
+            DialogPurpose::ExportConvergence => self.export_convergence(),
+            DialogPurpose::ExportImage => return false,
+            DialogPurpose::ExportGaitCsv => self.export_gait(false),
+            DialogPurpose::ExportGaitJson => self.export_gait(true),
+            DialogPurpose::ExportSimCsv => self.export_simulation(false),
+            DialogPurpose::ExportSimJson => self.export_simulation(true),
+            DialogPurpose::ExportUrdf => self.export_urdf(),
+            DialogPurpose::OpenSimLog => self.open_simulation_log(),
+            DialogPurpose::ExportFrame => self.export_frame_png(),
+            DialogPurpose::ExportFrameSequence => self.export_walk_pngs(),
+        }
+        true
     }
 
     /// Opens a file now, or asks first when there are unsaved changes.
@@ -688,14 +826,21 @@ impl Studio {
         self.timeline.shown = None;
     }
 
-    /// The current run, started paused if there is none or the map changed since.
+    /// The current run, started paused if there is none or it is stale.
     fn ensure_session(&mut self) -> Option<&mut PlannerSession> {
         if self.planner_is_stale() {
             self.reset();
         }
         if self.planner.session.is_none() {
-            self.planner.session = Some(self.new_session(self.effective_params()));
-            self.planner.session_revision = self.doc.revision();
+            let params = self.effective_params();
+            self.planner.session = Some(self.new_session(params.clone()));
+            self.planner.end_told = false;
+            self.planner.session_basis = Some(RunBasis {
+                revision: self.doc.revision(),
+                map: self.doc.map().clone(),
+                params,
+                seed: self.planner.seed,
+            });
         }
         self.planner.session.as_mut()
     }
@@ -723,6 +868,7 @@ impl Studio {
     /// Cancels the run and forgets its frames.
     pub fn reset(&mut self) {
         self.planner.session = None;
+        self.planner.session_basis = None;
         self.planner.astar_result = None;
         self.timeline = Timeline {
             speed: self.timeline.speed,
@@ -730,14 +876,44 @@ impl Studio {
         };
     }
 
-    /// Whether the current run planned on an older version of the map.
-    pub fn planner_is_stale(&self) -> bool {
-        self.planner.session.is_some() && self.planner.session_revision != self.doc.revision()
+    /// Why the current run no longer matches the map or the panel, if it does not.
+    pub fn planner_staleness(&self) -> Option<Staleness> {
+        self.planner.session.as_ref()?;
+        let basis = self.planner.session_basis.as_ref()?;
+        if basis.revision != self.doc.revision() && &basis.map != self.doc.map() {
+            Some(Staleness::MapChanged)
+        } else if self.planner.algorithm == Algorithm::Astar
+            || basis.params != self.effective_params()
+            || basis.seed != self.planner.seed
+        {
+            Some(Staleness::SettingsChanged)
+        } else {
+            None
+        }
     }
 
-    /// Whether the compare runs planned on an older version of the map.
+    /// Whether the current run no longer matches the map or the panel.
+    pub fn planner_is_stale(&self) -> bool {
+        self.planner_staleness().is_some()
+    }
+
+    /// Whether the current run's frames fit the current map's cells (same width and
+    /// height), so they can be drawn on it.
+    pub fn session_fits_map(&self) -> bool {
+        self.planner.session_basis.as_ref().is_some_and(|b| {
+            let map = self.doc.map();
+            (b.map.width(), b.map.height()) == (map.width(), map.height())
+        })
+    }
+
+    /// Whether the compare runs planned on another map, parameters or seed than shown now.
     pub fn compare_is_stale(&self) -> bool {
-        self.compare.sessions.is_some() && self.compare.revision != self.doc.revision()
+        self.compare.sessions.is_some()
+            && self.compare.basis.as_ref().is_none_or(|basis| {
+                (basis.revision != self.doc.revision() && &basis.map != self.doc.map())
+                    || basis.params != self.planner.params
+                    || basis.seed != self.planner.seed
+            })
     }
 
     /// Starts ACO and DIACO side by side with the same seed, ants and iterations.
@@ -745,12 +921,17 @@ impl Studio {
         let diaco = self.planner.params.clone();
         let mut aco = diaco.clone();
         aco.switches = crate::plan::params::Switches::NONE;
-        let mut sessions = [self.new_session(aco), self.new_session(diaco)];
+        let mut sessions = [self.new_session(aco), self.new_session(diaco.clone())];
         for session in &mut sessions {
             session.run();
         }
         self.compare.sessions = Some(sessions);
-        self.compare.revision = self.doc.revision();
+        self.compare.basis = Some(RunBasis {
+            revision: self.doc.revision(),
+            map: self.doc.map().clone(),
+            params: diaco,
+            seed: self.planner.seed,
+        });
         self.timeline.shown = None;
     }
 
@@ -815,6 +996,10 @@ impl Studio {
         let mut changed = false;
         if let Some(session) = &mut self.planner.session {
             changed |= session.poll();
+            if session.state == SessionState::Finished && !self.planner.end_told {
+                self.planner.end_told = true;
+                self.report_finished_run();
+            }
         }
         if let Some(sessions) = &mut self.compare.sessions {
             for session in sessions {
@@ -870,6 +1055,9 @@ impl Studio {
 
     /// The frame the timeline shows in the planner view.
     pub fn shown_frame(&self) -> Option<&Frame> {
+        if !self.session_fits_map() {
+            return None;
+        }
         let session = self.planner.session.as_ref()?;
         let k = self.timeline.current(session.frames.len())?;
         session.frames.get(k - 1)
@@ -924,9 +1112,10 @@ impl Studio {
         }
     }
 
-    /// Space: pauses a running planner, or plays the timeline back (from the start when it
-    /// stands at the newest frame).
-    pub fn toggle_play(&mut self) {
+    /// Space: pauses a running planner; runs anew when there is no run or it is stale; else
+    /// plays the timeline back (from the start when it stands at the newest frame).
+    /// `in_compare` says whether the compare view is shown (its runs are the ones to start).
+    pub fn toggle_play(&mut self, in_compare: bool) {
         if self.planners_running() {
             self.pause();
             if let Some(sessions) = &mut self.compare.sessions {
@@ -939,7 +1128,11 @@ impl Studio {
             return;
         }
         let available = self.frames_available();
-        if available == 0 {
+        if in_compare && (self.compare.sessions.is_none() || self.compare_is_stale()) {
+            self.start_compare();
+            return;
+        }
+        if !in_compare && (available == 0 || self.planner_is_stale()) {
             self.run();
             return;
         }

@@ -68,6 +68,15 @@ impl ValueRange {
         (min <= max).then_some(Self { min, max, scale })
     }
 
+    /// The smallest range holding both (the scale is `self`'s).
+    pub fn union(&self, other: &Self) -> Self {
+        Self {
+            min: self.min.min(other.min),
+            max: self.max.max(other.max),
+            scale: self.scale,
+        }
+    }
+
     /// Where `value` falls in the range, in `[0, 1]`.
     pub fn normalise(&self, value: f64) -> f64 {
         let (lo, hi, v) = match self.scale {

@@ -15,6 +15,10 @@ pub const FREE: Rgba = [246, 246, 244, 255];
 pub const OBSTACLE: Rgba = [44, 44, 52, 255];
 /// Colour of obstacle cells under a heat map: a grey that viridis never takes.
 pub const OBSTACLE_OVER_HEAT: Rgba = [150, 150, 150, 255];
+/// A potential-field arrow.
+pub const ARROW: Rgba = [255, 255, 255, 230];
+/// The outline around a potential-field arrow.
+pub const ARROW_OUTLINE: Rgba = [20, 20, 30, 220];
 /// Colour of grid lines.
 pub const GRID: Rgba = [0, 0, 0, 40];
 /// Colour of the start marker.
@@ -247,6 +251,17 @@ fn centre(cell: Cell) -> Point {
 
 /// Builds the map view for `map` with the `layers` switched on, from whatever `data` holds.
 pub fn compose(map: &GridMap, data: &SceneData<'_>, layers: &LayerSet) -> MapScene {
+    compose_in_range(map, data, layers, None)
+}
+
+/// [`compose`] with the heat map coloured over `range` when given (a colour scale shared by
+/// several views), else over the range of its own values.
+pub fn compose_in_range(
+    map: &GridMap,
+    data: &SceneData<'_>,
+    layers: &LayerSet,
+    range: Option<ValueRange>,
+) -> MapScene {
     let mut primitives = Vec::new();
     let field = match layers.field {
         FieldLayer::None => None,
@@ -263,7 +278,11 @@ pub fn compose(map: &GridMap, data: &SceneData<'_>, layers: &LayerSet) -> MapSce
             .map(|(&v, _)| v)
             .collect::<Vec<f64>>()
     };
-    let range = field.and_then(|values| ValueRange::of(free_values(values), layers.scale));
+    let range = field.and_then(|values| {
+        range
+            .filter(|r| r.scale == layers.scale)
+            .or_else(|| ValueRange::of(free_values(values), layers.scale))
+    });
     let colors = map
         .obstacle_mask()
         .iter()
@@ -327,12 +346,15 @@ pub fn compose(map: &GridMap, data: &SceneData<'_>, layers: &LayerSet) -> MapSce
             // Screen y grows downward, the force's y points north.
             let [cx, cy] = centre(cell);
             let (ux, uy) = (fx / norm * 0.4, -fy / norm * 0.4);
-            primitives.push(Primitive::Arrow {
-                from: [cx - ux, cy - uy],
-                to: [cx + ux, cy + uy],
-                width: 0.05,
-                color: [255, 255, 255, 200],
-            });
+            // A dark outline under a light arrow: readable on the heat map and on white.
+            for (width, color) in [(0.11, ARROW_OUTLINE), (0.05, ARROW)] {
+                primitives.push(Primitive::Arrow {
+                    from: [cx - ux, cy - uy],
+                    to: [cx + ux, cy + uy],
+                    width,
+                    color,
+                });
+            }
         }
     }
     let mut path = |cells: Option<&[Cell]>, on: bool, style: PathStyle| {

@@ -3,11 +3,12 @@
 
 use super::map_view::MapCanvas;
 use super::plot::{Curve, PlotStyle, convergence_plot_ui};
-use super::scene::session_scene;
+use super::scene::{session_scene, session_scene_in_range};
 use crate::app::studio::Studio;
 use crate::app::teaching::switch_text;
 use crate::plan::params::Switch;
 use crate::render::raster::short_number;
+use egui_extras::{Column, TableBuilder};
 
 /// The two map canvases of the compare view.
 #[derive(Default)]
@@ -36,7 +37,8 @@ pub fn teaching_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     }
 }
 
-/// The compare view.
+/// The compare view: the Compare button, then the statistics table (bottom) and the shared
+/// convergence plot (above it) in resizable panels, and the two maps in the rest.
 pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut CompareCanvases) {
     ui.horizontal(|ui| {
         if ui
@@ -48,51 +50,30 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         {
             studio.start_compare();
         }
+        ui.checkbox(&mut studio.compare.shared_scale, "One colour scale")
+            .on_hover_text(
+                "Draw both heat maps on one value range, so equal colours mean equal values",
+            );
         if studio.compare_is_stale() {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
-                "The map changed since this comparison.",
+                "The map or the settings changed since this comparison: Compare (Space) runs anew.",
             );
         }
     });
+    // First sizes: a fifth of the height for the table, a third of the rest for the plot.
+    let full_height = ui.available_height();
+    egui::Panel::bottom("compare-stats")
+        .resizable(true)
+        .default_size((full_height * 0.2).max(80.0))
+        .min_size(80.0)
+        .show(ui, |ui| stats_ui(ui, studio));
     let optimum = studio.optimal_path().map(|p| p.length);
     let Some(sessions) = &studio.compare.sessions else {
-        ui.label("Press Compare to run both planners side by side.");
+        ui.label("Press Compare (or Space) to run both planners side by side.");
         return;
     };
     let shown = studio.timeline.current(studio.frames_available());
-    let height = (ui.available_height() * 0.6).max(120.0);
-    let width = (ui.available_width() / 2.0 - 8.0).max(120.0);
-    let map = studio.doc.map();
-    ui.horizontal(|ui| {
-        for (session, canvas, name) in [
-            (&sessions[0], &mut canvases.aco, "ACO"),
-            (&sessions[1], &mut canvases.diaco, "DIACO"),
-        ] {
-            ui.vertical(|ui| {
-                let frame = shown.and_then(|k| session.frames.get(k - 1));
-                let best = frame
-                    .and_then(|f| f.record.best_so_far)
-                    .map_or_else(|| "—".to_owned(), short_number);
-                ui.label(format!("{name}: best so far {best}"));
-                let scene = session_scene(map, session, frame, &studio.layers, None, None);
-                let (response, painter) =
-                    ui.allocate_painter(egui::vec2(width, height), egui::Sense::hover());
-                response.widget_info(|| {
-                    egui::WidgetInfo::labeled(egui::Role::Canvas, true, format!("{name} map"))
-                });
-                if canvas.cell_px <= 0.0 {
-                    canvas.fit(response.rect.size(), map.width(), map.height());
-                }
-                canvas.paint(
-                    ui,
-                    &painter.with_clip_rect(response.rect),
-                    response.rect,
-                    &scene,
-                );
-            });
-        }
-    });
     let curves = [
         Curve {
             name: "ACO",
@@ -103,18 +84,92 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
             session: &sessions[1],
         },
     ];
-    let plot_height = (ui.available_height() * 0.45).max(100.0);
-    ui.allocate_ui(egui::vec2(ui.available_width(), plot_height), |ui| {
-        convergence_plot_ui(
-            ui,
-            "compare-convergence",
-            &curves,
-            optimum,
-            shown,
-            PlotStyle::BestSoFar,
+    egui::Panel::bottom("compare-plot")
+        .resizable(true)
+        .default_size((full_height * 0.3).max(120.0))
+        .min_size(100.0)
+        .show(ui, |ui| {
+            convergence_plot_ui(
+                ui,
+                "compare-convergence",
+                &curves,
+                optimum,
+                shown,
+                PlotStyle::BestSoFar,
+            );
+        });
+    let map = studio.doc.map();
+    let frames = sessions
+        .each_ref()
+        .map(|session| shown.and_then(|k| session.frames.get(k - 1)));
+    let mut scenes =
+        [0, 1].map(|i| session_scene(map, &sessions[i], frames[i], &studio.layers, None, None));
+    if studio.compare.shared_scale {
+        share_colour_scale(
+            map,
+            &sessions.each_ref(),
+            &frames,
+            &studio.layers,
+            &mut scenes,
         );
+    }
+    let height = (ui.available_height() - 24.0).max(80.0);
+    let width = (ui.available_width() / 2.0 - 8.0).max(120.0);
+    ui.horizontal(|ui| {
+        for ((frame, canvas), (name, scene)) in frames
+            .iter()
+            .zip([&mut canvases.aco, &mut canvases.diaco])
+            .zip(["ACO", "DIACO"].into_iter().zip(&scenes))
+        {
+            ui.vertical(|ui| {
+                let best = frame
+                    .and_then(|f| f.record.best_so_far)
+                    .map_or_else(|| "—".to_owned(), short_number);
+                let range = scene.legend.as_ref().map_or_else(String::new, |l| {
+                    format!(
+                        " · {} {} … {}",
+                        l.label,
+                        short_number(l.range.min),
+                        short_number(l.range.max)
+                    )
+                });
+                ui.label(format!("{name}: best so far {best}{range}"));
+                let (response, painter) =
+                    ui.allocate_painter(egui::vec2(width, height), egui::Sense::hover());
+                response.widget_info(|| {
+                    egui::WidgetInfo::labeled(egui::Role::Canvas, true, format!("{name} map"))
+                });
+                if canvas.cell_px <= 0.0 || canvas.last_rect.size() != response.rect.size() {
+                    canvas.fit(response.rect.size(), map.width(), map.height());
+                }
+                canvas.paint(
+                    ui,
+                    &painter.with_clip_rect(response.rect),
+                    response.rect,
+                    scene,
+                );
+            });
+        }
     });
-    stats_ui(ui, studio);
+}
+
+/// Redraws both heat maps on the union of their value ranges.
+fn share_colour_scale(
+    map: &crate::map::GridMap,
+    sessions: &[&crate::app::planner::PlannerSession; 2],
+    frames: &[Option<&crate::app::planner::Frame>; 2],
+    layers: &crate::render::layers::LayerSet,
+    scenes: &mut [crate::render::layers::MapScene; 2],
+) {
+    let ranges = scenes
+        .each_ref()
+        .map(|s| s.legend.as_ref().map(|l| l.range));
+    let Some(shared) = ranges[0].zip(ranges[1]).map(|(a, b)| a.union(&b)) else {
+        return;
+    };
+    for i in 0..2 {
+        scenes[i] = session_scene_in_range(map, sessions[i], frames[i], layers, shared);
+    }
 }
 
 /// The multi-seed statistics table of every preset and ablation, with progress and cancel.
@@ -161,40 +216,65 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                     |s| format!("{:.0} / {:.1} / {:.0}", s.median, s.mean, s.p90),
                 )
             };
-            egui::ScrollArea::both().show(ui, |ui| {
-                egui::Grid::new("stats-table").striped(true).show(ui, |ui| {
-                    for header in [
-                        "algorithm",
-                        "success",
-                        "optimal",
-                        "first best (med / mean / p90)",
-                        "stable (med / mean / p90)",
-                        "best length",
-                        "gap %",
-                        "ms/run",
-                    ] {
-                        ui.strong(header);
-                    }
-                    ui.end_row();
-                    for (name, stats) in rows {
-                        ui.label(name);
-                        ui.label(format!("{:.0} %", 100.0 * stats.success_rate));
-                        ui.label(format!("{:.0} %", 100.0 * stats.optimal_rate));
-                        ui.label(spread(stats.first_best_iter));
-                        ui.label(spread(stats.stable_iter));
-                        ui.label(stats.best_length.map_or_else(
-                            || "—".to_owned(),
-                            |l| format!("{:.3} ± {:.3}", l.mean, l.std),
-                        ));
-                        ui.label(
-                            stats
-                                .gap_pct_mean
-                                .map_or_else(|| "—".to_owned(), |g| format!("{g:.2}")),
-                        );
-                        ui.label(format!("{:.1}", stats.elapsed_ms_median));
-                        ui.end_row();
-                    }
-                });
+            let headers = [
+                "algorithm",
+                "success",
+                "optimal",
+                "first best (med / mean / p90)",
+                "stable (med / mean / p90)",
+                "best length",
+                "gap %",
+                "ms/run",
+            ];
+            let row_height = ui.text_style_height(&egui::TextStyle::Body) + 4.0;
+            egui::ScrollArea::horizontal().show(ui, |ui| {
+                // The header stays put while the rows scroll under it.
+                let mut table = TableBuilder::new(ui)
+                    .id_salt("stats-table")
+                    .striped(true)
+                    .auto_shrink([false, true])
+                    .cell_layout(egui::Layout::left_to_right(egui::Align::Center));
+                for (i, _) in headers.iter().enumerate() {
+                    table = table.column(if i == 0 {
+                        Column::auto().at_least(140.0)
+                    } else {
+                        Column::auto().at_least(60.0)
+                    });
+                }
+                table
+                    .header(row_height, |mut header| {
+                        for title in headers {
+                            header.col(|ui| {
+                                ui.strong(title);
+                            });
+                        }
+                    })
+                    .body(|mut body| {
+                        for (name, stats) in rows {
+                            let cells = [
+                                name.clone(),
+                                format!("{:.0} %", 100.0 * stats.success_rate),
+                                format!("{:.0} %", 100.0 * stats.optimal_rate),
+                                spread(stats.first_best_iter),
+                                spread(stats.stable_iter),
+                                stats.best_length.map_or_else(
+                                    || "—".to_owned(),
+                                    |l| format!("{:.3} ± {:.3}", l.mean, l.std),
+                                ),
+                                stats
+                                    .gap_pct_mean
+                                    .map_or_else(|| "—".to_owned(), |g| format!("{g:.2}")),
+                                format!("{:.1}", stats.elapsed_ms_median),
+                            ];
+                            body.row(row_height, |mut row| {
+                                for text in cells {
+                                    row.col(|ui| {
+                                        ui.label(text);
+                                    });
+                                }
+                            });
+                        }
+                    });
             });
         }
     }

@@ -4,6 +4,7 @@
 
 use egui::{Color32, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 
+use crate::app::edit::line_cells;
 use crate::app::studio::{Studio, Tool};
 use crate::map::Cell;
 use crate::render::colormap::Rgba;
@@ -19,6 +20,8 @@ pub struct MapCanvas {
     texture_colors: Vec<Rgba>,
     /// A marker being dragged: `true` for the start, `false` for the goal.
     dragging_marker: Option<bool>,
+    /// The cell the brush stroke painted last (the next one is joined to it by a line).
+    stroke_cell: Option<Cell>,
     /// Where the canvas was drawn last frame, in screen points.
     pub last_rect: Rect,
 }
@@ -31,6 +34,7 @@ impl Default for MapCanvas {
             texture: None,
             texture_colors: Vec::new(),
             dragging_marker: None,
+            stroke_cell: None,
             last_rect: Rect::NOTHING,
         }
     }
@@ -276,6 +280,7 @@ fn apply_tool(
             studio.doc.end_stroke();
             studio.drag_anchor = None;
             canvas.dragging_marker = None;
+            canvas.stroke_cell = None;
         }
         return;
     };
@@ -303,11 +308,20 @@ fn apply_tool(
     match studio.tool {
         Tool::Paint | Tool::Erase => {
             if primary_down || response.clicked() {
-                let cells = studio.brush_cells(cell);
+                // Every cell between the last pointer position and this one, however fast
+                // the drag.
+                let new_stroke = ui.input(|i| i.pointer.primary_pressed());
+                let from = canvas.stroke_cell.filter(|_| !new_stroke).unwrap_or(cell);
+                let cells: Vec<Cell> = line_cells(from, cell)
+                    .into_iter()
+                    .flat_map(|c| studio.brush_cells(c))
+                    .collect();
                 studio.doc.paint(cells, studio.tool == Tool::Paint);
+                canvas.stroke_cell = Some(cell);
             }
             if released {
                 studio.doc.end_stroke();
+                canvas.stroke_cell = None;
             }
         }
         Tool::Rectangle | Tool::Select => {

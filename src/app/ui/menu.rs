@@ -45,6 +45,8 @@ pub enum MenuRequest {
     FitView,
     /// Show the Robot tab (a simulation log was opened).
     ShowRobot,
+    /// Open the message log.
+    ShowMessages,
 }
 
 fn shape_ui(ui: &mut egui::Ui, shape: &mut MapShape, with_random: bool) {
@@ -81,7 +83,7 @@ fn robot_files_ui(ui: &mut egui::Ui, studio: &mut Studio, request: &mut MenuRequ
     }
     if ui
         .button("Open simulation log at Path")
-        .on_hover_text("The simulation CSV named in the Path field above (where no dialog opens)")
+        .on_hover_text("The simulation CSV named in the Path field above")
         .clicked()
     {
         let path = PathBuf::from(studio.typed_path.trim());
@@ -147,13 +149,13 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
                         }
                     }
                 });
+                ui.checkbox(&mut studio.in_app_dialog, "In-app file dialog")
+                    .on_hover_text("Choose files in a window of the app instead of the system's dialog (switched on by itself where no system dialog opens)");
                 ui.horizontal(|ui| {
                     let label = ui.label("Path");
                     ui.add(egui::TextEdit::singleline(&mut studio.typed_path).desired_width(180.0))
                         .labelled_by(label.id)
-                        .on_hover_text(
-                            "Type a path here where no file dialog opens (e.g. under Xvfb)",
-                        );
+                        .on_hover_text("Type a path to open or save the map without a dialog");
                     if ui.button("Open path").clicked() {
                         let path = PathBuf::from(studio.typed_path.trim());
                         studio.request_open(path);
@@ -261,6 +263,14 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
             ui.separator();
             if ui.button("Fit map to view").clicked() {
                 request = MenuRequest::FitView;
+                ui.close();
+            }
+            if ui
+                .button("Messages")
+                .on_hover_text("Every message of this session, newest last")
+                .clicked()
+            {
+                request = MenuRequest::ShowMessages;
                 ui.close();
             }
         });

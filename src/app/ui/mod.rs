@@ -2,6 +2,7 @@
 //! calls into [`crate::app::studio::Studio`] for every action.
 
 pub mod compare_view;
+pub mod file_dialog;
 pub mod map_view;
 pub mod menu;
 pub mod planner_panel;

@@ -2,6 +2,7 @@
 //! switches, seed, and Run / Pause / Step / Reset.
 
 use super::widgets::drag_row;
+use crate::app::run_report::NoticeKind;
 use crate::app::studio::{Algorithm, Studio};
 use crate::app::teaching::{param_doc, switch_text};
 use crate::plan::params::{
@@ -15,7 +16,7 @@ fn number_row<T: egui::emath::Numeric>(
     value: &mut T,
     range: std::ops::RangeInclusive<T>,
     speed: f64,
-) -> bool {
+) {
     let doc = param_doc(name);
     let label = doc.map_or(name, |d| d.symbol);
     drag_row(
@@ -25,41 +26,34 @@ fn number_row<T: egui::emath::Numeric>(
         range,
         speed,
         doc.map(|d| d.text),
-    )
+    );
 }
 
 /// A drag row for each of `reals`, within the range `Parameters::validate` allows.
-fn real_rows(ui: &mut egui::Ui, params: &mut Parameters, reals: &[RealParameter]) -> bool {
-    let mut changed = false;
+fn real_rows(ui: &mut egui::Ui, params: &mut Parameters, reals: &[RealParameter]) {
     for real in reals {
         let (range, step) = (real.drag_range(), real.drag_step);
-        changed |= number_row(ui, real.name, (real.field)(params), range, step);
+        number_row(ui, real.name, (real.field)(params), range, step);
     }
-    changed
 }
 
-fn parameters_ui(ui: &mut egui::Ui, params: &mut Parameters) -> bool {
-    let mut changed = false;
-    changed |= number_row(ui, "ants", &mut params.ants, 1..=2000, 1.0);
-    changed |= number_row(ui, "iterations", &mut params.iterations, 1..=5000, 1.0);
+fn parameters_ui(ui: &mut egui::Ui, params: &mut Parameters) {
+    number_row(ui, "ants", &mut params.ants, 1..=2000, 1.0);
+    number_row(ui, "iterations", &mut params.iterations, 1..=5000, 1.0);
     let (classic, diaco) = REAL_PARAMETERS.split_at(CLASSIC_REAL_PARAMETERS);
-    changed |= real_rows(ui, params, classic);
+    real_rows(ui, params, classic);
     egui::CollapsingHeader::new("DIACO constants")
         .default_open(false)
         .show(ui, |ui| {
-            changed |= real_rows(ui, params, diaco);
-            changed |= number_row(ui, "fan", &mut params.fan, 1..=5, 2.0);
+            real_rows(ui, params, diaco);
+            number_row(ui, "fan", &mut params.fan, 1..=5, 2.0);
         });
-    changed |= ui
-        .checkbox(&mut params.allow_corner_cutting, "Allow corner cutting")
-        .on_hover_text("Diagonal moves past obstacle corners (the classic MATLAB rule). Off: a diagonal needs both orthogonal neighbours free.")
-        .changed();
-    changed
+    ui.checkbox(&mut params.allow_corner_cutting, "Allow corner cutting")
+        .on_hover_text("Diagonal moves past obstacle corners (the classic MATLAB rule). Off: a diagonal needs both orthogonal neighbours free.");
 }
 
 /// The switch checkboxes; `enabled` is false for ACO, which runs with every switch off.
-pub fn switches_ui(ui: &mut egui::Ui, params: &mut Parameters, enabled: bool) -> bool {
-    let mut changed = false;
+pub fn switches_ui(ui: &mut egui::Ui, params: &mut Parameters, enabled: bool) {
     ui.add_enabled_ui(enabled, |ui| {
         for switch in Switch::ALL {
             let mut on = params.switches.get(switch);
@@ -75,33 +69,26 @@ pub fn switches_ui(ui: &mut egui::Ui, params: &mut Parameters, enabled: bool) ->
                 .changed()
             {
                 params.switches.set(switch, on);
-                changed = true;
             }
         }
     });
-    changed
 }
 
 /// The whole planner panel.
 pub fn planner_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.heading("Planner");
-    let mut changed = false;
     egui::ComboBox::from_label("Algorithm")
         .selected_text(studio.planner.algorithm.label())
         .show_ui(ui, |ui| {
             for algorithm in Algorithm::ALL {
-                changed |= ui
-                    .selectable_value(&mut studio.planner.algorithm, algorithm, algorithm.label())
-                    .changed();
+                ui.selectable_value(&mut studio.planner.algorithm, algorithm, algorithm.label());
             }
         });
     ui.horizontal(|ui| {
         let label = ui.label("Seed");
-        changed |= ui
-            .add(egui::DragValue::new(&mut studio.planner.seed))
+        ui.add(egui::DragValue::new(&mut studio.planner.seed))
             .labelled_by(label.id)
-            .on_hover_text("The random seed: the same map, parameters and seed give the same run, bit for bit.")
-            .changed();
+            .on_hover_text("The random seed: the same map, parameters and seed give the same run, bit for bit.");
     });
     ui.horizontal(|ui| {
         if ui
@@ -129,34 +116,65 @@ pub fn planner_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             studio.reset();
         }
     });
-    if let Some(session) = &studio.planner.session {
-        let done = session.frames.len();
-        ui.add(
-            egui::ProgressBar::new(done as f32 / session.iterations.max(1) as f32)
-                .text(format!("iteration {done} / {}", session.iterations)),
-        );
-        if studio.planner_is_stale() {
-            ui.colored_label(
-                ui.visuals().warn_fg_color,
-                "The map changed since this run: Run starts a new one.",
-            );
-        }
-    }
-    if let Some(failure) = studio.planner_failure() {
-        ui.colored_label(ui.visuals().error_fg_color, failure.to_owned());
-    }
+    run_report_ui(ui, studio);
     ui.separator();
     egui::ScrollArea::vertical().show(ui, |ui| {
         let is_aco = studio.planner.algorithm == Algorithm::Aco;
         if studio.planner.algorithm != Algorithm::Astar {
             ui.label("Switches");
-            changed |= switches_ui(ui, &mut studio.planner.params, !is_aco);
+            switches_ui(ui, &mut studio.planner.params, !is_aco);
             ui.separator();
-            changed |= parameters_ui(ui, &mut studio.planner.params);
+            parameters_ui(ui, &mut studio.planner.params);
         }
     });
-    if changed && studio.planner.session.is_some() {
-        // New settings make a new run; the old one would no longer match the panel.
-        studio.reset();
+    // A changed setting leaves the run on screen, marked stale (see `Studio::planner_staleness`),
+    // until the next Run.
+}
+
+/// Rows of text the notice under the run's numbers always takes, so the switches below never
+/// move when the notice changes.
+const NOTICE_ROWS: f32 = 5.0;
+
+/// The run's progress, its numbers (best length, gap to A*, iteration found) and a notice, in
+/// a block of fixed height.
+fn run_report_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    let (done, total) = studio
+        .planner
+        .session
+        .as_ref()
+        .map_or((0, studio.planner.params.iterations), |s| {
+            (s.frames.len(), s.iterations)
+        });
+    let bar_text = if studio.planner.session.is_some() {
+        format!("iteration {done} / {total}")
+    } else {
+        "no run yet".to_owned()
+    };
+    ui.add(egui::ProgressBar::new(done as f32 / total.max(1) as f32).text(bar_text));
+    let report = studio.run_report();
+    let dash = || "—".to_owned();
+    egui::Grid::new("run-report").num_columns(2).show(ui, |ui| {
+        ui.label("best length");
+        ui.monospace(report.best.map_or_else(dash, |b| format!("{b:.3}")));
+        ui.end_row();
+        ui.label("gap to A*");
+        ui.monospace(report.gap_pct.map_or_else(dash, |g| format!("{g:.2} %")));
+        ui.end_row();
+        ui.label("found in iteration");
+        ui.monospace(report.found_in.map_or_else(dash, |k| k.to_string()));
+        ui.end_row();
+    });
+    let height = NOTICE_ROWS * ui.text_style_height(&egui::TextStyle::Body);
+    let width = ui.available_width();
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(width, height), egui::Sense::hover());
+    if let Some(notice) = report.notice {
+        let color = match notice.kind {
+            NoticeKind::Info => ui.visuals().weak_text_color(),
+            NoticeKind::Warning => ui.visuals().warn_fg_color,
+            NoticeKind::Error => ui.visuals().error_fg_color,
+        };
+        let mut block = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+        block.set_clip_rect(rect.intersect(ui.clip_rect()));
+        block.add(egui::Label::new(egui::RichText::new(notice.text).color(color)).wrap());
     }
 }

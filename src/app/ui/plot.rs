@@ -1,7 +1,52 @@
 //! The convergence plot (the paper's Figure 9): best and mean length per iteration, and the
-//! A* optimum as a line.
+//! A* optimum as a line; and the legend row every plot of the app draws above its frame, so
+//! no legend covers the data.
 
-use egui_plot::{HLine, Legend, Line, Plot, PlotPoints, VLine};
+use egui::Color32;
+use egui_plot::{HLine, Line, LineStyle, Plot, PlotPoints, VLine};
+
+/// One entry of a legend row: a line's name, colour and style.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LegendEntry {
+    /// The line's name.
+    pub name: String,
+    /// Its colour.
+    pub color: Color32,
+    /// Whether it is drawn dashed.
+    pub dashed: bool,
+}
+
+/// A legend above a plot (outside its data): a short sample of each line and its name,
+/// wrapping onto more rows when narrow.
+pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.x = 4.0;
+        for entry in entries {
+            let size = egui::vec2(18.0, ui.text_style_height(&egui::TextStyle::Small));
+            let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
+            let stroke = egui::Stroke::new(2.0, entry.color);
+            let (a, b) = (rect.left_center(), rect.right_center());
+            if entry.dashed {
+                ui.painter()
+                    .extend(egui::Shape::dashed_line(&[a, b], stroke, 4.0, 3.0));
+            } else {
+                ui.painter().line_segment([a, b], stroke);
+            }
+            ui.small(&entry.name);
+            ui.add_space(8.0);
+        }
+    });
+}
+
+/// Colours of the convergence curves, one per run (Tableau 10).
+const RUN_COLORS: [Color32; 2] = [
+    Color32::from_rgb(31, 119, 180),
+    Color32::from_rgb(214, 39, 40),
+];
+/// The A* optimum line.
+const OPTIMUM: Color32 = Color32::from_rgb(44, 160, 44);
+/// The shown-iteration line.
+const SHOWN: Color32 = Color32::from_gray(150);
 
 use crate::app::planner::PlannerSession;
 
@@ -31,13 +76,34 @@ pub fn convergence_plot_ui(
     shown: Option<usize>,
     style: PlotStyle,
 ) {
+    let mut legend = Vec::new();
+    for (curve, &color) in curves.iter().zip(RUN_COLORS.iter().cycle()) {
+        let names: &[(&str, bool)] = match style {
+            PlotStyle::BestAndMean => &[("best", false), ("mean", true)],
+            PlotStyle::BestSoFar => &[("best so far", false)],
+        };
+        for &(what, dashed) in names {
+            legend.push(LegendEntry {
+                name: format!("{} {what}", curve.name),
+                color,
+                dashed,
+            });
+        }
+    }
+    if optimum.is_some() {
+        legend.push(LegendEntry {
+            name: "A* optimum".to_owned(),
+            color: OPTIMUM,
+            dashed: false,
+        });
+    }
+    legend_row(ui, &legend);
     Plot::new(id.to_owned())
-        .legend(Legend::default())
         .x_axis_label("iteration")
         .y_axis_label("path length (cells)")
         .allow_scroll(false)
         .show(ui, |plot| {
-            for curve in curves {
+            for (curve, &color) in curves.iter().zip(RUN_COLORS.iter().cycle()) {
                 let points = |pick: fn(&crate::plan::history::IterationRecord) -> Option<f64>| {
                     curve
                         .session
@@ -48,28 +114,38 @@ pub fn convergence_plot_ui(
                 };
                 match style {
                     PlotStyle::BestAndMean => {
-                        plot.line(Line::new(
-                            format!("{} best", curve.name),
-                            PlotPoints::from(points(|r| r.best)),
-                        ));
-                        plot.line(Line::new(
-                            format!("{} mean", curve.name),
-                            PlotPoints::from(points(|r| r.mean)),
-                        ));
+                        plot.line(
+                            Line::new(
+                                format!("{} best", curve.name),
+                                PlotPoints::from(points(|r| r.best)),
+                            )
+                            .color(color),
+                        );
+                        plot.line(
+                            Line::new(
+                                format!("{} mean", curve.name),
+                                PlotPoints::from(points(|r| r.mean)),
+                            )
+                            .color(color)
+                            .style(LineStyle::dashed_dense()),
+                        );
                     }
                     PlotStyle::BestSoFar => {
-                        plot.line(Line::new(
-                            format!("{} best so far", curve.name),
-                            PlotPoints::from(points(|r| r.best_so_far)),
-                        ));
+                        plot.line(
+                            Line::new(
+                                format!("{} best so far", curve.name),
+                                PlotPoints::from(points(|r| r.best_so_far)),
+                            )
+                            .color(color),
+                        );
                     }
                 }
             }
             if let Some(optimum) = optimum {
-                plot.hline(HLine::new("A* optimum", optimum));
+                plot.hline(HLine::new("A* optimum", optimum).color(OPTIMUM));
             }
             if let Some(k) = shown {
-                plot.vline(VLine::new("shown iteration", k as f64));
+                plot.vline(VLine::new("shown iteration", k as f64).color(SHOWN));
             }
         });
 }

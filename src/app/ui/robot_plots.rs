@@ -10,6 +10,7 @@ use egui_plot::{
     Corner, GridInput, Legend, Line, LineStyle, Plot, PlotPoints, VLine, uniform_grid_spacer,
 };
 
+use super::plot::{LegendEntry, legend_row};
 use crate::app::channels::{Channels, decimate, joint_index};
 use crate::app::studio::Studio;
 use crate::robot::{Joint, Leg};
@@ -103,7 +104,8 @@ pub struct RobotPlots {
     gait: LineCache,
 }
 
-/// The legend of every Robot-tab plot: small, in the upper left, in the order drawn.
+/// The legend of the top-down plot (the time plots draw theirs above the frame): small, in
+/// the upper left, in the order drawn.
 pub fn legend() -> Legend {
     Legend::default()
         .position(Corner::LeftTop)
@@ -169,9 +171,17 @@ fn time_plot_ui(
     (data, cursor_s, extent_s): ([u64; 3], f64, f64),
     cache: &mut LineCache,
 ) -> Option<f64> {
+    let entries: Vec<LegendEntry> = series
+        .iter()
+        .map(|s| LegendEntry {
+            name: s.name.clone(),
+            color: s.color,
+            dashed: s.dashed,
+        })
+        .collect();
+    legend_row(ui, &entries);
     Plot::new(id)
         .height(height)
-        .legend(legend())
         .include_x(0.0)
         .include_x(extent_s)
         .x_grid_spacer(uniform_grid_spacer(quarter_steps))
@@ -244,7 +254,8 @@ pub fn robot_plots_ui(ui: &mut egui::Ui, studio: &mut Studio, plots: &mut RobotP
             extent_s,
         )
     };
-    let height = ((ui.available_height() - 120.0) / 4.0).max(70.0);
+    // Room for the four headings and the four legend rows above the plots.
+    let height = ((ui.available_height() - 200.0) / 4.0).max(70.0);
     let mut seek = None;
     ui.strong("Body yaw (paper Figure 12)");
     let yaw: Vec<Series<'_>> = [

@@ -3,7 +3,8 @@
 use crate::app::planner::{Frame, PlannerSession};
 use crate::app::studio::{Algorithm, Studio};
 use crate::map::{Cell, GridMap};
-use crate::render::layers::{LayerSet, MapScene, SceneData, compose};
+use crate::render::colormap::ValueRange;
+use crate::render::layers::{LayerSet, MapScene, SceneData, compose, compose_in_range};
 
 /// The scene of one planner run at one of its frames.
 pub fn session_scene(
@@ -13,6 +14,29 @@ pub fn session_scene(
     layers: &LayerSet,
     hovered: Option<Cell>,
     optimal: Option<&[Cell]>,
+) -> MapScene {
+    scene_of(map, session, frame, layers, (hovered, optimal), None)
+}
+
+/// [`session_scene`] with the heat map coloured over `range` (a scale shared by two views),
+/// nothing hovered and no optimum.
+pub fn session_scene_in_range(
+    map: &GridMap,
+    session: &PlannerSession,
+    frame: Option<&Frame>,
+    layers: &LayerSet,
+    range: ValueRange,
+) -> MapScene {
+    scene_of(map, session, frame, layers, (None, None), Some(range))
+}
+
+fn scene_of(
+    map: &GridMap,
+    session: &PlannerSession,
+    frame: Option<&Frame>,
+    layers: &LayerSet,
+    (hovered, optimal): (Option<Cell>, Option<&[Cell]>),
+    range: Option<ValueRange>,
 ) -> MapScene {
     let pheromone: Option<Vec<f64>> =
         frame.map(|f| f.pheromone.iter().map(|&v| f64::from(v)).collect());
@@ -35,7 +59,7 @@ pub fn session_scene(
         best_so_far: frame.map(|f| f.best_so_far.as_slice()),
         optimal,
     };
-    compose(map, &data, layers)
+    compose_in_range(map, &data, layers, range)
 }
 
 /// The scene of the editor's map view: the planner's shown frame, or the A* result.
@@ -47,7 +71,7 @@ pub fn editor_scene(studio: &mut Studio) -> MapScene {
     };
     let map = studio.doc.map();
     match (&studio.planner.session, studio.planner.algorithm) {
-        (Some(session), Algorithm::Aco | Algorithm::Diaco) if !studio.planner_is_stale() => {
+        (Some(session), Algorithm::Aco | Algorithm::Diaco) if studio.session_fits_map() => {
             session_scene(
                 map,
                 session,
@@ -73,4 +97,53 @@ pub fn editor_scene(studio: &mut Studio) -> MapScene {
             compose(map, &data, &studio.layers)
         }
     }
+}
+
+/// The compass names of the paper's eight sectors, 1 = N to 8 = NW.
+const SECTOR_NAMES: [&str; 8] = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"];
+
+/// What the diffusion fan of the hovered cell shows, in words: the cell, the sector toward
+/// the goal the fan is centred on, and the weights its cells receive of a deposit there.
+pub fn diffusion_caption(studio: &Studio) -> Option<String> {
+    if !studio.layers.diffusion_kernel || !studio.session_fits_map() {
+        return None;
+    }
+    let cell = studio.hovered?;
+    let map = studio.doc.map();
+    let view = studio.planner.session.as_ref()?.view.as_ref()?;
+    let fan = view.kernels.as_ref()?.get(map.index(cell))?;
+    let head = format!(
+        "Diffusion fan of n = {} (col {} row {})",
+        map.grid_number(cell),
+        cell.col,
+        cell.row
+    );
+    if fan.is_empty() {
+        return Some(format!(
+            "{head}: no diffusion here (an obstacle, the goal, or too few free neighbours: N_exit/8 < δ)"
+        ));
+    }
+    let goal = map.goal();
+    // East is +col, north is −row.
+    let bearing = crate::plan::diffusion::bearing_from_north(
+        goal.col as f64 - cell.col as f64,
+        cell.row as f64 - goal.row as f64,
+    );
+    let sector = crate::plan::diffusion::sector(bearing);
+    let name = SECTOR_NAMES[usize::from(sector - 1)];
+    let weights = fan.iter().map(|&(_, w)| w);
+    let (min, max) = weights
+        .clone()
+        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), w| {
+            (lo.min(w), hi.max(w))
+        });
+    let sum: f64 = weights.sum();
+    let fan_width = studio.planner.session_basis.as_ref()?.params.fan;
+    Some(format!(
+        "{head}: centred on sector {sector} ({name}, toward the goal), {fan_width} sector(s) wide; {} cells get w = {} … {} of a deposit there (Σ {}); brighter = more",
+        fan.len(),
+        crate::render::raster::short_number(min),
+        crate::render::raster::short_number(max),
+        crate::render::raster::short_number(sum),
+    ))
 }

@@ -1,19 +1,33 @@
 //! The timelines: the planner's iterations (play, pause, step, scrub back to any iteration,
 //! playback speed) and the Robot tab's walk (play, pause, step, scrub, speed, loop).
 
+use crate::app::channels::Channels;
 use crate::app::studio::Studio;
 
-/// The timeline bar under the map views.
-pub fn timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+/// Decimals of the Robot tab's times: enough to tell two records apart at the record rate,
+/// 2 before there is a walk.
+pub fn time_decimals(channels: Option<&Channels>) -> usize {
+    channels
+        .and_then(|c| Some(c.t_s.get(1)? - c.t_s.first()?))
+        .filter(|period| *period > 0.0)
+        // The epsilon keeps a period of 0.009999… s at two decimals.
+        .map_or(2, |period| {
+            (-period.log10() - 1e-6).ceil().clamp(0.0, 6.0) as usize
+        })
+}
+
+/// The timeline bar under the map views; `in_compare` says whether the compare view is shown
+/// (Play starts its runs there).
+pub fn timeline_ui(ui: &mut egui::Ui, studio: &mut Studio, in_compare: bool) {
     let available = studio.frames_available();
     ui.horizontal(|ui| {
         let playing = studio.timeline.playing || studio.planners_running();
         if ui
             .button(if playing { "Pause playback" } else { "Play" })
-            .on_hover_text("Space: pause the planner, or play the stored iterations back")
+            .on_hover_text("Space: pause the planner, run anew when there is no current run, or play the stored iterations back")
             .clicked()
         {
-            studio.toggle_play();
+            studio.toggle_play(in_compare);
         }
         if ui
             .button("|<")
@@ -64,6 +78,7 @@ pub fn timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
 /// and the robot's pose at the playback time.
 pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let end_s = studio.robot.shown().end_s();
+    let decimals = time_decimals(studio.robot.shown().channels());
     ui.horizontal(|ui| {
         let playing = studio.robot.playback.playing;
         if ui
@@ -95,8 +110,11 @@ pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         }
         let mut t_s = studio.robot.playback.t_s.min(end_s);
         ui.add_enabled_ui(end_s > 0.0, |ui| {
-            // No rounding options: a slider that rounds writes the value back every frame.
-            let slider = egui::Slider::new(&mut t_s, 0.0..=end_s.max(0.0)).text("time (s)");
+            // A formatter, not a rounding option: a slider that rounds writes the value back
+            // every frame.
+            let slider = egui::Slider::new(&mut t_s, 0.0..=end_s.max(0.0))
+                .text("time (s)")
+                .custom_formatter(move |value, _| format!("{value:.decimals$}"));
             if ui.add(slider).changed() {
                 studio.robot_seek(t_s);
             }
@@ -124,7 +142,7 @@ pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         .collect();
     let [x, y, z] = frame.body_m;
     ui.monospace(format!(
-        "{} t {:.2} / {:.2} s | body ({x:.3}, {y:.3}, {z:.3}) m | yaw {:.1} roll {:.1} pitch {:.1} deg | feet down: {}",
+        "{} t {:.decimals$} / {:.decimals$} s | body ({x:.3}, {y:.3}, {z:.3}) m | yaw {:.1} roll {:.1} pitch {:.1} deg | feet down: {}",
         if frame.simulated { "simulated" } else { "planned" },
         frame.t_s,
         end_s,

@@ -1,0 +1,174 @@
+//! What the planner panel and the status bar say about a run: the best length, its gap to the
+//! A* optimum, the iteration that found it, and a notice (running, stale, failed, or no ant
+//! reached the goal — with what to try).
+
+use super::planner::SessionState;
+use super::studio::{Algorithm, Studio};
+use crate::plan::params::Switch;
+
+/// How a notice is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NoticeKind {
+    /// Plain information.
+    Info,
+    /// Something the user should look at (a stale run, no path found).
+    Warning,
+    /// The run failed.
+    Error,
+}
+
+/// A line under the run's numbers.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Notice {
+    /// The text.
+    pub text: String,
+    /// How it is drawn.
+    pub kind: NoticeKind,
+}
+
+/// The numbers of the current run (A*'s result when A* is chosen).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunReport {
+    /// The best length found, in cells.
+    pub best: Option<f64>,
+    /// How much longer than the A* optimum it is, in per cent.
+    pub gap_pct: Option<f64>,
+    /// The iteration (1-based) that first found the best length.
+    pub found_in: Option<usize>,
+    /// What to tell about the run.
+    pub notice: Option<Notice>,
+}
+
+/// The sentence for a run in which no ant reached the goal although A* finds a path (the same
+/// words as `diaco plan`).
+pub fn no_ant_reached(iterations: usize, astar_length: f64) -> String {
+    format!(
+        "no ant reached the goal in {iterations} iterations (A* finds a path of length {astar_length:.3})"
+    )
+}
+
+/// What to try after a run without a path, given the algorithm and its switches.
+fn what_to_try(algorithm: Algorithm, backtrack: bool) -> &'static str {
+    match (algorithm, backtrack) {
+        (Algorithm::Aco, _) => {
+            "Try DIACO with the backtrack switch on (as in the diaco+ preset), or more iterations."
+        }
+        (_, false) => {
+            "Try the backtrack switch (a stuck ant steps back, as in the diaco+ preset), or more iterations."
+        }
+        (_, true) => "Try more ants or more iterations.",
+    }
+}
+
+fn notice(kind: NoticeKind, text: impl Into<String>) -> Option<Notice> {
+    Some(Notice {
+        text: text.into(),
+        kind,
+    })
+}
+
+impl Studio {
+    /// The numbers and the notice of the current run, for the planner panel.
+    pub fn run_report(&mut self) -> RunReport {
+        let optimum = self.optimal_path().map(|p| p.length);
+        if self.planner.algorithm == Algorithm::Astar {
+            let current = self
+                .planner
+                .astar_result
+                .as_ref()
+                .filter(|(revision, _)| *revision == self.doc.revision());
+            let best = current.and_then(|(_, p)| p.as_ref()).map(|p| p.length);
+            let text = match current {
+                None => "Press Run (Space) for the shortest path.",
+                Some((_, Some(_))) => "A* finds the shortest path at once.",
+                Some((_, None)) => "A*: no path from start to goal.",
+            };
+            return RunReport {
+                best,
+                gap_pct: best.map(|_| 0.0),
+                found_in: None,
+                notice: notice(NoticeKind::Info, text),
+            };
+        }
+        let staleness = self.planner_staleness();
+        let backtrack = self.planner.params.switches.get(Switch::Backtrack);
+        let algorithm = self.planner.algorithm;
+        let Some(session) = &self.planner.session else {
+            return RunReport {
+                best: None,
+                gap_pct: None,
+                found_in: None,
+                notice: notice(
+                    NoticeKind::Info,
+                    "Press Run (Space) to plan, or Step (Right arrow key) for one iteration.",
+                ),
+            };
+        };
+        let best = session.frames.last().and_then(|f| f.record.best_so_far);
+        let found_in = best.and_then(|best| {
+            session
+                .frames
+                .iter()
+                .find(|f| f.record.best_so_far == Some(best))
+                .map(|f| f.record.iteration)
+        });
+        // The optimum is the current map's: against an edited map the gap means nothing.
+        let map_changed = staleness == Some(super::studio::Staleness::MapChanged);
+        let gap_pct = best
+            .zip(optimum.filter(|_| !map_changed))
+            .map(|(best, optimum)| 100.0 * (best - optimum) / optimum);
+        let done = session.frames.len();
+        let notice = match (&session.state, staleness) {
+            (SessionState::Failed(message), _) => notice(NoticeKind::Error, message.clone()),
+            (_, Some(staleness)) => notice(NoticeKind::Warning, staleness.text()),
+            (SessionState::Finished, None) => match (best, optimum) {
+                (None, Some(optimum)) => notice(
+                    NoticeKind::Warning,
+                    format!(
+                        "{} finished: {}. {}",
+                        algorithm.label(),
+                        no_ant_reached(done, optimum),
+                        what_to_try(algorithm, backtrack)
+                    ),
+                ),
+                (None, None) => notice(
+                    NoticeKind::Warning,
+                    "No ant reached the goal, and A* finds no path either: the goal cannot be reached.",
+                ),
+                (Some(_), _) => notice(NoticeKind::Info, format!("Finished {done} iterations.")),
+            },
+            (SessionState::Running, None) => notice(NoticeKind::Info, "Running… (Space pauses)"),
+            (SessionState::Paused, None) => notice(
+                NoticeKind::Info,
+                "Paused: Run (Space) goes on, Step (Right arrow key) runs one iteration.",
+            ),
+        };
+        RunReport {
+            best,
+            gap_pct,
+            found_in,
+            notice,
+        }
+    }
+
+    /// Tells in the status bar how the run that just finished ended.
+    pub(super) fn report_finished_run(&mut self) {
+        let report = self.run_report();
+        let name = self.planner.algorithm.label();
+        match (report.best, report.notice) {
+            (Some(best), _) => {
+                let gap = report
+                    .gap_pct
+                    .map_or_else(String::new, |g| format!(", {g:.2} % over A*"));
+                let found = report
+                    .found_in
+                    .map_or_else(String::new, |k| format!(", found in iteration {k}"));
+                self.inform(format!(
+                    "{name} finished: best length {best:.3}{gap}{found}"
+                ));
+            }
+            (None, Some(notice)) => self.fail(notice.text),
+            (None, None) => {}
+        }
+    }
+}
