@@ -88,7 +88,8 @@ exported() {
 }
 # The in-app dialog's Save button (the dialog is centred in the window).
 save_in_dialog() {
-  click "${DIACO_DIALOG_SAVE_X:-882}" "${DIACO_DIALOG_SAVE_Y:-594}"
+  sleep 1
+  click "${DIACO_DIALOG_SAVE_X:-850}" "${DIACO_DIALOG_SAVE_Y:-600}"
 }
 
 # The Run button sits in the planner panel on the left.
@@ -103,9 +104,10 @@ if [ "$colours" -lt 1000 ]; then
 fi
 still_running "after Run was clicked"
 
-# File ▸ Export path…, then Save in the in-app dialog.
+# File ▸ Export path…, then Save in the in-app dialog (File ▸ Export gait CSV… and Export
+# simulation CSV… below are further down the same menu).
 click "${DIACO_FILE_X:-18}" "${DIACO_FILE_Y:-12}"
-click "${DIACO_EXPORT_PATH_X:-60}" "${DIACO_EXPORT_PATH_Y:-262}"
+click "${DIACO_EXPORT_PATH_X:-57}" "${DIACO_EXPORT_PATH_Y:-241}"
 save_in_dialog
 path_file=$(exported "$exports/*-path.json" "path JSON")
 grep -q '"cells"' "$path_file" || { echo "error: $path_file holds no cells" >&2; exit 1; }
@@ -116,9 +118,10 @@ DISPLAY="$display" xdotool windowfocus "$window" 2>/dev/null || true
 DISPLAY="$display" xdotool key ctrl+3
 sleep 1
 click "${DIACO_STEERING_X:-127}" "${DIACO_STEERING_Y:-85}"
-# The gait is checked in the background; then export its timeline through the dialog.
+# The gait is checked in the background; then File ▸ Export gait CSV… through the dialog.
 sleep 3
-click "${DIACO_EXPORT_GAIT_X:-52}" "${DIACO_EXPORT_GAIT_Y:-700}"
+click "${DIACO_FILE_X:-18}" "${DIACO_FILE_Y:-12}"
+click "${DIACO_EXPORT_GAIT_X:-65}" "${DIACO_EXPORT_GAIT_Y:-388}"
 save_in_dialog
 gait_file=$(exported "$exports/*-gait.csv" "gait CSV")
 [ "$(wc -l <"$gait_file")" -gt 10 ] || { echo "error: $gait_file is too short" >&2; exit 1; }
@@ -126,7 +129,8 @@ still_running "after the gait export"
 
 DISPLAY="$display" xdotool key ctrl+Return
 sleep "${DIACO_SIMULATE_S:-10}"
-click "${DIACO_EXPORT_SIM_X:-240}" "${DIACO_EXPORT_SIM_Y:-700}"
+click "${DIACO_FILE_X:-18}" "${DIACO_FILE_Y:-12}"
+click "${DIACO_EXPORT_SIM_X:-85}" "${DIACO_EXPORT_SIM_Y:-434}"
 save_in_dialog
 sim_file=$(exported "$exports/*-sim.csv" "simulation CSV")
 [ "$(wc -l <"$sim_file")" -gt 10 ] || { echo "error: $sim_file is too short" >&2; exit 1; }

@@ -609,3 +609,23 @@ fn classic_aco_in_the_corridors_says_no_ant_arrived_and_what_to_try() {
         message.text
     );
 }
+
+#[test]
+fn menus_open_again_after_an_export_through_the_in_app_dialog() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut harness = in_app_harness(small_map(), dir.path());
+    harness.state_mut().studio.planner.algorithm = diaco::app::studio::Algorithm::Astar;
+    harness.get_by_label("Run").click();
+    harness.run_steps(2);
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label("Export path…").click();
+    harness.run_steps(3);
+    harness.get_by_label("Save").click();
+    harness.run_steps(3);
+    eprintln!("popup open: {}", egui::Popup::is_any_open(&harness.ctx));
+    harness.get_by_label("View").click();
+    harness.run_steps(2);
+    harness.get_by_label("Messages");
+    click_cell(&mut harness, Cell::new(2, 3));
+}

@@ -407,7 +407,12 @@ impl DiacoApp {
     /// cell or press a button underneath.
     fn catch_menu_clicks(&mut self, ctx: &egui::Context) {
         let held = ctx.input(|i| i.pointer.any_down());
-        self.catching_clicks = egui::Popup::is_any_open(ctx) || (self.catching_clicks && held);
+        let was_catching = self.catching_clicks;
+        self.catching_clicks = egui::Popup::is_any_open(ctx) || (was_catching && held);
+        if self.catching_clicks && !was_catching {
+            // A menu opened on this frame's click draws on the next: do not wait for an event.
+            ctx.request_repaint();
+        }
         if !self.catching_clicks || !self.below_menu.is_positive() {
             return;
         }

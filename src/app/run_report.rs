@@ -47,6 +47,13 @@ pub fn no_ant_reached(iterations: usize, astar_length: f64) -> String {
     )
 }
 
+/// How much longer than `optimum` `best` is, in per cent; a difference of summation order
+/// (below 1e-9 of the length) is no gap.
+fn gap_pct(best: f64, optimum: f64) -> f64 {
+    let gap = (best - optimum) / optimum;
+    if gap.abs() < 1e-9 { 0.0 } else { 100.0 * gap }
+}
+
 /// What to try after a run without a path, given the algorithm and its switches.
 fn what_to_try(algorithm: Algorithm, backtrack: bool) -> &'static str {
     match (algorithm, backtrack) {
@@ -116,7 +123,7 @@ impl Studio {
         let map_changed = staleness == Some(super::studio::Staleness::MapChanged);
         let gap_pct = best
             .zip(optimum.filter(|_| !map_changed))
-            .map(|(best, optimum)| 100.0 * (best - optimum) / optimum);
+            .map(|(best, optimum)| gap_pct(best, optimum));
         let done = session.frames.len();
         let notice = match (&session.state, staleness) {
             (SessionState::Failed(message), _) => notice(NoticeKind::Error, message.clone()),

@@ -7,6 +7,7 @@ use super::scene::{session_scene, session_scene_in_range};
 use crate::app::studio::Studio;
 use crate::app::teaching::switch_text;
 use crate::plan::params::Switch;
+use crate::render::colormap::Scale;
 use crate::render::raster::short_number;
 use egui_extras::{Column, TableBuilder};
 
@@ -153,7 +154,11 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
     });
 }
 
-/// Redraws both heat maps on the union of their value ranges.
+/// The bottom of the shared log colour scale, as a fraction of its top (four decades).
+const SHARED_LOG_FLOOR: f64 = 1e-4;
+
+/// Redraws both heat maps on the union of their value ranges (on a log scale, at most the
+/// four decades below the larger maximum).
 fn share_colour_scale(
     map: &crate::map::GridMap,
     sessions: &[&crate::app::planner::PlannerSession; 2],
@@ -164,9 +169,14 @@ fn share_colour_scale(
     let ranges = scenes
         .each_ref()
         .map(|s| s.legend.as_ref().map(|l| l.range));
-    let Some(shared) = ranges[0].zip(ranges[1]).map(|(a, b)| a.union(&b)) else {
+    let Some(mut shared) = ranges[0].zip(ranges[1]).map(|(a, b)| a.union(&b)) else {
         return;
     };
+    if shared.scale == Scale::Log {
+        // Evaporation leaves values dozens of decades small; over such a range every cell
+        // that matters looks the same. The shared log scale spans the decades below the top.
+        shared.min = shared.min.max(shared.max * SHARED_LOG_FLOOR);
+    }
     for i in 0..2 {
         scenes[i] = session_scene_in_range(map, sessions[i], frames[i], layers, shared);
     }

@@ -152,3 +152,24 @@ pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         if feet.is_empty() { "none".to_owned() } else { feet.join(" ") }
     ));
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sampled_every(period_s: f64) -> Channels {
+        Channels {
+            t_s: (0..5).map(|k| k as f64 * period_s).collect(),
+            ..Channels::default()
+        }
+    }
+
+    #[test]
+    fn times_show_the_decimals_of_the_record_period() {
+        assert_eq!(time_decimals(None), 2, "before a walk");
+        assert_eq!(time_decimals(Some(&sampled_every(0.01))), 2);
+        assert_eq!(time_decimals(Some(&sampled_every(0.002))), 3);
+        assert_eq!(time_decimals(Some(&sampled_every(0.5))), 1);
+        assert_eq!(time_decimals(Some(&Channels::default())), 2);
+    }
+}
