@@ -1,7 +1,11 @@
 //! The desktop app driven headless through egui_kittest and AccessKit: painting with undo and
-//! redo, placing start and goal, Run / Pause / Step, a DIACO switch that changes the run,
-//! saving and re-opening through a scripted file dialog, and a bad file that leaves the map
-//! untouched. Two small image snapshots of the editor and the compare view.
+//! redo, a fast drag that leaves no cell out, placing start and goal, Run / Pause / Step, a
+//! DIACO switch that changes the run, saving and re-opening through a scripted file dialog and
+//! through the in-app one (its real widgets), a bad file that leaves the map untouched, the
+//! status bar's one message and the message log, a map fitted on open, a menu's closing click
+//! that paints nothing, Space on a stale run, a switch toggled after a run, and classic ACO's
+//! "no ant reached the goal" notice. Two small image snapshots of the editor and the compare
+//! view.
 
 #![allow(
     clippy::unwrap_used,

@@ -15,10 +15,10 @@ pub const FREE: Rgba = [246, 246, 244, 255];
 pub const OBSTACLE: Rgba = [44, 44, 52, 255];
 /// Colour of obstacle cells under a heat map: a grey that viridis never takes.
 pub const OBSTACLE_OVER_HEAT: Rgba = [150, 150, 150, 255];
-/// A potential-field arrow.
-pub const ARROW: Rgba = [255, 255, 255, 230];
-/// The outline around a potential-field arrow.
-pub const ARROW_OUTLINE: Rgba = [20, 20, 30, 220];
+/// A potential-field arrow over a heat map.
+pub const ARROW_ON_HEAT: Rgba = [255, 255, 255, 200];
+/// A potential-field arrow over the plain map (light free cells).
+pub const ARROW_ON_PLAIN: Rgba = [40, 40, 60, 220];
 /// Colour of grid lines.
 pub const GRID: Rgba = [0, 0, 0, 40];
 /// Colour of the start marker.
@@ -337,6 +337,12 @@ pub fn compose_in_range(
     if layers.force_arrows
         && let Some(forces) = data.forces.filter(|f| f.len() == map.len())
     {
+        // Light over a heat map, dark over the plain map's light cells: never white on white.
+        let arrow_color = if range.is_some() {
+            ARROW_ON_HEAT
+        } else {
+            ARROW_ON_PLAIN
+        };
         for (index, &[fx, fy]) in forces.iter().enumerate() {
             let cell = map.cell_at(index);
             let norm = fx.hypot(fy);
@@ -346,15 +352,12 @@ pub fn compose_in_range(
             // Screen y grows downward, the force's y points north.
             let [cx, cy] = centre(cell);
             let (ux, uy) = (fx / norm * 0.4, -fy / norm * 0.4);
-            // A dark outline under a light arrow: readable on the heat map and on white.
-            for (width, color) in [(0.11, ARROW_OUTLINE), (0.05, ARROW)] {
-                primitives.push(Primitive::Arrow {
-                    from: [cx - ux, cy - uy],
-                    to: [cx + ux, cy + uy],
-                    width,
-                    color,
-                });
-            }
+            primitives.push(Primitive::Arrow {
+                from: [cx - ux, cy - uy],
+                to: [cx + ux, cy + uy],
+                width: 0.05,
+                color: arrow_color,
+            });
         }
     }
     let mut path = |cells: Option<&[Cell]>, on: bool, style: PathStyle| {
@@ -427,6 +430,53 @@ mod tests {
         assert_eq!(colors[2], viridis(1.0));
         let legend = scene.legend.unwrap();
         assert_eq!((legend.range.min, legend.range.max), (1.0, 2.0));
+    }
+
+    #[test]
+    fn force_arrows_are_dark_on_the_plain_map_and_light_on_a_heat_map_and_a_shared_range_wins() {
+        let map = GridMap::new("t", 2, 1).unwrap();
+        let forces = [[1.0, 0.0], [0.0, 1.0]];
+        let pheromone = [1.0, 3.0];
+        let data = SceneData {
+            forces: Some(&forces),
+            pheromone: Some(&pheromone),
+            ..SceneData::default()
+        };
+        let arrow_colors = |scene: &MapScene| -> Vec<Rgba> {
+            scene
+                .primitives
+                .iter()
+                .filter_map(|p| match p {
+                    Primitive::Arrow { color, .. } => Some(*color),
+                    _ => None,
+                })
+                .collect()
+        };
+        let plain = LayerSet {
+            field: FieldLayer::None,
+            force_arrows: true,
+            ..LayerSet::default()
+        };
+        let heat = LayerSet {
+            field: FieldLayer::Pheromone,
+            scale: Scale::Linear,
+            ..plain
+        };
+        assert_eq!(
+            arrow_colors(&compose(&map, &data, &plain)),
+            [ARROW_ON_PLAIN; 2]
+        );
+        assert_eq!(
+            arrow_colors(&compose(&map, &data, &heat)),
+            [ARROW_ON_HEAT; 2]
+        );
+        let shared = ValueRange {
+            min: 0.0,
+            max: 6.0,
+            scale: Scale::Linear,
+        };
+        let scene = compose_in_range(&map, &data, &heat, Some(shared));
+        assert_eq!(scene.legend.unwrap().range, shared);
     }
 
     #[test]
