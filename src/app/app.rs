@@ -14,7 +14,7 @@ use super::ui::plot::{Curve, PlotStyle, convergence_plot_ui};
 use super::ui::robot_panel::robot_panel_ui;
 use super::ui::robot_plots::{RobotPlots, robot_plots_ui};
 use super::ui::robot_view::robot_view_area;
-use super::ui::scene::{diffusion_caption, editor_scene};
+use super::ui::scene::{SceneCache, diffusion_caption, editor_scene};
 use super::ui::status::{messages_window_ui, status_bar_ui};
 use super::ui::timeline::{robot_timeline_ui, timeline_ui};
 use super::ui::toolbar::toolbar_ui;
@@ -76,6 +76,8 @@ pub struct DiacoApp {
     pub tab: Tab,
     canvas: MapCanvas,
     compare_canvases: CompareCanvases,
+    /// The editor's last composed map scene.
+    editor_scene: SceneCache,
     robot_plots: RobotPlots,
     shape: MapShape,
     file_dialog: InAppDialog,
@@ -114,6 +116,7 @@ impl DiacoApp {
             tab: Tab::default(),
             canvas: MapCanvas::default(),
             compare_canvases: CompareCanvases::default(),
+            editor_scene: SceneCache::default(),
             robot_plots: RobotPlots::default(),
             shape: MapShape::default(),
             file_dialog: InAppDialog::default(),
@@ -349,7 +352,7 @@ impl DiacoApp {
     }
 
     fn editor_ui(&mut self, ui: &mut egui::Ui) {
-        let scene = editor_scene(&mut self.studio);
+        let scene = editor_scene(&mut self.studio, &mut self.editor_scene);
         egui::Panel::right("convergence")
             .resizable(true)
             .default_size(320.0)
@@ -459,7 +462,7 @@ impl DiacoApp {
     }
 
     fn export_image(&mut self) {
-        let scene = editor_scene(&mut self.studio);
+        let scene = editor_scene(&mut self.studio, &mut self.editor_scene);
         let cell_px = fit_cell_px(&scene, 1600, 1600).max(4);
         let image = rasterise(&scene, cell_px);
         self.studio.export_image(&image);

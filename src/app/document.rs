@@ -15,6 +15,8 @@ pub struct MapDocument {
     pub path: Option<PathBuf>,
     /// Whether there are changes since the last save.
     pub dirty: bool,
+    /// Unique among the documents of this process (what a cached scene was drawn from).
+    id: u64,
     revision: u64,
     history: EditHistory,
     stroke: Vec<(Cell, bool, bool)>,
@@ -27,6 +29,7 @@ impl MapDocument {
             map,
             path: None,
             dirty: false,
+            id: crate::app::next_id(),
             revision: 0,
             history: EditHistory::default(),
             stroke: Vec::new(),
@@ -66,6 +69,11 @@ impl MapDocument {
     /// The map.
     pub fn map(&self) -> &GridMap {
         &self.map
+    }
+
+    /// Unique among the documents of this process.
+    pub fn id(&self) -> u64 {
+        self.id
     }
 
     /// Bumped by every change; a run remembers the revision it planned on.

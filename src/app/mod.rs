@@ -25,6 +25,13 @@ use std::sync::Arc;
 
 use crate::map::GridMap;
 
+/// A number no earlier call in this process returned: the identity of a document or a planner
+/// session, so a cached scene knows what it was drawn from.
+pub fn next_id() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+}
+
 /// The app's identifier for settings and autosave.
 pub const APP_ID: &str = "diaco-studio";
 

@@ -88,6 +88,8 @@ pub enum SessionState {
 
 /// A planner run in the background, with every frame it sent so far.
 pub struct PlannerSession {
+    /// Unique among the sessions of this process (what a cached scene was drawn from).
+    pub id: u64,
     commands: Sender<Command>,
     updates: Receiver<Update>,
     worker: Option<JoinHandle<()>>,
@@ -137,6 +139,7 @@ impl PlannerSession {
             SessionState::Failed("could not start the planner thread".to_owned())
         };
         Self {
+            id: crate::app::next_id(),
             commands: command_tx,
             updates: update_rx,
             worker,

@@ -3,11 +3,11 @@
 
 use super::map_view::MapCanvas;
 use super::plot::{Curve, PlotStyle, convergence_plot_ui};
-use super::scene::{session_scene, session_scene_in_range};
+use super::scene::{SceneCache, SceneKey, session_scene, session_scene_in_range};
 use crate::app::studio::Studio;
 use crate::app::teaching::switch_text;
 use crate::plan::params::Switch;
-use crate::render::colormap::Scale;
+use crate::render::colormap::{Scale, ValueRange};
 use crate::render::raster::short_number;
 use egui_extras::{Column, TableBuilder};
 
@@ -18,6 +18,10 @@ pub struct CompareCanvases {
     pub aco: MapCanvas,
     /// DIACO's canvas.
     pub diaco: MapCanvas,
+    /// The two panes' last scenes, each on its own colour scale.
+    own_scale: [SceneCache; 2],
+    /// The two panes' last scenes on the shared colour scale.
+    shared_scale: [SceneCache; 2],
 }
 
 /// The teaching panel: each improvement with its formula and a switch to turn it off.
@@ -103,16 +107,21 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
     let frames = sessions
         .each_ref()
         .map(|session| shown.and_then(|k| session.frames.get(k - 1)));
-    let mut scenes =
-        [0, 1].map(|i| session_scene(map, &sessions[i], frames[i], &studio.layers, None, None));
-    if studio.compare.shared_scale {
-        share_colour_scale(
-            map,
-            &sessions.each_ref(),
-            &frames,
-            &studio.layers,
-            &mut scenes,
-        );
+    let mut scenes = [0, 1].map(|i| {
+        let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], None, None);
+        canvases.own_scale[i].get(key, || {
+            session_scene(map, &sessions[i], frames[i], &studio.layers, None, None)
+        })
+    });
+    if studio.compare.shared_scale
+        && let Some(shared) = shared_colour_scale(&scenes)
+    {
+        scenes = [0, 1].map(|i| {
+            let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], None, Some(shared));
+            canvases.shared_scale[i].get(key, || {
+                session_scene_in_range(map, &sessions[i], frames[i], &studio.layers, shared)
+            })
+        });
     }
     let height = (ui.available_height() - 24.0).max(80.0);
     let width = (ui.available_width() / 2.0 - 8.0).max(120.0);
@@ -157,29 +166,21 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
 /// The bottom of the shared log colour scale, as a fraction of its top (four decades).
 const SHARED_LOG_FLOOR: f64 = 1e-4;
 
-/// Redraws both heat maps on the union of their value ranges (on a log scale, at most the
-/// four decades below the larger maximum).
-fn share_colour_scale(
-    map: &crate::map::GridMap,
-    sessions: &[&crate::app::planner::PlannerSession; 2],
-    frames: &[Option<&crate::app::planner::Frame>; 2],
-    layers: &crate::render::layers::LayerSet,
-    scenes: &mut [crate::render::layers::MapScene; 2],
-) {
+/// The union of both heat maps' value ranges (on a log scale, at most the four decades below
+/// the larger maximum), for drawing both on one scale.
+fn shared_colour_scale(
+    scenes: &[std::sync::Arc<crate::render::layers::MapScene>; 2],
+) -> Option<ValueRange> {
     let ranges = scenes
         .each_ref()
         .map(|s| s.legend.as_ref().map(|l| l.range));
-    let Some(mut shared) = ranges[0].zip(ranges[1]).map(|(a, b)| a.union(&b)) else {
-        return;
-    };
+    let mut shared = ranges[0].zip(ranges[1]).map(|(a, b)| a.union(&b))?;
     if shared.scale == Scale::Log {
         // Evaporation leaves values dozens of decades small; over such a range every cell
         // that matters looks the same. The shared log scale spans the decades below the top.
         shared.min = shared.min.max(shared.max * SHARED_LOG_FLOOR);
     }
-    for i in 0..2 {
-        scenes[i] = session_scene_in_range(map, sessions[i], frames[i], layers, shared);
-    }
+    Some(shared)
 }
 
 /// The multi-seed statistics table of every preset and ablation, with progress and cancel.

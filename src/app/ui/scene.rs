@@ -1,4 +1,7 @@
-//! Gathers what the layers show from the studio's runs and composes the map scene.
+//! Gathers what the layers show from the studio's runs and composes the map scene — once per
+//! change of what it shows, not once per frame ([`SceneCache`]).
+
+use std::sync::Arc;
 
 use crate::app::planner::{Frame, PlannerSession};
 use crate::app::studio::{Algorithm, Studio};
@@ -63,8 +66,86 @@ fn scene_of(
     compose_in_range(map, &data, layers, range)
 }
 
-/// The scene of the editor's map view: the planner's shown frame, or the A* result.
-pub fn editor_scene(studio: &mut Studio) -> MapScene {
+/// Everything a composed scene depends on, by identity: the document and its revision, the
+/// session, how many frames it holds (a frame's pheromone may be thinned when the next one
+/// arrives), the shown frame, the layers, the hovered cell where the diffusion fan shows it,
+/// the move rule of the A* layer, the A* result and a shared colour range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneKey {
+    document: (u64, u64),
+    session: Option<(u64, usize, bool)>,
+    frame: Option<usize>,
+    layers: LayerSet,
+    hovered: Option<Cell>,
+    corner_cutting: bool,
+    astar: Option<(u64, bool)>,
+    range: Option<ValueRange>,
+}
+
+impl SceneKey {
+    /// The key of `session` (if any) at `frame` on the studio's map, with `layers`, `hovered`
+    /// and an optional shared colour `range`.
+    pub fn new(
+        studio: &Studio,
+        session: Option<&PlannerSession>,
+        frame: Option<&Frame>,
+        hovered: Option<Cell>,
+        range: Option<ValueRange>,
+    ) -> Self {
+        Self {
+            document: (studio.doc.id(), studio.doc.revision()),
+            session: session.map(|s| (s.id, s.frames.len(), s.view.is_some())),
+            frame: frame.map(|f| f.record.iteration),
+            layers: studio.layers.clone(),
+            hovered: hovered.filter(|_| studio.layers.diffusion_kernel),
+            corner_cutting: studio.planner.params.allow_corner_cutting,
+            astar: studio
+                .planner
+                .astar_result
+                .as_ref()
+                .map(|(revision, path)| (*revision, path.is_some())),
+            range,
+        }
+    }
+}
+
+/// The last scene a view composed and what it was composed from. A heat map of a 1024 × 1024
+/// map takes tens of milliseconds to colour; the cache colours it once per new iteration,
+/// edit or layer change, and every other frame reuses it.
+#[derive(Debug, Default)]
+pub struct SceneCache {
+    kept: Option<(SceneKey, Arc<MapScene>)>,
+}
+
+impl SceneCache {
+    /// The scene for `key`: the kept one if its key is the same, else a new one from `compose`.
+    pub fn get(&mut self, key: SceneKey, compose: impl FnOnce() -> MapScene) -> Arc<MapScene> {
+        match &self.kept {
+            Some((kept, scene)) if *kept == key => Arc::clone(scene),
+            _ => {
+                let scene = Arc::new(compose());
+                self.kept = Some((key, Arc::clone(&scene)));
+                scene
+            }
+        }
+    }
+}
+
+/// The scene of the editor's map view (the planner's shown frame, or the A* result), from
+/// `cache` while nothing it shows has changed.
+pub fn editor_scene(studio: &mut Studio, cache: &mut SceneCache) -> Arc<MapScene> {
+    let with_session = matches!(
+        (&studio.planner.session, studio.planner.algorithm),
+        (Some(_), Algorithm::Aco | Algorithm::Diaco)
+    ) && studio.session_fits_map();
+    let session = studio.planner.session.as_ref().filter(|_| with_session);
+    let frame = session.and(studio.shown_frame());
+    let key = SceneKey::new(studio, session, frame, studio.hovered, None);
+    cache.get(key, || compose_editor_scene(studio))
+}
+
+/// The scene of the editor's map view, composed now.
+fn compose_editor_scene(studio: &mut Studio) -> MapScene {
     let optimal = if studio.layers.optimal {
         studio.optimal_path().map(|p| p.cells.clone())
     } else {
