@@ -8,6 +8,7 @@ pub mod app;
 pub mod cli;
 pub mod export;
 pub mod fsutil;
+pub mod fuzz;
 pub mod gait;
 pub mod map;
 pub mod path;

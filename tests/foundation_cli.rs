@@ -232,10 +232,11 @@ fn every_malformed_file_is_refused_cleanly() {
             "aux" => continue,
             "map" => diaco(&["plan", &path, "--json"]),
             "gait" => diaco(&["simulate", "--gait", &path, "--json"]),
+            "robot" => diaco(&["robot", "--robot", &path]),
             _ => {
                 let map = kind
                     .strip_prefix("scen:")
-                    .expect("kind is map, gait, aux or scen:MAP");
+                    .expect("kind is map, gait, robot, aux or scen:MAP");
                 diaco(&["scen", map, &path, "--json"])
             }
         };

@@ -17,7 +17,7 @@ use crate::plan::metrics::{RunOutcome, Statistics};
 use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches};
 
 use super::plan::ColonyArgs;
-use super::{CliError, MapArgs, print_json};
+use super::{CliError, MapArgs, print_json, print_stdout};
 
 /// Arguments of `diaco compare`.
 #[derive(Debug, Args)]
@@ -157,8 +157,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     if args.json {
         print_json(&comparison.json())
     } else {
-        print!("{}", comparison.table());
-        Ok(())
+        print_stdout(&comparison.table())
     }
 }
 

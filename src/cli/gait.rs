@@ -14,7 +14,7 @@ use crate::robot::Robot;
 
 use super::args::{RouteAlgorithm, plan_route, split_setting, steering_turn_deg};
 use super::robot::load_robot;
-use super::{CellArg, CliError, MapArgs};
+use super::{CellArg, CliError, MapArgs, print_stdout};
 
 /// Arguments of `diaco gait`.
 #[derive(Debug, Args)]
@@ -109,8 +109,8 @@ pub fn run(args: &GaitArgs) -> Result<(), CliError> {
         eprintln!("wrote {}", json_out.display());
     }
     let end = plan.final_pose();
-    println!(
-        "gait: {:.1} s, {} samples at {} Hz, {} schedule entries ({} steering cycles); body ends at ({:.3}, {:.3}) m, yaw {:.2}°",
+    print_stdout(&format!(
+        "gait: {:.1} s, {} samples at {} Hz, {} schedule entries ({} steering cycles); body ends at ({:.3}, {:.3}) m, yaw {:.2}°\n",
         plan.duration_s(),
         timeline.len(),
         params.rate_hz,
@@ -119,7 +119,7 @@ pub fn run(args: &GaitArgs) -> Result<(), CliError> {
         end.x_m,
         end.y_m,
         end.yaw_rad.to_degrees()
-    );
+    ))?;
     Ok(())
 }
 

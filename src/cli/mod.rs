@@ -14,6 +14,7 @@ mod robot;
 mod scen;
 mod simulate;
 
+use std::io::Write as _;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -107,6 +108,23 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
 /// Prints a JSON value on stdout, one object.
 fn print_json(value: &serde_json::Value) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(value).map_err(|e| CliError::Failed(e.to_string()))?;
-    println!("{text}");
-    Ok(())
+    print_stdout(&format!("{text}\n"))
+}
+
+/// Writes `text` to standard output without the panic of `println!`. A closed pipe
+/// (`diaco plan … | head -c1`) is not an error: the reader has what it wanted, and the command
+/// goes on to write its files and exit quietly. Any other failure (`> /dev/full`) is a clean
+/// error.
+fn print_stdout(text: &str) -> Result<(), CliError> {
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => Ok(()),
+        Err(error) if error.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(error) => Err(CliError::Failed(format!(
+            "cannot write to standard output: {error}"
+        ))),
+    }
 }

@@ -18,7 +18,7 @@ use crate::plan::metrics::RunMetrics;
 use crate::plan::params::{Parameters, Switches};
 use crate::plan::run_file::RunFile;
 
-use super::{CliError, MapArgs, print_json};
+use super::{CliError, MapArgs, print_json, print_stdout};
 
 /// The planners the command line offers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -412,15 +412,15 @@ fn report(
         )));
     };
     if !args.json {
-        println!(
-            "{}: {} path of length {:.6} ({} cells) from {} to {} in {elapsed_ms:.3} ms{summary}",
+        print_stdout(&format!(
+            "{}: {} path of length {:.6} ({} cells) from {} to {} in {elapsed_ms:.3} ms{summary}\n",
             map.name(),
             provenance.algorithm,
             path.length,
             path.cells.len(),
             map.start(),
             map.goal()
-        );
+        ))?;
     }
     if let Some(out) = &args.out {
         write_path(out, map, path, provenance)?;

@@ -18,7 +18,7 @@ use crate::plan::params::Parameters;
 use crate::plan::run_file::RunFile;
 use crate::render::camera::Camera;
 use crate::render::colormap::Scale;
-use crate::render::gpu::{MAX_SIDE_PX, RenderError, write_png};
+use crate::render::gpu::{RenderError, write_png};
 use crate::render::layers::{FieldLayer, LayerSet, SceneData, compose};
 use crate::render::map_shapes::fit_cell_px;
 use crate::render::offscreen::Offscreen;
@@ -26,12 +26,17 @@ use crate::render::scene3d::{Motion, Scene3d};
 
 use super::args::{RouteAlgorithm, plan_route};
 use super::robot::load_robot;
-use super::{CellArg, CliError, MapArgs};
+use super::{CellArg, CliError, MapArgs, print_stdout};
 
 /// The most frames one `--frames` sequence may write.
 pub const MAX_FRAMES: usize = 100_000;
 
-/// A picture size given as `WIDTHxHEIGHT`, each side within `1..=8192` pixels.
+/// The largest side `--size` takes, pixels: at 8192 px a 3D frame's multisampled target and
+/// readback pass wgpu's default 256 MiB buffer limit, so such a request is refused here, before
+/// the GPU sees it.
+pub const MAX_SIZE_SIDE_PX: u32 = 4096;
+
+/// A picture size given as `WIDTHxHEIGHT`, each side within `1..=4096` pixels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Size(pub [u32; 2]);
 
@@ -46,8 +51,8 @@ impl FromStr for Size {
             part.trim()
                 .parse::<u32>()
                 .ok()
-                .filter(|side| (1..=MAX_SIDE_PX).contains(side))
-                .ok_or_else(|| format!("{part:?} is not a side of 1..={MAX_SIDE_PX} pixels"))
+                .filter(|side| (1..=MAX_SIZE_SIDE_PX).contains(side))
+                .ok_or_else(|| format!("{part:?} is not a side of 1..={MAX_SIZE_SIDE_PX} pixels"))
         };
         Ok(Size([side(w)?, side(h)?]))
     }
@@ -256,14 +261,14 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
         }
     };
     let total_s = started.elapsed().as_secs_f64();
-    println!(
-        "render: {frames} frame(s) of {}x{} on {}; device {:.2} s, {:.1} ms per frame (with PNG)",
+    print_stdout(&format!(
+        "render: {frames} frame(s) of {}x{} on {}; device {:.2} s, {:.1} ms per frame (with PNG)\n",
         size[0],
         size[1],
         offscreen.gpu().describe(),
         device_s,
         1000.0 * total_s / frames as f64
-    );
+    ))?;
     Ok(())
 }
 
@@ -476,14 +481,14 @@ pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
     let image = offscreen.render_map(&scene, fit_cell_px(&scene, width, height))?;
     write_png(&args.out, &image)?;
     eprintln!("wrote {}", args.out.display());
-    println!(
-        "render-map: {}x{} on {}; device {:.2} s, {:.1} ms (with PNG)",
+    print_stdout(&format!(
+        "render-map: {}x{} on {}; device {:.2} s, {:.1} ms (with PNG)\n",
         image.width(),
         image.height(),
         offscreen.gpu().describe(),
         device_s,
         1000.0 * started.elapsed().as_secs_f64()
-    );
+    ))?;
     Ok(())
 }
 

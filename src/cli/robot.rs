@@ -9,7 +9,7 @@ use crate::map::FileError;
 use crate::robot::urdf::to_urdf;
 use crate::robot::{Joint, Leg, Robot};
 
-use super::CliError;
+use super::{CliError, print_stdout};
 
 /// Arguments of `diaco robot`.
 #[derive(Debug, Args)]
@@ -42,8 +42,8 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
         .iter()
         .map(|&joint| format!("{joint} {:.3}", nominal.get(joint)))
         .collect();
-    println!(
-        "{}: {:.2} kg, legs of {} + {} m, body {:.3} m above the ground; nominal {leg} joints {} rad; foot spring {}",
+    print_stdout(&format!(
+        "{}: {:.2} kg, legs of {} + {} m, body {:.3} m above the ground; nominal {leg} joints {} rad; foot spring {}\n",
         robot.name,
         robot.total_mass_kg(),
         robot.thigh.length_m,
@@ -55,7 +55,7 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
         } else {
             "off"
         }
-    );
+    ))?;
     if let Some(out) = &args.urdf {
         fsutil::write_atomic(out, to_urdf(&robot).as_bytes())
             .map_err(|e| FileError::io(out, &e))?;

@@ -11,7 +11,7 @@ use crate::map::formats::scen::parse;
 use crate::plan::scenarios::run_scenarios;
 
 use super::plan::Algorithm;
-use super::{CliError, MapArgs, print_json};
+use super::{CliError, MapArgs, print_json, print_stdout};
 
 /// Arguments of `diaco scen`.
 #[derive(Debug, Args)]
@@ -61,14 +61,14 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
             "elapsed_ms": report.elapsed_ms,
         }))?;
     } else {
-        println!(
-            "{}: {} scenarios, {} mismatched, max |error| {:.3e}, {:.3} ms",
+        print_stdout(&format!(
+            "{}: {} scenarios, {} mismatched, max |error| {:.3e}, {:.3} ms\n",
             map.name(),
             report.scenarios,
             report.mismatched.len(),
             report.max_abs_error,
             report.elapsed_ms
-        );
+        ))?;
     }
     if report.mismatched.is_empty() {
         Ok(())

@@ -16,7 +16,7 @@ use crate::sim::{SimConfig, SimError, Summary, simulate};
 
 use super::args::{RouteAlgorithm, plan_route, split_setting, steering_turn_deg};
 use super::robot::load_robot;
-use super::{CellArg, CliError, MapArgs, print_json};
+use super::{CellArg, CliError, MapArgs, print_json, print_stdout};
 
 /// Simulated seconds above which a progress bar is shown.
 const PROGRESS_ABOVE_S: f64 = 30.0;
@@ -198,8 +198,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     if args.json {
         print_json(&summary_json(&run.summary, &config, &source))
     } else {
-        println!("{}", one_line(&run.summary));
-        Ok(())
+        print_stdout(&format!("{}\n", one_line(&run.summary)))
     }
 }
 

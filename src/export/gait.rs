@@ -9,6 +9,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use serde::Deserialize;
+use serde::de::IgnoredAny;
 use serde_json::json;
 
 use super::table::{flag, for_each_row};
@@ -182,7 +183,28 @@ pub fn write_gait_json(
 /// The parts of a gait file that decide the plan; the rest (timing, phases' poses, metrics
 /// of the samples) follows from them and is checked against the rebuilt plan.
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct StoredGait {
+    #[serde(rename = "format")]
+    _format: IgnoredAny,
+    #[serde(rename = "version")]
+    _version: IgnoredAny,
+    #[serde(rename = "source")]
+    _source: IgnoredAny,
+    #[serde(rename = "duration_s")]
+    _duration_s: IgnoredAny,
+    #[serde(rename = "rate_hz")]
+    _rate_hz: IgnoredAny,
+    #[serde(rename = "samples")]
+    _samples: IgnoredAny,
+    #[serde(rename = "legs")]
+    _legs: IgnoredAny,
+    #[serde(rename = "pairs")]
+    _pairs: IgnoredAny,
+    #[serde(rename = "final_pose")]
+    _final_pose: IgnoredAny,
+    #[serde(rename = "steering_cycles")]
+    _steering_cycles: IgnoredAny,
     robot: String,
     parameters: GaitParams,
     nominal_feet_body_m: [[f64; 3]; 4],
@@ -193,20 +215,110 @@ struct StoredGait {
     phases: Vec<StoredPhase>,
 }
 
-/// One schedule entry as stored.
+/// The kinds of [`Motion`], as a schedule entry's `kind` names them.
+#[derive(Deserialize, Clone, Copy)]
+#[serde(rename_all = "snake_case")]
+enum MotionKind {
+    Walk,
+    Steer,
+    StepInPlace,
+    Stand,
+}
+
+/// One schedule entry as stored: its motion's `kind` and numbers (only those of its kind may
+/// be there) and the times and pose that are checked against the rebuilt plan.
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct StoredEntry {
-    #[serde(flatten)]
-    motion: Motion,
+    kind: MotionKind,
+    distance_m: Option<f64>,
+    stride_m: Option<f64>,
+    turn_rad: Option<f64>,
+    forward_m: Option<f64>,
+    lateral_m: Option<f64>,
     start_s: f64,
     end_s: f64,
+    #[serde(rename = "body_start")]
+    _body_start: IgnoredAny,
     body_end: BodyPose,
+    #[serde(rename = "phases")]
+    _phases: IgnoredAny,
+}
+
+impl StoredEntry {
+    /// The entry's motion; a number the kind needs must be there, and no other.
+    fn motion(&self, index: usize) -> Result<Motion, ParseError> {
+        let numbers = [
+            ("distance_m", self.distance_m),
+            ("stride_m", self.stride_m),
+            ("turn_rad", self.turn_rad),
+            ("forward_m", self.forward_m),
+            ("lateral_m", self.lateral_m),
+        ];
+        let (kind, wanted): (&str, &[&str]) = match self.kind {
+            MotionKind::Walk => ("walk", &["distance_m", "stride_m"]),
+            MotionKind::Steer => ("steer", &["turn_rad", "forward_m", "lateral_m"]),
+            MotionKind::StepInPlace => ("step_in_place", &[]),
+            MotionKind::Stand => ("stand", &[]),
+        };
+        let mut values = [0.0; 3];
+        let mut slots = values.iter_mut();
+        for (name, value) in numbers {
+            match (wanted.contains(&name), value) {
+                (true, Some(value)) => {
+                    if let Some(slot) = slots.next() {
+                        *slot = value;
+                    }
+                }
+                (true, None) => {
+                    return Err(ParseError::whole(format!(
+                        "\"schedule\"[{index}]: missing field `{name}` of a {kind}"
+                    )));
+                }
+                (false, Some(_)) => {
+                    return Err(ParseError::whole(format!(
+                        "\"schedule\"[{index}]: unknown field `{name}` for a {kind}"
+                    )));
+                }
+                (false, None) => {}
+            }
+        }
+        let [a, b, c] = values;
+        Ok(match self.kind {
+            MotionKind::Walk => Motion::Walk {
+                distance_m: a,
+                stride_m: b,
+            },
+            MotionKind::Steer => Motion::Steer {
+                turn_rad: a,
+                forward_m: b,
+                lateral_m: c,
+            },
+            MotionKind::StepInPlace => Motion::StepInPlace,
+            MotionKind::Stand => Motion::Stand,
+        })
+    }
 }
 
 /// What a stored phase says about the plan: which pair swings.
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct StoredPhase {
+    #[serde(rename = "start_s")]
+    _start_s: IgnoredAny,
+    #[serde(rename = "swing_s")]
+    _swing_s: IgnoredAny,
+    #[serde(rename = "duration_s")]
+    _duration_s: IgnoredAny,
     swing: Option<Pair>,
+    #[serde(rename = "body_start")]
+    _body_start: IgnoredAny,
+    #[serde(rename = "body_end")]
+    _body_end: IgnoredAny,
+    #[serde(rename = "feet_start_m")]
+    _feet_start_m: IgnoredAny,
+    #[serde(rename = "feet_end_m")]
+    _feet_end_m: IgnoredAny,
 }
 
 /// Times and poses agree with the rebuilt plan to a micrometre (the file keeps every digit, so
@@ -248,8 +360,9 @@ pub fn parse_gait_json(text: &str, robot: &Robot) -> Result<GaitPlan, ParseError
     let motions: Vec<(Motion, f64)> = stored
         .schedule
         .iter()
-        .map(|entry| (entry.motion, entry.end_s - entry.start_s))
-        .collect();
+        .enumerate()
+        .map(|(index, entry)| Ok((entry.motion(index)?, entry.end_s - entry.start_s)))
+        .collect::<Result<_, ParseError>>()?;
     let plan = GaitPlan::replay(
         robot,
         &stored.parameters,
@@ -266,13 +379,14 @@ pub fn parse_gait_json(text: &str, robot: &Robot) -> Result<GaitPlan, ParseError
             plan.duration_s()
         )));
     }
-    check_replay(&plan, &stored.schedule, &stored.phases)?;
+    check_replay(&plan, &motions, &stored.schedule, &stored.phases)?;
     Ok(plan)
 }
 
 /// Fails, naming the first entry or phase, where the rebuilt plan differs from the file.
 fn check_replay(
     plan: &GaitPlan,
+    motions: &[(Motion, f64)],
     schedule: &[StoredEntry],
     phases: &[StoredPhase],
 ) -> Result<(), ParseError> {
@@ -295,8 +409,14 @@ fn check_replay(
             plan.schedule().len()
         )));
     }
-    for (index, (rebuilt, stored)) in plan.schedule().iter().zip(schedule).enumerate() {
-        let same = same_motion(&rebuilt.motion, &stored.motion)
+    for (index, ((rebuilt, stored), (motion, _))) in plan
+        .schedule()
+        .iter()
+        .zip(schedule)
+        .zip(motions)
+        .enumerate()
+    {
+        let same = same_motion(&rebuilt.motion, motion)
             && close(rebuilt.start_s, stored.start_s)
             && close(rebuilt.end_s, stored.end_s)
             && same_pose(&rebuilt.body_end, &stored.body_end);
@@ -476,7 +596,9 @@ mod tests {
         let last = value["schedule"].as_array().unwrap().len() - 1;
         let mut forever = value.clone();
         forever["schedule"][last]["end_s"] = json!(1e12);
-        assert!(error(&forever.to_string()).contains("more than the 2000000 samples"));
+        assert!(
+            error(&forever.to_string()).contains(&format!("more than the {MAX_SAMPLES} samples"))
+        );
         let mut dropped = value;
         dropped["phases"].as_array_mut().unwrap().pop();
         assert!(error(&dropped.to_string()).contains("\"phases\" has"));

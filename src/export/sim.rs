@@ -129,7 +129,7 @@ pub fn read_sim_csv(path: &Path) -> Result<Vec<Record>, FileError> {
 }
 
 /// Parses the records of a simulation CSV.
-fn parse_sim_csv(text: &str) -> Result<Vec<Record>, ParseError> {
+pub fn parse_sim_csv(text: &str) -> Result<Vec<Record>, ParseError> {
     let mut records = Vec::new();
     table::for_each_row(text, &csv_header(), "a simulation CSV", |_, v| {
         let joints = |first: usize| -> [JointAngles; 4] {

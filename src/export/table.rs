@@ -1,26 +1,46 @@
-//! Reading back the numeric CSV files our writers make (gait timelines, simulation logs):
-//! the exact header, then rows of finite numbers in time order, with `LINE: reason` errors.
+//! Reading back the numeric CSV files our writers make (gait timelines, simulation logs)
+//! with the `csv` crate: the exact header, then rows of finite numbers in time order, with
+//! `LINE: reason` errors.
 
 use crate::map::ParseError;
 
-/// Calls `row` with the 1-based line number and the numbers of every data line of `text`,
-/// which must start with `header` (the writer's header line) and have that many columns in
-/// every line, the first column (time) never decreasing. `what` names the file kind in errors.
+/// A CSV error of the `csv` crate as a parse error at its line.
+fn csv_error(error: &csv::Error) -> ParseError {
+    let reason = match error.kind() {
+        csv::ErrorKind::Utf8 { .. } => "not UTF-8 text".to_owned(),
+        _ => error.to_string(),
+    };
+    match error.position() {
+        Some(position) => ParseError::at(line_of(position), reason),
+        None => ParseError::whole(reason),
+    }
+}
+
+fn line_of(position: &csv::Position) -> usize {
+    usize::try_from(position.line()).unwrap_or(usize::MAX)
+}
+
+/// Calls `row` with the 1-based line number and the numbers of every data line of `text`
+/// (read with the `csv` crate), which must start with `header` (the writer's header line) and
+/// have that many columns in every line, the first column (time) never decreasing. `what`
+/// names the file kind in errors.
 pub(crate) fn for_each_row(
     text: &str,
     header: &str,
     what: &str,
     mut row: impl FnMut(usize, &[f64]) -> Result<(), String>,
 ) -> Result<usize, ParseError> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(index, line)| (index + 1, line));
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let mut records = reader.records();
     let expected: Vec<&str> = header.split(',').collect();
-    let Some((_, first)) = lines.next() else {
+    let Some(first) = records.next() else {
         return Err(ParseError::whole(format!("empty file, expected {what}")));
     };
-    let found: Vec<&str> = first.trim_end_matches('\r').split(',').collect();
+    let first = first.map_err(|e| csv_error(&e))?;
+    let found: Vec<&str> = first.iter().collect();
     if let Some((index, (want, got))) = expected
         .iter()
         .zip(found.iter().chain(std::iter::repeat(&"")))
@@ -48,13 +68,14 @@ pub(crate) fn for_each_row(
     let mut values = Vec::with_capacity(expected.len());
     let mut previous_t = f64::NEG_INFINITY;
     let mut rows = 0;
-    for (line_no, line) in lines {
-        let line = line.trim_end_matches('\r');
-        if line.is_empty() {
+    for record in records {
+        let record = record.map_err(|e| csv_error(&e))?;
+        let line_no = record.position().map_or(0, line_of);
+        if record.len() == 1 && record[0].trim().is_empty() {
             continue;
         }
         values.clear();
-        for (column, field) in line.split(',').enumerate() {
+        for (column, field) in record.iter().enumerate() {
             let name = expected.get(column).copied().unwrap_or("?");
             match field.trim().parse::<f64>() {
                 Ok(value) if value.is_finite() => values.push(value),

@@ -7,7 +7,7 @@
 
 use std::ops::Range;
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::params::GaitParams;
 use super::pose::BodyPose;
@@ -20,7 +20,7 @@ use crate::robot::{Leg, Robot, Vec3};
 pub const MAX_PHASES: usize = 1_000_000;
 
 /// What a schedule entry does.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Motion {
     /// A straight trot from the nominal stance to the nominal stance: a half step, whole steps,

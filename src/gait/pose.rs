@@ -8,6 +8,7 @@ use crate::robot::Vec3;
 /// Where the body is: position of the body-frame origin in world metres and heading.
 /// `yaw_rad` is unwrapped — after four 22.5° steering cycles it reads π/2, not a wrapped value.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct BodyPose {
     /// World X (east) in metres.
     pub x_m: f64,

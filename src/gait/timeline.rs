@@ -9,9 +9,10 @@ use super::pose::BodyPose;
 use super::profile::SwingProfile;
 use crate::robot::{JointAngles, Leg, Vec3};
 
-/// The most samples a timeline may hold (about 5.5 hours at 100 Hz, some 700 MB), so a huge
-/// map or rate is refused with a clear message instead of exhausting memory.
-pub const MAX_SAMPLES: u64 = 2_000_000;
+/// The most samples a timeline may hold (about 83 minutes at 100 Hz, some 180 MB and as much
+/// again for its CSV text), so a huge map or rate is refused with a clear message, checked
+/// before the timeline is allocated, instead of exhausting memory.
+pub const MAX_SAMPLES: u64 = 500_000;
 
 /// Samples per parallel work item of [`GaitPlan::timeline`].
 const SAMPLES_PER_TASK: usize = 2048;

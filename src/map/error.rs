@@ -39,8 +39,8 @@ pub enum MapError {
         /// Row.
         row: usize,
     },
-    /// A cell size that is not a positive finite number of metres.
-    #[error("cell size {0} m is not a positive finite number")]
+    /// A cell size that is not a positive number of metres up to `MAX_CELL_SIZE_M`.
+    #[error("cell size {0} m is outside (0, {max}] m", max = super::grid::MAX_CELL_SIZE_M)]
     BadCellSize(f64),
     /// An obstacle mask whose length is not `width × height`.
     #[error("obstacle mask has {found} cells, expected {expected}")]

@@ -7,6 +7,10 @@ use super::error::MapError;
 /// The largest width or height a map may have, in cells.
 pub const MAX_SIDE: usize = 4096;
 
+/// The largest cell a map may have, in metres: a cell is a patch a robot walks across, and
+/// larger cells only turn a small map into hours of gait and simulation.
+pub const MAX_CELL_SIZE_M: f64 = 100.0;
+
 /// Which diagonal moves are legal (SPEC §1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -141,9 +145,9 @@ impl GridMap {
         self.cell_size_m
     }
 
-    /// Sets the edge length of one cell in metres (positive and finite).
+    /// Sets the edge length of one cell in metres (positive, at most [`MAX_CELL_SIZE_M`]).
     pub fn set_cell_size_m(&mut self, cell_size_m: f64) -> Result<(), MapError> {
-        if !(cell_size_m.is_finite() && cell_size_m > 0.0) {
+        if !(cell_size_m.is_finite() && cell_size_m > 0.0 && cell_size_m <= MAX_CELL_SIZE_M) {
             return Err(MapError::BadCellSize(cell_size_m));
         }
         self.cell_size_m = cell_size_m;

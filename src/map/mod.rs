@@ -8,7 +8,7 @@ mod grid;
 
 pub use cell::{Cell, Direction};
 pub use error::{FileError, MapError, ParseError};
-pub use grid::{GridMap, MAX_SIDE, MoveRule, check_size, path_length};
+pub use grid::{GridMap, MAX_CELL_SIZE_M, MAX_SIDE, MoveRule, check_size, path_length};
 
 /// The built-in default map (Liu et al. 2017, 20×20), embedded in the binary so the app and
 /// the CLI always have a map to open.

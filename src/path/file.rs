@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use serde::Deserialize;
+use serde::de::IgnoredAny;
 
 use crate::map::formats::diaco_json::check_header;
 use crate::map::formats::read_text;
@@ -16,7 +17,7 @@ pub const FORMAT_TAG: &str = "diaco-path";
 pub const VERSION: u32 = 1;
 
 /// What a path file holds that a gait needs.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct PathFile {
     /// The name of the map the path was planned on.
     pub map: String,
@@ -24,16 +25,49 @@ pub struct PathFile {
     pub cells: Vec<Cell>,
 }
 
+/// Every key `diaco plan --out` writes, and no other: the ones a gait does not need are only
+/// checked to be there once.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StoredPath {
+    #[serde(rename = "format")]
+    _format: IgnoredAny,
+    #[serde(rename = "version")]
+    _version: IgnoredAny,
+    map: String,
+    #[serde(rename = "algorithm")]
+    _algorithm: IgnoredAny,
+    #[serde(rename = "parameters")]
+    _parameters: IgnoredAny,
+    #[serde(rename = "seed")]
+    _seed: IgnoredAny,
+    #[serde(rename = "length")]
+    _length: IgnoredAny,
+    #[serde(rename = "length_m")]
+    _length_m: IgnoredAny,
+    cells: Vec<Cell>,
+    #[serde(rename = "grid_numbers")]
+    _grid_numbers: IgnoredAny,
+    #[serde(rename = "waypoints")]
+    _waypoints: IgnoredAny,
+}
+
 /// Reads a path file and checks that its cells form a walk of free, neighbouring cells on
 /// `map`.
 pub fn read_path_file(path: &Path, map: &GridMap) -> Result<PathFile, FileError> {
-    let text = read_text(path)?;
-    let fail = |error: ParseError| FileError::parse(path, error);
-    check_header(&text, FORMAT_TAG, VERSION).map_err(fail)?;
-    let file: PathFile =
-        serde_json::from_str(&text).map_err(|e| fail(ParseError::at(e.line(), e.to_string())))?;
-    check_cells(&file.cells, map).map_err(|reason| FileError::whole(path, reason))?;
-    Ok(file)
+    parse_path_file(&read_text(path)?, map).map_err(|e| FileError::parse(path, e))
+}
+
+/// Parses a path file's text and checks its cells against `map` like [`read_path_file`].
+pub fn parse_path_file(text: &str, map: &GridMap) -> Result<PathFile, ParseError> {
+    check_header(text, FORMAT_TAG, VERSION)?;
+    let stored: StoredPath =
+        serde_json::from_str(text).map_err(|e| ParseError::at(e.line(), e.to_string()))?;
+    check_cells(&stored.cells, map).map_err(ParseError::whole)?;
+    Ok(PathFile {
+        map: stored.map,
+        cells: stored.cells,
+    })
 }
 
 fn check_cells(cells: &[Cell], map: &GridMap) -> Result<(), String> {

@@ -8,6 +8,7 @@ use crate::map::GridMap;
 
 /// What a robot path asks of the robot.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PathMetrics {
     /// Number of waypoints (start, corners, goal).
     pub waypoints: usize,

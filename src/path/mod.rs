@@ -10,12 +10,13 @@ use serde::{Deserialize, Serialize};
 use crate::map::{Cell, GridMap};
 
 pub use clearance::{keeps_clearance, segment_clearance_m};
-pub use file::{PathFile, read_path_file};
+pub use file::{PathFile, parse_path_file, read_path_file};
 pub use metrics::{PathMetrics, metrics, wrap_angle_rad};
 
 /// A corner of the robot path: a cell centre in world metres and the heading of the segment
 /// that leaves it (the last waypoint keeps the heading of the segment that reaches it).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Waypoint {
     /// The grid cell of the waypoint.
     pub cell: Cell,

@@ -12,6 +12,7 @@ pub const HISTORY_LIMIT_BYTES: usize = 256 * 1024 * 1024;
 
 /// What one iteration produced. Lengths are in cell units; `None` where no ant reached the goal.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct IterationRecord {
     /// The iteration number, from 1.
     pub iteration: usize,
@@ -35,6 +36,7 @@ pub struct IterationRecord {
 
 /// The pheromone of every cell (0 on obstacles) after an iteration, row-major, as `f32`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PheromoneSnapshot {
     /// The iteration after which it was taken; 0 is the initial pheromone.
     pub iteration: usize,
@@ -44,6 +46,7 @@ pub struct PheromoneSnapshot {
 
 /// Everything a run recorded, iteration by iteration.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct History {
     /// One record per iteration, in order.
     pub iterations: Vec<IterationRecord>,

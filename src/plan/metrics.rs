@@ -12,6 +12,7 @@ pub const LENGTH_TOLERANCE: f64 = 1e-6;
 
 /// The convergence metrics of one run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RunMetrics {
     /// The run's final best length, if any ant ever reached the goal.
     pub best_length: Option<f64>,

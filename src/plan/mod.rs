@@ -19,6 +19,7 @@ use crate::map::{Cell, GridMap, path_length};
 
 /// A path of grid cells from start to goal, each step a legal 8-connected move.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct GridPath {
     /// The cells from start to goal, both included.
     pub cells: Vec<Cell>,

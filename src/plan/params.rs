@@ -512,9 +512,12 @@ impl Default for Parameters {
 }
 
 /// The largest number of ants per iteration we accept.
-pub const MAX_ANTS: usize = 100_000;
-/// The largest number of iterations we accept.
-pub const MAX_ITERATIONS: usize = 1_000_000;
+pub const MAX_ANTS: usize = 10_000;
+/// The largest number of iterations we accept (a run keeps one history record each).
+pub const MAX_ITERATIONS: usize = 100_000;
+/// The most ant walks (`ants × iterations`) one run may make: 200 times the default 50 × 200,
+/// minutes of work on a large map rather than days.
+pub const MAX_ANT_WALKS: usize = 2_000_000;
 
 impl Parameters {
     /// The defaults with the switches of the algorithm called `name` (see [`ALGORITHM_NAMES`]).
@@ -561,14 +564,21 @@ impl Parameters {
             "ants",
             self.ants,
             MAX_ANTS,
-            "a whole number from 1 to 100000",
+            "a whole number from 1 to 10000",
         )?;
         count(
             "iterations",
             self.iterations,
             MAX_ITERATIONS,
-            "a whole number from 1 to 1000000",
+            "a whole number from 1 to 100000",
         )?;
+        if self.ants * self.iterations > MAX_ANT_WALKS {
+            return Err(ParamError::OutOfRange {
+                name: "ants × iterations",
+                value: (self.ants * self.iterations).to_string(),
+                expected: "at most 2000000 ant walks per run",
+            });
+        }
         for real in REAL_PARAMETERS {
             let value = (real.get)(self);
             if !real.allows(value) {

@@ -51,15 +51,17 @@ pub struct RunFile {
     pub result: RunResult,
 }
 
+/// The file's fields; `M` is the map: a JSON value when writing (so it is indented with the
+/// rest), its raw text when reading (so the map reader sees every key, duplicates included).
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Stored {
+struct Stored<M> {
     format: String,
     version: u32,
     algorithm: String,
     seed: u64,
     parameters: Parameters,
-    map: serde_json::Value,
+    map: M,
     optimal_length: Option<f64>,
     metrics: RunMetrics,
     best: Option<GridPath>,
@@ -105,7 +107,7 @@ impl RunFile {
 
     /// The run file as pretty JSON text.
     pub fn to_json(&self) -> Result<String, serde_json::Error> {
-        let map = serde_json::from_str(&diaco_json::to_string(&self.map))?;
+        let map: serde_json::Value = serde_json::from_str(&diaco_json::to_string(&self.map))?;
         let mut history = self.result.history.clone();
         history.snapshots = thin_snapshots(&history.snapshots);
         let stored = Stored {
@@ -129,19 +131,20 @@ impl RunFile {
     /// Reads a run file's text; other formats and other versions are refused with the reason.
     pub fn from_json(text: &str) -> Result<Self, ParseError> {
         diaco_json::check_header(text, FORMAT_TAG, VERSION)?;
-        let stored: Stored = serde_json::from_str(text).map_err(|e| {
-            ParseError::at(
-                e.line(),
-                e.to_string()
-                    .rsplit_once(" at line ")
-                    .map_or(e.to_string(), |(reason, _)| reason.to_owned()),
-            )
-        })?;
+        let stored: Stored<Box<serde_json::value::RawValue>> =
+            serde_json::from_str(text).map_err(|e| {
+                ParseError::at(
+                    e.line(),
+                    e.to_string()
+                        .rsplit_once(" at line ")
+                        .map_or(e.to_string(), |(reason, _)| reason.to_owned()),
+                )
+            })?;
         stored
             .parameters
             .validate()
             .map_err(|e| ParseError::whole(format!("\"parameters\": {e}")))?;
-        let map = diaco_json::parse(&stored.map.to_string())
+        let map = diaco_json::parse(stored.map.get())
             .map_err(|e| ParseError::whole(format!("\"map\": {e}")))?;
         Ok(Self {
             algorithm: stored.algorithm,

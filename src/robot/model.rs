@@ -19,6 +19,74 @@ pub const VERSION: u32 = 1;
 /// The text of the built-in model, `assets/robot.json`.
 pub const BUILTIN_JSON: &str = include_str!("../../assets/robot.json");
 
+/// The range a robot file's number must lie in: wide enough for any legged robot from a toy
+/// to a large quadruped, narrow enough that the simulation's masses, inertias and motor
+/// limits stay far from floating-point trouble.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ValueRange {
+    /// The smallest value allowed (inclusive).
+    pub min: f64,
+    /// The largest value allowed (inclusive).
+    pub max: f64,
+    /// The unit, for messages.
+    pub unit: &'static str,
+}
+
+impl ValueRange {
+    const fn new(min: f64, max: f64, unit: &'static str) -> Self {
+        Self { min, max, unit }
+    }
+
+    /// Refuses `value` for `name` unless it is finite and within the range.
+    pub fn check(&self, name: &str, value: f64) -> Result<(), String> {
+        if value.is_finite() && (self.min..=self.max).contains(&value) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{name} must lie in [{}, {}] {}, found {}",
+                self.min,
+                self.max,
+                self.unit,
+                shown(value)
+            ))
+        }
+    }
+}
+
+/// A number for a message: plain when it is of a sensible size, in exponent form otherwise
+/// (`1e308`, not three hundred digits).
+fn shown(value: f64) -> String {
+    if value != 0.0 && !(1e-4..1e6).contains(&value.abs()) {
+        format!("{value:e}")
+    } else {
+        value.to_string()
+    }
+}
+
+/// Body sides, link lengths and the standing height.
+pub const LENGTH_M: ValueRange = ValueRange::new(0.01, 10.0, "m");
+/// Radii of the hip link, the links and the foot.
+pub const RADIUS_M: ValueRange = ValueRange::new(0.001, 1.0, "m");
+/// The body's mass.
+pub const BODY_MASS_KG: ValueRange = ValueRange::new(0.1, 1000.0, "kg");
+/// The mass of the hip link, a link or the foot.
+pub const PART_MASS_KG: ValueRange = ValueRange::new(0.001, 100.0, "kg");
+/// The foot spring's stiffness.
+pub const STIFFNESS_N_PER_M: ValueRange = ValueRange::new(0.0, 1e7, "N/m");
+/// The foot spring's damping.
+pub const DAMPING_N_S_PER_M: ValueRange = ValueRange::new(0.0, 1e5, "N·s/m");
+/// The foot spring's travel.
+pub const TRAVEL_M: ValueRange = ValueRange::new(0.0, 1.0, "m");
+/// Hip swing and hip pitch limits.
+pub const JOINT_ANGLE_RAD: ValueRange =
+    ValueRange::new(-std::f64::consts::PI, std::f64::consts::PI, "rad");
+/// The knee's bend limits (magnitudes).
+pub const KNEE_BEND_RAD: ValueRange = ValueRange::new(0.0, std::f64::consts::PI, "rad");
+/// A joint motor's torque limit.
+pub const TORQUE_N_M: ValueRange = ValueRange::new(0.01, 10_000.0, "N·m");
+/// A joint motor's speed limit.
+pub const SPEED_RAD_PER_S: ValueRange = ValueRange::new(0.01, 100.0, "rad/s");
+
 /// The quadruped: one rigid body and four three-joint legs (SPEC §6.1).
 ///
 /// Frames: the body frame has x forward, y left, z up, its origin at the body centre, which
@@ -209,78 +277,97 @@ impl Robot {
         Ok(robot)
     }
 
-    /// Checks every number and that the nominal stance is reachable within the joint limits.
+    /// Checks every number against its documented range ([`RANGES`]), that the hips lie on the
+    /// body and the links are longer than they are thick, and that the nominal stance is
+    /// reachable within the joint limits. Whatever passes builds a simulation that stays finite.
     pub fn validate(&self) -> Result<(), String> {
-        let positive = [
-            ("body.size_m[0]", self.body.size_m[0]),
-            ("body.size_m[1]", self.body.size_m[1]),
-            ("body.size_m[2]", self.body.size_m[2]),
-            ("body.mass_kg", self.body.mass_kg),
-            ("nominal_height_m", self.nominal_height_m),
-            ("hip_link.radius_m", self.hip_link.radius_m),
-            ("hip_link.mass_kg", self.hip_link.mass_kg),
-            ("thigh.length_m", self.thigh.length_m),
-            ("thigh.radius_m", self.thigh.radius_m),
-            ("thigh.mass_kg", self.thigh.mass_kg),
-            ("shank.length_m", self.shank.length_m),
-            ("shank.radius_m", self.shank.radius_m),
-            ("shank.mass_kg", self.shank.mass_kg),
-            ("foot.radius_m", self.foot.radius_m),
-            ("foot.mass_kg", self.foot.mass_kg),
-        ];
-        for (name, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(format!("{name} must be a positive number, found {value}"));
-            }
-        }
-        let spring = [
+        let values = [
+            ("body.size_m[0]", self.body.size_m[0], LENGTH_M),
+            ("body.size_m[1]", self.body.size_m[1], LENGTH_M),
+            ("body.size_m[2]", self.body.size_m[2], LENGTH_M),
+            ("body.mass_kg", self.body.mass_kg, BODY_MASS_KG),
+            ("nominal_height_m", self.nominal_height_m, LENGTH_M),
+            ("hip_link.radius_m", self.hip_link.radius_m, RADIUS_M),
+            ("hip_link.mass_kg", self.hip_link.mass_kg, PART_MASS_KG),
+            ("thigh.length_m", self.thigh.length_m, LENGTH_M),
+            ("thigh.radius_m", self.thigh.radius_m, RADIUS_M),
+            ("thigh.mass_kg", self.thigh.mass_kg, PART_MASS_KG),
+            ("shank.length_m", self.shank.length_m, LENGTH_M),
+            ("shank.radius_m", self.shank.radius_m, RADIUS_M),
+            ("shank.mass_kg", self.shank.mass_kg, PART_MASS_KG),
+            ("foot.radius_m", self.foot.radius_m, RADIUS_M),
+            ("foot.mass_kg", self.foot.mass_kg, PART_MASS_KG),
             (
                 "foot_spring.stiffness_n_per_m",
                 self.foot_spring.stiffness_n_per_m,
+                STIFFNESS_N_PER_M,
             ),
             (
                 "foot_spring.damping_n_s_per_m",
                 self.foot_spring.damping_n_s_per_m,
+                DAMPING_N_S_PER_M,
             ),
-            ("foot_spring.travel_m", self.foot_spring.travel_m),
+            ("foot_spring.travel_m", self.foot_spring.travel_m, TRAVEL_M),
         ];
-        for (name, value) in spring {
-            if !(value.is_finite() && value >= 0.0) {
-                return Err(format!("{name} must be zero or positive, found {value}"));
-            }
+        for (name, value, range) in values {
+            range.check(name, value)?;
         }
         for joint in Joint::ALL {
             let spec = self.joint_spec(joint);
             let name = joint.name();
-            if !(spec.min_rad.is_finite()
-                && spec.max_rad.is_finite()
-                && spec.min_rad < spec.max_rad)
-            {
+            let angle = if joint == Joint::Knee {
+                KNEE_BEND_RAD
+            } else {
+                JOINT_ANGLE_RAD
+            };
+            angle.check(&format!("joints.{name}.min_rad"), spec.min_rad)?;
+            angle.check(&format!("joints.{name}.max_rad"), spec.max_rad)?;
+            if spec.min_rad >= spec.max_rad {
                 return Err(format!(
                     "joints.{name}: min_rad {} must be below max_rad {}",
                     spec.min_rad, spec.max_rad
                 ));
             }
-            if !(spec.torque_n_m.is_finite() && spec.torque_n_m > 0.0) {
-                return Err(format!("joints.{name}.torque_n_m must be positive"));
-            }
-            if !(spec.speed_rad_per_s.is_finite() && spec.speed_rad_per_s > 0.0) {
-                return Err(format!("joints.{name}.speed_rad_per_s must be positive"));
+            TORQUE_N_M.check(&format!("joints.{name}.torque_n_m"), spec.torque_n_m)?;
+            SPEED_RAD_PER_S.check(
+                &format!("joints.{name}.speed_rad_per_s"),
+                spec.speed_rad_per_s,
+            )?;
+        }
+        for (name, link) in [("thigh", self.thigh), ("shank", self.shank)] {
+            if link.radius_m * 2.0 > link.length_m {
+                return Err(format!(
+                    "{name}.radius_m {} is more than half its length {} m",
+                    link.radius_m, link.length_m
+                ));
             }
         }
-        let knee = self.joints.knee;
-        if knee.min_rad < 0.0 || knee.max_rad > std::f64::consts::PI {
+        if self.foot_spring.travel_m >= self.shank.length_m {
             return Err(format!(
-                "joints.knee bounds the bend and must lie within 0..=π rad, found {}..{}",
-                knee.min_rad, knee.max_rad
+                "foot_spring.travel_m {} must be shorter than the shank ({} m)",
+                self.foot_spring.travel_m, self.shank.length_m
             ));
         }
         if self.nominal_height_m <= self.foot.radius_m {
             return Err("nominal_height_m must exceed foot.radius_m".to_owned());
         }
+        let half = self.body.size_m.map(|side| side / 2.0);
         for leg in Leg::ALL {
-            if !self.mount(leg).hip_m.is_finite() {
-                return Err(format!("legs.{leg}.hip_m has a non-finite value"));
+            let hip = self.mount(leg).hip_m;
+            let on_body = [hip.x, hip.y, hip.z]
+                .iter()
+                .zip(half)
+                .all(|(coordinate, half)| coordinate.is_finite() && coordinate.abs() <= half);
+            if !on_body {
+                return Err(format!(
+                    "legs.{leg}.hip_m [{}, {}, {}] must lie on the body (within ±{}, ±{}, ±{} m)",
+                    shown(hip.x),
+                    shown(hip.y),
+                    shown(hip.z),
+                    half[0],
+                    half[1],
+                    half[2]
+                ));
             }
             self.leg_ik(leg, self.nominal_foot_m(leg))
                 .map_err(|e| format!("the nominal stance is not reachable: {e}"))?;
@@ -376,6 +463,18 @@ mod tests {
                     "\"radius_m\": -1, \"mass_kg\": 0.05",
                 ),
                 "foot.radius_m",
+            ),
+            (
+                BUILTIN_JSON.replace("\"mass_kg\": 0.05", "\"mass_kg\": 1e9"),
+                "foot.mass_kg must lie in",
+            ),
+            (
+                BUILTIN_JSON.replace("[0.30, -0.20, 0.0]", "[-1e308, -0.20, 0.0]"),
+                "legs.RF.hip_m",
+            ),
+            (
+                BUILTIN_JSON.replace("\"radius_m\": 0.025", "\"radius_m\": 18446744073709551616"),
+                "thigh.radius_m",
             ),
         ];
         for (text, expected) in cases {

@@ -2,7 +2,10 @@
 //! Studio. Joint names are the gait CSV's column names (`RF_hip_swing`, …), so a gait plays
 //! back on the URDF by name.
 
-use std::fmt::Write as _;
+use std::io;
+
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, BytesText, Event};
 
 use super::leg::{Joint, Leg};
 use super::model::{Link, Robot};
@@ -39,37 +42,78 @@ fn xyz(v: Vec3) -> String {
     format!("{} {} {}", v.x, v.y, v.z)
 }
 
-/// One link: its geometry (the same for visual and collision), placed at `origin`, with its
-/// mass and inertia about that origin.
+/// The XML writer of a URDF document, two spaces per level.
+type Xml = Writer<Vec<u8>>;
+
+/// Writes `<origin xyz="…" rpy="0 0 0"/>`.
+fn origin(xml: &mut Xml, at: Vec3) -> io::Result<()> {
+    xml.create_element("origin")
+        .with_attributes([("xyz", xyz(at).as_str()), ("rpy", "0 0 0")])
+        .write_empty()?;
+    Ok(())
+}
+
+/// Writes a comment; XML forbids `--` inside one (and a trailing `-`), so none is left.
+fn comment(xml: &mut Xml, text: &str) -> io::Result<()> {
+    let mut text = text.replace("--", "- -");
+    if text.ends_with('-') {
+        text.push(' ');
+    }
+    xml.write_event(Event::Comment(BytesText::from_escaped(format!(" {text} "))))
+}
+
+/// A link's shape: the element name and its attributes.
+struct Geometry<'a> {
+    shape: &'a str,
+    attributes: Vec<(&'a str, String)>,
+}
+
+/// One link: its geometry (the same for visual and collision), placed at `at`, with its mass
+/// and inertia about that origin.
 fn link(
-    out: &mut String,
+    xml: &mut Xml,
     name: &str,
-    geometry: &str,
-    origin: Vec3,
+    geometry: &Geometry<'_>,
+    at: Vec3,
     mass_kg: f64,
     inertia: Inertia,
-) {
-    let origin = xyz(origin);
-    let [ixx, iyy, izz] = inertia;
-    let _ = write!(
-        out,
-        r#"  <link name="{name}">
-    <visual>
-      <origin xyz="{origin}" rpy="0 0 0"/>
-      <geometry>{geometry}</geometry>
-    </visual>
-    <collision>
-      <origin xyz="{origin}" rpy="0 0 0"/>
-      <geometry>{geometry}</geometry>
-    </collision>
-    <inertial>
-      <origin xyz="{origin}" rpy="0 0 0"/>
-      <mass value="{mass_kg}"/>
-      <inertia ixx="{ixx}" ixy="0" ixz="0" iyy="{iyy}" iyz="0" izz="{izz}"/>
-    </inertial>
-  </link>
-"#
-    );
+) -> io::Result<()> {
+    let [ixx, iyy, izz] = inertia.map(|i| i.to_string());
+    let shape = |xml: &mut Xml| -> io::Result<()> {
+        origin(xml, at)?;
+        xml.create_element("geometry").write_inner_content(|xml| {
+            xml.create_element(geometry.shape)
+                .with_attributes(geometry.attributes.iter().map(|(k, v)| (*k, v.as_str())))
+                .write_empty()?;
+            Ok(())
+        })?;
+        Ok(())
+    };
+    xml.create_element("link")
+        .with_attribute(("name", name))
+        .write_inner_content(|xml| {
+            xml.create_element("visual").write_inner_content(shape)?;
+            xml.create_element("collision").write_inner_content(shape)?;
+            xml.create_element("inertial").write_inner_content(|xml| {
+                origin(xml, at)?;
+                xml.create_element("mass")
+                    .with_attribute(("value", mass_kg.to_string().as_str()))
+                    .write_empty()?;
+                xml.create_element("inertia")
+                    .with_attributes([
+                        ("ixx", ixx.as_str()),
+                        ("ixy", "0"),
+                        ("ixz", "0"),
+                        ("iyy", iyy.as_str()),
+                        ("iyz", "0"),
+                        ("izz", izz.as_str()),
+                    ])
+                    .write_empty()?;
+                Ok(())
+            })?;
+            Ok(())
+        })?;
+    Ok(())
 }
 
 /// What a joint between two links looks like in URDF.
@@ -85,64 +129,89 @@ struct JointTag<'a> {
     damping: Option<f64>,
 }
 
-fn joint(out: &mut String, tag: &JointTag<'_>) {
-    let JointTag {
-        name,
-        kind,
-        parent,
-        child,
-        origin,
-        axis,
-        ..
-    } = tag;
-    let origin = xyz(*origin);
-    let _ = write!(
-        out,
-        r#"  <joint name="{name}" type="{kind}">
-    <parent link="{parent}"/>
-    <child link="{child}"/>
-    <origin xyz="{origin}" rpy="0 0 0"/>
-"#
-    );
-    if let Some([lower, upper, effort, velocity]) = tag.limit {
-        let _ = write!(
-            out,
-            r#"    <axis xyz="{axis}"/>
-    <limit lower="{lower}" upper="{upper}" effort="{effort}" velocity="{velocity}"/>
-"#
-        );
-    }
-    if let Some(damping) = tag.damping {
-        let _ = writeln!(out, r#"    <dynamics damping="{damping}" friction="0"/>"#);
-    }
-    out.push_str("  </joint>\n");
+fn joint(xml: &mut Xml, tag: &JointTag<'_>) -> io::Result<()> {
+    xml.create_element("joint")
+        .with_attributes([("name", tag.name.as_str()), ("type", tag.kind)])
+        .write_inner_content(|xml| {
+            xml.create_element("parent")
+                .with_attribute(("link", tag.parent.as_str()))
+                .write_empty()?;
+            xml.create_element("child")
+                .with_attribute(("link", tag.child.as_str()))
+                .write_empty()?;
+            origin(xml, tag.origin)?;
+            if let Some(limit) = tag.limit {
+                let [lower, upper, effort, velocity] = limit.map(|v| v.to_string());
+                xml.create_element("axis")
+                    .with_attribute(("xyz", tag.axis))
+                    .write_empty()?;
+                xml.create_element("limit")
+                    .with_attributes([
+                        ("lower", lower.as_str()),
+                        ("upper", upper.as_str()),
+                        ("effort", effort.as_str()),
+                        ("velocity", velocity.as_str()),
+                    ])
+                    .write_empty()?;
+            }
+            if let Some(damping) = tag.damping {
+                xml.create_element("dynamics")
+                    .with_attributes([("damping", damping.to_string().as_str()), ("friction", "0")])
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+    Ok(())
 }
 
-/// The robot as a URDF document: a `body` link and, per leg, `<LEG>_hip`, `<LEG>_thigh`,
-/// `<LEG>_shank` and `<LEG>_foot` links joined by the revolute joints `<LEG>_hip_swing`,
-/// `<LEG>_hip_pitch`, `<LEG>_knee` and a fixed foot joint, or a prismatic `<LEG>_foot_spring`
-/// when the foot spring is enabled (URDF has no spring stiffness; a comment gives it).
+/// The robot as a URDF document, written with an XML writer (`quick-xml`), so every name is
+/// escaped and the document is well-formed: a `body` link and, per leg, `<LEG>_hip`,
+/// `<LEG>_thigh`, `<LEG>_shank` and `<LEG>_foot` links joined by the revolute joints
+/// `<LEG>_hip_swing`, `<LEG>_hip_pitch`, `<LEG>_knee` and a fixed foot joint, or a prismatic
+/// `<LEG>_foot_spring` when the foot spring is enabled (URDF has no spring stiffness; a
+/// comment gives it).
 pub fn to_urdf(robot: &Robot) -> String {
-    let mut out = String::new();
-    let _ = write!(
-        out,
-        r#"<?xml version="1.0"?>
-<!-- The DIACO Studio robot model "{}", written by `diaco robot --urdf`. Z up, x forward. -->
-<robot name="{}">
-"#,
-        robot.name, robot.name
-    );
+    let mut xml = Writer::new_with_indent(Vec::new(), b' ', 2);
+    // Writing into memory cannot fail; a failure would leave the document unfinished.
+    if write_robot(&mut xml, robot).is_err() {
+        return String::new();
+    }
+    let mut text = String::from_utf8_lossy(&xml.into_inner()).into_owned();
+    text.push('\n');
+    text
+}
+
+fn write_robot(xml: &mut Xml, robot: &Robot) -> io::Result<()> {
+    xml.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    comment(
+        xml,
+        "A DIACO Studio robot model, written by the command diaco robot (option urdf). Z up, x forward.",
+    )?;
+    xml.create_element("robot")
+        .with_attribute(("name", robot.name.as_str()))
+        .write_inner_content(|xml| write_links(xml, robot))?;
+    Ok(())
+}
+
+fn write_links(xml: &mut Xml, robot: &Robot) -> io::Result<()> {
     let [length, width, height] = robot.body.size_m;
     link(
-        &mut out,
+        xml,
         "body",
-        &format!(r#"<box size="{length} {width} {height}"/>"#),
+        &Geometry {
+            shape: "box",
+            attributes: vec![("size", format!("{length} {width} {height}"))],
+        },
         Vec3::default(),
         robot.body.mass_kg,
         box_inertia(robot.body.mass_kg, robot.body.size_m),
-    );
+    )?;
     let (thigh, shank) = (robot.thigh, robot.shank);
     let spring = robot.foot_spring;
+    let sphere = |radius_m: f64| Geometry {
+        shape: "sphere",
+        attributes: vec![("radius", radius_m.to_string())],
+    };
     for leg in Leg::ALL {
         let link_name = |part: &str| format!("{leg}_{part}");
         let revolute = |joint: Joint, parent: String, child: &str, origin: Vec3| {
@@ -163,49 +232,54 @@ pub fn to_urdf(robot: &Robot) -> String {
                 damping: None,
             }
         };
-        let cylinder = |out: &mut String, part: &str, spec: Link| {
+        let cylinder = |xml: &mut Xml, part: &str, spec: Link| {
             link(
-                out,
+                xml,
                 &link_name(part),
-                &format!(
-                    r#"<cylinder radius="{}" length="{}"/>"#,
-                    spec.radius_m, spec.length_m
-                ),
+                &Geometry {
+                    shape: "cylinder",
+                    attributes: vec![
+                        ("radius", spec.radius_m.to_string()),
+                        ("length", spec.length_m.to_string()),
+                    ],
+                },
                 Vec3::new(0.0, 0.0, -spec.length_m / 2.0),
                 spec.mass_kg,
                 cylinder_inertia(spec.mass_kg, spec.radius_m, spec.length_m),
-            );
+            )
         };
         let hip_at = robot.mount(leg).hip_m;
         joint(
-            &mut out,
+            xml,
             &revolute(Joint::HipSwing, "body".to_owned(), "hip", hip_at),
-        );
+        )?;
         let hip = robot.hip_link;
         link(
-            &mut out,
+            xml,
             &link_name("hip"),
-            &format!(r#"<sphere radius="{}"/>"#, hip.radius_m),
+            &sphere(hip.radius_m),
             Vec3::default(),
             hip.mass_kg,
             sphere_inertia(hip.mass_kg, hip.radius_m),
-        );
+        )?;
         let pitch = revolute(Joint::HipPitch, link_name("hip"), "thigh", Vec3::default());
-        joint(&mut out, &pitch);
-        cylinder(&mut out, "thigh", thigh);
+        joint(xml, &pitch)?;
+        cylinder(xml, "thigh", thigh)?;
         let knee_at = Vec3::new(0.0, 0.0, -thigh.length_m);
         joint(
-            &mut out,
+            xml,
             &revolute(Joint::Knee, link_name("thigh"), "shank", knee_at),
-        );
-        cylinder(&mut out, "shank", shank);
+        )?;
+        cylinder(xml, "shank", shank)?;
         let foot_at = Vec3::new(0.0, 0.0, -shank.length_m);
         let foot_joint = if spring.enabled {
-            let _ = writeln!(
-                out,
-                "  <!-- {leg} foot spring: stiffness {} N/m, damping {} N·s/m, travel ±{} m -->",
-                spring.stiffness_n_per_m, spring.damping_n_s_per_m, spring.travel_m
-            );
+            comment(
+                xml,
+                &format!(
+                    "{leg} foot spring: stiffness {} N/m, damping {} N·s/m, travel ±{} m",
+                    spring.stiffness_n_per_m, spring.damping_n_s_per_m, spring.travel_m
+                ),
+            )?;
             JointTag {
                 name: link_name("foot_spring"),
                 kind: "prismatic",
@@ -233,19 +307,18 @@ pub fn to_urdf(robot: &Robot) -> String {
                 damping: None,
             }
         };
-        joint(&mut out, &foot_joint);
+        joint(xml, &foot_joint)?;
         let foot = robot.foot;
         link(
-            &mut out,
+            xml,
             &link_name("foot"),
-            &format!(r#"<sphere radius="{}"/>"#, foot.radius_m),
+            &sphere(foot.radius_m),
             Vec3::default(),
             foot.mass_kg,
             sphere_inertia(foot.mass_kg, foot.radius_m),
-        );
+        )?;
     }
-    out.push_str("</robot>\n");
-    out
+    Ok(())
 }
 
 #[cfg(test)]

@@ -36,6 +36,11 @@ const TOUCH_DISTANCE_M: f32 = 0.001;
 const FALL_TILT_RAD: f64 = std::f64::consts::FRAC_PI_4;
 /// A body below this fraction of the nominal height ends the run as a fall.
 const FALL_HEIGHT_FRACTION: f64 = 0.5;
+/// A robot part faster than this (m/s, or rad/s turning) means the solver has diverged: the
+/// run ends as [`Status::NonFinite`] before the state can become NaN inside rapier.
+const DIVERGED_SPEED: f32 = 1000.0;
+/// The most physics steps one run may take (an hour at the default 1/240 s).
+pub const MAX_STEPS: f64 = 864_000.0;
 
 /// The collision shape of a foot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -194,8 +199,8 @@ impl SimConfig {
         check(
             "step_s",
             self.step_s,
-            self.step_s > 0.0 && self.step_s <= 0.02,
-            "(0, 0.02] s",
+            (1e-4..=0.02).contains(&self.step_s),
+            "[0.0001, 0.02] s",
         )?;
         let iterations = self.solver_iterations as f64;
         check(
@@ -204,9 +209,24 @@ impl SimConfig {
             (1..=100).contains(&self.solver_iterations),
             "[1, 100]",
         )?;
-        check("kp", self.kp, self.kp >= 0.0, "[0, ∞) N·m/rad")?;
-        check("kd", self.kd, self.kd >= 0.0, "[0, ∞) N·m·s/rad")?;
-        check("friction", self.friction, self.friction >= 0.0, "[0, ∞)")?;
+        check(
+            "kp",
+            self.kp,
+            (0.0..=1e6).contains(&self.kp),
+            "[0, 1e6] N·m/rad",
+        )?;
+        check(
+            "kd",
+            self.kd,
+            (0.0..=1e4).contains(&self.kd),
+            "[0, 1e4] N·m·s/rad",
+        )?;
+        check(
+            "friction",
+            self.friction,
+            (0.0..=10.0).contains(&self.friction),
+            "[0, 10]",
+        )?;
         let rate_ok = self.record_hz >= 50.0 && self.record_hz <= 1.0 / self.step_s + 1e-9;
         check("record_hz", self.record_hz, rate_ok, "[50, 1/step_s] Hz")?;
         let gain_ok = (0.0..=1.0).contains(&self.feedback_gain);
@@ -214,8 +234,8 @@ impl SimConfig {
         check(
             "duration_s",
             self.duration_s,
-            self.duration_s >= 0.0,
-            "[0, ∞) s",
+            self.duration_s >= 0.0 && self.duration_s / self.step_s <= MAX_STEPS,
+            "[0, 864000 × step_s] s",
         )
     }
 }
@@ -302,6 +322,15 @@ pub fn simulate_with(
         .ok_or(SimError::Build)?;
     let mut controller = Controller::new(plan, config);
     let end_s = config.horizon_s(plan);
+    if end_s / config.step_s > MAX_STEPS {
+        return Err(SimError::Parameter {
+            name: "step_s".to_owned(),
+            reason: format!(
+                "a {end_s:.1} s run at {} s per step takes more than {MAX_STEPS} steps",
+                config.step_s
+            ),
+        });
+    }
     let steps = (end_s / config.step_s).round() as u64;
     let record_every = ((1.0 / (config.step_s * config.record_hz)).floor() as u64).max(1);
     let nominal_m = robot.nominal_height_m;
@@ -335,7 +364,9 @@ pub fn simulate_with(
         let yaw_rate = f64::from(body.angvel().z);
         yaw_unwrapped_rad += crate::path::wrap_angle_rad(f64::from(yaw) - yaw_unwrapped_rad);
         let z_m = f64::from(position.z);
-        if !(position.is_finite() && rotation.is_finite() && yaw_rate.is_finite()) {
+        if !(position.is_finite() && rotation.is_finite() && yaw_rate.is_finite())
+            || quadruped.diverged(&world, DIVERGED_SPEED)
+        {
             totals.status = Status::NonFinite;
             break;
         }

@@ -278,4 +278,18 @@ impl Quadruped {
         }
         sum.map(|s| s / mass)
     }
+
+    /// Whether any part of the robot has a non-finite pose or moves faster than `max_speed`
+    /// (m/s or rad/s): the solver has diverged.
+    pub(super) fn diverged(&self, world: &PhysicsWorld, max_speed: f32) -> bool {
+        self.bodies.iter().any(|&handle| {
+            world.bodies.get(handle).is_none_or(|rb| {
+                let (linear, angular) = (rb.linvel().length(), rb.angvel().length());
+                !(rb.translation().is_finite()
+                    && rb.rotation().is_finite()
+                    && linear < max_speed
+                    && angular < max_speed)
+            })
+        })
+    }
 }

@@ -2,10 +2,12 @@
 //! and `goal` as paper grid numbers and `obstacles` as a list of grid numbers (read only).
 
 use serde::Deserialize;
+use serde::de::IgnoredAny;
 
 use crate::map::{GridMap, ParseError, check_size};
 
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct LiteratureFile {
     name: Option<String>,
     width: u64,
@@ -13,6 +15,18 @@ struct LiteratureFile {
     start: u64,
     goal: u64,
     obstacles: Vec<u64>,
+    /// Notes the reference files carry for a reader (how the numbers run, where the map comes
+    /// from, the lengths the papers report): allowed, not used.
+    #[serde(rename = "numbering")]
+    _numbering: Option<IgnoredAny>,
+    #[serde(rename = "source")]
+    _source: Option<IgnoredAny>,
+    #[serde(rename = "optimal_length_no_corner_cutting")]
+    _optimal_no_corner_cutting: Option<IgnoredAny>,
+    #[serde(rename = "optimal_length_with_corner_cutting")]
+    _optimal_with_corner_cutting: Option<IgnoredAny>,
+    #[serde(rename = "length_unit")]
+    _length_unit: Option<IgnoredAny>,
 }
 
 /// Whether a JSON text is a literature map rather than our format: it has an `obstacles`
@@ -20,8 +34,8 @@ struct LiteratureFile {
 pub fn looks_like_literature(text: &str) -> bool {
     #[derive(Deserialize)]
     struct Probe {
-        format: Option<serde::de::IgnoredAny>,
-        obstacles: Option<serde::de::IgnoredAny>,
+        format: Option<IgnoredAny>,
+        obstacles: Option<IgnoredAny>,
     }
     serde_json::from_str::<Probe>(text)
         .is_ok_and(|probe| probe.format.is_none() && probe.obstacles.is_some())

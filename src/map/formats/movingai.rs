@@ -14,6 +14,12 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
         let mut parts = line.split_whitespace();
         let Some(key) = parts.next() else { continue };
         let value = parts.next();
+        if let Some(extra) = parts.next() {
+            return Err(ParseError::at(
+                line_no,
+                format!("unexpected {extra:?} after the header line \"{key}\""),
+            ));
+        }
         let number = |what: &str| -> Result<u64, ParseError> {
             let Some(value) = value else {
                 return Err(ParseError::at(line_no, format!("\"{what}\" has no value")));
@@ -37,6 +43,12 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
             "height" => height = Some(number("height")?),
             "width" => width = Some(number("width")?),
             "map" => {
+                if let Some(extra) = value {
+                    return Err(ParseError::at(
+                        line_no,
+                        format!("unexpected {extra:?} after the header line \"map\""),
+                    ));
+                }
                 saw_map = true;
                 break;
             }

@@ -9,6 +9,8 @@
 
 use std::path::Path;
 
+use serde::Deserialize;
+
 use crate::fsutil;
 use crate::map::{Cell, FileError, GridMap, ParseError};
 
@@ -58,184 +60,127 @@ pub struct OccupancyGrid {
     pub data: Vec<i8>,
 }
 
-/// One `key: value` line of the flat YAML that map_server uses.
-struct YamlEntry<'a> {
-    line: usize,
-    key: &'a str,
-    value: &'a str,
+/// The most bytes a map_server YAML may have: the file holds seven short keys, so anything
+/// larger is not a map description (and is refused before it is parsed).
+pub const MAX_YAML_BYTES: usize = 64 * 1024;
+
+/// A map_server YAML file as written: every key map_server knows, no other.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct YamlFile {
+    image: String,
+    resolution: f64,
+    origin: Vec<f64>,
+    negate: Option<serde_yaml_ng::Value>,
+    occupied_thresh: f64,
+    free_thresh: f64,
+    mode: Option<String>,
 }
 
-/// Reads the flat `key: value` subset of YAML that map files use (comments, quoted strings and
-/// one-line `[a, b, c]` lists), refusing anything else with its line.
-fn yaml_entries(text: &str) -> Result<Vec<YamlEntry<'_>>, ParseError> {
-    let mut entries: Vec<YamlEntry<'_>> = Vec::new();
-    for (index, raw) in text.lines().enumerate() {
-        let line = index + 1;
-        let content = strip_comment(raw).trim_end();
-        if content.trim().is_empty() || content.trim() == "---" {
-            continue;
-        }
-        if content.starts_with([' ', '\t']) {
-            return Err(ParseError::at(
-                line,
-                "nested YAML is not part of a map_server file",
-            ));
-        }
-        let Some((key, value)) = content.split_once(':') else {
-            return Err(ParseError::at(
-                line,
-                format!("expected \"key: value\", found {:?}", content.trim()),
-            ));
-        };
-        let key = key.trim();
-        if entries.iter().any(|e| e.key == key) {
-            return Err(ParseError::at(line, format!("\"{key}\" is given twice")));
-        }
-        entries.push(YamlEntry {
-            line,
-            key,
-            value: value.trim(),
-        });
-    }
-    Ok(entries)
+/// The 1-based line of the top-level `key:` in `text`, for messages about its value.
+fn key_line(text: &str, key: &str) -> Option<usize> {
+    text.lines()
+        .position(|line| {
+            line.strip_prefix(key)
+                .is_some_and(|rest| rest.trim_start().starts_with(':'))
+        })
+        .map(|index| index + 1)
 }
 
-fn strip_comment(line: &str) -> &str {
-    let mut in_quote: Option<char> = None;
-    for (at, ch) in line.char_indices() {
-        match (ch, in_quote) {
-            ('"' | '\'', None) => in_quote = Some(ch),
-            (c, Some(q)) if c == q => in_quote = None,
-            ('#', None) => return &line[..at],
-            _ => {}
-        }
-    }
-    line
-}
-
-fn unquote(value: &str) -> &str {
-    for quote in ['"', '\''] {
-        if let Some(inner) = value
-            .strip_prefix(quote)
-            .and_then(|v| v.strip_suffix(quote))
-        {
-            return inner;
-        }
-    }
-    value
-}
-
-fn number(entry: &YamlEntry<'_>) -> Result<f64, ParseError> {
-    let value = unquote(entry.value);
-    let parsed: f64 = value.parse().map_err(|_| {
-        ParseError::at(
-            entry.line,
-            format!("\"{}\" must be a number, found {value:?}", entry.key),
-        )
-    })?;
-    if !parsed.is_finite() {
-        return Err(ParseError::at(
-            entry.line,
-            format!("\"{}\" must be finite, found {value}", entry.key),
-        ));
-    }
-    Ok(parsed)
-}
-
-/// Parses the YAML text of a map_server map.
+/// Parses the YAML text of a map_server map (with `serde_yaml_ng`); every error names its line.
 pub fn parse_meta(text: &str) -> Result<RosMapMeta, ParseError> {
-    let entries = yaml_entries(text)?;
-    let find = |key: &str| entries.iter().find(|e| e.key == key);
-    let require = |key: &str| {
-        find(key).ok_or_else(|| ParseError::whole(format!("missing required field \"{key}\"")))
-    };
-    let image_entry = require("image")?;
-    let image = unquote(image_entry.value).to_owned();
-    if image.is_empty() {
-        return Err(ParseError::at(image_entry.line, "\"image\" is empty"));
+    if text.len() > MAX_YAML_BYTES {
+        return Err(ParseError::whole(format!(
+            "{} bytes is too long for a map_server YAML (at most {MAX_YAML_BYTES})",
+            text.len()
+        )));
     }
-    let resolution_entry = require("resolution")?;
-    let resolution = number(resolution_entry)?;
+    let file: YamlFile = serde_yaml_ng::from_str(text).map_err(|e| {
+        let reason = e.to_string();
+        let reason = reason
+            .rsplit_once(" at line ")
+            .map_or(reason.as_str(), |(reason, _)| reason)
+            .to_owned();
+        match e.location() {
+            Some(location) => ParseError::at(location.line(), reason),
+            None => ParseError::whole(reason),
+        }
+    })?;
+    let line = |key: &str| key_line(text, key).unwrap_or(1);
+    let finite = |key: &str, value: f64| {
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(ParseError::at(
+                line(key),
+                format!("\"{key}\" must be finite, found {value}"),
+            ))
+        }
+    };
+    if file.image.is_empty() {
+        return Err(ParseError::at(line("image"), "\"image\" is empty"));
+    }
+    let resolution = finite("resolution", file.resolution)?;
     if resolution <= 0.0 {
         return Err(ParseError::at(
-            resolution_entry.line,
+            line("resolution"),
             format!("\"resolution\" must be positive, found {resolution}"),
         ));
     }
-    let origin_entry = require("origin")?;
-    let origin_items: Vec<&str> = origin_entry
-        .value
-        .strip_prefix('[')
-        .and_then(|v| v.strip_suffix(']'))
-        .ok_or_else(|| ParseError::at(origin_entry.line, "\"origin\" must be a list [x, y, yaw]"))?
-        .split(',')
-        .map(str::trim)
-        .collect();
-    if origin_items.len() != 3 {
-        return Err(ParseError::at(
-            origin_entry.line,
+    let origin: [f64; 3] = file.origin.as_slice().try_into().map_err(|_| {
+        ParseError::at(
+            line("origin"),
             format!(
                 "\"origin\" must have 3 numbers [x, y, yaw], found {}",
-                origin_items.len()
+                file.origin.len()
             ),
-        ));
+        )
+    })?;
+    for value in origin {
+        finite("origin", value)?;
     }
-    let mut origin = [0.0; 3];
-    for (slot, item) in origin.iter_mut().zip(&origin_items) {
-        *slot = number(&YamlEntry {
-            line: origin_entry.line,
-            key: "origin",
-            value: item,
-        })?;
-    }
-    let negate = match find("negate") {
+    let negate = match &file.negate {
         None => false,
-        Some(entry) => match unquote(entry.value) {
-            "0" | "false" | "False" => false,
-            "1" | "true" | "True" => true,
-            other => {
-                return Err(ParseError::at(
-                    entry.line,
-                    format!("\"negate\" must be 0 or 1, found {other:?}"),
-                ));
-            }
-        },
+        Some(serde_yaml_ng::Value::Bool(negate)) => *negate,
+        Some(serde_yaml_ng::Value::Number(n)) if n.as_u64() == Some(0) => false,
+        Some(serde_yaml_ng::Value::Number(n)) if n.as_u64() == Some(1) => true,
+        Some(other) => {
+            return Err(ParseError::at(
+                line("negate"),
+                format!("\"negate\" must be 0 or 1, found {other:?}"),
+            ));
+        }
     };
-    let occupied_entry = require("occupied_thresh")?;
-    let occupied_thresh = number(occupied_entry)?;
-    let free_entry = require("free_thresh")?;
-    let free_thresh = number(free_entry)?;
+    let occupied_thresh = finite("occupied_thresh", file.occupied_thresh)?;
+    let free_thresh = finite("free_thresh", file.free_thresh)?;
     if !(0.0..=1.0).contains(&occupied_thresh) || !(0.0..=1.0).contains(&free_thresh) {
         return Err(ParseError::at(
-            occupied_entry.line.min(free_entry.line),
+            line("occupied_thresh").min(line("free_thresh")),
             "thresholds must lie in [0, 1]",
         ));
     }
     if free_thresh >= occupied_thresh {
         return Err(ParseError::at(
-            free_entry.line,
+            line("free_thresh"),
             format!(
                 "\"free_thresh\" {free_thresh} must be below \"occupied_thresh\" {occupied_thresh}"
             ),
         ));
     }
-    let mode = match find("mode") {
-        None => RosMode::Trinary,
-        Some(entry) => match unquote(entry.value) {
-            "trinary" => RosMode::Trinary,
-            "scale" => RosMode::Scale,
-            "raw" => RosMode::Raw,
-            other => {
-                return Err(ParseError::at(
-                    entry.line,
-                    format!("unknown \"mode\" {other:?} (expected trinary, scale or raw)"),
-                ));
-            }
-        },
+    let mode = match file.mode.as_deref() {
+        None | Some("trinary") => RosMode::Trinary,
+        Some("scale") => RosMode::Scale,
+        Some("raw") => RosMode::Raw,
+        Some(other) => {
+            return Err(ParseError::at(
+                line("mode"),
+                format!("unknown \"mode\" {other:?} (expected trinary, scale or raw)"),
+            ));
+        }
     };
     Ok(RosMapMeta {
-        image,
-        image_line: image_entry.line,
+        image: file.image,
+        image_line: line("image"),
         resolution,
         origin,
         negate,
@@ -396,6 +341,15 @@ mod tests {
         assert_eq!(parse_meta(&bad).unwrap_err().line, Some(3));
         let bad = YAML.replace("image: m.pgm # the image\n", "");
         assert!(parse_meta(&bad).unwrap_err().reason.contains("image"));
+        let bad = format!("{YAML}image: other.pgm\n");
+        assert!(parse_meta(&bad).unwrap_err().reason.contains("duplicate"));
+        let bad = format!("{YAML}extra:\n  key: 1\n");
+        assert!(
+            parse_meta(&bad)
+                .unwrap_err()
+                .reason
+                .contains("unknown field `extra`")
+        );
     }
 
     #[test]

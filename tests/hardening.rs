@@ -1,0 +1,490 @@
+//! One test per class of bad input a mutation fuzzer found (issue 17), each from a small
+//! reproducer written here; big inputs are generated inside the test.
+
+mod common;
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+use common::{diaco, repo};
+
+const LIU: &str = "maps/liu2017-20x20.json";
+
+fn stderr_of(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// Asserts a clean refusal: exit 2, one `error:` line containing `expected`, no panic.
+fn assert_refused(output: &Output, expected: &str) {
+    let stderr = stderr_of(output);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(
+        stderr
+            .lines()
+            .any(|l| l.starts_with("error: ") && l.contains(expected)),
+        "expected {expected:?} in {stderr}"
+    );
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    fs::write(&path, text).expect("write a test file");
+    path
+}
+
+fn arg(path: &Path) -> &str {
+    path.to_str().expect("a UTF-8 path")
+}
+
+/// Class 1: robot files that used to pass `diaco robot` and panic inside rapier are refused
+/// by every command that reads them.
+#[test]
+fn physically_impossible_robots_are_refused_by_every_command() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let builtin = diaco::robot::BUILTIN_JSON;
+    let cases = [
+        (
+            "heavy-foot.json",
+            builtin.replace("\"mass_kg\": 0.05", "\"mass_kg\": 1e9"),
+            "foot.mass_kg must lie in",
+        ),
+        (
+            "far-hip.json",
+            builtin.replace("[0.30, -0.20, 0.0]", "[-1e308, -0.20, 0.0]"),
+            "legs.RF.hip_m",
+        ),
+        (
+            "fat-thigh.json",
+            builtin.replace("\"radius_m\": 0.025", "\"radius_m\": 18446744073709551616"),
+            "thigh.radius_m",
+        ),
+        (
+            "strong-knee.json",
+            builtin.replace("\"torque_n_m\": 100.0", "\"torque_n_m\": 1e300"),
+            "joints.knee.torque_n_m",
+        ),
+    ];
+    for (name, text, expected) in cases {
+        assert_ne!(
+            text, builtin,
+            "{name}: the reproducer must change the model"
+        );
+        let path = write(dir.path(), name, &text);
+        assert_refused(&diaco(&["robot", "--robot", arg(&path)]), expected);
+        assert_refused(
+            &diaco(&["simulate", "--preset", "steering", "--robot", arg(&path)]),
+            expected,
+        );
+        let csv = dir.path().join("gait.csv");
+        assert_refused(
+            &diaco(&[
+                "gait",
+                "--preset",
+                "steering",
+                "--robot",
+                arg(&path),
+                "--out",
+                arg(&csv),
+            ]),
+            expected,
+        );
+    }
+}
+
+/// Class 1, second half: the extreme corner of what a robot file may say still simulates to
+/// a status, never a panic.
+#[test]
+fn the_heaviest_allowed_robot_simulates_to_a_status() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let heavy = diaco::robot::BUILTIN_JSON
+        .replace("\"mass_kg\": 0.05", "\"mass_kg\": 100.0")
+        .replace("\"mass_kg\": 20.0", "\"mass_kg\": 0.1");
+    let path = write(dir.path(), "heavy.json", &heavy);
+    let output = diaco(&[
+        "simulate",
+        "--preset",
+        "steering",
+        "--robot",
+        arg(&path),
+        "--set",
+        "duration_s=1",
+        "--json",
+    ]);
+    assert!(output.status.success(), "{}", stderr_of(&output));
+    let summary: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let status = summary["status"].as_str().expect("a status");
+    assert!(
+        ["completed", "fell", "non_finite"].contains(&status),
+        "{status}"
+    );
+}
+
+/// Class 2: a ROS YAML of a million lines is refused at once (it used to take minutes).
+#[test]
+fn a_million_line_ros_yaml_is_refused_quickly() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    fs::copy(repo("tests/data/bad/ok.pgm"), dir.path().join("ok.pgm")).expect("copy the image");
+    let mut text = fs::read_to_string(repo("tests/data/bad/bad-mode.yaml"))
+        .expect("a YAML")
+        .replace("mode: colourful", "mode: trinary");
+    for key in 0..1_000_000 {
+        text.push_str(&format!("k{key}: 1\n"));
+    }
+    let path = write(dir.path(), "huge.yaml", &text);
+    let started = std::time::Instant::now();
+    assert_refused(
+        &diaco(&["plan", arg(&path)]),
+        "too long for a map_server YAML",
+    );
+    // Not a timing assertion on speed, a guard against the old super-linear parse (minutes).
+    assert!(started.elapsed().as_secs() < 20);
+    let keys = write(
+        dir.path(),
+        "extra.yaml",
+        &format!(
+            "{}colour: red\n",
+            text.lines().take(7).collect::<Vec<_>>().join("\n") + "\n"
+        ),
+    );
+    assert_refused(&diaco(&["plan", arg(&keys)]), "unknown field `colour`");
+}
+
+/// Class 4: a closed or full stdout never panics.
+#[test]
+fn a_closed_or_full_stdout_never_panics() {
+    let commands: [&[&str]; 3] = [
+        &["plan", LIU, "--json"],
+        &["robot"],
+        &[
+            "simulate",
+            "--preset",
+            "steering",
+            "--set",
+            "duration_s=0.1",
+        ],
+    ];
+    for args in commands {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_diaco"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("diaco runs");
+        drop(child.stdout.take());
+        let output = child.wait_with_output().expect("diaco ends");
+        let stderr = stderr_of(&output);
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        assert_eq!(output.status.code(), Some(0), "{args:?}: {stderr}");
+        if Path::new("/dev/full").exists() {
+            let full = fs::OpenOptions::new()
+                .write(true)
+                .open("/dev/full")
+                .expect("/dev/full opens");
+            let output = Command::new(env!("CARGO_BIN_EXE_diaco"))
+                .args(args)
+                .current_dir(env!("CARGO_MANIFEST_DIR"))
+                .stdout(full)
+                .output()
+                .expect("diaco runs");
+            let stderr = stderr_of(&output);
+            assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+            assert_eq!(output.status.code(), Some(1), "{args:?}: {stderr}");
+            assert!(
+                stderr.contains("error: cannot write to standard output"),
+                "{args:?}: {stderr}"
+            );
+        }
+    }
+}
+
+/// Class 5: MovingAI header lines with trailing words are refused by line.
+#[test]
+fn movingai_headers_with_trailing_words_are_refused() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let rows = "........\n".repeat(8);
+    for (header, expected) in [
+        (
+            "type octile\nheight 8 garbage\nwidth 8\nmap\n",
+            "2: unexpected \"garbage\"",
+        ),
+        (
+            "type octile\nheight 8\nwidth 8 9 10\nmap\n",
+            "3: unexpected \"9\"",
+        ),
+        (
+            "type octile\nheight 8\nwidth 8\nmap now\n",
+            "4: unexpected \"now\"",
+        ),
+    ] {
+        let path = write(dir.path(), "trailing.map", &format!("{header}{rows}"));
+        assert_refused(&diaco(&["plan", arg(&path)]), expected);
+    }
+}
+
+/// Class 6: every numeric request has a bound that is checked before the work starts.
+#[test]
+fn requests_without_a_bound_are_refused() {
+    assert_refused(
+        &diaco(&[
+            "plan", LIU, "--algo", "diaco", "--ants", "100000", "--iters", "1000000",
+        ]),
+        "parameter ants = 100000 is out of range",
+    );
+    assert_refused(
+        &diaco(&[
+            "plan", LIU, "--algo", "diaco", "--ants", "5000", "--iters", "5000",
+        ]),
+        "ants × iterations",
+    );
+    assert_refused(
+        &diaco(&["simulate", "--preset", "steering", "--set", "step_s=1e-9"]),
+        "step_s",
+    );
+    assert_refused(
+        &diaco(&["simulate", "--preset", "steering", "--set", "kp=1e300"]),
+        "kp",
+    );
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let out = dir.path().join("frame.png");
+    assert_refused(
+        &diaco(&[
+            "render",
+            "--map",
+            LIU,
+            "--size",
+            "8192x8192",
+            "--out",
+            arg(&out),
+        ]),
+        "8192",
+    );
+    let huge = fs::read_to_string(repo(LIU)).expect("the map").replacen(
+        "\"cell_size_m\": 1.0",
+        "\"cell_size_m\": 1000.0",
+        1,
+    );
+    let map = write(dir.path(), "huge-cells.json", &huge);
+    let csv = dir.path().join("gait.csv");
+    assert_refused(
+        &diaco(&["gait", "--map", arg(&map), "--out", arg(&csv)]),
+        "cell size",
+    );
+}
+
+/// Class 7: unknown and duplicate keys are refused by name in path, gait, run and
+/// literature JSON.
+#[test]
+fn unknown_and_duplicate_keys_are_refused_by_name() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let path_file = dir.path().join("path.json");
+    let run_file = dir.path().join("run.json");
+    let planned = diaco(&[
+        "plan",
+        LIU,
+        "--algo",
+        "diaco",
+        "--ants",
+        "4",
+        "--iters",
+        "3",
+        "--out",
+        arg(&path_file),
+        "--save-run",
+        arg(&run_file),
+    ]);
+    assert!(planned.status.success(), "{}", stderr_of(&planned));
+    let gait_csv = dir.path().join("gait.csv");
+    let gait_json = dir.path().join("gait.json");
+    let walked = diaco(&[
+        "gait",
+        "--preset",
+        "steering",
+        "--out",
+        arg(&gait_csv),
+        "--json-out",
+        arg(&gait_json),
+    ]);
+    assert!(walked.status.success(), "{}", stderr_of(&walked));
+    let unknown = |text: &str| text.replacen('{', "{\n  \"colour\": 1,", 1);
+    let duplicate = |text: &str| text.replacen('{', "{\n  \"version\": 1,", 1);
+    let path_text = fs::read_to_string(&path_file).expect("path file");
+    let run_text = fs::read_to_string(&run_file).expect("run file");
+    let gait_text = fs::read_to_string(&gait_json).expect("gait file");
+    for (edit, expected) in [
+        (unknown as fn(&str) -> String, "unknown field `colour`"),
+        (duplicate, "duplicate field `version`"),
+    ] {
+        let bad = write(dir.path(), "bad-path.json", &edit(&path_text));
+        assert_refused(
+            &diaco(&[
+                "gait",
+                "--map",
+                LIU,
+                "--path",
+                arg(&bad),
+                "--out",
+                arg(&gait_csv),
+            ]),
+            expected,
+        );
+        let bad = write(dir.path(), "bad-run.json", &edit(&run_text));
+        assert_refused(&diaco(&["plan", arg(&bad)]), expected);
+        let bad = write(dir.path(), "bad-gait.json", &edit(&gait_text));
+        assert_refused(&diaco(&["simulate", "--gait", arg(&bad)]), expected);
+    }
+    // Inside the run file's map, a duplicated key is seen too.
+    let twice = run_text.replacen(
+        "\"cell_size_m\"",
+        "\"cell_size_m\": 1.0,\n    \"cell_size_m\"",
+        1,
+    );
+    assert_ne!(twice, run_text);
+    let bad = write(dir.path(), "twice-run.json", &twice);
+    assert_refused(
+        &diaco(&["plan", arg(&bad)]),
+        "duplicate field `cell_size_m`",
+    );
+    // A schedule entry's motion keys are checked too.
+    let extra = gait_text.replacen("\"kind\":", "\"colour\": 1,\n      \"kind\":", 1);
+    let bad = write(dir.path(), "extra-motion.json", &extra);
+    assert_refused(&diaco(&["simulate", "--gait", arg(&bad)]), "colour");
+    let literature = fs::read_to_string(repo("tests/data/literature/liu2017-20x20.json"))
+        .expect("literature map");
+    let bad = write(dir.path(), "lit.json", &unknown(&literature));
+    assert_refused(&diaco(&["plan", arg(&bad)]), "unknown field `colour`");
+    let bad = write(
+        dir.path(),
+        "lit-twice.json",
+        &literature.replacen('{', "{\n \"width\": 20,", 1),
+    );
+    assert_refused(&diaco(&["plan", arg(&bad)]), "duplicate field `width`");
+}
+
+/// The joints, links and frames of a URDF, read with a strict XML parser.
+struct UrdfJoint {
+    parent: String,
+    child: String,
+    origin: [f64; 3],
+    axis: [f64; 3],
+}
+
+fn triple(text: &str) -> [f64; 3] {
+    let values: Vec<f64> = text
+        .split_whitespace()
+        .map(|v| v.parse().expect("a number"))
+        .collect();
+    values.try_into().expect("three numbers")
+}
+
+/// Rotates `v` about the unit `axis` by `angle` (Rodrigues).
+fn rotate(axis: [f64; 3], angle: f64, v: [f64; 3]) -> [f64; 3] {
+    let (s, c) = angle.sin_cos();
+    let dot = axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2];
+    let cross = [
+        axis[1] * v[2] - axis[2] * v[1],
+        axis[2] * v[0] - axis[0] * v[2],
+        axis[0] * v[1] - axis[1] * v[0],
+    ];
+    std::array::from_fn(|i| v[i] * c + cross[i] * s + axis[i] * dot * (1.0 - c))
+}
+
+/// Class 8: the URDF is well-formed XML for a strict parser, and its chain puts every foot
+/// where our forward kinematics does.
+#[test]
+fn urdf_is_strict_xml_and_its_kinematics_match_ours() {
+    use diaco::robot::{Joint, JointAngles, Leg, Robot};
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let urdf = dir.path().join("robot.urdf");
+    let output = diaco(&["robot", "--urdf", arg(&urdf)]);
+    assert!(output.status.success(), "{}", stderr_of(&output));
+    let text = fs::read_to_string(&urdf).expect("URDF written");
+    let document = roxmltree::Document::parse(&text).expect("strict XML");
+    let root = document.root_element();
+    assert_eq!(root.tag_name().name(), "robot");
+    let links = root.children().filter(|n| n.has_tag_name("link")).count();
+    assert_eq!(links, 17);
+    let joints: Vec<(String, UrdfJoint)> = root
+        .children()
+        .filter(|n| n.has_tag_name("joint"))
+        .map(|joint| {
+            let child = |tag: &str| {
+                joint
+                    .children()
+                    .find(|n| n.has_tag_name(tag))
+                    .unwrap_or_else(|| panic!("<{tag}> in a joint"))
+            };
+            let axis = joint
+                .children()
+                .find(|n| n.has_tag_name("axis"))
+                .and_then(|n| n.attribute("xyz"))
+                .map_or([0.0; 3], triple);
+            (
+                joint.attribute("name").expect("a name").to_owned(),
+                UrdfJoint {
+                    parent: child("parent").attribute("link").expect("link").to_owned(),
+                    child: child("child").attribute("link").expect("link").to_owned(),
+                    origin: triple(child("origin").attribute("xyz").expect("xyz")),
+                    axis,
+                },
+            )
+        })
+        .collect();
+    assert_eq!(
+        joints
+            .iter()
+            .filter(|(name, _)| Joint::ALL.iter().any(|j| name.ends_with(j.name())))
+            .count(),
+        12
+    );
+    let robot = Robot::builtin().expect("built-in robot");
+    let configurations = [
+        [0.0, 0.0, 0.0],
+        [0.2, -0.5, 1.1],
+        [-0.4, 0.9, 2.0],
+        [0.55, 1.3, 0.3],
+    ];
+    for leg in Leg::ALL {
+        for [swing, pitch, bend] in configurations {
+            let knee_rad = bend * robot.mount(leg).knee_points.sign();
+            let q = JointAngles {
+                hip_swing_rad: swing,
+                hip_pitch_rad: pitch,
+                knee_rad,
+            };
+            // Walk the URDF chain from the foot up to the body: p_parent = origin + R(q) p.
+            let mut link = format!("{leg}_foot");
+            let mut point = [0.0; 3];
+            while link != "body" {
+                let (name, joint) = joints
+                    .iter()
+                    .find(|(_, joint)| joint.child == link)
+                    .unwrap_or_else(|| panic!("a joint to {link}"));
+                let angle = Joint::ALL
+                    .iter()
+                    .find(|j| *name == format!("{leg}_{}", j.name()))
+                    .map_or(0.0, |&j| q.get(j));
+                let turned = rotate(joint.axis, angle, point);
+                point = std::array::from_fn(|i| joint.origin[i] + turned[i]);
+                link.clone_from(&joint.parent);
+            }
+            let ours = robot.leg_fk(leg, q);
+            for (urdf_value, our_value) in point.iter().zip([ours.x, ours.y, ours.z]) {
+                assert!(
+                    (urdf_value - our_value).abs() < 1e-9,
+                    "{leg} at {q:?}: URDF {point:?}, ours {ours:?}"
+                );
+            }
+        }
+    }
+    let mut name = Robot::builtin().expect("built-in robot");
+    name.name = "a <robot> -- & \"more\"".to_owned();
+    let text = diaco::robot::urdf::to_urdf(&name);
+    let document = roxmltree::Document::parse(&text).expect("strict XML with any name");
+    assert_eq!(
+        document.root_element().attribute("name"),
+        Some("a <robot> -- & \"more\"")
+    );
+}
