@@ -30,12 +30,13 @@ fn assert_refused(output: &Output, expected: &str) {
 
 fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     let path = dir.join(name);
-    fs::write(&path, text).expect("write a test file");
+    fs::write(&path, text).unwrap_or_else(|e| panic!("cannot write {}: {e}", path.display()));
     path
 }
 
 fn arg(path: &Path) -> &str {
-    path.to_str().expect("a UTF-8 path")
+    path.to_str()
+        .unwrap_or_else(|| panic!("{} is not UTF-8", path.display()))
 }
 
 /// Class 1: robot files that used to pass `diaco robot` and panic inside rapier are refused
@@ -374,9 +375,14 @@ struct UrdfJoint {
 fn triple(text: &str) -> [f64; 3] {
     let values: Vec<f64> = text
         .split_whitespace()
-        .map(|v| v.parse().expect("a number"))
+        .map(|v| {
+            v.parse()
+                .unwrap_or_else(|e| panic!("{v:?} is not a number: {e}"))
+        })
         .collect();
-    values.try_into().expect("three numbers")
+    values
+        .try_into()
+        .unwrap_or_else(|v| panic!("{v:?} is not three numbers"))
 }
 
 /// Rotates `v` about the unit `axis` by `angle` (Rodrigues).
