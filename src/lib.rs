@@ -4,7 +4,9 @@
 //! Data flows one way: **map → planner → path → gait plan → simulation → rendering/export**.
 //! Each module below knows only the stages before it.
 
+#[cfg(feature = "gui")]
 pub mod app;
+#[cfg(feature = "gui")]
 pub mod cli;
 pub mod export;
 pub mod fsutil;
@@ -13,6 +15,7 @@ pub mod gait;
 pub mod map;
 pub mod path;
 pub mod plan;
+#[cfg(feature = "gui")]
 pub mod render;
 pub mod rng;
 pub mod robot;

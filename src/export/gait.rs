@@ -186,25 +186,25 @@ pub fn write_gait_json(
 #[serde(deny_unknown_fields)]
 struct StoredGait {
     #[serde(rename = "format")]
-    _format: IgnoredAny,
+    _format: Option<IgnoredAny>,
     #[serde(rename = "version")]
-    _version: IgnoredAny,
+    _version: Option<IgnoredAny>,
     #[serde(rename = "source")]
-    _source: IgnoredAny,
+    _source: Option<IgnoredAny>,
     #[serde(rename = "duration_s")]
-    _duration_s: IgnoredAny,
+    _duration_s: Option<IgnoredAny>,
     #[serde(rename = "rate_hz")]
-    _rate_hz: IgnoredAny,
+    _rate_hz: Option<IgnoredAny>,
     #[serde(rename = "samples")]
-    _samples: IgnoredAny,
+    _samples: Option<IgnoredAny>,
     #[serde(rename = "legs")]
-    _legs: IgnoredAny,
+    _legs: Option<IgnoredAny>,
     #[serde(rename = "pairs")]
-    _pairs: IgnoredAny,
+    _pairs: Option<IgnoredAny>,
     #[serde(rename = "final_pose")]
-    _final_pose: IgnoredAny,
+    _final_pose: Option<IgnoredAny>,
     #[serde(rename = "steering_cycles")]
-    _steering_cycles: IgnoredAny,
+    _steering_cycles: Option<IgnoredAny>,
     robot: String,
     parameters: GaitParams,
     nominal_feet_body_m: [[f64; 3]; 4],
@@ -239,10 +239,10 @@ struct StoredEntry {
     start_s: f64,
     end_s: f64,
     #[serde(rename = "body_start")]
-    _body_start: IgnoredAny,
+    _body_start: Option<IgnoredAny>,
     body_end: BodyPose,
     #[serde(rename = "phases")]
-    _phases: IgnoredAny,
+    _phases: Option<IgnoredAny>,
 }
 
 impl StoredEntry {
@@ -305,20 +305,20 @@ impl StoredEntry {
 #[serde(deny_unknown_fields)]
 struct StoredPhase {
     #[serde(rename = "start_s")]
-    _start_s: IgnoredAny,
+    _start_s: Option<IgnoredAny>,
     #[serde(rename = "swing_s")]
-    _swing_s: IgnoredAny,
+    _swing_s: Option<IgnoredAny>,
     #[serde(rename = "duration_s")]
-    _duration_s: IgnoredAny,
+    _duration_s: Option<IgnoredAny>,
     swing: Option<Pair>,
     #[serde(rename = "body_start")]
-    _body_start: IgnoredAny,
+    _body_start: Option<IgnoredAny>,
     #[serde(rename = "body_end")]
-    _body_end: IgnoredAny,
+    _body_end: Option<IgnoredAny>,
     #[serde(rename = "feet_start_m")]
-    _feet_start_m: IgnoredAny,
+    _feet_start_m: Option<IgnoredAny>,
     #[serde(rename = "feet_end_m")]
-    _feet_end_m: IgnoredAny,
+    _feet_end_m: Option<IgnoredAny>,
 }
 
 /// Times and poses agree with the rebuilt plan to a micrometre (the file keeps every digit, so

@@ -25,31 +25,31 @@ pub struct PathFile {
     pub cells: Vec<Cell>,
 }
 
-/// Every key `diaco plan --out` writes, and no other: the ones a gait does not need are only
-/// checked to be there once.
+/// Every key `diaco plan --out` writes, and no other: the ones a gait does not need may be
+/// left out of a hand-written file, and are never read.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct StoredPath {
     #[serde(rename = "format")]
-    _format: IgnoredAny,
+    _format: Option<IgnoredAny>,
     #[serde(rename = "version")]
-    _version: IgnoredAny,
+    _version: Option<IgnoredAny>,
     map: String,
     #[serde(rename = "algorithm")]
-    _algorithm: IgnoredAny,
+    _algorithm: Option<IgnoredAny>,
     #[serde(rename = "parameters")]
-    _parameters: IgnoredAny,
+    _parameters: Option<IgnoredAny>,
     #[serde(rename = "seed")]
-    _seed: IgnoredAny,
+    _seed: Option<IgnoredAny>,
     #[serde(rename = "length")]
-    _length: IgnoredAny,
+    _length: Option<IgnoredAny>,
     #[serde(rename = "length_m")]
-    _length_m: IgnoredAny,
+    _length_m: Option<IgnoredAny>,
     cells: Vec<Cell>,
     #[serde(rename = "grid_numbers")]
-    _grid_numbers: IgnoredAny,
+    _grid_numbers: Option<IgnoredAny>,
     #[serde(rename = "waypoints")]
-    _waypoints: IgnoredAny,
+    _waypoints: Option<IgnoredAny>,
 }
 
 /// Reads a path file and checks that its cells form a walk of free, neighbouring cells on
