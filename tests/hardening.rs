@@ -494,3 +494,27 @@ fn urdf_is_strict_xml_and_its_kinematics_match_ours() {
         Some("a <robot> -- & \"more\"")
     );
 }
+
+/// Class 3: the map picture of an open 4096 × 4096 map is a bounded number of shapes (one per
+/// run of equal colours in a row), not one per cell — what made `render-map` ask the GPU for an
+/// 800 MB buffer.
+#[test]
+fn an_open_4096_map_is_a_bounded_number_of_shapes() {
+    use diaco::map::{GridMap, MAX_SIDE};
+    use diaco::render::layers::{LayerSet, SceneData, compose};
+    use diaco::render::map_shapes::{MapLayout, shapes};
+    let map = GridMap::new("open", MAX_SIDE, MAX_SIDE).expect("a legal map");
+    let pheromone = vec![1.0; map.len()];
+    let data = SceneData {
+        pheromone: Some(&pheromone),
+        initial_pheromone: Some(&pheromone),
+        ..SceneData::default()
+    };
+    let scene = compose(&map, &data, &LayerSet::default());
+    let layout = MapLayout::new(&scene, 1);
+    let count = shapes(&scene, &layout).len();
+    assert!(
+        count < 4 * MAX_SIDE + 10_000,
+        "{count} shapes for an open {MAX_SIDE}² map"
+    );
+}

@@ -179,9 +179,23 @@ impl Shapes {
         let s = self.scale;
         match primitive {
             Primitive::Cells { colors } => {
-                for (index, &color) in colors.iter().enumerate() {
-                    let (col, row) = ((index % scene.width) as f64, (index / scene.width) as f64);
-                    self.rect(col * s, row * s, (col + 1.0) * s, (row + 1.0) * s, color);
+                // One rectangle per run of equal colours in a row: the same pixels as one per
+                // cell, and a uniform layer of a 4096 × 4096 map is 4096 shapes, not 16 million.
+                for (row, line) in colors.chunks(scene.width.max(1)).enumerate() {
+                    let row = row as f64;
+                    let mut start = 0;
+                    while let Some(&color) = line.get(start) {
+                        let run = line[start..].iter().take_while(|&&c| c == color).count();
+                        let end = start + run;
+                        self.rect(
+                            start as f64 * s,
+                            row * s,
+                            end as f64 * s,
+                            (row + 1.0) * s,
+                            color,
+                        );
+                        start = end;
+                    }
                 }
             }
             Primitive::GridLines { color } => {
@@ -324,7 +338,7 @@ mod tests {
     }
 
     #[test]
-    fn discs_are_capsules_of_length_zero_and_cells_whole_pixels() {
+    fn discs_are_capsules_of_length_zero_and_cell_runs_whole_pixels() {
         let map = GridMap::new("t", 2, 2).unwrap();
         let layers = LayerSet {
             grid_lines: false,
@@ -333,11 +347,20 @@ mod tests {
         let scene = compose(&map, &SceneData::default(), &layers);
         let layout = MapLayout::new(&scene, 10);
         let shapes = shapes(&scene, &layout);
+        // A row of equal cells is one rectangle.
         assert_eq!(
             shapes[0],
             Shape::Rect {
                 min: [0, 0],
-                max: [10, 10],
+                max: [20, 10],
+                color: crate::render::layers::FREE
+            }
+        );
+        assert_eq!(
+            shapes[1],
+            Shape::Rect {
+                min: [0, 10],
+                max: [20, 20],
                 color: crate::render::layers::FREE
             }
         );
