@@ -495,15 +495,16 @@ fn urdf_is_strict_xml_and_its_kinematics_match_ours() {
     );
 }
 
-/// Class 3: the map picture of an open 4096 × 4096 map is a bounded number of shapes (one per
-/// run of equal colours in a row), not one per cell — what made `render-map` ask the GPU for an
-/// 800 MB buffer.
+/// Class 3: the map picture of a large open map is a bounded number of shapes (one per run of
+/// equal colours in a row), not one per cell — what made `render-map` of a 4096 × 4096 map ask
+/// the GPU for an 800 MB buffer. (A 2048² map keeps the debug-build test to seconds.)
 #[test]
-fn an_open_4096_map_is_a_bounded_number_of_shapes() {
-    use diaco::map::{GridMap, MAX_SIDE};
+fn a_large_open_map_is_a_bounded_number_of_shapes() {
+    use diaco::map::GridMap;
     use diaco::render::layers::{LayerSet, SceneData, compose};
     use diaco::render::map_shapes::{MapLayout, shapes};
-    let map = GridMap::new("open", MAX_SIDE, MAX_SIDE).expect("a legal map");
+    const SIDE: usize = 2048;
+    let map = GridMap::new("open", SIDE, SIDE).expect("a legal map");
     let pheromone = vec![1.0; map.len()];
     let data = SceneData {
         pheromone: Some(&pheromone),
@@ -514,7 +515,7 @@ fn an_open_4096_map_is_a_bounded_number_of_shapes() {
     let layout = MapLayout::new(&scene, 1);
     let count = shapes(&scene, &layout).len();
     assert!(
-        count < 4 * MAX_SIDE + 10_000,
-        "{count} shapes for an open {MAX_SIDE}² map"
+        count < 4 * SIDE + 10_000,
+        "{count} shapes for an open {SIDE}² map"
     );
 }
