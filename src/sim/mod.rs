@@ -39,8 +39,9 @@ const FALL_HEIGHT_FRACTION: f64 = 0.5;
 /// A robot part faster than this (m/s, or rad/s turning) means the solver has diverged: the
 /// run ends as [`Status::NonFinite`] before the state can become NaN inside rapier.
 const DIVERGED_SPEED: f32 = 1000.0;
-/// The most physics steps one run may take (an hour at the default 1/240 s).
-pub const MAX_STEPS: f64 = 864_000.0;
+/// The most physics steps one run may take: the longest gait timeline (500 000 samples at
+/// 100 Hz, 5000 s) at the default 1/240 s.
+const MAX_STEPS: f64 = 1_200_000.0;
 
 /// The collision shape of a foot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -235,7 +236,7 @@ impl SimConfig {
             "duration_s",
             self.duration_s,
             self.duration_s >= 0.0 && self.duration_s / self.step_s <= MAX_STEPS,
-            "[0, 864000 × step_s] s",
+            "[0, 1200000 × step_s] s",
         )
     }
 }
@@ -311,6 +312,16 @@ pub fn simulate_with(
     on_record: &mut dyn FnMut(&Record) -> ControlFlow<()>,
 ) -> Result<SimRun, SimError> {
     config.validate()?;
+    if config.horizon_s(plan) / config.step_s > MAX_STEPS {
+        return Err(SimError::Parameter {
+            name: "step_s".to_owned(),
+            reason: format!(
+                "a {:.1} s run at {} s per step takes more than {MAX_STEPS} steps",
+                config.horizon_s(plan),
+                config.step_s
+            ),
+        });
+    }
     let robot = plan.robot();
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::new(0.0, 0.0, -9.81);
@@ -322,15 +333,6 @@ pub fn simulate_with(
         .ok_or(SimError::Build)?;
     let mut controller = Controller::new(plan, config);
     let end_s = config.horizon_s(plan);
-    if end_s / config.step_s > MAX_STEPS {
-        return Err(SimError::Parameter {
-            name: "step_s".to_owned(),
-            reason: format!(
-                "a {end_s:.1} s run at {} s per step takes more than {MAX_STEPS} steps",
-                config.step_s
-            ),
-        });
-    }
     let steps = (end_s / config.step_s).round() as u64;
     let record_every = ((1.0 / (config.step_s * config.record_hz)).floor() as u64).max(1);
     let nominal_m = robot.nominal_height_m;
