@@ -41,6 +41,12 @@ const TOUCH_DISTANCE_M: f32 = 0.001;
 const FALL_TILT_RAD: f64 = std::f64::consts::FRAC_PI_4;
 /// A body below this fraction of the nominal height ends the run as a fall.
 const FALL_HEIGHT_FRACTION: f64 = 0.5;
+/// A robot part faster than this (m/s, or rad/s turning) means the solver has diverged: the
+/// run ends as [`Status::NonFinite`] before the state can become NaN inside rapier.
+const DIVERGED_SPEED: f32 = 1000.0;
+/// The most physics steps one run may take: the longest gait timeline (500 000 samples at
+/// 100 Hz, 5000 s) at the default 1/240 s.
+const MAX_STEPS: f64 = 1_200_000.0;
 
 /// The collision shape of a foot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -235,16 +241,31 @@ impl SimConfig {
         check(
             "step_s",
             self.step_s,
-            self.step_s > 0.0 && self.step_s <= 0.02,
-            "(0, 0.02] s",
+            (1e-4..=0.02).contains(&self.step_s),
+            "[0.0001, 0.02] s",
         )?;
         let (substeps, iterations) = self.solver_counts();
         for (name, count) in [("substeps", substeps), ("solver_iterations", iterations)] {
             check(name, count as f64, (1..=100).contains(&count), "[1, 100]")?;
         }
-        check("kp", self.kp, self.kp >= 0.0, "[0, ∞) N·m/rad")?;
-        check("kd", self.kd, self.kd >= 0.0, "[0, ∞) N·m·s/rad")?;
-        check("friction", self.friction, self.friction >= 0.0, "[0, ∞)")?;
+        check(
+            "kp",
+            self.kp,
+            (0.0..=1e6).contains(&self.kp),
+            "[0, 1e6] N·m/rad",
+        )?;
+        check(
+            "kd",
+            self.kd,
+            (0.0..=1e4).contains(&self.kd),
+            "[0, 1e4] N·m·s/rad",
+        )?;
+        check(
+            "friction",
+            self.friction,
+            (0.0..=10.0).contains(&self.friction),
+            "[0, 10]",
+        )?;
         let rate_ok = self.record_hz >= 50.0 && self.record_hz <= 1.0 / self.step_s + 1e-9;
         check("record_hz", self.record_hz, rate_ok, "[50, 1/step_s] Hz")?;
         let gain_ok = (0.0..=1.0).contains(&self.feedback_gain);
@@ -252,8 +273,8 @@ impl SimConfig {
         check(
             "duration_s",
             self.duration_s,
-            self.duration_s >= 0.0,
-            "[0, ∞) s",
+            self.duration_s >= 0.0 && self.duration_s / self.step_s <= MAX_STEPS,
+            "[0, 1200000 × step_s] s",
         )
     }
 }
@@ -329,6 +350,16 @@ pub fn simulate_with(
     on_record: &mut dyn FnMut(&Record) -> ControlFlow<()>,
 ) -> Result<SimRun, SimError> {
     config.validate()?;
+    if config.horizon_s(plan) / config.step_s > MAX_STEPS {
+        return Err(SimError::Parameter {
+            name: "step_s".to_owned(),
+            reason: format!(
+                "a {:.1} s run at {} s per step takes more than {MAX_STEPS} steps",
+                config.horizon_s(plan),
+                config.step_s
+            ),
+        });
+    }
     let robot = plan.robot();
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::new(0.0, 0.0, -9.81);
@@ -378,7 +409,9 @@ pub fn simulate_with(
         let yaw_rate = f64::from(body.angvel().z);
         yaw_unwrapped_rad += crate::path::wrap_angle_rad(f64::from(yaw) - yaw_unwrapped_rad);
         let z_m = f64::from(position.z);
-        if !(position.is_finite() && rotation.is_finite() && yaw_rate.is_finite()) {
+        if !(position.is_finite() && rotation.is_finite() && yaw_rate.is_finite())
+            || quadruped.diverged(&world, DIVERGED_SPEED)
+        {
             totals.status = Status::NonFinite;
             break;
         }

@@ -96,7 +96,7 @@ impl SceneKey {
             document: (studio.doc.id(), studio.doc.revision()),
             session: session.map(|s| (s.id, s.frames.len(), s.view.is_some())),
             frame: frame.map(|f| f.record.iteration),
-            layers: studio.layers.clone(),
+            layers: studio.layers,
             hovered: hovered.filter(|_| studio.layers.diffusion_kernel),
             corner_cutting: studio.planner.params.allow_corner_cutting,
             astar: studio
