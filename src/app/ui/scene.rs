@@ -2,6 +2,7 @@
 //! change of what it shows, not once per frame ([`SceneCache`]).
 
 use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 use crate::app::planner::{Frame, PlannerSession};
 use crate::app::studio::{Algorithm, Studio};
@@ -111,23 +112,72 @@ impl SceneKey {
 
 /// The last scene a view composed and what it was composed from. A heat map of a 1024 × 1024
 /// map takes tens of milliseconds to colour; the cache colours it once per new iteration,
-/// edit or layer change, and every other frame reuses it.
+/// edit or layer change, and every other frame reuses it. While a run streams in iterations
+/// faster than that, a new one is coloured only once the time since the last colouring is
+/// [`SceneCache::REFRESH_RATIO`] times what that colouring took, so colouring takes at most a
+/// fifth of the UI thread; on small maps that is every iteration.
 #[derive(Debug, Default)]
 pub struct SceneCache {
-    kept: Option<(SceneKey, Arc<MapScene>)>,
+    kept: Option<Kept>,
+}
+
+/// A composed scene, its key, and when and how fast it was composed.
+#[derive(Debug)]
+struct Kept {
+    key: SceneKey,
+    scene: Arc<MapScene>,
+    composed_at: Instant,
+    took: Duration,
+}
+
+impl SceneKey {
+    /// Whether `self` is `earlier` with only more frames of the same run arrived (and the
+    /// view following them): what a running planner changes.
+    fn is_later_frame_of(&self, earlier: &SceneKey) -> bool {
+        let same_session = |a: &SceneKey, b: &SceneKey| {
+            a.session.map(|(id, _, view)| (id, view)) == b.session.map(|(id, _, view)| (id, view))
+        };
+        let more_frames = match (self.session, earlier.session) {
+            (Some((_, now, _)), Some((_, then, _))) => now > then,
+            _ => false,
+        };
+        more_frames
+            && same_session(self, earlier)
+            && SceneKey {
+                session: None,
+                frame: None,
+                ..self.clone()
+            } == SceneKey {
+                session: None,
+                frame: None,
+                ..earlier.clone()
+            }
+    }
 }
 
 impl SceneCache {
-    /// The scene for `key`: the kept one if its key is the same, else a new one from `compose`.
+    /// While iterations stream in, a new one is coloured once this many times the last
+    /// colouring's duration has passed since it.
+    pub const REFRESH_RATIO: u32 = 5;
+
+    /// The scene for `key`: the kept one if its key is the same (or only newer frames of a
+    /// running plan arrived too soon after the last colouring), else a new one from `compose`.
     pub fn get(&mut self, key: SceneKey, compose: impl FnOnce() -> MapScene) -> Arc<MapScene> {
-        match &self.kept {
-            Some((kept, scene)) if *kept == key => Arc::clone(scene),
-            _ => {
-                let scene = Arc::new(compose());
-                self.kept = Some((key, Arc::clone(&scene)));
-                scene
+        if let Some(kept) = &self.kept {
+            let too_soon = kept.composed_at.elapsed() < kept.took * Self::REFRESH_RATIO;
+            if kept.key == key || (too_soon && key.is_later_frame_of(&kept.key)) {
+                return Arc::clone(&kept.scene);
             }
         }
+        let began = Instant::now();
+        let scene = Arc::new(compose());
+        self.kept = Some(Kept {
+            key,
+            scene: Arc::clone(&scene),
+            composed_at: Instant::now(),
+            took: began.elapsed(),
+        });
+        scene
     }
 }
 
@@ -228,4 +278,67 @@ pub fn diffusion_caption(studio: &Studio) -> Option<String> {
         crate::render::raster::short_number(max),
         crate::render::raster::short_number(sum),
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn key(frames: usize, frame: usize) -> SceneKey {
+        SceneKey {
+            document: (1, 0),
+            session: Some((7, frames, true)),
+            frame: Some(frame),
+            layers: LayerSet::default(),
+            hovered: None,
+            corner_cutting: false,
+            astar: None,
+            range: None,
+        }
+    }
+
+    #[test]
+    fn a_scene_is_composed_once_per_change_and_later_frames_wait_for_their_turn() {
+        let mut cache = SceneCache::default();
+        let count = std::cell::Cell::new(0);
+        let get = |cache: &mut SceneCache, key: SceneKey, slow: bool| {
+            cache.get(key, || {
+                count.set(count.get() + 1);
+                if slow {
+                    std::thread::sleep(Duration::from_millis(40));
+                }
+                MapScene {
+                    width: 1,
+                    height: 1,
+                    primitives: Vec::new(),
+                    legend: None,
+                }
+            });
+        };
+        get(&mut cache, key(3, 3), false);
+        get(&mut cache, key(3, 3), false);
+        assert_eq!(count.get(), 1, "the same key reuses the scene");
+        get(&mut cache, key(3, 2), false);
+        assert_eq!(count.get(), 2, "scrubbing to another frame composes");
+        get(&mut cache, key(4, 4), true);
+        assert_eq!(count.get(), 3);
+        // The last colouring took 40 ms: the next iteration waits 200 ms for its turn.
+        get(&mut cache, key(5, 5), false);
+        assert_eq!(
+            count.get(),
+            3,
+            "a newer frame right after a slow colouring waits"
+        );
+        let mut layers = LayerSet::default();
+        layers.grid_lines = !layers.grid_lines;
+        get(
+            &mut cache,
+            SceneKey {
+                layers,
+                ..key(5, 5)
+            },
+            false,
+        );
+        assert_eq!(count.get(), 4, "a changed layer composes at once");
+    }
 }
