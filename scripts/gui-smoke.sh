@@ -52,7 +52,7 @@ if [ -z "$window" ]; then
 fi
 sleep 2
 # Without a window manager the window sits at the origin, so window and screen coordinates
-# agree. The places clicked are those of the 1280×800 window (see README, "The desktop app").
+# agree. The places clicked are those of the 1280×800 window (see docs/app.md).
 # A slow click at X Y: egui sees the pointer arrive, press and release in separate frames.
 click() {
   DISPLAY="$display" xdotool mousemove "$1" "$2"

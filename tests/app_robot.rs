@@ -423,7 +423,7 @@ fn the_avoidance_preset_plans_diacos_path_in_one_click() {
         app.studio.robot.current_gait().is_some()
     });
     let gait = harness.state().studio.robot.current_gait().unwrap().clone();
-    // The same walk as `diaco simulate --preset avoidance` (README: 1560 s, 26 cycles).
+    // The same walk as `diaco simulate --preset avoidance` (docs/gait.md: 1560 s, 26 cycles).
     assert_eq!(gait.plan.duration_s(), 1560.0);
     assert_eq!(gait.plan.steering_cycles(), 26);
     assert_eq!(gait.source["preset"], "avoidance");

@@ -75,7 +75,7 @@ fn a_steering_cycle_turns_left_by_about_the_commanded_angle_and_feet_touch_in_su
 #[test]
 fn the_steering_preset_turns_95_to_105_percent_over_an_ensemble_of_kp_and_friction() {
     // One run's yaw moves by a few percent with kp ± 10 or friction ± 0.01 (the model's own
-    // numerical spread, README "Simulation"), so the band holds for the ensemble's mean, and
+    // numerical spread, docs/simulation.md), so the band holds for the ensemble's mean, and
     // every member stays near it and upright.
     let robot = Robot::builtin().unwrap();
     let plan = preset::steering(&robot, &Preset::Steering.params(), 90f64.to_radians()).unwrap();

@@ -308,7 +308,7 @@ pub struct RobotState {
     pub turn_deg: f64,
     /// Simulate at most this long, seconds (0: the whole plan).
     pub horizon_s: f64,
-    /// Whether heading and position feedback re-aims the walk (see the README, "Simulation").
+    /// Whether heading and position feedback re-aims the walk (see docs/simulation.md).
     pub feedback: bool,
     /// Whether the paper's spring-damper before each foot is simulated.
     pub foot_spring: bool,
@@ -599,7 +599,7 @@ impl RobotState {
             Preset::Steering => {
                 self.source = WalkSource::Steering;
                 self.turn_deg = STEERING_TURN_DEG;
-                // The paper measured the raw gait: no feedback (README, "Simulation").
+                // The paper measured the raw gait: no feedback (docs/simulation.md).
                 self.feedback = false;
             }
             Preset::Avoidance => {

@@ -1,6 +1,6 @@
 //! The maps shipped in `maps/`, built into the binary so the app's File ▸ Examples opens them
 //! wherever it runs: the five 20×20 teaching and literature maps and the large maps of the
-//! README's "Large maps" (a 256×256 city, a 412×395 game map, a real SLAM map, a 512×512
+//! "Large maps" of docs/planners.md (a 256×256 city, a 412×395 game map, a real SLAM map, a 512×512
 //! maze), each with its start and goal.
 
 use super::formats::diaco_json;

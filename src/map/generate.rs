@@ -82,7 +82,7 @@ pub fn maze(width: usize, height: usize, seed: u64) -> Result<GridMap, MapError>
 /// A perfect maze whose corridors and walls are `corridor` cells wide: [`maze`] on a coarse
 /// grid of `⌈W/corridor⌉ × ⌈H/corridor⌉` cells, each coarse cell drawn as a `corridor ×
 /// corridor` block (cut off at the map's edge). Start is the upper-left free cell, goal the
-/// lower-right one — the large-map benchmark of the README ("Large maps").
+/// lower-right one — the large-map benchmark of docs/planners.md ("Large maps").
 pub fn wide_maze(
     width: usize,
     height: usize,

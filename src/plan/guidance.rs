@@ -1,5 +1,5 @@
 //! What the colony may know about a map beyond its straight lines — our extensions for large
-//! maps (SPEC §3.7, README "Large maps"): the obstacle-aware distance of every cell to a cell
+//! maps (SPEC §3.7, docs/planners.md, "Large maps"): the obstacle-aware distance of every cell to a cell
 //! (one Dijkstra over the legal moves, as A*-guided ant colonies use it), dead-end filling (cells
 //! that no shortest path can use become walls for the ants before they start), and the banded
 //! logarithm that lets the progress heuristic keep its contrast hundreds of cells from the goal.

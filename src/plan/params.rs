@@ -1,5 +1,5 @@
 //! Every parameter of the ant colony planners in one place: the defaults (SPEC §2–§3, tuned as
-//! the README says), validation with messages that name the problem, the switches that turn
+//! docs/planners.md says), validation with messages that name the problem, the switches that turn
 //! DIACO into classic ACO one piece at a time, the named algorithms (presets and ablations) and
 //! `NAME=VALUE` editing for the command line and the GUI.
 
@@ -125,7 +125,7 @@ impl Switch {
         Switch::EarlyStop,
     ];
 
-    /// Our switches that `diaco+` adds to the paper's six (see the README's "Large maps" for
+    /// Our switches that `diaco+` adds to the paper's six (see "Large maps" in docs/planners.md for
     /// what each buys on which maps); each has its ablation `diaco+-no-NAME`.
     pub const PLUS: [Switch; 7] = [
         Switch::Straighten,
@@ -534,7 +534,7 @@ pub const REAL_PARAMETERS: [RealParameter; 22] = {
 
 /// Every parameter of ACO and DIACO with its default. Lengths are in cell units.
 ///
-/// This struct is the one place where defaults live; the README's table of defaults and the
+/// This struct is the one place where defaults live; the table of defaults in docs/planners.md and the
 /// GUI's editor are both read from it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -601,7 +601,7 @@ pub struct Parameters {
 }
 
 impl Default for Parameters {
-    /// The defaults of SPEC §2–§3 as tuned on the shipped maps (see the README), with the
+    /// The defaults of SPEC §2–§3 as tuned on the shipped maps (see docs/planners.md), with the
     /// paper's six switches on.
     fn default() -> Self {
         Self {

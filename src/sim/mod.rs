@@ -7,7 +7,7 @@
 //! is `substeps` solver substeps of `solver_iterations` PGS iterations each (rapier's
 //! `num_solver_iterations` and `num_internal_pgs_iterations`): the multibody's mass matrix is
 //! rebuilt and factorised once per substep, so the default of one substep with eight
-//! iterations costs about a sixth of eight substeps with one (README, "Simulation"); the stiff
+//! iterations costs about a sixth of eight substeps with one (docs/simulation.md); the stiff
 //! foot springs, when on, take four substeps of two. It records
 //! at `record_hz` and ends at the plan's end, at `duration_s`, at a fall (body below half the
 //! nominal height or tilted beyond 45°) or at a non-finite state — never with a panic. Runs are
@@ -140,7 +140,7 @@ pub enum SimError {
 
 impl SimConfig {
     /// Substeps and solver iterations per substep that rigid feet get unless set: one substep
-    /// of eight iterations (the steering preset turns 100 ± 4 % of its 90°, README).
+    /// of eight iterations (the steering preset turns 100 ± 4 % of its 90°, docs/simulation.md).
     pub const RIGID_FEET_SOLVER: (usize, usize) = (1, 8);
     /// Those foot springs get unless set: four substeps of two iterations, so a substep lasts
     /// about a tenth of the built-in spring's 10 ms period (with one substep the spring is too
