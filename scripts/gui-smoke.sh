@@ -107,7 +107,7 @@ still_running "after Run was clicked"
 # File ▸ Export path…, then Save in the in-app dialog (File ▸ Export gait CSV… and Export
 # simulation CSV… below are further down the same menu).
 click "${DIACO_FILE_X:-18}" "${DIACO_FILE_Y:-12}"
-click "${DIACO_EXPORT_PATH_X:-57}" "${DIACO_EXPORT_PATH_Y:-241}"
+click "${DIACO_EXPORT_PATH_X:-57}" "${DIACO_EXPORT_PATH_Y:-264}"
 save_in_dialog
 path_file=$(exported "$exports/*-path.json" "path JSON")
 grep -q '"cells"' "$path_file" || { echo "error: $path_file holds no cells" >&2; exit 1; }
@@ -121,7 +121,7 @@ click "${DIACO_STEERING_X:-127}" "${DIACO_STEERING_Y:-85}"
 # The gait is checked in the background; then File ▸ Export gait CSV… through the dialog.
 sleep 3
 click "${DIACO_FILE_X:-18}" "${DIACO_FILE_Y:-12}"
-click "${DIACO_EXPORT_GAIT_X:-65}" "${DIACO_EXPORT_GAIT_Y:-388}"
+click "${DIACO_EXPORT_GAIT_X:-65}" "${DIACO_EXPORT_GAIT_Y:-411}"
 save_in_dialog
 gait_file=$(exported "$exports/*-gait.csv" "gait CSV")
 [ "$(wc -l <"$gait_file")" -gt 10 ] || { echo "error: $gait_file is too short" >&2; exit 1; }
@@ -130,7 +130,7 @@ still_running "after the gait export"
 DISPLAY="$display" xdotool key ctrl+Return
 sleep "${DIACO_SIMULATE_S:-10}"
 click "${DIACO_FILE_X:-18}" "${DIACO_FILE_Y:-12}"
-click "${DIACO_EXPORT_SIM_X:-85}" "${DIACO_EXPORT_SIM_Y:-434}"
+click "${DIACO_EXPORT_SIM_X:-85}" "${DIACO_EXPORT_SIM_Y:-457}"
 save_in_dialog
 sim_file=$(exported "$exports/*-sim.csv" "simulation CSV")
 [ "$(wc -l <"$sim_file")" -gt 10 ] || { echo "error: $sim_file is too short" >&2; exit 1; }

@@ -390,14 +390,13 @@ fn in_app_harness(map: GridMap, dir: &Path) -> Harness<'static, DiacoApp> {
     harness
 }
 
-#[test]
-fn the_in_app_dialog_exports_the_path_and_opens_a_map() {
-    let dir = tempfile::tempdir().unwrap();
-    let mut harness = in_app_harness(small_map(), dir.path());
+/// Plans A* on the small map and exports the path through File ▸ Export path…, where no
+/// native dialog answers, so the app's own opens and saves into `dir`.
+fn export_path_through_the_in_app_dialog(dir: &Path) -> Harness<'static, DiacoApp> {
+    let mut harness = in_app_harness(small_map(), dir);
     harness.state_mut().studio.planner.algorithm = diaco::app::studio::Algorithm::Astar;
     harness.get_by_label("Run").click();
     harness.run_steps(2);
-    // File ▸ Export path… : no native dialog answers, so the app's own opens.
     harness.get_by_label("File").click();
     harness.run_steps(2);
     harness.get_by_label("Export path…").click();
@@ -405,6 +404,13 @@ fn the_in_app_dialog_exports_the_path_and_opens_a_map() {
     assert!(harness.state().studio.in_app_dialog);
     harness.get_by_label("Save").click();
     harness.run_steps(3);
+    harness
+}
+
+#[test]
+fn the_in_app_dialog_exports_the_path_and_opens_a_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut harness = export_path_through_the_in_app_dialog(dir.path());
     let written = dir.path().join("small-path.json");
     let text = std::fs::read_to_string(&written).expect("the path file is written");
     assert!(text.contains("\"astar\""), "{text}");
@@ -617,17 +623,7 @@ fn classic_aco_in_the_corridors_says_no_ant_arrived_and_what_to_try() {
 #[test]
 fn menus_open_again_after_an_export_through_the_in_app_dialog() {
     let dir = tempfile::tempdir().unwrap();
-    let mut harness = in_app_harness(small_map(), dir.path());
-    harness.state_mut().studio.planner.algorithm = diaco::app::studio::Algorithm::Astar;
-    harness.get_by_label("Run").click();
-    harness.run_steps(2);
-    harness.get_by_label("File").click();
-    harness.run_steps(2);
-    harness.get_by_label("Export path…").click();
-    harness.run_steps(3);
-    harness.get_by_label("Save").click();
-    harness.run_steps(3);
-    eprintln!("popup open: {}", egui::Popup::is_any_open(&harness.ctx));
+    let mut harness = export_path_through_the_in_app_dialog(dir.path());
     harness.get_by_label("View").click();
     harness.run_steps(2);
     harness.get_by_label("Messages");

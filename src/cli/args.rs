@@ -136,6 +136,21 @@ impl RouteAlgorithm {
     }
 }
 
+/// Parses `WIDTHxHEIGHT` (or `WIDTHXHEIGHT`), each side from 1 to `max` `unit`.
+pub fn parse_sides(text: &str, max: u32, unit: &str) -> Result<[u32; 2], String> {
+    let Some((w, h)) = text.split_once(['x', 'X']) else {
+        return Err(format!("expected WIDTHxHEIGHT, found {text:?}"));
+    };
+    let side = |part: &str| {
+        part.trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|side| (1..=max).contains(side))
+            .ok_or_else(|| format!("{part:?} is not a side of 1..={max} {unit}"))
+    };
+    Ok([side(w)?, side(h)?])
+}
+
 /// The grid path from the map's start to its goal with the chosen planner.
 pub fn plan_route(
     map: &GridMap,

@@ -9,6 +9,7 @@ use crate::map::formats::{MapFormat, save_map};
 use crate::map::generate::{random_obstacles, wide_maze};
 
 use super::CliError;
+use super::args::parse_sides;
 
 /// What `diaco generate` draws.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -43,17 +44,7 @@ pub struct GenerateArgs {
 
 /// Parses `WIDTHxHEIGHT` in cells, each side from 1 to [`MAX_SIDE`].
 fn parse_size(text: &str) -> Result<(u32, u32), String> {
-    let Some((w, h)) = text.split_once(['x', 'X']) else {
-        return Err(format!("expected WIDTHxHEIGHT, found {text:?}"));
-    };
-    let side = |part: &str| {
-        part.trim()
-            .parse::<u32>()
-            .ok()
-            .filter(|side| (1..=MAX_SIDE).contains(side))
-            .ok_or_else(|| format!("{part:?} is not a side of 1..={MAX_SIDE} cells"))
-    };
-    Ok((side(w)?, side(h)?))
+    parse_sides(text, MAX_SIDE, "cells").map(|[w, h]| (w, h))
 }
 
 /// The longest side a map may have, in cells.

@@ -24,7 +24,7 @@ use crate::render::map_shapes::fit_cell_px;
 use crate::render::offscreen::Offscreen;
 use crate::render::scene3d::{Motion, Scene3d};
 
-use super::args::{RouteAlgorithm, plan_route};
+use super::args::{RouteAlgorithm, parse_sides, plan_route};
 use super::robot::load_robot;
 use super::{CellArg, CliError, MapArgs, print_stdout};
 
@@ -44,17 +44,7 @@ impl FromStr for Size {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Self, Self::Err> {
-        let Some((w, h)) = text.split_once(['x', 'X']) else {
-            return Err(format!("expected WIDTHxHEIGHT, found {text:?}"));
-        };
-        let side = |part: &str| {
-            part.trim()
-                .parse::<u32>()
-                .ok()
-                .filter(|side| (1..=MAX_SIZE_SIDE_PX).contains(side))
-                .ok_or_else(|| format!("{part:?} is not a side of 1..={MAX_SIZE_SIDE_PX} pixels"))
-        };
-        Ok(Size([side(w)?, side(h)?]))
+        parse_sides(text, MAX_SIZE_SIDE_PX, "pixels").map(Size)
     }
 }
 
