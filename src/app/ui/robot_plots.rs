@@ -6,9 +6,7 @@
 //! frame costs the same for a 20 s run and a 1560 s one.
 
 use egui::Color32;
-use egui_plot::{
-    Corner, GridInput, Legend, Line, LineStyle, Plot, PlotPoints, VLine, uniform_grid_spacer,
-};
+use egui_plot::{GridInput, Line, LineStyle, Plot, PlotPoints, VLine, uniform_grid_spacer};
 
 use super::plot::{LegendEntry, legend_row};
 use crate::app::channels::{Channels, decimate, joint_index};
@@ -102,16 +100,6 @@ pub struct RobotPlots {
     yaw_rate: LineCache,
     joint: LineCache,
     gait: LineCache,
-}
-
-/// The legend of the top-down plot (the time plots draw theirs above the frame): small, in
-/// the upper left, in the order drawn.
-pub fn legend() -> Legend {
-    Legend::default()
-        .position(Corner::LeftTop)
-        .text_style(egui::TextStyle::Small)
-        .background_alpha(0.6)
-        .follow_insertion_order(true)
 }
 
 /// 1, 2 or 5 times a power of ten: the smallest such step of at least `x`.

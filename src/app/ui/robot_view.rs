@@ -6,7 +6,8 @@
 use egui::Color32;
 use egui_plot::{Line, LineStyle, Plot, PlotPoints, Points, Polygon};
 
-use super::robot_plots::{CURSOR, LEG_COLORS, MEASURED, PLANNED, legend};
+use super::plot::{LegendEntry, legend_row};
+use super::robot_plots::{CURSOR, LEG_COLORS, MEASURED, PLANNED};
 use crate::app::channels::thin_track;
 use crate::app::robot::RobotFrame;
 use crate::app::studio::Studio;
@@ -101,6 +102,11 @@ fn footprint(robot: &Robot, frame: &RobotFrame) -> (Vec<[f64; 2]>, [[f64; 2]; 4]
     (outline, feet)
 }
 
+/// The obstacles of the top-down plot.
+const OBSTACLE_FILL: Color32 = Color32::from_gray(90);
+/// The planned path of the top-down plot.
+const PATH_COLOR: Color32 = Color32::from_rgb(44, 160, 44);
+
 /// The walk from above (lines drawn as they are: egui_plot's band aggregation is for time
 /// series and fills the area under a ground track): obstacles, the planned path, the planned body path, the CoM track up
 /// to the playback time, and the robot there.
@@ -118,9 +124,29 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         .simulation
         .map(|s| &s.channels)
         .filter(|c| !c.is_empty());
+    let line = |name: &str, color: Color32, dashed: bool| LegendEntry {
+        name: name.to_owned(),
+        color,
+        dashed,
+    };
+    let mut entries = vec![
+        line("obstacles", OBSTACLE_FILL, false),
+        line("planned path", PATH_COLOR, false),
+        line("planned body", PLANNED, true),
+    ];
+    if recorded.is_some() {
+        entries.push(line("CoM track", MEASURED, false));
+    }
+    entries.push(line("robot", CURSOR, false));
+    entries.extend(
+        Leg::ALL
+            .into_iter()
+            .map(|leg| line(leg.name(), LEG_COLORS[leg.index()], false)),
+    );
+    // The legend is a row above the frame, never over the walk.
+    legend_row(ui, &entries);
     Plot::new("robot-top-down")
         .data_aspect(1.0)
-        .legend(legend().position(egui_plot::Corner::RightBottom))
         .x_axis_label("x (m), east")
         .y_axis_label("y (m), north")
         .show(ui, |plot| {
@@ -129,7 +155,7 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                     let corners = vec![min, [max[0], min[1]], max, [min[0], max[1]]];
                     plot.polygon(
                         Polygon::new("obstacles", PlotPoints::from(corners))
-                            .fill_color(Color32::from_gray(90))
+                            .fill_color(OBSTACLE_FILL)
                             .stroke(egui::Stroke::NONE),
                     );
                 }
@@ -144,7 +170,7 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 plot.line(
                     Line::new("planned path", PlotPoints::from(route))
                         .allow_band(false)
-                        .color(Color32::from_rgb(44, 160, 44))
+                        .color(PATH_COLOR)
                         .width(2.0),
                 );
             }
