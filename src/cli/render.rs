@@ -434,10 +434,14 @@ pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
             args.map.map.display()
         )));
     }
-    let params = match &run {
+    let mut params = match &run {
         Some(run) => run.parameters.clone(),
         None => Parameters::for_algorithm("diaco").map_err(|e| CliError::Failed(e.to_string()))?,
     };
+    // Only the apf layer draws the potential field; without it the colony is built without
+    // diffusion (τ(0) and η do not depend on it), which spares a 4096² map its diffusion
+    // kernel (a dozen entries per cell).
+    params.switches.diffusion &= layers.force_arrows;
     let colony = Colony::new(&map, params.clone())
         .map_err(|e| CliError::BadInput(format!("{}: {e}", map.name())))?;
     let forces: Option<Vec<[f64; 2]>> = colony
