@@ -40,8 +40,13 @@ pub enum MapError {
         row: usize,
     },
     /// A cell size that is not a positive number of metres up to `MAX_CELL_SIZE_M`.
-    #[error("cell size {0} m is outside (0, {max}] m", max = super::grid::MAX_CELL_SIZE_M)]
-    BadCellSize(f64),
+    #[error("cell size {value} m is outside (0, {max}] m")]
+    BadCellSize {
+        /// The refused size in metres.
+        value: f64,
+        /// The largest allowed size in metres.
+        max: f64,
+    },
     /// An obstacle mask whose length is not `width × height`.
     #[error("obstacle mask has {found} cells, expected {expected}")]
     MaskLength {

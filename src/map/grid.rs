@@ -148,7 +148,10 @@ impl GridMap {
     /// Sets the edge length of one cell in metres (positive, at most [`MAX_CELL_SIZE_M`]).
     pub fn set_cell_size_m(&mut self, cell_size_m: f64) -> Result<(), MapError> {
         if !(cell_size_m.is_finite() && cell_size_m > 0.0 && cell_size_m <= MAX_CELL_SIZE_M) {
-            return Err(MapError::BadCellSize(cell_size_m));
+            return Err(MapError::BadCellSize {
+                value: cell_size_m,
+                max: MAX_CELL_SIZE_M,
+            });
         }
         self.cell_size_m = cell_size_m;
         Ok(())
