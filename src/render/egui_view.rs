@@ -125,18 +125,7 @@ pub fn install(cc: &eframe::CreationContext<'_>, egui_msaa_samples: u32) -> bool
         label: Some("scene composite"),
         ..wgpu::SamplerDescriptor::default()
     });
-    let samples = [
-        super::scene_renderer::COLOR_FORMAT,
-        super::scene_renderer::DEPTH_FORMAT,
-    ]
-    .iter()
-    .all(|&f| {
-        render_state
-            .adapter
-            .get_texture_format_features(f)
-            .flags
-            .sample_count_supported(4)
-    });
+    let samples = super::gpu::scene_samples(&render_state.adapter);
     render_state
         .renderer
         .write()
@@ -145,7 +134,7 @@ pub fn install(cc: &eframe::CreationContext<'_>, egui_msaa_samples: u32) -> bool
             composite,
             composite_layout,
             sampler,
-            samples: if samples { 4 } else { 1 },
+            samples,
             views: HashMap::new(),
         });
     cc.egui_ctx

@@ -49,6 +49,23 @@ pub enum RenderError {
     Gpu(String),
 }
 
+/// The colour format of the 3D targets: sRGB, so lighting is computed in linear light.
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// The depth format of the 3D targets and of the shadow map.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// The samples per pixel of the 3D scene on `adapter`: 4 where both target formats support
+/// 4× MSAA, else 1.
+pub fn scene_samples(adapter: &wgpu::Adapter) -> u32 {
+    let supported = [COLOR_FORMAT, DEPTH_FORMAT].iter().all(|&format| {
+        adapter
+            .get_texture_format_features(format)
+            .flags
+            .sample_count_supported(4)
+    });
+    if supported { 4 } else { 1 }
+}
+
 /// Runs a future to completion on this thread (wgpu's native futures resolve at once or after
 /// a device poll, so parking until woken is enough).
 pub fn block_on<F: Future>(future: F) -> F::Output {
@@ -134,17 +151,7 @@ impl Gpu {
             adapter: info.name.clone(),
             reason: e.to_string(),
         })?;
-        let msaa_samples = [
-            super::scene_renderer::COLOR_FORMAT,
-            super::scene_renderer::DEPTH_FORMAT,
-        ]
-        .iter()
-        .all(|&format| {
-            adapter
-                .get_texture_format_features(format)
-                .flags
-                .sample_count_supported(4)
-        });
+        let msaa_samples = scene_samples(&adapter) == 4;
         Ok(Self {
             device,
             queue,

@@ -7,14 +7,12 @@ use eframe::egui_wgpu::wgpu;
 use glam::{DVec3, Mat4};
 
 use super::camera::Camera;
-use super::gpu::{color_texture, f32_bytes, texture_2d, texture_sampler_layout};
+use super::gpu::{
+    COLOR_FORMAT, DEPTH_FORMAT, color_texture, f32_bytes, texture_2d, texture_sampler_layout,
+};
 use super::mesh::{FLOATS_PER_VERTEX, Mesh, linear};
 use super::scene3d::Scene3d;
 
-/// The colour format of the 3D targets: sRGB, so lighting is computed in linear light.
-pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-/// The depth format of the 3D targets and of the shadow map.
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 /// The shader source.
 pub const SHADER: &str = include_str!("../../shaders/scene.wgsl");
 
