@@ -161,7 +161,7 @@ fn steering_preset_simulates_in_the_background_and_plays_back() {
     assert!(factor > 0.0 && (expected_s - 2.0 / factor).abs() < 1e-9);
     // A walk of another kind is not reckoned from it.
     let mut on_a_map = rate;
-    on_a_map.source = diaco::app::robot::WalkSource::Path;
+    on_a_map.source = diaco::app::walk::WalkSource::Path;
     harness.state_mut().studio.robot.measured_rate = Some(on_a_map);
     assert!(harness.state().studio.robot.expected_wall_s().is_none());
     harness.state_mut().studio.robot.measured_rate = Some(rate);
@@ -559,7 +559,7 @@ fn the_3d_view_exports_a_frame_and_the_walk_as_pngs() {
     click_in_panel(&mut harness, "Walk as PNG frames");
     wait_for_export(&mut harness);
     let end_s = harness.state().studio.robot.shown().end_s();
-    let frames = diaco::app::robot_scene::sequence_times_s(end_s).len();
+    let frames = diaco::app::frame_export::sequence_times_s(end_s).len();
     assert_eq!(frames, 3, "0, 0.5 and 1 s of the 1 s walk");
     for k in 0..frames {
         assert!(

@@ -11,14 +11,17 @@ pub mod channels;
 pub mod dialogs;
 pub mod document;
 pub mod edit;
+pub mod frame_export;
 pub mod planner;
 pub mod robot;
+pub mod robot_actions;
 pub mod robot_scene;
 pub mod run_report;
 pub mod simulation;
 pub mod studio;
 pub mod teaching;
 pub mod ui;
+pub mod walk;
 
 use std::path::Path;
 use std::sync::Arc;

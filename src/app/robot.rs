@@ -1,127 +1,25 @@
-//! The Robot tab's state and actions, without drawing: the gait parameters for the current path
-//! (or the paper's steering experiment), a background check that plans the gait and solves
-//! every sample's IK before anything is simulated, the background simulation, the playback
-//! clock every plot (and the 3D view) follows, and the exports.
+//! The Robot tab's state, without drawing and without the studio: the gait parameters, the
+//! running gait check (which plans the gait and solves every sample's IK before anything is
+//! simulated), the background simulation, the playback clock every plot (and the 3D view)
+//! follows, and a running frame export. What is walked is [`super::walk`]; what the tab does to
+//! the studio (plan, simulate, open, export) is [`super::robot_actions`].
 
-use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver};
 
-use serde_json::json;
-
 use super::channels::Channels;
-use super::dialogs::DialogPurpose;
-use super::robot_scene::FrameExport;
+use super::frame_export::FrameExport;
 use super::simulation::Simulation;
-use super::studio::Studio;
-use crate::export::gait::{write_gait_csv, write_gait_json};
-use crate::export::path::PathProvenance;
-use crate::export::sim::{read_sim_csv, write_sim_csv, write_sim_json};
-use crate::fsutil::write_atomic;
-use crate::gait::preset::{self, Preset, STEERING_TURN_DEG};
-use crate::gait::{GaitParams, GaitPlan, GaitSample, plan_along_path};
-use crate::map::{Cell, FileError, GridMap};
+use super::walk::{GaitRequest, PlannedGait, WalkSource};
+use crate::gait::GaitParams;
+use crate::gait::preset::{Preset, STEERING_TURN_DEG};
 use crate::render::camera::Camera;
 use crate::render::scene3d::Scene3d;
-use crate::robot::urdf::to_urdf;
 use crate::robot::{Joint, JointAngles, Leg, Robot};
 use crate::sim::SimConfig;
 
 /// The slowest and fastest playback, times real time.
 pub const SPEED_RANGE: std::ops::RangeInclusive<f64> = 0.1..=50.0;
-
-/// What the robot walks.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum WalkSource {
-    /// The current path of the planner (the A* path or the best path of the ACO/DIACO run).
-    #[default]
-    Path,
-    /// The paper's steering experiment (§5.2): turning in place on flat ground.
-    Steering,
-}
-
-/// The path a gait walks and where it came from.
-#[derive(Debug, Clone, PartialEq)]
-pub struct WalkPath {
-    /// The grid path.
-    pub cells: Vec<Cell>,
-    /// The planner that found it.
-    pub provenance: PathProvenance,
-    /// Which map (see [`RobotState::map_generation`]) and which edit of it.
-    pub map_version: (u64, u64),
-}
-
-/// Everything a gait depends on; a gait is planned again whenever this changes.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GaitRequest {
-    /// What is walked.
-    pub source: WalkSource,
-    /// The gait parameters.
-    pub params: GaitParams,
-    /// The total turn of the steering experiment, degrees.
-    pub turn_deg: f64,
-    /// The path, for [`WalkSource::Path`].
-    pub path: Option<WalkPath>,
-}
-
-/// A gait that passed the check: planned, and every sample of its timeline within reach and
-/// within the joint limits.
-#[derive(Debug)]
-pub struct PlannedGait {
-    /// What it was planned for.
-    pub request: GaitRequest,
-    /// The plan.
-    pub plan: GaitPlan,
-    /// The plan sampled at its rate.
-    pub timeline: Vec<GaitSample>,
-    /// The timeline as plot columns.
-    pub channels: Channels,
-    /// The map it walks on (`None`: flat ground).
-    pub map: Option<GridMap>,
-    /// Where it came from, for the files it is exported to.
-    pub source: serde_json::Value,
-}
-
-/// Plans `request` for `robot` (a path on `map`): the work of the gait check.
-pub fn plan_gait(
-    robot: &Robot,
-    request: GaitRequest,
-    map: Option<GridMap>,
-) -> Result<PlannedGait, String> {
-    let params = request.params;
-    let (plan, map, source) = match (&request.source, &request.path, map) {
-        (WalkSource::Steering, _, _) => {
-            let plan = preset::steering(robot, &params, request.turn_deg.to_radians())
-                .map_err(|e| e.to_string())?;
-            let source = json!({ "preset": "steering", "turn_deg": request.turn_deg, "app": "DIACO Studio" });
-            (plan, None, source)
-        }
-        (WalkSource::Path, Some(path), Some(map)) => {
-            let plan =
-                plan_along_path(robot, &params, &map, &path.cells).map_err(|e| e.to_string())?;
-            let preset = (params == Preset::Avoidance.params()).then_some(Preset::Avoidance.name());
-            let source = json!({
-                "preset": preset,
-                "map": map.name(),
-                "algorithm": path.provenance.algorithm,
-                "seed": path.provenance.seed,
-                "planner_parameters": path.provenance.parameters,
-                "app": "DIACO Studio",
-            });
-            (plan, Some(map), source)
-        }
-        (WalkSource::Path, _, _) => return Err("no path to walk".to_owned()),
-    };
-    let timeline = plan.timeline().map_err(|e| e.to_string())?;
-    Ok(PlannedGait {
-        channels: Channels::from_plan(&timeline),
-        request,
-        plan,
-        timeline,
-        map,
-        source,
-    })
-}
 
 /// A finished gait check: the request and what came of it.
 #[derive(Debug)]
@@ -134,9 +32,9 @@ pub struct GaitCheck {
 
 /// A gait check on a worker thread.
 #[derive(Debug)]
-struct RunningCheck {
-    request: GaitRequest,
-    receiver: Receiver<Result<PlannedGait, String>>,
+pub(super) struct RunningCheck {
+    pub(super) request: GaitRequest,
+    pub(super) receiver: Receiver<Result<PlannedGait, String>>,
 }
 
 /// The wall clock the playback follows.
@@ -337,7 +235,7 @@ pub struct RobotState {
     pub frame_export: Option<FrameExport>,
     /// The 3D scene of the shown walk, for the `walk_revision` it was built for.
     pub(super) scene: Option<(u64, Scene3d)>,
-    check: Option<RunningCheck>,
+    pub(super) check: Option<RunningCheck>,
     history: ParamHistory,
 }
 
@@ -373,7 +271,7 @@ impl Default for RobotState {
 }
 
 /// What the Robot tab says before there is a path.
-const NO_PATH: &str = "No path yet: plan one in the Editor tab (Run), press Avoidance preset to plan DIACO's, or walk the steering experiment";
+pub(super) const NO_PATH: &str = "No path yet: plan one in the Editor tab (Run), press Avoidance preset to plan DIACO's, or walk the steering experiment";
 
 impl RobotState {
     /// The gait checked for the current request, if it passed.
@@ -606,303 +504,6 @@ impl RobotState {
                 self.source = WalkSource::Path;
                 self.feedback = true;
             }
-        }
-    }
-}
-
-impl Studio {
-    /// The gait the Robot tab asks for now.
-    fn gait_request(&self) -> Result<GaitRequest, String> {
-        let path = match self.robot.source {
-            WalkSource::Steering => None,
-            WalkSource::Path => {
-                let (path, provenance) = self.result_path().ok_or_else(|| NO_PATH.to_owned())?;
-                Some(WalkPath {
-                    cells: path.cells,
-                    provenance,
-                    map_version: (self.robot.map_generation, self.doc.revision()),
-                })
-            }
-        };
-        Ok(GaitRequest {
-            source: self.robot.source,
-            params: self.robot.params,
-            turn_deg: self.robot.turn_deg,
-            path,
-        })
-    }
-
-    /// Brings the gait in line with the panel: when the request changed, checks the new gait
-    /// in the background (one check at a time; the newest request is taken up when it ends).
-    pub fn sync_robot(&mut self) {
-        self.robot.wanted = self.gait_request();
-        let Ok(wanted) = &self.robot.wanted else {
-            return;
-        };
-        let done = self
-            .robot
-            .gait
-            .as_ref()
-            .is_some_and(|c| &c.request == wanted);
-        if done || self.robot.check.is_some() {
-            return;
-        }
-        let robot = match &self.robot.robot {
-            Ok(robot) => robot.clone(),
-            Err(message) => {
-                self.robot.gait = Some(GaitCheck {
-                    request: wanted.clone(),
-                    outcome: Err(message.clone()),
-                });
-                return;
-            }
-        };
-        let (sender, receiver) = mpsc::channel();
-        let request = wanted.clone();
-        // The steering experiment walks on flat ground.
-        let map = request.path.is_some().then(|| self.doc.map().clone());
-        let wake = self.wake.clone();
-        let worker_request = request.clone();
-        let spawned = std::thread::Builder::new()
-            .name("diaco-gait-check".to_owned())
-            .spawn(move || {
-                let _ = sender.send(plan_gait(&robot, worker_request, map));
-                wake();
-            });
-        match spawned {
-            Ok(_) => self.robot.check = Some(RunningCheck { request, receiver }),
-            Err(_) => self.fail("Could not start the gait check thread"),
-        }
-    }
-
-    /// Puts one of the paper's experiments into the Robot tab. The avoidance walk follows the
-    /// current path; without one, DIACO plans it first (as `diaco simulate --preset avoidance`
-    /// walks DIACO's path).
-    pub fn apply_robot_preset(&mut self, preset: Preset) {
-        self.robot.apply_preset(preset);
-        if preset == Preset::Avoidance && self.result_path().is_none() {
-            self.planner.algorithm = super::studio::Algorithm::Diaco;
-            self.run();
-            self.inform("Planning the DIACO path for the avoidance walk (see the Editor tab)");
-        }
-        self.sync_robot();
-    }
-
-    /// Simulates the checked gait in the background; a gait that failed its check (IK out of
-    /// reach, a joint limit) is reported instead.
-    pub fn simulate_walk(&mut self) {
-        self.sync_robot();
-        if let Some(problem) = self.robot.gait_problem() {
-            let problem = problem.to_owned();
-            self.fail(format!("Cannot simulate: {problem}"));
-            return;
-        }
-        let Some(gait) = self.robot.current_gait().cloned() else {
-            self.inform("The gait is still being checked; Simulate again in a moment");
-            return;
-        };
-        let config = self.robot.sim_config();
-        if let Err(error) = config.validate() {
-            self.fail(format!("Cannot simulate: {error}"));
-            return;
-        }
-        self.robot.simulation = Some(Simulation::start(gait, config, self.wake.clone()));
-        self.robot.playback.t_s = 0.0;
-        self.robot.walk_revision += 1;
-        self.inform("Simulating in the background (Esc cancels)");
-    }
-
-    /// Stops the running simulation at its next record; what it recorded stays.
-    pub fn cancel_simulation(&mut self) {
-        if let Some(sim) = &self.robot.simulation
-            && sim.is_running()
-        {
-            sim.cancel();
-            self.inform("Simulation cancelled");
-        }
-    }
-
-    /// Forgets the simulation, so the tab shows the gait of the panel again.
-    pub fn discard_simulation(&mut self) {
-        self.robot.simulation = None;
-        self.robot.walk_revision += 1;
-    }
-
-    /// Moves the Robot tab's playback on by the wall-clock time since the last frame.
-    pub fn advance_robot_playback(&mut self) {
-        let end_s = self.robot.shown().end_s();
-        let now_s = self.robot.clock.now_s();
-        self.robot.playback.tick(now_s, end_s);
-    }
-
-    /// Space in the Robot tab: plays or pauses (from the start when at the end).
-    pub fn robot_toggle_play(&mut self) {
-        let end_s = self.robot.shown().end_s();
-        let playback = &mut self.robot.playback;
-        if playback.playing {
-            playback.playing = false;
-        } else if end_s > 0.0 {
-            if playback.t_s >= end_s {
-                playback.t_s = 0.0;
-            }
-            playback.play(self.robot.clock.now_s());
-        }
-    }
-
-    /// Moves the playback time to `t_s`, within the shown walk; pauses playback.
-    pub fn robot_seek(&mut self, t_s: f64) {
-        let end_s = self.robot.shown().end_s();
-        self.robot.playback.t_s = if t_s.is_finite() {
-            t_s.clamp(0.0, end_s)
-        } else if t_s > 0.0 {
-            end_s
-        } else {
-            0.0
-        };
-        self.robot.playback.playing = false;
-    }
-
-    /// Steps the playback by `delta` recorded (or planned) samples.
-    pub fn robot_step(&mut self, delta: isize) {
-        let shown = self.robot.shown();
-        let Some(channels) = shown.channels() else {
-            return;
-        };
-        let index = channels.index_at(self.robot.playback.t_s);
-        let target = index.saturating_add_signed(delta).min(channels.len() - 1);
-        let t_s = channels.t_s[target];
-        self.robot_seek(t_s);
-    }
-
-    // ----- exports ------------------------------------------------------------------------
-
-    /// The gait on screen, or a message saying why there is none.
-    fn shown_gait(&mut self) -> Option<Arc<PlannedGait>> {
-        let gait = match &self.robot.simulation {
-            Some(sim) => sim.gait.clone(),
-            None => self.robot.current_gait().cloned(),
-        };
-        if gait.is_none() {
-            let reason = self
-                .robot
-                .gait_problem()
-                .unwrap_or("the gait is still being checked")
-                .to_owned();
-            self.fail(format!("No gait to export: {reason}"));
-        }
-        gait
-    }
-
-    pub(super) fn walk_name(&self) -> String {
-        match self.robot.source {
-            WalkSource::Steering => "steering".to_owned(),
-            WalkSource::Path => self.doc.map().name().to_owned(),
-        }
-    }
-
-    /// Exports the gait on screen: its timeline as CSV, or the plan as JSON (SPEC §8).
-    pub fn export_gait(&mut self, json: bool) {
-        let Some(gait) = self.shown_gait() else {
-            return;
-        };
-        let (purpose, suffix) = if json {
-            (DialogPurpose::ExportGaitJson, "gait.json")
-        } else {
-            (DialogPurpose::ExportGaitCsv, "gait.csv")
-        };
-        let suggested = PathBuf::from(format!("{}-{suffix}", self.walk_name()));
-        let Some(out) = self.pick_save(purpose, &suggested) else {
-            return;
-        };
-        let result = if json {
-            write_gait_json(&out, &gait.plan, &gait.source)
-        } else {
-            write_gait_csv(&out, &gait.timeline)
-        };
-        self.report_write(&out, result);
-    }
-
-    /// Exports the simulation: its records as CSV, or the summary as JSON.
-    pub fn export_simulation(&mut self, json: bool) {
-        let Some(sim) = &self.robot.simulation else {
-            self.fail("No simulation to export yet: press Simulate");
-            return;
-        };
-        if sim.is_running() {
-            self.fail("The simulation is still running: wait for it or cancel it first");
-            return;
-        }
-        if json && sim.summary().is_none() {
-            self.fail("A loaded log has no summary to export: export it as CSV");
-            return;
-        }
-        let (purpose, suffix) = if json {
-            (DialogPurpose::ExportSimJson, "sim.json")
-        } else {
-            (DialogPurpose::ExportSimCsv, "sim.csv")
-        };
-        let suggested = PathBuf::from(format!("{}-{suffix}", self.walk_name()));
-        let Some(out) = self.pick_save(purpose, &suggested) else {
-            return;
-        };
-        let Some(sim) = &self.robot.simulation else {
-            return;
-        };
-        let source = sim.gait.as_ref().map_or(json!(null), |g| g.source.clone());
-        let result = match (json, sim.summary()) {
-            (true, Some(summary)) => write_sim_json(&out, summary, &sim.config, &source),
-            (true, None) => Err(FileError::whole(&out, "a loaded log has no summary")),
-            (false, _) => write_sim_csv(&out, &sim.records),
-        };
-        self.report_write(&out, result);
-    }
-
-    /// A copy of the robot model, or `None` after saying why it is unusable.
-    pub(super) fn robot_model(&mut self) -> Option<Robot> {
-        match &self.robot.robot {
-            Ok(robot) => Some(robot.clone()),
-            Err(message) => {
-                let message = message.clone();
-                self.fail(message);
-                None
-            }
-        }
-    }
-
-    /// Exports the robot model as URDF (for RViz, Foxglove or rerun).
-    pub fn export_urdf(&mut self) {
-        let Some(robot) = self.robot_model() else {
-            return;
-        };
-        let suggested = PathBuf::from(format!("{}.urdf", robot.name));
-        let Some(out) = self.pick_save(DialogPurpose::ExportUrdf, &suggested) else {
-            return;
-        };
-        let result =
-            write_atomic(&out, to_urdf(&robot).as_bytes()).map_err(|e| FileError::io(&out, &e));
-        self.report_write(&out, result);
-    }
-
-    /// Opens a simulation CSV (`diaco simulate --out`) through the dialog and plays it back
-    /// with the gait on screen.
-    pub fn open_simulation_log(&mut self) {
-        if let Some(path) = self.pick_open(DialogPurpose::OpenSimLog) {
-            self.load_simulation_log(&path);
-        }
-    }
-
-    /// Reads the simulation CSV at `path` and shows it; a bad file leaves everything as it was.
-    pub fn load_simulation_log(&mut self, path: &Path) {
-        match read_sim_csv(path) {
-            Ok(records) => {
-                let gait = self.robot.current_gait().cloned();
-                let count = records.len();
-                self.robot.simulation = Some(Simulation::loaded(path.to_owned(), records, gait));
-                self.robot.playback.t_s = 0.0;
-                self.robot.walk_revision += 1;
-                self.inform(format!("Opened {} ({count} records)", path.display()));
-            }
-            Err(error) => self.fail(format!("Could not open: {error}")),
         }
     }
 }

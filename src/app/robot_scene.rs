@@ -1,34 +1,21 @@
 //! The Robot tab's 3D scene: built from the shown walk (its map, obstacles and route, or a
-//! flat ground for the steering experiment), posed at the playback time, and exported as a PNG
-//! frame or a PNG sequence of the walk by a background job with its own headless device.
+//! flat ground for the steering experiment), posed at the playback time, and the studio's
+//! commands that export it as a PNG frame or a PNG sequence (the job is
+//! [`super::frame_export`]).
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{self, Receiver, TryRecvError};
 
 use super::dialogs::DialogPurpose;
+use super::frame_export::{FrameExport, FrameJob, FrameTarget, sequence_times_s};
 use super::robot::{RobotState, ShownWalk};
 use super::studio::Studio;
-use crate::gait::GaitSample;
 use crate::path::Waypoint;
 use crate::render::camera::Camera;
-use crate::render::gpu::write_png;
-use crate::render::offscreen::Offscreen;
 use crate::render::scene3d::{Motion, Scene3d};
-use crate::robot::Robot;
-use crate::sim::Record;
 
 /// Squares of the flat ground under a walk without a map, and their side in metres.
 const FLAT_GROUND: (usize, f64) = (8, 0.5);
-/// Size of exported 3D pictures, pixels.
-pub const EXPORT_SIZE_PX: [u32; 2] = [1280, 720];
-/// A PNG sequence has a frame every this many simulated seconds, or more if the walk would
-/// need more than [`MAX_SEQUENCE_FRAMES`].
-pub const SEQUENCE_STEP_S: f64 = 0.5;
-/// The most frames of a PNG sequence (the step grows to fit the walk).
-pub const MAX_SEQUENCE_FRAMES: usize = 2000;
-
 /// The still part of the scene of `shown`: the map's obstacles with the route the gait walks,
 /// or a flat ground around the start of a walk without a map.
 fn still_scene(shown: &ShownWalk<'_>) -> Option<Scene3d> {
@@ -98,136 +85,6 @@ impl RobotState {
     }
 }
 
-/// Where an export writes.
-#[derive(Debug, Clone)]
-enum FrameTarget {
-    /// One picture.
-    One(PathBuf),
-    /// `<stem>_00000.png`, `<stem>_00001.png`, … in a directory.
-    Sequence {
-        /// The directory.
-        dir: PathBuf,
-        /// The file names' stem.
-        stem: String,
-    },
-}
-
-impl FrameTarget {
-    /// The file of frame `k`.
-    fn path(&self, k: usize) -> PathBuf {
-        match self {
-            FrameTarget::One(path) => path.clone(),
-            FrameTarget::Sequence { dir, stem } => dir.join(format!("{stem}_{k:05}.png")),
-        }
-    }
-}
-
-/// What a frame export renders: its own copy of the scene and the motion, so the UI keeps
-/// going while it runs.
-struct FrameJob {
-    scene: Scene3d,
-    camera: Camera,
-    robot: Robot,
-    records: Vec<Record>,
-    samples: Vec<GaitSample>,
-    times_s: Vec<f64>,
-    target: FrameTarget,
-}
-
-impl FrameJob {
-    /// Renders every frame, reporting each one; stops early when `cancel` is set.
-    fn run(
-        mut self,
-        cancel: &AtomicBool,
-        report: &mpsc::Sender<ExportNews>,
-    ) -> Result<String, String> {
-        let mut offscreen = Offscreen::new().map_err(|e| e.to_string())?;
-        let motion = if self.records.is_empty() {
-            Motion::Gait(&self.samples)
-        } else {
-            Motion::Sim(&self.records)
-        };
-        for (k, &t_s) in self.times_s.iter().enumerate() {
-            if cancel.load(Ordering::Relaxed) {
-                return Err(format!("Export cancelled after {k} frames"));
-            }
-            self.scene.show(&self.robot, motion, t_s);
-            let image = offscreen
-                .render_scene(&self.scene, &self.camera, EXPORT_SIZE_PX)
-                .map_err(|e| e.to_string())?;
-            let path = self.target.path(k);
-            write_png(&path, &image).map_err(|e| format!("Could not write: {e}"))?;
-            // The UI may have gone; the frames are written all the same.
-            let _ = report.send(ExportNews::Frame(k + 1));
-        }
-        Ok(match &self.target {
-            FrameTarget::One(path) => format!("Wrote {}", path.display()),
-            FrameTarget::Sequence { dir, stem } => format!(
-                "Wrote {} frames {stem}_00000.png ... to {}",
-                self.times_s.len(),
-                dir.display()
-            ),
-        })
-    }
-}
-
-/// What the export thread says.
-enum ExportNews {
-    /// This many frames are written.
-    Frame(usize),
-    /// It ended: what was written, or why not.
-    Finished(Result<String, String>),
-}
-
-/// A 3D export running in the background.
-#[derive(Debug)]
-pub struct FrameExport {
-    receiver: Receiver<ExportNews>,
-    cancel: Arc<AtomicBool>,
-    /// Frames written so far.
-    pub done: usize,
-    /// Frames to write.
-    pub total: usize,
-}
-
-impl FrameExport {
-    /// Asks the thread to stop after the frame it is rendering.
-    pub fn cancel(&self) {
-        self.cancel.store(true, Ordering::Relaxed);
-    }
-
-    /// Takes in the thread's news: `Some(outcome)` once it has ended.
-    fn poll(&mut self) -> Option<Result<String, String>> {
-        loop {
-            match self.receiver.try_recv() {
-                Ok(ExportNews::Frame(done)) => self.done = done,
-                Ok(ExportNews::Finished(outcome)) => return Some(outcome),
-                Err(TryRecvError::Empty) => return None,
-                Err(TryRecvError::Disconnected) => {
-                    return Some(Err("The export stopped unexpectedly".to_owned()));
-                }
-            }
-        }
-    }
-}
-
-impl Drop for FrameExport {
-    /// Closing the app or starting another export stops this one.
-    fn drop(&mut self) {
-        self.cancel();
-    }
-}
-
-/// The times of a PNG sequence over a walk of `end_s` seconds: every [`SEQUENCE_STEP_S`], or
-/// evenly at most [`MAX_SEQUENCE_FRAMES`], always including both ends.
-pub fn sequence_times_s(end_s: f64) -> Vec<f64> {
-    let step_s = SEQUENCE_STEP_S.max(end_s / (MAX_SEQUENCE_FRAMES - 1) as f64);
-    let frames = (end_s / step_s - 1e-9).ceil().max(0.0) as usize + 1;
-    (0..frames)
-        .map(|k| (k as f64 * step_s).min(end_s))
-        .collect()
-}
-
 impl Studio {
     /// Exports the 3D view at the playback time as a PNG (1280 × 720, the view's camera).
     pub fn export_frame_png(&mut self) {
@@ -287,21 +144,7 @@ impl Studio {
             target,
         };
         let total = job.times_s.len();
-        let (sender, receiver) = mpsc::channel();
-        let cancel = Arc::new(AtomicBool::new(false));
-        let flag = Arc::clone(&cancel);
-        let wake = Arc::clone(&self.wake);
-        std::thread::spawn(move || {
-            let outcome = job.run(&flag, &sender);
-            let _ = sender.send(ExportNews::Finished(outcome));
-            wake();
-        });
-        self.robot.frame_export = Some(FrameExport {
-            receiver,
-            cancel,
-            done: 0,
-            total,
-        });
+        self.robot.frame_export = Some(FrameExport::start(job, Arc::clone(&self.wake)));
         self.inform(format!(
             "Rendering {total} frame(s) in the background (Esc cancels)"
         ));

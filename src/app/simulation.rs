@@ -10,7 +10,7 @@ use std::sync::mpsc::{self, Receiver, TryRecvError};
 use std::time::{Duration, Instant};
 
 use super::channels::Channels;
-use super::robot::PlannedGait;
+use super::walk::PlannedGait;
 use crate::sim::{Record, SimConfig, Summary, simulate_with};
 
 /// How often the worker sends what it recorded.
