@@ -158,6 +158,9 @@ pub struct Colony<'map> {
     graph: MoveGraph,
     /// The band of each cell's goal distance, when the progress heuristic is on.
     bands: Option<Vec<u32>>,
+    /// The goal distance `h` of each cell, kept for the η layer when the progress heuristic
+    /// is on (its per-cell `ln η` is banded and would draw a sawtooth).
+    progress_distance: Option<Vec<f64>>,
     field: Option<ForceField>,
     kernel: Option<DiffusionKernel>,
     /// `ln η` of a step onto each cell: `[straight, diagonal]`.
@@ -273,6 +276,7 @@ impl<'map> Colony<'map> {
             params,
             graph,
             bands,
+            progress_distance: switches.progress.then_some(goal_distance),
             field,
             kernel,
             ln_eta,
@@ -970,8 +974,26 @@ fn straighten(
 
 /// What the app's layers show of a colony: fields per cell.
 impl Colony<'_> {
-    /// The heuristic η of a straight step onto each cell (0 on obstacles), row-major.
+    /// The heuristic η of a straight step onto each cell (0 on obstacles), row-major. With
+    /// the progress heuristic, whose η depends on the cell a step leaves, the factor
+    /// `exp(−κ·(h_j − h_S))` that a cell's goal distance gives every step onto it, relative to
+    /// the start (its exponent clamped to ±700 so it stays finite).
     pub fn heuristic_field(&self) -> Vec<f64> {
+        if let Some(distance) = &self.progress_distance {
+            let from_start = distance[self.start];
+            let kappa = self.params.kappa;
+            return distance
+                .iter()
+                .zip(&self.free)
+                .map(|(&h, &free)| {
+                    if free {
+                        (-kappa * (h - from_start)).clamp(-700.0, 700.0).exp()
+                    } else {
+                        0.0
+                    }
+                })
+                .collect();
+        }
         self.ln_eta
             .iter()
             .zip(&self.free)
@@ -1465,6 +1487,22 @@ mod tests {
             if walked.is_blocked(walked.cell_at(index)) {
                 assert_eq!(tau, 0.0);
             }
+        }
+    }
+
+    #[test]
+    fn the_progress_heuristic_field_rises_toward_the_goal_from_one_at_the_start() {
+        let map = crate::map::generate::wide_maze(48, 48, 4, 3).unwrap();
+        let colony = Colony::new(&map, Parameters::for_algorithm("diaco+").unwrap()).unwrap();
+        let field = colony.heuristic_field();
+        let (start, goal) = (map.index(map.start()), map.index(map.goal()));
+        assert_eq!(field[start], 1.0);
+        assert!(field[goal] > 1e6, "{}", field[goal]);
+        // Along the optimal path every step gets closer to the goal: the field only rises.
+        let rule = MoveRule::NoCornerCutting;
+        let optimum = crate::plan::astar::astar(&map, map.start(), map.goal(), rule).unwrap();
+        for pair in optimum.cells.windows(2) {
+            assert!(field[map.index(pair[1])] > field[map.index(pair[0])]);
         }
     }
 
