@@ -1,4 +1,4 @@
-//! Frame times of the desktop app, headless (egui_kittest without a renderer, so this is the
+//! Snapshot times of the desktop app, headless (egui_kittest without a renderer, so this is the
 //! UI thread's own work per frame: polling the planner, composing the layers, the heat-map
 //! texture, the plot and the widgets):
 //! - a frame while DIACO plans a 200×200 map in the background, and while `diaco+` plans a
@@ -18,9 +18,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use diaco::app::app::{DiacoApp, Tab};
 use diaco::app::dialogs::{DialogPurpose, FileDialogs};
 use diaco::app::headless_studio;
+use diaco::app::window::{DiacoApp, Tab};
 use diaco::map::generate::random_obstacles;
 use egui_kittest::Harness;
 
@@ -60,7 +60,7 @@ fn frame_while_planning(c: &mut Criterion) {
     c.bench_function("app_frame_while_planning_200x200", |b| {
         b.iter(|| {
             harness.step();
-            black_box(harness.state().studio.frames_available());
+            black_box(harness.state().studio.snapshots_available());
         });
     });
 }
@@ -72,14 +72,14 @@ fn frame_while_planning_large(c: &mut Criterion) {
         return;
     };
     let studio = &mut harness.state_mut().studio;
-    studio.planner.algorithm = diaco::app::studio::Algorithm::Diaco;
+    studio.planner.algorithm = diaco::app::planning::Algorithm::Diaco;
     studio.planner.params.switches = diaco::plan::params::plus_switches();
     studio.planner.params.switches.early_stop = false;
     studio.run();
     c.bench_function("app_frame_while_planning_1024x1024", |b| {
         b.iter(|| {
             harness.step();
-            black_box(harness.state().studio.frames_available());
+            black_box(harness.state().studio.snapshots_available());
         });
     });
 }
@@ -92,7 +92,7 @@ fn frame_while_scrubbing(c: &mut Criterion) {
     let Some(session) = harness.state_mut().studio.planner.session.as_mut() else {
         return;
     };
-    if !session.wait_for_frames(500, Duration::from_secs(600)) {
+    if !session.wait_for_snapshots(500, Duration::from_secs(600)) {
         return;
     }
     harness.step();
@@ -128,7 +128,7 @@ fn app_with_avoidance_gait() -> Option<Harness<'static, DiacoApp>> {
         .planner
         .session
         .as_mut()?
-        .wait_for_frames(iterations, Duration::from_secs(600))
+        .wait_for_snapshots(iterations, Duration::from_secs(600))
     {
         return None;
     }

@@ -8,8 +8,9 @@ use std::path::Path;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use diaco::fsutil::read_text;
 use diaco::map::MoveRule;
-use diaco::map::formats::{LoadOptions, load_map, read_text, save_map, scen};
+use diaco::map::formats::{LoadOptions, load_map, save_map, scen};
 use diaco::map::generate::{maze, random_obstacles};
 use diaco::plan::astar::AStar;
 use diaco::plan::scenarios::run_scenarios;

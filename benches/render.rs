@@ -15,8 +15,9 @@ use diaco::plan::astar::astar;
 use diaco::render::camera::Camera;
 use diaco::render::layers::{LayerSet, SceneData, compose};
 use diaco::render::offscreen::Offscreen;
-use diaco::render::scene3d::{Motion, Scene3d};
+use diaco::render::scene3d::Scene3d;
 use diaco::robot::Robot;
+use diaco::walk::Trajectory;
 
 fn frames(c: &mut Criterion) {
     let (Ok(robot), Ok(map)) = (Robot::builtin(), default_map()) else {
@@ -38,9 +39,9 @@ fn frames(c: &mut Criterion) {
         }
     };
     eprintln!("adapter: {}", offscreen.gpu().describe());
-    let motion = Motion::Gait(&timeline);
+    let trajectory = Trajectory::planned(&timeline);
     let mut scene = Scene3d::new(&map, &path.cells);
-    scene.show(&robot, motion, 60.0);
+    scene.show(&robot, &trajectory, 60.0);
     let camera = Camera::overview(&scene);
     for (name, size) in [
         ("render_scene_1280x720", [1280, 720]),

@@ -1,5 +1,6 @@
 //! File-system helpers shared by every writer: atomic writes and bounded reads.
 
+use crate::file_error::FileError;
 use std::fs;
 use std::io::{self, Read as _, Write as _};
 use std::path::Path;
@@ -55,6 +56,19 @@ pub fn read_bounded(path: &Path) -> io::Result<Vec<u8>> {
         ));
     }
     Ok(bytes)
+}
+
+/// The text of a file, read with the size bound of [`read_bounded`]; binary garbage is
+/// refused with a clear reason.
+pub fn read_text(path: &Path) -> Result<String, FileError> {
+    let bytes = read_bounded(path).map_err(|e| FileError::io(path, &e))?;
+    String::from_utf8(bytes).map_err(|e| {
+        let offset = e.utf8_error().valid_up_to();
+        FileError::whole(
+            path,
+            format!("not a text file (invalid UTF-8 at byte {offset})"),
+        )
+    })
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! DIACO Studio: grid maps, the A* / ACO / DIACO path planners, the quadruped gait and its
 //! simulation, with a desktop app and a command line on top.
 //!
-//! Data flows one way: **map → planner → path → gait plan → simulation → rendering/export**.
+//! Data flows one way: **map → planner → path → gait plan → simulation → walk → rendering/export**.
 //! Each module below knows only the stages before it.
 
 #[cfg(feature = "gui")]
@@ -9,6 +9,7 @@ pub mod app;
 #[cfg(feature = "gui")]
 pub mod cli;
 pub mod export;
+pub mod file_error;
 pub mod fsutil;
 pub mod fuzz;
 pub mod gait;
@@ -21,3 +22,4 @@ pub mod rng;
 pub mod robot;
 pub mod settings;
 pub mod sim;
+pub mod walk;

@@ -17,11 +17,11 @@
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use diaco::app::app::{DiacoApp, Tab};
 use diaco::app::headless_studio;
+use diaco::app::planning::Algorithm;
 use diaco::app::robot::Clock;
-use diaco::app::simulation::SimState;
-use diaco::app::studio::Algorithm;
+use diaco::app::robot::simulation::SimState;
+use diaco::app::window::{DiacoApp, Tab};
 use diaco::map::GridMap;
 use diaco::sim::Status;
 use egui_kittest::Harness;
@@ -161,7 +161,7 @@ fn steering_preset_simulates_in_the_background_and_plays_back() {
     assert!(factor > 0.0 && (expected_s - 2.0 / factor).abs() < 1e-9);
     // A walk of another kind is not reckoned from it.
     let mut on_a_map = rate;
-    on_a_map.source = diaco::app::walk::WalkSource::Path;
+    on_a_map.source = diaco::app::robot::walk::WalkSource::Path;
     harness.state_mut().studio.robot.measured_rate = Some(on_a_map);
     assert!(harness.state().studio.robot.expected_wall_s().is_none());
     harness.state_mut().studio.robot.measured_rate = Some(rate);
@@ -238,13 +238,13 @@ fn scrubbing_changes_the_pose() {
     simulate_steering(&mut harness, 1.5);
     harness.key_press(egui::Key::Home);
     harness.run_steps(1);
-    let first = harness.state().studio.robot.frame().unwrap();
-    assert!(first.simulated && first.t_s == 0.0);
+    let first = harness.state().studio.robot.state().unwrap();
+    assert!(first.recorded && first.t_s == 0.0);
     for _ in 0..30 {
         harness.key_press(egui::Key::ArrowRight);
         harness.run_steps(1);
     }
-    let later = harness.state().studio.robot.frame().unwrap();
+    let later = harness.state().studio.robot.state().unwrap();
     assert!(
         (later.t_s - 0.5).abs() < 1e-6,
         "30 samples at 60 Hz: {}",
@@ -254,7 +254,7 @@ fn scrubbing_changes_the_pose() {
     assert_ne!(later.body_m, first.body_m, "the body moved");
     harness.key_press(egui::Key::End);
     harness.run_steps(1);
-    let last = harness.state().studio.robot.frame().unwrap();
+    let last = harness.state().studio.robot.state().unwrap();
     assert_eq!(last.t_s, harness.state().studio.robot.shown().end_s());
     harness.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::ArrowLeft);
     harness.run_steps(1);
@@ -271,7 +271,7 @@ fn the_3d_view_opens_close_on_a_robot_turning_on_the_spot_and_over_a_whole_map()
         app.studio.robot.camera.is_some()
     });
     let close = harness.state().studio.robot.camera.unwrap();
-    let body = harness.state().studio.robot.frame().unwrap().body_m;
+    let body = harness.state().studio.robot.state().unwrap().body_m;
     let to_body = (close.target_m[0] - body[0]).hypot(close.target_m[1] - body[1]);
     assert!(to_body < 1e-6 && close.distance_m < 2.5, "{close:?}");
     // F follows the robot and F again lets it go.
@@ -378,8 +378,8 @@ fn the_planned_path_is_walked_on_its_map() {
     // Before simulating, the playback shows the plan.
     harness.key_press(egui::Key::End);
     harness.run_steps(1);
-    let end = harness.state().studio.robot.frame().unwrap();
-    assert!(!end.simulated);
+    let end = harness.state().studio.robot.state().unwrap();
+    assert!(!end.recorded);
     let [goal_x, goal_y] = small_map().centre_m(small_map().goal());
     assert!((end.body_m[0] - goal_x).abs() < 1e-6 && (end.body_m[1] - goal_y).abs() < 1e-6);
     harness.state_mut().studio.robot.horizon_s = 1.0;
@@ -426,7 +426,7 @@ fn the_avoidance_preset_plans_diacos_path_in_one_click() {
     // The same walk as `diaco simulate --preset avoidance` (docs/gait.md: 1560 s, 26 cycles).
     assert_eq!(gait.plan.duration_s(), 1560.0);
     assert_eq!(gait.plan.steering_cycles(), 26);
-    assert_eq!(gait.source["preset"], "avoidance");
+    assert_eq!(gait.provenance.preset.as_deref(), Some("avoidance"));
 }
 
 #[test]
@@ -559,7 +559,7 @@ fn the_3d_view_exports_a_frame_and_the_walk_as_pngs() {
     click_in_panel(&mut harness, "Walk as PNG frames");
     wait_for_export(&mut harness);
     let end_s = harness.state().studio.robot.shown().end_s();
-    let frames = diaco::app::frame_export::sequence_times_s(end_s).len();
+    let frames = diaco::app::robot::frame_export::sequence_times_s(end_s).len();
     assert_eq!(frames, 3, "0, 0.5 and 1 s of the 1 s walk");
     for k in 0..frames {
         assert!(

@@ -16,8 +16,8 @@
 use std::path::Path;
 use std::time::Duration;
 
-use diaco::app::app::{DiacoApp, Tab};
 use diaco::app::headless_studio;
+use diaco::app::window::{DiacoApp, Tab};
 use diaco::map::{Cell, GridMap};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
@@ -60,7 +60,7 @@ fn wait_frames(harness: &mut Harness<'static, DiacoApp>, frames: usize) {
         .as_mut()
         .expect("a run exists");
     assert!(
-        session.wait_for_frames(frames, Duration::from_secs(20)),
+        session.wait_for_snapshots(frames, Duration::from_secs(20)),
         "planner too slow"
     );
     harness.run_steps(2);
@@ -137,7 +137,7 @@ fn run_pause_and_step_advance_the_iterations() {
             .session
             .as_ref()
             .unwrap()
-            .frames
+            .snapshots
             .len(),
         1
     );
@@ -152,12 +152,12 @@ fn run_pause_and_step_advance_the_iterations() {
     let session = harness.state_mut().studio.planner.session.as_mut().unwrap();
     std::thread::sleep(Duration::from_millis(50));
     session.poll();
-    let paused_at = session.frames.len();
+    let paused_at = session.snapshots.len();
     assert!(paused_at >= 10);
     std::thread::sleep(Duration::from_millis(100));
     session.poll();
     assert_eq!(
-        session.frames.len(),
+        session.snapshots.len(),
         paused_at,
         "a paused run does not advance"
     );
@@ -166,7 +166,7 @@ fn run_pause_and_step_advance_the_iterations() {
     harness.run_steps(1);
     let studio = &harness.state().studio;
     assert_eq!(
-        studio.timeline.current(studio.frames_available()),
+        studio.timeline.current(studio.snapshots_available()),
         Some(paused_at - 1)
     );
 }
@@ -176,7 +176,7 @@ fn finished_bests(harness: &mut Harness<'static, DiacoApp>) -> Vec<Option<f64>> 
     harness.run_steps(1);
     wait_frames(harness, 15);
     let session = harness.state().studio.planner.session.as_ref().unwrap();
-    session.frames.iter().map(|f| f.record.best).collect()
+    session.snapshots.iter().map(|f| f.record.best).collect()
 }
 
 #[test]
@@ -282,7 +282,7 @@ fn compare_both(harness: &mut Harness<'static, DiacoApp>, iterations: usize, ant
             .sessions
             .as_mut()
             .unwrap();
-        assert!(sessions[index].wait_for_frames(iterations, Duration::from_secs(20)));
+        assert!(sessions[index].wait_for_snapshots(iterations, Duration::from_secs(20)));
     }
     harness.run_steps(4);
 }
@@ -294,7 +294,7 @@ fn compare_view_runs_both_planners() {
         ScriptedDialogs::default(),
     );
     compare_both(&mut harness, 10, 10);
-    assert_eq!(harness.state().studio.frames_available(), 10);
+    assert_eq!(harness.state().studio.snapshots_available(), 10);
     harness.get_by_label("ACO map");
     harness.get_by_label("DIACO map");
     // The statistics table: every preset and ablation over a few seeds, in the background.
@@ -370,7 +370,7 @@ fn a_fast_drag_paints_every_cell_between_the_two_pointer_positions() {
     let mut harness = harness(small_map(), ScriptedDialogs::default());
     fast_drag(&mut harness, Cell::new(1, 6), Cell::new(8, 7));
     let map = harness.state().studio.doc.map();
-    for cell in diaco::app::edit::line_cells(Cell::new(1, 6), Cell::new(8, 7)) {
+    for cell in diaco::app::editor::edit::line_cells(Cell::new(1, 6), Cell::new(8, 7)) {
         assert!(
             map.is_blocked(cell) || cell == map.goal(),
             "{cell} was skipped"
@@ -394,7 +394,7 @@ fn in_app_harness(map: GridMap, dir: &Path) -> Harness<'static, DiacoApp> {
 /// native dialog answers, so the app's own opens and saves into `dir`.
 fn export_path_through_the_in_app_dialog(dir: &Path) -> Harness<'static, DiacoApp> {
     let mut harness = in_app_harness(small_map(), dir);
-    harness.state_mut().studio.planner.algorithm = diaco::app::studio::Algorithm::Astar;
+    harness.state_mut().studio.planner.algorithm = diaco::app::planning::Algorithm::Astar;
     harness.get_by_label("Run").click();
     harness.run_steps(2);
     harness.get_by_label("File").click();
@@ -570,13 +570,13 @@ fn a_switch_toggled_after_a_run_keeps_the_run_and_the_layout() {
     harness.run_steps(2);
     let studio = &harness.state().studio;
     assert_eq!(
-        studio.planner.session.as_ref().unwrap().frames.len(),
+        studio.planner.session.as_ref().unwrap().snapshots.len(),
         5,
         "the run is kept"
     );
     assert_eq!(
         studio.planner_staleness(),
-        Some(diaco::app::studio::Staleness::SettingsChanged)
+        Some(diaco::app::planning::Staleness::SettingsChanged)
     );
     harness.get_by_label_contains("The settings changed since this run");
     harness.get_by_label("Reset").click();
@@ -598,7 +598,7 @@ fn classic_aco_in_the_corridors_says_no_ant_arrived_and_what_to_try() {
     .map;
     let mut harness = harness(corridors, ScriptedDialogs::default());
     let studio = &mut harness.state_mut().studio;
-    studio.planner.algorithm = diaco::app::studio::Algorithm::Aco;
+    studio.planner.algorithm = diaco::app::planning::Algorithm::Aco;
     studio.planner.params.iterations = 20;
     studio.planner.params.ants = 20;
     run_to_end(&mut harness, 20);

@@ -23,8 +23,9 @@ use diaco::render::colormap::Scale;
 use diaco::render::layers::{FieldLayer, LayerSet, SceneData, compose};
 use diaco::render::offscreen::Offscreen;
 use diaco::render::raster::rasterise;
-use diaco::render::scene3d::{Motion, Scene3d};
+use diaco::render::scene3d::Scene3d;
 use diaco::robot::Robot;
+use diaco::walk::Trajectory;
 use eframe::egui_wgpu::wgpu::naga;
 use image::RgbaImage;
 
@@ -76,9 +77,9 @@ fn small_scene(t_s: f64) -> Scene3d {
     let robot = Robot::builtin().unwrap();
     let plan = plan_along_path(&robot, &GaitParams::default(), &map, &path).unwrap();
     let timeline = plan.timeline().unwrap();
-    let motion = Motion::Gait(&timeline);
+    let trajectory = Trajectory::planned(&timeline);
     let mut scene = Scene3d::new(&map, &path);
-    scene.show(&robot, motion, t_s);
+    scene.show(&robot, &trajectory, t_s);
     scene
 }
 

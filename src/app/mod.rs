@@ -1,27 +1,20 @@
 //! DIACO Studio, the desktop app (eframe/egui with the wgpu renderer): map editor, live
 //! pheromone view, ACO vs DIACO side by side, and the robot walking the path (gait,
-//! simulation, playback, plots, exports). Logic lives in [`studio`], drawing in [`ui`].
+//! simulation, playback, plots, exports).
+//!
+//! One folder per feature holds its data and imports no [`studio::Studio`]: [`editor`],
+//! [`planning`], [`robot`]. [`studio`] holds the whole state and every action on it, one child
+//! module per feature; [`ui`] draws it; [`window`] is the eframe app; [`job`] runs every
+//! background worker.
 
-#[expect(
-    clippy::module_inception,
-    reason = "the eframe App type, beside its state"
-)]
-pub mod app;
-pub mod channels;
 pub mod dialogs;
-pub mod document;
-pub mod edit;
-pub mod frame_export;
-pub mod planner;
+pub mod editor;
+pub mod job;
+pub mod planning;
 pub mod robot;
-pub mod robot_actions;
-pub mod robot_scene;
-pub mod run_report;
-pub mod simulation;
 pub mod studio;
-pub mod teaching;
 pub mod ui;
-pub mod walk;
+pub mod window;
 
 use std::path::Path;
 use std::sync::Arc;
@@ -65,7 +58,7 @@ pub fn run_native(map_path: Option<&Path>) -> Result<(), String> {
                 studio.open_now(path);
             }
             crate::render::egui_view::install(cc, options_msaa);
-            let mut app = app::DiacoApp::new(studio, cc.storage);
+            let mut app = window::DiacoApp::new(studio, cc.storage);
             app.show_frame_time = std::env::var_os("DIACO_FRAME_TIME").is_some();
             Ok(Box::new(app))
         }),

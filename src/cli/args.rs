@@ -1,15 +1,16 @@
 //! Arguments shared by several subcommands.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 
+use crate::file_error::FileError;
+use crate::gait::preset::{self, Preset};
 use crate::map::formats::{LoadOptions, load_map};
-use crate::map::{Cell, FileError, GridMap, MoveRule};
-use crate::plan::astar::astar;
-use crate::plan::colony::Colony;
-use crate::plan::params::Parameters;
+use crate::map::{Cell, GridMap};
+use crate::path::read_path_file;
+use crate::walk::{Route, RouteError, RoutePlanner, RouteRequest, WalkError, WalkSpec};
 
 use super::CliError;
 
@@ -48,11 +49,14 @@ pub struct MapArgs {
     #[arg(long, value_name = "C,R")]
     pub goal: Option<CellArg>,
     /// PNG import: pixels darker than this (mean of R, G, B, 0–255) are obstacles.
-    #[arg(long, default_value_t = 128, value_name = "0-255")]
+    #[arg(long, default_value_t = MapArgs::DEFAULT_THRESHOLD, value_name = "0-255")]
     pub threshold: u8,
 }
 
 impl MapArgs {
+    /// The PNG threshold unless `--threshold` says otherwise.
+    pub const DEFAULT_THRESHOLD: u8 = 128;
+
     /// Loads the map, prints its warnings on stderr and applies `--start` / `--goal`; tells
     /// where the endpoints went when the format has none and no flag gave them.
     pub fn load(&self) -> Result<GridMap, CliError> {
@@ -113,25 +117,135 @@ pub fn steering_turn_deg(value: &str, steering: bool) -> Result<f64, CliError> {
     crate::settings::number(value).map_err(|e| CliError::BadInput(format!("--set turn_deg: {e}")))
 }
 
-/// The planners whose path `diaco gait` and `diaco simulate` walk.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum RouteAlgorithm {
-    /// A*: the optimal grid path.
-    Astar,
-    /// DIACO with the paper's six improvements (seeded by --seed).
-    Diaco,
-    /// DIACO with ours too (straightening, backtracking): the optimum in almost every run.
-    #[value(name = "diaco+")]
-    DiacoPlus,
+/// What `gait`, `simulate` and `render` walk on: the map, its endpoints, and the planner and
+/// seed of the path (flattened into each command; the command says which are required).
+#[derive(Debug, Clone, Args)]
+pub struct WalkArgs {
+    /// The map to walk: a path is planned on it from its start to its goal.
+    #[arg(long, value_name = "MAP")]
+    pub map: Option<PathBuf>,
+    /// Start cell as COL,ROW (with --map).
+    #[arg(long, value_name = "C,R", requires = "map")]
+    pub start: Option<CellArg>,
+    /// Goal cell as COL,ROW (with --map).
+    #[arg(long, value_name = "C,R", requires = "map")]
+    pub goal: Option<CellArg>,
+    /// The planner of the path: astar (optimal), diaco (the paper's six improvements, seeded)
+    /// or diaco+ (ours too: the optimum in almost every run).
+    #[arg(long, value_name = "PLANNER", default_value = "diaco", value_parser = parse_planner)]
+    pub algo: RoutePlanner,
+    /// The random seed of the DIACO planners.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
 }
 
-impl RouteAlgorithm {
-    /// The name used in the JSON output.
-    pub fn name(self) -> &'static str {
-        match self {
-            RouteAlgorithm::Astar => "astar",
-            RouteAlgorithm::Diaco => "diaco",
-            RouteAlgorithm::DiacoPlus => "diaco+",
+fn parse_planner(name: &str) -> Result<RoutePlanner, String> {
+    name.parse()
+}
+
+/// The value of `--preset`: one of the paper's experiments.
+pub fn parse_preset(name: &str) -> Result<Preset, String> {
+    Preset::from_name(name).ok_or_else(|| {
+        let names: Vec<&str> = Preset::ALL.iter().map(|preset| preset.name()).collect();
+        format!("unknown preset {name:?} (known: {})", names.join(", "))
+    })
+}
+
+impl WalkArgs {
+    /// The map of `--map` with `--start`/`--goal` applied, or `None` without `--map`.
+    pub fn load_map(&self) -> Result<Option<GridMap>, CliError> {
+        self.map
+            .as_ref()
+            .map(|map| {
+                MapArgs {
+                    map: map.clone(),
+                    start: self.start,
+                    goal: self.goal,
+                    threshold: MapArgs::DEFAULT_THRESHOLD,
+                }
+                .load()
+            })
+            .transpose()
+    }
+
+    /// The map of `--map`, or the avoidance preset's built-in one without it.
+    pub fn map_or_avoidance(&self) -> Result<GridMap, CliError> {
+        match self.load_map()? {
+            Some(map) => Ok(map),
+            None => preset::avoidance_map().map_err(|e| {
+                CliError::Failed(format!(
+                    "the avoidance preset's built-in map is invalid: {e}"
+                ))
+            }),
+        }
+    }
+
+    /// The path walked on `map`: read from `path_file` (which must have been planned on it),
+    /// or planned with `--algo` and `--seed`.
+    pub fn route(
+        &self,
+        map: &GridMap,
+        path_file: Option<&Path>,
+        corner_cutting: bool,
+    ) -> Result<Route, CliError> {
+        let Some(path_file) = path_file else {
+            return Ok(Route::Plan(RouteRequest {
+                planner: self.algo,
+                seed: self.seed,
+                corner_cutting,
+            }));
+        };
+        let file = read_path_file(path_file, map)?;
+        if file.map != map.name() {
+            eprintln!(
+                "warning: {}: planned on map {:?}, walked on map {:?}",
+                path_file.display(),
+                file.map,
+                map.name()
+            );
+        }
+        Ok(Route::File {
+            path_file: path_file.to_path_buf(),
+            cells: file.cells,
+        })
+    }
+
+    /// The walk on the map of `--map` (or the avoidance preset's), as the experiment `preset`.
+    pub fn on_map(
+        &self,
+        preset: Option<Preset>,
+        path_file: Option<&Path>,
+        corner_cutting: bool,
+    ) -> Result<WalkSpec, CliError> {
+        let map = self.map_or_avoidance()?;
+        let route = self.route(&map, path_file, corner_cutting)?;
+        Ok(WalkSpec::OnMap {
+            map: Box::new(map),
+            map_file: self.map.clone(),
+            route,
+            preset,
+        })
+    }
+}
+
+/// A path that cannot be planned: refused input, no path (exit 3) or no ant arrived (exit 4).
+impl From<RouteError> for CliError {
+    fn from(error: RouteError) -> Self {
+        match error {
+            RouteError::Refused(text) => CliError::BadInput(text),
+            RouteError::NoPath(text) => CliError::NoPath(text),
+            RouteError::NoAntArrived(text) => CliError::NoAntArrived(text),
+        }
+    }
+}
+
+/// A walk that cannot be planned: its path's error, or a gait from the user's parameters,
+/// path or robot (bad input).
+impl From<WalkError> for CliError {
+    fn from(error: WalkError) -> Self {
+        match error {
+            WalkError::Route(error) => error.into(),
+            WalkError::Gait(error) => CliError::BadInput(error.to_string()),
         }
     }
 }
@@ -149,52 +263,6 @@ pub fn parse_sides(text: &str, max: u32, unit: &str) -> Result<[u32; 2], String>
             .ok_or_else(|| format!("{part:?} is not a side of 1..={max} {unit}"))
     };
     Ok([side(w)?, side(h)?])
-}
-
-/// The grid path from the map's start to its goal with the chosen planner.
-pub fn plan_route(
-    map: &GridMap,
-    algo: RouteAlgorithm,
-    seed: u64,
-    corner_cutting: bool,
-) -> Result<Vec<Cell>, CliError> {
-    let path = match algo {
-        RouteAlgorithm::Astar => astar(
-            map,
-            map.start(),
-            map.goal(),
-            MoveRule::from_corner_cutting(corner_cutting),
-        ),
-        RouteAlgorithm::Diaco | RouteAlgorithm::DiacoPlus => {
-            let mut params = Parameters::for_algorithm(algo.name())
-                .map_err(|e| CliError::BadInput(e.to_string()))?;
-            params.allow_corner_cutting = corner_cutting;
-            let result = Colony::new(map, params.clone())
-                .map_err(|e| CliError::BadInput(format!("{}: {e}", map.name())))?
-                .run(seed);
-            if result.best.is_none()
-                && let Some(optimum) = astar(map, map.start(), map.goal(), params.move_rule())
-            {
-                return Err(CliError::NoAntArrived(format!(
-                    "{}: {}",
-                    map.name(),
-                    crate::plan::colony::no_ant_arrived(
-                        result.history.iterations.len(),
-                        optimum.length
-                    )
-                )));
-            }
-            result.best
-        }
-    };
-    path.map(|path| path.cells).ok_or_else(|| {
-        CliError::NoPath(format!(
-            "{}: no path from start {} to goal {}",
-            map.name(),
-            map.start(),
-            map.goal()
-        ))
-    })
 }
 
 #[cfg(test)]

@@ -9,8 +9,9 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
 
+use crate::file_error::FileError;
 use crate::fsutil;
-use crate::map::{FileError, GridMap};
+use crate::map::GridMap;
 use crate::plan::astar::astar;
 use crate::plan::batch::{BatchProgress, run_batch};
 use crate::plan::metrics::{RunOutcome, Statistics};

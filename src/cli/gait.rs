@@ -3,38 +3,25 @@
 
 use std::path::PathBuf;
 
-use clap::Args;
-use serde_json::json;
+use clap::{ArgGroup, Args};
 
 use crate::export::gait::{write_gait_csv, write_gait_json};
-use crate::gait::preset::{self, Preset, STEERING_TURN_DEG};
-use crate::gait::{GaitError, GaitParams, GaitPlan, plan_along_path};
-use crate::path::read_path_file;
-use crate::robot::Robot;
+use crate::gait::preset::{Preset, STEERING_TURN_DEG};
+use crate::gait::{GaitError, GaitParams};
+use crate::walk::{PlannedWalk, WalkSpec};
 
-use super::args::{RouteAlgorithm, plan_route, split_setting, steering_turn_deg};
+use super::args::{WalkArgs, parse_preset, split_setting, steering_turn_deg};
 use super::robot::load_robot;
-use super::{CellArg, CliError, MapArgs, print_stdout};
+use super::{CliError, print_stdout};
 
 /// Arguments of `diaco gait`.
 #[derive(Debug, Args)]
+#[command(group(ArgGroup::new("ground").args(["map", "preset"]).required(true).multiple(true)))]
 pub struct GaitArgs {
-    /// The map to walk: a path is planned on it, or read with --path. With --preset avoidance
-    /// it replaces the preset's built-in 20×20 map.
-    #[arg(long, value_name = "MAP", required_unless_present = "preset")]
-    pub map: Option<PathBuf>,
-    /// Start cell as COL,ROW (with --map).
-    #[arg(long, value_name = "C,R", requires = "map")]
-    pub start: Option<CellArg>,
-    /// Goal cell as COL,ROW (with --map).
-    #[arg(long, value_name = "C,R", requires = "map")]
-    pub goal: Option<CellArg>,
-    /// The planner of the path.
-    #[arg(long, value_enum, default_value_t = RouteAlgorithm::Diaco)]
-    pub algo: RouteAlgorithm,
-    /// The random seed of the DIACO planners.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
+    /// The map, the endpoints and the planner of the path (with --preset avoidance, --map
+    /// replaces the preset's built-in 20×20 map).
+    #[command(flatten)]
+    pub walk: WalkArgs,
     /// Let the planner cut obstacle corners diagonally (off by default).
     #[arg(long)]
     pub corner_cutting: bool,
@@ -62,13 +49,6 @@ pub struct GaitArgs {
     pub json_out: Option<PathBuf>,
 }
 
-fn parse_preset(name: &str) -> Result<Preset, String> {
-    Preset::from_name(name).ok_or_else(|| {
-        let names: Vec<&str> = Preset::ALL.iter().map(|preset| preset.name()).collect();
-        format!("unknown preset {name:?} (known: {})", names.join(", "))
-    })
-}
-
 /// A gait that cannot be planned comes from the user's parameters, path or robot: bad input.
 impl From<GaitError> for CliError {
     fn from(error: GaitError) -> Self {
@@ -90,22 +70,24 @@ pub fn run(args: &GaitArgs) -> Result<(), CliError> {
         }
     }
     params.validate()?;
-    let (plan, source) = if args.preset == Some(Preset::Steering) {
-        if args.map.is_some() {
+    let spec = if args.preset == Some(Preset::Steering) {
+        if args.walk.map.is_some() {
             return Err(CliError::BadInput(
                 "--preset steering turns in place and takes no --map or --path".to_owned(),
             ));
         }
-        let plan = preset::steering(&robot, &params, turn_deg.to_radians())?;
-        (plan, json!({ "preset": "steering", "turn_deg": turn_deg }))
+        WalkSpec::Steering { turn_deg }
     } else {
-        walk_a_path(args, &robot, &params)?
+        args.walk
+            .on_map(args.preset, args.path.as_deref(), args.corner_cutting)?
     };
+    let walk = PlannedWalk::plan(&robot, &params, spec)?;
+    let plan = &walk.plan;
     let timeline = plan.timeline()?;
     write_gait_csv(&args.out, &timeline)?;
     eprintln!("wrote {}", args.out.display());
     if let Some(json_out) = &args.json_out {
-        write_gait_json(json_out, &plan, &source)?;
+        write_gait_json(json_out, plan, &walk.provenance)?;
         eprintln!("wrote {}", json_out.display());
     }
     let end = plan.final_pose();
@@ -121,55 +103,4 @@ pub fn run(args: &GaitArgs) -> Result<(), CliError> {
         end.yaw_rad.to_degrees()
     ))?;
     Ok(())
-}
-
-/// The plan along a path: read from `--path`, or planned on `--map` (or on the avoidance
-/// preset's built-in map), with a JSON note of where it came from.
-fn walk_a_path(
-    args: &GaitArgs,
-    robot: &Robot,
-    params: &GaitParams,
-) -> Result<(GaitPlan, serde_json::Value), CliError> {
-    let map = match &args.map {
-        Some(path) => MapArgs {
-            map: path.clone(),
-            start: args.start,
-            goal: args.goal,
-            threshold: 128,
-        }
-        .load()?,
-        None => preset::avoidance_map().map_err(|e| {
-            CliError::Failed(format!(
-                "the avoidance preset's built-in map is invalid: {e}"
-            ))
-        })?,
-    };
-    let mut source = json!({
-        "preset": args.preset.map(Preset::name),
-        "map": map.name(),
-        "map_file": args.map.as_ref().map(|p| p.display().to_string()),
-    });
-    let cells = match &args.path {
-        Some(path_file) => {
-            let file = read_path_file(path_file, &map)?;
-            if file.map != map.name() {
-                eprintln!(
-                    "warning: {}: planned on map {:?}, walked on map {:?}",
-                    path_file.display(),
-                    file.map,
-                    map.name()
-                );
-            }
-            source["path_file"] = json!(path_file.display().to_string());
-            file.cells
-        }
-        None => {
-            source["algorithm"] = json!(args.algo.name());
-            source["allow_corner_cutting"] = json!(args.corner_cutting);
-            source["seed"] = json!(args.seed);
-            plan_route(&map, args.algo, args.seed, args.corner_cutting)?
-        }
-    };
-    let plan = plan_along_path(robot, params, &map, &cells)?;
-    Ok((plan, source))
 }

@@ -20,7 +20,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::map::FileError;
+use crate::file_error::FileError;
 
 pub use args::{CellArg, MapArgs};
 

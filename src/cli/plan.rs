@@ -9,7 +9,7 @@ use clap::{Args, ValueEnum};
 use serde_json::json;
 
 use crate::export::path::{PathProvenance, write_path};
-use crate::map::formats::read_text;
+use crate::fsutil::read_text;
 use crate::map::{GridMap, MoveRule};
 use crate::plan::GridPath;
 use crate::plan::astar::astar;

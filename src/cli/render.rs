@@ -5,13 +5,12 @@ use std::path::{Path, PathBuf};
 use std::str::FromStr;
 use std::time::Instant;
 
-use clap::{Args, ValueEnum};
+use clap::{ArgGroup, Args, ValueEnum};
 
 use crate::export::gait::read_gait_csv;
 use crate::export::sim::read_sim_csv;
 use crate::gait::{GaitParams, plan_along_path};
 use crate::map::{Cell, GridMap};
-use crate::path::read_path_file;
 use crate::plan::astar::astar;
 use crate::plan::colony::Colony;
 use crate::plan::params::Parameters;
@@ -22,11 +21,12 @@ use crate::render::gpu::{RenderError, write_png};
 use crate::render::layers::{FieldLayer, LayerSet, SceneData, compose};
 use crate::render::map_shapes::fit_cell_px;
 use crate::render::offscreen::Offscreen;
-use crate::render::scene3d::{Motion, Scene3d};
+use crate::render::scene3d::Scene3d;
+use crate::walk::Trajectory;
 
-use super::args::{RouteAlgorithm, parse_sides, plan_route};
+use super::args::{WalkArgs, parse_sides};
 use super::robot::load_robot;
-use super::{CellArg, CliError, MapArgs, print_stdout};
+use super::{CliError, MapArgs, print_stdout};
 
 /// The most frames one `--frames` sequence may write.
 pub const MAX_FRAMES: usize = 100_000;
@@ -107,16 +107,12 @@ impl FromStr for Frames {
 
 /// Arguments of `diaco render`.
 #[derive(Debug, Args)]
+#[command(group(ArgGroup::new("ground").arg("map").required(true)))]
 pub struct RenderArgs {
-    /// The map to show: its ground, grid and obstacle boxes.
-    #[arg(long, value_name = "MAP")]
-    pub map: PathBuf,
-    /// Start cell as COL,ROW.
-    #[arg(long, value_name = "C,R")]
-    pub start: Option<CellArg>,
-    /// Goal cell as COL,ROW.
-    #[arg(long, value_name = "C,R")]
-    pub goal: Option<CellArg>,
+    /// The map to show (its ground, grid and obstacle boxes), its endpoints, and the planner
+    /// of the drawn path (use the one the log was made with).
+    #[command(flatten)]
+    pub walk: WalkArgs,
     /// Pose the robot from this simulation log (`diaco simulate --out`): measured joints, body
     /// roll and pitch, the CoM trail.
     #[arg(long, value_name = "FILE", conflicts_with = "gait")]
@@ -128,12 +124,6 @@ pub struct RenderArgs {
     /// Draw this saved path (`diaco plan --out path.json`) instead of planning one.
     #[arg(long, value_name = "FILE")]
     pub path: Option<PathBuf>,
-    /// The planner of the drawn path (use the one the log was made with).
-    #[arg(long, value_enum, default_value_t = RouteAlgorithm::Diaco)]
-    pub algo: RouteAlgorithm,
-    /// Seed of the DIACO planners.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
     /// A robot model file (`format: "diaco-robot"`) instead of the built-in one.
     #[arg(long, value_name = "FILE")]
     pub robot: Option<PathBuf>,
@@ -195,29 +185,19 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
         )));
     }
     let robot = load_robot(args.robot.as_deref())?;
-    let map = MapArgs {
-        map: args.map.clone(),
-        start: args.start,
-        goal: args.goal,
-        threshold: 128,
-    }
-    .load()?;
-    let cells = match &args.path {
-        Some(file) => read_path_file(file, &map)?.cells,
-        None => plan_route(&map, args.algo, args.seed, false)?,
-    };
-    let (records, samples) = match (&args.sim, &args.gait) {
-        (Some(sim), _) => (read_sim_csv(sim)?, Vec::new()),
-        (None, Some(gait)) => (Vec::new(), read_gait_csv(gait)?),
-        (None, None) => (
-            Vec::new(),
-            plan_along_path(&robot, &GaitParams::default(), &map, &cells)?.timeline()?,
+    let map = args.walk.map_or_avoidance()?;
+    let cells = args
+        .walk
+        .route(&map, args.path.as_deref(), false)?
+        .cells(&map)?;
+    let trajectory = match (&args.sim, &args.gait) {
+        (Some(sim), _) => Trajectory::Recorded(read_sim_csv(sim)?.into()),
+        (None, Some(gait)) => Trajectory::Planned(read_gait_csv(gait)?.into()),
+        (None, None) => Trajectory::Planned(
+            plan_along_path(&robot, &GaitParams::default(), &map, &cells)?
+                .timeline()?
+                .into(),
         ),
-    };
-    let motion = if args.sim.is_some() {
-        Motion::Sim(&records)
-    } else {
-        Motion::Gait(&samples)
     };
     let mut scene = Scene3d::new(&map, &cells);
     let camera = Camera::parse(&args.camera, &scene)
@@ -230,7 +210,7 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
             std::fs::create_dir_all(dir)
                 .map_err(|e| CliError::Failed(format!("{}: {e}", dir.display())))?;
             for k in 0..frames.count() {
-                scene.show(&robot, motion, frames.time_s(k));
+                scene.show(&robot, &trajectory, frames.time_s(k));
                 let image = offscreen.render_scene(&scene, &camera, size)?;
                 write_png(&dir.join(format!("frame_{k:05}.png")), &image)?;
             }
@@ -238,7 +218,7 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
             frames.count()
         }
         (_, _, Some(out)) => {
-            scene.show(&robot, motion, args.time);
+            scene.show(&robot, &trajectory, args.time);
             let image = offscreen.render_scene(&scene, &camera, size)?;
             write_png(out, &image)?;
             eprintln!("wrote {}", out.display());

@@ -4,8 +4,8 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 
+use crate::file_error::FileError;
 use crate::fsutil;
-use crate::map::FileError;
 use crate::robot::urdf::to_urdf;
 use crate::robot::{Joint, Leg, Robot};
 

@@ -5,8 +5,8 @@ use std::path::PathBuf;
 use clap::Args;
 use serde_json::json;
 
-use crate::map::FileError;
-use crate::map::formats::read_text;
+use crate::file_error::FileError;
+use crate::fsutil::read_text;
 use crate::map::formats::scen::parse;
 use crate::plan::scenarios::run_scenarios;
 

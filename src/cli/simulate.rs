@@ -5,18 +5,17 @@ use std::path::PathBuf;
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use serde_json::json;
 
 use crate::export::gait::read_gait_json;
 use crate::export::sim::{summary_json, write_sim_csv, write_sim_json};
-use crate::gait::preset::{self, Preset, STEERING_TURN_DEG};
-use crate::gait::{GaitParams, plan_along_path};
-use crate::map::GridMap;
+use crate::gait::GaitParams;
+use crate::gait::preset::{Preset, STEERING_TURN_DEG};
 use crate::sim::{SimConfig, SimError, Summary, simulate};
+use crate::walk::{PlannedWalk, WalkProvenance, WalkSpec};
 
-use super::args::{RouteAlgorithm, plan_route, split_setting, steering_turn_deg};
+use super::args::{WalkArgs, parse_preset, split_setting, steering_turn_deg};
 use super::robot::load_robot;
-use super::{CellArg, CliError, MapArgs, print_json, print_stdout};
+use super::{CliError, print_json, print_stdout};
 
 /// Simulated seconds above which a progress bar is shown.
 const PROGRESS_ABOVE_S: f64 = 30.0;
@@ -36,24 +35,12 @@ pub struct SimulateArgs {
     pub preset: Option<Preset>,
     /// Walk this gait file (`diaco gait --json-out`) as it is; with --map its obstacles stand
     /// on the ground and the goal is checked, without it the ground is flat.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "start")]
     pub gait: Option<PathBuf>,
-    /// Walk the planned path on this map (with --preset avoidance it replaces the built-in map;
-    /// with --gait it only places the obstacles and the goal).
-    #[arg(long, value_name = "MAP")]
-    pub map: Option<PathBuf>,
-    /// Start cell as COL,ROW (with --map).
-    #[arg(long, value_name = "C,R", requires = "map", conflicts_with = "gait")]
-    pub start: Option<CellArg>,
-    /// Goal cell as COL,ROW (with --map).
-    #[arg(long, value_name = "C,R", requires = "map")]
-    pub goal: Option<CellArg>,
-    /// The planner of the path.
-    #[arg(long, value_enum, default_value_t = RouteAlgorithm::Diaco)]
-    pub algo: RouteAlgorithm,
-    /// Seed of the DIACO colony.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
+    /// The map, the endpoints and the planner of the path (with --preset avoidance, --map
+    /// replaces the built-in map; with --gait it only places the obstacles and the goal).
+    #[command(flatten)]
+    pub walk: WalkArgs,
     /// Set a gait or simulation parameter, NAME=VALUE (repeatable). Gait: swing_s, stance_s,
     /// stride_m, step_height_m, max_turn_deg, turn, shortcut, clearance_m, rate_hz, and with
     /// --preset steering turn_deg. Simulation: step_s, substeps, solver_iterations (per
@@ -75,13 +62,6 @@ pub struct SimulateArgs {
     /// Print the summary as JSON on stdout instead of a line of text.
     #[arg(long)]
     pub json: bool,
-}
-
-fn parse_preset(name: &str) -> Result<Preset, String> {
-    Preset::from_name(name).ok_or_else(|| {
-        let names: Vec<&str> = Preset::ALL.iter().map(|preset| preset.name()).collect();
-        format!("unknown preset {name:?} (known: {})", names.join(", "))
-    })
 }
 
 /// A bad setting or an unsampleable plan comes from the user's input: bad input.
@@ -138,42 +118,29 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     }
     params.validate()?;
     config.validate()?;
-    let (plan, map, source) = if let Some((path, plan)) = gait_file {
-        let map = match &args.map {
-            Some(_) => Some(load_map(args)?),
-            None => None,
-        };
-        let source = json!({
-            "gait_file": path.display().to_string(),
-            "map": map.as_ref().map(GridMap::name),
-            "map_file": args.map.as_ref().map(|p| p.display().to_string()),
-        });
-        (plan, map, source)
+    let walk = if let Some((path, plan)) = gait_file {
+        let map = args.walk.load_map()?;
+        let provenance = WalkProvenance::gait_file(path, map.as_ref(), args.walk.map.as_deref());
+        PlannedWalk {
+            plan,
+            map,
+            provenance,
+        }
     } else if steering {
-        if args.map.is_some() {
+        if args.walk.map.is_some() {
             return Err(CliError::BadInput(
                 "--preset steering turns in place and takes no --map".to_owned(),
             ));
         }
-        let plan = preset::steering(&robot, &params, turn_deg.to_radians())?;
-        (
-            plan,
-            None,
-            json!({ "preset": "steering", "turn_deg": turn_deg }),
-        )
+        PlannedWalk::plan(&robot, &params, WalkSpec::Steering { turn_deg })?
     } else {
-        let map = load_map(args)?;
-        let cells = plan_route(&map, args.algo, args.seed, false)?;
-        let plan = plan_along_path(&robot, &params, &map, &cells)?;
-        let source = json!({
-            "preset": args.preset.map(Preset::name),
-            "map": map.name(),
-            "map_file": args.map.as_ref().map(|p| p.display().to_string()),
-            "algorithm": args.algo.name(),
-            "seed": args.seed,
-        });
-        (plan, Some(map), source)
+        PlannedWalk::plan(&robot, &params, args.walk.on_map(args.preset, None, false)?)?
     };
+    let PlannedWalk {
+        plan,
+        map,
+        provenance: source,
+    } = walk;
     let horizon_s = config.horizon_s(&plan);
     let target = if horizon_s > PROGRESS_ABOVE_S {
         ProgressDrawTarget::stderr()
@@ -241,22 +208,4 @@ fn one_line(s: &Summary) -> String {
         s.max_path_deviation_m,
         s.mean_path_deviation_m,
     )
-}
-
-/// The map of `--map`, or the avoidance preset's built-in one.
-fn load_map(args: &SimulateArgs) -> Result<GridMap, CliError> {
-    match &args.map {
-        Some(path) => Ok(MapArgs {
-            map: path.clone(),
-            start: args.start,
-            goal: args.goal,
-            threshold: 128,
-        }
-        .load()?),
-        None => preset::avoidance_map().map_err(|e| {
-            CliError::Failed(format!(
-                "the avoidance preset's built-in map is invalid: {e}"
-            ))
-        }),
-    }
 }

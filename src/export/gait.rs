@@ -13,13 +13,14 @@ use serde::de::IgnoredAny;
 use serde_json::json;
 
 use super::table::{flag, for_each_row};
+use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
+use crate::fsutil::read_text;
 use crate::gait::{BodyPose, GaitParams, GaitPlan, GaitSample, MAX_SAMPLES, Motion, Pair};
 use crate::map::formats::diaco_json::{check_header, json_error};
-use crate::map::formats::read_text;
-use crate::map::{FileError, ParseError};
 use crate::path::{PathMetrics, Waypoint};
 use crate::robot::{Joint, JointAngles, Leg, Robot, Vec3};
+use crate::walk::WalkProvenance;
 
 /// The `format` tag of a gait file.
 pub const FORMAT_TAG: &str = "diaco-gait";
@@ -134,10 +135,10 @@ pub fn read_gait_csv(path: &Path) -> Result<Vec<GaitSample>, FileError> {
     parse_gait_csv(&read_text(path)?).map_err(|e| FileError::parse(path, e))
 }
 
-/// The plan as JSON: where it came from (`source`, chosen by the caller), the robot's name,
+/// The plan as JSON: where it came from (`source`), the robot's name,
 /// the parameters, timing, legs and pairs, the nominal feet, the route and its metrics, the
 /// schedule and the phases.
-pub fn gait_json(plan: &GaitPlan, source: &serde_json::Value) -> String {
+pub fn gait_json(plan: &GaitPlan, source: &WalkProvenance) -> String {
     let robot = plan.robot();
     let pairs = [Pair::LfRh, Pair::RfLh];
     let value = json!({
@@ -174,7 +175,7 @@ pub fn write_gait_csv(out: &Path, timeline: &[GaitSample]) -> Result<(), FileErr
 pub fn write_gait_json(
     out: &Path,
     plan: &GaitPlan,
-    source: &serde_json::Value,
+    source: &WalkProvenance,
 ) -> Result<(), FileError> {
     let text = gait_json(plan, source);
     fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
@@ -543,7 +544,7 @@ mod tests {
         let params = preset::Preset::Steering.params();
         let plan = preset::steering(&robot, &params, std::f64::consts::FRAC_PI_2).unwrap();
         let value: serde_json::Value =
-            serde_json::from_str(&gait_json(&plan, &json!({"preset": "steering"}))).unwrap();
+            serde_json::from_str(&gait_json(&plan, &WalkProvenance::steering(90.0))).unwrap();
         assert_eq!(value["format"], "diaco-gait");
         assert_eq!(value["parameters"]["swing_s"], 2.0);
         assert_eq!(value["steering_cycles"], 4);
@@ -570,7 +571,7 @@ mod tests {
         let robot = Robot::builtin().unwrap();
         let steering = preset::steering(&robot, &preset::Preset::Steering.params(), 1.0).unwrap();
         for plan in [steering, route_plan(&robot)] {
-            let text = gait_json(&plan, &json!({}));
+            let text = gait_json(&plan, &WalkProvenance::default());
             assert_eq!(parse_gait_json(&text, &robot).unwrap(), plan);
         }
     }
@@ -578,7 +579,7 @@ mod tests {
     #[test]
     fn an_edited_or_foreign_gait_file_is_refused_with_the_reason() {
         let robot = Robot::builtin().unwrap();
-        let text = gait_json(&route_plan(&robot), &json!({}));
+        let text = gait_json(&route_plan(&robot), &WalkProvenance::default());
         let error = |text: &str| parse_gait_json(text, &robot).unwrap_err().to_string();
         let edited = text.replacen("\"swing_s\": 5.0", "\"swing_s\": 4.0", 1);
         assert!(error(&edited).contains("\"schedule\"[0] does not follow"));
@@ -590,7 +591,7 @@ mod tests {
         assert!(error(&bad_range).contains("\"parameters\": gait parameter stride_m"));
         let stand = gait_json(
             &preset::steering(&robot, &preset::Preset::Steering.params(), 1.0).unwrap(),
-            &json!({}),
+            &WalkProvenance::default(),
         );
         let value: serde_json::Value = serde_json::from_str(&stand).unwrap();
         let last = value["schedule"].as_array().unwrap().len() - 1;

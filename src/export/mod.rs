@@ -1,7 +1,8 @@
-//! Writers for what users take out of DIACO Studio: paths, gaits, simulation logs (and, later,
-//! statistics). Every writer goes through [`crate::fsutil::write_atomic`]; the gait and
+//! Writers for what users take out of DIACO Studio: paths, convergence curves, gaits and
+//! simulation logs. Every writer goes through [`crate::fsutil::write_atomic`]; the gait and
 //! simulation CSVs can be read back (for `diaco render`).
 
+pub mod convergence;
 pub mod gait;
 pub mod path;
 pub mod sim;

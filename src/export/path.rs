@@ -6,8 +6,9 @@ use std::path::Path;
 
 use serde::Serialize;
 
+use crate::file_error::FileError;
 use crate::fsutil;
-use crate::map::{Cell, FileError, GridMap};
+use crate::map::{Cell, GridMap};
 use crate::path::{Waypoint, waypoints};
 use crate::plan::GridPath;
 

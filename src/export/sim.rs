@@ -13,10 +13,11 @@ use std::path::Path;
 use serde_json::json;
 
 use super::table;
+use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
-use crate::map::{FileError, ParseError};
 use crate::robot::{Joint, JointAngles, Leg};
 use crate::sim::{Record, SimConfig, Summary};
+use crate::walk::WalkProvenance;
 
 /// The CSV header line (without the newline).
 pub fn csv_header() -> String {
@@ -88,11 +89,11 @@ pub fn write_sim_csv(out: &Path, records: &[Record]) -> Result<(), FileError> {
 }
 
 /// The summary as JSON (`format: "diaco-sim"`, version 1) with the settings and where the plan
-/// came from (`source`, chosen by the caller).
+/// came from (`source`).
 pub fn summary_json(
     summary: &Summary,
     config: &SimConfig,
-    source: &serde_json::Value,
+    source: &WalkProvenance,
 ) -> serde_json::Value {
     let mut value = json!({
         "format": "diaco-sim",
@@ -113,7 +114,7 @@ pub fn write_sim_json(
     out: &Path,
     summary: &Summary,
     config: &SimConfig,
-    source: &serde_json::Value,
+    source: &WalkProvenance,
 ) -> Result<(), FileError> {
     let text = serde_json::to_string_pretty(&summary_json(summary, config, source))
         .map_err(|e| FileError::whole(out, e.to_string()))?;

@@ -2,7 +2,7 @@
 //! with the `csv` crate: the exact header, then rows of finite numbers in time order, with
 //! `LINE: reason` errors.
 
-use crate::map::ParseError;
+use crate::file_error::ParseError;
 
 /// A CSV error of the `csv` crate as a parse error at its line.
 fn csv_error(error: &csv::Error) -> ParseError {

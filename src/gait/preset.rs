@@ -4,8 +4,9 @@ use super::params::GaitParams;
 use super::plan::{Builder, GaitPlan};
 use super::pose::BodyPose;
 use super::{GaitError, Pair};
+use crate::file_error::ParseError;
+use crate::map::GridMap;
 use crate::map::formats::diaco_json;
-use crate::map::{GridMap, ParseError};
 use crate::robot::Robot;
 
 /// The default total turn of the `steering` preset, in degrees: four cycles of 22.5°.

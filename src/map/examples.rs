@@ -3,8 +3,9 @@
 //! "Large maps" of docs/planners.md (a 256×256 city, a 412×395 game map, a real SLAM map, a 512×512
 //! maze), each with its start and goal.
 
+use super::GridMap;
 use super::formats::diaco_json;
-use super::{GridMap, ParseError};
+use crate::file_error::ParseError;
 
 /// One shipped map: its menu label, what it shows, and its file's text.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

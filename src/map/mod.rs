@@ -6,9 +6,12 @@ pub mod examples;
 pub mod formats;
 pub mod generate;
 mod grid;
+pub mod rects;
 
 pub use cell::{Cell, Direction};
-pub use error::{FileError, MapError, ParseError};
+pub use error::MapError;
+
+use crate::file_error::ParseError;
 pub use grid::{GridMap, MAX_CELL_SIZE_M, MAX_SIDE, MoveRule, check_size, path_length};
 
 /// The built-in default map (Liu et al. 2017, 20×20), embedded in the binary so the app and

@@ -7,9 +7,10 @@ use std::path::Path;
 use serde::Deserialize;
 use serde::de::IgnoredAny;
 
+use crate::file_error::{FileError, ParseError};
+use crate::fsutil::read_text;
 use crate::map::formats::diaco_json::check_header;
-use crate::map::formats::read_text;
-use crate::map::{Cell, FileError, GridMap, ParseError};
+use crate::map::{Cell, GridMap};
 
 /// The value of the `format` field of a path file.
 pub const FORMAT_TAG: &str = "diaco-path";

@@ -3,6 +3,7 @@
 //! outcomes come back in (algorithm, seed) order whatever the thread count, so statistics are
 //! deterministic.
 
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -20,8 +21,9 @@ pub struct BatchProgress {
     pub done: AtomicUsize,
     /// Runs in the batch.
     pub total: AtomicUsize,
-    /// Set to stop: runs not yet started are skipped.
-    pub cancel: AtomicBool,
+    /// Set to stop: runs not yet started are skipped (shared, so a job's own cancel flag can
+    /// be this one).
+    pub cancel: Arc<AtomicBool>,
 }
 
 impl BatchProgress {

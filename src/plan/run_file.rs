@@ -13,9 +13,11 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
-use crate::map::formats::{diaco_json, read_text};
-use crate::map::{FileError, GridMap, ParseError};
+use crate::fsutil::read_text;
+use crate::map::GridMap;
+use crate::map::formats::diaco_json;
 
 use super::GridPath;
 use super::colony::{Colony, ColonyError, RunResult};

@@ -2,8 +2,9 @@
 
 use std::time::Instant;
 
+use crate::file_error::ParseError;
 use crate::map::formats::scen::{Scenario, check_against};
-use crate::map::{GridMap, MoveRule, ParseError};
+use crate::map::{GridMap, MoveRule};
 
 use super::astar::AStar;
 

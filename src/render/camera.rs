@@ -295,7 +295,7 @@ mod tests {
         let timeline = plan.timeline().unwrap();
         let mut scene = Scene3d::flat([0.0, 0.0], 8, 0.5);
         assert_eq!(Camera::close_up(&scene), Camera::overview(&scene));
-        scene.show(&robot, crate::render::scene3d::Motion::Gait(&timeline), 0.0);
+        scene.show(&robot, &crate::walk::Trajectory::planned(&timeline), 0.0);
         let close = Camera::close_up(&scene);
         let body = scene.robot.unwrap().body_m;
         assert!((close.target_m[0] - body[0]).abs() < 1e-9);

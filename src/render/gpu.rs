@@ -309,13 +309,17 @@ pub fn f32_bytes(values: &[f32]) -> Vec<u8> {
 }
 
 /// Encodes a picture as PNG and writes it to `path` atomically.
-pub fn write_png(path: &std::path::Path, image: &RgbaImage) -> Result<(), crate::map::FileError> {
+pub fn write_png(
+    path: &std::path::Path,
+    image: &RgbaImage,
+) -> Result<(), crate::file_error::FileError> {
     let mut bytes = Vec::new();
     image
         .write_to(
             &mut std::io::Cursor::new(&mut bytes),
             image::ImageFormat::Png,
         )
-        .map_err(|e| crate::map::FileError::whole(path, e.to_string()))?;
-    crate::fsutil::write_atomic(path, &bytes).map_err(|e| crate::map::FileError::io(path, &e))
+        .map_err(|e| crate::file_error::FileError::whole(path, e.to_string()))?;
+    crate::fsutil::write_atomic(path, &bytes)
+        .map_err(|e| crate::file_error::FileError::io(path, &e))
 }

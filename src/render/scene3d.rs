@@ -4,19 +4,17 @@
 //!
 //! Coordinates are the simulation's world (SPEC §7): metres, X east, Y north, Z up, the map's
 //! south-west corner at the origin. [`Scene3d::new`] makes the still part from a map and a
-//! grid path; [`Motion`] (a gait timeline or a simulation log) poses the robot at any time
-//! through the leg forward kinematics.
+//! grid path; [`Scene3d::show`] poses the robot at any time of a [`Trajectory`] (a gait
+//! timeline or a simulation log) through the leg forward kinematics.
 
 use glam::{DQuat, DVec3, EulerRot};
 
-use crate::gait::GaitSample;
+use crate::map::rects::merge_obstacles;
 use crate::map::{Cell, GridMap};
 use crate::robot::{JointAngles, Leg, Robot, Vec3};
-use crate::sim::Record;
-use crate::sim::world::{OBSTACLE_HEIGHT_M, merge_obstacles};
-
-/// The most points of a CoM trail drawn; longer trails are thinned evenly.
-pub const MAX_TRAIL_POINTS: usize = 2000;
+use crate::sim::world::OBSTACLE_HEIGHT_M;
+use crate::walk::Trajectory;
+use crate::walk::trajectory::WalkState;
 
 /// An axis-aligned box, world metres.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -79,90 +77,21 @@ impl RobotPose {
         }
     }
 
+    /// The pose of `robot` in the walk state `state`.
+    pub fn of(robot: &Robot, state: &WalkState) -> Self {
+        Self::new(
+            robot,
+            state.body_m,
+            state.roll_pitch_yaw_rad,
+            &state.joints,
+            state.contact,
+        )
+    }
+
     /// The body's rotation from the body frame to the world.
     pub fn rotation(&self) -> DQuat {
         let [roll, pitch, yaw] = self.roll_pitch_yaw_rad;
         DQuat::from_euler(EulerRot::ZYX, yaw, pitch, roll)
-    }
-}
-
-/// Where the robot's pose over time comes from.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Motion<'a> {
-    /// A gait timeline (planned, or read back from `diaco gait --out`): the body stays level,
-    /// the joints are the plan's targets, the trail is the body's track.
-    Gait(&'a [GaitSample]),
-    /// A simulation log (`diaco simulate --out`): the measured joints, the body's roll and
-    /// pitch, the whole-robot CoM as the trail.
-    Sim(&'a [Record]),
-}
-
-impl Motion<'_> {
-    /// The time of the last sample, seconds (0 when empty).
-    pub fn end_s(&self) -> f64 {
-        match self {
-            Motion::Gait(samples) => samples.last().map_or(0.0, |s| s.t_s),
-            Motion::Sim(records) => records.last().map_or(0.0, |r| r.t_s),
-        }
-    }
-
-    /// How many samples lie at or before `t_s` (at least one when there is any, so a time
-    /// before the start shows the first sample).
-    fn shown(&self, t_s: f64) -> usize {
-        let (count, n) = match self {
-            Motion::Gait(samples) => (samples.partition_point(|s| s.t_s <= t_s), samples.len()),
-            Motion::Sim(records) => (records.partition_point(|r| r.t_s <= t_s), records.len()),
-        };
-        count.max(1).min(n)
-    }
-
-    /// The robot at the last sample at or before `t_s` (`None` without samples).
-    pub fn pose_at(&self, robot: &Robot, t_s: f64) -> Option<RobotPose> {
-        let index = self.shown(t_s).checked_sub(1)?;
-        Some(match self {
-            Motion::Gait(samples) => {
-                let s = &samples[index];
-                RobotPose::new(
-                    robot,
-                    [s.body.x_m, s.body.y_m, s.body.z_m],
-                    [0.0, 0.0, s.body.yaw_rad],
-                    &s.joints,
-                    s.contact,
-                )
-            }
-            Motion::Sim(records) => {
-                let r = &records[index];
-                RobotPose::new(
-                    robot,
-                    r.body_m,
-                    [r.roll_rad, r.pitch_rad, r.yaw_rad],
-                    &r.measured,
-                    r.foot_contact,
-                )
-            }
-        })
-    }
-
-    /// The trail from the start through `t_s`: the CoM of a simulation, the body of a gait,
-    /// thinned evenly to at most [`MAX_TRAIL_POINTS`] points, always ending at the shown one.
-    pub fn trail_until(&self, t_s: f64) -> Vec<[f64; 3]> {
-        let count = self.shown(t_s);
-        let point = |index: usize| match self {
-            Motion::Gait(samples) => {
-                let body = samples[index].body;
-                [body.x_m, body.y_m, body.z_m]
-            }
-            Motion::Sim(records) => records[index].com_m,
-        };
-        if count == 0 {
-            return Vec::new();
-        }
-        let stride = count.div_ceil(MAX_TRAIL_POINTS - 1).max(1);
-        let mut trail: Vec<[f64; 3]> = (0..count).step_by(stride).map(point).collect();
-        if !(count - 1).is_multiple_of(stride) {
-            trail.push(point(count - 1));
-        }
-        trail
     }
 }
 
@@ -198,11 +127,10 @@ impl Scene3d {
         let obstacles = merge_obstacles(map)
             .into_iter()
             .map(|rect| {
-                let x0 = rect.top_left.col as f64 * s;
-                let y1 = (height - rect.top_left.row) as f64 * s;
+                let [[x0, y0], [x1, y1]] = rect.extent_m(map);
                 Obstacle {
-                    min_m: [x0, y1 - rect.rows as f64 * s, 0.0],
-                    max_m: [x0 + rect.cols as f64 * s, y1, OBSTACLE_HEIGHT_M],
+                    min_m: [x0, y0, 0.0],
+                    max_m: [x1, y1, OBSTACLE_HEIGHT_M],
                 }
             })
             .collect();
@@ -219,10 +147,12 @@ impl Scene3d {
         }
     }
 
-    /// Shows `motion` at `t_s`: the robot posed there and the trail up to it.
-    pub fn show(&mut self, robot: &Robot, motion: Motion<'_>, t_s: f64) {
-        self.robot = motion.pose_at(robot, t_s);
-        self.trail_m = motion.trail_until(t_s);
+    /// Shows `trajectory` at `t_s`: the robot posed there and the trail up to it.
+    pub fn show(&mut self, robot: &Robot, trajectory: &Trajectory<'_>, t_s: f64) {
+        self.robot = trajectory
+            .state_at(t_s)
+            .map(|state| RobotPose::of(robot, &state));
+        self.trail_m = trajectory.trail_until(t_s);
     }
 
     /// A flat ground without obstacles or a path: `cells × cells` squares of `cell_size_m`
@@ -267,9 +197,9 @@ mod tests {
         let robot = Robot::builtin().unwrap();
         let plan = preset::steering(&robot, &Preset::Steering.params(), 1.0).unwrap();
         let timeline = plan.timeline().unwrap();
-        let motion = Motion::Gait(&timeline);
         let sample = plan.sample_at(1.0).unwrap();
-        let pose = motion.pose_at(&robot, 1.0).unwrap();
+        let state = Trajectory::planned(&timeline).state_at(1.0).unwrap();
+        let pose = RobotPose::of(&robot, &state);
         for leg in Leg::ALL {
             let [hip, knee, foot] = pose.legs_m[leg.index()].map(DVec3::from_array);
             let want = sample.feet_world_m[leg.index()];
@@ -282,20 +212,24 @@ mod tests {
 
     #[test]
     fn trails_end_at_the_shown_time_and_are_thinned() {
-        let samples: Vec<GaitSample> = (0..10_000)
-            .map(|i| GaitSample {
+        let samples: Vec<crate::gait::GaitSample> = (0..10_000)
+            .map(|i| crate::gait::GaitSample {
                 t_s: i as f64 * 0.01,
-                ..GaitSample::default()
+                ..crate::gait::GaitSample::default()
             })
             .collect();
-        let motion = Motion::Gait(&samples);
+        let trajectory = Trajectory::planned(&samples);
         let robot = Robot::builtin().unwrap();
-        assert!(motion.pose_at(&robot, -5.0).is_some());
-        assert_eq!(motion.trail_until(-1.0).len(), 1);
-        assert_eq!(motion.trail_until(0.05).len(), 6);
-        let long = motion.trail_until(1e9);
-        assert!(long.len() <= MAX_TRAIL_POINTS, "{}", long.len());
-        assert!(Motion::Sim(&[]).pose_at(&robot, 0.0).is_none());
+        let mut scene = Scene3d::flat([0.0, 0.0], 4, 0.5);
+        scene.show(&robot, &trajectory, -5.0);
+        assert!(scene.robot.is_some());
+        assert_eq!(scene.trail_m.len(), 1);
+        scene.show(&robot, &trajectory, 0.05);
+        assert_eq!(scene.trail_m.len(), 6);
+        scene.show(&robot, &trajectory, 1e9);
+        assert!(scene.trail_m.len() <= crate::walk::trajectory::MAX_TRAIL_POINTS);
+        scene.show(&robot, &Trajectory::recorded(&[]), 0.0);
+        assert!(scene.robot.is_none());
     }
 
     #[test]

@@ -8,9 +8,9 @@ use serde::Deserialize;
 
 use super::leg::{Joint, Leg};
 use super::vec3::Vec3;
+use crate::file_error::{FileError, ParseError};
+use crate::fsutil::read_text;
 use crate::map::formats::diaco_json::check_header;
-use crate::map::formats::read_text;
-use crate::map::{FileError, ParseError};
 
 /// The value of the `format` field of a robot file.
 pub const FORMAT_TAG: &str = "diaco-robot";

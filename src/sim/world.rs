@@ -3,7 +3,8 @@
 
 use rapier3d::prelude::*;
 
-use crate::map::{Cell, GridMap};
+use crate::map::GridMap;
+use crate::map::rects::merge_obstacles;
 
 /// Height of an obstacle box, in metres.
 pub const OBSTACLE_HEIGHT_M: f64 = 0.5;
@@ -15,52 +16,6 @@ const GROUND_MARGIN_M: f64 = 20.0;
 /// The scene's colliders meet only the robot's.
 const SCENE_GROUPS: InteractionGroups =
     InteractionGroups::new(Group::GROUP_2, Group::GROUP_1, InteractionTestMode::And);
-
-/// A rectangle of obstacle cells: `cols` × `rows` cells with `top_left` as its first cell.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct CellRect {
-    /// The rectangle's top-left cell.
-    pub top_left: Cell,
-    /// Width in cells.
-    pub cols: usize,
-    /// Height in cells.
-    pub rows: usize,
-}
-
-/// Covers the blocked cells of `map` with disjoint rectangles, greedily: the longest run along
-/// a row, then as many rows below as repeat that run exactly.
-pub fn merge_obstacles(map: &GridMap) -> Vec<CellRect> {
-    let (width, height) = (map.width(), map.height());
-    let mut covered = vec![false; width * height];
-    let free = |covered: &[bool], col: usize, row: usize| {
-        !map.is_blocked(Cell { col, row }) || covered[row * width + col]
-    };
-    let mut rects = Vec::new();
-    for row in 0..height {
-        for col in 0..width {
-            if free(&covered, col, row) {
-                continue;
-            }
-            let cols = (col..width)
-                .take_while(|&c| !free(&covered, c, row))
-                .count();
-            let rows = (row..height)
-                .take_while(|&r| (col..col + cols).all(|c| !free(&covered, c, r)))
-                .count();
-            for r in row..row + rows {
-                for c in col..col + cols {
-                    covered[r * width + c] = true;
-                }
-            }
-            rects.push(CellRect {
-                top_left: Cell { col, row },
-                cols,
-                rows,
-            });
-        }
-    }
-    rects
-}
 
 /// The static scene in a fresh world: the ground (returned) and the obstacle boxes.
 pub(super) struct Scene {
@@ -94,20 +49,16 @@ pub(super) fn build_scene(world: &mut PhysicsWorld, map: Option<&GridMap>, frict
             .collision_groups(SCENE_GROUPS),
     );
     let obstacles = map.map_or_else(Vec::new, |map| {
-        let s = map.cell_size_m();
         merge_obstacles(map)
             .into_iter()
             .map(|rect| {
-                let [x0, y_top] = [
-                    rect.top_left.col as f64 * s,
-                    (map.height() - rect.top_left.row) as f64 * s,
-                ];
-                let (hx, hy) = (rect.cols as f64 * s / 2.0, rect.rows as f64 * s / 2.0);
+                let [[x0, y0], [x1, y1]] = rect.extent_m(map);
+                let (hx, hy) = ((x1 - x0) / 2.0, (y1 - y0) / 2.0);
                 world.colliders.insert(
                     ColliderBuilder::cuboid(hx as f32, hy as f32, (OBSTACLE_HEIGHT_M / 2.0) as f32)
                         .translation(Vector::new(
                             (x0 + hx) as f32,
-                            (y_top - hy) as f32,
+                            (y0 + hy) as f32,
                             (OBSTACLE_HEIGHT_M / 2.0) as f32,
                         ))
                         .friction(friction as f32)
@@ -117,39 +68,4 @@ pub(super) fn build_scene(world: &mut PhysicsWorld, map: Option<&GridMap>, frict
             .collect()
     });
     Scene { ground, obstacles }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::map::formats::diaco_json;
-
-    #[test]
-    fn merged_rectangles_cover_every_blocked_cell_once_with_few_boxes() {
-        let text = std::fs::read_to_string("maps/liu2017-20x20.json").unwrap();
-        let map = diaco_json::parse(&text).unwrap();
-        let rects = merge_obstacles(&map);
-        let mut count = vec![0u8; map.width() * map.height()];
-        for rect in &rects {
-            for r in rect.top_left.row..rect.top_left.row + rect.rows {
-                for c in rect.top_left.col..rect.top_left.col + rect.cols {
-                    assert!(map.is_blocked(Cell { col: c, row: r }));
-                    count[r * map.width() + c] += 1;
-                }
-            }
-        }
-        let blocked = (0..map.width() * map.height())
-            .filter(|&i| map.is_blocked(map.cell_at(i)))
-            .count();
-        assert_eq!(
-            count.iter().map(|&n| usize::from(n)).sum::<usize>(),
-            blocked
-        );
-        assert!(count.iter().all(|&n| n <= 1));
-        assert!(
-            rects.len() < blocked,
-            "{} boxes for {blocked} cells",
-            rects.len()
-        );
-    }
 }

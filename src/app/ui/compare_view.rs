@@ -4,8 +4,8 @@
 use super::map_view::MapCanvas;
 use super::plot::{Curve, PlotStyle, convergence_plot_ui};
 use super::scene::{SceneCache, SceneKey, session_scene, session_scene_in_range};
+use crate::app::planning::teaching::switch_text;
 use crate::app::studio::Studio;
-use crate::app::teaching::switch_text;
 use crate::plan::params::Switch;
 use crate::render::colormap::{Scale, ValueRange};
 use crate::render::raster::short_number;
@@ -78,7 +78,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         ui.label("Press Compare (or Space) to run both planners side by side.");
         return;
     };
-    let shown = studio.timeline.current(studio.frames_available());
+    let shown = studio.timeline.current(studio.snapshots_available());
     let curves = [
         Curve {
             name: "ACO",
@@ -106,7 +106,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
     let map = studio.doc.map();
     let frames = sessions
         .each_ref()
-        .map(|session| shown.and_then(|k| session.frames.get(k - 1)));
+        .map(|session| shown.and_then(|k| session.snapshots.get(k - 1)));
     let mut scenes = [0, 1].map(|i| {
         let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], None, None);
         canvases.own_scale[i].get(key, || {

@@ -4,8 +4,9 @@
 
 use egui::{Color32, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 
-use crate::app::edit::line_cells;
-use crate::app::studio::{Studio, Tool};
+use crate::app::editor::Tool;
+use crate::app::editor::edit::line_cells;
+use crate::app::studio::Studio;
 use crate::map::Cell;
 use crate::render::colormap::Rgba;
 use crate::render::layers::{MapScene, Primitive};

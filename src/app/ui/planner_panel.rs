@@ -2,9 +2,10 @@
 //! switches, seed, and Run / Pause / Step / Reset.
 
 use super::widgets::drag_row;
-use crate::app::run_report::NoticeKind;
-use crate::app::studio::{Algorithm, Studio};
-use crate::app::teaching::{param_doc, switch_text};
+use crate::app::planning::Algorithm;
+use crate::app::planning::run_report::NoticeKind;
+use crate::app::planning::teaching::{param_doc, switch_text};
+use crate::app::studio::Studio;
 use crate::plan::params::{
     CLASSIC_REAL_PARAMETERS, Parameters, REAL_PARAMETERS, RealParameter, Switch, algorithm_switches,
 };
@@ -158,7 +159,7 @@ fn run_report_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         .session
         .as_ref()
         .map_or((0, studio.planner.params.iterations), |s| {
-            (s.frames.len(), s.iterations)
+            (s.snapshots.len(), s.iterations)
         });
     let bar_text = if studio.planner.session.is_some() {
         format!("iteration {done} / {total}")

@@ -48,7 +48,7 @@ const OPTIMUM: Color32 = Color32::from_rgb(44, 160, 44);
 /// The shown-iteration line.
 const SHOWN: Color32 = Color32::from_gray(150);
 
-use crate::app::planner::PlannerSession;
+use crate::app::planning::session::PlannerSession;
 
 /// One curve set: a run's name and its session.
 pub struct Curve<'a> {
@@ -107,7 +107,7 @@ pub fn convergence_plot_ui(
                 let points = |pick: fn(&crate::plan::history::IterationRecord) -> Option<f64>| {
                     curve
                         .session
-                        .frames
+                        .snapshots
                         .iter()
                         .filter_map(|f| pick(&f.record).map(|v| [f.record.iteration as f64, v]))
                         .collect::<Vec<[f64; 2]>>()

@@ -3,9 +3,9 @@
 //! progress, the run's summary and the exports.
 
 use super::widgets::drag_row;
-use crate::app::simulation::SimState;
+use crate::app::robot::simulation::SimState;
+use crate::app::robot::walk::WalkSource;
 use crate::app::studio::Studio;
-use crate::app::walk::WalkSource;
 use crate::gait::preset::Preset;
 use crate::gait::{GaitParams, TurnMode};
 use crate::sim::Summary;

@@ -9,7 +9,7 @@ use egui::Color32;
 use egui_plot::{GridInput, Line, LineStyle, Plot, PlotPoints, VLine, uniform_grid_spacer};
 
 use super::plot::{LegendEntry, legend_row};
-use crate::app::channels::{Channels, decimate, joint_index};
+use crate::app::robot::channels::{Channels, decimate, joint_index};
 use crate::app::studio::Studio;
 use crate::robot::{Joint, Leg};
 

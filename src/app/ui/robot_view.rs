@@ -8,17 +8,18 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoints, Points, Polygon};
 
 use super::plot::{LegendEntry, legend_row};
 use super::robot_plots::{CURSOR, LEG_COLORS, MEASURED, PLANNED};
-use crate::app::channels::thin_track;
-use crate::app::robot::RobotFrame;
+use crate::app::robot::channels::thin_track;
 use crate::app::studio::Studio;
-use crate::map::{Cell, GridMap};
+use crate::map::GridMap;
+use crate::map::rects::merge_obstacles;
 use crate::render::egui_view::{follow_checkbox_ui, scene_view};
 use crate::robot::{Leg, Robot};
+use crate::walk::WalkState;
 
 /// The most points a ground track is drawn with.
 const TRACK_POINTS: usize = 4000;
-/// The most obstacle rectangles drawn (larger maps are shown without their obstacles).
-const MAX_OBSTACLE_RUNS: usize = 5000;
+/// The most obstacle boxes drawn (larger maps are shown without their obstacles).
+const MAX_OBSTACLE_BOXES: usize = 5000;
 /// The share of the area's height the 3D view takes; the view from above gets the rest.
 const VIEW_3D_SHARE: f32 = 0.6;
 /// How the mouse moves the 3D camera.
@@ -53,35 +54,18 @@ pub fn robot_view_area(ui: &mut egui::Ui, studio: &mut Studio) {
     top_down_plot_ui(ui, studio);
 }
 
-/// The map's obstacles as rectangles, one per horizontal run of blocked cells, in metres.
-fn obstacle_runs(map: &GridMap) -> Vec<[[f64; 2]; 2]> {
-    let s = map.cell_size_m();
-    let height = map.height() as f64;
-    let mut runs = Vec::new();
-    for row in 0..map.height() {
-        let mut col = 0;
-        while col < map.width() {
-            if !map.is_blocked(Cell::new(col, row)) {
-                col += 1;
-                continue;
-            }
-            let first = col;
-            while col < map.width() && map.is_blocked(Cell::new(col, row)) {
-                col += 1;
-            }
-            let top = (height - row as f64) * s;
-            runs.push([[first as f64 * s, top - s], [col as f64 * s, top]]);
-            if runs.len() > MAX_OBSTACLE_RUNS {
-                return Vec::new();
-            }
-        }
+/// The map's obstacles as the simulation's boxes, in metres (none past [`MAX_OBSTACLE_BOXES`]).
+fn obstacle_boxes(map: &GridMap) -> Vec<[[f64; 2]; 2]> {
+    let rects = merge_obstacles(map);
+    if rects.len() > MAX_OBSTACLE_BOXES {
+        return Vec::new();
     }
-    runs
+    rects.iter().map(|rect| rect.extent_m(map)).collect()
 }
 
 /// The body outline and the feet of `robot` at `frame`, seen from above (yaw only).
-fn footprint(robot: &Robot, frame: &RobotFrame) -> (Vec<[f64; 2]>, [[f64; 2]; 4]) {
-    let (sin, cos) = frame.yaw_rad.sin_cos();
+fn footprint(robot: &Robot, frame: &WalkState) -> (Vec<[f64; 2]>, [[f64; 2]; 4]) {
+    let (sin, cos) = frame.roll_pitch_yaw_rad[2].sin_cos();
     let [bx, by, _] = frame.body_m;
     let world = |x: f64, y: f64| [bx + cos * x - sin * y, by + sin * x + cos * y];
     let [length, width, _] = robot.body.size_m;
@@ -119,7 +103,7 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         });
         return;
     };
-    let frame = robot.frame();
+    let frame = robot.state();
     let recorded = shown
         .simulation
         .map(|s| &s.channels)
@@ -151,7 +135,7 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         .y_axis_label("y (m), north")
         .show(ui, |plot| {
             if let Some(map) = &gait.map {
-                for [min, max] in obstacle_runs(map) {
+                for [min, max] in obstacle_boxes(map) {
                     let corners = vec![min, [max[0], min[1]], max, [min[0], max[1]]];
                     plot.polygon(
                         Polygon::new("obstacles", PlotPoints::from(corners))

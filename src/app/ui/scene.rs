@@ -4,8 +4,9 @@
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use crate::app::planner::{Frame, PlannerSession};
-use crate::app::studio::{Algorithm, Studio};
+use crate::app::planning::Algorithm;
+use crate::app::planning::session::{PlannerSession, Snapshot};
+use crate::app::studio::Studio;
 use crate::map::{Cell, GridMap};
 use crate::render::colormap::ValueRange;
 use crate::render::layers::{LayerSet, MapScene, SceneData, compose, compose_in_range};
@@ -14,7 +15,7 @@ use crate::render::layers::{LayerSet, MapScene, SceneData, compose, compose_in_r
 pub fn session_scene(
     map: &GridMap,
     session: &PlannerSession,
-    frame: Option<&Frame>,
+    frame: Option<&Snapshot>,
     layers: &LayerSet,
     hovered: Option<Cell>,
     optimal: Option<&[Cell]>,
@@ -27,7 +28,7 @@ pub fn session_scene(
 pub fn session_scene_in_range(
     map: &GridMap,
     session: &PlannerSession,
-    frame: Option<&Frame>,
+    frame: Option<&Snapshot>,
     layers: &LayerSet,
     range: ValueRange,
 ) -> MapScene {
@@ -37,7 +38,7 @@ pub fn session_scene_in_range(
 fn scene_of(
     map: &GridMap,
     session: &PlannerSession,
-    frame: Option<&Frame>,
+    frame: Option<&Snapshot>,
     layers: &LayerSet,
     (hovered, optimal): (Option<Cell>, Option<&[Cell]>),
     range: Option<ValueRange>,
@@ -89,13 +90,13 @@ impl SceneKey {
     pub fn new(
         studio: &Studio,
         session: Option<&PlannerSession>,
-        frame: Option<&Frame>,
+        frame: Option<&Snapshot>,
         hovered: Option<Cell>,
         range: Option<ValueRange>,
     ) -> Self {
         Self {
             document: (studio.doc.id(), studio.doc.revision()),
-            session: session.map(|s| (s.id, s.frames.len(), s.view.is_some())),
+            session: session.map(|s| (s.id, s.snapshots.len(), s.view.is_some())),
             frame: frame.map(|f| f.record.iteration),
             layers: studio.layers,
             hovered: hovered.filter(|_| studio.layers.diffusion_kernel),
@@ -189,7 +190,7 @@ pub fn editor_scene(studio: &mut Studio, cache: &mut SceneCache) -> Arc<MapScene
         (Some(_), Algorithm::Aco | Algorithm::Diaco)
     ) && studio.session_fits_map();
     let session = studio.planner.session.as_ref().filter(|_| with_session);
-    let frame = session.and(studio.shown_frame());
+    let frame = session.and(studio.shown_snapshot());
     let key = SceneKey::new(studio, session, frame, studio.hovered, None);
     cache.get(key, || compose_editor_scene(studio))
 }
@@ -207,7 +208,7 @@ fn compose_editor_scene(studio: &mut Studio) -> MapScene {
             session_scene(
                 map,
                 session,
-                studio.shown_frame(),
+                studio.shown_snapshot(),
                 &studio.layers,
                 studio.hovered,
                 optimal.as_deref(),

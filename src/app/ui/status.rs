@@ -20,7 +20,7 @@ fn hover_text(studio: &Studio, map_shown: bool) -> Option<String> {
     if map.is_blocked(cell) {
         parts.push("obstacle".to_owned());
     }
-    let shown_tau = studio.shown_frame().and_then(|frame| {
+    let shown_tau = studio.shown_snapshot().and_then(|frame| {
         let session = studio.planner.session.as_ref()?;
         session
             .pheromone_at(frame.record.iteration)?

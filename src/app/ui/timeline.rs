@@ -1,7 +1,7 @@
 //! The timelines: the planner's iterations (play, pause, step, scrub back to any iteration,
 //! playback speed) and the Robot tab's walk (play, pause, step, scrub, speed, loop).
 
-use crate::app::channels::Channels;
+use crate::app::robot::channels::Channels;
 use crate::app::studio::Studio;
 
 /// Decimals of the Robot tab's times: enough to tell two records apart at the record rate,
@@ -19,7 +19,7 @@ pub fn time_decimals(channels: Option<&Channels>) -> usize {
 /// The timeline bar under the map views; `in_compare` says whether the compare view is shown
 /// (Play starts its runs there).
 pub fn timeline_ui(ui: &mut egui::Ui, studio: &mut Studio, in_compare: bool) {
-    let available = studio.frames_available();
+    let available = studio.snapshots_available();
     ui.horizontal(|ui| {
         let playing = studio.timeline.playing || studio.planners_running();
         if ui
@@ -131,7 +131,7 @@ pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         ui.checkbox(&mut studio.robot.playback.looping, "Loop")
             .on_hover_text("Start over at the end (L)");
     });
-    let Some(frame) = studio.robot.frame() else {
+    let Some(frame) = studio.robot.state() else {
         ui.label("No walk to play yet.");
         return;
     };
@@ -143,12 +143,12 @@ pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let [x, y, z] = frame.body_m;
     ui.monospace(format!(
         "{} t {:.decimals$} / {:.decimals$} s | body ({x:.3}, {y:.3}, {z:.3}) m | yaw {:.1} roll {:.1} pitch {:.1} deg | feet down: {}",
-        if frame.simulated { "simulated" } else { "planned" },
+        if frame.recorded { "simulated" } else { "planned" },
         frame.t_s,
         end_s,
-        frame.yaw_rad.to_degrees(),
-        frame.roll_rad.to_degrees(),
-        frame.pitch_rad.to_degrees(),
+        frame.roll_pitch_yaw_rad[2].to_degrees(),
+        frame.roll_pitch_yaw_rad[0].to_degrees(),
+        frame.roll_pitch_yaw_rad[1].to_degrees(),
         if feet.is_empty() { "none".to_owned() } else { feet.join(" ") }
     ));
 }

@@ -1,6 +1,7 @@
 //! The editing toolbar: tools, brush size and selection actions.
 
-use crate::app::studio::{Studio, Tool};
+use crate::app::editor::Tool;
+use crate::app::studio::Studio;
 
 /// The toolbar above the map.
 pub fn toolbar_ui(ui: &mut egui::Ui, studio: &mut Studio) {

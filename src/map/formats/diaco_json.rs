@@ -6,7 +6,8 @@ use std::fmt::Write as _;
 
 use serde::Deserialize;
 
-use crate::map::{Cell, GridMap, ParseError, check_size};
+use crate::file_error::ParseError;
+use crate::map::{Cell, GridMap, check_size};
 
 /// The value of the `format` field.
 pub const FORMAT_TAG: &str = "diaco-map";

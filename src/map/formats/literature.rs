@@ -4,7 +4,8 @@
 use serde::Deserialize;
 use serde::de::IgnoredAny;
 
-use crate::map::{GridMap, ParseError, check_size};
+use crate::file_error::ParseError;
+use crate::map::{GridMap, check_size};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -11,6 +11,7 @@
 //! | literature JSON (obstacles as grid numbers) | yes | — |
 
 pub mod diaco_json;
+pub mod io;
 pub mod literature;
 pub mod movingai;
 pub mod pgm;
@@ -20,9 +21,10 @@ pub mod scen;
 
 use std::path::{Path, PathBuf};
 
-use super::error::{FileError, ParseError};
 use super::grid::GridMap;
-use crate::fsutil;
+use crate::file_error::{FileError, ParseError};
+use crate::fsutil::{self, read_text};
+use io::stem_name;
 
 /// A map file format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -111,27 +113,6 @@ impl LoadedMap {
             )
         })
     }
-}
-
-/// The text of a file, read with the size bound of [`fsutil::read_bounded`]; binary garbage is
-/// refused with a clear reason.
-pub fn read_text(path: &Path) -> Result<String, FileError> {
-    let bytes = fsutil::read_bounded(path).map_err(|e| FileError::io(path, &e))?;
-    String::from_utf8(bytes).map_err(|e| {
-        let offset = e.utf8_error().valid_up_to();
-        FileError::whole(
-            path,
-            format!("not a text file (invalid UTF-8 at byte {offset})"),
-        )
-    })
-}
-
-/// A file's name without its extension, as a map name.
-pub fn stem_name(path: &Path) -> String {
-    path.file_stem()
-        .and_then(|s| s.to_str())
-        .unwrap_or("map")
-        .to_owned()
 }
 
 /// Loads a map from any supported file, choosing the reader by extension (and, for `.json`,

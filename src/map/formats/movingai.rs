@@ -2,7 +2,8 @@
 //! any order (`type` may be missing), the line `map`, then the rows. `.` and `G` are free,
 //! `@`, `O` and `T` blocked; `S` (swamp) and `W` (water) are read as free with a warning.
 
-use crate::map::{Cell, GridMap, ParseError, check_size};
+use crate::file_error::ParseError;
+use crate::map::{Cell, GridMap, check_size};
 
 /// Parses a MovingAI `.map`; start and goal go on the first and last free cells.
 pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridMap, ParseError> {

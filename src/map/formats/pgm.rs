@@ -5,7 +5,8 @@
 use image::codecs::pnm::PnmDecoder;
 use image::{DynamicImage, ImageDecoder as _};
 
-use crate::map::{ParseError, check_size};
+use crate::file_error::ParseError;
+use crate::map::check_size;
 
 /// A decoded greymap: row-major, top row first, values scaled to 0–255.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -3,7 +3,8 @@
 
 use std::io::Cursor;
 
-use crate::map::{GridMap, MAX_SIDE, ParseError, check_size};
+use crate::file_error::ParseError;
+use crate::map::{GridMap, MAX_SIDE, check_size};
 
 /// An image decoded to RGBA8, row-major, top row first, after its size was checked.
 pub(crate) fn decode_rgba(bytes: &[u8]) -> Result<image::RgbaImage, ParseError> {

@@ -11,10 +11,13 @@ use std::path::Path;
 
 use serde::Deserialize;
 
+use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
-use crate::map::{Cell, FileError, GridMap, ParseError};
+use crate::map::{Cell, GridMap};
 
-use super::{pgm, png, read_text};
+use super::io::stem_name;
+use super::{pgm, png};
+use crate::fsutil::read_text;
 
 /// How map_server turns pixel values into occupancy.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -284,7 +287,7 @@ pub fn load(yaml_path: &Path, warnings: &mut Vec<String>) -> Result<GridMap, Fil
         let row = grid.height - 1 - row_from_bottom;
         blocked[row * grid.width + col] = value != 0;
     }
-    let name = super::stem_name(yaml_path);
+    let name = stem_name(yaml_path);
     let mut map = GridMap::from_mask(name, grid.width, grid.height, blocked)
         .map_err(|e| FileError::whole(yaml_path, e.to_string()))?;
     map.set_cell_size_m(meta.resolution)

@@ -2,7 +2,8 @@
 //! `bucket map width height start_x start_y goal_x goal_y optimal_length` (x = column,
 //! y = row from the top).
 
-use crate::map::{Cell, GridMap, ParseError};
+use crate::file_error::ParseError;
+use crate::map::{Cell, GridMap};
 
 /// The tightest tolerance on a scenario's optimum: generators sum steps in floating point
 /// and print values off by about 1e-8 in the last decimals.

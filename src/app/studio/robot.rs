@@ -1,25 +1,25 @@
 //! What the Robot tab does to the studio: plan and check the gait for the current path or the
 //! steering experiment, simulate, open simulation logs, and export gaits, logs and the URDF.
-//! The tab's own state, without the studio, is [`super::robot`].
+//! The tab's own state, without the studio, is [`crate::app::robot`].
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::sync::mpsc;
 
-use serde_json::json;
-
-use super::dialogs::DialogPurpose;
-use super::robot::{GaitCheck, NO_PATH, RunningCheck};
-use super::simulation::Simulation;
-use super::studio::Studio;
-use super::walk::{GaitRequest, PlannedGait, WalkPath, WalkSource, plan_gait};
+use crate::app::dialogs::DialogPurpose;
+use crate::app::job::Job;
+use crate::app::robot::frame_export::{FrameExport, FrameJob, FrameTarget, sequence_times_s};
+use crate::app::robot::simulation::Simulation;
+use crate::app::robot::walk::{GaitRequest, PlannedGait, WalkPath, WalkSource, plan_gait};
+use crate::app::robot::{GaitCheck, NO_PATH, RunningCheck};
+use crate::app::studio::Studio;
 use crate::export::gait::{write_gait_csv, write_gait_json};
 use crate::export::sim::{read_sim_csv, write_sim_csv, write_sim_json};
+use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
 use crate::gait::preset::Preset;
-use crate::map::FileError;
 use crate::robot::Robot;
 use crate::robot::urdf::to_urdf;
+use crate::walk::{Trajectory, WalkProvenance};
 
 impl Studio {
     /// The gait the Robot tab asks for now.
@@ -68,21 +68,16 @@ impl Studio {
                 return;
             }
         };
-        let (sender, receiver) = mpsc::channel();
         let request = wanted.clone();
         // The steering experiment walks on flat ground.
         let map = request.path.is_some().then(|| self.doc.map().clone());
-        let wake = self.wake.clone();
         let worker_request = request.clone();
-        let spawned = std::thread::Builder::new()
-            .name("diaco-gait-check".to_owned())
-            .spawn(move || {
-                let _ = sender.send(plan_gait(&robot, worker_request, map));
-                wake();
-            });
-        match spawned {
-            Ok(_) => self.robot.check = Some(RunningCheck { request, receiver }),
-            Err(_) => self.fail("Could not start the gait check thread"),
+        let job = Job::spawn("gait-check", self.wake.clone(), move |reporter| {
+            reporter.send(plan_gait(&robot, worker_request, map));
+        });
+        match job {
+            Ok(job) => self.robot.check = Some(RunningCheck { request, job }),
+            Err(error) => self.fail(error),
         }
     }
 
@@ -92,7 +87,7 @@ impl Studio {
     pub fn apply_robot_preset(&mut self, preset: Preset) {
         self.robot.apply_preset(preset);
         if preset == Preset::Avoidance && self.result_path().is_none() {
-            self.planner.algorithm = super::studio::Algorithm::Diaco;
+            self.planner.algorithm = crate::app::planning::Algorithm::Diaco;
             self.run();
             self.inform("Planning the DIACO path for the avoidance walk (see the Editor tab)");
         }
@@ -226,7 +221,7 @@ impl Studio {
             return;
         };
         let result = if json {
-            write_gait_json(&out, &gait.plan, &gait.source)
+            write_gait_json(&out, &gait.plan, &gait.provenance)
         } else {
             write_gait_csv(&out, &gait.timeline)
         };
@@ -259,7 +254,10 @@ impl Studio {
         let Some(sim) = &self.robot.simulation else {
             return;
         };
-        let source = sim.gait.as_ref().map_or(json!(null), |g| g.source.clone());
+        let source = sim
+            .gait
+            .as_ref()
+            .map_or_else(WalkProvenance::default, |g| g.provenance.clone());
         let result = match (json, sim.summary()) {
             (true, Some(summary)) => write_sim_json(&out, summary, &sim.config, &source),
             (true, None) => Err(FileError::whole(&out, "a loaded log has no summary")),
@@ -314,6 +312,92 @@ impl Studio {
                 self.inform(format!("Opened {} ({count} records)", path.display()));
             }
             Err(error) => self.fail(format!("Could not open: {error}")),
+        }
+    }
+}
+
+impl Studio {
+    /// Exports the 3D view at the playback time as a PNG (1280 × 720, the view's camera).
+    pub fn export_frame_png(&mut self) {
+        let suggested = PathBuf::from(format!("{}-3d.png", self.walk_name()));
+        let Some(out) = self.pick_save(DialogPurpose::ExportFrame, &suggested) else {
+            return;
+        };
+        let t_s = self.robot.playback.t_s;
+        self.start_frame_export(vec![t_s], FrameTarget::One(out));
+    }
+
+    /// Exports the shown walk as a numbered PNG sequence next to the chosen file, one frame
+    /// every [`SEQUENCE_STEP_S`] of the walk (at most [`MAX_SEQUENCE_FRAMES`]).
+    pub fn export_walk_pngs(&mut self) {
+        let suggested = PathBuf::from(format!("{}-frames.png", self.walk_name()));
+        let Some(out) = self.pick_save(DialogPurpose::ExportFrameSequence, &suggested) else {
+            return;
+        };
+        let dir = out
+            .parent()
+            .filter(|dir| !dir.as_os_str().is_empty())
+            .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+        let stem = out
+            .file_stem()
+            .map_or_else(|| "frame".to_owned(), |s| s.to_string_lossy().into_owned());
+        let times_s = sequence_times_s(self.robot.shown().end_s());
+        self.start_frame_export(times_s, FrameTarget::Sequence { dir, stem });
+    }
+
+    /// Starts rendering `times_s` of the shown walk to `target` in the background.
+    fn start_frame_export(&mut self, times_s: Vec<f64>, target: FrameTarget) {
+        if self.robot.simulating() {
+            self.fail("The simulation is still running: wait for it or cancel it first");
+            return;
+        }
+        let Some(robot) = self.robot_model() else {
+            return;
+        };
+        let Some((scene, camera)) = self.robot.scene_and_camera() else {
+            self.fail("No walk to draw yet: plan a path or choose the steering experiment");
+            return;
+        };
+        let (scene, camera) = (scene.clone(), *camera);
+        let Some(trajectory) = self.robot.shown().trajectory().map(Trajectory::into_owned) else {
+            return;
+        };
+        let job = FrameJob {
+            scene,
+            camera,
+            robot,
+            trajectory,
+            times_s,
+            target,
+        };
+        let total = job.times_s.len();
+        match FrameExport::start(job, Arc::clone(&self.wake)) {
+            Ok(export) => {
+                self.robot.frame_export = Some(export);
+                self.inform(format!(
+                    "Rendering {total} frame(s) in the background (Esc cancels)"
+                ));
+            }
+            Err(error) => self.fail(error),
+        }
+    }
+
+    /// Takes in the export's news; reports its end. Returns whether anything changed.
+    pub(super) fn poll_frame_export(&mut self) -> bool {
+        let Some(export) = &mut self.robot.frame_export else {
+            return false;
+        };
+        let before = export.done;
+        match export.poll() {
+            Some(outcome) => {
+                self.robot.frame_export = None;
+                match outcome {
+                    Ok(text) => self.inform(text),
+                    Err(text) => self.fail(text),
+                }
+                true
+            }
+            None => export.done != before,
         }
     }
 }

@@ -3,9 +3,10 @@
 
 use std::path::{Path, PathBuf};
 
-use super::edit::{Edit, EditHistory};
+use crate::app::editor::edit::{Edit, EditHistory};
+use crate::file_error::FileError;
 use crate::map::formats::{LoadOptions, MapFormat, load_map, save_map};
-use crate::map::{Cell, FileError, GridMap};
+use crate::map::{Cell, GridMap};
 
 /// One open map.
 #[derive(Debug, Clone)]

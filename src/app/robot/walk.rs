@@ -1,15 +1,15 @@
-//! What the Robot tab walks: the steering experiment or a path on a map, the request a gait is
-//! planned for, and the planned gait with its provenance — a leaf module that the robot state,
-//! the simulation worker and the studio's actions all read.
+//! What the Robot tab walks: the request a gait is planned for (the steering experiment or the
+//! planner's path on the map) and the checked gait with its timeline — planned through
+//! [`crate::walk`] as the command line plans it. A leaf module that the robot state, the
+//! simulation worker and the studio's actions all read.
 
-use serde_json::json;
-
-use super::channels::Channels;
+use crate::app::robot::channels::Channels;
 use crate::export::path::PathProvenance;
-use crate::gait::preset::{self, Preset};
-use crate::gait::{GaitParams, GaitPlan, GaitSample, plan_along_path};
+use crate::gait::preset::Preset;
+use crate::gait::{GaitParams, GaitPlan, GaitSample};
 use crate::map::{Cell, GridMap};
 use crate::robot::Robot;
+use crate::walk::{PlannedWalk, Route, WalkProvenance, WalkSpec};
 
 /// What the robot walks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -60,8 +60,11 @@ pub struct PlannedGait {
     /// The map it walks on (`None`: flat ground).
     pub map: Option<GridMap>,
     /// Where it came from, for the files it is exported to.
-    pub source: serde_json::Value,
+    pub provenance: WalkProvenance,
 }
+
+/// The app's name in the provenance of what it exports.
+const APP_NAME: &str = "DIACO Studio";
 
 /// Plans `request` for `robot` (a path on `map`): the work of the gait check.
 pub fn plan_gait(
@@ -69,37 +72,30 @@ pub fn plan_gait(
     request: GaitRequest,
     map: Option<GridMap>,
 ) -> Result<PlannedGait, String> {
-    let params = request.params;
-    let (plan, map, source) = match (&request.source, &request.path, map) {
-        (WalkSource::Steering, _, _) => {
-            let plan = preset::steering(robot, &params, request.turn_deg.to_radians())
-                .map_err(|e| e.to_string())?;
-            let source = json!({ "preset": "steering", "turn_deg": request.turn_deg, "app": "DIACO Studio" });
-            (plan, None, source)
-        }
-        (WalkSource::Path, Some(path), Some(map)) => {
-            let plan =
-                plan_along_path(robot, &params, &map, &path.cells).map_err(|e| e.to_string())?;
-            let preset = (params == Preset::Avoidance.params()).then_some(Preset::Avoidance.name());
-            let source = json!({
-                "preset": preset,
-                "map": map.name(),
-                "algorithm": path.provenance.algorithm,
-                "seed": path.provenance.seed,
-                "planner_parameters": path.provenance.parameters,
-                "app": "DIACO Studio",
-            });
-            (plan, Some(map), source)
-        }
+    let spec = match (&request.source, &request.path, map) {
+        (WalkSource::Steering, _, _) => WalkSpec::Steering {
+            turn_deg: request.turn_deg,
+        },
+        (WalkSource::Path, Some(path), Some(map)) => WalkSpec::OnMap {
+            map: Box::new(map),
+            map_file: None,
+            route: Route::Found {
+                cells: path.cells.clone(),
+                by: path.provenance.clone(),
+            },
+            preset: (request.params == Preset::Avoidance.params()).then_some(Preset::Avoidance),
+        },
         (WalkSource::Path, _, _) => return Err("no path to walk".to_owned()),
     };
-    let timeline = plan.timeline().map_err(|e| e.to_string())?;
+    let mut walk = PlannedWalk::plan(robot, &request.params, spec).map_err(|e| e.to_string())?;
+    walk.provenance.app = Some(APP_NAME.to_owned());
+    let timeline = walk.plan.timeline().map_err(|e| e.to_string())?;
     Ok(PlannedGait {
         channels: Channels::from_plan(&timeline),
         request,
-        plan,
+        plan: walk.plan,
         timeline,
-        map,
-        source,
+        map: walk.map,
+        provenance: walk.provenance,
     })
 }

@@ -1,21 +1,29 @@
 //! The Robot tab's state, without drawing and without the studio: the gait parameters, the
 //! running gait check (which plans the gait and solves every sample's IK before anything is
 //! simulated), the background simulation, the playback clock every plot (and the 3D view)
-//! follows, and a running frame export. What is walked is [`super::walk`]; what the tab does to
-//! the studio (plan, simulate, open, export) is [`super::robot_actions`].
+//! follows, and a running frame export. What is walked is [`walk`]; what the tab does to the
+//! studio (plan, simulate, open, export) is in `studio/robot.rs`.
+
+pub mod channels;
+pub mod frame_export;
+pub mod scene;
+pub mod simulation;
+pub mod walk;
 
 use std::sync::Arc;
-use std::sync::mpsc::{self, Receiver};
 
-use super::channels::Channels;
-use super::frame_export::FrameExport;
-use super::simulation::Simulation;
-use super::walk::{GaitRequest, PlannedGait, WalkSource};
+use crate::app::job::Job;
+use crate::walk::{Trajectory, WalkState};
+
+use crate::app::robot::channels::Channels;
+use crate::app::robot::frame_export::FrameExport;
+use crate::app::robot::simulation::Simulation;
+use crate::app::robot::walk::{GaitRequest, PlannedGait, WalkSource};
 use crate::gait::GaitParams;
 use crate::gait::preset::{Preset, STEERING_TURN_DEG};
 use crate::render::camera::Camera;
 use crate::render::scene3d::Scene3d;
-use crate::robot::{Joint, JointAngles, Leg, Robot};
+use crate::robot::{Joint, Leg, Robot};
 use crate::sim::SimConfig;
 
 /// The slowest and fastest playback, times real time.
@@ -32,9 +40,9 @@ pub struct GaitCheck {
 
 /// A gait check on a worker thread.
 #[derive(Debug)]
-pub(super) struct RunningCheck {
-    pub(super) request: GaitRequest,
-    pub(super) receiver: Receiver<Result<PlannedGait, String>>,
+pub(in crate::app) struct RunningCheck {
+    pub(in crate::app) request: GaitRequest,
+    pub(in crate::app) job: Job<Result<PlannedGait, String>>,
 }
 
 /// The wall clock the playback follows.
@@ -120,29 +128,6 @@ impl Playback {
     }
 }
 
-/// The robot at the playback time: what the 3D view draws and the status line reads.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RobotFrame {
-    /// The time, seconds.
-    pub t_s: f64,
-    /// Body origin in world metres.
-    pub body_m: [f64; 3],
-    /// Body roll, radians (0 for a plan).
-    pub roll_rad: f64,
-    /// Body pitch, radians (0 for a plan).
-    pub pitch_rad: f64,
-    /// Body heading, radians.
-    pub yaw_rad: f64,
-    /// Joint angles: measured in a simulation, the targets in a plan.
-    pub joints: [JointAngles; 4],
-    /// Whether each foot is on the ground.
-    pub contact: [bool; 4],
-    /// Whole-robot CoM (a plan gives the body origin), world metres.
-    pub com_m: [f64; 3],
-    /// Whether this comes from a simulation (else from the plan).
-    pub simulated: bool,
-}
-
 /// The walk the Robot tab shows: the simulation if there is one (with the gait it walked),
 /// else the checked gait.
 #[derive(Debug, Clone, Copy)]
@@ -153,7 +138,7 @@ pub struct ShownWalk<'a> {
     pub simulation: Option<&'a Simulation>,
 }
 
-impl ShownWalk<'_> {
+impl<'a> ShownWalk<'a> {
     /// The channels the playback steps through: recorded if simulated, else planned.
     pub fn channels(&self) -> Option<&Channels> {
         match (self.simulation, self.gait) {
@@ -161,6 +146,16 @@ impl ShownWalk<'_> {
             (Some(_), _) => None,
             (None, Some(gait)) => Some(&gait.channels),
             (None, None) => None,
+        }
+    }
+
+    /// The robot over time: the recorded log once it has a record, else the planned
+    /// timeline.
+    pub fn trajectory(&self) -> Option<Trajectory<'a>> {
+        match (self.simulation, self.gait) {
+            (Some(sim), _) if !sim.records.is_empty() => Some(Trajectory::recorded(&sim.records)),
+            (_, Some(gait)) => Some(Trajectory::planned(&gait.timeline)),
+            _ => None,
         }
     }
 
@@ -234,8 +229,8 @@ pub struct RobotState {
     /// A PNG export of the 3D view running in the background.
     pub frame_export: Option<FrameExport>,
     /// The 3D scene of the shown walk, for the `walk_revision` it was built for.
-    pub(super) scene: Option<(u64, Scene3d)>,
-    pub(super) check: Option<RunningCheck>,
+    pub(in crate::app) scene: Option<(u64, Scene3d)>,
+    pub(in crate::app) check: Option<RunningCheck>,
     history: ParamHistory,
 }
 
@@ -326,65 +321,33 @@ impl RobotState {
         }
     }
 
-    /// The robot at the playback time.
-    pub fn frame(&self) -> Option<RobotFrame> {
-        self.frame_at(self.playback.t_s)
+    /// The robot at the playback time: what the 3D view draws and the status line reads.
+    pub fn state(&self) -> Option<WalkState> {
+        self.state_at(self.playback.t_s)
     }
 
     /// The robot at `t_s` of the shown walk: the last record (or planned sample) at or before
-    /// it. For a PNG sequence, step `t_s` through `self.shown().channels()`' times.
-    pub fn frame_at(&self, t_s: f64) -> Option<RobotFrame> {
-        let shown = self.shown();
-        if let Some(sim) = shown.simulation {
-            let record = sim.records.get(sim.channels.index_at(t_s))?;
-            return Some(RobotFrame {
-                t_s: record.t_s,
-                body_m: record.body_m,
-                roll_rad: record.roll_rad,
-                pitch_rad: record.pitch_rad,
-                yaw_rad: record.yaw_rad,
-                joints: record.measured,
-                contact: record.foot_contact,
-                com_m: record.com_m,
-                simulated: true,
-            });
-        }
-        let gait = shown.gait?;
-        let sample = gait.timeline.get(gait.channels.index_at(t_s))?;
-        let body = sample.body;
-        Some(RobotFrame {
-            t_s: sample.t_s,
-            body_m: [body.x_m, body.y_m, body.z_m],
-            roll_rad: 0.0,
-            pitch_rad: 0.0,
-            yaw_rad: body.yaw_rad,
-            joints: sample.joints,
-            contact: sample.contact,
-            com_m: [body.x_m, body.y_m, body.z_m],
-            simulated: false,
-        })
+    /// it.
+    pub fn state_at(&self, t_s: f64) -> Option<WalkState> {
+        self.shown().trajectory()?.state_at(t_s)
     }
 
     /// Takes in a finished gait check and the simulation's news; returns whether anything
     /// changed.
     pub fn poll(&mut self) -> bool {
         let mut changed = false;
-        if let Some(check) = &self.check {
-            match check.receiver.try_recv() {
-                Ok(outcome) => {
-                    let request = check.request.clone();
+        if let Some(check) = &mut self.check {
+            let outcome = check.job.drain().pop();
+            if outcome.is_some() || check.job.has_ended() {
+                let request = check.request.clone();
+                self.check = None;
+                if let Some(outcome) = outcome {
                     self.gait = Some(GaitCheck {
                         request,
                         outcome: outcome.map(Arc::new),
                     });
-                    self.check = None;
-                    changed = true;
                 }
-                Err(mpsc::TryRecvError::Disconnected) => {
-                    self.check = None;
-                    changed = true;
-                }
-                Err(mpsc::TryRecvError::Empty) => {}
+                changed = true;
             }
         }
         if let Some(sim) = &mut self.simulation

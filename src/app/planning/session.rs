@@ -3,8 +3,8 @@
 //! and cancel are messages, so the UI never waits for the planner.
 
 use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
-use std::thread::JoinHandle;
 
+use crate::app::job::{Job, Reporter, Wake};
 use crate::map::{Cell, GridMap};
 use crate::plan::colony::{Colony, RunResult};
 use crate::plan::history::IterationRecord;
@@ -23,7 +23,7 @@ enum Command {
 
 /// One iteration as the UI shows it.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Frame {
+pub struct Snapshot {
     /// The iteration's statistics and best/worst paths.
     pub record: IterationRecord,
     /// The pheromone after the iteration, per cell (`f32` halves the memory of long runs);
@@ -53,7 +53,7 @@ enum Update {
     /// The colony is set up: initial pheromone, heuristic, forces and diffusion kernel.
     Ready(Box<ColonyView>),
     /// One more iteration.
-    Iteration(Box<Frame>),
+    Iteration(Box<Snapshot>),
     /// All iterations ran; the whole run, for saving.
     Finished(Box<RunResult>),
     /// The parameters or the map were refused.
@@ -91,12 +91,11 @@ pub struct PlannerSession {
     /// Unique among the sessions of this process (what a cached scene was drawn from).
     pub id: u64,
     commands: Sender<Command>,
-    updates: Receiver<Update>,
-    worker: Option<JoinHandle<()>>,
+    worker: Option<Job<Update>>,
     /// What the colony looks like before the first iteration.
     pub view: Option<ColonyView>,
     /// Every iteration received, in order.
-    pub frames: Vec<Frame>,
+    pub snapshots: Vec<Snapshot>,
     /// The iteration count the run will reach (fewer when the early stop ends it).
     pub iterations: usize,
     /// Frames keep their pheromone at multiples of this iteration stride.
@@ -110,7 +109,7 @@ pub struct PlannerSession {
 impl std::fmt::Debug for PlannerSession {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("PlannerSession")
-            .field("frames", &self.frames.len())
+            .field("snapshots", &self.snapshots.len())
             .field("state", &self.state)
             .finish_non_exhaustive()
     }
@@ -119,32 +118,23 @@ impl std::fmt::Debug for PlannerSession {
 impl PlannerSession {
     /// Starts a paused session for `map` with `params` and `seed`; `wake` is called whenever
     /// the worker has something new (the app asks egui to repaint).
-    pub fn start(
-        map: GridMap,
-        params: Parameters,
-        seed: u64,
-        wake: impl Fn() + Send + 'static,
-    ) -> Self {
+    pub fn start(map: GridMap, params: Parameters, seed: u64, wake: Wake) -> Self {
         let (command_tx, command_rx) = mpsc::channel();
-        let (update_tx, update_rx) = mpsc::channel();
         let iterations = params.iterations;
         let pheromone_stride = pheromone_stride(map.len(), iterations);
-        let worker = std::thread::Builder::new()
-            .name("diaco-planner".to_owned())
-            .spawn(move || work(&map, params, seed, &command_rx, &update_tx, &wake))
-            .ok();
-        let state = if worker.is_some() {
-            SessionState::Paused
-        } else {
-            SessionState::Failed("could not start the planner thread".to_owned())
+        let job = Job::spawn("planner", wake, move |reporter| {
+            work(&map, params, seed, &command_rx, reporter);
+        });
+        let (state, worker) = match job {
+            Ok(job) => (SessionState::Paused, Some(job)),
+            Err(error) => (SessionState::Failed(error), None),
         };
         Self {
             id: crate::app::next_id(),
             commands: command_tx,
-            updates: update_rx,
             worker,
             view: None,
-            frames: Vec::new(),
+            snapshots: Vec::new(),
             iterations,
             pheromone_stride,
             state,
@@ -154,12 +144,16 @@ impl PlannerSession {
 
     /// Takes in whatever the worker sent since the last call; returns whether anything came.
     pub fn poll(&mut self) -> bool {
-        let mut changed = false;
-        loop {
-            match self.updates.try_recv() {
-                Ok(Update::Ready(view)) => self.view = Some(*view),
-                Ok(Update::Iteration(frame)) => {
-                    if let Some(previous) = self.frames.last_mut() {
+        let Some(worker) = &mut self.worker else {
+            return false;
+        };
+        let news = worker.drain();
+        let changed = !news.is_empty();
+        for update in news {
+            match update {
+                Update::Ready(view) => self.view = Some(*view),
+                Update::Iteration(frame) => {
+                    if let Some(previous) = self.snapshots.last_mut() {
                         if frame.pheromone.len() > ANT_PATH_HISTORY_CELLS {
                             previous.ant_paths = Vec::new();
                         }
@@ -171,17 +165,15 @@ impl PlannerSession {
                             previous.pheromone = Vec::new();
                         }
                     }
-                    self.frames.push(*frame);
+                    self.snapshots.push(*frame);
                 }
-                Ok(Update::Finished(result)) => {
+                Update::Finished(result) => {
                     self.state = SessionState::Finished;
                     self.iterations = result.history.iterations.len();
                     self.result = Some(*result);
                 }
-                Ok(Update::Failed(message)) => self.state = SessionState::Failed(message),
-                Err(TryRecvError::Empty | TryRecvError::Disconnected) => break,
+                Update::Failed(message) => self.state = SessionState::Failed(message),
             }
-            changed = true;
         }
         changed
     }
@@ -213,8 +205,8 @@ impl PlannerSession {
     /// The pheromone to show at `frame` (from 1): its own, or on a large map the newest
     /// earlier frame's that was kept; `None` before the first frame.
     pub fn pheromone_at(&self, frame: usize) -> Option<&[f32]> {
-        self.frames
-            .get(..frame.min(self.frames.len()))?
+        self.snapshots
+            .get(..frame.min(self.snapshots.len()))?
             .iter()
             .rev()
             .find(|frame| !frame.pheromone.is_empty())
@@ -227,9 +219,9 @@ impl PlannerSession {
     }
 
     /// Blocks until the worker has sent `frames` frames or stopped: for tests and the CLI.
-    pub fn wait_for_frames(&mut self, frames: usize, timeout: std::time::Duration) -> bool {
+    pub fn wait_for_snapshots(&mut self, frames: usize, timeout: std::time::Duration) -> bool {
         let deadline = std::time::Instant::now() + timeout;
-        while self.frames.len() < frames && std::time::Instant::now() < deadline {
+        while self.snapshots.len() < frames && std::time::Instant::now() < deadline {
             self.poll();
             if matches!(self.state, SessionState::Finished | SessionState::Failed(_)) {
                 break;
@@ -237,15 +229,7 @@ impl PlannerSession {
             std::thread::sleep(std::time::Duration::from_millis(2));
         }
         self.poll();
-        self.frames.len() >= frames
-    }
-}
-
-impl Drop for PlannerSession {
-    /// Cancels the run: dropping the command channel stops the worker after its current
-    /// iteration. The thread is not joined, so the UI never waits for that iteration.
-    fn drop(&mut self) {
-        drop(self.worker.take());
+        self.snapshots.len() >= frames
     }
 }
 
@@ -268,21 +252,17 @@ fn view_of(colony: &Colony<'_>, map: &GridMap) -> ColonyView {
     }
 }
 
-/// The worker: sets the colony up, then iterates on command. It ends when the UI drops its
-/// end of the command channel (cancel) or after the last iteration.
+/// The worker: sets the colony up, then iterates on command. It ends after the last
+/// iteration, or when the UI drops the session: the job is cancelled and the command channel
+/// closed, so a paused worker wakes from its wait and a running one stops at its next send.
 fn work(
     map: &GridMap,
     params: Parameters,
     seed: u64,
     commands: &Receiver<Command>,
-    updates: &Sender<Update>,
-    wake: &dyn Fn(),
+    reporter: &Reporter<Update>,
 ) {
-    let send = |update: Update| {
-        let delivered = updates.send(update).is_ok();
-        wake();
-        delivered
-    };
+    let send = |update: Update| reporter.send(update);
     let colony = match Colony::new(map, params) {
         Ok(colony) => colony,
         Err(error) => {
@@ -330,13 +310,13 @@ fn work(
             send(Update::Finished(Box::new(run.finish())));
             return;
         };
-        let frame = Frame {
+        let snapshot = Snapshot {
             pheromone: run.pheromone().iter().map(|&v| v as f32).collect(),
             best_so_far: run.best_path_cells(),
             ant_paths: run.last_ant_paths(),
             record,
         };
-        if !send(Update::Iteration(Box::new(frame))) {
+        if !send(Update::Iteration(Box::new(snapshot))) {
             return;
         }
         if run.iterations_done() >= colony.params().iterations || run.stopped_early() {

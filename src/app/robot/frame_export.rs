@@ -2,17 +2,14 @@
 //! background job with its own headless device, progress and cancel.
 
 use std::path::PathBuf;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{self, Receiver, TryRecvError};
 
-use crate::gait::GaitSample;
+use crate::app::job::{Job, Reporter, Wake};
 use crate::render::camera::Camera;
 use crate::render::gpu::write_png;
 use crate::render::offscreen::Offscreen;
-use crate::render::scene3d::{Motion, Scene3d};
+use crate::render::scene3d::Scene3d;
 use crate::robot::Robot;
-use crate::sim::Record;
+use crate::walk::Trajectory;
 
 /// Size of exported 3D pictures, pixels.
 pub const EXPORT_SIZE_PX: [u32; 2] = [1280, 720];
@@ -46,7 +43,7 @@ impl FrameTarget {
     }
 }
 
-/// What a frame export renders: its own copy of the scene and the motion, so the UI keeps
+/// What a frame export renders: its own copy of the scene and the trajectory, so the UI keeps
 /// going while it runs.
 pub struct FrameJob {
     /// The scene, without the robot.
@@ -55,10 +52,8 @@ pub struct FrameJob {
     pub camera: Camera,
     /// The robot drawn.
     pub robot: Robot,
-    /// A simulation log to pose the robot from (empty: the gait's samples).
-    pub records: Vec<Record>,
-    /// The planned gait's samples, where there is no log.
-    pub samples: Vec<GaitSample>,
+    /// The walk the robot is posed from.
+    pub trajectory: Trajectory<'static>,
     /// The walk times drawn, seconds.
     pub times_s: Vec<f64>,
     /// Where the pictures go.
@@ -67,29 +62,20 @@ pub struct FrameJob {
 
 impl FrameJob {
     /// Renders every frame, reporting each one; stops early when `cancel` is set.
-    fn run(
-        mut self,
-        cancel: &AtomicBool,
-        report: &mpsc::Sender<ExportNews>,
-    ) -> Result<String, String> {
+    fn run(mut self, reporter: &Reporter<ExportNews>) -> Result<String, String> {
         let mut offscreen = Offscreen::new().map_err(|e| e.to_string())?;
-        let motion = if self.records.is_empty() {
-            Motion::Gait(&self.samples)
-        } else {
-            Motion::Sim(&self.records)
-        };
         for (k, &t_s) in self.times_s.iter().enumerate() {
-            if cancel.load(Ordering::Relaxed) {
+            if reporter.cancelled() {
                 return Err(format!("Export cancelled after {k} frames"));
             }
-            self.scene.show(&self.robot, motion, t_s);
+            self.scene.show(&self.robot, &self.trajectory, t_s);
             let image = offscreen
                 .render_scene(&self.scene, &self.camera, EXPORT_SIZE_PX)
                 .map_err(|e| e.to_string())?;
             let path = self.target.path(k);
             write_png(&path, &image).map_err(|e| format!("Could not write: {e}"))?;
-            // The UI may have gone; the frames are written all the same.
-            let _ = report.send(ExportNews::Frame(k + 1));
+            // The UI may have gone; the frames written stay.
+            reporter.send(ExportNews::Frame(k + 1));
         }
         Ok(match &self.target {
             FrameTarget::One(path) => format!("Wrote {}", path.display()),
@@ -113,8 +99,7 @@ enum ExportNews {
 /// A 3D export running in the background.
 #[derive(Debug)]
 pub struct FrameExport {
-    receiver: Receiver<ExportNews>,
-    cancel: Arc<AtomicBool>,
+    job: Job<ExportNews>,
     /// Frames written so far.
     pub done: usize,
     /// Frames to write.
@@ -122,49 +107,37 @@ pub struct FrameExport {
 }
 
 impl FrameExport {
-    /// Renders `job` on a thread of its own, calling `wake` when it has news.
-    pub fn start(job: FrameJob, wake: Arc<dyn Fn() + Send + Sync>) -> Self {
+    /// Renders `job` on a thread of its own, calling `wake` when it has news. Dropping the
+    /// export (closing the app, starting another) stops it after the frame it is rendering.
+    pub fn start(job: FrameJob, wake: Wake) -> Result<Self, String> {
         let total = job.times_s.len();
-        let (sender, receiver) = mpsc::channel();
-        let cancel = Arc::new(AtomicBool::new(false));
-        let flag = Arc::clone(&cancel);
-        std::thread::spawn(move || {
-            let outcome = job.run(&flag, &sender);
-            let _ = sender.send(ExportNews::Finished(outcome));
-            wake();
-        });
-        Self {
-            receiver,
-            cancel,
+        let job = Job::spawn("frame-export", wake, move |reporter| {
+            let outcome = job.run(reporter);
+            reporter.send(ExportNews::Finished(outcome));
+        })?;
+        Ok(Self {
+            job,
             done: 0,
             total,
-        }
+        })
     }
 
     /// Asks the thread to stop after the frame it is rendering.
     pub fn cancel(&self) {
-        self.cancel.store(true, Ordering::Relaxed);
+        self.job.cancel();
     }
 
     /// Takes in the thread's news: `Some(outcome)` once it has ended.
     pub fn poll(&mut self) -> Option<Result<String, String>> {
-        loop {
-            match self.receiver.try_recv() {
-                Ok(ExportNews::Frame(done)) => self.done = done,
-                Ok(ExportNews::Finished(outcome)) => return Some(outcome),
-                Err(TryRecvError::Empty) => return None,
-                Err(TryRecvError::Disconnected) => {
-                    return Some(Err("The export stopped unexpectedly".to_owned()));
-                }
+        for news in self.job.drain() {
+            match news {
+                ExportNews::Frame(done) => self.done = done,
+                ExportNews::Finished(outcome) => return Some(outcome),
             }
         }
-    }
-}
-
-impl Drop for FrameExport {
-    /// Closing the app or starting another export stops this one.
-    fn drop(&mut self) {
-        self.cancel();
+        self.job
+            .has_ended()
+            .then(|| Err("The export stopped unexpectedly".to_owned()))
     }
 }
 

@@ -5,12 +5,11 @@
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{self, Receiver, TryRecvError};
 use std::time::{Duration, Instant};
 
-use super::channels::Channels;
-use super::walk::PlannedGait;
+use crate::app::job::{Job, Wake};
+use crate::app::robot::channels::Channels;
+use crate::app::robot::walk::PlannedGait;
 use crate::sim::{Record, SimConfig, Summary, simulate_with};
 
 /// How often the worker sends what it recorded.
@@ -37,12 +36,6 @@ pub enum SimState {
     Failed(String),
 }
 
-/// The link to a running worker.
-struct Worker {
-    updates: Receiver<Update>,
-    cancel: Arc<AtomicBool>,
-}
-
 /// A simulated (or loaded) walk: its records as they arrive, as plot channels too, and the
 /// gait it walked.
 pub struct Simulation {
@@ -60,7 +53,7 @@ pub struct Simulation {
     pub state: SimState,
     /// Wall-clock seconds the run took until its last batch of records (0 for a loaded log).
     pub wall_s: f64,
-    worker: Option<Worker>,
+    worker: Option<Job<Update>>,
 }
 
 impl std::fmt::Debug for Simulation {
@@ -75,58 +68,44 @@ impl std::fmt::Debug for Simulation {
 impl Simulation {
     /// Starts simulating `gait` with `config` on a worker thread; `wake` is called whenever the
     /// worker has news (the app asks egui to repaint).
-    pub fn start(
-        gait: Arc<PlannedGait>,
-        config: SimConfig,
-        wake: Arc<dyn Fn() + Send + Sync>,
-    ) -> Self {
-        let (sender, updates) = mpsc::channel();
-        let cancel = Arc::new(AtomicBool::new(false));
+    pub fn start(gait: Arc<PlannedGait>, config: SimConfig, wake: Wake) -> Self {
         let horizon_s = config.horizon_s(&gait.plan);
         let worker_gait = gait.clone();
-        let worker_cancel = cancel.clone();
-        let spawned = std::thread::Builder::new()
-            .name("diaco-simulation".to_owned())
-            .spawn(move || {
-                let mut batch = Vec::new();
-                let started = Instant::now();
-                let mut sent_at = started;
-                let result = simulate_with(
-                    &worker_gait.plan,
-                    worker_gait.map.as_ref(),
-                    &config,
-                    &mut |record| {
-                        batch.push(*record);
-                        if sent_at.elapsed() >= BATCH_EVERY {
-                            // A closed channel means the UI dropped the run: stop too.
-                            let records = std::mem::take(&mut batch);
-                            let wall_s = started.elapsed().as_secs_f64();
-                            if sender.send(Update::Records(records, wall_s)).is_err() {
-                                return ControlFlow::Break(());
-                            }
-                            wake();
-                            sent_at = Instant::now();
+        let job = Job::spawn("simulation", wake, move |reporter| {
+            let mut batch = Vec::new();
+            let started = Instant::now();
+            let mut sent_at = started;
+            let result = simulate_with(
+                &worker_gait.plan,
+                worker_gait.map.as_ref(),
+                &config,
+                &mut |record| {
+                    batch.push(*record);
+                    if sent_at.elapsed() >= BATCH_EVERY {
+                        sent_at = Instant::now();
+                        let records = std::mem::take(&mut batch);
+                        let wall_s = started.elapsed().as_secs_f64();
+                        // A dropped or cancelled run stops at its next batch.
+                        if !reporter.send(Update::Records(records, wall_s)) {
+                            return ControlFlow::Break(());
                         }
-                        if worker_cancel.load(Ordering::Relaxed) {
-                            ControlFlow::Break(())
-                        } else {
-                            ControlFlow::Continue(())
-                        }
-                    },
-                );
-                let _ = sender.send(Update::Records(batch, started.elapsed().as_secs_f64()));
-                let done = result
-                    .map(|run| Box::new(run.summary))
-                    .map_err(|e| e.to_string());
-                let _ = sender.send(Update::Done(done));
-                wake();
-            });
-        let (state, worker) = match spawned {
-            Ok(_) => (SimState::Running, Some(Worker { updates, cancel })),
-            Err(_) => (
-                SimState::Failed("could not start the simulation thread".to_owned()),
-                None,
-            ),
+                    }
+                    if reporter.cancelled() {
+                        ControlFlow::Break(())
+                    } else {
+                        ControlFlow::Continue(())
+                    }
+                },
+            );
+            reporter.send(Update::Records(batch, started.elapsed().as_secs_f64()));
+            let done = result
+                .map(|run| Box::new(run.summary))
+                .map_err(|e| e.to_string());
+            reporter.send(Update::Done(done));
+        });
+        let (state, worker) = match job {
+            Ok(job) => (SimState::Running, Some(job)),
+            Err(error) => (SimState::Failed(error), None),
         };
         Self {
             gait: Some(gait),
@@ -159,29 +138,29 @@ impl Simulation {
 
     /// Takes in whatever the worker sent since the last call; returns whether anything came.
     pub fn poll(&mut self) -> bool {
-        let Some(worker) = &self.worker else {
+        let Some(worker) = &mut self.worker else {
             return false;
         };
-        let mut changed = false;
-        loop {
-            match worker.updates.try_recv() {
-                Ok(Update::Records(records, wall_s)) => {
+        let news = worker.drain();
+        let ended = worker.has_ended();
+        let changed = !news.is_empty();
+        for update in news {
+            match update {
+                Update::Records(records, wall_s) => {
                     self.channels.extend_records(&records);
                     self.records.extend(records);
                     self.wall_s = wall_s;
                 }
-                Ok(Update::Done(Ok(summary))) => self.state = SimState::Finished(summary),
-                Ok(Update::Done(Err(message))) => self.state = SimState::Failed(message),
-                Err(TryRecvError::Empty) => break,
-                Err(TryRecvError::Disconnected) => {
-                    self.worker = None;
-                    if self.state == SimState::Running {
-                        self.state = SimState::Failed("the simulation thread stopped".to_owned());
-                    }
-                    break;
-                }
+                Update::Done(Ok(summary)) => self.state = SimState::Finished(summary),
+                Update::Done(Err(message)) => self.state = SimState::Failed(message),
             }
-            changed = true;
+        }
+        if ended {
+            self.worker = None;
+            if self.state == SimState::Running {
+                self.state = SimState::Failed("the simulation thread stopped".to_owned());
+                return true;
+            }
         }
         changed
     }
@@ -190,7 +169,7 @@ impl Simulation {
     /// recorded so far.
     pub fn cancel(&self) {
         if let Some(worker) = &self.worker {
-            worker.cancel.store(true, Ordering::Relaxed);
+            worker.cancel();
         }
     }
 
@@ -242,12 +221,5 @@ impl Simulation {
         }
         self.poll();
         !self.is_running()
-    }
-}
-
-impl Drop for Simulation {
-    /// Dropping a run cancels it; the thread is not joined, so the UI never waits for it.
-    fn drop(&mut self) {
-        self.cancel();
     }
 }

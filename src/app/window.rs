@@ -3,21 +3,23 @@
 
 use std::time::{Duration, Instant};
 
-use super::dialogs::DialogPurpose;
-use super::studio::{Algorithm, Pending, Studio, Tool};
-use super::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
-use super::ui::file_dialog::InAppDialog;
-use super::ui::map_view::{MapCanvas, map_canvas_ui};
-use super::ui::menu::{MapShape, MenuRequest, menu_bar_ui};
-use super::ui::planner_panel::planner_panel_ui;
-use super::ui::plot::{Curve, PlotStyle, convergence_plot_ui};
-use super::ui::robot_panel::robot_panel_ui;
-use super::ui::robot_plots::{RobotPlots, robot_plots_ui};
-use super::ui::robot_view::robot_view_area;
-use super::ui::scene::{SceneCache, diffusion_caption, editor_scene};
-use super::ui::status::{messages_window_ui, status_bar_ui};
-use super::ui::timeline::{robot_timeline_ui, timeline_ui};
-use super::ui::toolbar::toolbar_ui;
+use crate::app::dialogs::DialogPurpose;
+use crate::app::editor::{Pending, Tool};
+use crate::app::planning::Algorithm;
+use crate::app::studio::Studio;
+use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
+use crate::app::ui::file_dialog::InAppDialog;
+use crate::app::ui::map_view::{MapCanvas, map_canvas_ui};
+use crate::app::ui::menu::{MapShape, MenuRequest, menu_bar_ui};
+use crate::app::ui::planner_panel::planner_panel_ui;
+use crate::app::ui::plot::{Curve, PlotStyle, convergence_plot_ui};
+use crate::app::ui::robot_panel::robot_panel_ui;
+use crate::app::ui::robot_plots::{RobotPlots, robot_plots_ui};
+use crate::app::ui::robot_view::robot_view_area;
+use crate::app::ui::scene::{SceneCache, diffusion_caption, editor_scene};
+use crate::app::ui::status::{messages_window_ui, status_bar_ui};
+use crate::app::ui::timeline::{robot_timeline_ui, timeline_ui};
+use crate::app::ui::toolbar::toolbar_ui;
 use crate::render::layers::LayerSet;
 use crate::render::raster::{fit_cell_px, rasterise};
 
@@ -339,7 +341,7 @@ impl DiacoApp {
                 ui.horizontal(|ui| {
                     if ui.button("Recover").clicked() {
                         studio.recovered = None;
-                        studio.doc = super::document::MapDocument::new(*map);
+                        studio.doc = crate::app::editor::document::MapDocument::new(*map);
                         studio.doc.dirty = true;
                     }
                     if ui.button("Discard autosave").clicked() {
@@ -369,7 +371,10 @@ impl DiacoApp {
                 }
                 ui.heading("Convergence");
                 let optimum = self.studio.optimal_path().map(|p| p.length);
-                let shown = self.studio.timeline.current(self.studio.frames_available());
+                let shown = self
+                    .studio
+                    .timeline
+                    .current(self.studio.snapshots_available());
                 match &self.studio.planner.session {
                     Some(session) => {
                         let curve = Curve {

@@ -1,0 +1,83 @@
+//! The map editor's data: the document and its undoable edits, the tools, and what waits
+//! for "discard unsaved changes?". Imports no studio.
+
+pub mod document;
+pub mod edit;
+
+use std::path::PathBuf;
+
+use crate::map::GridMap;
+
+/// What waits for the user to confirm discarding unsaved changes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Pending {
+    /// Open this file.
+    Open(PathBuf),
+    /// Replace the map with this one (New, recovered autosave, …).
+    Replace(Box<GridMap>),
+    /// Close the app.
+    Quit,
+}
+
+/// The editing tools.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum Tool {
+    /// Paint obstacles with the brush.
+    #[default]
+    Paint,
+    /// Erase obstacles with the brush.
+    Erase,
+    /// Drag a rectangle of obstacles.
+    Rectangle,
+    /// Fill the connected region under the cursor with obstacles (or free it).
+    Fill,
+    /// Click to place the start.
+    Start,
+    /// Click to place the goal.
+    Goal,
+    /// Drag a selection; Delete clears its obstacles.
+    Select,
+}
+
+impl Tool {
+    /// Every tool, for the toolbar.
+    pub const ALL: [Tool; 7] = [
+        Tool::Paint,
+        Tool::Erase,
+        Tool::Rectangle,
+        Tool::Fill,
+        Tool::Start,
+        Tool::Goal,
+        Tool::Select,
+    ];
+
+    /// The toolbar label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Tool::Paint => "Paint",
+            Tool::Erase => "Erase",
+            Tool::Rectangle => "Rectangle",
+            Tool::Fill => "Fill",
+            Tool::Start => "Start",
+            Tool::Goal => "Goal",
+            Tool::Select => "Select",
+        }
+    }
+
+    /// What the tool does, for its tooltip.
+    pub fn help(self) -> &'static str {
+        match self {
+            Tool::Paint => "Drag to paint obstacles with the brush (B).",
+            Tool::Erase => "Drag to erase obstacles with the brush (E).",
+            Tool::Rectangle => "Drag a rectangle of obstacles; hold Shift to erase (R).",
+            Tool::Fill => {
+                "Click a free region to fill it with obstacles, or an obstacle region to free it (F)."
+            }
+            Tool::Start => {
+                "Click a free cell to put the start there (S); or drag the green marker."
+            }
+            Tool::Goal => "Click a free cell to put the goal there (G); or drag the red marker.",
+            Tool::Select => "Drag a selection; Delete clears its obstacles (V).",
+        }
+    }
+}

@@ -1,0 +1,186 @@
+//! The planner views' data: the chosen planner and its parameters, what a run planned on,
+//! the iteration timeline, the compare view and the statistics table. Imports no studio.
+
+pub mod run_report;
+pub mod session;
+pub mod teaching;
+
+use std::sync::Arc;
+
+use crate::app::job::Job;
+use crate::app::planning::session::PlannerSession;
+use crate::map::GridMap;
+use crate::plan::GridPath;
+use crate::plan::batch::BatchProgress;
+use crate::plan::metrics::Statistics;
+use crate::plan::params::Parameters;
+
+/// The planners of the planner panel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Algorithm {
+    /// A*: the optimal path, at once.
+    Astar,
+    /// Classic ACO (every DIACO switch off).
+    Aco,
+    /// DIACO with the switches of the panel.
+    Diaco,
+}
+
+impl Algorithm {
+    /// Every algorithm, for the selector.
+    pub const ALL: [Algorithm; 3] = [Algorithm::Astar, Algorithm::Aco, Algorithm::Diaco];
+
+    /// The name in menus and files.
+    pub fn label(self) -> &'static str {
+        match self {
+            Algorithm::Astar => "A*",
+            Algorithm::Aco => "ACO",
+            Algorithm::Diaco => "DIACO",
+        }
+    }
+}
+
+/// What the planner panel holds.
+#[derive(Debug)]
+pub struct PlannerState {
+    /// The chosen planner.
+    pub algorithm: Algorithm,
+    /// Every parameter, the DIACO switches among them.
+    pub params: Parameters,
+    /// The random seed.
+    pub seed: u64,
+    /// The current ACO/DIACO run, if any. A finished run stays (marked stale) after the map
+    /// or the settings change, until the next Run.
+    pub session: Option<PlannerSession>,
+    /// What the session planned on, to tell whether it still matches.
+    pub session_basis: Option<RunBasis>,
+    /// Whether the status bar was told how the session ended.
+    pub end_told: bool,
+    /// The A* result of the last A* run.
+    pub astar_result: Option<(u64, Option<GridPath>)>,
+}
+
+/// What a run planned on: the map (compared cell by cell, so undoing back to it makes the run
+/// current again), the parameters it ran with and the seed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunBasis {
+    /// The document revision then; the same revision is the same map, without comparing.
+    pub revision: u64,
+    /// The map.
+    pub map: GridMap,
+    /// The parameters (for ACO, with every switch off).
+    pub params: Parameters,
+    /// The seed.
+    pub seed: u64,
+}
+
+/// Why a run no longer matches what the panel and the map show.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Staleness {
+    /// The map was edited since.
+    MapChanged,
+    /// The algorithm, a parameter, a switch or the seed changed since.
+    SettingsChanged,
+}
+
+impl Staleness {
+    /// What the panel says.
+    pub fn text(self) -> &'static str {
+        match self {
+            Staleness::MapChanged => "The map changed since this run: Run (Space) plans anew.",
+            Staleness::SettingsChanged => {
+                "The settings changed since this run: Run (Space) plans anew."
+            }
+        }
+    }
+}
+
+/// The iteration timeline shared by the planner views.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timeline {
+    /// The shown iteration (1-based), or `None` to follow the newest.
+    pub shown: Option<usize>,
+    /// Whether playback advances the shown iteration on its own.
+    pub playing: bool,
+    /// Playback speed in iterations per second.
+    pub speed: f64,
+    /// Seconds accumulated toward the next playback step.
+    pub accumulated_s: f64,
+}
+
+impl Default for Timeline {
+    fn default() -> Self {
+        Self {
+            shown: None,
+            playing: false,
+            speed: 10.0,
+            accumulated_s: 0.0,
+        }
+    }
+}
+
+impl Timeline {
+    /// The shown iteration given `available` frames (1-based), `None` when there are none.
+    pub fn current(&self, available: usize) -> Option<usize> {
+        match (self.shown, available) {
+            (_, 0) => None,
+            (Some(k), n) => Some(k.clamp(1, n)),
+            (None, n) => Some(n),
+        }
+    }
+}
+
+/// The compare view: ACO and DIACO on the same map and seed.
+#[derive(Debug)]
+pub struct CompareState {
+    /// `[ACO, DIACO]` sessions.
+    pub sessions: Option<[PlannerSession; 2]>,
+    /// What they planned on (the DIACO side's parameters).
+    pub basis: Option<RunBasis>,
+    /// Whether both heat maps share one colour scale (the union of their ranges).
+    pub shared_scale: bool,
+    /// How many seeds the statistics table runs.
+    pub stats_seeds: u64,
+    /// The statistics table being computed or shown.
+    pub stats: Option<StatsJob>,
+}
+
+impl Default for CompareState {
+    fn default() -> Self {
+        Self {
+            sessions: None,
+            basis: None,
+            shared_scale: false,
+            stats_seeds: 20,
+            stats: None,
+        }
+    }
+}
+
+/// One row of the statistics table: an algorithm and its statistics over the seeds.
+pub type StatsRow = (String, Statistics);
+
+/// The multi-seed statistics of every preset and ablation, computed in the background.
+#[derive(Debug)]
+pub struct StatsJob {
+    /// Runs done, runs in all, and the cancel flag (the job's own: dropping the job skips the
+    /// runs not yet started).
+    pub progress: Arc<BatchProgress>,
+    /// The worker; it sends the table once, or nothing when cancelled.
+    pub job: Job<Result<Vec<StatsRow>, String>>,
+    /// The finished table, or why it failed.
+    pub result: Option<Result<Vec<StatsRow>, String>>,
+}
+
+impl StatsJob {
+    /// Takes in the result if it came; returns whether it did.
+    pub fn poll(&mut self) -> bool {
+        match self.job.drain().pop() {
+            Some(result) => {
+                self.result = Some(result);
+                true
+            }
+            None => false,
+        }
+    }
+}

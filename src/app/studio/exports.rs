@@ -1,0 +1,137 @@
+//! Exports of the planner's results: the path, the run, the convergence CSV and the image.
+
+use std::path::{Path, PathBuf};
+
+use crate::app::dialogs::DialogPurpose;
+use crate::app::planning::session::SessionState;
+use crate::export::convergence::write_convergence_csv;
+use crate::export::path::{PathProvenance, write_path};
+use crate::file_error::FileError;
+use crate::fsutil::write_atomic;
+use crate::plan::GridPath;
+use crate::plan::run_file::RunFile;
+
+use super::*;
+
+impl Studio {
+    /// The best path of the current run (or the A* path), with its provenance.
+    pub fn result_path(&self) -> Option<(GridPath, PathProvenance)> {
+        if self.planner.algorithm == Algorithm::Astar {
+            let (_, path) = self.planner.astar_result.as_ref()?;
+            return Some((
+                path.clone()?,
+                PathProvenance {
+                    algorithm: "astar".to_owned(),
+                    parameters: serde_json::json!({ "allow_corner_cutting": self.planner.params.allow_corner_cutting }),
+                    seed: None,
+                },
+            ));
+        }
+        let frame = self.planner.session.as_ref()?.snapshots.last()?;
+        let params = self.effective_params();
+        Some((
+            Some(GridPath::from_cells(frame.best_so_far.clone()))
+                .filter(|p| !p.cells.is_empty())?,
+            PathProvenance {
+                algorithm: match self.planner.algorithm {
+                    Algorithm::Aco => "aco",
+                    _ => "diaco",
+                }
+                .to_owned(),
+                parameters: serde_json::to_value(&params).unwrap_or_default(),
+                seed: Some(self.planner.seed),
+            },
+        ))
+    }
+
+    /// Exports the current path as JSON or CSV through the dialog.
+    pub fn export_path(&mut self) {
+        let Some((path, provenance)) = self.result_path() else {
+            self.fail("No path to export yet: run a planner first");
+            return;
+        };
+        let suggested = PathBuf::from(format!("{}-path.json", self.doc.map().name()));
+        let Some(out) = self.pick_save(DialogPurpose::ExportPath, &suggested) else {
+            return;
+        };
+        let result = write_path(&out, self.doc.map(), &path, &provenance);
+        self.report_write(&out, result);
+    }
+
+    /// Exports the finished run (map, algorithm, parameters, seed, history) as a run file.
+    pub fn export_run(&mut self) {
+        let Some(result) = self.planner.session.as_ref().and_then(|s| s.result.clone()) else {
+            self.fail("Export run needs a finished ACO or DIACO run: press Run and let it finish");
+            return;
+        };
+        let optimal_length = self.optimal_path().map(|p| p.length);
+        let run = RunFile {
+            algorithm: match self.planner.algorithm {
+                Algorithm::Aco => "aco",
+                _ => "diaco",
+            }
+            .to_owned(),
+            seed: self.planner.seed,
+            parameters: self.effective_params(),
+            map: self.doc.map().clone(),
+            optimal_length,
+            result,
+        };
+        let suggested = PathBuf::from(format!("{}-run.json", self.doc.map().name()));
+        let Some(out) = self.pick_save(DialogPurpose::ExportRun, &suggested) else {
+            return;
+        };
+        let result = run.save(&out);
+        self.report_write(&out, result);
+    }
+
+    /// Exports the convergence curve (iteration, best, mean, worst, successes, best so far).
+    pub fn export_convergence(&mut self) {
+        if self.planner.session.is_none() {
+            self.fail("No run to export yet");
+            return;
+        }
+        let suggested = PathBuf::from(format!("{}-convergence.csv", self.doc.map().name()));
+        let Some(out) = self.pick_save(DialogPurpose::ExportConvergence, &suggested) else {
+            return;
+        };
+        let Some(session) = &self.planner.session else {
+            return;
+        };
+        let result =
+            write_convergence_csv(&out, session.snapshots.iter().map(|frame| &frame.record));
+        self.report_write(&out, result);
+    }
+
+    /// Exports a PNG of the map view with the layers switched on.
+    pub fn export_image(&mut self, image: &image::RgbaImage) {
+        let suggested = PathBuf::from(format!("{}.png", self.doc.map().name()));
+        let Some(out) = self.pick_save(DialogPurpose::ExportImage, &suggested) else {
+            return;
+        };
+        let mut bytes = Vec::new();
+        let result = image
+            .write_to(
+                &mut std::io::Cursor::new(&mut bytes),
+                image::ImageFormat::Png,
+            )
+            .map_err(|e| FileError::whole(&out, e.to_string()))
+            .and_then(|()| write_atomic(&out, &bytes).map_err(|e| FileError::io(&out, &e)));
+        self.report_write(&out, result);
+    }
+
+    pub(super) fn report_write(&mut self, out: &Path, result: Result<(), FileError>) {
+        match result {
+            Ok(()) => self.inform(format!("Wrote {}", out.display())),
+            Err(error) => self.fail(format!("Could not write: {error}")),
+        }
+    }
+
+    /// Whether the planner session failed, and why.
+    pub fn planner_failure(&self) -> Option<&str> {
+        match &self.planner.session.as_ref()?.state {
+            SessionState::Failed(message) => Some(message),
+            _ => None,
+        }
+    }
+}

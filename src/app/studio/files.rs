@@ -1,0 +1,227 @@
+//! Opening, saving, autosave and recovery, and the file dialogs: the studio's file actions.
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use crate::app::dialogs::{DialogPurpose, DialogRequest};
+use crate::app::editor::document::MapDocument;
+use crate::fsutil::write_atomic;
+use crate::map::GridMap;
+use crate::map::formats::diaco_json;
+
+use super::*;
+
+/// A native dialog that answers faster than this did not wait for a person: no desktop
+/// portal answered, so the in-app dialog takes over.
+const NATIVE_DIALOG_MIN: Duration = Duration::from_millis(400);
+
+/// The most recent files remembered.
+const MAX_RECENT: usize = 10;
+
+impl Studio {
+    /// Asks for a file to read. The in-app dialog answers over later frames: then this returns
+    /// `None`, and once the user chose, the app calls the action again ([`Self::resume_file_action`])
+    /// and this returns the chosen file.
+    pub(super) fn pick_open(&mut self, purpose: DialogPurpose) -> Option<PathBuf> {
+        self.pick(purpose, None)
+    }
+
+    /// Asks for a file to write, starting from `suggested`; like [`Self::pick_open`].
+    pub(super) fn pick_save(
+        &mut self,
+        purpose: DialogPurpose,
+        suggested: &Path,
+    ) -> Option<PathBuf> {
+        self.pick(purpose, Some(suggested))
+    }
+
+    fn pick(&mut self, purpose: DialogPurpose, suggested: Option<&Path>) -> Option<PathBuf> {
+        if let Some((chosen_for, path)) = self.chosen_file.take()
+            && chosen_for == purpose
+        {
+            return Some(path);
+        }
+        if !self.in_app_dialog {
+            let asked = Instant::now();
+            let picked = match suggested {
+                Some(suggested) => self.dialogs.pick_save(purpose, suggested),
+                None => self.dialogs.pick_open(purpose),
+            };
+            if picked.is_some() {
+                return picked;
+            }
+            if asked.elapsed() >= NATIVE_DIALOG_MIN {
+                self.inform(NO_FILE_CHOSEN);
+                return None;
+            }
+            // No dialog was shown at all: choose files in the app from now on.
+            self.in_app_dialog = true;
+        }
+        self.dialog_request = Some(DialogRequest {
+            purpose,
+            suggested: suggested.map(Path::to_owned),
+        });
+        None
+    }
+
+    /// Runs again the action that asked the in-app dialog for a file of `purpose`, now that
+    /// [`Self::chosen_file`] holds the answer. The map image is the app's: it returns `false`
+    /// for it and the app exports the image itself.
+    pub fn resume_file_action(&mut self, purpose: DialogPurpose) -> bool {
+        match purpose {
+            DialogPurpose::OpenMap => self.open_dialog(),
+            DialogPurpose::SaveMap => self.save_as(),
+            DialogPurpose::ExportPath => self.export_path(),
+            DialogPurpose::ExportRun => self.export_run(),
+            DialogPurpose::ExportConvergence => self.export_convergence(),
+            DialogPurpose::ExportImage => return false,
+            DialogPurpose::ExportGaitCsv => self.export_gait(false),
+            DialogPurpose::ExportGaitJson => self.export_gait(true),
+            DialogPurpose::ExportSimCsv => self.export_simulation(false),
+            DialogPurpose::ExportSimJson => self.export_simulation(true),
+            DialogPurpose::ExportUrdf => self.export_urdf(),
+            DialogPurpose::OpenSimLog => self.open_simulation_log(),
+            DialogPurpose::ExportFrame => self.export_frame_png(),
+            DialogPurpose::ExportFrameSequence => self.export_walk_pngs(),
+        }
+        true
+    }
+
+    /// Opens a file now, or asks first when there are unsaved changes.
+    pub fn request_open(&mut self, path: PathBuf) {
+        if self.doc.dirty {
+            self.pending = Some(Pending::Open(path));
+        } else {
+            self.open_now(&path);
+        }
+    }
+
+    /// Asks the dialog for a file to open.
+    pub fn open_dialog(&mut self) {
+        if let Some(path) = self.pick_open(DialogPurpose::OpenMap) {
+            self.request_open(path);
+        }
+    }
+
+    /// Opens `path`, replacing the document; a bad file leaves everything as it was.
+    pub fn open_now(&mut self, path: &Path) {
+        match MapDocument::open(path) {
+            Ok((doc, warnings)) => {
+                self.doc = doc;
+                self.after_map_replaced();
+                self.remember(path);
+                let mut text = format!("Opened {}", path.display());
+                if !warnings.is_empty() {
+                    text.push_str(" — ");
+                    text.push_str(&warnings.join("; "));
+                }
+                self.inform(text);
+            }
+            Err(error) => self.fail(format!("Could not open: {error}")),
+        }
+    }
+
+    fn remember(&mut self, path: &Path) {
+        let path = path.to_owned();
+        self.recent.retain(|p| p != &path);
+        self.recent.insert(0, path);
+        self.recent.truncate(MAX_RECENT);
+    }
+
+    /// Replaces the map (New, recovery) now, or asks first when there are unsaved changes.
+    pub fn request_replace(&mut self, map: GridMap) {
+        if self.doc.dirty {
+            self.pending = Some(Pending::Replace(Box::new(map)));
+        } else {
+            self.doc = MapDocument::new(map);
+            self.after_map_replaced();
+        }
+    }
+
+    /// Carries out the pending action after the user agreed to discard changes.
+    pub fn confirm_pending(&mut self) {
+        match self.pending.take() {
+            Some(Pending::Open(path)) => self.open_now(&path),
+            Some(Pending::Replace(map)) => {
+                self.doc = MapDocument::new(*map);
+                self.after_map_replaced();
+            }
+            Some(Pending::Quit) => self.quit_confirmed = true,
+            None => {}
+        }
+    }
+
+    fn after_map_replaced(&mut self) {
+        self.planner.session = None;
+        self.planner.astar_result = None;
+        self.compare.sessions = None;
+        self.timeline = Timeline::default();
+        self.selection = None;
+        self.optimal = None;
+        self.robot.map_generation += 1;
+    }
+
+    /// Saves to the document's file, or asks for one.
+    pub fn save(&mut self) {
+        match self.doc.path.clone() {
+            Some(path) => self.save_to(&path),
+            None => self.save_as(),
+        }
+    }
+
+    /// Asks for a file and saves there.
+    pub fn save_as(&mut self) {
+        let suggested = PathBuf::from(format!("{}.json", self.doc.map().name()));
+        if let Some(path) = self.pick_save(DialogPurpose::SaveMap, &suggested) {
+            self.save_to(&path);
+        }
+    }
+
+    /// Saves the map to `path` (format by extension).
+    pub fn save_to(&mut self, path: &Path) {
+        match self.doc.save_as(path) {
+            Ok(()) => {
+                self.remember(path);
+                self.inform(format!("Saved {}", path.display()));
+                self.remove_autosave();
+            }
+            Err(error) => self.fail(format!("Could not save: {error}")),
+        }
+    }
+
+    /// Writes the map to the autosave file if it has unsaved changes.
+    pub fn autosave(&mut self) {
+        let Some(path) = self.autosave_path.clone().filter(|_| self.doc.dirty) else {
+            return;
+        };
+        if let Some(dir) = path.parent() {
+            let _ = std::fs::create_dir_all(dir);
+        }
+        if let Err(error) = write_atomic(&path, diaco_json::to_string(self.doc.map()).as_bytes()) {
+            self.fail(format!("Autosave failed: {}: {error}", path.display()));
+        }
+    }
+
+    /// Deletes the autosave (after a save, or on a clean exit).
+    pub fn remove_autosave(&mut self) {
+        if let Some(path) = &self.autosave_path {
+            let _ = std::fs::remove_file(path);
+        }
+    }
+
+    /// Looks for an autosave left by a crash and keeps it for the recovery prompt.
+    pub fn check_recovery(&mut self) {
+        let Some(path) = &self.autosave_path else {
+            return;
+        };
+        let Ok(text) = std::fs::read_to_string(path) else {
+            return;
+        };
+        match diaco_json::parse(&text) {
+            Ok(map) => self.recovered = Some(Box::new(map)),
+            Err(_) => {
+                let _ = std::fs::remove_file(path);
+            }
+        }
+    }
+}

@@ -1,0 +1,365 @@
+//! Planning: the A* optimum, the planner session (run, pause, step, reset), the compare view,
+//! the statistics table, staleness and the iteration timeline.
+
+use std::sync::Arc;
+
+use crate::app::planning::session::{PlannerSession, Snapshot};
+use crate::plan::GridPath;
+use crate::plan::astar::astar;
+use crate::plan::batch::{BatchProgress, run_batch};
+use crate::plan::metrics::Statistics;
+use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches};
+
+use super::*;
+use crate::app::job::Job;
+use crate::app::planning::run_report::{RunReport, run_report};
+
+impl Studio {
+    /// The A* optimum on the current map under the panel's move rule, computed once per
+    /// revision and rule.
+    pub fn optimal_path(&mut self) -> Option<&GridPath> {
+        let revision = self.doc.revision();
+        let rule = self.planner.params.move_rule();
+        if self
+            .optimal
+            .as_ref()
+            .is_none_or(|(r, m, _)| (*r, *m) != (revision, rule))
+        {
+            let map = self.doc.map();
+            let path = astar(map, map.start(), map.goal(), rule);
+            self.optimal = Some((revision, rule, path));
+        }
+        self.optimal.as_ref().and_then(|(_, _, p)| p.as_ref())
+    }
+
+    /// The parameters the chosen algorithm runs with (ACO forces every switch off).
+    pub fn effective_params(&self) -> Parameters {
+        let mut params = self.planner.params.clone();
+        if self.planner.algorithm == Algorithm::Aco {
+            params.switches = crate::plan::params::Switches::NONE;
+        }
+        params
+    }
+
+    fn new_session(&self, params: Parameters) -> PlannerSession {
+        PlannerSession::start(
+            self.doc.map().clone(),
+            params,
+            self.planner.seed,
+            self.wake.clone(),
+        )
+    }
+
+    /// Starts (or resumes) planning: A* at once, ACO/DIACO in the background.
+    pub fn run(&mut self) {
+        if self.planner.algorithm == Algorithm::Astar {
+            let path = self.optimal_path().cloned();
+            match &path {
+                Some(p) => self.inform(format!("A*: length {:.4}", p.length)),
+                None => self.fail("A*: no path from start to goal"),
+            }
+            self.planner.astar_result = Some((self.doc.revision(), path));
+            return;
+        }
+        if let Some(session) = self.ensure_session() {
+            session.run();
+        }
+        self.timeline.shown = None;
+    }
+
+    /// The current run, started paused if there is none or it is stale.
+    fn ensure_session(&mut self) -> Option<&mut PlannerSession> {
+        if self.planner_is_stale() {
+            self.reset();
+        }
+        if self.planner.session.is_none() {
+            let params = self.effective_params();
+            self.planner.session = Some(self.new_session(params.clone()));
+            self.planner.end_told = false;
+            self.planner.session_basis = Some(RunBasis {
+                revision: self.doc.revision(),
+                map: self.doc.map().clone(),
+                params,
+                seed: self.planner.seed,
+            });
+        }
+        self.planner.session.as_mut()
+    }
+
+    /// Pauses the run after the current iteration.
+    pub fn pause(&mut self) {
+        if let Some(session) = &mut self.planner.session {
+            session.pause();
+        }
+        self.timeline.playing = false;
+    }
+
+    /// Runs exactly one more iteration (starting a paused run if needed).
+    pub fn step(&mut self) {
+        if self.planner.algorithm == Algorithm::Astar {
+            self.run();
+            return;
+        }
+        if let Some(session) = self.ensure_session() {
+            session.step();
+        }
+        self.timeline.shown = None;
+    }
+
+    /// Cancels the run and forgets its frames.
+    pub fn reset(&mut self) {
+        self.planner.session = None;
+        self.planner.session_basis = None;
+        self.planner.astar_result = None;
+        self.timeline = Timeline {
+            speed: self.timeline.speed,
+            ..Timeline::default()
+        };
+    }
+
+    /// Why the current run no longer matches the map or the panel, if it does not.
+    pub fn planner_staleness(&self) -> Option<Staleness> {
+        self.planner.session.as_ref()?;
+        let basis = self.planner.session_basis.as_ref()?;
+        if basis.revision != self.doc.revision() && &basis.map != self.doc.map() {
+            Some(Staleness::MapChanged)
+        } else if self.planner.algorithm == Algorithm::Astar
+            || basis.params != self.effective_params()
+            || basis.seed != self.planner.seed
+        {
+            Some(Staleness::SettingsChanged)
+        } else {
+            None
+        }
+    }
+
+    /// Whether the current run no longer matches the map or the panel.
+    pub fn planner_is_stale(&self) -> bool {
+        self.planner_staleness().is_some()
+    }
+
+    /// Whether the current run's frames fit the current map's cells (same width and
+    /// height), so they can be drawn on it.
+    pub fn session_fits_map(&self) -> bool {
+        self.planner.session_basis.as_ref().is_some_and(|b| {
+            let map = self.doc.map();
+            (b.map.width(), b.map.height()) == (map.width(), map.height())
+        })
+    }
+
+    /// Whether the compare runs planned on another map, parameters or seed than shown now.
+    pub fn compare_is_stale(&self) -> bool {
+        self.compare.sessions.is_some()
+            && self.compare.basis.as_ref().is_none_or(|basis| {
+                (basis.revision != self.doc.revision() && &basis.map != self.doc.map())
+                    || basis.params != self.planner.params
+                    || basis.seed != self.planner.seed
+            })
+    }
+
+    /// Starts ACO and DIACO side by side with the same seed, ants and iterations.
+    pub fn start_compare(&mut self) {
+        let diaco = self.planner.params.clone();
+        let mut aco = diaco.clone();
+        aco.switches = crate::plan::params::Switches::NONE;
+        let mut sessions = [self.new_session(aco), self.new_session(diaco.clone())];
+        for session in &mut sessions {
+            session.run();
+        }
+        self.compare.sessions = Some(sessions);
+        self.compare.basis = Some(RunBasis {
+            revision: self.doc.revision(),
+            map: self.doc.map().clone(),
+            params: diaco,
+            seed: self.planner.seed,
+        });
+        self.timeline.shown = None;
+    }
+
+    /// Starts the statistics table: every preset and ablation on seeds 1..=N with the panel's
+    /// parameters, on every core, in the background.
+    pub fn start_stats(&mut self) {
+        let map = self.doc.map().clone();
+        let seeds = self.compare.stats_seeds.max(1);
+        let mut names = Vec::new();
+        let mut params = Vec::new();
+        for name in ALGORITHM_NAMES {
+            let Ok(switches) = algorithm_switches(name) else {
+                continue;
+            };
+            let mut p = self.planner.params.clone();
+            p.switches = switches;
+            names.push(name.to_owned());
+            params.push(p);
+        }
+        let optimum = self.optimal_path().map(|p| p.length);
+        let progress = Arc::new(BatchProgress::default());
+        let worker_progress = progress.clone();
+        let wake = self.wake.clone();
+        let iterations = self.planner.params.iterations;
+        let job = Job::spawn_with_flag(
+            "stats",
+            self.wake.clone(),
+            progress.cancel.clone(),
+            move |reporter| {
+                let on_run = || wake();
+                let table = run_batch(&map, &params, seeds, optimum, &worker_progress, &on_run)
+                    .map_err(|e| e.to_string())
+                    .map(|outcomes| {
+                        outcomes.map(|outcomes| {
+                            names
+                                .into_iter()
+                                .zip(outcomes)
+                                .map(|(name, runs)| (name, Statistics::of(&runs, iterations)))
+                                .collect()
+                        })
+                    });
+                // A cancelled table sends nothing: its job is gone already.
+                match table {
+                    Ok(Some(rows)) => {
+                        reporter.send(Ok(rows));
+                    }
+                    Ok(None) => {}
+                    Err(error) => {
+                        reporter.send(Err(error));
+                    }
+                }
+            },
+        );
+        match job {
+            Ok(job) => {
+                self.compare.stats = Some(StatsJob {
+                    progress,
+                    job,
+                    result: None,
+                });
+            }
+            Err(error) => self.fail(error),
+        }
+    }
+
+    /// The frame the timeline shows in the planner view.
+    pub fn shown_snapshot(&self) -> Option<&Snapshot> {
+        if !self.session_fits_map() {
+            return None;
+        }
+        let session = self.planner.session.as_ref()?;
+        let k = self.timeline.current(session.snapshots.len())?;
+        session.snapshots.get(k - 1)
+    }
+
+    /// Moves the timeline by `delta` iterations; stepping past the newest frame of a paused
+    /// run asks the planner for one more iteration.
+    pub fn scrub(&mut self, delta: isize) {
+        let available = self.snapshots_available();
+        let Some(current) = self.timeline.current(available) else {
+            if delta > 0 {
+                self.step();
+            }
+            return;
+        };
+        let target = current as isize + delta;
+        if target > available as isize {
+            if self.compare.sessions.is_none() {
+                self.step();
+            }
+            return;
+        }
+        self.timeline.shown = Some(target.max(1) as usize);
+    }
+
+    /// How many frames the timeline can show (the shorter run in the compare view).
+    pub fn snapshots_available(&self) -> usize {
+        match (&self.compare.sessions, &self.planner.session) {
+            (Some(sessions), _) => sessions
+                .iter()
+                .map(|s| s.snapshots.len())
+                .min()
+                .unwrap_or(0),
+            (None, Some(session)) => session.snapshots.len(),
+            (None, None) => 0,
+        }
+    }
+
+    /// Advances playback by `dt_s` seconds.
+    pub fn advance_playback(&mut self, dt_s: f64) {
+        if !self.timeline.playing {
+            return;
+        }
+        let available = self.snapshots_available();
+        self.timeline.accumulated_s += dt_s;
+        let period = 1.0 / self.timeline.speed.max(0.1);
+        while self.timeline.accumulated_s >= period {
+            self.timeline.accumulated_s -= period;
+            let next = self.timeline.current(available).map_or(1, |k| k + 1);
+            if next > available {
+                self.timeline.playing = false;
+                self.timeline.shown = None;
+                break;
+            }
+            self.timeline.shown = Some(next);
+        }
+    }
+
+    /// Space: pauses a running planner; runs anew when there is no run or it is stale; else
+    /// plays the timeline back (from the start when it stands at the newest frame).
+    /// `in_compare` says whether the compare view is shown (its runs are the ones to start).
+    pub fn toggle_play(&mut self, in_compare: bool) {
+        if self.planners_running() {
+            self.pause();
+            if let Some(sessions) = &mut self.compare.sessions {
+                sessions.iter_mut().for_each(PlannerSession::pause);
+            }
+            return;
+        }
+        if self.timeline.playing {
+            self.timeline.playing = false;
+            return;
+        }
+        let available = self.snapshots_available();
+        if in_compare && (self.compare.sessions.is_none() || self.compare_is_stale()) {
+            self.start_compare();
+            return;
+        }
+        if !in_compare && (available == 0 || self.planner_is_stale()) {
+            self.run();
+            return;
+        }
+        if self.timeline.current(available) == Some(available) {
+            self.timeline.shown = Some(1);
+        }
+        self.timeline.playing = true;
+    }
+
+    /// The numbers and the notice of the current run, for the planner panel.
+    pub fn run_report(&mut self) -> RunReport {
+        let optimum = self.optimal_path().map(|p| p.length);
+        run_report(
+            &self.planner,
+            self.doc.revision(),
+            self.planner_staleness(),
+            optimum,
+        )
+    }
+
+    /// Tells in the status bar how the run that just finished ended.
+    pub(super) fn report_finished_run(&mut self) {
+        let report = self.run_report();
+        let name = self.planner.algorithm.label();
+        match (report.best, report.notice) {
+            (Some(best), _) => {
+                let gap = report
+                    .gap_pct
+                    .map_or_else(String::new, |g| format!(", {g:.2} % over A*"));
+                let found = report
+                    .found_in
+                    .map_or_else(String::new, |k| format!(", found in iteration {k}"));
+                self.inform(format!(
+                    "{name} finished: best length {best:.3}{gap}{found}"
+                ));
+            }
+            (None, Some(notice)) => self.fail(notice.text),
+            (None, None) => {}
+        }
+    }
+}
