@@ -63,10 +63,10 @@ fn obstacle_boxes(map: &GridMap) -> Vec<[[f64; 2]; 2]> {
     rects.iter().map(|rect| rect.extent_m(map)).collect()
 }
 
-/// The body outline and the feet of `robot` at `frame`, seen from above (yaw only).
-fn footprint(robot: &Robot, frame: &WalkState) -> (Vec<[f64; 2]>, [[f64; 2]; 4]) {
-    let (sin, cos) = frame.roll_pitch_yaw_rad[2].sin_cos();
-    let [bx, by, _] = frame.body_m;
+/// The body outline and the feet of `robot` in `state`, seen from above (yaw only).
+fn footprint(robot: &Robot, state: &WalkState) -> (Vec<[f64; 2]>, [[f64; 2]; 4]) {
+    let (sin, cos) = state.roll_pitch_yaw_rad[2].sin_cos();
+    let [bx, by, _] = state.body_m;
     let world = |x: f64, y: f64| [bx + cos * x - sin * y, by + sin * x + cos * y];
     let [length, width, _] = robot.body.size_m;
     let (hx, hy) = (length / 2.0, width / 2.0);
@@ -80,7 +80,7 @@ fn footprint(robot: &Robot, frame: &WalkState) -> (Vec<[f64; 2]>, [[f64; 2]; 4])
         world(0.0, 0.0),
     ];
     let feet = Leg::ALL.map(|leg| {
-        let foot = robot.leg_fk(leg, frame.joints[leg.index()]);
+        let foot = robot.leg_fk(leg, state.joints[leg.index()]);
         world(foot.x, foot.y)
     });
     (outline, feet)
@@ -103,7 +103,7 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         });
         return;
     };
-    let frame = robot.state();
+    let state = robot.state();
     let recorded = shown
         .simulation
         .map(|s| &s.channels)
@@ -185,15 +185,15 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                     .width(2.0),
                 );
             }
-            if let (Some(frame), Ok(model)) = (&frame, &studio.robot.robot) {
-                let (outline, feet) = footprint(model, frame);
+            if let (Some(state), Ok(model)) = (&state, &studio.robot.robot) {
+                let (outline, feet) = footprint(model, state);
                 plot.line(
                     Line::new("robot", PlotPoints::from(outline))
                         .color(CURSOR)
                         .allow_band(false),
                 );
                 for (leg, foot) in Leg::ALL.into_iter().zip(feet) {
-                    let down = frame.contact[leg.index()];
+                    let down = state.contact[leg.index()];
                     plot.points(
                         Points::new(leg.name(), PlotPoints::from(vec![foot]))
                             .radius(if down { 5.0 } else { 3.0 })

@@ -131,24 +131,24 @@ pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         ui.checkbox(&mut studio.robot.playback.looping, "Loop")
             .on_hover_text("Start over at the end (L)");
     });
-    let Some(frame) = studio.robot.state() else {
+    let Some(state) = studio.robot.state() else {
         ui.label("No walk to play yet.");
         return;
     };
     let feet: Vec<&str> = crate::robot::Leg::ALL
         .iter()
-        .filter(|leg| frame.contact[leg.index()])
+        .filter(|leg| state.contact[leg.index()])
         .map(|leg| leg.name())
         .collect();
-    let [x, y, z] = frame.body_m;
+    let [x, y, z] = state.body_m;
     ui.monospace(format!(
         "{} t {:.decimals$} / {:.decimals$} s | body ({x:.3}, {y:.3}, {z:.3}) m | yaw {:.1} roll {:.1} pitch {:.1} deg | feet down: {}",
-        if frame.recorded { "simulated" } else { "planned" },
-        frame.t_s,
+        if state.recorded { "simulated" } else { "planned" },
+        state.t_s,
         end_s,
-        frame.roll_pitch_yaw_rad[2].to_degrees(),
-        frame.roll_pitch_yaw_rad[0].to_degrees(),
-        frame.roll_pitch_yaw_rad[1].to_degrees(),
+        state.roll_pitch_yaw_rad[2].to_degrees(),
+        state.roll_pitch_yaw_rad[0].to_degrees(),
+        state.roll_pitch_yaw_rad[1].to_degrees(),
         if feet.is_empty() { "none".to_owned() } else { feet.join(" ") }
     ));
 }
