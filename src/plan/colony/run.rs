@@ -1,129 +1,17 @@
-//! The ant colony engine shared by classic ACO (SPEC §2) and DIACO (SPEC §3): one engine whose
-//! switches add DIACO's improvements one at a time, so DIACO with every switch off *is* classic
-//! ACO, bit for bit.
-//!
-//! Pheromone lives on cells. Within an iteration it does not change (every deposit is collected
-//! and applied once, after all ants), so the transition weights `τ_j^α · η_ij^β` are computed
-//! once per iteration for a straight and a diagonal step onto every cell; an ant step then reads
-//! its cell's legal moves from the [`MoveGraph`], sums at most eight precomputed numbers and
-//! allocates nothing. Every ant of every iteration draws from its
-//! own random stream, so a run depends only on the map, the parameters and the seed.
+//! A colony run: one iteration at a time, the ants walked (on every core on large maps), then
+//! the deposit with diffusion, evaporation, the best/worst update and the MAX–MIN bounds, and
+//! the record of each iteration.
 
 use rayon::prelude::*;
 
-use crate::map::{GridMap, MapError};
 use crate::rng::Pcg32;
 
-use super::GridPath;
-use super::apf::ForceField;
-use super::diffusion::DiffusionKernel;
-use super::graph::MoveGraph;
-use super::guidance::{band_factors, band_of, distance_field, fill_dead_ends, progress_ln_eta};
-use super::history::{History, IterationRecord};
-use super::params::{HeuristicKind, ParamError, Parameters};
-
-/// Why a colony could not be set up.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ColonyError {
-    /// A parameter is out of range.
-    #[error(transparent)]
-    Parameters(#[from] ParamError),
-    /// The map's start or goal is unusable.
-    #[error(transparent)]
-    Map(#[from] MapError),
-}
-
-/// The straight-line distance between the centres of two cells, in cell units.
-fn euclid(width: usize, a: usize, b: usize) -> f64 {
-    let (ac, ar) = ((a % width) as f64, (a / width) as f64);
-    let (bc, br) = ((b % width) as f64, (b / width) as f64);
-    (ac - bc).hypot(ar - br)
-}
-
-/// Initial pheromone of a free cell j. Classic ACO: `τ0`. With the `init` switch (SPEC §3.1):
-/// `τ0 · (N_exit(j)/8) · d_SG / (d_Sj + d_jG)` — more near the straight segment S–G and away
-/// from obstacles. Where `d_Sj + d_jG` is 0 (start = goal = j) the distance factor is 1; where
-/// it is not finite (obstacle-aware distances on a map whose start cannot reach its goal) it
-/// is 0.
-pub fn initial_pheromone(
-    tau0: f64,
-    n_exit: u8,
-    d_sj: f64,
-    d_jg: f64,
-    d_sg: f64,
-    init: bool,
-) -> f64 {
-    if !init {
-        return tau0;
-    }
-    let detour = d_sj + d_jg;
-    let closeness = if detour > 0.0 { d_sg / detour } else { 1.0 };
-    let closeness = if closeness.is_finite() {
-        closeness
-    } else {
-        0.0
-    };
-    tau0 * (f64::from(n_exit) / 8.0) * closeness
-}
-
-/// The heuristic `η_ij` for a step of length `d_ij` onto a cell at distance `d_jg` from the
-/// goal: `1/d_ij` (step), `1/d_jG` (goal; infinite at the goal) or `1/(ω1·d_ij + ω2·d_jG)`
-/// (DIACO's weighted heuristic, SPEC §3.2).
-pub fn heuristic(kind: HeuristicKind, d_ij: f64, d_jg: f64, omega1: f64, omega2: f64) -> f64 {
-    match kind {
-        HeuristicKind::Step => 1.0 / d_ij,
-        HeuristicKind::Goal => 1.0 / d_jg,
-        HeuristicKind::Weighted => 1.0 / (omega1 * d_ij + omega2 * d_jg),
-    }
-}
-
-/// The heuristic factor at iteration `k` (from 0) of `iterations`: `β0` for classic ACO, or
-/// with `beta_decay` (SPEC §3.3) `β(k) = β0 · (1 − ξ·k/K)`.
-pub fn beta_at(beta0: f64, xi: f64, k: usize, iterations: usize, decay: bool) -> f64 {
-    if decay {
-        beta0 * (1.0 - xi * k as f64 / iterations as f64)
-    } else {
-        beta0
-    }
-}
-
-/// What an ant whose path has length `length` leaves on a cell with `n_obs` obstacle
-/// neighbours: `Q/L` (eq. 2), or with the `deposit` switch (SPEC §3.4)
-/// `(Q/L) · (1 − μ·n_obs/8)`. A zero-length path (start = goal) leaves nothing.
-pub fn deposit_amount(q: f64, length: f64, n_obs: u8, mu: f64, obstacle_aware: bool) -> f64 {
-    if length <= 0.0 {
-        return 0.0;
-    }
-    let share = q / length;
-    if obstacle_aware {
-        share * (1.0 - mu * f64::from(n_obs) / 8.0)
-    } else {
-        share
-    }
-}
-
-/// The best/worst gain at iteration `k` (from 0): `λ(k) = λ0 + (λ1 − λ0)·k/(K − 1)`
-/// (SPEC §3.5); `λ0` when the run has one iteration.
-pub fn gain_at(lambda0: f64, lambda1: f64, k: usize, iterations: usize) -> f64 {
-    if iterations <= 1 {
-        return lambda0;
-    }
-    lambda0 + (lambda1 - lambda0) * k as f64 / (iterations - 1) as f64
-}
-
-/// The best/worst adjustment `λ(k)·m·Q/L` (SPEC §3.5): added on the iteration's best path,
-/// subtracted on its worst path (off the best one). Zero for a zero-length path.
-pub fn best_worst_amount(gain: f64, ants: usize, q: f64, length: f64) -> f64 {
-    if length <= 0.0 {
-        return 0.0;
-    }
-    gain * ants as f64 * q / length
-}
-
-/// The global update of eq. 3: `τ ← (1 − ρ)·τ + Δτ`.
-pub fn evaporate(tau: f64, rho: f64, deposit: f64) -> f64 {
-    (1.0 - rho) * tau + deposit
-}
+use super::ant::{AntPath, AntScratch, Weights, cells_length};
+use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at};
+use super::setup::Colony;
+use crate::plan::GridPath;
+use crate::plan::guidance::band_factors;
+use crate::plan::history::{History, IterationRecord};
 
 /// What a run that no ant finished says, the same words in the CLI (exit 4) and the app:
 /// `no ant reached the goal in K iterations (A* finds a path of length L)`.
@@ -146,320 +34,7 @@ fn ant_stream(k: usize, ant: usize) -> u64 {
     ((k as u64) << 32) | ant as u64
 }
 
-/// A planner for one map with one parameter set: the move table, heuristic tables, initial
-/// pheromone and (with `diffusion`) the potential field and diffusion kernel, all computed
-/// once. Run it with as many seeds as you like, from any number of threads.
-#[derive(Debug, Clone)]
-pub struct Colony<'map> {
-    map: &'map GridMap,
-    /// The map with its dead ends filled, when `fill_dead_ends` is on: what the ants walk on.
-    filled: Option<(GridMap, usize)>,
-    params: Parameters,
-    graph: MoveGraph,
-    /// The band of each cell's goal distance, when the progress heuristic is on.
-    bands: Option<Vec<u32>>,
-    /// The goal distance `h` of each cell, kept for the η layer when the progress heuristic
-    /// is on (its per-cell `ln η` is banded and would draw a sawtooth).
-    progress_distance: Option<Vec<f64>>,
-    field: Option<ForceField>,
-    kernel: Option<DiffusionKernel>,
-    /// `ln η` of a step onto each cell: `[straight, diagonal]`.
-    ln_eta: Vec<[f64; 2]>,
-    deposit_factor: Vec<f64>,
-    initial_tau: Vec<f64>,
-    free: Vec<bool>,
-    start: usize,
-    goal: usize,
-    /// The goal heuristic is infinite at the goal: an ant next to it steps onto it.
-    goal_absorbs: bool,
-    step_limit: usize,
-}
-
 impl<'map> Colony<'map> {
-    /// Sets up a colony on `map` after checking `params` and the map's endpoints.
-    pub fn new(map: &'map GridMap, params: Parameters) -> Result<Self, ColonyError> {
-        params.validate()?;
-        map.validate()?;
-        let switches = params.switches;
-        let filled = switches
-            .fill_dead_ends
-            .then(|| fill_dead_ends(map, params.move_rule(), &[map.start(), map.goal()]));
-        let walked = filled.as_ref().map_or(map, |(filled, _)| filled);
-        let width = map.width();
-        let start = map.index(map.start());
-        let goal = map.index(map.goal());
-        let graph = MoveGraph::new(walked, params.move_rule());
-        let kind = params.heuristic_kind();
-        let cells = 0..map.len();
-        let goal_field =
-            (switches.geodesic || switches.step_budget).then(|| distance_field(&graph, goal));
-        let start_field =
-            (switches.geodesic && switches.init).then(|| distance_field(&graph, start));
-        let geodesic = |field: &Option<Vec<f64>>, from: usize, j: usize| match field {
-            Some(field) if switches.geodesic => field[j],
-            _ => euclid(width, from, j),
-        };
-        let goal_distance: Vec<f64> = cells
-            .clone()
-            .map(|j| geodesic(&goal_field, goal, j))
-            .collect();
-        // A cell from which the goal cannot be reached is a wall for the ants.
-        let free: Vec<bool> = cells
-            .clone()
-            .map(|i| walked.is_free(walked.cell_at(i)) && goal_distance[i].is_finite())
-            .collect();
-        let ln_eta = cells
-            .clone()
-            .map(|j| {
-                let d_jg = goal_distance[j];
-                [1.0, std::f64::consts::SQRT_2].map(|step| {
-                    if !free[j] {
-                        0.0
-                    } else if switches.progress {
-                        progress_ln_eta(params.kappa, step, d_jg)
-                    } else if kind == HeuristicKind::Goal && j == goal {
-                        0.0
-                    } else {
-                        heuristic(kind, step, d_jg, params.omega1, params.omega2).ln()
-                    }
-                })
-            })
-            .collect();
-        let bands = switches
-            .progress
-            .then(|| goal_distance.iter().map(|&h| band_of(h)).collect());
-        let n_exit: Vec<u8> = cells
-            .clone()
-            .map(|i| walked.n_exit(walked.cell_at(i)))
-            .collect();
-        let deposit_factor = n_exit
-            .iter()
-            .map(|&exits| deposit_amount(1.0, 1.0, 8 - exits, params.mu, switches.deposit))
-            .collect();
-        let d_sg = geodesic(&goal_field, goal, start);
-        let initial_tau = cells
-            .clone()
-            .map(|j| {
-                if !free[j] {
-                    return 0.0;
-                }
-                initial_pheromone(
-                    params.tau0,
-                    n_exit[j],
-                    geodesic(&start_field, start, j),
-                    goal_distance[j],
-                    d_sg,
-                    switches.init,
-                )
-            })
-            .collect();
-        let (field, kernel) = if switches.diffusion {
-            let field = ForceField::new(walked, &params);
-            let kernel = DiffusionKernel::new(walked, &params, &field);
-            (Some(field), Some(kernel))
-        } else {
-            (None, None)
-        };
-        let shortest = goal_field
-            .as_ref()
-            .map_or(f64::INFINITY, |field| field[start]);
-        let step_limit = if switches.step_budget && shortest.is_finite() {
-            ((params.step_factor * shortest).ceil() as usize).clamp(1, map.len())
-        } else {
-            map.len()
-        };
-        Ok(Self {
-            map,
-            filled,
-            goal_absorbs: kind == HeuristicKind::Goal && params.beta > 0.0 && !switches.progress,
-            step_limit,
-            params,
-            graph,
-            bands,
-            progress_distance: switches.progress.then_some(goal_distance),
-            field,
-            kernel,
-            ln_eta,
-            deposit_factor,
-            initial_tau,
-            free,
-            start,
-            goal,
-        })
-    }
-
-    /// The map this colony plans on.
-    pub fn map(&self) -> &'map GridMap {
-        self.map
-    }
-
-    /// The parameters of this colony.
-    pub fn params(&self) -> &Parameters {
-        &self.params
-    }
-
-    /// The potential field, when diffusion is on.
-    pub fn force_field(&self) -> Option<&ForceField> {
-        self.field.as_ref()
-    }
-
-    /// The diffusion kernel, when diffusion is on.
-    pub fn diffusion_kernel(&self) -> Option<&DiffusionKernel> {
-        self.kernel.as_ref()
-    }
-
-    /// The initial pheromone of every cell, row-major (0 on obstacles).
-    pub fn initial_pheromone(&self) -> &[f64] {
-        &self.initial_tau
-    }
-
-    /// The most steps (moves and backtracks) one ant may take: `W·H`, or with `step_budget`
-    /// `⌈s·L_SG⌉` (at most `W·H`).
-    pub fn step_limit(&self) -> usize {
-        self.step_limit
-    }
-
-    /// Whether the ants may enter cell `index`: free, not filled, and (with `geodesic`) one
-    /// from which the goal can be reached.
-    pub fn is_walkable(&self, index: usize) -> bool {
-        self.free[index]
-    }
-
-    /// How many cells dead-end filling turned into walls (0 with the switch off).
-    pub fn filled_cells(&self) -> usize {
-        self.filled.as_ref().map_or(0, |(_, count)| *count)
-    }
-
-    /// The map the ants walk on: the map itself, or with `fill_dead_ends` the filled copy.
-    pub fn walked_map(&self) -> &GridMap {
-        self.filled.as_ref().map_or(self.map, |(filled, _)| filled)
-    }
-
-    /// One ant's walk from start with this iteration's `weights`: returns whether it reached
-    /// the goal (its cells in `scratch.path`) and how many steps it took. The roulette wheel runs in two passes over the (at most eight) moves,
-    /// clockwise from north: one sums the weights of the moves not in the taboo list, the
-    /// other stops where the running sum first exceeds the random draw.
-    ///
-    /// With the progress heuristic each weight is also multiplied by the factor of the band
-    /// difference between the target and the current cell (see [`progress_ln_eta`]).
-    fn walk(&self, weights: &Weights, scratch: &mut AntScratch, rng: &mut Pcg32) -> (bool, usize) {
-        match &self.bands {
-            Some(bands) => self.walk_with::<true>(weights, bands, scratch, rng),
-            None => self.walk_with::<false>(weights, &[], scratch, rng),
-        }
-    }
-
-    /// [`Colony::walk`], with or without band factors.
-    fn walk_with<const BANDED: bool>(
-        &self,
-        weights: &Weights,
-        bands: &[u32],
-        scratch: &mut AntScratch,
-        rng: &mut Pcg32,
-    ) -> (bool, usize) {
-        let colony = self;
-        let (factors, weights) = (weights.band_factors, weights.per_cell.as_slice());
-        let graph = &colony.graph;
-        let backtrack = colony.params.switches.backtrack;
-        scratch.next_ant();
-        let stamp = scratch.stamp;
-        let taboo = &mut scratch.taboo;
-        let path = &mut scratch.path;
-        let mut current = colony.start;
-        path.push(current as u32);
-        taboo[current] = stamp;
-        let mut steps = 0usize;
-        let reached = loop {
-            if current == colony.goal {
-                break true;
-            }
-            if steps >= colony.step_limit {
-                break false;
-            }
-            steps += 1;
-            // Pass one, without branches: an illegal move looks at the current cell instead,
-            // which is always in the taboo list, so it adds nothing.
-            let moves = graph.mask(current);
-            let mut cumulative = [0.0f64; 8];
-            let mut total = 0.0;
-            let mut open = 0u8;
-            for (direction, running) in cumulative.iter_mut().enumerate() {
-                let target = if moves & (1 << direction) != 0 {
-                    graph.neighbour(current, direction)
-                } else {
-                    current
-                };
-                let allowed = taboo[target] != stamp;
-                let mut weight = weights[target][direction & 1];
-                if BANDED {
-                    let delta = bands[target].wrapping_add(1).wrapping_sub(bands[current]);
-                    weight *= factors[(delta as usize).min(2)];
-                }
-                total += if allowed { weight } else { 0.0 };
-                *running = total;
-                open |= u8::from(allowed) << direction;
-            }
-            let is_open = |direction: usize| open & (1 << direction) != 0;
-            let next = if open == 0 {
-                if !backtrack {
-                    break false;
-                }
-                // The popped cell stays in the taboo list: it is dead for this ant.
-                path.pop();
-                match path.last() {
-                    Some(&previous) => {
-                        current = previous as usize;
-                        continue;
-                    }
-                    None => break false,
-                }
-            } else if colony.goal_absorbs
-                && (0..8).any(|d| is_open(d) && graph.neighbour(current, d) == colony.goal)
-            {
-                colony.goal
-            } else if total > 0.0 && total.is_finite() {
-                // Pass two: the first direction whose running sum exceeds the draw, which is
-                // an open one with a positive weight; rounding can leave none, then the last
-                // open direction is taken.
-                let r = rng.next_f64() * total;
-                let below = cumulative.iter().filter(|&&running| running <= r).count();
-                let direction = if below < 8 {
-                    below
-                } else {
-                    7 - open.leading_zeros() as usize
-                };
-                graph.neighbour(current, direction)
-            } else {
-                // Every weight underflowed to zero (or overflowed): choose uniformly.
-                let pick = rng.below(open.count_ones()) as usize;
-                (0..8)
-                    .filter(|&d| is_open(d))
-                    .nth(pick)
-                    .map_or(current, |d| graph.neighbour(current, d))
-            };
-            taboo[next] = stamp;
-            path.push(next as u32);
-            current = next;
-        };
-        (reached, steps)
-    }
-
-    /// Appends the path of the ant in `scratch` to `out`, straightened if the switch is on.
-    fn append_final_path(&self, scratch: &mut AntScratch, out: &mut Vec<u32>) {
-        if self.params.switches.straighten {
-            straighten(
-                &self.graph,
-                &scratch.path,
-                &mut scratch.on_path,
-                &mut scratch.position,
-                scratch.stamp,
-                out,
-            );
-        } else {
-            out.extend_from_slice(&scratch.path);
-        }
-    }
-
     /// A run with `seed`, ready to be stepped one iteration at a time.
     pub fn start(&self, seed: u64) -> ColonyRun<'_, 'map> {
         ColonyRun::new(self, seed)
@@ -473,15 +48,6 @@ impl<'map> Colony<'map> {
     }
 }
 
-/// The transition weights of one iteration: `τ_j^α · η^β(k)` of a straight and a diagonal
-/// step onto every cell and, for the progress heuristic, the factors of a step into the band
-/// below, the same band and the band above.
-#[derive(Debug, Clone)]
-struct Weights {
-    per_cell: Vec<[f64; 2]>,
-    band_factors: [f64; 3],
-}
-
 /// What a finished run returns.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunResult {
@@ -493,49 +59,6 @@ pub struct RunResult {
     pub history: History,
     /// How many ant steps (moves and backtracks) the run took.
     pub ant_steps: u64,
-}
-
-/// The per-ant buffers, allocated once per run and reused by every ant.
-#[derive(Debug, Clone)]
-struct AntScratch {
-    /// `taboo[j] == stamp` while cell j is in the current ant's taboo list.
-    taboo: Vec<u32>,
-    /// `on_path[j] == stamp` while j is on the current ant's path, at `position[j]`.
-    on_path: Vec<u32>,
-    position: Vec<u32>,
-    stamp: u32,
-    path: Vec<u32>,
-}
-
-impl AntScratch {
-    fn new(cells: usize) -> Self {
-        Self {
-            taboo: vec![0; cells],
-            on_path: vec![0; cells],
-            position: vec![0; cells],
-            stamp: 0,
-            path: Vec::new(),
-        }
-    }
-
-    /// A fresh taboo list for the next ant, in O(1).
-    fn next_ant(&mut self) {
-        self.stamp = self.stamp.wrapping_add(1);
-        if self.stamp == 0 {
-            self.taboo.fill(0);
-            self.on_path.fill(0);
-            self.stamp = 1;
-        }
-        self.path.clear();
-    }
-}
-
-/// One successful ant of the current iteration: its cells in the iteration's flat buffer.
-#[derive(Debug, Clone, Copy)]
-struct AntPath {
-    begin: usize,
-    end: usize,
-    length: f64,
 }
 
 /// A run in progress: the pheromone and everything one iteration needs, stepped by
@@ -915,93 +438,6 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
     }
 }
 
-/// The length of a legal path of row-major cell indices: straight steps count 1, diagonal √2, summed
-/// as `straight + diagonal·√2` so equal paths have bit-equal lengths.
-fn cells_length(width: usize, cells: &[u32]) -> f64 {
-    let mut straight = 0u64;
-    let mut diagonal = 0u64;
-    for pair in cells.windows(2) {
-        let (a, b) = (pair[0] as usize, pair[1] as usize);
-        // Neighbouring cells differ by 1 (east/west), W (north/south) or W ± 1 (diagonal);
-        // only on maps two cells wide does W − 1 = 1 need the division to tell them apart.
-        let is_diagonal = if width > 2 {
-            let difference = a.abs_diff(b);
-            difference != 1 && difference != width
-        } else {
-            a % width != b % width && a / width != b / width
-        };
-        if is_diagonal {
-            diagonal += 1;
-        } else {
-            straight += 1;
-        }
-    }
-    straight as f64 + diagonal as f64 * std::f64::consts::SQRT_2
-}
-
-/// Our path straightening (SPEC §3.7, after Liu 2017's geometric optimisation): from each cell,
-/// jump to the furthest later cell of the path that is a legal neighbour, cutting the detour in
-/// between. Appends the shortened path to `out`. `on_path`/`position` are per-cell buffers
-/// marked with `stamp`.
-fn straighten(
-    graph: &MoveGraph,
-    path: &[u32],
-    on_path: &mut [u32],
-    position: &mut [u32],
-    stamp: u32,
-    out: &mut Vec<u32>,
-) {
-    for (index, &cell) in path.iter().enumerate() {
-        on_path[cell as usize] = stamp;
-        position[cell as usize] = index as u32;
-    }
-    let Some(&first) = path.first() else {
-        return;
-    };
-    out.push(first);
-    let mut at = 0usize;
-    while at + 1 < path.len() {
-        let mut furthest = at + 1;
-        for (target, _) in graph.moves(path[at] as usize) {
-            if on_path[target] == stamp {
-                furthest = furthest.max(position[target] as usize);
-            }
-        }
-        out.push(path[furthest]);
-        at = furthest;
-    }
-}
-
-/// What the app's layers show of a colony: fields per cell.
-impl Colony<'_> {
-    /// The heuristic η of a straight step onto each cell (0 on obstacles), row-major. With
-    /// the progress heuristic, whose η depends on the cell a step leaves, the factor
-    /// `exp(−κ·(h_j − h_S))` that a cell's goal distance gives every step onto it, relative to
-    /// the start (its exponent clamped to ±700 so it stays finite).
-    pub fn heuristic_field(&self) -> Vec<f64> {
-        if let Some(distance) = &self.progress_distance {
-            let from_start = distance[self.start];
-            let kappa = self.params.kappa;
-            return distance
-                .iter()
-                .zip(&self.free)
-                .map(|(&h, &free)| {
-                    if free {
-                        (-kappa * (h - from_start)).clamp(-700.0, 700.0).exp()
-                    } else {
-                        0.0
-                    }
-                })
-                .collect();
-        }
-        self.ln_eta
-            .iter()
-            .zip(&self.free)
-            .map(|(&[straight, _], &free)| if free { straight.exp() } else { 0.0 })
-            .collect()
-    }
-}
-
 /// What the app's layers show of a run in progress.
 impl ColonyRun<'_, '_> {
     /// The cells of the best path found so far (empty before any ant reached the goal).
@@ -1032,10 +468,8 @@ impl ColonyRun<'_, '_> {
 mod tests {
     use super::*;
     use crate::map::map_from_rows;
-    use crate::map::{Cell, MoveRule, path_length};
-    use crate::plan::params::{Switch, Switches, algorithm_switches};
-
-    const SQRT_2: f64 = std::f64::consts::SQRT_2;
+    use crate::map::{Cell, GridMap, MoveRule, path_length};
+    use crate::plan::params::{HeuristicKind, Parameters, Switch, Switches, algorithm_switches};
 
     fn small(switches: Switches) -> Parameters {
         Parameters {
@@ -1045,86 +479,6 @@ mod tests {
             ..Parameters::default()
         }
     }
-
-    #[test]
-    fn initial_pheromone_formula() {
-        assert_eq!(initial_pheromone(1.0, 3, 2.0, 5.0, 6.0, false), 1.0);
-        // τ0 · (6/8) · 6/(2 + 5)
-        let tau = initial_pheromone(2.0, 6, 2.0, 5.0, 6.0, true);
-        assert!((tau - 2.0 * 0.75 * 6.0 / 7.0).abs() < 1e-15);
-        // On the segment S–G with no obstacle around: τ0.
-        assert_eq!(initial_pheromone(1.0, 8, 3.0, 4.0, 7.0, true), 1.0);
-        assert_eq!(initial_pheromone(1.0, 8, 0.0, 0.0, 0.0, true), 1.0);
-    }
-
-    #[test]
-    fn heuristic_formulas() {
-        assert_eq!(heuristic(HeuristicKind::Step, 2.0, 9.0, 1.0, 1.0), 0.5);
-        assert_eq!(heuristic(HeuristicKind::Goal, 2.0, 4.0, 1.0, 1.0), 0.25);
-        let eta = heuristic(HeuristicKind::Weighted, SQRT_2, 3.0, 2.0, 0.5);
-        assert!((eta - 1.0 / (2.0 * SQRT_2 + 1.5)).abs() < 1e-15);
-        assert!(heuristic(HeuristicKind::Weighted, 1.0, 0.0, 1.0, 1.0).is_finite());
-    }
-
-    #[test]
-    fn beta_decays_linearly_to_half() {
-        assert_eq!(beta_at(7.0, 0.5, 0, 200, true), 7.0);
-        assert_eq!(beta_at(7.0, 0.5, 100, 200, true), 5.25);
-        assert!(
-            (beta_at(7.0, 0.5, 199, 200, true) - 7.0 * (1.0 - 0.5 * 199.0 / 200.0)).abs() < 1e-15
-        );
-        assert_eq!(beta_at(7.0, 0.5, 150, 200, false), 7.0);
-    }
-
-    #[test]
-    fn deposit_formulas() {
-        assert_eq!(deposit_amount(1.0, 4.0, 3, 0.5, false), 0.25);
-        assert_eq!(deposit_amount(1.0, 4.0, 4, 0.5, true), 0.25 * 0.75);
-        assert_eq!(deposit_amount(2.0, 4.0, 0, 0.5, true), 0.5);
-        assert_eq!(deposit_amount(1.0, 0.0, 0, 0.5, true), 0.0);
-    }
-
-    #[test]
-    fn gain_grows_from_lambda0_to_lambda1() {
-        assert_eq!(gain_at(0.1, 1.0, 0, 200), 0.1);
-        assert_eq!(gain_at(0.1, 1.0, 199, 200), 1.0);
-        assert!((gain_at(0.1, 1.0, 99, 199) - 0.55).abs() < 1e-15);
-        assert_eq!(gain_at(0.1, 1.0, 0, 1), 0.1);
-        assert_eq!(best_worst_amount(0.5, 50, 1.0, 25.0), 1.0);
-    }
-
-    #[test]
-    fn evaporation_formula() {
-        assert_eq!(evaporate(2.0, 0.3, 0.5), 0.7 * 2.0 + 0.5);
-        assert_eq!(evaporate(2.0, 1.0, 0.0), 0.0);
-    }
-
-    #[test]
-    fn heuristic_field_has_one_value_per_cell_rising_toward_the_goal() {
-        let map = map_from_rows(&["......", ".@@@@.", "......"]);
-        let params = Parameters {
-            switches: algorithm_switches("diaco").unwrap(),
-            ..Parameters::default()
-        };
-        let colony = Colony::new(&map, params.clone()).unwrap();
-        let field = colony.heuristic_field();
-        assert_eq!(field.len(), map.len());
-        let goal = map.goal();
-        for (i, &eta) in field.iter().enumerate() {
-            let cell = map.cell_at(i);
-            if !map.is_free(cell) {
-                assert_eq!(eta, 0.0);
-                continue;
-            }
-            let d_jg = (cell.col as f64 - goal.col as f64).hypot(cell.row as f64 - goal.row as f64);
-            let expected = 1.0 / (params.omega1 + params.omega2 * d_jg);
-            assert!(
-                (eta - expected).abs() < 1e-12,
-                "{cell:?}: {eta} vs {expected}"
-            );
-        }
-    }
-
     #[test]
     fn best_worst_update_and_floor() {
         // Two corridors of different length from S to G: the best path is raised by
@@ -1164,33 +518,6 @@ mod tests {
                 .unwrap();
             assert!(run.pheromone()[map.index(only_worst)] < 0.7 + 4.0 / worst);
         }
-    }
-
-    #[test]
-    fn straighten_cuts_detours_and_stays_legal() {
-        let map = GridMap::new("t", 4, 4).unwrap();
-        let graph = MoveGraph::new(&map, MoveRule::NoCornerCutting);
-        // (0,0) → (1,0) → (1,1) → (0,1) → (0,2) → (1,2): straightens to (0,0) (0,1) (1,2).
-        let cells = [
-            Cell::new(0, 0),
-            Cell::new(1, 0),
-            Cell::new(1, 1),
-            Cell::new(0, 1),
-            Cell::new(0, 2),
-            Cell::new(1, 2),
-        ];
-        let path: Vec<u32> = cells.iter().map(|&c| map.index(c) as u32).collect();
-        let mut on_path = vec![0; map.len()];
-        let mut position = vec![0; map.len()];
-        let mut out = Vec::new();
-        straighten(&graph, &path, &mut on_path, &mut position, 1, &mut out);
-        let short: Vec<Cell> = out.iter().map(|&i| map.cell_at(i as usize)).collect();
-        assert_eq!(
-            short,
-            vec![Cell::new(0, 0), Cell::new(0, 1), Cell::new(1, 2)]
-        );
-        assert!((cells_length(4, &out) - (SQRT_2 + 1.0)).abs() < 1e-15);
-        assert!((cells_length(4, &out) - path_length(&short)).abs() < 1e-15);
     }
 
     #[test]
@@ -1421,24 +748,6 @@ mod tests {
     }
 
     #[test]
-    fn step_budget_scales_with_the_obstacle_aware_distance() {
-        let map = crate::map::default_map().unwrap();
-        let params = Parameters {
-            step_factor: 2.5,
-            switches: Switches::only(&[Switch::StepBudget]),
-            ..Parameters::default()
-        };
-        let colony = Colony::new(&map, params).unwrap();
-        let optimum =
-            crate::plan::astar::astar(&map, map.start(), map.goal(), MoveRule::NoCornerCutting)
-                .unwrap()
-                .length;
-        assert_eq!(colony.step_limit(), (2.5 * optimum).ceil() as usize);
-        let unlimited = Colony::new(&map, Parameters::default()).unwrap();
-        assert_eq!(unlimited.step_limit(), map.len());
-    }
-
-    #[test]
     fn max_min_keeps_pheromone_within_its_bounds() {
         let map = crate::map::default_map().unwrap();
         let params = Parameters {
@@ -1488,32 +797,5 @@ mod tests {
                 assert_eq!(tau, 0.0);
             }
         }
-    }
-
-    #[test]
-    fn the_progress_heuristic_field_rises_toward_the_goal_from_one_at_the_start() {
-        let map = crate::map::generate::wide_maze(48, 48, 4, 3).unwrap();
-        let colony = Colony::new(&map, Parameters::for_algorithm("diaco+").unwrap()).unwrap();
-        let field = colony.heuristic_field();
-        let (start, goal) = (map.index(map.start()), map.index(map.goal()));
-        assert_eq!(field[start], 1.0);
-        assert!(field[goal] > 1e6, "{}", field[goal]);
-        // Along the optimal path every step gets closer to the goal: the field only rises.
-        let rule = MoveRule::NoCornerCutting;
-        let optimum = crate::plan::astar::astar(&map, map.start(), map.goal(), rule).unwrap();
-        for pair in optimum.cells.windows(2) {
-            assert!(field[map.index(pair[1])] > field[map.index(pair[0])]);
-        }
-    }
-
-    #[test]
-    fn invalid_parameters_are_refused() {
-        let map = GridMap::new("t", 3, 3).unwrap();
-        let params = Parameters {
-            rho: 2.0,
-            ..Parameters::default()
-        };
-        let error = Colony::new(&map, params).unwrap_err();
-        assert!(error.to_string().contains("rho"));
     }
 }

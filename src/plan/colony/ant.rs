@@ -1,0 +1,283 @@
+//! One ant's walk: the roulette wheel over at most eight precomputed weights, the taboo list
+//! and backtracking, and our path straightening, all on per-ant buffers allocated once per run.
+
+use crate::rng::Pcg32;
+
+use super::setup::Colony;
+use crate::plan::graph::MoveGraph;
+
+impl Colony<'_> {
+    /// One ant's walk from start with this iteration's `weights`: returns whether it reached
+    /// the goal (its cells in `scratch.path`) and how many steps it took. The roulette wheel runs in two passes over the (at most eight) moves,
+    /// clockwise from north: one sums the weights of the moves not in the taboo list, the
+    /// other stops where the running sum first exceeds the random draw.
+    ///
+    /// With the progress heuristic each weight is also multiplied by the factor of the band
+    /// difference between the target and the current cell (see [`progress_ln_eta`]).
+    pub(super) fn walk(
+        &self,
+        weights: &Weights,
+        scratch: &mut AntScratch,
+        rng: &mut Pcg32,
+    ) -> (bool, usize) {
+        match &self.bands {
+            Some(bands) => self.walk_with::<true>(weights, bands, scratch, rng),
+            None => self.walk_with::<false>(weights, &[], scratch, rng),
+        }
+    }
+
+    /// [`Colony::walk`], with or without band factors.
+    fn walk_with<const BANDED: bool>(
+        &self,
+        weights: &Weights,
+        bands: &[u32],
+        scratch: &mut AntScratch,
+        rng: &mut Pcg32,
+    ) -> (bool, usize) {
+        let colony = self;
+        let (factors, weights) = (weights.band_factors, weights.per_cell.as_slice());
+        let graph = &colony.graph;
+        let backtrack = colony.params.switches.backtrack;
+        scratch.next_ant();
+        let stamp = scratch.stamp;
+        let taboo = &mut scratch.taboo;
+        let path = &mut scratch.path;
+        let mut current = colony.start;
+        path.push(current as u32);
+        taboo[current] = stamp;
+        let mut steps = 0usize;
+        let reached = loop {
+            if current == colony.goal {
+                break true;
+            }
+            if steps >= colony.step_limit {
+                break false;
+            }
+            steps += 1;
+            // Pass one, without branches: an illegal move looks at the current cell instead,
+            // which is always in the taboo list, so it adds nothing.
+            let moves = graph.mask(current);
+            let mut cumulative = [0.0f64; 8];
+            let mut total = 0.0;
+            let mut open = 0u8;
+            for (direction, running) in cumulative.iter_mut().enumerate() {
+                let target = if moves & (1 << direction) != 0 {
+                    graph.neighbour(current, direction)
+                } else {
+                    current
+                };
+                let allowed = taboo[target] != stamp;
+                let mut weight = weights[target][direction & 1];
+                if BANDED {
+                    let delta = bands[target].wrapping_add(1).wrapping_sub(bands[current]);
+                    weight *= factors[(delta as usize).min(2)];
+                }
+                total += if allowed { weight } else { 0.0 };
+                *running = total;
+                open |= u8::from(allowed) << direction;
+            }
+            let is_open = |direction: usize| open & (1 << direction) != 0;
+            let next = if open == 0 {
+                if !backtrack {
+                    break false;
+                }
+                // The popped cell stays in the taboo list: it is dead for this ant.
+                path.pop();
+                match path.last() {
+                    Some(&previous) => {
+                        current = previous as usize;
+                        continue;
+                    }
+                    None => break false,
+                }
+            } else if colony.goal_absorbs
+                && (0..8).any(|d| is_open(d) && graph.neighbour(current, d) == colony.goal)
+            {
+                colony.goal
+            } else if total > 0.0 && total.is_finite() {
+                // Pass two: the first direction whose running sum exceeds the draw, which is
+                // an open one with a positive weight; rounding can leave none, then the last
+                // open direction is taken.
+                let r = rng.next_f64() * total;
+                let below = cumulative.iter().filter(|&&running| running <= r).count();
+                let direction = if below < 8 {
+                    below
+                } else {
+                    7 - open.leading_zeros() as usize
+                };
+                graph.neighbour(current, direction)
+            } else {
+                // Every weight underflowed to zero (or overflowed): choose uniformly.
+                let pick = rng.below(open.count_ones()) as usize;
+                (0..8)
+                    .filter(|&d| is_open(d))
+                    .nth(pick)
+                    .map_or(current, |d| graph.neighbour(current, d))
+            };
+            taboo[next] = stamp;
+            path.push(next as u32);
+            current = next;
+        };
+        (reached, steps)
+    }
+
+    /// Appends the path of the ant in `scratch` to `out`, straightened if the switch is on.
+    pub(super) fn append_final_path(&self, scratch: &mut AntScratch, out: &mut Vec<u32>) {
+        if self.params.switches.straighten {
+            straighten(
+                &self.graph,
+                &scratch.path,
+                &mut scratch.on_path,
+                &mut scratch.position,
+                scratch.stamp,
+                out,
+            );
+        } else {
+            out.extend_from_slice(&scratch.path);
+        }
+    }
+}
+
+/// The transition weights of one iteration: `τ_j^α · η^β(k)` of a straight and a diagonal
+/// step onto every cell and, for the progress heuristic, the factors of a step into the band
+/// below, the same band and the band above.
+#[derive(Debug, Clone)]
+pub(super) struct Weights {
+    pub(super) per_cell: Vec<[f64; 2]>,
+    pub(super) band_factors: [f64; 3],
+}
+
+/// The per-ant buffers, allocated once per run and reused by every ant.
+#[derive(Debug, Clone)]
+pub(super) struct AntScratch {
+    /// `taboo[j] == stamp` while cell j is in the current ant's taboo list.
+    pub(super) taboo: Vec<u32>,
+    /// `on_path[j] == stamp` while j is on the current ant's path, at `position[j]`.
+    pub(super) on_path: Vec<u32>,
+    pub(super) position: Vec<u32>,
+    pub(super) stamp: u32,
+    pub(super) path: Vec<u32>,
+}
+
+impl AntScratch {
+    pub(super) fn new(cells: usize) -> Self {
+        Self {
+            taboo: vec![0; cells],
+            on_path: vec![0; cells],
+            position: vec![0; cells],
+            stamp: 0,
+            path: Vec::new(),
+        }
+    }
+
+    /// A fresh taboo list for the next ant, in O(1).
+    fn next_ant(&mut self) {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.taboo.fill(0);
+            self.on_path.fill(0);
+            self.stamp = 1;
+        }
+        self.path.clear();
+    }
+}
+
+/// One successful ant of the current iteration: its cells in the iteration's flat buffer.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct AntPath {
+    pub(super) begin: usize,
+    pub(super) end: usize,
+    pub(super) length: f64,
+}
+
+/// The length of a legal path of row-major cell indices: straight steps count 1, diagonal √2, summed
+/// as `straight + diagonal·√2` so equal paths have bit-equal lengths.
+pub(super) fn cells_length(width: usize, cells: &[u32]) -> f64 {
+    let mut straight = 0u64;
+    let mut diagonal = 0u64;
+    for pair in cells.windows(2) {
+        let (a, b) = (pair[0] as usize, pair[1] as usize);
+        // Neighbouring cells differ by 1 (east/west), W (north/south) or W ± 1 (diagonal);
+        // only on maps two cells wide does W − 1 = 1 need the division to tell them apart.
+        let is_diagonal = if width > 2 {
+            let difference = a.abs_diff(b);
+            difference != 1 && difference != width
+        } else {
+            a % width != b % width && a / width != b / width
+        };
+        if is_diagonal {
+            diagonal += 1;
+        } else {
+            straight += 1;
+        }
+    }
+    straight as f64 + diagonal as f64 * std::f64::consts::SQRT_2
+}
+
+/// Our path straightening (SPEC §3.7, after Liu 2017's geometric optimisation): from each cell,
+/// jump to the furthest later cell of the path that is a legal neighbour, cutting the detour in
+/// between. Appends the shortened path to `out`. `on_path`/`position` are per-cell buffers
+/// marked with `stamp`.
+fn straighten(
+    graph: &MoveGraph,
+    path: &[u32],
+    on_path: &mut [u32],
+    position: &mut [u32],
+    stamp: u32,
+    out: &mut Vec<u32>,
+) {
+    for (index, &cell) in path.iter().enumerate() {
+        on_path[cell as usize] = stamp;
+        position[cell as usize] = index as u32;
+    }
+    let Some(&first) = path.first() else {
+        return;
+    };
+    out.push(first);
+    let mut at = 0usize;
+    while at + 1 < path.len() {
+        let mut furthest = at + 1;
+        for (target, _) in graph.moves(path[at] as usize) {
+            if on_path[target] == stamp {
+                furthest = furthest.max(position[target] as usize);
+            }
+        }
+        out.push(path[furthest]);
+        at = furthest;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::{Cell, GridMap, MoveRule, path_length};
+
+    const SQRT_2: f64 = std::f64::consts::SQRT_2;
+
+    #[test]
+    fn straighten_cuts_detours_and_stays_legal() {
+        let map = GridMap::new("t", 4, 4).unwrap();
+        let graph = MoveGraph::new(&map, MoveRule::NoCornerCutting);
+        // (0,0) → (1,0) → (1,1) → (0,1) → (0,2) → (1,2): straightens to (0,0) (0,1) (1,2).
+        let cells = [
+            Cell::new(0, 0),
+            Cell::new(1, 0),
+            Cell::new(1, 1),
+            Cell::new(0, 1),
+            Cell::new(0, 2),
+            Cell::new(1, 2),
+        ];
+        let path: Vec<u32> = cells.iter().map(|&c| map.index(c) as u32).collect();
+        let mut on_path = vec![0; map.len()];
+        let mut position = vec![0; map.len()];
+        let mut out = Vec::new();
+        straighten(&graph, &path, &mut on_path, &mut position, 1, &mut out);
+        let short: Vec<Cell> = out.iter().map(|&i| map.cell_at(i as usize)).collect();
+        assert_eq!(
+            short,
+            vec![Cell::new(0, 0), Cell::new(0, 1), Cell::new(1, 2)]
+        );
+        assert!((cells_length(4, &out) - (SQRT_2 + 1.0)).abs() < 1e-15);
+        assert!((cells_length(4, &out) - path_length(&short)).abs() < 1e-15);
+    }
+}

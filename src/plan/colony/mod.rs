@@ -1,0 +1,18 @@
+//! The ant colony engine shared by classic ACO (SPEC §2) and DIACO (SPEC §3): one engine whose
+//! switches add DIACO's improvements one at a time, so DIACO with every switch off *is* classic
+//! ACO, bit for bit.
+//!
+//! Pheromone lives on cells. Within an iteration it does not change (every deposit is collected
+//! and applied once, after all ants), so the transition weights `τ_j^α · η_ij^β` are computed
+//! once per iteration for a straight and a diagonal step onto every cell; an ant step then reads
+//! its cell's legal moves from the [`MoveGraph`](crate::plan::graph::MoveGraph), sums at most eight precomputed numbers and
+//! allocates nothing. Every ant of every iteration draws from its
+//! own random stream, so a run depends only on the map, the parameters and the seed.
+
+mod ant;
+pub mod formulas;
+mod run;
+mod setup;
+
+pub use run::{ColonyRun, NO_ANT_ARRIVED_HINT, PARALLEL_ANTS_MIN_CELLS, RunResult, no_ant_arrived};
+pub use setup::{Colony, ColonyError};

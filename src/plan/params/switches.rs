@@ -1,0 +1,346 @@
+//! The switches that turn DIACO into classic ACO one improvement at a time, and the named
+//! algorithms (the presets and their ablations) built from them.
+
+use serde::{Deserialize, Serialize};
+
+use super::error::ParamError;
+
+/// One on/off improvement of DIACO over classic ACO: the paper's six and our two (SPEC §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Switch {
+    /// §3.1 non-uniform initial pheromone.
+    Init,
+    /// §3.2 goal-aware heuristic.
+    Heuristic,
+    /// §3.3 decreasing heuristic factor β(k).
+    BetaDecay,
+    /// §3.4 obstacle-aware deposit.
+    Deposit,
+    /// §3.5 best/worst global update with a growing gain and the τ_min floor.
+    BestWorst,
+    /// §3.6 pheromone diffusion guided by the potential field.
+    Diffusion,
+    /// §3.7 (ours) path straightening before the deposit.
+    Straighten,
+    /// §2 / §3.7 (ours) `dead_end = backtrack`: a stuck ant steps back instead of dying.
+    Backtrack,
+    /// (ours) obstacle-aware distances: `d_jG`, `d_Sj` and `d_SG` are shortest legal path
+    /// lengths (one Dijkstra from the goal and one from the start) instead of straight lines.
+    Geodesic,
+    /// (ours) the progress heuristic `η_ij = exp(−κ·(d_ij + h_j − h_i))`, whose contrast
+    /// between neighbours does not fade with the distance to the goal.
+    Progress,
+    /// (ours) dead-end filling before the ants start: cells no shortest path uses are walls.
+    FillDeadEnds,
+    /// (ours) MAX–MIN bounds on the pheromone (Stützle and Hoos 2000).
+    MaxMin,
+    /// (ours) a step limit of `s·L_SG` per ant (`L_SG` the obstacle-aware S–G distance)
+    /// instead of `W·H`.
+    StepBudget,
+    /// (ours) stop once the best path has not improved for `patience` iterations.
+    EarlyStop,
+}
+
+impl Switch {
+    /// Every switch, the paper's six first.
+    pub const ALL: [Switch; 14] = [
+        Switch::Init,
+        Switch::Heuristic,
+        Switch::BetaDecay,
+        Switch::Deposit,
+        Switch::BestWorst,
+        Switch::Diffusion,
+        Switch::Straighten,
+        Switch::Backtrack,
+        Switch::Geodesic,
+        Switch::Progress,
+        Switch::FillDeadEnds,
+        Switch::MaxMin,
+        Switch::StepBudget,
+        Switch::EarlyStop,
+    ];
+
+    /// Our switches that `diaco+` adds to the paper's six (see "Large maps" in docs/planners.md for
+    /// what each buys on which maps); each has its ablation `diaco+-no-NAME`.
+    pub const PLUS: [Switch; 7] = [
+        Switch::Straighten,
+        Switch::Backtrack,
+        Switch::Geodesic,
+        Switch::Progress,
+        Switch::FillDeadEnds,
+        Switch::StepBudget,
+        Switch::EarlyStop,
+    ];
+
+    /// The paper's six switches (the faithful `diaco` preset).
+    pub const PAPER: [Switch; 6] = [
+        Switch::Init,
+        Switch::Heuristic,
+        Switch::BetaDecay,
+        Switch::Deposit,
+        Switch::BestWorst,
+        Switch::Diffusion,
+    ];
+
+    /// The name used on the command line, in files and in ablation names.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Switch::Init => "init",
+            Switch::Heuristic => "heuristic",
+            Switch::BetaDecay => "beta_decay",
+            Switch::Deposit => "deposit",
+            Switch::BestWorst => "best_worst",
+            Switch::Diffusion => "diffusion",
+            Switch::Straighten => "straighten",
+            Switch::Backtrack => "backtrack",
+            Switch::Geodesic => "geodesic",
+            Switch::Progress => "progress",
+            Switch::FillDeadEnds => "fill_dead_ends",
+            Switch::MaxMin => "max_min",
+            Switch::StepBudget => "step_budget",
+            Switch::EarlyStop => "early_stop",
+        }
+    }
+
+    /// The switch called `name` (`-` and `_` are interchangeable).
+    pub fn from_name(name: &str) -> Result<Self, ParamError> {
+        let wanted = name.trim().replace('-', "_");
+        Self::ALL
+            .into_iter()
+            .find(|switch| switch.name() == wanted)
+            .ok_or_else(|| ParamError::UnknownSwitch {
+                name: name.to_owned(),
+                known: Self::ALL.map(Switch::name).join(", "),
+            })
+    }
+}
+
+/// Which improvements are on. All off is classic ACO (SPEC §2); the paper's six on is DIACO.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Switches {
+    /// §3.1 non-uniform initial pheromone.
+    pub init: bool,
+    /// §3.2 goal-aware heuristic.
+    pub heuristic: bool,
+    /// §3.3 decreasing heuristic factor.
+    pub beta_decay: bool,
+    /// §3.4 obstacle-aware deposit.
+    pub deposit: bool,
+    /// §3.5 best/worst global update and the τ_min floor.
+    pub best_worst: bool,
+    /// §3.6 potential-field-guided diffusion.
+    pub diffusion: bool,
+    /// §3.7 (ours) path straightening.
+    pub straighten: bool,
+    /// §3.7 (ours) backtracking out of dead ends instead of discarding the ant.
+    pub backtrack: bool,
+    /// (ours) obstacle-aware distances in the heuristic and the initial pheromone.
+    pub geodesic: bool,
+    /// (ours) the progress heuristic.
+    pub progress: bool,
+    /// (ours) dead-end filling before the ants start.
+    pub fill_dead_ends: bool,
+    /// (ours) MAX–MIN pheromone bounds.
+    pub max_min: bool,
+    /// (ours) a step limit that scales with the S–G distance.
+    pub step_budget: bool,
+    /// (ours) stop once the best path has not improved for `patience` iterations.
+    pub early_stop: bool,
+}
+
+impl Switches {
+    /// Every switch off: classic ACO.
+    pub const NONE: Switches = Switches {
+        init: false,
+        heuristic: false,
+        beta_decay: false,
+        deposit: false,
+        best_worst: false,
+        diffusion: false,
+        straighten: false,
+        backtrack: false,
+        geodesic: false,
+        progress: false,
+        fill_dead_ends: false,
+        max_min: false,
+        step_budget: false,
+        early_stop: false,
+    };
+
+    /// Exactly the listed switches on.
+    pub fn only(list: &[Switch]) -> Self {
+        let mut switches = Self::NONE;
+        for &switch in list {
+            switches.set(switch, true);
+        }
+        switches
+    }
+
+    /// Whether `switch` is on.
+    pub const fn get(&self, switch: Switch) -> bool {
+        match switch {
+            Switch::Init => self.init,
+            Switch::Heuristic => self.heuristic,
+            Switch::BetaDecay => self.beta_decay,
+            Switch::Deposit => self.deposit,
+            Switch::BestWorst => self.best_worst,
+            Switch::Diffusion => self.diffusion,
+            Switch::Straighten => self.straighten,
+            Switch::Backtrack => self.backtrack,
+            Switch::Geodesic => self.geodesic,
+            Switch::Progress => self.progress,
+            Switch::FillDeadEnds => self.fill_dead_ends,
+            Switch::MaxMin => self.max_min,
+            Switch::StepBudget => self.step_budget,
+            Switch::EarlyStop => self.early_stop,
+        }
+    }
+
+    /// Turns `switch` on or off.
+    pub fn set(&mut self, switch: Switch, on: bool) {
+        let slot = match switch {
+            Switch::Init => &mut self.init,
+            Switch::Heuristic => &mut self.heuristic,
+            Switch::BetaDecay => &mut self.beta_decay,
+            Switch::Deposit => &mut self.deposit,
+            Switch::BestWorst => &mut self.best_worst,
+            Switch::Diffusion => &mut self.diffusion,
+            Switch::Straighten => &mut self.straighten,
+            Switch::Backtrack => &mut self.backtrack,
+            Switch::Geodesic => &mut self.geodesic,
+            Switch::Progress => &mut self.progress,
+            Switch::FillDeadEnds => &mut self.fill_dead_ends,
+            Switch::MaxMin => &mut self.max_min,
+            Switch::StepBudget => &mut self.step_budget,
+            Switch::EarlyStop => &mut self.early_stop,
+        };
+        *slot = on;
+    }
+
+    /// The names of the switches that are on, in [`Switch::ALL`] order.
+    pub fn names(&self) -> Vec<&'static str> {
+        Switch::ALL
+            .into_iter()
+            .filter(|&switch| self.get(switch))
+            .map(Switch::name)
+            .collect()
+    }
+
+    /// Parses a `--switches` value: `all`, `none`, or a comma-separated list of switch names.
+    pub fn parse_list(text: &str) -> Result<Self, ParamError> {
+        match text.trim() {
+            "all" => Ok(Self::only(&Switch::ALL)),
+            "none" | "" => Ok(Self::NONE),
+            list => {
+                let mut switches = Self::NONE;
+                for name in list.split(',').filter(|name| !name.trim().is_empty()) {
+                    switches.set(Switch::from_name(name)?, true);
+                }
+                Ok(switches)
+            }
+        }
+    }
+}
+
+/// The algorithms `plan` and `compare` know by name: the three presets, one ablation per paper
+/// switch (`diaco` with that switch off), then one per switch `diaco+` adds (`diaco+` with that
+/// switch off).
+pub const ALGORITHM_NAMES: [&str; 16] = [
+    "aco",
+    "diaco",
+    "diaco+",
+    "diaco-no-init",
+    "diaco-no-heuristic",
+    "diaco-no-beta-decay",
+    "diaco-no-deposit",
+    "diaco-no-best-worst",
+    "diaco-no-diffusion",
+    "diaco+-no-straighten",
+    "diaco+-no-backtrack",
+    "diaco+-no-geodesic",
+    "diaco+-no-progress",
+    "diaco+-no-fill-dead-ends",
+    "diaco+-no-step-budget",
+    "diaco+-no-early-stop",
+];
+
+/// The switches of `diaco+`: the paper's six and [`Switch::PLUS`].
+pub fn plus_switches() -> Switches {
+    let mut switches = Switches::only(&Switch::PAPER);
+    for switch in Switch::PLUS {
+        switches.set(switch, true);
+    }
+    switches
+}
+
+/// The switches of a named algorithm: `aco` (none), `diaco` (the paper's six), `diaco+` (those
+/// and [`Switch::PLUS`]), an ablation `diaco-no-SWITCH` (the paper's six less one) or
+/// `diaco+-no-SWITCH` (`diaco+` less one of its switches).
+pub fn algorithm_switches(name: &str) -> Result<Switches, ParamError> {
+    let unknown = || ParamError::UnknownAlgorithm {
+        name: name.to_owned(),
+        known: ALGORITHM_NAMES.join(", "),
+    };
+    let less_one = |prefix: &str, base: Switches| {
+        let removed = name.strip_prefix(prefix).ok_or_else(unknown)?;
+        let removed = Switch::from_name(removed).map_err(|_| unknown())?;
+        if !base.get(removed) {
+            return Err(unknown());
+        }
+        let mut switches = base;
+        switches.set(removed, false);
+        Ok(switches)
+    };
+    match name {
+        "aco" => Ok(Switches::NONE),
+        "diaco" => Ok(Switches::only(&Switch::PAPER)),
+        "diaco+" => Ok(plus_switches()),
+        _ if name.starts_with("diaco+-no-") => less_one("diaco+-no-", plus_switches()),
+        _ => less_one("diaco-no-", Switches::only(&Switch::PAPER)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_and_ablations() {
+        assert_eq!(algorithm_switches("aco").unwrap(), Switches::NONE);
+        let plus = algorithm_switches("diaco+").unwrap();
+        assert!(plus.straighten && plus.backtrack && plus.diffusion);
+        for switch in Switch::PLUS {
+            assert!(plus.get(switch), "{}", switch.name());
+            let ablation = format!("diaco+-no-{}", switch.name().replace('_', "-"));
+            let less = algorithm_switches(&ablation).unwrap();
+            assert!(!less.get(switch) && less.init, "{ablation}");
+            assert!(ALGORITHM_NAMES.contains(&ablation.as_str()), "{ablation}");
+        }
+        assert!(algorithm_switches("diaco+-no-max-min").is_err());
+        for name in ALGORITHM_NAMES {
+            assert!(algorithm_switches(name).is_ok(), "{name}");
+        }
+        let ablation = algorithm_switches("diaco-no-beta-decay").unwrap();
+        assert!(!ablation.beta_decay && ablation.init && !ablation.straighten);
+        assert_eq!(
+            Switches::only(&Switch::PAPER).names().len() - 1,
+            ablation.names().len()
+        );
+        assert!(algorithm_switches("diaco-no-straighten").is_err());
+        assert!(algorithm_switches("ant").is_err());
+    }
+
+    #[test]
+    fn switch_lists() {
+        assert_eq!(
+            Switches::parse_list("all").unwrap(),
+            Switches::only(&Switch::ALL)
+        );
+        assert_eq!(Switches::parse_list("none").unwrap(), Switches::NONE);
+        let some = Switches::parse_list("init, beta-decay").unwrap();
+        assert!(some.init && some.beta_decay && !some.heuristic);
+        let error = Switches::parse_list("init,warp").unwrap_err();
+        assert!(error.to_string().contains("warp"), "{error}");
+    }
+}
