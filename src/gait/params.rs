@@ -1,8 +1,10 @@
-//! The gait parameters, their defaults (paper §5.2), ranges, and `--set NAME=VALUE` parsing.
+//! The gait parameters, their defaults (paper §5.2), their descriptor table (ranges, units,
+//! help texts) and the validation and `--set NAME=VALUE` parsing that read it.
 
 use serde::{Deserialize, Serialize};
 
 use super::GaitError;
+use crate::settings::{self, Bounds, End, Kind, Param, real_param, switch_param};
 
 /// How a corner of the path is turned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -61,19 +63,105 @@ impl Default for GaitParams {
     }
 }
 
+/// Every gait parameter, in the order the Robot panel shows them: the one place their names,
+/// ranges, units, help texts and drag steps are written down. The stance time must also be at
+/// least the swing time, which [`GaitParams::validate`] checks after the ranges.
+pub const GAIT_PARAMETERS: [Param<GaitParams>; 9] = [
+    real_param!(
+        swing_s,
+        label: "T_sw swing (s)",
+        unit: "s",
+        bounds: Bounds {
+            low: End::Open(0.0),
+            high: End::Closed(MAX_PHASE_S),
+        },
+        step: 0.05,
+        help: "how long a diagonal pair swings, s. Paper 5.2: 2 s, 5.3: 5 s.",
+    ),
+    real_param!(
+        stance_s,
+        label: "T_st support (s)",
+        unit: "s",
+        bounds: Bounds {
+            low: End::Open(0.0),
+            high: End::Closed(MAX_PHASE_S),
+        },
+        step: 0.05,
+        help: "support time of a pair, s; at least T_sw (the rest of each phase all four feet stand).",
+    ),
+    real_param!(
+        stride_m,
+        label: "S stride (m)",
+        unit: "m",
+        bounds: Bounds::at_least(0.001),
+        step: 0.005,
+        help: "body advance per straight cycle, m (an upper bound: a segment is split into equal cycles). Too long a stride takes a foot out of reach.",
+    ),
+    real_param!(
+        step_height_m,
+        label: "H step height (m)",
+        unit: "m",
+        bounds: Bounds::above(0.0),
+        step: 0.002,
+        help: "apex of a swinging foot above the ground, m (the trot: 0.08 m).",
+    ),
+    real_param!(
+        max_turn_deg,
+        label: "theta_max (deg)",
+        unit: "°",
+        bounds: Bounds::closed(0.1, 90.0),
+        step: 0.1,
+        help: "largest turn of one steering cycle; a corner of d_psi takes ceil(|d_psi| / theta_max) cycles of d_psi / n each (paper 5.2: 22.5 deg).",
+    ),
+    Param {
+        name: "turn",
+        label: "Turns",
+        unit: "",
+        help: "how a corner of the path is turned: in place (the paper), or blended along arcs of radius S / theta_max where both segments have room and the arc keeps the clearance.",
+        kind: Kind::Choice {
+            names: &["in_place", "blended"],
+            get: |p| {
+                match p.turn {
+                    TurnMode::InPlace => "in_place",
+                    TurnMode::Blended => "blended",
+                }
+                .to_owned()
+            },
+            set: |p, index| p.turn = [TurnMode::InPlace, TurnMode::Blended][index],
+        },
+    },
+    switch_param!(
+        shortcut,
+        label: "Shortcut the path (ours)",
+        help: "drop waypoints of the grid path while the straight segment keeps clearance_m from every obstacle (SPEC 5)",
+    ),
+    real_param!(
+        clearance_m,
+        label: "clearance (m)",
+        unit: "m",
+        bounds: Bounds::at_least(0.0),
+        step: 0.01,
+        help: "kept by the shortcut and by blended arcs, m (default: half the body width + 0.10 m).",
+    ),
+    real_param!(
+        rate_hz,
+        label: "rate (Hz)",
+        unit: "Hz",
+        bounds: Bounds {
+            low: End::Open(0.0),
+            high: End::Closed(10_000.0),
+        },
+        step: 1.0,
+        help: "samples per second of the gait timeline (the gait CSV and the playback of the plan).",
+    ),
+];
+
+/// The longest swing or support time we accept, seconds.
+const MAX_PHASE_S: f64 = 3600.0;
+
 impl GaitParams {
-    /// The names `--set` accepts.
-    pub const NAMES: [&'static str; 9] = [
-        "swing_s",
-        "stance_s",
-        "stride_m",
-        "step_height_m",
-        "max_turn_deg",
-        "turn",
-        "shortcut",
-        "clearance_m",
-        "rate_hz",
-    ];
+    /// The names `--set` accepts, those of [`GAIT_PARAMETERS`].
+    pub const NAMES: [&'static str; GAIT_PARAMETERS.len()] = settings::names_of(&GAIT_PARAMETERS);
 
     /// `θ_max` in radians.
     pub fn max_turn_rad(&self) -> f64 {
@@ -98,79 +186,34 @@ impl GaitParams {
             name: name.to_owned(),
             reason,
         };
-        let number = || crate::settings::number(value).map_err(bad);
-        match name {
-            "swing_s" => self.swing_s = number()?,
-            "stance_s" => self.stance_s = number()?,
-            "stride_m" => self.stride_m = number()?,
-            "step_height_m" => self.step_height_m = number()?,
-            "max_turn_deg" => self.max_turn_deg = number()?,
-            "clearance_m" => self.clearance_m = number()?,
-            "rate_hz" => self.rate_hz = number()?,
-            "turn" => {
-                self.turn = match value.trim() {
-                    "in_place" | "in-place" => TurnMode::InPlace,
-                    "blended" => TurnMode::Blended,
-                    _ => {
-                        return Err(bad(format!(
-                            "expected in_place or blended, found {value:?}"
-                        )));
-                    }
-                }
-            }
-            "shortcut" => self.shortcut = crate::settings::switch(value).map_err(bad)?,
-            _ => {
-                return Err(bad(format!(
-                    "unknown parameter (known: {})",
-                    Self::NAMES.join(", ")
-                )));
-            }
-        }
-        Ok(())
+        let param = settings::find(&GAIT_PARAMETERS, name).ok_or_else(|| {
+            bad(format!(
+                "unknown parameter (known: {})",
+                settings::names(&GAIT_PARAMETERS)
+            ))
+        })?;
+        param.set_text(self, value).map_err(bad)
     }
 
-    /// Checks every parameter's range.
+    /// Checks every parameter against its range in [`GAIT_PARAMETERS`], then that the stance
+    /// lasts at least the swing.
     pub fn validate(&self) -> Result<(), GaitError> {
-        let check = |name: &str, value: f64, ok: bool, range: &str| {
-            if value.is_finite() && ok {
-                Ok(())
-            } else {
-                Err(GaitError::Parameter {
-                    name: name.to_owned(),
-                    reason: format!("{value} is outside {range}"),
-                })
-            }
-        };
-        let swing_ok = self.swing_s > 0.0 && self.swing_s <= 3600.0;
-        check("swing_s", self.swing_s, swing_ok, "(0, 3600] s")?;
-        check(
-            "stance_s",
-            self.stance_s,
-            self.stance_s >= self.swing_s && self.stance_s <= 3600.0,
-            "[swing_s, 3600] s: a trot needs the support pair down for the whole swing",
-        )?;
-        check(
-            "stride_m",
-            self.stride_m,
-            self.stride_m >= 0.001,
-            "[0.001, ∞) m",
-        )?;
-        check(
-            "step_height_m",
-            self.step_height_m,
-            self.step_height_m > 0.0,
-            "(0, ∞) m",
-        )?;
-        let turn_ok = self.max_turn_deg >= 0.1 && self.max_turn_deg <= 90.0;
-        check("max_turn_deg", self.max_turn_deg, turn_ok, "[0.1, 90]°")?;
-        check(
-            "clearance_m",
-            self.clearance_m,
-            self.clearance_m >= 0.0,
-            "[0, ∞) m",
-        )?;
-        let rate_ok = self.rate_hz > 0.0 && self.rate_hz <= 10_000.0;
-        check("rate_hz", self.rate_hz, rate_ok, "(0, 10000] Hz")
+        if let Some(param) = settings::first_refused(&GAIT_PARAMETERS, self) {
+            return Err(GaitError::Parameter {
+                name: param.name.to_owned(),
+                reason: format!("{} is outside {}", param.value_text(self), param.allowed()),
+            });
+        }
+        if self.stance_s < self.swing_s {
+            return Err(GaitError::Parameter {
+                name: "stance_s".to_owned(),
+                reason: format!(
+                    "{} is outside [swing_s, {MAX_PHASE_S}] s: a trot needs the support pair down for the whole swing",
+                    self.stance_s
+                ),
+            });
+        }
+        Ok(())
     }
 }
 

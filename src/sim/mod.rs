@@ -28,6 +28,7 @@ use crate::gait::{GaitError, GaitPlan};
 use crate::map::{Cell, GridMap};
 use crate::path::Waypoint;
 use crate::robot::Leg;
+use crate::settings::{self, Bounds, Kind, Param, real_param, switch_param};
 
 use controller::{Controller, PlanarPose};
 use quadruped::Quadruped;
@@ -161,59 +162,20 @@ impl SimConfig {
         )
     }
 
-    /// The names `--set` accepts.
-    pub const NAMES: [&'static str; 14] = [
-        "step_s",
-        "substeps",
-        "solver_iterations",
-        "contact_recycling",
-        "kp",
-        "kd",
-        "friction",
-        "record_hz",
-        "motors",
-        "foot_spring",
-        "foot_shape",
-        "feedback",
-        "feedback_gain",
-        "duration_s",
-    ];
+    /// The names `--set` accepts, those of [`SIM_PARAMETERS`].
+    pub const NAMES: [&'static str; SIM_PARAMETERS.len()] = settings::names_of(&SIM_PARAMETERS);
 
     /// Sets one setting from its text form; `Ok(false)` if `name` is not a simulation setting.
     pub fn set(&mut self, name: &str, value: &str) -> Result<bool, SimError> {
-        let bad = |reason: String| SimError::Parameter {
-            name: name.to_owned(),
-            reason,
+        let Some(param) = settings::find(&SIM_PARAMETERS, name) else {
+            return Ok(false);
         };
-        let number = || crate::settings::number(value).map_err(bad);
-        let switch = || crate::settings::switch(value).map_err(bad);
-        let count = || {
-            let count = crate::settings::count(value).map_err(bad)?;
-            usize::try_from(count).map_err(|_| bad(format!("{count} is too many")))
-        };
-        match name {
-            "step_s" => self.step_s = number()?,
-            "substeps" => self.substeps = Some(count()?),
-            "solver_iterations" => self.solver_iterations = Some(count()?),
-            "contact_recycling" => self.contact_recycling = switch()?,
-            "kp" => self.kp = number()?,
-            "kd" => self.kd = number()?,
-            "friction" => self.friction = number()?,
-            "record_hz" => self.record_hz = number()?,
-            "motors" => self.motors = switch()?,
-            "foot_spring" => self.foot_spring = switch()?,
-            "foot_shape" => {
-                self.foot_shape = match value.trim() {
-                    "sphere" => FootShape::Sphere,
-                    "box" => FootShape::Box,
-                    _ => return Err(bad(format!("expected sphere or box, found {value:?}"))),
-                }
-            }
-            "feedback" => self.feedback = switch()?,
-            "feedback_gain" => self.feedback_gain = number()?,
-            "duration_s" => self.duration_s = number()?,
-            _ => return Ok(false),
-        }
+        param
+            .set_text(self, value)
+            .map_err(|reason| SimError::Parameter {
+                name: name.to_owned(),
+                reason,
+            })?;
         Ok(true)
     }
 
@@ -226,58 +188,171 @@ impl SimConfig {
         }
     }
 
-    /// Checks every setting's range.
+    /// Checks every setting against its range in [`SIM_PARAMETERS`], then the two limits that
+    /// depend on the step: recording at most once per step, and at most 1 200 000 steps.
     pub fn validate(&self) -> Result<(), SimError> {
-        let check = |name: &str, value: f64, ok: bool, range: &str| {
-            if value.is_finite() && ok {
-                Ok(())
-            } else {
-                Err(SimError::Parameter {
-                    name: name.to_owned(),
-                    reason: format!("{value} is outside {range}"),
-                })
-            }
+        let refuse = |name: &str, reason: String| {
+            Err(SimError::Parameter {
+                name: name.to_owned(),
+                reason,
+            })
         };
-        check(
-            "step_s",
-            self.step_s,
-            (1e-4..=0.02).contains(&self.step_s),
-            "[0.0001, 0.02] s",
-        )?;
-        let (substeps, iterations) = self.solver_counts();
-        for (name, count) in [("substeps", substeps), ("solver_iterations", iterations)] {
-            check(name, count as f64, (1..=100).contains(&count), "[1, 100]")?;
+        if let Some(param) = settings::first_refused(&SIM_PARAMETERS, self) {
+            let value = param.value_text(self);
+            return refuse(
+                param.name,
+                format!("{value} is outside {}", param.allowed()),
+            );
         }
-        check(
-            "kp",
-            self.kp,
-            (0.0..=1e6).contains(&self.kp),
-            "[0, 1e6] N·m/rad",
-        )?;
-        check(
-            "kd",
-            self.kd,
-            (0.0..=1e4).contains(&self.kd),
-            "[0, 1e4] N·m·s/rad",
-        )?;
-        check(
-            "friction",
-            self.friction,
-            (0.0..=10.0).contains(&self.friction),
-            "[0, 10]",
-        )?;
-        let rate_ok = self.record_hz >= 50.0 && self.record_hz <= 1.0 / self.step_s + 1e-9;
-        check("record_hz", self.record_hz, rate_ok, "[50, 1/step_s] Hz")?;
-        let gain_ok = (0.0..=1.0).contains(&self.feedback_gain);
-        check("feedback_gain", self.feedback_gain, gain_ok, "[0, 1]")?;
-        check(
-            "duration_s",
-            self.duration_s,
-            self.duration_s >= 0.0 && self.duration_s / self.step_s <= MAX_STEPS,
-            "[0, 1200000 × step_s] s",
-        )
+        if self.record_hz > 1.0 / self.step_s + 1e-9 {
+            return refuse(
+                "record_hz",
+                format!("{} is outside [50, 1/step_s] Hz", self.record_hz),
+            );
+        }
+        if self.duration_s / self.step_s > MAX_STEPS {
+            return refuse(
+                "duration_s",
+                format!("{} is outside [0, {MAX_STEPS} × step_s] s", self.duration_s),
+            );
+        }
+        Ok(())
     }
 }
+
+/// The simulated time, at most `duration_s` (0: the whole plan); the Robot panel's horizon.
+pub const DURATION_S: Param<SimConfig> = real_param!(
+    duration_s,
+    label: "horizon (s)",
+    unit: "s",
+    bounds: Bounds::at_least(0.0),
+    step: 0.5,
+    help: "simulate at most this long, s (0: the whole plan). The 1560 s avoidance walk takes minutes; a few seconds give a quick look.",
+);
+
+/// Heading and position feedback.
+pub const FEEDBACK: Param<SimConfig> = switch_param!(
+    feedback,
+    label: "Heading and position feedback",
+    help: "(ours) at each swing phase part of the body's pose error against the plan (feedback_gain, default half) is removed by moving the support feet. Off in the steering preset, which measures the raw gait.",
+);
+
+/// The passive spring-damper before each foot.
+pub const FOOT_SPRING: Param<SimConfig> = switch_param!(
+    foot_spring,
+    label: "Foot springs",
+    help: "the paper's passive spring-damper before each foot (20 kN/m, 400 N s/m); off by default, it costs yaw and speed.",
+);
+
+/// Every simulation setting: the one place their names, ranges, units and help texts are
+/// written down.
+pub const SIM_PARAMETERS: [Param<SimConfig>; 14] = [
+    real_param!(
+        step_s,
+        label: "step (s)",
+        unit: "s",
+        bounds: Bounds::closed(1e-4, 0.02),
+        step: 1e-4,
+        help: "the fixed physics step, s.",
+    ),
+    Param {
+        name: "substeps",
+        label: "substeps",
+        unit: "",
+        help: "solver substeps per step (rapier's num_solver_iterations), each rebuilding the multibody's mass matrix; unless set 1, or 4 with foot springs.",
+        kind: Kind::Count {
+            get: |p| p.solver_counts().0,
+            set: |p, count| p.substeps = Some(count),
+            min: 1,
+            max: MAX_SOLVER_COUNT,
+        },
+    },
+    Param {
+        name: "solver_iterations",
+        label: "solver iterations",
+        unit: "",
+        help: "projected Gauss–Seidel iterations per substep (rapier's num_internal_pgs_iterations); unless set 8, or 2 with foot springs.",
+        kind: Kind::Count {
+            get: |p| p.solver_counts().1,
+            set: |p, count| p.solver_iterations = Some(count),
+            min: 1,
+            max: MAX_SOLVER_COUNT,
+        },
+    },
+    switch_param!(
+        contact_recycling,
+        label: "contact recycling",
+        help: "let rapier keep a contact pair's points until the bodies moved 5 cm (off: every contact is recomputed every step).",
+    ),
+    real_param!(
+        kp,
+        label: "kp",
+        unit: "N·m/rad",
+        bounds: Bounds::closed(0.0, 1e6),
+        step: 10.0,
+        help: "the stiffness of the force-based joint position motors.",
+    ),
+    real_param!(
+        kd,
+        label: "kd",
+        unit: "N·m·s/rad",
+        bounds: Bounds::closed(0.0, 1e4),
+        step: 0.5,
+        help: "the damping of the joint motors.",
+    ),
+    real_param!(
+        friction,
+        label: "friction",
+        unit: "",
+        bounds: Bounds::closed(0.0, 10.0),
+        step: 0.01,
+        help: "the friction coefficient of the ground, the obstacles and the robot.",
+    ),
+    real_param!(
+        record_hz,
+        label: "record (Hz)",
+        unit: "Hz",
+        bounds: Bounds::closed(50.0, 10_000.0),
+        step: 1.0,
+        help: "the recording rate, Hz: at least 50, at most once per physics step.",
+    ),
+    switch_param!(
+        motors,
+        label: "motors",
+        help: "the joint motors (off: the robot collapses).",
+    ),
+    FOOT_SPRING,
+    Param {
+        name: "foot_shape",
+        label: "foot shape",
+        unit: "",
+        help: "the foot's collision shape: a sphere of the robot file's foot radius, or a box of that half side aligned with the shank (a flat sole).",
+        kind: Kind::Choice {
+            names: &["sphere", "box"],
+            get: |p| {
+                match p.foot_shape {
+                    FootShape::Sphere => "sphere",
+                    FootShape::Box => "box",
+                }
+                .to_owned()
+            },
+            set: |p, index| p.foot_shape = [FootShape::Sphere, FootShape::Box][index],
+        },
+    },
+    FEEDBACK,
+    real_param!(
+        feedback_gain,
+        label: "feedback gain",
+        unit: "",
+        bounds: Bounds::closed(0.0, 1.0),
+        step: 0.01,
+        help: "the fraction of the pose error the feedback removes per phase.",
+    ),
+    DURATION_S,
+];
+
+/// The most substeps per step, and solver iterations per substep, we accept.
+const MAX_SOLVER_COUNT: usize = 100;
 
 /// A finished run: the recorded channels and the summary.
 #[derive(Debug, Clone, PartialEq)]

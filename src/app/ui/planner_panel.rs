@@ -1,56 +1,61 @@
 //! The planner panel: algorithm, every parameter with its formula as a tooltip, the DIACO
 //! switches, seed, and Run / Pause / Step / Reset.
 
-use super::widgets::drag_row;
+use super::widgets::param_row;
 use crate::app::run_report::NoticeKind;
 use crate::app::studio::{Algorithm, Studio};
-use crate::app::teaching::{param_doc, switch_text};
+use crate::app::teaching::switch_text;
 use crate::plan::params::{
-    CLASSIC_REAL_PARAMETERS, Parameters, REAL_PARAMETERS, RealParameter, Switch, algorithm_switches,
+    ALLOW_CORNER_CUTTING, CLASSIC_PARAMETERS, COLONY_CONSTANTS, PLANNER_PARAMETERS, Parameters,
+    Switch, algorithm_switches,
 };
+use crate::settings::{Kind, Param};
 
-/// A labelled number field with the parameter's formula as tooltip.
-fn number_row<T: egui::emath::Numeric>(
-    ui: &mut egui::Ui,
-    name: &str,
-    value: &mut T,
-    range: std::ops::RangeInclusive<T>,
-    speed: f64,
-) {
-    let doc = param_doc(name);
-    let label = doc.map_or(name, |d| d.symbol);
-    drag_row(
-        ui,
-        &format!("{label} ({name})"),
-        value,
-        range,
-        speed,
-        doc.map(|d| d.text),
-    );
-}
-
-/// A drag row for each of `reals`, within the range `Parameters::validate` allows.
-fn real_rows(ui: &mut egui::Ui, params: &mut Parameters, reals: &[RealParameter]) {
-    for real in reals {
-        let (range, step) = (real.drag_range(), real.drag_step);
-        number_row(ui, real.name, (real.field)(params), range, step);
+/// A row for each of `rows`, labelled with its symbol and name: a drag field within the range
+/// `Parameters::validate` allows, or for the diffusion fan a choice of its sector counts.
+fn parameter_rows(ui: &mut egui::Ui, params: &mut Parameters, rows: &[Param<Parameters>]) {
+    for param in rows {
+        let label = format!("{} ({})", param.label, param.name);
+        match param.kind {
+            Kind::Choice { names, get, set } => {
+                ui.horizontal(|ui| {
+                    let text = ui.label(&label);
+                    let current = get(params);
+                    egui::ComboBox::from_id_salt(param.name)
+                        .selected_text(current.as_str())
+                        .show_ui(ui, |ui| {
+                            for (index, name) in names.iter().enumerate() {
+                                if ui.selectable_label(current == *name, *name).clicked() {
+                                    set(params, index);
+                                }
+                            }
+                        })
+                        .response
+                        .labelled_by(text.id)
+                        .on_hover_text(param.tooltip());
+                });
+            }
+            _ => {
+                param_row(ui, &label, param, params);
+            }
+        }
     }
 }
 
 fn parameters_ui(ui: &mut egui::Ui, params: &mut Parameters) {
-    number_row(ui, "ants", &mut params.ants, 1..=2000, 1.0);
-    number_row(ui, "iterations", &mut params.iterations, 1..=5000, 1.0);
-    let (classic, diaco) = REAL_PARAMETERS.split_at(CLASSIC_REAL_PARAMETERS);
-    real_rows(ui, params, classic);
+    let (classic, rest) = PLANNER_PARAMETERS.split_at(CLASSIC_PARAMETERS);
+    parameter_rows(ui, params, classic);
     egui::CollapsingHeader::new("DIACO constants")
         .default_open(false)
         .show(ui, |ui| {
-            real_rows(ui, params, diaco);
-            number_row(ui, "fan", &mut params.fan, 1..=5, 2.0);
-            number_row(ui, "patience", &mut params.patience, 1..=5000, 1.0);
+            parameter_rows(ui, params, &rest[..COLONY_CONSTANTS]);
         });
-    ui.checkbox(&mut params.allow_corner_cutting, "Allow corner cutting")
-        .on_hover_text("Diagonal moves past obstacle corners (the classic MATLAB rule). Off: a diagonal needs both orthogonal neighbours free.");
+    param_row(
+        ui,
+        ALLOW_CORNER_CUTTING.label,
+        &ALLOW_CORNER_CUTTING,
+        params,
+    );
 }
 
 /// The switch checkboxes; `enabled` is false for ACO, which runs with every switch off.

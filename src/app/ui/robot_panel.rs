@@ -2,65 +2,33 @@
 //! its meaning as a tooltip, the simulation settings, the gait check, Simulate / Cancel with
 //! progress, the run's summary and the exports.
 
-use super::widgets::drag_row;
+use super::widgets::{drag_row, param_row};
 use crate::app::simulation::SimState;
 use crate::app::studio::Studio;
 use crate::app::walk::WalkSource;
 use crate::gait::preset::Preset;
-use crate::gait::{GaitParams, TurnMode};
-use crate::sim::Summary;
+use crate::gait::{GAIT_PARAMETERS, GaitParams, TurnMode};
+use crate::settings::{Kind, Param};
+use crate::sim::{DURATION_S, FEEDBACK, FOOT_SPRING, Summary};
 
-/// The gait parameters; returns whether one changed.
+/// The gait parameters, each from its descriptor in [`GAIT_PARAMETERS`]; returns whether one
+/// changed.
 fn gait_params_ui(ui: &mut egui::Ui, params: &mut GaitParams) -> bool {
     let mut changed = false;
-    changed |= drag_row(
-        ui,
-        "T_sw swing (s)",
-        &mut params.swing_s,
-        0.01..=3600.0,
-        0.05,
-        Some("swing_s: how long a diagonal pair swings, s. Paper 5.2: 2 s, 5.3: 5 s."),
-    );
-    changed |= drag_row(
-        ui,
-        "T_st support (s)",
-        &mut params.stance_s,
-        0.01..=3600.0,
-        0.05,
-        Some(
-            "stance_s: support time of a pair, s; at least T_sw (the rest of each phase all four feet stand).",
-        ),
-    );
-    changed |= drag_row(
-        ui,
-        "S stride (m)",
-        &mut params.stride_m,
-        0.001..=2.0,
-        0.005,
-        Some(
-            "stride_m: body advance per straight cycle, m (an upper bound: a segment is split into equal cycles). Too long a stride takes a foot out of reach.",
-        ),
-    );
-    changed |= drag_row(
-        ui,
-        "H step height (m)",
-        &mut params.step_height_m,
-        0.001..=0.6,
-        0.002,
-        Some("step_height_m: apex of a swinging foot above the ground, m (the trot: 0.08 m)."),
-    );
-    changed |= drag_row(
-        ui,
-        "theta_max (deg)",
-        &mut params.max_turn_deg,
-        0.1..=90.0,
-        0.1,
-        Some(
-            "max_turn_deg: largest turn of one steering cycle; a corner of d_psi takes ceil(|d_psi| / theta_max) cycles of d_psi / n each (paper 5.2: 22.5 deg).",
-        ),
-    );
+    for param in &GAIT_PARAMETERS {
+        changed |= match param.kind {
+            Kind::Choice { .. } => turn_mode_ui(ui, param, params),
+            _ => param_row(ui, param.label, param, params),
+        };
+    }
+    changed
+}
+
+/// How corners are turned, with a tooltip for each way; returns whether it changed.
+fn turn_mode_ui(ui: &mut egui::Ui, param: &Param<GaitParams>, params: &mut GaitParams) -> bool {
+    let mut changed = false;
     ui.horizontal(|ui| {
-        let label = ui.label("Turns");
+        let label = ui.label(param.label);
         egui::ComboBox::from_id_salt("turn-mode")
             .selected_text(match params.turn {
                 TurnMode::InPlace => "in place",
@@ -78,32 +46,8 @@ fn gait_params_ui(ui: &mut egui::Ui, params: &mut GaitParams) -> bool {
             })
             .response
             .labelled_by(label.id)
-            .on_hover_text("turn: how a corner of the path is turned");
+            .on_hover_text(param.tooltip());
     });
-    changed |= ui
-        .checkbox(&mut params.shortcut, "Shortcut the path (ours)")
-        .on_hover_text("shortcut: drop waypoints of the grid path while the straight segment keeps clearance_m from every obstacle (SPEC 5)")
-        .changed();
-    changed |= drag_row(
-        ui,
-        "clearance (m)",
-        &mut params.clearance_m,
-        0.0..=2.0,
-        0.01,
-        Some(
-            "clearance_m: kept by the shortcut and by blended arcs, m (default: half the body width + 0.10 m).",
-        ),
-    );
-    changed |= drag_row(
-        ui,
-        "rate (Hz)",
-        &mut params.rate_hz,
-        1.0..=1000.0,
-        1.0,
-        Some(
-            "rate_hz: samples per second of the gait timeline (the gait CSV and the playback of the plan).",
-        ),
-    );
     changed
 }
 
@@ -182,24 +126,24 @@ fn wall_time(seconds: f64) -> String {
     }
 }
 
-/// The simulation settings.
+/// The simulation settings, with the ranges and tooltips of their descriptors.
 fn sim_settings_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let robot = &mut studio.robot;
     ui.heading("Simulation");
-    drag_row(
-        ui,
-        "horizon (s)",
-        &mut robot.horizon_s,
-        0.0..=100_000.0,
-        0.5,
-        Some(
-            "duration_s: simulate at most this long, s (0: the whole plan). The 1560 s avoidance walk takes minutes; a few seconds give a quick look.",
-        ),
-    );
-    ui.checkbox(&mut robot.feedback, "Heading and position feedback")
-        .on_hover_text("feedback (ours): at each swing phase half of the body's pose error against the plan is removed by moving the support feet. Off in the steering preset, which measures the raw gait.");
-    ui.checkbox(&mut robot.foot_spring, "Foot springs")
-        .on_hover_text("foot_spring: the paper's passive spring-damper before each foot (20 kN/m, 400 N s/m); off by default, it costs yaw and speed");
+    if let Some(range) = DURATION_S.drag_range() {
+        drag_row(
+            ui,
+            DURATION_S.label,
+            &mut robot.horizon_s,
+            range,
+            DURATION_S.drag_step(),
+            Some(&DURATION_S.tooltip()),
+        );
+    }
+    ui.checkbox(&mut robot.feedback, FEEDBACK.label)
+        .on_hover_text(FEEDBACK.tooltip());
+    ui.checkbox(&mut robot.foot_spring, FOOT_SPRING.label)
+        .on_hover_text(FOOT_SPRING.tooltip());
 }
 
 /// Simulate, Cancel, the progress and the summary.

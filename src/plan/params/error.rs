@@ -11,7 +11,7 @@ pub enum ParamError {
         /// The refused value, as text.
         value: String,
         /// The allowed range in words.
-        expected: &'static str,
+        expected: String,
     },
     /// A `NAME=VALUE` whose name is not a parameter.
     #[error("unknown parameter {name:?} (known: {known})")]
