@@ -484,5 +484,10 @@ mod tests {
             &crate::sim::SimConfig::default(),
             |p| p.validate().is_ok(),
         );
+        check(
+            &[crate::walk::TURN_DEG],
+            &crate::gait::preset::STEERING_TURN_DEG,
+            |turn_deg| crate::walk::TURN_DEG.allows(turn_deg),
+        );
     }
 }

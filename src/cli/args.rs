@@ -114,7 +114,11 @@ pub fn steering_turn_deg(value: &str, steering: bool) -> Result<f64, CliError> {
             "--set turn_deg applies only to --preset steering".to_owned(),
         ));
     }
-    crate::settings::number(value).map_err(|e| CliError::BadInput(format!("--set turn_deg: {e}")))
+    let mut turn_deg = 0.0;
+    crate::walk::TURN_DEG
+        .set_text(&mut turn_deg, value)
+        .map_err(|e| CliError::BadInput(format!("--set turn_deg: {e}")))?;
+    Ok(turn_deg)
 }
 
 /// What `gait`, `simulate` and `render` walk on: the map, its endpoints, and the planner and

@@ -23,6 +23,22 @@ use crate::gait::preset::{self, Preset};
 use crate::gait::{GaitError, GaitParams, GaitPlan, plan_along_path};
 use crate::map::{Cell, GridMap};
 use crate::robot::Robot;
+use crate::settings::{Bounds, Kind, Param};
+
+/// The steering experiment's total turn, degrees: two full turns either way at most (the
+/// paper turns 90°), which bounds the number of steering cycles.
+pub const TURN_DEG: Param<f64> = Param {
+    name: "turn_deg",
+    label: "total turn (deg)",
+    unit: "deg",
+    help: "the steering experiment's whole turn, in cycles of at most theta_max (paper: 90 deg)",
+    kind: Kind::Real {
+        get: |turn_deg| *turn_deg,
+        set: |turn_deg, value| *turn_deg = value,
+        bounds: Bounds::closed(-720.0, 720.0),
+        drag_step: 0.5,
+    },
+};
 
 /// What the robot walks.
 #[derive(Debug, Clone, PartialEq)]
@@ -104,6 +120,12 @@ impl PlannedWalk {
     /// to be planned, then the gait along it (or the steering experiment's turn in place).
     pub fn plan(robot: &Robot, params: &GaitParams, spec: WalkSpec) -> Result<Self, WalkError> {
         match spec {
+            WalkSpec::Steering { turn_deg } if !TURN_DEG.allows(&turn_deg) => {
+                Err(WalkError::Gait(GaitError::Parameter {
+                    name: TURN_DEG.name.to_owned(),
+                    reason: format!("{} is not in {}", turn_deg, TURN_DEG.allowed()),
+                }))
+            }
             WalkSpec::Steering { turn_deg } => Ok(Self {
                 plan: preset::steering(robot, params, turn_deg.to_radians())?,
                 map: None,

@@ -354,19 +354,15 @@ pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         ui.heading("Gait");
         gait_params_ui(ui, &mut studio.robot.params);
         if studio.robot.source == WalkSource::Steering {
-            drag_row(
-                ui,
-                "total turn (deg)",
-                &mut studio.robot.turn_deg,
-                -720.0..=720.0,
-                0.5,
-                Some("turn_deg: the steering experiment's whole turn, in cycles of at most theta_max (paper: 90 deg)"),
-            );
+            let turn = crate::walk::TURN_DEG;
+            param_row(ui, turn.label, &turn, &mut studio.robot.turn_deg);
         }
         ui.horizontal(|ui| {
             if ui
                 .button("Default gait")
-                .on_hover_text("The trot of paper 5.2: 2 s phases, 0.25 m stride, 0.08 m step, 22.5 deg")
+                .on_hover_text(
+                    "The trot of paper 5.2: 2 s phases, 0.25 m stride, 0.08 m step, 22.5 deg",
+                )
                 .clicked()
             {
                 studio.robot.params = GaitParams::default();
