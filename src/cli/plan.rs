@@ -8,9 +8,10 @@ use std::time::Instant;
 use clap::{Args, ValueEnum};
 use serde_json::json;
 
-use crate::export::path::{PathProvenance, write_path};
+use crate::export::path::write_path;
 use crate::fsutil::read_text;
 use crate::map::{GridMap, MoveRule};
+use crate::path::PathProvenance;
 use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::colony::Colony;

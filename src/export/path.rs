@@ -9,19 +9,9 @@ use serde::Serialize;
 use crate::file_error::FileError;
 use crate::fsutil;
 use crate::map::{Cell, GridMap};
+use crate::path::PathProvenance;
 use crate::path::{Waypoint, waypoints};
 use crate::plan::GridPath;
-
-/// What produced a path: the planner's name, its parameters and seed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PathProvenance {
-    /// Planner name (`astar`, `aco`, `diaco`, …).
-    pub algorithm: String,
-    /// Every planner parameter, as saved with a run.
-    pub parameters: serde_json::Value,
-    /// The random seed, for stochastic planners.
-    pub seed: Option<u64>,
-}
 
 #[derive(Serialize)]
 struct PathFile<'a> {

@@ -1,16 +1,27 @@
-//! Reading a path saved by `diaco plan --out path.json` (`format: "diaco-path"`, version 1).
-//! The file names its map only by name, so the caller supplies the map; the cells are checked
-//! against it.
+//! What produced a path ([`PathProvenance`]), and reading a path saved by
+//! `diaco plan --out path.json` (`format: "diaco-path"`, version 1). The file names its map
+//! only by name, so the caller supplies the map; the cells are checked against it.
 
 use std::path::Path;
 
-use serde::Deserialize;
 use serde::de::IgnoredAny;
+use serde::{Deserialize, Serialize};
 
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil::read_text;
 use crate::map::formats::diaco_json::check_header;
 use crate::map::{Cell, GridMap};
+
+/// What produced a path: the planner's name, its parameters and seed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PathProvenance {
+    /// Planner name (`astar`, `aco`, `diaco`, …).
+    pub algorithm: String,
+    /// Every planner parameter, as saved with a run.
+    pub parameters: serde_json::Value,
+    /// The random seed, for stochastic planners.
+    pub seed: Option<u64>,
+}
 
 /// The value of the `format` field of a path file.
 pub const FORMAT_TAG: &str = "diaco-path";

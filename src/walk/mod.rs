@@ -18,10 +18,10 @@ pub use provenance::WalkProvenance;
 pub use route::{RouteError, RoutePlanner, RouteRequest, plan_route};
 pub use trajectory::{Trajectory, WalkState};
 
-use crate::export::path::PathProvenance;
 use crate::gait::preset::{self, Preset};
 use crate::gait::{GaitError, GaitParams, GaitPlan, plan_along_path};
 use crate::map::{Cell, GridMap};
+use crate::path::PathProvenance;
 use crate::robot::Robot;
 use crate::settings::{Bounds, Kind, Param};
 

@@ -6,9 +6,9 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::route::RouteRequest;
-use crate::export::path::PathProvenance;
 use crate::gait::preset::Preset;
 use crate::map::GridMap;
+use crate::path::PathProvenance;
 
 /// What a walk was made from; a field that does not apply is left out of the file.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]

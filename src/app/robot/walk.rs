@@ -4,10 +4,10 @@
 //! simulation worker and the studio's actions all read.
 
 use crate::app::robot::channels::Channels;
-use crate::export::path::PathProvenance;
 use crate::gait::preset::Preset;
 use crate::gait::{GaitParams, GaitPlan, GaitSample};
 use crate::map::{Cell, GridMap};
+use crate::path::PathProvenance;
 use crate::robot::Robot;
 use crate::walk::{PlannedWalk, Route, WalkProvenance, WalkSpec};
 

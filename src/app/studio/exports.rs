@@ -5,9 +5,10 @@ use std::path::{Path, PathBuf};
 use crate::app::dialogs::DialogPurpose;
 use crate::app::planning::session::SessionState;
 use crate::export::convergence::write_convergence_csv;
-use crate::export::path::{PathProvenance, write_path};
+use crate::export::path::write_path;
 use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
+use crate::path::PathProvenance;
 use crate::plan::GridPath;
 use crate::plan::run_file::RunFile;
 
