@@ -50,7 +50,7 @@ pub fn run_native(map_path: Option<&Path>) -> Result<(), String> {
         options,
         Box::new(move |cc| {
             let ctx = cc.egui_ctx.clone();
-            let wake: Arc<dyn Fn() + Send + Sync> = Arc::new(move || ctx.request_repaint());
+            let wake: job::Wake = Arc::new(move || ctx.request_repaint());
             let mut studio =
                 studio::Studio::new(default_map, Box::new(dialogs::NativeDialogs), wake);
             studio.autosave_path = eframe::storage_dir(APP_ID).map(|d| d.join("autosave.json"));

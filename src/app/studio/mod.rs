@@ -2,12 +2,12 @@
 //! tests drive them directly or through the UI.
 
 use std::path::PathBuf;
-use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::app::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
 use crate::app::editor::document::MapDocument;
 use crate::app::editor::{Pending, Tool};
+use crate::app::job::Wake;
 use crate::app::planning::session::{PlannerSession, SessionState};
 use crate::app::planning::{
     Algorithm, CompareState, PlannerState, RunBasis, Staleness, StatsJob, Timeline,
@@ -92,7 +92,7 @@ pub struct Studio {
     /// The folder the in-app dialog starts in (the last one a file was chosen in).
     pub dialog_dir: Option<PathBuf>,
     /// Wakes the UI when a background worker has news.
-    pub wake: Arc<dyn Fn() + Send + Sync>,
+    pub wake: Wake,
     /// Set once the user agreed to quit without saving.
     pub quit_confirmed: bool,
     /// The A* optimum, with the revision and move rule it was computed for.
@@ -104,11 +104,7 @@ pub const NO_FILE_CHOSEN: &str = "No file chosen";
 
 impl Studio {
     /// A studio on `map` with the given dialogs; `wake` asks the UI to repaint.
-    pub fn new(
-        map: GridMap,
-        dialogs: Box<dyn FileDialogs>,
-        wake: Arc<dyn Fn() + Send + Sync>,
-    ) -> Self {
+    pub fn new(map: GridMap, dialogs: Box<dyn FileDialogs>, wake: Wake) -> Self {
         Self {
             doc: MapDocument::new(map),
             tool: Tool::default(),
