@@ -135,7 +135,11 @@ pub fn map_pgm(data: &[u8]) -> bool {
 
 /// PNG maps.
 pub fn map_png(data: &[u8]) -> bool {
-    png::parse(data, "fuzz", 128).is_ok()
+    let options = crate::map::formats::LoadOptions {
+        png_costs: true,
+        ..Default::default()
+    };
+    png::parse(data, "fuzz", &options).is_ok()
 }
 
 /// MovingAI `.scen`.

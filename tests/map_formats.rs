@@ -9,7 +9,8 @@
 
 use diaco::map::formats::ros::{decode_occupancy, parse_meta};
 use diaco::map::formats::{LoadOptions, MapFormat, load_map, save_map};
-use diaco::map::generate::random_obstacles;
+use diaco::map::generate::{random_obstacles, random_terrain};
+use diaco::map::terrain::{TerrainClass, TerrainTable};
 use diaco::map::{Cell, GridMap, MoveRule};
 use diaco::plan::astar::astar;
 use proptest::prelude::*;
@@ -25,10 +26,28 @@ fn random_map(width: usize, height: usize, density: f64, seed: u64) -> GridMap {
 }
 
 fn round_trip(map: &GridMap, file_name: &str) -> GridMap {
+    round_trip_with(map, file_name, &LoadOptions::default())
+}
+
+fn round_trip_with(map: &GridMap, file_name: &str, options: &LoadOptions) -> GridMap {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join(file_name);
     save_map(map, &path).unwrap();
-    load_map(&path, &LoadOptions::default()).unwrap().map
+    load_map(&path, options).unwrap().map
+}
+
+/// A random map with random terrain costs (and, for odd seeds, a table of its own).
+fn weighted_map(width: usize, height: usize, density: f64, seed: u64) -> GridMap {
+    let mut map = random_map(width, height, density, seed);
+    random_terrain(&mut map, 1 + (seed % 9) as u8, seed);
+    if seed % 2 == 1 {
+        let class = |name: &str, cost| TerrainClass {
+            name: name.to_owned(),
+            cost,
+        };
+        map.set_terrain(TerrainTable::new(vec![class("floor", 1), class("ice \"slick\"", 6)]).unwrap());
+    }
+    map
 }
 
 proptest! {
@@ -41,6 +60,32 @@ proptest! {
         let mut map = random_map(width, height, density, seed);
         map.set_origin_m((seed % 2 == 0).then_some([-1.25, 3.5, 0.1]));
         prop_assert_eq!(round_trip(&map, "m.json"), map);
+    }
+
+    #[test]
+    fn diaco_json_round_trip_keeps_terrain(
+        width in 1usize..40, height in 1usize..40, density in 0.0f64..0.6, seed in 0u64..1000
+    ) {
+        let map = weighted_map(width, height, density, seed);
+        prop_assert_eq!(round_trip(&map, "m.json"), map);
+    }
+
+    #[test]
+    fn ros_scale_round_trip_keeps_costs(
+        width in 1usize..40, height in 1usize..40, density in 0.0f64..0.6, seed in 0u64..1000
+    ) {
+        let map = weighted_map(width, height, density, seed);
+        let options = LoadOptions { ros_scale_costs: true, ..LoadOptions::default() };
+        let back = round_trip_with(&map, "m.yaml", &options);
+        prop_assert_eq!(back.obstacle_mask(), map.obstacle_mask());
+        prop_assert_eq!(back.costs(), map.costs());
+        // Without the option a scale map decodes as map_server does: terrain is occupied
+        // (when that leaves a free cell at all).
+        let costly = map.costs().iter().filter(|&&c| c > 1).count();
+        if map.obstacle_count() + costly < map.len() {
+            let plain = round_trip(&map, "m.yaml");
+            prop_assert_eq!(plain.obstacle_count(), map.obstacle_count() + costly);
+        }
     }
 
     #[test]
@@ -170,6 +215,9 @@ fn png_import_reads_dark_pixels_as_obstacles() {
     let loaded = load_map(&path, &LoadOptions::default()).unwrap();
     assert!(loaded.map.is_blocked(Cell::new(2, 1)));
     assert!(loaded.map.is_free(Cell::new(3, 1)));
-    let strict = load_map(&path, &LoadOptions { png_threshold: 200 }).unwrap();
+    let strict = load_map(&path, &LoadOptions {
+            png_threshold: 200,
+            ..LoadOptions::default()
+        }).unwrap();
     assert!(strict.map.is_blocked(Cell::new(3, 1)));
 }

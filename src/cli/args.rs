@@ -50,9 +50,31 @@ pub struct MapArgs {
     /// PNG import: pixels darker than this (mean of R, G, B, 0–255) are obstacles.
     #[arg(long, default_value_t = 128, value_name = "0-255")]
     pub threshold: u8,
+    /// PNG import: read the grey level of free pixels as terrain costs (white 1, the
+    /// threshold's grey 9).
+    #[arg(long)]
+    pub png_costs: bool,
+    /// ROS maps in `scale` mode: cells between the thresholds are terrain of cost 2–9 instead
+    /// of obstacles.
+    #[arg(long)]
+    pub ros_scale_costs: bool,
 }
 
 impl MapArgs {
+    /// The arguments of a map file given by another command's flag: `start` and `goal` from
+    /// that command, every import option at its default.
+    pub fn with_endpoints(map: PathBuf, start: Option<CellArg>, goal: Option<CellArg>) -> Self {
+        let defaults = LoadOptions::default();
+        Self {
+            map,
+            start,
+            goal,
+            threshold: defaults.png_threshold,
+            png_costs: defaults.png_costs,
+            ros_scale_costs: defaults.ros_scale_costs,
+        }
+    }
+
     /// Loads the map, prints its warnings on stderr and applies `--start` / `--goal`; tells
     /// where the endpoints went when the format has none and no flag gave them.
     pub fn load(&self) -> Result<GridMap, CliError> {
@@ -67,6 +89,8 @@ impl MapArgs {
     fn load_inner(&self, uses_endpoints: bool) -> Result<GridMap, CliError> {
         let options = LoadOptions {
             png_threshold: self.threshold,
+            png_costs: self.png_costs,
+            ros_scale_costs: self.ros_scale_costs,
         };
         let loaded = load_map(&self.map, &options)?;
         let warn = |text: &str| eprintln!("warning: {}: {text}", self.map.display());

@@ -131,12 +131,7 @@ fn walk_a_path(
     params: &GaitParams,
 ) -> Result<(GaitPlan, serde_json::Value), CliError> {
     let map = match &args.map {
-        Some(path) => MapArgs {
-            map: path.clone(),
-            start: args.start,
-            goal: args.goal,
-            threshold: 128,
-        }
+        Some(path) => MapArgs::with_endpoints(path.clone(), args.start, args.goal)
         .load()?,
         None => preset::avoidance_map().map_err(|e| {
             CliError::Failed(format!(

@@ -195,12 +195,7 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
         )));
     }
     let robot = load_robot(args.robot.as_deref())?;
-    let map = MapArgs {
-        map: args.map.clone(),
-        start: args.start,
-        goal: args.goal,
-        threshold: 128,
-    }
+    let map = MapArgs::with_endpoints(args.map.clone(), args.start, args.goal)
     .load()?;
     let cells = match &args.path {
         Some(file) => read_path_file(file, &map)?.cells,

@@ -58,6 +58,12 @@ pub enum MapError {
     /// No free cell to put a start or goal on.
     #[error("the map has no free cell for a start and a goal")]
     NoFreeCell,
+    /// A terrain table or a cell cost that breaks the rules of `map::terrain`.
+    #[error("{reason}")]
+    BadTerrain {
+        /// What is wrong.
+        reason: String,
+    },
 }
 
 /// A problem found while parsing a file's contents: the 1-based line when known and the reason.

@@ -10,6 +10,8 @@ use crate::rng::Pcg32;
 const RANDOM_MAP_STREAM: u64 = 0x6d61_7073;
 /// The random stream of [`maze`].
 const MAZE_STREAM: u64 = 0x6d61_7a65;
+/// The random stream of [`random_terrain`].
+const TERRAIN_STREAM: u64 = 0x7465_7272;
 
 /// A map with each cell an obstacle with probability `density` (clamped to `[0, 1]`), start at
 /// the upper-left and goal at the lower-right corner, both kept free.
@@ -104,6 +106,19 @@ pub fn wide_maze(
     Ok(map)
 }
 
+/// Gives every free cell of `map` a seeded random cost, uniform in `1..=max_cost` (clamped to
+/// 1–9): the weighted maps of the A* benchmark and tests.
+pub fn random_terrain(map: &mut GridMap, max_cost: u8, seed: u64) {
+    let max_cost = max_cost.clamp(1, super::terrain::MAX_COST);
+    let mut rng = Pcg32::new(seed, TERRAIN_STREAM);
+    for index in 0..map.len() {
+        let cell = map.cell_at(index);
+        let cost = 1 + rng.below(u32::from(max_cost)) as u8;
+        // Obstacles take no cost; `set_cost` leaves them alone.
+        let _ = map.set_cost(cell, cost);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -118,6 +133,21 @@ mod tests {
         assert!(a.validate().is_ok());
         let density = a.obstacle_count() as f64 / a.len() as f64;
         assert!((0.2..0.4).contains(&density), "density {density}");
+    }
+
+    #[test]
+    fn random_terrain_is_reproducible_and_spans_the_costs() {
+        let mut a = wide_maze(40, 30, 4, 1).unwrap();
+        let mut b = a.clone();
+        random_terrain(&mut a, 9, 7);
+        random_terrain(&mut b, 9, 7);
+        assert_eq!(a, b);
+        let free_costs: Vec<u8> = (0..a.len())
+            .filter(|&i| a.is_free(a.cell_at(i)))
+            .map(|i| a.costs()[i])
+            .collect();
+        assert!((1..=9).all(|c| free_costs.contains(&c)));
+        assert!((0..a.len()).all(|i| a.is_free(a.cell_at(i)) || a.costs()[i] == 1));
     }
 
     #[test]

@@ -1,8 +1,9 @@
-//! The grid map: size, cell size, start, goal and obstacles, with the paper's grid numbers,
-//! the 8-connected move rule and `N_exit`.
+//! The grid map: size, cell size, start, goal, obstacles and terrain costs, with the paper's
+//! grid numbers, the 8-connected move rule and `N_exit`.
 
 use super::cell::{Cell, Direction};
 use super::error::MapError;
+use super::terrain::{FLOOR_COST, TerrainTable, check_cost, move_cost};
 
 /// The largest width or height a map may have, in cells.
 pub const MAX_SIDE: usize = 4096;
@@ -34,7 +35,7 @@ impl MoveRule {
     }
 }
 
-/// A rectangular occupancy grid with a start and a goal cell.
+/// A rectangular occupancy grid with a start and a goal cell, and a terrain cost per cell.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridMap {
     name: String,
@@ -44,6 +45,9 @@ pub struct GridMap {
     start: Cell,
     goal: Cell,
     blocked: Vec<bool>,
+    /// Row-major cell costs, 1–9; an obstacle's entry is always [`FLOOR_COST`].
+    costs: Vec<u8>,
+    terrain: TerrainTable,
     origin_m: Option<[f64; 3]>,
 }
 
@@ -61,8 +65,8 @@ pub fn check_size(width: u64, height: u64) -> Result<(usize, usize), MapError> {
 }
 
 impl GridMap {
-    /// An obstacle-free map, start at the upper-left cell and goal at the lower-right one,
-    /// cells of 1 m.
+    /// An obstacle-free map of plain floor, start at the upper-left cell and goal at the
+    /// lower-right one, cells of 1 m, the default terrain table.
     pub fn new(name: impl Into<String>, width: usize, height: usize) -> Result<Self, MapError> {
         let (width, height) = check_size(width as u64, height as u64)?;
         Ok(Self {
@@ -73,6 +77,8 @@ impl GridMap {
             start: Cell::new(0, 0),
             goal: Cell::new(width - 1, height - 1),
             blocked: vec![false; width * height],
+            costs: vec![FLOOR_COST; width * height],
+            terrain: TerrainTable::default(),
             origin_m: None,
         })
     }
@@ -95,6 +101,30 @@ impl GridMap {
         }
         map.blocked = blocked;
         map.place_default_endpoints()?;
+        Ok(map)
+    }
+
+    /// A map from a row-major obstacle mask and row-major cell costs (1–9; an obstacle's cost
+    /// is ignored), start and goal placed as in [`GridMap::from_mask`].
+    pub fn from_mask_and_costs(
+        name: impl Into<String>,
+        width: usize,
+        height: usize,
+        blocked: Vec<bool>,
+        costs: Vec<u8>,
+    ) -> Result<Self, MapError> {
+        let mut map = Self::from_mask(name, width, height, blocked)?;
+        if costs.len() != map.len() {
+            return Err(MapError::MaskLength {
+                expected: map.len(),
+                found: costs.len(),
+            });
+        }
+        for (index, cost) in costs.into_iter().enumerate() {
+            if !map.blocked[index] {
+                map.costs[index] = check_cost(cost)?;
+            }
+        }
         Ok(map)
     }
 
@@ -253,12 +283,76 @@ impl GridMap {
         !self.is_blocked(cell)
     }
 
-    /// Sets or clears an obstacle; cells outside the map are ignored.
+    /// Sets or clears an obstacle; cells outside the map are ignored. An obstacle has no
+    /// terrain: a cell that becomes one, or stops being one, is plain floor.
     pub fn set_blocked(&mut self, cell: Cell, blocked: bool) {
         if self.contains(cell) {
             let index = self.index(cell);
+            if self.blocked[index] != blocked {
+                self.costs[index] = FLOOR_COST;
+            }
             self.blocked[index] = blocked;
         }
+    }
+
+    /// The terrain cost of `cell`: 1–9 for a free cell, [`FLOOR_COST`] for an obstacle or a
+    /// cell outside the map (neither is ever entered).
+    pub fn cost(&self, cell: Cell) -> u8 {
+        if self.contains(cell) {
+            self.costs[self.index(cell)]
+        } else {
+            FLOOR_COST
+        }
+    }
+
+    /// Sets the cost of a free cell (1–9). Obstacles and cells outside the map keep no cost:
+    /// for them this does nothing and returns `Ok(false)`.
+    pub fn set_cost(&mut self, cell: Cell, cost: u8) -> Result<bool, MapError> {
+        let cost = check_cost(cost)?;
+        if self.is_blocked(cell) {
+            return Ok(false);
+        }
+        let index = self.index(cell);
+        self.costs[index] = cost;
+        Ok(true)
+    }
+
+    /// The row-major cell costs (an obstacle's entry is [`FLOOR_COST`]).
+    pub fn costs(&self) -> &[u8] {
+        &self.costs
+    }
+
+    /// Whether any cell costs more than plain floor: a map without costs plans, and is
+    /// saved, exactly as before terrain existed.
+    pub fn has_costs(&self) -> bool {
+        self.costs.iter().any(|&cost| cost != FLOOR_COST)
+    }
+
+    /// The same map with every cell plain floor (the terrain table kept).
+    pub fn without_costs(&self) -> GridMap {
+        let mut map = self.clone();
+        map.costs.fill(FLOOR_COST);
+        map
+    }
+
+    /// The map's terrain classes.
+    pub fn terrain(&self) -> &TerrainTable {
+        &self.terrain
+    }
+
+    /// Replaces the map's terrain classes (cell costs are unchanged).
+    pub fn set_terrain(&mut self, terrain: TerrainTable) {
+        self.terrain = terrain;
+    }
+
+    /// The cost of a path under the one cost rule: the sum, from the first step to the last,
+    /// of `d · (c_i + c_j) / 2` ([`move_cost`]). With every cost 1 it is the path's length
+    /// summed step by step.
+    pub fn path_cost(&self, path: &[Cell]) -> f64 {
+        path.windows(2)
+            .zip(step_lengths(path))
+            .map(|(pair, step)| move_cost(step, self.cost(pair[0]), self.cost(pair[1])))
+            .fold(0.0, |total, step| total + step)
     }
 
     /// The row-major obstacle mask (`true` = obstacle).
@@ -335,8 +429,23 @@ impl GridMap {
             && self.start == other.start
             && self.goal == other.goal
             && self.blocked == other.blocked
+            && self.costs == other.costs
             && self.cell_size_m == other.cell_size_m
     }
+}
+
+/// The length of each step of a path, first to last: 1 straight, √2 diagonal (0 for a cell
+/// repeated; cells further apart count their straight distance). Summed in this order they
+/// give the length exactly as a search accumulates it.
+pub fn step_lengths(path: &[Cell]) -> impl Iterator<Item = f64> + '_ {
+    path.windows(2).map(|pair| {
+        let dc = pair[0].col.abs_diff(pair[1].col);
+        let dr = pair[0].row.abs_diff(pair[1].row);
+        match (dc, dr) {
+            (1, 1) => std::f64::consts::SQRT_2,
+            _ => (dc + dr) as f64,
+        }
+    })
 }
 
 /// The length of a grid path in cell units: each step 1 straight or √2 diagonal.
@@ -418,6 +527,23 @@ mod tests {
         assert!(map.set_start(Cell::new(0, 1)).is_err());
         assert!(map.set_goal(Cell::new(2, 0)).is_err());
         assert!(map.set_goal(Cell::new(1, 0)).is_ok());
+    }
+
+    #[test]
+    fn costs_follow_the_cost_rule() {
+        let mut map = GridMap::new("t", 3, 2).unwrap();
+        assert!(!map.has_costs());
+        let path = [Cell::new(0, 0), Cell::new(1, 1), Cell::new(2, 1)];
+        assert_eq!(map.path_cost(&path), std::f64::consts::SQRT_2 + 1.0);
+        assert!(map.set_cost(Cell::new(1, 1), 5).unwrap());
+        assert!(map.has_costs());
+        let expected = std::f64::consts::SQRT_2 * 3.0 + 3.0;
+        assert!((map.path_cost(&path) - expected).abs() < 1e-12);
+        assert!(map.set_cost(Cell::new(0, 0), 10).is_err());
+        map.set_blocked(Cell::new(1, 1), true);
+        assert_eq!(map.cost(Cell::new(1, 1)), 1);
+        assert!(!map.set_cost(Cell::new(1, 1), 3).unwrap());
+        assert!(!map.has_costs());
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! Grid maps: cells, the move rule, `N_exit`, generators and every file format.
+//! Grid maps: cells, the move rule, `N_exit`, terrain costs, generators and every file format.
 
 mod cell;
 mod error;
@@ -6,10 +6,13 @@ pub mod examples;
 pub mod formats;
 pub mod generate;
 mod grid;
+pub mod terrain;
 
 pub use cell::{Cell, Direction};
 pub use error::{FileError, MapError, ParseError};
-pub use grid::{GridMap, MAX_CELL_SIZE_M, MAX_SIDE, MoveRule, check_size, path_length};
+pub use grid::{
+    GridMap, MAX_CELL_SIZE_M, MAX_SIDE, MoveRule, check_size, path_length, step_lengths,
+};
 
 /// The built-in default map (Liu et al. 2017, 20×20), embedded in the binary so the app and
 /// the CLI always have a map to open.

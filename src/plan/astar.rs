@@ -1,10 +1,14 @@
-//! A* with the octile heuristic and the map's move rule: the optimality oracle. Its lengths
-//! match the MovingAI `.scen` optima exactly (no corner cutting).
+//! A* with the octile heuristic and the map's move rule: the optimality oracle. It minimises
+//! the path's cost under the one cost rule of [`crate::map::terrain`] (a move costs
+//! `d · (c_i + c_j) / 2`); the octile distance stays admissible and consistent because no
+//! cost is below 1. On a map without costs the cost is the length, and the lengths match the
+//! MovingAI `.scen` optima exactly (no corner cutting).
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use crate::map::{Cell, Direction, GridMap, MoveRule};
+use crate::map::terrain::move_cost;
+use crate::map::{Cell, Direction, GridMap, MoveRule, step_lengths};
 
 use super::GridPath;
 
@@ -72,6 +76,8 @@ pub struct AStar<'map> {
     stride: usize,
     /// Per padded cell, bit `d` set when the move in `Direction::ALL[d]` is legal.
     moves: Vec<u8>,
+    /// Per padded cell, its terrain cost (1 for the padding, which is never entered).
+    costs: Vec<u8>,
     state: Vec<CellState>,
     generation: u32,
     open: BinaryHeap<OpenNode>,
@@ -85,12 +91,14 @@ impl<'map> AStar<'map> {
         let stride = map.width() + 2;
         let padded_len = stride * (map.height() + 2);
         let mut moves = vec![0u8; padded_len];
+        let mut costs = vec![1u8; padded_len];
         for row in 0..map.height() {
             for col in 0..map.width() {
                 let cell = Cell::new(col, row);
                 if map.is_blocked(cell) {
                     continue;
                 }
+                costs[(row + 1) * stride + col + 1] = map.cost(cell);
                 moves[(row + 1) * stride + col + 1] = Direction::ALL
                     .iter()
                     .enumerate()
@@ -107,6 +115,7 @@ impl<'map> AStar<'map> {
             map,
             stride,
             moves,
+            costs,
             state: vec![untouched; padded_len],
             generation: 0,
             open: BinaryHeap::new(),
@@ -122,8 +131,9 @@ impl<'map> AStar<'map> {
         Cell::new(padded % self.stride - 1, padded / self.stride - 1)
     }
 
-    /// The shortest path from `start` to `goal`, or `None` if there is none (or either end is
-    /// outside the map or blocked).
+    /// The cheapest path from `start` to `goal` (the shortest on a map without costs), or
+    /// `None` if there is none (or either end is outside the map or blocked). Its cost is
+    /// `map.path_cost(&path.cells)`, bit for bit what the search summed.
     pub fn find(&mut self, start: Cell, goal: Cell) -> Option<GridPath> {
         if self.map.is_blocked(start) || self.map.is_blocked(goal) {
             return None;
@@ -162,6 +172,7 @@ impl<'map> AStar<'map> {
                 return Some(self.trace(goal_index));
             }
             let cell = self.cell_of(index);
+            let cost_here = self.costs[index];
             let mut legal = self.moves[index];
             while legal != 0 {
                 let bit = legal.trailing_zeros() as usize;
@@ -169,8 +180,13 @@ impl<'map> AStar<'map> {
                 let direction = Direction::ALL[bit];
                 let (dc, dr) = direction.offset();
                 let next_index = (index as isize + dr * stride + dc) as usize;
+                let step = move_cost(
+                    direction.step_length(),
+                    cost_here,
+                    self.costs[next_index],
+                );
                 let next_state = &mut self.state[next_index];
-                let g = current.g + direction.step_length();
+                let g = current.g + step;
                 let improves =
                     next_state.stamp < reached || (next_state.stamp == reached && g < next_state.g);
                 if improves {
@@ -206,14 +222,14 @@ impl<'map> AStar<'map> {
             index = parent as usize;
         }
         cells.reverse();
-        GridPath {
-            length: self.state[goal_index].g,
-            cells,
-        }
+        // The length summed step by step from the start, as `g` was: on a map without costs
+        // it is `g` bit for bit.
+        let length = step_lengths(&cells).fold(0.0, |total, step| total + step);
+        GridPath { length, cells }
     }
 }
 
-/// One A* query: the shortest path from `start` to `goal` under `rule`.
+/// One A* query: the cheapest path from `start` to `goal` under `rule`.
 pub fn astar(map: &GridMap, start: Cell, goal: Cell, rule: MoveRule) -> Option<GridPath> {
     AStar::new(map, rule).find(start, goal)
 }
@@ -255,6 +271,86 @@ mod tests {
     fn walled_goal_has_no_path() {
         let map = map_from_rows(&["..@.", "..@.", "..@."]);
         assert!(astar(&map, Cell::new(0, 0), Cell::new(3, 0), MoveRule::default()).is_none());
+    }
+
+    /// Plain Dijkstra over `GridMap::neighbours` and the cost rule: the reference for A*.
+    fn dijkstra_cost(map: &GridMap, start: Cell, goal: Cell, rule: MoveRule) -> Option<f64> {
+        let mut best = vec![f64::INFINITY; map.len()];
+        let mut done = vec![false; map.len()];
+        best[map.index(start)] = 0.0;
+        loop {
+            let current = (0..map.len())
+                .filter(|&i| !done[i] && best[i].is_finite())
+                .min_by(|&a, &b| best[a].total_cmp(&best[b]))?;
+            if current == map.index(goal) {
+                return Some(best[current]);
+            }
+            done[current] = true;
+            let cell = map.cell_at(current);
+            for (next, step) in map.neighbours(cell, rule) {
+                let g = best[current] + move_cost(step, map.cost(cell), map.cost(next));
+                let slot = &mut best[map.index(next)];
+                if g < *slot {
+                    *slot = g;
+                }
+            }
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+        /// On random weighted maps A* finds a legal path whose cost (summed the way the search
+        /// sums it) is Dijkstra's optimum, and finds one exactly when Dijkstra does.
+        #[test]
+        fn astar_matches_dijkstra_on_weighted_maps(
+            width in 1usize..12,
+            height in 1usize..12,
+            density in 0.0f64..0.4,
+            max_cost in 1u8..=9,
+            seed in 0u64..1_000_000,
+            corner_cutting: bool,
+        ) {
+            let mut map = crate::map::generate::random_obstacles(width, height, density, seed).unwrap();
+            crate::map::generate::random_terrain(&mut map, max_cost, seed);
+            let rule = MoveRule::from_corner_cutting(corner_cutting);
+            let (start, goal) = (map.start(), map.goal());
+            let found = astar(&map, start, goal, rule);
+            let reference = dijkstra_cost(&map, start, goal, rule);
+            proptest::prop_assert_eq!(found.is_some(), reference.is_some());
+            if let (Some(path), Some(optimum)) = (found, reference) {
+                proptest::prop_assert_eq!(path.cells.first(), Some(&start));
+                proptest::prop_assert_eq!(path.cells.last(), Some(&goal));
+                for pair in path.cells.windows(2) {
+                    let legal = map.neighbours(pair[0], rule).any(|(next, _)| next == pair[1]);
+                    proptest::prop_assert!(legal, "illegal step {} → {}", pair[0], pair[1]);
+                }
+                let cost = map.path_cost(&path.cells);
+                proptest::prop_assert!((cost - optimum).abs() < 1e-9, "A* {cost}, Dijkstra {optimum}");
+                proptest::prop_assert!((path.length - path_length(&path.cells)).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn the_cheaper_detour_beats_the_straight_line() {
+        // A mud band across the middle row, with a floor gap at the right end.
+        let mut map = GridMap::new("t", 4, 3).unwrap();
+        for col in 0..3 {
+            map.set_cost(Cell::new(col, 1), 9).unwrap();
+        }
+        let (start, goal) = (Cell::new(0, 0), Cell::new(0, 2));
+        let path = astar(&map, start, goal, MoveRule::default()).unwrap();
+        assert!(path.cells.contains(&Cell::new(3, 1)), "{:?}", path.cells);
+        let detour = 4.0 + 2.0 * std::f64::consts::SQRT_2;
+        assert!((map.path_cost(&path.cells) - detour).abs() < 1e-12);
+        assert!(path.length > 2.0);
+    }
+
+    #[test]
+    fn unit_costs_keep_the_length_bit_for_bit() {
+        let map = crate::map::generate::random_obstacles(40, 30, 0.25, 3).unwrap();
+        let path = astar(&map, map.start(), map.goal(), MoveRule::default()).unwrap();
+        assert_eq!(map.path_cost(&path.cells).to_bits(), path.length.to_bits());
     }
 
     #[test]

@@ -24,7 +24,8 @@ use crate::map::{Cell, GridMap, path_length};
 pub struct GridPath {
     /// The cells from start to goal, both included.
     pub cells: Vec<Cell>,
-    /// Length in cell units (straight step 1, diagonal √2).
+    /// Length in cell units (straight step 1, diagonal √2); its cost on a map with terrain is
+    /// [`GridPath::cost`].
     pub length: f64,
 }
 
@@ -33,6 +34,12 @@ impl GridPath {
     pub fn from_cells(cells: Vec<Cell>) -> Self {
         let length = path_length(&cells);
         Self { cells, length }
+    }
+
+    /// The path's cost on `map` under the cost rule of [`crate::map::terrain`]; on a map
+    /// without costs, its length.
+    pub fn cost(&self, map: &GridMap) -> f64 {
+        map.path_cost(&self.cells)
     }
 
     /// The paper grid numbers of the path's cells on `map`.

@@ -22,12 +22,20 @@ pub struct ScenarioReport {
 }
 
 /// Runs A* (no corner cutting, the `.scen` rule) on every scenario. Fails on the first
-/// scenario that does not fit the map.
+/// scenario that does not fit the map. The `.scen` optima are unweighted lengths, so the
+/// search ignores terrain costs (a MovingAI map's swamp and water cells are plain floor here).
 pub fn run_scenarios(map: &GridMap, scenarios: &[Scenario]) -> Result<ScenarioReport, ParseError> {
     for scenario in scenarios {
         check_against(scenario, map)?;
     }
     let began = Instant::now();
+    let unweighted;
+    let map = if map.has_costs() {
+        unweighted = map.without_costs();
+        &unweighted
+    } else {
+        map
+    };
     let mut search = AStar::new(map, MoveRule::NoCornerCutting);
     let mut mismatched = Vec::new();
     let mut max_abs_error: f64 = 0.0;

@@ -1,17 +1,26 @@
 //! Our map format: `{"format":"diaco-map","version":1,"name","width","height","cell_size_m",
 //! "start":[c,r],"goal":[c,r],"rows":["..@@..", ...]}`, rows top to bottom, `.` free,
 //! `@` obstacle, and an optional `"origin_m": [x, y, yaw]` kept from ROS maps.
+//!
+//! Version 2 adds terrain: an optional `"terrain": [{"name": "floor", "cost": 1}, …]` (the
+//! map's class table; the default table when absent) and an optional `"costs": ["1123", …]`,
+//! H strings of W digits 1–9 in the order of `rows` (an obstacle's digit is ignored; all 1
+//! when absent). A map with plain floor everywhere and the default table is written as
+//! version 1, byte for byte as before terrain existed.
 
 use std::fmt::Write as _;
 
 use serde::Deserialize;
 
+use crate::map::terrain::{MAX_COST, TerrainTable};
 use crate::map::{Cell, GridMap, ParseError, check_size};
 
 /// The value of the `format` field.
 pub const FORMAT_TAG: &str = "diaco-map";
-/// The only version this build reads and writes.
+/// The version of a map without terrain (what every file before terrain costs was).
 pub const VERSION: u32 = 1;
+/// The version that adds `terrain` and `costs`.
+pub const VERSION_TERRAIN: u32 = 2;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -31,6 +40,10 @@ struct MapFile {
     #[serde(default)]
     origin_m: Option<[f64; 3]>,
     rows: Vec<String>,
+    #[serde(default)]
+    terrain: Option<TerrainTable>,
+    #[serde(default)]
+    costs: Option<Vec<String>>,
 }
 
 /// Only the fields that decide how to read the rest, so a newer version is refused by its
@@ -59,6 +72,11 @@ pub fn json_error(error: &serde_json::Error) -> ParseError {
 /// Checks the `format` and `version` fields of a map or run file, so other tools' JSON and
 /// newer versions get a clear message.
 pub fn check_header(text: &str, tag: &str, version: u32) -> Result<(), ParseError> {
+    check_header_versions(text, tag, &[version]).map(|_| ())
+}
+
+/// Checks the `format` field and that `version` is one of `versions`; returns the version.
+pub fn check_header_versions(text: &str, tag: &str, versions: &[u32]) -> Result<u32, ParseError> {
     let header: Header = serde_json::from_str(text).map_err(|e| json_error(&e))?;
     match header.format.as_deref() {
         Some(found) if found == tag => {}
@@ -73,12 +91,28 @@ pub fn check_header(text: &str, tag: &str, version: u32) -> Result<(), ParseErro
             )));
         }
     }
-    match header.version {
-        Some(serde_json::Value::Number(n)) if n.as_u64() == Some(u64::from(version)) => Ok(()),
-        Some(other) => Err(ParseError::whole(format!(
-            "unsupported version {other} (this build reads version {version})"
-        ))),
-        None => Err(ParseError::whole("missing \"version\" field")),
+    let found = match &header.version {
+        Some(serde_json::Value::Number(n)) => versions
+            .iter()
+            .copied()
+            .find(|&v| n.as_u64() == Some(u64::from(v))),
+        _ => None,
+    };
+    match (header.version, found) {
+        (_, Some(version)) => Ok(version),
+        (Some(other), None) => {
+            let list: Vec<String> = versions.iter().map(u32::to_string).collect();
+            let (noun, list) = match list.split_last() {
+                Some((last, rest)) if !rest.is_empty() => {
+                    ("versions", format!("{} and {last}", rest.join(", ")))
+                }
+                _ => ("version", list.join("")),
+            };
+            Err(ParseError::whole(format!(
+                "unsupported version {other} (this build reads {noun} {list})"
+            )))
+        }
+        (None, None) => Err(ParseError::whole("missing \"version\" field")),
     }
 }
 
@@ -99,10 +133,23 @@ fn endpoint(map: &GridMap, what: &'static str, [col, row]: [i64; 2]) -> Result<C
     Ok(Cell::new(col as usize, row as usize))
 }
 
-/// Parses our map JSON.
+/// Parses our map JSON, version 1 or 2.
 pub fn parse(text: &str) -> Result<GridMap, ParseError> {
-    check_header(text, FORMAT_TAG, VERSION)?;
+    let version = check_header_versions(text, FORMAT_TAG, &[VERSION, VERSION_TERRAIN])?;
     let file: MapFile = serde_json::from_str(text).map_err(|e| json_error(&e))?;
+    if version == VERSION {
+        for (field, present) in [
+            ("terrain", file.terrain.is_some()),
+            ("costs", file.costs.is_some()),
+        ] {
+            if present {
+                return Err(ParseError {
+                    line: line_of(text, &format!("\"{field}\"")),
+                    reason: format!("\"{field}\" needs \"version\": {VERSION_TERRAIN}"),
+                });
+            }
+        }
+    }
     let (width, height) = check_size(file.width, file.height)?;
     let mut map = GridMap::new(file.name, width, height)?;
     map.set_cell_size_m(file.cell_size_m)?;
@@ -143,6 +190,12 @@ pub fn parse(text: &str) -> Result<GridMap, ParseError> {
             map.set_blocked(Cell::new(col, row), blocked);
         }
     }
+    if let Some(terrain) = file.terrain {
+        map.set_terrain(terrain);
+    }
+    if let Some(costs) = &file.costs {
+        read_costs(text, &mut map, costs)?;
+    }
     let start = endpoint(&map, "start", file.start)?;
     let goal = endpoint(&map, "goal", file.goal)?;
     map.set_start(start)?;
@@ -150,14 +203,58 @@ pub fn parse(text: &str) -> Result<GridMap, ParseError> {
     Ok(map)
 }
 
+/// Reads the `costs` rows into `map`, whose obstacles are already set.
+fn read_costs(text: &str, map: &mut GridMap, costs: &[String]) -> Result<(), ParseError> {
+    let (width, height) = (map.width(), map.height());
+    if costs.len() != height {
+        return Err(ParseError {
+            line: line_of(text, "\"costs\""),
+            reason: format!(
+                "\"costs\" has {} rows, but \"height\" is {height}",
+                costs.len()
+            ),
+        });
+    }
+    for (row, digits) in costs.iter().enumerate() {
+        let fail = |reason: String| ParseError {
+            line: line_of(text, &format!("\"{digits}\"")),
+            reason: format!("costs row {row}: {reason}"),
+        };
+        let cells = digits.chars().count();
+        if cells != width {
+            return Err(fail(format!("has {cells} cells, but \"width\" is {width}")));
+        }
+        for (col, ch) in digits.chars().enumerate() {
+            let cost = match ch.to_digit(10) {
+                Some(digit @ 1..) => digit as u8,
+                _ => {
+                    return Err(fail(format!(
+                        "unknown cost {ch:?} at column {col} (use the digits 1 to {MAX_COST})"
+                    )));
+                }
+            };
+            // An obstacle's digit is ignored: obstacles carry no cost.
+            map.set_cost(Cell::new(col, row), cost)?;
+        }
+    }
+    Ok(())
+}
+
 /// Writes a map as our JSON: one field per line, one map row per line, so files diff well.
+/// A map with costs or its own terrain table is written as version 2, any other as version 1.
 pub fn to_string(map: &GridMap) -> String {
     let quoted = |text: &str| serde_json::to_string(text).unwrap_or_else(|_| "\"\"".to_owned());
     let number = |value: f64| serde_json::to_string(&value).unwrap_or_else(|_| "0".to_owned());
-    let mut text = String::with_capacity(map.len() + map.height() * 8 + 256);
+    let custom_terrain = *map.terrain() != TerrainTable::default();
+    let version = if map.has_costs() || custom_terrain {
+        VERSION_TERRAIN
+    } else {
+        VERSION
+    };
+    let mut text = String::with_capacity(2 * (map.len() + map.height() * 8) + 512);
     let _ = writeln!(text, "{{");
     let _ = writeln!(text, "  \"format\": \"{FORMAT_TAG}\",");
-    let _ = writeln!(text, "  \"version\": {VERSION},");
+    let _ = writeln!(text, "  \"version\": {version},");
     let _ = writeln!(text, "  \"name\": {},", quoted(map.name()));
     let _ = writeln!(text, "  \"width\": {},", map.width());
     let _ = writeln!(text, "  \"height\": {},", map.height());
@@ -174,25 +271,55 @@ pub fn to_string(map: &GridMap) -> String {
             number(yaw)
         );
     }
-    let _ = writeln!(text, "  \"rows\": [");
+    if custom_terrain {
+        let _ = writeln!(text, "  \"terrain\": [");
+        let classes = map.terrain().classes();
+        for (index, class) in classes.iter().enumerate() {
+            let comma = if index + 1 < classes.len() { "," } else { "" };
+            let _ = writeln!(
+                text,
+                "    {{\"name\": {}, \"cost\": {}}}{comma}",
+                quoted(&class.name),
+                class.cost
+            );
+        }
+        let _ = writeln!(text, "  ],");
+    }
+    let blocked = map.obstacle_mask();
+    let end = if map.has_costs() { "," } else { "" };
+    write_rows(&mut text, "rows", map, end, |index| {
+        if blocked[index] { '@' } else { '.' }
+    });
+    if map.has_costs() {
+        let costs = map.costs();
+        write_rows(&mut text, "costs", map, "", |index| {
+            char::from(b'0' + costs[index])
+        });
+    }
+    let _ = writeln!(text, "}}");
+    text
+}
+
+/// Writes `"key": [` then one quoted string per map row, each cell the character `cell`
+/// gives its row-major index, then `]` and `end`.
+fn write_rows(
+    text: &mut String,
+    key: &str,
+    map: &GridMap,
+    end: &str,
+    cell: impl Fn(usize) -> char,
+) {
+    let _ = writeln!(text, "  \"{key}\": [");
     for row in 0..map.height() {
         text.push_str("    \"");
-        text.extend((0..map.width()).map(|col| {
-            if map.is_blocked(Cell::new(col, row)) {
-                '@'
-            } else {
-                '.'
-            }
-        }));
+        text.extend((row * map.width()..(row + 1) * map.width()).map(&cell));
         text.push('"');
         if row + 1 < map.height() {
             text.push(',');
         }
         text.push('\n');
     }
-    let _ = writeln!(text, "  ]");
-    let _ = writeln!(text, "}}");
-    text
+    let _ = writeln!(text, "  ]{end}");
 }
 
 #[cfg(test)]
@@ -215,9 +342,65 @@ mod tests {
 
     #[test]
     fn rejects_other_versions_by_number() {
-        let text = SMALL.replace("\"version\":1", "\"version\":2");
+        let text = SMALL.replace("\"version\":1", "\"version\":3");
         let error = parse(&text).unwrap_err();
-        assert!(error.reason.contains("unsupported version 2"), "{error}");
+        assert!(
+            error.reason.contains("unsupported version 3") && error.reason.contains("1 and 2"),
+            "{error}"
+        );
+    }
+
+    #[test]
+    fn version_2_costs_and_terrain_round_trip_exactly() {
+        let text = SMALL.replace("\"version\":1", "\"version\":2").replace(
+            "\"...\"]",
+            "\"...\"], \"costs\": [\"159\", \"321\"], \"terrain\": [{\"name\": \"floor\", \"cost\": 1}, {\"name\": \"ice\", \"cost\": 5}]",
+        );
+        let map = parse(&text).unwrap();
+        assert_eq!(map.cost(Cell::new(1, 0)), 5);
+        // The obstacle's digit 9 is ignored.
+        assert_eq!(map.cost(Cell::new(2, 0)), 1);
+        assert_eq!(map.cost(Cell::new(0, 1)), 3);
+        assert_eq!(map.terrain().name_of(5), "ice");
+        let written = to_string(&map);
+        assert!(written.contains("\"version\": 2"), "{written}");
+        assert_eq!(parse(&written).unwrap(), map);
+        assert_eq!(to_string(&parse(&written).unwrap()), written);
+    }
+
+    #[test]
+    fn a_map_without_costs_is_written_as_version_1() {
+        let map = parse(SMALL).unwrap();
+        let written = to_string(&map);
+        assert!(written.contains("\"version\": 1,"), "{written}");
+        assert!(!written.contains("costs") && !written.contains("terrain"));
+        let mut costly = map.clone();
+        costly.set_cost(Cell::new(0, 0), 4).unwrap();
+        let costly_text = to_string(&costly);
+        assert!(costly_text.contains("\"version\": 2,") && !costly_text.contains("terrain"));
+        assert_eq!(parse(&costly_text).unwrap(), costly);
+    }
+
+    #[test]
+    fn bad_costs_are_refused_with_their_line() {
+        let v2 = SMALL.replace("\"version\":1", "\"version\":2");
+        let with_costs = |costs: &str| v2.replace("\"...\"]", &format!("\"...\"],\n\"costs\": {costs}"));
+        let error = parse(&with_costs("[\"110\", \"111\"]")).unwrap_err();
+        assert!(error.reason.contains("costs row 0") && error.reason.contains("'0'"), "{error}");
+        assert_eq!(error.line, Some(4));
+        let error = parse(&with_costs("[\"11\", \"111\"]")).unwrap_err();
+        assert!(error.reason.contains("has 2 cells"), "{error}");
+        let error = parse(&with_costs("[\"111\"]")).unwrap_err();
+        assert!(error.reason.contains("1 rows"), "{error}");
+        let in_v1 = SMALL.replace("\"...\"]", "\"...\"], \"costs\": [\"111\", \"111\"]");
+        let error = parse(&in_v1).unwrap_err();
+        assert!(error.reason.contains("needs \"version\": 2"), "{error}");
+        let twin = v2.replace(
+            "\"...\"]",
+            "\"...\"], \"terrain\": [{\"name\": \"a\", \"cost\": 2}, {\"name\": \"b\", \"cost\": 2}]",
+        );
+        let error = parse(&twin).unwrap_err();
+        assert!(error.reason.contains("both have cost 2"), "{error}");
     }
 
     #[test]

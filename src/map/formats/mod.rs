@@ -3,7 +3,7 @@
 //!
 //! | format | read | write |
 //! |---|---|---|
-//! | our JSON (`diaco-map`, version 1) | yes | yes |
+//! | our JSON (`diaco-map`, version 1, or 2 with terrain) | yes | yes |
 //! | MovingAI `.map` | yes | yes |
 //! | MovingAI `.scen` | yes ([`scen`]) | — |
 //! | ROS map_server YAML + PGM/PNG | yes | yes (YAML + PGM) |
@@ -78,11 +78,21 @@ impl MapFormat {
 pub struct LoadOptions {
     /// PNG import: a pixel whose mean of R, G, B is below this value (0–255) is an obstacle.
     pub png_threshold: u8,
+    /// PNG import: read the grey level of a free pixel as its terrain cost (white 1, the
+    /// threshold's grey 9) instead of plain floor. Off by default.
+    pub png_costs: bool,
+    /// ROS `scale` maps: cells between the thresholds are free with a cost 2–9 that grows with
+    /// their occupancy, instead of obstacles (map_server's decoding). Off by default.
+    pub ros_scale_costs: bool,
 }
 
 impl Default for LoadOptions {
     fn default() -> Self {
-        Self { png_threshold: 128 }
+        Self {
+            png_threshold: 128,
+            png_costs: false,
+            ros_scale_costs: false,
+        }
     }
 }
 
@@ -163,12 +173,12 @@ pub fn load_map(path: &Path, options: &LoadOptions) -> Result<LoadedMap, FileErr
             (map, format)
         }
         MapFormat::Ros => {
-            let map = ros::load(path, &mut warnings)?;
+            let map = ros::load(path, options.ros_scale_costs, &mut warnings)?;
             (map, format)
         }
         MapFormat::Png => {
             let bytes = fsutil::read_bounded(path).map_err(|e| FileError::io(path, &e))?;
-            let map = png::parse(&bytes, &stem_name(path), options.png_threshold)
+            let map = png::parse(&bytes, &stem_name(path), options)
                 .map_err(|e| FileError::parse(path, e))?;
             (map, format)
         }

@@ -1,8 +1,21 @@
 //! MovingAI benchmark maps (Sturtevant 2012): a header of `type`, `height`, `width` lines in
 //! any order (`type` may be missing), the line `map`, then the rows. `.` and `G` are free,
-//! `@`, `O` and `T` blocked; `S` (swamp) and `W` (water) are read as free with a warning.
+//! `@`, `O` and `T` blocked; `S` (swamp) and `W` (water) are free cells of the terrain classes
+//! `swamp` and `water` of the default table (costs 7 and 9). Writing turns those two classes
+//! back into `S` and `W`; the format has no other costs.
 
+use crate::map::terrain::{FLOOR_COST, TerrainTable};
 use crate::map::{Cell, GridMap, ParseError, check_size};
+
+/// The terrain class of a MovingAI `S` cell.
+pub const SWAMP_CLASS: &str = "swamp";
+/// The terrain class of a MovingAI `W` cell.
+pub const WATER_CLASS: &str = "water";
+
+/// The cost of the class `name` in `table`, if it has one.
+fn class_cost(table: &TerrainTable, name: &str) -> Option<u8> {
+    table.by_name(name).map(|class| class.cost)
+}
 
 /// Parses a MovingAI `.map`; start and goal go on the first and last free cells.
 pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridMap, ParseError> {
@@ -74,9 +87,11 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
         )));
     };
     let (width, height) = check_size(width, height)?;
+    let table = TerrainTable::default();
+    let swamp = class_cost(&table, SWAMP_CLASS).unwrap_or(FLOOR_COST);
+    let water = class_cost(&table, WATER_CLASS).unwrap_or(FLOOR_COST);
     let mut blocked = Vec::with_capacity(width * height);
-    let mut swamp = 0usize;
-    let mut water = 0usize;
+    let mut costs = Vec::with_capacity(width * height);
     let mut rows = 0;
     for (line_no, line) in lines {
         if rows == height {
@@ -96,17 +111,11 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
             ));
         }
         for (col, ch) in line.chars().enumerate() {
-            let is_blocked = match ch {
-                '.' | 'G' => false,
-                '@' | 'O' | 'T' => true,
-                'S' => {
-                    swamp += 1;
-                    false
-                }
-                'W' => {
-                    water += 1;
-                    false
-                }
+            let (is_blocked, cost) = match ch {
+                '.' | 'G' => (false, FLOOR_COST),
+                '@' | 'O' | 'T' => (true, FLOOR_COST),
+                'S' => (false, swamp),
+                'W' => (false, water),
                 other => {
                     return Err(ParseError::at(
                         line_no,
@@ -115,6 +124,7 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
                 }
             };
             blocked.push(is_blocked);
+            costs.push(cost);
         }
         rows += 1;
     }
@@ -123,17 +133,17 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
             "the file ends after {rows} rows, but the height is {height}"
         )));
     }
-    for (count, what) in [(swamp, "swamp 'S'"), (water, "water 'W'")] {
-        if count > 0 {
-            warnings.push(format!("{count} {what} cells read as free"));
-        }
-    }
-    Ok(GridMap::from_mask(name, width, height, blocked)?)
+    Ok(GridMap::from_mask_and_costs(
+        name, width, height, blocked, costs,
+    )?)
 }
 
-/// Writes a map as MovingAI `.map` (`.` free, `@` blocked). Start, goal and cell size are not
-/// part of the format.
+/// Writes a map as MovingAI `.map` (`.` free, `@` blocked, `S` and `W` for cells of the
+/// map's `swamp` and `water` classes). Start, goal, cell size and other costs are not part of
+/// the format: those cells are written as `.`.
 pub fn to_string(map: &GridMap) -> String {
+    let swamp = class_cost(map.terrain(), SWAMP_CLASS);
+    let water = class_cost(map.terrain(), WATER_CLASS);
     let mut text = format!(
         "type octile\nheight {}\nwidth {}\nmap\n",
         map.height(),
@@ -142,8 +152,14 @@ pub fn to_string(map: &GridMap) -> String {
     text.reserve(map.len() + map.height());
     for row in 0..map.height() {
         for col in 0..map.width() {
-            text.push(if map.is_blocked(Cell::new(col, row)) {
+            let cell = Cell::new(col, row);
+            let cost = Some(map.cost(cell));
+            text.push(if map.is_blocked(cell) {
                 '@'
+            } else if cost == swamp && swamp != Some(FLOOR_COST) {
+                'S'
+            } else if cost == water && water != Some(FLOOR_COST) {
+                'W'
             } else {
                 '.'
             });
@@ -164,7 +180,19 @@ mod tests {
         let map = parse(text, "t", &mut warnings).unwrap();
         assert!(map.is_blocked(Cell::new(1, 0)));
         assert!(map.is_free(Cell::new(2, 1)));
-        assert_eq!(warnings.len(), 2);
+        assert!(warnings.is_empty(), "{warnings:?}");
+        assert_eq!(map.terrain().name_of(map.cost(Cell::new(1, 1))), "swamp");
+        assert_eq!(map.terrain().name_of(map.cost(Cell::new(2, 1))), "water");
+        assert_eq!(map.cost(Cell::new(0, 1)), 1);
+    }
+
+    #[test]
+    fn swamp_and_water_round_trip() {
+        let mut warnings = Vec::new();
+        let text = "type octile\nheight 2\nwidth 4\nmap\nS.@W\nWWS.\n";
+        let map = parse(text, "t", &mut warnings).unwrap();
+        assert_eq!(to_string(&map), text);
+        assert_eq!(parse(&to_string(&map), "t", &mut warnings).unwrap(), map);
     }
 
     #[test]

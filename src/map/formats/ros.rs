@@ -5,13 +5,17 @@
 //! (`p = v/255` with `negate`); `p > occupied_thresh` is occupied (100), `p < free_thresh`
 //! free (0), anything between unknown (−1) in `trinary` mode. In `scale` mode the in-between
 //! cells get a scaled cost, and in `raw` mode the pixel value is the occupancy itself.
-//! For planning, only free cells are free: unknown and occupied cells are obstacles.
+//! For planning, only free cells are free: unknown and occupied cells are obstacles — unless
+//! the `ros_scale_costs` load option reads a `scale` map's in-between cells as free terrain
+//! whose cost grows with the occupancy ([`scale_cost`]). A map with costs is saved in `scale`
+//! mode with grey levels that read back as the same costs.
 
 use std::path::Path;
 
 use serde::Deserialize;
 
 use crate::fsutil;
+use crate::map::terrain::{FLOOR_COST, MAX_COST};
 use crate::map::{Cell, FileError, GridMap, ParseError};
 
 use super::{pgm, png, read_text};
@@ -267,9 +271,21 @@ pub fn decode_occupancy(yaml_path: &Path, meta: &RosMapMeta) -> Result<Occupancy
     })
 }
 
+/// The terrain cost of a `scale`-mode occupancy between the thresholds (1–99): the eight
+/// costs 2–9 split the range evenly, 1 → 2 and 99 → 9.
+pub fn scale_cost(occupancy: i8) -> u8 {
+    let above_free = u32::from(occupancy.clamp(1, 99) as u8 - 1);
+    FLOOR_COST + 1 + (above_free * u32::from(MAX_COST - FLOOR_COST) / 99) as u8
+}
+
 /// Loads a ROS map as a [`GridMap`]: free cells (occupancy 0) are free, everything else is an
-/// obstacle; `resolution` becomes the cell size and `origin` is kept.
-pub fn load(yaml_path: &Path, warnings: &mut Vec<String>) -> Result<GridMap, FileError> {
+/// obstacle; with `scale_costs` a `scale` map's in-between cells are free with their
+/// [`scale_cost`]. `resolution` becomes the cell size and `origin` is kept.
+pub fn load(
+    yaml_path: &Path,
+    scale_costs: bool,
+    warnings: &mut Vec<String>,
+) -> Result<GridMap, FileError> {
     let text = read_text(yaml_path)?;
     let meta = parse_meta(&text).map_err(|e| FileError::parse(yaml_path, e))?;
     let grid = decode_occupancy(yaml_path, &meta)?;
@@ -277,15 +293,22 @@ pub fn load(yaml_path: &Path, warnings: &mut Vec<String>) -> Result<GridMap, Fil
     if unknown > 0 {
         warnings.push(format!("{unknown} unknown cells read as obstacles"));
     }
+    let costed = scale_costs && meta.mode == RosMode::Scale;
     let mut blocked = vec![false; grid.width * grid.height];
+    let mut costs = vec![FLOOR_COST; grid.width * grid.height];
     for (index, &value) in grid.data.iter().enumerate() {
         let row_from_bottom = index / grid.width;
         let col = index % grid.width;
         let row = grid.height - 1 - row_from_bottom;
-        blocked[row * grid.width + col] = value != 0;
+        let target = row * grid.width + col;
+        if costed && (1..=99).contains(&value) {
+            costs[target] = scale_cost(value);
+        } else {
+            blocked[target] = value != 0;
+        }
     }
     let name = super::stem_name(yaml_path);
-    let mut map = GridMap::from_mask(name, grid.width, grid.height, blocked)
+    let mut map = GridMap::from_mask_and_costs(name, grid.width, grid.height, blocked, costs)
         .map_err(|e| FileError::whole(yaml_path, e.to_string()))?;
     map.set_cell_size_m(meta.resolution)
         .map_err(|e| FileError::whole(yaml_path, e.to_string()))?;
@@ -293,27 +316,68 @@ pub fn load(yaml_path: &Path, warnings: &mut Vec<String>) -> Result<GridMap, Fil
     Ok(map)
 }
 
-/// The map as map_saver writes it: 254 free, 0 occupied, top row first.
+/// The decoding of the maps we write: map_saver's thresholds, `scale` mode.
+fn written_meta() -> RosMapMeta {
+    RosMapMeta {
+        image: String::new(),
+        image_line: 1,
+        resolution: 1.0,
+        origin: [0.0; 3],
+        negate: false,
+        occupied_thresh: 0.65,
+        free_thresh: 0.25,
+        mode: RosMode::Scale,
+    }
+}
+
+/// The grey level we write for a cell of cost `cost` (2–9): the middle one of the greys that
+/// [`written_meta`] decodes to that cost, so the file reads back exactly.
+fn cost_grey(meta: &RosMapMeta, cost: u8) -> u8 {
+    let greys: Vec<u8> = (0..=255u8)
+        .filter(|&grey| {
+            let occupancy = occupancy(meta, grey, 255);
+            (1..=99).contains(&occupancy) && scale_cost(occupancy) == cost
+        })
+        .collect();
+    greys.get(greys.len() / 2).copied().unwrap_or(254)
+}
+
+/// The map as map_saver writes it: 254 free, 0 occupied, top row first; a cell with a cost
+/// above 1 gets the `scale`-mode grey that reads back as that cost.
 pub fn to_pixels(map: &GridMap) -> Vec<u8> {
+    let meta = written_meta();
+    let greys: Vec<u8> = (0..=MAX_COST)
+        .map(|cost| match cost {
+            0 | FLOOR_COST => 254,
+            _ => cost_grey(&meta, cost),
+        })
+        .collect();
     (0..map.height())
         .flat_map(|row| {
+            let greys = &greys;
             (0..map.width()).map(move |col| {
-                if map.is_blocked(Cell::new(col, row)) {
+                let cell = Cell::new(col, row);
+                if map.is_blocked(cell) {
                     0
                 } else {
-                    254
+                    greys[usize::from(map.cost(cell))]
                 }
             })
         })
         .collect()
 }
 
-/// The YAML of a map saved with its image `image_name`.
+/// The YAML of a map saved with its image `image_name`: `trinary` mode, or `scale` for a map
+/// with costs.
 pub fn yaml_text(map: &GridMap, image_name: &str) -> String {
     let [x, y, yaw] = map.origin_m().unwrap_or([0.0; 3]);
+    let meta = written_meta();
+    let mode = if map.has_costs() { "scale" } else { "trinary" };
     format!(
-        "image: {image_name}\nmode: trinary\nresolution: {}\norigin: [{x:?}, {y:?}, {yaw:?}]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n",
-        map.cell_size_m()
+        "image: {image_name}\nmode: {mode}\nresolution: {}\norigin: [{x:?}, {y:?}, {yaw:?}]\nnegate: 0\noccupied_thresh: {}\nfree_thresh: {}\n",
+        map.cell_size_m(),
+        meta.occupied_thresh,
+        meta.free_thresh
     )
 }
 
@@ -350,6 +414,16 @@ mod tests {
                 .reason
                 .contains("unknown field `extra`")
         );
+    }
+
+    #[test]
+    fn every_cost_has_a_grey_that_reads_back() {
+        let meta = written_meta();
+        for cost in 2..=MAX_COST {
+            let grey = cost_grey(&meta, cost);
+            assert_eq!(scale_cost(occupancy(&meta, grey, 255)), cost, "grey {grey}");
+        }
+        assert_eq!((scale_cost(1), scale_cost(99)), (2, 9));
     }
 
     #[test]
