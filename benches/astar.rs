@@ -1,5 +1,6 @@
-//! Criterion benchmarks of the foundation: A* on a 512×512 maze, the 160 arena scenarios, and
-//! loading a 4096×4096 map.
+//! Criterion benchmarks of the foundation: A* on a 512×512 maze (plain, and with corridors 4
+//! wide and random terrain costs 1–9), the 160 arena scenarios, and loading a 4096×4096 map
+//! (version 1, version 2 with random terrain, MovingAI, ROS).
 //!
 //! Run with `cargo bench --bench astar`.
 
@@ -10,7 +11,7 @@ use std::time::Duration;
 use criterion::{Criterion, criterion_group, criterion_main};
 use diaco::map::MoveRule;
 use diaco::map::formats::{LoadOptions, load_map, read_text, save_map, scen};
-use diaco::map::generate::{maze, random_obstacles};
+use diaco::map::generate::{maze, random_obstacles, random_terrain, wide_maze};
 use diaco::plan::astar::AStar;
 use diaco::plan::scenarios::run_scenarios;
 
@@ -18,6 +19,17 @@ fn astar_maze(c: &mut Criterion) {
     let Ok(map) = maze(512, 512, 1) else { return };
     let mut search = AStar::new(&map, MoveRule::NoCornerCutting);
     c.bench_function("astar_maze_512x512", |b| {
+        b.iter(|| black_box(search.find(map.start(), map.goal())));
+    });
+}
+
+fn astar_weighted_maze(c: &mut Criterion) {
+    let Ok(mut map) = wide_maze(512, 512, 4, 1) else {
+        return;
+    };
+    random_terrain(&mut map, 9, 1);
+    let mut search = AStar::new(&map, MoveRule::NoCornerCutting);
+    c.bench_function("astar_weighted_maze_512x512", |b| {
         b.iter(|| black_box(search.find(map.start(), map.goal())));
     });
 }
@@ -42,14 +54,22 @@ fn load_large_map(c: &mut Criterion) {
     let Ok(map) = random_obstacles(4096, 4096, 0.2, 1) else {
         return;
     };
+    let mut weighted = map.clone();
+    random_terrain(&mut weighted, 9, 1);
     let Ok(dir) = tempfile::tempdir() else { return };
     let mut group = c.benchmark_group("load_4096x4096");
     group
         .sample_size(10)
         .measurement_time(Duration::from_secs(10));
-    for file_name in ["map.json", "map.map", "map.yaml"] {
+    let files = [
+        ("map.json", &map),
+        ("map-v2.json", &weighted),
+        ("map.map", &map),
+        ("map.yaml", &map),
+    ];
+    for (file_name, map) in files {
         let path = dir.path().join(file_name);
-        if save_map(&map, &path).is_err() {
+        if save_map(map, &path).is_err() {
             continue;
         }
         group.bench_function(file_name, |b| {
@@ -59,5 +79,11 @@ fn load_large_map(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, astar_maze, arena_scenarios, load_large_map);
+criterion_group!(
+    benches,
+    astar_maze,
+    astar_weighted_maze,
+    arena_scenarios,
+    load_large_map
+);
 criterion_main!(benches);

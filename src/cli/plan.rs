@@ -403,6 +403,8 @@ fn report(
             "goal": map.goal(),
             "found": path.is_some(),
             "length": path.map(|p| p.length),
+            "length_m": path.map(|p| p.length * map.cell_size_m()),
+            "cost": path.map(|p| p.cost(map)),
             "path": path.map(|p| p.cells.clone()).unwrap_or_default(),
             "grid_numbers": path.map(|p| p.grid_numbers(map)).unwrap_or_default(),
             "elapsed_ms": elapsed_ms,
@@ -421,8 +423,13 @@ fn report(
         )));
     };
     if !args.json {
+        let cost = if map.has_costs() {
+            format!(" and cost {:.6}", path.cost(map))
+        } else {
+            String::new()
+        };
         print_stdout(&format!(
-            "{}: {} path of length {:.6} ({} cells) from {} to {} in {elapsed_ms:.3} ms{summary}\n",
+            "{}: {} path of length {:.6}{cost} ({} cells) from {} to {} in {elapsed_ms:.3} ms{summary}\n",
             map.name(),
             provenance.algorithm,
             path.length,

@@ -1,5 +1,5 @@
-//! Path export: JSON (cells, grid numbers, waypoints in metres with yaw, length, map name,
-//! algorithm, parameters, seed) and CSV `step,col,row,grid_number,x_m,y_m`.
+//! Path export: JSON (cells, grid numbers, waypoints in metres with yaw, length, terrain cost,
+//! map name, algorithm, parameters, seed) and CSV `step,col,row,grid_number,x_m,y_m`.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -32,6 +32,8 @@ struct PathFile<'a> {
     seed: Option<u64>,
     length: f64,
     length_m: f64,
+    /// The cost under the terrain cost rule (the length on a map without costs).
+    cost: f64,
     cells: &'a [Cell],
     grid_numbers: Vec<usize>,
     waypoints: Vec<Waypoint>,
@@ -48,6 +50,7 @@ pub fn path_json(map: &GridMap, path: &GridPath, provenance: &PathProvenance) ->
         seed: provenance.seed,
         length: path.length,
         length_m: path.length * map.cell_size_m(),
+        cost: path.cost(map),
         cells: &path.cells,
         grid_numbers: path.grid_numbers(map),
         waypoints: waypoints(map, &path.cells),

@@ -1,5 +1,6 @@
 //! The maps shipped in `maps/`, built into the binary so the app's File ▸ Examples opens them
-//! wherever it runs: the five 20×20 teaching and literature maps and the large maps of the
+//! wherever it runs: the five 20×20 teaching and literature maps, the two 20×20 terrain maps
+//! and the large maps of the
 //! "Large maps" of docs/planners.md (a 256×256 city, a 412×395 game map, a real SLAM map, a 512×512
 //! maze), each with its start and goal.
 
@@ -25,7 +26,7 @@ impl Example {
 }
 
 /// Every shipped map, small ones first.
-pub const EXAMPLES: [Example; 9] = [
+pub const EXAMPLES: [Example; 11] = [
     Example {
         label: "Liu 2017 (20×20)",
         about: "The map of Liu et al. (2017), reference [25] of the paper; the default map.",
@@ -52,6 +53,16 @@ pub const EXAMPLES: [Example; 9] = [
         json: include_str!("../../maps/pillars-20x20.json"),
     },
     Example {
+        label: "Swamp (20×20 terrain)",
+        about: "A swamp with a mud rim across the straight line: the cheapest path walks round it.",
+        json: include_str!("../../maps/terrain-swamp-20x20.json"),
+    },
+    Example {
+        label: "Gravel strip (20×20 terrain)",
+        about: "A rock in a field: the short way round is a gravel strip, the cheap way the longer floor above.",
+        json: include_str!("../../maps/terrain-gravel-20x20.json"),
+    },
+    Example {
         label: "Boston (256×256 city)",
         about: "Boston_0_256 of the MovingAI city set, its longest scenario (379.53).",
         json: include_str!("../../maps/large/boston-0-256.json"),
@@ -76,6 +87,31 @@ pub const EXAMPLES: [Example; 9] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::map::MoveRule;
+    use crate::plan::astar::astar;
+
+    /// On both terrain maps the cheapest path is not the shortest: A* with costs pays less
+    /// than the shortest path would, over a longer way.
+    #[test]
+    fn terrain_maps_make_the_cheapest_path_longer() {
+        for example in EXAMPLES.iter().filter(|e| e.label.contains("terrain")) {
+            let map = example.load().unwrap();
+            assert!(map.has_costs(), "{}", example.label);
+            let rule = MoveRule::NoCornerCutting;
+            let cheapest = astar(&map, map.start(), map.goal(), rule).unwrap();
+            let unweighted = map.without_costs();
+            let shortest = astar(&unweighted, map.start(), map.goal(), rule).unwrap();
+            assert!(
+                cheapest.cost(&map) < shortest.cost(&map) - 1.0,
+                "{}: {} vs {}",
+                example.label,
+                cheapest.cost(&map),
+                shortest.cost(&map)
+            );
+            assert!(cheapest.length > shortest.length, "{}", example.label);
+            assert_eq!(crate::map::formats::diaco_json::to_string(&map), example.json);
+        }
+    }
 
     #[test]
     fn every_example_loads_and_has_a_path() {

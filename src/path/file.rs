@@ -45,6 +45,8 @@ struct StoredPath {
     _length: Option<IgnoredAny>,
     #[serde(rename = "length_m")]
     _length_m: Option<IgnoredAny>,
+    #[serde(rename = "cost")]
+    _cost: Option<IgnoredAny>,
     cells: Vec<Cell>,
     #[serde(rename = "grid_numbers")]
     _grid_numbers: Option<IgnoredAny>,
