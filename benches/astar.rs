@@ -23,15 +23,24 @@ fn astar_maze(c: &mut Criterion) {
     });
 }
 
+/// A* on 512×512 mazes with corridors 2 and 4 cells wide (room to step round a costly
+/// cell), with random costs 1–9 on every free cell and, as the baseline, without.
 fn astar_weighted_maze(c: &mut Criterion) {
-    let Ok(mut map) = wide_maze(512, 512, 4, 1) else {
-        return;
-    };
-    random_terrain(&mut map, 9, 1);
-    let mut search = AStar::new(&map, MoveRule::NoCornerCutting);
-    c.bench_function("astar_weighted_maze_512x512", |b| {
-        b.iter(|| black_box(search.find(map.start(), map.goal())));
-    });
+    let mut group = c.benchmark_group("astar_weighted_maze_512x512");
+    for corridor in [2, 4] {
+        let Ok(plain) = wide_maze(512, 512, corridor, 1) else {
+            return;
+        };
+        let mut weighted = plain.clone();
+        random_terrain(&mut weighted, 9, 1);
+        for (label, map) in [("costs_1_to_9", &weighted), ("unweighted", &plain)] {
+            let mut search = AStar::new(map, MoveRule::NoCornerCutting);
+            group.bench_function(format!("corridor_{corridor}_{label}"), |b| {
+                b.iter(|| black_box(search.find(map.start(), map.goal())));
+            });
+        }
+    }
+    group.finish();
 }
 
 fn arena_scenarios(c: &mut Criterion) {

@@ -22,7 +22,8 @@ pub const MAX_CLASS_NAME: usize = 32;
 /// The cost of one move of length `step` (1 or √2, in cells) between cells of costs `from`
 /// and `to`: `step · (c_from + c_to) / 2`. Every planner and every path metric uses it.
 pub fn move_cost(step: f64, from: u8, to: u8) -> f64 {
-    step * (f64::from(u16::from(from) + u16::from(to)) / 2.0)
+    // Halving by a multiplication is exact (and what keeps unit costs bit for bit).
+    step * (f64::from(u16::from(from) + u16::from(to)) * 0.5)
 }
 
 /// A named terrain with its cost.
