@@ -52,12 +52,18 @@ fn plan_json_reports_cost_beside_length_on_terrain() {
     };
     // From the start the cheapest path walks round the swamp on floor: cost = length.
     let round = plan(&[]);
-    let (length, cost) = (round["length"].as_f64().unwrap(), round["cost"].as_f64().unwrap());
+    let (length, cost) = (
+        round["length"].as_f64().unwrap(),
+        round["cost"].as_f64().unwrap(),
+    );
     assert_eq!(cost, length);
     assert!(length > 17.5, "the shortest way is 17.41 long; {length}");
     // From the middle of the swamp every path pays for the swamp cells it leaves by.
     let out = plan(&["--start", "9,9"]);
-    let (length, cost) = (out["length"].as_f64().unwrap(), out["cost"].as_f64().unwrap());
+    let (length, cost) = (
+        out["length"].as_f64().unwrap(),
+        out["cost"].as_f64().unwrap(),
+    );
     assert!(cost > 4.0 * length / 2.0, "length {length}, cost {cost}");
     assert_eq!(out["length_m"].as_f64().unwrap(), length);
 }

@@ -45,7 +45,9 @@ fn weighted_map(width: usize, height: usize, density: f64, seed: u64) -> GridMap
             name: name.to_owned(),
             cost,
         };
-        map.set_terrain(TerrainTable::new(vec![class("floor", 1), class("ice \"slick\"", 6)]).unwrap());
+        map.set_terrain(
+            TerrainTable::new(vec![class("floor", 1), class("ice \"slick\"", 6)]).unwrap(),
+        );
     }
     map
 }
@@ -215,9 +217,13 @@ fn png_import_reads_dark_pixels_as_obstacles() {
     let loaded = load_map(&path, &LoadOptions::default()).unwrap();
     assert!(loaded.map.is_blocked(Cell::new(2, 1)));
     assert!(loaded.map.is_free(Cell::new(3, 1)));
-    let strict = load_map(&path, &LoadOptions {
+    let strict = load_map(
+        &path,
+        &LoadOptions {
             png_threshold: 200,
             ..LoadOptions::default()
-        }).unwrap();
+        },
+    )
+    .unwrap();
     assert!(strict.map.is_blocked(Cell::new(3, 1)));
 }

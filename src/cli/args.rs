@@ -204,7 +204,7 @@ pub fn plan_route(
                     map.name(),
                     crate::plan::colony::no_ant_arrived(
                         result.history.iterations.len(),
-                        optimum.length
+                        optimum.cost(map)
                     )
                 )));
             }

@@ -109,7 +109,8 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             map.goal()
         )));
     };
-    let optimal_length = optimum.length;
+    // The optimum the colonies are measured against is a cost (the length without costs).
+    let optimal_length = optimum.cost(&map);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
         .build()

@@ -131,8 +131,7 @@ fn walk_a_path(
     params: &GaitParams,
 ) -> Result<(GaitPlan, serde_json::Value), CliError> {
     let map = match &args.map {
-        Some(path) => MapArgs::with_endpoints(path.clone(), args.start, args.goal)
-        .load()?,
+        Some(path) => MapArgs::with_endpoints(path.clone(), args.start, args.goal).load()?,
         None => preset::avoidance_map().map_err(|e| {
             CliError::Failed(format!(
                 "the avoidance preset's built-in map is invalid: {e}"

@@ -279,7 +279,8 @@ fn plan_colony(
             map.goal()
         )));
     };
-    let optimal_length = optimum.length;
+    // The optimum the colony is measured against is a cost (the length without costs).
+    let optimal_length = optimum.cost(map);
     let began = Instant::now();
     let result = colony.run(seed);
     let elapsed_ms = began.elapsed().as_secs_f64() * 1e3;

@@ -195,8 +195,7 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
         )));
     }
     let robot = load_robot(args.robot.as_deref())?;
-    let map = MapArgs::with_endpoints(args.map.clone(), args.start, args.goal)
-    .load()?;
+    let map = MapArgs::with_endpoints(args.map.clone(), args.start, args.goal).load()?;
     let cells = match &args.path {
         Some(file) => read_path_file(file, &map)?.cells,
         None => plan_route(&map, args.algo, args.seed, false)?,

@@ -246,8 +246,7 @@ fn one_line(s: &Summary) -> String {
 /// The map of `--map`, or the avoidance preset's built-in one.
 fn load_map(args: &SimulateArgs) -> Result<GridMap, CliError> {
     match &args.map {
-        Some(path) => Ok(MapArgs::with_endpoints(path.clone(), args.start, args.goal)
-        .load()?),
+        Some(path) => Ok(MapArgs::with_endpoints(path.clone(), args.start, args.goal).load()?),
         None => preset::avoidance_map().map_err(|e| {
             CliError::Failed(format!(
                 "the avoidance preset's built-in map is invalid: {e}"

@@ -109,7 +109,7 @@ mod tests {
                 shortest.cost(&map)
             );
             assert!(cheapest.length > shortest.length, "{}", example.label);
-            assert_eq!(crate::map::formats::diaco_json::to_string(&map), example.json);
+            assert_eq!(diaco_json::to_string(&map), example.json);
         }
     }
 
@@ -119,8 +119,8 @@ mod tests {
             let map = example
                 .load()
                 .unwrap_or_else(|e| panic!("{}: {e}", example.label));
-            let rule = crate::map::MoveRule::NoCornerCutting;
-            let path = crate::plan::astar::astar(&map, map.start(), map.goal(), rule);
+            let rule = MoveRule::NoCornerCutting;
+            let path = astar(&map, map.start(), map.goal(), rule);
             assert!(path.is_some(), "{}", example.label);
         }
     }

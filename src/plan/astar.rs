@@ -180,11 +180,7 @@ impl<'map> AStar<'map> {
                 let direction = Direction::ALL[bit];
                 let (dc, dr) = direction.offset();
                 let next_index = (index as isize + dr * stride + dc) as usize;
-                let step = move_cost(
-                    direction.step_length(),
-                    cost_here,
-                    self.costs[next_index],
-                );
+                let step = move_cost(direction.step_length(), cost_here, self.costs[next_index]);
                 let next_state = &mut self.state[next_index];
                 let g = current.g + step;
                 let improves =

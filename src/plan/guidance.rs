@@ -3,10 +3,14 @@
 //! (one Dijkstra over the legal moves, as A*-guided ant colonies use it), dead-end filling (cells
 //! that no shortest path can use become walls for the ants before they start), and the banded
 //! logarithm that lets the progress heuristic keep its contrast hundreds of cells from the goal.
+//!
+//! All of it is cost-aware (SPEC §9): a distance is the cost of the cheapest path under the
+//! terrain cost rule `d · (c_i + c_j) / 2`, which on a map without costs is its length.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
+use crate::map::terrain::move_cost;
 use crate::map::{Cell, Direction, GridMap, MoveRule};
 
 use super::graph::MoveGraph;
@@ -44,10 +48,11 @@ impl PartialOrd for Queued {
     }
 }
 
-/// The length of the shortest legal path from every cell to `source` (moves are symmetric, so
-/// also from `source` to every cell), in cell units; infinite where no path exists. One
-/// Dijkstra over `graph`, O(n log n).
-pub fn distance_field(graph: &MoveGraph, source: usize) -> Vec<f64> {
+/// The cost of the cheapest legal path from every cell to `source` (moves and their costs are
+/// symmetric, so also from `source` to every cell) on cells of row-major `costs`, in cell
+/// units; its length on a map without costs; infinite where no path exists. One Dijkstra over
+/// `graph`, O(n log n).
+pub fn distance_field(graph: &MoveGraph, costs: &[u8], source: usize) -> Vec<f64> {
     let mut distance = vec![f64::INFINITY; graph.len()];
     let mut queue = BinaryHeap::new();
     distance[source] = 0.0;
@@ -62,7 +67,7 @@ pub fn distance_field(graph: &MoveGraph, source: usize) -> Vec<f64> {
         let moves = graph.mask(index);
         for direction in (0..8).filter(|&direction| moves & (1 << direction) != 0) {
             let next = graph.neighbour(index, direction);
-            let through = d + step_length(direction);
+            let through = d + move_cost(step_length(direction), costs[index], costs[next]);
             if through < distance[next] {
                 distance[next] = through;
                 queue.push(Queued {
@@ -75,19 +80,25 @@ pub fn distance_field(graph: &MoveGraph, source: usize) -> Vec<f64> {
     distance
 }
 
-/// Whether blocking `cell` keeps every pair of its legal neighbours one legal move apart. Then
-/// a path through `cell` (two moves, at least 2 long) always has a shortcut (one move, at most
-/// √2), so no shortest path uses it, and no diagonal move past its corner is lost either (the
+/// Whether blocking `cell` keeps every pair of its legal neighbours one legal move apart, that
+/// move costing no more than the two through `cell`. Then a path through `cell` always has a
+/// shortcut at most as costly (without costs: one move of at most √2 against two of at least
+/// 2), so no cheapest path needs it, and no diagonal move past its corner is lost either (the
 /// two ends of such a move are both its neighbours and would have to stay one move apart).
 fn is_dead_end(map: &mut GridMap, cell: Cell, rule: MoveRule) -> bool {
-    let neighbours: Vec<Cell> = map.neighbours(cell, rule).map(|(to, _)| to).collect();
+    let neighbours: Vec<(Cell, f64)> = map.neighbours(cell, rule).collect();
+    let cost = map.cost(cell);
+    let via = |(to, step): (Cell, f64)| move_cost(step, cost, map.cost(to));
+    let through: Vec<f64> = neighbours.iter().map(|&n| via(n)).collect();
     map.set_blocked(cell, true);
     let mut neighbours_adjacent = true;
-    'pairs: for (position, &a) in neighbours.iter().enumerate() {
-        for &b in &neighbours[position + 1..] {
-            let one_move = Direction::ALL
-                .into_iter()
-                .any(|direction| map.can_move(a, direction, rule) == Some(b));
+    'pairs: for (position, &(a, _)) in neighbours.iter().enumerate() {
+        for (offset, &(b, _)) in neighbours[position + 1..].iter().enumerate() {
+            let detour = through[position] + through[position + 1 + offset];
+            let one_move = Direction::ALL.into_iter().any(|direction| {
+                map.can_move(a, direction, rule) == Some(b)
+                    && move_cost(direction.step_length(), map.cost(a), map.cost(b)) <= detour
+            });
             if !one_move {
                 neighbours_adjacent = false;
                 break 'pairs;
@@ -95,6 +106,8 @@ fn is_dead_end(map: &mut GridMap, cell: Cell, rule: MoveRule) -> bool {
         }
     }
     map.set_blocked(cell, false);
+    // Blocking and freeing a cell leaves it plain floor: give it back its terrain.
+    let _ = map.set_cost(cell, cost);
     neighbours_adjacent
 }
 
@@ -102,7 +115,8 @@ fn is_dead_end(map: &mut GridMap, cell: Cell, rule: MoveRule) -> bool {
 /// moves): blocks, again and again until none is left, every free cell other than `keep` whose
 /// legal neighbours stay pairwise one move apart without it — the tips of one-cell pockets and
 /// corridors, then the cells behind them. The length of every shortest path between the cells
-/// that remain is unchanged. Returns the filled map and how many cells it blocked.
+/// that remain is unchanged (and, on a map with costs, the cost of every cheapest path).
+/// Returns the filled map and how many cells it blocked.
 pub fn fill_dead_ends(map: &GridMap, rule: MoveRule, keep: &[Cell]) -> (GridMap, usize) {
     let mut filled = map.clone();
     let mut pending: Vec<Cell> = (0..map.len()).rev().map(|i| map.cell_at(i)).collect();
@@ -128,38 +142,44 @@ pub fn fill_dead_ends(map: &GridMap, rule: MoveRule, keep: &[Cell]) -> (GridMap,
     (filled, count)
 }
 
-/// The width of a band of goal distance, in cells: at least the longest step (√2), so two
-/// neighbours always lie in the same or adjacent bands.
+/// The width of a band of goal distance on a map without costs, in cells: at least the
+/// longest step (√2), so two neighbours always lie in the same or adjacent bands.
 pub const BAND_WIDTH: f64 = 2.0;
 
-/// The band of a goal distance: `⌊h / BAND_WIDTH⌋` (0 where the goal cannot be reached; such
-/// cells are never next to one that can, so their band is never compared).
-pub fn band_of(distance: f64) -> u32 {
+/// The band width on a map whose costliest cell costs `max_cost`: `BAND_WIDTH · max_cost`, at
+/// least the costliest step (`√2 · max_cost`), so neighbours stay in the same or adjacent bands.
+pub fn band_width(max_cost: u8) -> f64 {
+    BAND_WIDTH * f64::from(max_cost)
+}
+
+/// The band of a goal distance: `⌊h / B⌋` for band width `B` (0 where the goal cannot be
+/// reached; such cells are never next to one that can, so their band is never compared).
+pub fn band_of(distance: f64, width: f64) -> u32 {
     if distance.is_finite() {
-        (distance / BAND_WIDTH) as u32
+        (distance / width) as u32
     } else {
         0
     }
 }
 
-/// The progress heuristic's logarithm for a step of length `d_ij` onto a cell at goal distance
-/// `h_j` (ours): `ln η = −κ·(d_ij + h_j − B·band(h_j))`. The true heuristic is
+/// The progress heuristic's logarithm for a step costing `d_ij` onto a cell at goal distance
+/// `h_j`, bands `width` wide (ours): `ln η = −κ·(d_ij + h_j − B·band(h_j))`. The true heuristic is
 /// `η_ij = exp(−κ·(d_ij + h_j − h_i))` — it depends only on how much the step costs beyond the
 /// progress it makes, so its contrast between neighbours is the same next to the goal and 500
 /// cells away. `exp(κ·h_i)` is common to every move from i and cancels in eq. 1; what is left
 /// is split into this per-cell part, which never underflows, and a factor per band difference
 /// ([`band_factors`]).
-pub fn progress_ln_eta(kappa: f64, d_ij: f64, h_j: f64) -> f64 {
+pub fn progress_ln_eta(kappa: f64, d_ij: f64, h_j: f64, width: f64) -> f64 {
     if !h_j.is_finite() {
         return f64::NEG_INFINITY;
     }
-    -kappa * (d_ij + h_j - BAND_WIDTH * f64::from(band_of(h_j)))
+    -kappa * (d_ij + h_j - width * f64::from(band_of(h_j, width)))
 }
 
 /// `η^β` of a step that enters band `b_i − 1`, `b_i` or `b_i + 1` from band `b_i`, relative to
-/// a step within the band: `exp(−β·κ·B·Δb)` for Δb = −1, 0, 1.
-pub fn band_factors(beta: f64, kappa: f64) -> [f64; 3] {
-    [-1.0, 0.0, 1.0].map(|delta: f64| (-beta * kappa * BAND_WIDTH * delta).exp())
+/// a step within the band: `exp(−β·κ·B·Δb)` for Δb = −1, 0, 1, bands `width` wide.
+pub fn band_factors(beta: f64, kappa: f64, width: f64) -> [f64; 3] {
+    [-1.0, 0.0, 1.0].map(|delta: f64| (-beta * kappa * width * delta).exp())
 }
 
 #[cfg(test)]
@@ -181,7 +201,7 @@ mod tests {
         let rule = MoveRule::NoCornerCutting;
         let graph = MoveGraph::new(&map, rule);
         let goal = map.index(map.goal());
-        let field = distance_field(&graph, goal);
+        let field = distance_field(&graph, map.costs(), goal);
         for (index, &distance) in field.iter().enumerate() {
             let cell = map.cell_at(index);
             match astar(&map, cell, map.goal(), rule) {
@@ -223,6 +243,34 @@ mod tests {
     }
 
     #[test]
+    fn cost_aware_fields_and_filling_keep_every_cheapest_cost() {
+        let rule = MoveRule::NoCornerCutting;
+        for seed in 0..6 {
+            let mut map = crate::map::generate::random_obstacles(12, 9, 0.3, seed).unwrap();
+            crate::map::generate::random_terrain(&mut map, 9, seed);
+            let graph = MoveGraph::new(&map, rule);
+            let field = distance_field(&graph, map.costs(), map.index(map.goal()));
+            let (filled, _) = fill_dead_ends(&map, rule, &[map.start(), map.goal()]);
+            for (index, &distance) in field.iter().enumerate() {
+                let cell = map.cell_at(index);
+                let optimum = astar(&map, cell, map.goal(), rule).map(|p| p.cost(&map));
+                match optimum {
+                    Some(cost) => assert!((distance - cost).abs() < 1e-9, "{seed} {cell}"),
+                    None => assert!(distance.is_infinite(), "{seed} {cell}"),
+                }
+                if filled.is_free(cell) {
+                    assert_eq!(filled.cost(cell), map.cost(cell));
+                    let after = astar(&filled, cell, map.goal(), rule).map(|p| p.cost(&filled));
+                    match (optimum, after) {
+                        (Some(a), Some(b)) => assert!((a - b).abs() < 1e-9, "{seed} {cell}"),
+                        (a, b) => assert_eq!(a.is_some(), b.is_some(), "{seed} {cell}"),
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn open_rooms_are_not_filled() {
         let map = text_map(&["......", "......", "......"]);
         let (_, count) = fill_dead_ends(&map, MoveRule::NoCornerCutting, &[]);
@@ -238,9 +286,9 @@ mod tests {
         // Moving straight toward the goal against a sideways step, near and far.
         for h_i in [3.0, 503.0] {
             let ratio = |d_ij: f64, h_j: f64| {
-                let ln = progress_ln_eta(kappa, d_ij, h_j);
-                let delta = band_of(h_j) as i64 - band_of(h_i) as i64;
-                (beta * ln).exp() * band_factors(beta, kappa)[(delta + 1) as usize]
+                let ln = progress_ln_eta(kappa, d_ij, h_j, BAND_WIDTH);
+                let delta = band_of(h_j, BAND_WIDTH) as i64 - band_of(h_i, BAND_WIDTH) as i64;
+                (beta * ln).exp() * band_factors(beta, kappa, BAND_WIDTH)[(delta + 1) as usize]
             };
             let toward = ratio(1.0, h_i - 1.0);
             let sideways = ratio(1.0, h_i);

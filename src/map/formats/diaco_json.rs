@@ -384,9 +384,13 @@ mod tests {
     #[test]
     fn bad_costs_are_refused_with_their_line() {
         let v2 = SMALL.replace("\"version\":1", "\"version\":2");
-        let with_costs = |costs: &str| v2.replace("\"...\"]", &format!("\"...\"],\n\"costs\": {costs}"));
+        let with_costs =
+            |costs: &str| v2.replace("\"...\"]", &format!("\"...\"],\n\"costs\": {costs}"));
         let error = parse(&with_costs("[\"110\", \"111\"]")).unwrap_err();
-        assert!(error.reason.contains("costs row 0") && error.reason.contains("'0'"), "{error}");
+        assert!(
+            error.reason.contains("costs row 0") && error.reason.contains("'0'"),
+            "{error}"
+        );
         assert_eq!(error.line, Some(4));
         let error = parse(&with_costs("[\"11\", \"111\"]")).unwrap_err();
         assert!(error.reason.contains("has 2 cells"), "{error}");

@@ -1,6 +1,7 @@
 //! One ant's walk: the roulette wheel over at most eight precomputed weights, the taboo list
 //! and backtracking, and our path straightening, all on per-ant buffers allocated once per run.
 
+use crate::map::terrain::move_cost;
 use crate::rng::Pcg32;
 
 use super::setup::Colony;
@@ -124,8 +125,10 @@ impl Colony<'_> {
     /// Appends the path of the ant in `scratch` to `out`, straightened if the switch is on.
     pub(super) fn append_final_path(&self, scratch: &mut AntScratch, out: &mut Vec<u32>) {
         if self.params.switches.straighten {
+            let costs = self.map.has_costs().then(|| self.map.costs());
             straighten(
                 &self.graph,
+                costs,
                 &scratch.path,
                 &mut scratch.on_path,
                 &mut scratch.position,
@@ -187,12 +190,16 @@ impl AntScratch {
 pub(super) struct AntPath {
     pub(super) begin: usize,
     pub(super) end: usize,
+    /// Its cost `L_k` (its length on a map without costs).
     pub(super) length: f64,
 }
 
-/// The length of a legal path of row-major cell indices: straight steps count 1, diagonal √2, summed
-/// as `straight + diagonal·√2` so equal paths have bit-equal lengths.
-pub(super) fn cells_length(width: usize, cells: &[u32]) -> f64 {
+/// The cost of a legal path of row-major cell indices on cells of row-major `costs`: a
+/// straight step costs `(c_i + c_j)/2`, a diagonal one `√2·(c_i + c_j)/2`, summed as
+/// `S/2 + (D/2)·√2` with the integer sums S and D of `c_i + c_j` over the straight and the
+/// diagonal steps, so equal paths have bit-equal costs; with every cost 1 it is the length
+/// `straight + diagonal·√2`, bit for bit.
+pub(super) fn cells_cost(width: usize, costs: &[u8], cells: &[u32]) -> f64 {
     let mut straight = 0u64;
     let mut diagonal = 0u64;
     for pair in cells.windows(2) {
@@ -205,21 +212,24 @@ pub(super) fn cells_length(width: usize, cells: &[u32]) -> f64 {
         } else {
             a % width != b % width && a / width != b / width
         };
+        let both = u64::from(costs[a]) + u64::from(costs[b]);
         if is_diagonal {
-            diagonal += 1;
+            diagonal += both;
         } else {
-            straight += 1;
+            straight += both;
         }
     }
-    straight as f64 + diagonal as f64 * std::f64::consts::SQRT_2
+    straight as f64 * 0.5 + diagonal as f64 * 0.5 * std::f64::consts::SQRT_2
 }
 
 /// Our path straightening (SPEC §3.7, after Liu 2017's geometric optimisation): from each cell,
 /// jump to the furthest later cell of the path that is a legal neighbour, cutting the detour in
-/// between. Appends the shortened path to `out`. `on_path`/`position` are per-cell buffers
-/// marked with `stamp`.
+/// between. On a map with `costs`, only a jump that costs no more than the detour it cuts (a
+/// diagonal over costly cells can cost more than two floor steps round a corner). Appends the
+/// shortened path to `out`. `on_path`/`position` are per-cell buffers marked with `stamp`.
 fn straighten(
     graph: &MoveGraph,
+    costs: Option<&[u8]>,
     path: &[u32],
     on_path: &mut [u32],
     position: &mut [u32],
@@ -233,13 +243,45 @@ fn straighten(
     let Some(&first) = path.first() else {
         return;
     };
+    // The cost of the path up to each of its cells, when the map has costs.
+    let cost_to: Vec<f64> = costs.map_or_else(Vec::new, |costs| {
+        let mut total = 0.0;
+        let mut cost_to = vec![0.0];
+        for pair in path.windows(2) {
+            let (a, b) = (pair[0] as usize, pair[1] as usize);
+            let diagonal = graph
+                .moves(a)
+                .any(|(target, diagonal)| target == b && diagonal);
+            let step = if diagonal {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            };
+            total += move_cost(step, costs[a], costs[b]);
+            cost_to.push(total);
+        }
+        cost_to
+    });
     out.push(first);
     let mut at = 0usize;
     while at + 1 < path.len() {
         let mut furthest = at + 1;
-        for (target, _) in graph.moves(path[at] as usize) {
-            if on_path[target] == stamp {
-                furthest = furthest.max(position[target] as usize);
+        let from = path[at] as usize;
+        for (target, diagonal) in graph.moves(from) {
+            if on_path[target] != stamp {
+                continue;
+            }
+            let later = position[target] as usize;
+            let cheaper = costs.is_none_or(|costs| {
+                let step = if diagonal {
+                    std::f64::consts::SQRT_2
+                } else {
+                    1.0
+                };
+                move_cost(step, costs[from], costs[target]) <= cost_to[later] - cost_to[at]
+            });
+            if cheaper {
+                furthest = furthest.max(later);
             }
         }
         out.push(path[furthest]);
@@ -271,13 +313,64 @@ mod tests {
         let mut on_path = vec![0; map.len()];
         let mut position = vec![0; map.len()];
         let mut out = Vec::new();
-        straighten(&graph, &path, &mut on_path, &mut position, 1, &mut out);
+        straighten(
+            &graph,
+            None,
+            &path,
+            &mut on_path,
+            &mut position,
+            1,
+            &mut out,
+        );
         let short: Vec<Cell> = out.iter().map(|&i| map.cell_at(i as usize)).collect();
         assert_eq!(
             short,
             vec![Cell::new(0, 0), Cell::new(0, 1), Cell::new(1, 2)]
         );
-        assert!((cells_length(4, &out) - (SQRT_2 + 1.0)).abs() < 1e-15);
-        assert!((cells_length(4, &out) - path_length(&short)).abs() < 1e-15);
+        assert_eq!(cells_cost(4, map.costs(), &out), SQRT_2 + 1.0);
+        assert_eq!(cells_cost(4, map.costs(), &out), path_length(&short));
+    }
+
+    #[test]
+    fn straighten_keeps_a_cheaper_corner_and_costs_are_summed_exactly() {
+        let mut map = GridMap::new("t", 3, 3).unwrap();
+        // (0,1) and (1,0) are mud; the corner (0,0) between them is floor.
+        map.set_cost(Cell::new(0, 1), 9).unwrap();
+        map.set_cost(Cell::new(1, 0), 9).unwrap();
+        let graph = MoveGraph::new(&map, MoveRule::NoCornerCutting);
+        let cells = [Cell::new(0, 1), Cell::new(0, 0), Cell::new(1, 0)];
+        let path: Vec<u32> = cells.iter().map(|&c| map.index(c) as u32).collect();
+        let (mut on_path, mut position) = (vec![0; map.len()], vec![0; map.len()]);
+        let mut out = Vec::new();
+        let costs = Some(map.costs());
+        straighten(
+            &graph,
+            costs,
+            &path,
+            &mut on_path,
+            &mut position,
+            1,
+            &mut out,
+        );
+        // Round the corner costs 10, the diagonal 9·√2 ≈ 12.7: the corner stays.
+        assert_eq!(out, path);
+        assert_eq!(cells_cost(3, map.costs(), &out), 10.0);
+        let diagonal = [path[0], path[2]];
+        assert_eq!(cells_cost(3, map.costs(), &diagonal), 9.0 * SQRT_2);
+        let mut out = Vec::new();
+        straighten(
+            &graph,
+            None,
+            &path,
+            &mut on_path,
+            &mut position,
+            2,
+            &mut out,
+        );
+        assert_eq!(
+            out,
+            diagonal.to_vec(),
+            "without costs the diagonal is shorter"
+        );
     }
 }

@@ -6,7 +6,7 @@ use rayon::prelude::*;
 
 use crate::rng::Pcg32;
 
-use super::ant::{AntPath, AntScratch, Weights, cells_length};
+use super::ant::{AntPath, AntScratch, Weights, cells_cost};
 use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at};
 use super::setup::Colony;
 use crate::plan::GridPath;
@@ -188,9 +188,10 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
     pub fn finish(mut self) -> RunResult {
         while self.step().is_some() {}
         let map = self.colony.map;
-        let best = self.best.map(|(length, cells)| GridPath {
-            cells: cells.iter().map(|&i| map.cell_at(i as usize)).collect(),
-            length,
+        // The best is the cheapest path; its length is summed as its cost is (straight
+        // steps, then diagonals), so on a map without costs the two are equal bit for bit.
+        let best = self.best.map(|(_, cells)| {
+            GridPath::from_cells(cells.iter().map(|&i| map.cell_at(i as usize)).collect())
         });
         RunResult {
             seed: self.seed,
@@ -213,7 +214,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         );
         if beta.to_bits() != self.eta_beta.to_bits() {
             if colony.bands.is_some() {
-                self.weights.band_factors = band_factors(beta, params.kappa);
+                self.weights.band_factors = band_factors(beta, params.kappa, colony.band_width);
             }
             for ((power, logs), &free) in self
                 .eta_pow
@@ -247,7 +248,8 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
 
     /// Records the ant path stored in `ant_cells[begin..]` for the deposit.
     fn close_ant_path(&mut self, begin: usize) {
-        let length = cells_length(self.colony.map.width(), &self.ant_cells[begin..]);
+        let map = self.colony.map;
+        let length = cells_cost(map.width(), map.costs(), &self.ant_cells[begin..]);
         self.ant_paths.push(AntPath {
             begin,
             end: self.ant_cells.len(),
@@ -641,8 +643,10 @@ mod tests {
             switch_bits in 0u16..(1 << 14),
             corner_cutting: bool,
             run_seed in 0u64..1000,
+            max_cost in 1u8..=9,
         ) {
-            let map = crate::map::generate::random_obstacles(12, 10, density, map_seed).unwrap();
+            let mut map = crate::map::generate::random_obstacles(12, 10, density, map_seed).unwrap();
+            crate::map::generate::random_terrain(&mut map, max_cost, map_seed);
             let switches = Switches::only(
                 &Switch::ALL
                     .into_iter()
@@ -679,7 +683,43 @@ mod tests {
             if let Some(best) = &result.best {
                 proptest::prop_assert!((best.length - path_length(&best.cells)).abs() < 1e-9);
                 let optimum = crate::plan::astar::astar(&map, map.start(), map.goal(), rule);
-                proptest::prop_assert!(optimum.is_some_and(|o| best.length >= o.length - 1e-9));
+                let cost = best.cost(&map);
+                proptest::prop_assert!(optimum.is_some_and(|o| cost >= o.cost(&map) - 1e-9));
+                // L_k is the path's cost: the best so far is the best path's cost.
+                let best_so_far = result.history.iterations.last().and_then(|r| r.best_so_far);
+                proptest::prop_assert!(best_so_far.is_some_and(|b| (b - cost).abs() < 1e-9));
+            }
+        }
+    }
+
+    /// On both terrain teaching maps `diaco` and `diaco+` take the cheaper route, as A* does:
+    /// their best path costs less than the shortest path does, over a longer way.
+    #[test]
+    fn colonies_prefer_the_cheaper_route_on_the_terrain_maps() {
+        let rule = MoveRule::NoCornerCutting;
+        for example in crate::map::examples::EXAMPLES
+            .iter()
+            .filter(|e| e.label.contains("terrain"))
+        {
+            let map = example.load().unwrap();
+            let unweighted = map.without_costs();
+            let shortest_path =
+                crate::plan::astar::astar(&unweighted, map.start(), map.goal(), rule).unwrap();
+            let shortest = shortest_path.cost(&map);
+            let optimum = crate::plan::astar::astar(&map, map.start(), map.goal(), rule)
+                .unwrap()
+                .cost(&map);
+            for algorithm in ["diaco", "diaco+"] {
+                let params = Parameters::for_algorithm(algorithm).unwrap();
+                let best = Colony::new(&map, params).unwrap().run(1).best.unwrap();
+                let cost = best.cost(&map);
+                let label = format!("{} {algorithm}", example.label);
+                assert!(cost >= optimum - 1e-9, "{label}: {cost} < {optimum}");
+                assert!(
+                    cost < (optimum + shortest) / 2.0,
+                    "{label}: {cost}, shortest {shortest}"
+                );
+                assert!(best.length > shortest_path.length, "{label}");
             }
         }
     }

@@ -2,13 +2,14 @@
 //! deposit factors, initial pheromone, the potential field and diffusion kernel), computed once
 //! and shared by every run.
 
+use crate::map::terrain::FLOOR_COST;
 use crate::map::{GridMap, MapError};
 
 use super::formulas::{deposit_amount, heuristic, initial_pheromone};
 use crate::plan::apf::ForceField;
 use crate::plan::diffusion::DiffusionKernel;
 use crate::plan::graph::MoveGraph;
-use crate::plan::guidance::{band_of, distance_field, fill_dead_ends, progress_ln_eta};
+use crate::plan::guidance::{band_of, band_width, distance_field, fill_dead_ends, progress_ln_eta};
 use crate::plan::params::{HeuristicKind, ParamError, Parameters};
 
 /// Why a colony could not be set up.
@@ -41,6 +42,8 @@ pub struct Colony<'map> {
     pub(super) graph: MoveGraph,
     /// The band of each cell's goal distance, when the progress heuristic is on.
     pub(super) bands: Option<Vec<u32>>,
+    /// The width of a band: wide enough for the costliest step of the map.
+    pub(super) band_width: f64,
     /// The goal distance `h` of each cell, kept for the η layer when the progress heuristic
     /// is on (its per-cell `ln η` is banded and would draw a sawtooth).
     pub(super) progress_distance: Option<Vec<f64>>,
@@ -74,14 +77,40 @@ impl<'map> Colony<'map> {
         let graph = MoveGraph::new(walked, params.move_rule());
         let kind = params.heuristic_kind();
         let cells = 0..map.len();
-        let goal_field =
-            (switches.geodesic || switches.step_budget).then(|| distance_field(&graph, goal));
+        let costs = map.costs();
+        let goal_field = (switches.geodesic || switches.step_budget)
+            .then(|| distance_field(&graph, costs, goal));
         let start_field =
-            (switches.geodesic && switches.init).then(|| distance_field(&graph, start));
+            (switches.geodesic && switches.init).then(|| distance_field(&graph, costs, start));
+        // On a map with costs a straight line knows nothing of the terrain: without the
+        // geodesic switch the distances are the costs of the cheapest paths over the terrain
+        // with the obstacles ignored (as the straight line ignores them).
+        let terrain_fields = if map.has_costs() && !switches.geodesic {
+            let open = vec![false; map.len()];
+            let open_map =
+                GridMap::from_mask_and_costs("", width, map.height(), open, costs.to_vec())?;
+            let open_graph = MoveGraph::new(&open_map, params.move_rule());
+            let from_start = switches
+                .init
+                .then(|| distance_field(&open_graph, costs, start));
+            Some((distance_field(&open_graph, costs, goal), from_start))
+        } else {
+            None
+        };
         let geodesic = |field: &Option<Vec<f64>>, from: usize, j: usize| match field {
             Some(field) if switches.geodesic => field[j],
-            _ => euclid(width, from, j),
+            _ => match &terrain_fields {
+                Some((to_goal, _)) if from == goal => to_goal[j],
+                Some((_, Some(to_start))) if from == start => to_start[j],
+                _ => euclid(width, from, j),
+            },
         };
+        let max_cost = (0..map.len())
+            .filter(|&i| map.is_free(map.cell_at(i)))
+            .map(|i| costs[i])
+            .max()
+            .unwrap_or(FLOOR_COST);
+        let band_width = band_width(max_cost);
         let goal_distance: Vec<f64> = cells
             .clone()
             .map(|j| geodesic(&goal_field, goal, j))
@@ -91,15 +120,19 @@ impl<'map> Colony<'map> {
             .clone()
             .map(|i| walked.is_free(walked.cell_at(i)) && goal_distance[i].is_finite())
             .collect();
+        // The step term of a heuristic is the cost of entering j, `d_ij · c_j` (the table has
+        // one entry per target cell; along a path it differs from the cost rule only by half
+        // the costs of its two ends).
         let ln_eta = cells
             .clone()
             .map(|j| {
                 let d_jg = goal_distance[j];
-                [1.0, std::f64::consts::SQRT_2].map(|step| {
+                [1.0, std::f64::consts::SQRT_2].map(|length| {
+                    let step = length * f64::from(costs[j]);
                     if !free[j] {
                         0.0
                     } else if switches.progress {
-                        progress_ln_eta(params.kappa, step, d_jg)
+                        progress_ln_eta(params.kappa, step, d_jg, band_width)
                     } else if kind == HeuristicKind::Goal && j == goal {
                         0.0
                     } else {
@@ -108,9 +141,12 @@ impl<'map> Colony<'map> {
                 })
             })
             .collect();
-        let bands = switches
-            .progress
-            .then(|| goal_distance.iter().map(|&h| band_of(h)).collect());
+        let bands = switches.progress.then(|| {
+            goal_distance
+                .iter()
+                .map(|&h| band_of(h, band_width))
+                .collect()
+        });
         let n_exit: Vec<u8> = cells
             .clone()
             .map(|i| walked.n_exit(walked.cell_at(i)))
@@ -159,6 +195,7 @@ impl<'map> Colony<'map> {
             params,
             graph,
             bands,
+            band_width,
             progress_distance: switches.progress.then_some(goal_distance),
             field,
             kernel,
