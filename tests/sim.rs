@@ -164,6 +164,10 @@ fn every_shipped_map_s_avoidance_plan_stays_finite_on_a_short_horizon() {
         let plan = plan_along_path(&robot, &params, &map, &path_cells).unwrap();
         let sim = simulate(&plan, Some(&map), &config, &mut |_| {}).unwrap();
         assert_eq!(sim.summary.status, Status::Completed, "{}", path.display());
+        // Every second of the run is counted for the terrain under the robot.
+        let counted: f64 = sim.summary.time_per_terrain.iter().map(|t| t.time_s).sum();
+        let recorded = sim.records.last().unwrap().t_s - sim.records[0].t_s;
+        assert!((counted - recorded).abs() < 1e-9, "{}", path.display());
         for record in &sim.records {
             let values = record.body_m.into_iter().chain(record.com_m).chain([
                 record.roll_rad,

@@ -228,8 +228,19 @@ fn one_line(s: &Summary) -> String {
         Some(false) => ", missed the goal",
         None => "",
     };
+    // Time per terrain class, when the robot walked on more than plain floor.
+    let terrain = if s.time_per_terrain.iter().any(|t| t.cost > 1) {
+        let times: Vec<String> = s
+            .time_per_terrain
+            .iter()
+            .map(|t| format!("{} {:.1} s", t.class, t.time_s))
+            .collect();
+        format!("; time on {}", times.join(", "))
+    } else {
+        String::new()
+    };
     format!(
-        "simulate: {:?} after {:.1} s; yaw {:.1}° of {:.1}° commanded; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{goal}",
+        "simulate: {:?} after {:.1} s; yaw {:.1}° of {:.1}° commanded; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{goal}{terrain}",
         s.status,
         s.sim_time_s,
         s.achieved_yaw_deg,

@@ -41,11 +41,20 @@ pub struct GaitParams {
     pub clearance_m: f64,
     /// Sample rate of the timeline, in hertz.
     pub rate_hz: f64,
+    /// Whether the trot slows on costly ground: over cells of cost `c` the stride is
+    /// `stride_m / c` (ours, for terrain costs; it changes nothing on a map without costs).
+    #[serde(default = "slow_on_terrain_default")]
+    pub slow_on_terrain: bool,
+}
+
+/// Gait files written before terrain costs lack `slow_on_terrain`: it is on by default.
+const fn slow_on_terrain_default() -> bool {
+    true
 }
 
 impl Default for GaitParams {
     /// The paper's steering experiment (§5.2): `T_sw = T_st = 2 s`, `S = 0.25 m`,
-    /// `H = 0.08 m`, `θ_max = 22.5°`, turns in place, 100 Hz.
+    /// `H = 0.08 m`, `θ_max = 22.5°`, turns in place, 100 Hz; slower on costly terrain.
     fn default() -> Self {
         Self {
             swing_s: 2.0,
@@ -57,13 +66,14 @@ impl Default for GaitParams {
             shortcut: false,
             clearance_m: 0.30,
             rate_hz: 100.0,
+            slow_on_terrain: slow_on_terrain_default(),
         }
     }
 }
 
 impl GaitParams {
     /// The names `--set` accepts.
-    pub const NAMES: [&'static str; 9] = [
+    pub const NAMES: [&'static str; 10] = [
         "swing_s",
         "stance_s",
         "stride_m",
@@ -73,6 +83,7 @@ impl GaitParams {
         "shortcut",
         "clearance_m",
         "rate_hz",
+        "slow_on_terrain",
     ];
 
     /// `θ_max` in radians.
@@ -119,6 +130,9 @@ impl GaitParams {
                 }
             }
             "shortcut" => self.shortcut = crate::settings::switch(value).map_err(bad)?,
+            "slow_on_terrain" => {
+                self.slow_on_terrain = crate::settings::switch(value).map_err(bad)?;
+            }
             _ => {
                 return Err(bad(format!(
                     "unknown parameter (known: {})",

@@ -188,11 +188,19 @@ impl GaitPlan {
                 reason: reason.to_owned(),
             };
             match motion {
-                Motion::Walk { distance_m, .. } => {
+                Motion::Walk {
+                    distance_m,
+                    stride_m,
+                } => {
                     if !(distance_m.is_finite() && distance_m >= 0.0) {
                         return Err(bad("a walk needs a finite distance of at least 0 m"));
                     }
-                    builder.walk(distance_m)?;
+                    if !(stride_m.is_finite() && stride_m > 0.0) && distance_m > 1e-9 {
+                        return Err(bad("a walk needs a finite, positive stride"));
+                    }
+                    // The stored stride (2L/k; less than the gait's on costly terrain) lays the
+                    // walk out again in the same k steps.
+                    builder.walk(distance_m, stride_m.min(params.stride_m))?;
                 }
                 Motion::Steer {
                     turn_rad,
@@ -362,17 +370,16 @@ impl<'a> Builder<'a> {
     }
 
     /// A straight walk of `distance_m` along the current heading, from and to the nominal
-    /// stance. With k = ⌈2L/S⌉ and stride s = 2L/k it has k + 1 phases: the body advances s/4,
+    /// stance, with strides of at most `max_stride_m` (the gait's `stride_m`, or less on
+    /// costly terrain). With k = ⌈2L/S⌉ and stride s = 2L/k it has k + 1 phases: the body advances s/4,
     /// then s/2 per phase, then s/4; each swing foot lands at its nominal place for the body
     /// s/4 ahead of the touch-down pose, but never beyond the walk's end — so the first and last
     /// swings are half steps (s/2), the others whole steps (s), and the walk ends nominal.
-    pub(super) fn walk(&mut self, distance_m: f64) -> Result<(), GaitError> {
+    pub(super) fn walk(&mut self, distance_m: f64, max_stride_m: f64) -> Result<(), GaitError> {
         if distance_m <= 1e-9 {
             return Ok(());
         }
-        let half_steps = (2.0 * distance_m / self.params.stride_m - 1e-9)
-            .ceil()
-            .max(1.0);
+        let half_steps = (2.0 * distance_m / max_stride_m - 1e-9).ceil().max(1.0);
         self.reserve(half_steps + 1.0)?;
         let stride_m = 2.0 * distance_m / half_steps;
         let motion = Motion::Walk {
@@ -521,7 +528,7 @@ mod tests {
         for (turn_rad, leading) in [(1.2, Pair::LfRh), (-1.2, Pair::RfLh)] {
             for first in [Pair::LfRh, Pair::RfLh] {
                 let mut builder = Builder::new(&robot, &params, start(&robot), first).unwrap();
-                builder.walk(0.5).unwrap();
+                builder.walk(0.5, params.stride_m).unwrap();
                 builder.turn(turn_rad, 0.0).unwrap();
                 let plan = builder.finish(Vec::new(), None);
                 let steering = plan
@@ -558,7 +565,7 @@ mod tests {
         let params = GaitParams::default();
         let stride_m = params.stride_m;
         let mut builder = Builder::new(&robot, &params, start(&robot), Pair::LfRh).unwrap();
-        builder.walk(2.0).unwrap();
+        builder.walk(2.0, params.stride_m).unwrap();
         assert!(off_nominal_m(&builder, &builder.feet_m, &builder.pose) < 1e-12);
         let plan = builder.finish(Vec::new(), None);
         let phases = plan.phases();
@@ -660,7 +667,7 @@ mod tests {
             builder.turn(1e9, 0.0),
             Err(GaitError::TooManyPhases { max: MAX_PHASES })
         );
-        assert!(builder.walk(1e9).is_err());
+        assert!(builder.walk(1e9, params.stride_m).is_err());
         assert!(builder.phases.is_empty());
     }
 }

@@ -1,5 +1,6 @@
 //! Path → gait plan (SPEC §6.5): straight walks along the segments of the robot path and
-//! steering cycles at its corners, in place or blended into an arc.
+//! steering cycles at its corners, in place or blended into an arc. On a map with terrain
+//! costs a segment is walked in pieces of equal ground, each with the stride `S / c`.
 
 use super::params::{GaitParams, TurnMode};
 use super::plan::{Builder, GaitPlan, turn_cycles};
@@ -48,7 +49,14 @@ pub fn plan_along_path(
         }
         let entry_m = index.checked_sub(1).and_then(|c| arcs[c]).unwrap_or(0.0);
         let exit_m = arcs.get(index).copied().flatten().unwrap_or(0.0);
-        builder.walk(segment.length_m - entry_m - exit_m)?;
+        let walked_m = segment.length_m - entry_m - exit_m;
+        if params.slow_on_terrain && map.has_costs() {
+            for (length_m, cost) in ground_pieces(map, segment, entry_m, walked_m) {
+                builder.walk(length_m, params.stride_m / f64::from(cost))?;
+            }
+        } else {
+            builder.walk(walked_m, params.stride_m)?;
+        }
     }
     Ok(builder.finish(route, Some(metrics)))
 }
@@ -79,6 +87,34 @@ impl Segment {
             self.start_m[1] + sin * distance_m,
         ]
     }
+}
+
+/// How many points per cell [`ground_pieces`] looks at along a segment.
+const GROUND_SAMPLES_PER_CELL: f64 = 8.0;
+
+/// The stretch of `segment` from `from_m` on, `length_m` long, cut into pieces of equal
+/// terrain cost: `(length, cost)` in walking order. The ground is looked at every 1/8 cell, and
+/// a piece ends halfway between two samples of different cost.
+fn ground_pieces(map: &GridMap, segment: &Segment, from_m: f64, length_m: f64) -> Vec<(f64, u8)> {
+    let samples = ((length_m / map.cell_size_m() * GROUND_SAMPLES_PER_CELL).ceil() as usize).max(1);
+    let spacing_m = length_m / samples as f64;
+    let cost_at = |distance_m: f64| {
+        let [x, y] = segment.at(from_m + distance_m);
+        map.cell_at_m(x, y).map_or(1, |cell| map.cost(cell))
+    };
+    let mut pieces: Vec<(f64, u8)> = Vec::new();
+    let mut begin_m = 0.0;
+    let mut cost = cost_at(0.5 * spacing_m);
+    for sample in 1..samples {
+        let next = cost_at((sample as f64 + 0.5) * spacing_m);
+        if next != cost {
+            let end_m = sample as f64 * spacing_m;
+            pieces.push((end_m - begin_m, cost));
+            (begin_m, cost) = (end_m, next);
+        }
+    }
+    pieces.push((length_m - begin_m, cost));
+    pieces
 }
 
 /// For each corner (between segments i and i + 1), the tangent length of its blended arc —
@@ -187,6 +223,46 @@ mod tests {
         params.clearance_m = 0.45;
         let fallback = plan_along_path(&robot, &params, &tight, &l_path()).unwrap();
         assert_eq!(steers(&fallback), vec![(0.0, 0.0); 4]);
+    }
+
+    /// The walks of a plan: `(distance, stride)`.
+    fn walks(plan: &GaitPlan) -> Vec<(f64, f64)> {
+        plan.schedule()
+            .iter()
+            .filter_map(|entry| match entry.motion {
+                Motion::Walk {
+                    distance_m,
+                    stride_m,
+                } => Some((distance_m, stride_m)),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_trot_slows_on_costly_cells_unless_told_not_to() {
+        let robot = Robot::builtin().unwrap();
+        let mut map = GridMap::new("mud", 8, 8).unwrap();
+        // Mud (cost 5) on columns 2 and 3 of the first leg, which runs east along row 7.
+        for col in [2, 3] {
+            map.set_cost(Cell::new(col, 7), 5).unwrap();
+        }
+        let mut params = GaitParams::default();
+        let slow = plan_along_path(&robot, &params, &map, &l_path()).unwrap();
+        let pieces = walks(&slow);
+        // Floor from the centre of column 0 to the edge of column 2, mud for two cells, then
+        // floor to column 6; then the second leg north.
+        assert_eq!(pieces.len(), 4, "{pieces:?}");
+        assert!((pieces[0].0 - 1.5).abs() < 1e-9 && (pieces[1].0 - 2.0).abs() < 1e-9);
+        assert!(pieces[1].1 <= params.stride_m / 5.0 + 1e-12, "{pieces:?}");
+        assert!(pieces[0].1 > params.stride_m / 2.0, "{pieces:?}");
+        let end = slow.final_pose();
+        assert!((end.x_m - 6.5).abs() < 1e-9 && (end.y_m - 6.5).abs() < 1e-9);
+        params.slow_on_terrain = false;
+        let steady = plan_along_path(&robot, &params, &map, &l_path()).unwrap();
+        let floor = plan_along_path(&robot, &params, &map.without_costs(), &l_path()).unwrap();
+        assert_eq!(steady, floor);
+        assert!(slow.duration_s() > steady.duration_s() + 10.0);
     }
 
     #[test]

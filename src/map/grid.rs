@@ -422,6 +422,18 @@ impl GridMap {
         ]
     }
 
+    /// The cell under the world point `(x, y)` in metres (the inverse of
+    /// [`GridMap::centre_m`]), if it lies on the map.
+    pub fn cell_at_m(&self, x_m: f64, y_m: f64) -> Option<Cell> {
+        let s = self.cell_size_m;
+        let (col, up) = ((x_m / s).floor(), (y_m / s).floor());
+        let height = self.height as f64;
+        if !(col >= 0.0 && up >= 0.0 && col < self.width as f64 && up < height) {
+            return None;
+        }
+        Some(Cell::new(col as usize, (height - 1.0 - up) as usize))
+    }
+
     /// Whether two maps have the same cells, endpoints and cell size (names may differ).
     pub fn same_layout(&self, other: &GridMap) -> bool {
         self.width == other.width

@@ -25,13 +25,14 @@ use rapier3d::prelude::*;
 use serde::Serialize;
 
 use crate::gait::{GaitError, GaitPlan};
-use crate::map::{Cell, GridMap};
+use crate::map::GridMap;
+use crate::map::terrain::{FLOOR_COST, MAX_COST};
 use crate::path::Waypoint;
 use crate::robot::Leg;
 
 use controller::{Controller, PlanarPose};
 use quadruped::Quadruped;
-pub use record::{CycleYaw, FinalPose, Record, Status, Summary};
+pub use record::{CycleYaw, FinalPose, Record, Status, Summary, TerrainTime};
 use record::{RunTotals, summarise};
 
 /// Two shapes closer than this touch, metres (rapier also keeps predictive contacts a few
@@ -312,18 +313,25 @@ fn distance_to_route_m(route: &[Waypoint], p: [f64; 2]) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// The map cell under a world point, if it lies on the map.
-fn cell_under(map: &GridMap, p: [f64; 2]) -> Option<Cell> {
-    let s = map.cell_size_m();
-    let (col, up) = ((p[0] / s).floor(), (p[1] / s).floor());
-    let height = map.height() as f64;
-    if col < 0.0 || up < 0.0 || col >= map.width() as f64 || up >= height {
-        return None;
+/// How long the CoM spent over each terrain class of `map`: the time from each record to the
+/// next counts for the cell under the earlier one's CoM (off the map: not counted). Classes
+/// in order of cost, only those the robot walked on.
+fn time_per_terrain(map: &GridMap, records: &[Record]) -> Vec<TerrainTime> {
+    let mut seconds = [0.0f64; MAX_COST as usize + 1];
+    for pair in records.windows(2) {
+        let com = pair[0].com_m;
+        if let Some(cell) = map.cell_at_m(com[0], com[1]) {
+            seconds[usize::from(map.cost(cell))] += pair[1].t_s - pair[0].t_s;
+        }
     }
-    Some(Cell {
-        col: col as usize,
-        row: (height - 1.0 - up) as usize,
-    })
+    (FLOOR_COST..=MAX_COST)
+        .filter(|&cost| seconds[usize::from(cost)] > 0.0)
+        .map(|cost| TerrainTime {
+            class: map.terrain().name_of(cost),
+            cost,
+            time_s: seconds[usize::from(cost)],
+        })
+        .collect()
 }
 
 /// Simulates `plan` on `map` (or on flat ground), calling `progress` with the simulated time
@@ -383,6 +391,7 @@ pub fn simulate_with(
     let expected_records = (steps / record_every + 1).min((3600.0 * config.record_hz) as u64);
     let mut records = Vec::with_capacity(expected_records as usize);
     let mut totals = RunTotals {
+        terrain_time: Vec::new(),
         status: Status::Completed,
         max_tilt_rad: 0.0,
         min_height_m: f64::INFINITY,
@@ -490,9 +499,58 @@ pub fn simulate_with(
     totals.reached_goal = map.map(|map| {
         records
             .last()
-            .and_then(|r| cell_under(map, [r.com_m[0], r.com_m[1]]))
+            .and_then(|r| map.cell_at_m(r.com_m[0], r.com_m[1]))
             == Some(map.goal())
     });
+    totals.terrain_time = map.map_or_else(Vec::new, |map| time_per_terrain(map, &records));
     let summary = summarise(plan, &records, &totals, config);
     Ok(SimRun { records, summary })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::Cell;
+
+    /// A record at time `t_s` with the CoM at `(x, y)`, everything else at rest.
+    fn record_at(t_s: f64, x_m: f64, y_m: f64) -> Record {
+        Record {
+            t_s,
+            body_m: [x_m, y_m, 0.3],
+            roll_rad: 0.0,
+            pitch_rad: 0.0,
+            yaw_rad: 0.0,
+            yaw_rate_rad_per_s: 0.0,
+            com_m: [x_m, y_m, 0.3],
+            foot_contact: [true; 4],
+            target: Default::default(),
+            measured: Default::default(),
+            obstacle_contacts: 0,
+            path_deviation_m: 0.0,
+        }
+    }
+
+    #[test]
+    fn time_is_counted_per_terrain_class_under_the_centre_of_mass() {
+        let mut map = GridMap::new("t", 3, 1).unwrap();
+        map.set_cost(Cell::new(1, 0), 5).unwrap();
+        map.set_cost(Cell::new(2, 0), 6).unwrap();
+        // 1 s over floor, 2 s over mud, 0.5 s over the unnamed cost 6; the last record ends.
+        let records = [
+            record_at(0.0, 0.5, 0.5),
+            record_at(1.0, 1.2, 0.5),
+            record_at(2.0, 1.8, 0.5),
+            record_at(3.0, 2.5, 0.5),
+            record_at(3.5, 2.6, 0.5),
+        ];
+        let times = time_per_terrain(&map, &records);
+        let seen: Vec<(&str, u8, f64)> = times
+            .iter()
+            .map(|t| (t.class.as_str(), t.cost, t.time_s))
+            .collect();
+        assert_eq!(
+            seen,
+            vec![("floor", 1, 1.0), ("mud", 5, 2.0), ("cost 6", 6, 0.5)]
+        );
+    }
 }

@@ -80,6 +80,17 @@ pub struct FinalPose {
     pub yaw_deg: f64,
 }
 
+/// The time the robot spent over one terrain class.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TerrainTime {
+    /// The class's name (`floor`, `mud`, … or `cost N`).
+    pub class: String,
+    /// Its cost.
+    pub cost: u8,
+    /// Seconds the CoM spent over cells of this cost.
+    pub time_s: f64,
+}
+
 /// The summary of a run (the JSON of `diaco simulate --json`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -115,6 +126,8 @@ pub struct Summary {
     pub max_path_deviation_m: f64,
     /// Mean CoM distance from the planned path, metres.
     pub mean_path_deviation_m: f64,
+    /// The time over each terrain class walked on, cheapest first (empty without a map).
+    pub time_per_terrain: Vec<TerrainTime>,
     /// Simulated time, seconds.
     pub sim_time_s: f64,
     /// Wall-clock time of the physics loop, seconds.
@@ -133,6 +146,7 @@ pub struct Summary {
 
 /// What the run loop tracked besides the records.
 pub(super) struct RunTotals {
+    pub terrain_time: Vec<TerrainTime>,
     pub status: Status,
     pub max_tilt_rad: f64,
     pub min_height_m: f64,
@@ -237,6 +251,7 @@ pub(super) fn summarise(
         reached_goal: totals.reached_goal,
         max_path_deviation_m,
         mean_path_deviation_m,
+        time_per_terrain: totals.terrain_time.clone(),
         sim_time_s: totals.sim_time_s,
         wall_time_s: totals.wall_time_s,
         real_time_factor: if totals.wall_time_s > 0.0 {
