@@ -6,10 +6,13 @@ pub mod examples;
 pub mod formats;
 pub mod generate;
 mod grid;
+pub mod rects;
 pub mod terrain;
 
 pub use cell::{Cell, Direction};
-pub use error::{FileError, MapError, ParseError};
+pub use error::MapError;
+
+use crate::file_error::ParseError;
 pub use grid::{
     GridMap, MAX_CELL_SIZE_M, MAX_SIDE, MoveRule, check_size, path_length, step_lengths,
 };

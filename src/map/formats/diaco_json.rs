@@ -12,8 +12,9 @@ use std::fmt::Write as _;
 
 use serde::Deserialize;
 
+use crate::file_error::ParseError;
 use crate::map::terrain::{MAX_COST, TerrainTable};
-use crate::map::{Cell, GridMap, ParseError, check_size};
+use crate::map::{Cell, GridMap, check_size};
 
 /// The value of the `format` field.
 pub const FORMAT_TAG: &str = "diaco-map";

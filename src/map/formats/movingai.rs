@@ -4,8 +4,9 @@
 //! `swamp` and `water` of the default table (costs 7 and 9). Writing turns those two classes
 //! back into `S` and `W`; the format has no other costs.
 
+use crate::file_error::ParseError;
 use crate::map::terrain::{FLOOR_COST, TerrainTable};
-use crate::map::{Cell, GridMap, ParseError, check_size};
+use crate::map::{Cell, GridMap, check_size};
 
 /// The terrain class of a MovingAI `S` cell.
 pub const SWAMP_CLASS: &str = "swamp";

@@ -5,8 +5,9 @@
 use std::io::Cursor;
 
 use super::LoadOptions;
+use crate::file_error::ParseError;
 use crate::map::terrain::{FLOOR_COST, MAX_COST};
-use crate::map::{GridMap, MAX_SIDE, ParseError, check_size};
+use crate::map::{GridMap, MAX_SIDE, check_size};
 
 /// An image decoded to RGBA8, row-major, top row first, after its size was checked.
 pub(crate) fn decode_rgba(bytes: &[u8]) -> Result<image::RgbaImage, ParseError> {
