@@ -3,8 +3,9 @@
 //! DIACO switch that changes the run, saving and re-opening through a scripted file dialog and
 //! through the in-app one (its real widgets), a bad file that leaves the map untouched, the
 //! status bar's one message and the message log, a map fitted on open, a menu's closing click
-//! that paints nothing, Space on a stale run, a switch toggled after a run, and classic ACO's
-//! "no ant reached the goal" notice. Two small image snapshots of the editor and the compare
+//! that paints nothing, Space on a stale run, a switch toggled after a run, classic ACO's
+//! "no ant reached the goal" notice, and the Terrain tool (brush, fill, number keys, undo, the
+//! panel's cost). Two small image snapshots of the editor and the compare
 //! view.
 
 #![allow(
@@ -380,6 +381,63 @@ fn a_fast_drag_paints_every_cell_between_the_two_pointer_positions() {
         (1..=8).all(|col| (6..=7).any(|row| map.is_blocked(Cell::new(col, row)))),
         "a column of the stroke is free"
     );
+}
+
+#[test]
+fn the_terrain_tool_paints_classes_undoes_and_reports_cost() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.get_by_label("Terrain").click();
+    harness.run_steps(1);
+    // Key 5 picks the fifth class of the table, mud (cost 5); the brush paints it.
+    harness.key_press(egui::Key::Num5);
+    harness.run_steps(1);
+    assert_eq!(harness.state().studio.terrain_pen.cost, 5);
+    fast_drag(&mut harness, Cell::new(1, 2), Cell::new(3, 2));
+    let map = harness.state().studio.doc.map();
+    for col in 1..=3 {
+        assert_eq!(map.cost(Cell::new(col, 2)), 5, "column {col}");
+    }
+    assert_eq!(map.terrain().name_of(map.cost(Cell::new(2, 2))), "mud");
+    // Grass by its toolbar button, laid down as a fill: the floor region of the cell
+    // clicked, everything but the obstacles and the mud.
+    harness.get_by_label("2 grass").click();
+    harness.get_by_label("fill").click();
+    harness.run_steps(1);
+    click_cell(&mut harness, Cell::new(8, 6));
+    let map = harness.state().studio.doc.map();
+    assert_eq!(map.cost(Cell::new(8, 6)), 2);
+    assert_eq!(
+        map.cost(Cell::new(0, 0)),
+        2,
+        "the fill reaches round the wall"
+    );
+    assert_eq!(map.cost(Cell::new(2, 2)), 5, "the mud is another region");
+    assert!(map.is_blocked(Cell::new(5, 3)) && map.cost(Cell::new(5, 3)) == 1);
+    // A* plans round the costly cells; the panel shows length and cost.
+    harness.state_mut().studio.planner.algorithm = diaco::app::planning::Algorithm::Astar;
+    harness.get_by_label("Run").click();
+    harness.run_steps(2);
+    let report = harness.state_mut().studio.run_report();
+    let (cost, length) = (report.best.unwrap(), report.best_length.unwrap());
+    assert!(
+        cost > length,
+        "grass costs 2 per cell: cost {cost}, length {length}"
+    );
+    harness.get_by_label("best cost");
+    // Each stroke is one undo step; the saved map keeps the terrain.
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    let map = harness.state().studio.doc.map();
+    assert_eq!(
+        (map.cost(Cell::new(8, 6)), map.cost(Cell::new(2, 2))),
+        (1, 5)
+    );
+    let text = diaco::map::formats::diaco_json::to_string(map);
+    assert!(text.contains("\"version\": 2") && text.contains("\"costs\""));
+    assert_eq!(diaco::map::formats::diaco_json::parse(&text).unwrap(), *map);
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    harness.run_steps(2);
+    assert!(!harness.state().studio.doc.map().has_costs());
 }
 
 /// The in-app file dialog of the harness, in `dir` (the native dialog answers nothing at

@@ -241,9 +241,29 @@ impl DiacoApp {
                 (Key::S, Tool::Start),
                 (Key::G, Tool::Goal),
                 (Key::V, Tool::Select),
+                (Key::T, Tool::Terrain),
             ] {
                 if pressed(key) {
                     studio.tool = tool;
+                }
+            }
+            if studio.tool == Tool::Terrain {
+                let digits = [
+                    Key::Num1,
+                    Key::Num2,
+                    Key::Num3,
+                    Key::Num4,
+                    Key::Num5,
+                    Key::Num6,
+                    Key::Num7,
+                    Key::Num8,
+                    Key::Num9,
+                ];
+                let classes = studio.doc.map().terrain().classes();
+                for (key, class) in digits.into_iter().zip(classes) {
+                    if pressed(key) {
+                        studio.terrain_pen.cost = class.cost;
+                    }
                 }
             }
             if pressed(Key::OpenBracket) {
@@ -370,7 +390,7 @@ impl DiacoApp {
                     legend_bar_ui(ui);
                 }
                 ui.heading("Convergence");
-                let optimum = self.studio.optimal_path().map(|p| p.length);
+                let optimum = self.studio.optimal_cost();
                 let shown = self
                     .studio
                     .timeline

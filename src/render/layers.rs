@@ -15,6 +15,26 @@ pub const FREE: Rgba = [246, 246, 244, 255];
 pub const OBSTACLE: Rgba = [44, 44, 52, 255];
 /// Colour of obstacle cells under a heat map: a grey that viridis never takes.
 pub const OBSTACLE_OVER_HEAT: Rgba = [150, 150, 150, 255];
+/// Colours of free cells by terrain cost 1–9 (index 0 unused): floor is [`FREE`], then
+/// lighter to darker ground — grass, gravel, stairs, mud, …, swamp, and blue water at 9.
+const TERRAIN: [Rgba; 10] = [
+    FREE,
+    FREE,
+    [196, 226, 170, 255],
+    [214, 206, 186, 255],
+    [200, 184, 160, 255],
+    [176, 140, 100, 255],
+    [160, 130, 96, 255],
+    [128, 140, 90, 255],
+    [112, 124, 110, 255],
+    [120, 164, 214, 255],
+];
+
+/// The colour of a free cell of terrain cost `cost` (1–9; floor is [`FREE`]).
+pub fn terrain_color(cost: u8) -> Rgba {
+    TERRAIN[usize::from(cost).min(TERRAIN.len() - 1)]
+}
+
 /// A potential-field arrow over a heat map.
 pub const ARROW_ON_HEAT: Rgba = [255, 255, 255, 200];
 /// A potential-field arrow over the plain map (light free cells).
@@ -283,15 +303,17 @@ pub fn compose_in_range(
             .filter(|r| r.scale == layers.scale)
             .or_else(|| ValueRange::of(free_values(values), layers.scale))
     });
+    // Terrain lies under the heat map: free cells show their terrain unless a field covers them.
     let colors = map
         .obstacle_mask()
         .iter()
+        .zip(map.costs())
         .enumerate()
-        .map(|(index, &blocked)| match (blocked, field, range) {
+        .map(|(index, (&blocked, &cost))| match (blocked, field, range) {
             (true, Some(_), Some(_)) => OBSTACLE_OVER_HEAT,
             (true, _, _) => OBSTACLE,
             (false, Some(values), Some(range)) => viridis(range.normalise(values[index])),
-            _ => FREE,
+            _ => terrain_color(cost),
         })
         .collect();
     primitives.push(Primitive::Cells { colors });

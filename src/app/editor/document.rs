@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::app::editor::edit::{Edit, EditHistory};
+use crate::app::editor::edit::{CellState, Edit, EditHistory};
 use crate::file_error::FileError;
 use crate::map::formats::{LoadOptions, MapFormat, load_map, save_map};
 use crate::map::{Cell, GridMap};
@@ -20,7 +20,7 @@ pub struct MapDocument {
     id: u64,
     revision: u64,
     history: EditHistory,
-    stroke: Vec<(Cell, bool, bool)>,
+    stroke: Vec<(Cell, CellState, CellState)>,
 }
 
 impl MapDocument {
@@ -91,15 +91,37 @@ impl MapDocument {
     /// over). The stroke becomes one undo step at [`Self::end_stroke`].
     pub fn paint(&mut self, cells: impl IntoIterator<Item = Cell>, blocked: bool) {
         let (start, goal) = (self.map.start(), self.map.goal());
+        self.change_cells(cells, |map, cell| {
+            if cell != start && cell != goal {
+                map.set_blocked(cell, blocked);
+            }
+        });
+    }
+
+    /// Paints terrain of cost `cost` on the free cells among `cells` (obstacles keep no
+    /// terrain), as part of the current stroke like [`Self::paint`].
+    pub fn paint_terrain(&mut self, cells: impl IntoIterator<Item = Cell>, cost: u8) {
+        self.change_cells(cells, |map, cell| {
+            let _ = map.set_cost(cell, cost);
+        });
+    }
+
+    /// Applies `change` to each cell inside the map and records what it changed in the stroke.
+    fn change_cells(
+        &mut self,
+        cells: impl IntoIterator<Item = Cell>,
+        change: impl Fn(&mut GridMap, Cell),
+    ) {
         let mut any = false;
         for cell in cells {
-            if !self.map.contains(cell) || cell == start || cell == goal {
+            if !self.map.contains(cell) {
                 continue;
             }
-            let before = self.map.is_blocked(cell);
-            if before != blocked {
-                self.map.set_blocked(cell, blocked);
-                self.stroke.push((cell, before, blocked));
+            let before = CellState::of(&self.map, cell);
+            change(&mut self.map, cell);
+            let after = CellState::of(&self.map, cell);
+            if before != after {
+                self.stroke.push((cell, before, after));
                 any = true;
             }
         }
@@ -207,6 +229,26 @@ mod tests {
         assert_eq!(doc.map().obstacle_count(), 0);
         assert!(doc.redo());
         assert_eq!(doc.map().obstacle_count(), 2);
+    }
+
+    #[test]
+    fn terrain_strokes_undo_and_spare_obstacles() {
+        let mut doc = MapDocument::new(GridMap::new("t", 5, 5).unwrap());
+        doc.paint([Cell::new(2, 2)], true);
+        doc.end_stroke();
+        doc.paint_terrain([Cell::new(1, 2), Cell::new(2, 2), Cell::new(3, 2)], 5);
+        doc.paint_terrain([Cell::new(3, 2)], 3);
+        doc.end_stroke();
+        let map = doc.map();
+        assert_eq!(
+            (map.cost(Cell::new(1, 2)), map.cost(Cell::new(3, 2))),
+            (5, 3)
+        );
+        assert!(map.is_blocked(Cell::new(2, 2)) && map.cost(Cell::new(2, 2)) == 1);
+        assert!(doc.undo());
+        assert!(!doc.map().has_costs(), "one stroke, one undo step");
+        assert!(doc.redo());
+        assert_eq!(doc.map().cost(Cell::new(3, 2)), 3);
     }
 
     #[test]

@@ -35,11 +35,37 @@ pub fn line_cells(a: Cell, b: Cell) -> Vec<Cell> {
     cells
 }
 
+/// What an edit changes of one cell: whether it is an obstacle and, if free, its terrain cost.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CellState {
+    /// Whether the cell is an obstacle.
+    pub blocked: bool,
+    /// Its terrain cost (1 for an obstacle).
+    pub cost: u8,
+}
+
+impl CellState {
+    /// The state of `cell` on `map`.
+    pub fn of(map: &GridMap, cell: Cell) -> Self {
+        Self {
+            blocked: map.is_blocked(cell),
+            cost: map.cost(cell),
+        }
+    }
+
+    /// Gives `cell` this state on `map`.
+    fn apply(self, map: &mut GridMap, cell: Cell) {
+        map.set_blocked(cell, self.blocked);
+        // A free cell takes its cost back; an obstacle has none (`set_cost` leaves it).
+        let _ = map.set_cost(cell, self.cost);
+    }
+}
+
 /// One undoable change of a map.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Edit {
-    /// Cells whose obstacle state changed: `(cell, blocked before, blocked after)`.
-    Cells(Vec<(Cell, bool, bool)>),
+    /// Cells whose obstacle state or terrain changed: `(cell, before, after)`.
+    Cells(Vec<(Cell, CellState, CellState)>),
     /// Start and goal moved: `(start, goal)` before and after.
     Endpoints {
         /// Start and goal before the edit.
@@ -60,8 +86,16 @@ impl Edit {
     fn apply(&self, map: &mut GridMap, forward: bool) {
         match self {
             Edit::Cells(changes) => {
-                for &(cell, before, after) in changes {
-                    map.set_blocked(cell, if forward { after } else { before });
+                if forward {
+                    for &(cell, _, after) in changes {
+                        after.apply(map, cell);
+                    }
+                } else {
+                    // Backwards, last change first: a cell changed twice in one stroke ends
+                    // as it began.
+                    for &(cell, before, _) in changes.iter().rev() {
+                        before.apply(map, cell);
+                    }
                 }
             }
             Edit::Endpoints { before, after } => {
@@ -165,12 +199,15 @@ mod tests {
     }
 
     #[test]
-    fn undo_and_redo_restore_cells_and_endpoints() {
+    fn undo_and_redo_restore_cells_terrain_and_endpoints() {
         let mut map = GridMap::new("t", 4, 4).unwrap();
-        let original = map.clone();
         let mut history = EditHistory::default();
+        map.set_cost(Cell::new(1, 1), 5).unwrap();
+        let original = map.clone();
+        let mud = CellState::of(&map, Cell::new(1, 1));
         map.set_blocked(Cell::new(1, 1), true);
-        history.record(Edit::Cells(vec![(Cell::new(1, 1), false, true)]));
+        let wall = CellState::of(&map, Cell::new(1, 1));
+        history.record(Edit::Cells(vec![(Cell::new(1, 1), mud, wall)]));
         let before = (map.start(), map.goal());
         map.set_goal(Cell::new(2, 0)).unwrap();
         history.record(Edit::Endpoints {
@@ -179,7 +216,7 @@ mod tests {
         });
         let edited = map.clone();
         assert!(history.undo(&mut map) && history.undo(&mut map));
-        assert_eq!(map, original);
+        assert_eq!(map, original, "the mud under the wall comes back");
         assert!(!history.undo(&mut map));
         assert!(history.redo(&mut map) && history.redo(&mut map));
         assert_eq!(map, edited);

@@ -37,11 +37,62 @@ pub enum Tool {
     Goal,
     /// Drag a selection; Delete clears its obstacles.
     Select,
+    /// Paint terrain of one class with the brush, a rectangle or a fill ([`TerrainPen`]).
+    Terrain,
+}
+
+/// How the Terrain tool lays its class down.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TerrainShape {
+    /// Drag to paint with the brush.
+    #[default]
+    Brush,
+    /// Drag a rectangle.
+    Rectangle,
+    /// Click to fill the connected free cells of the same cost.
+    Fill,
+}
+
+impl TerrainShape {
+    /// Every shape, for the toolbar.
+    pub const ALL: [TerrainShape; 3] = [
+        TerrainShape::Brush,
+        TerrainShape::Rectangle,
+        TerrainShape::Fill,
+    ];
+
+    /// The toolbar label.
+    pub fn label(self) -> &'static str {
+        match self {
+            TerrainShape::Brush => "brush",
+            TerrainShape::Rectangle => "rectangle",
+            TerrainShape::Fill => "fill",
+        }
+    }
+}
+
+/// What the Terrain tool paints: a shape and a cost (one of the map's terrain classes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TerrainPen {
+    /// How it is laid down.
+    pub shape: TerrainShape,
+    /// The cost it paints, 1–9.
+    pub cost: u8,
+}
+
+impl Default for TerrainPen {
+    /// The brush with mud (cost 5): what a teacher paints across the straight line.
+    fn default() -> Self {
+        Self {
+            shape: TerrainShape::Brush,
+            cost: 5,
+        }
+    }
 }
 
 impl Tool {
     /// Every tool, for the toolbar.
-    pub const ALL: [Tool; 7] = [
+    pub const ALL: [Tool; 8] = [
         Tool::Paint,
         Tool::Erase,
         Tool::Rectangle,
@@ -49,6 +100,7 @@ impl Tool {
         Tool::Start,
         Tool::Goal,
         Tool::Select,
+        Tool::Terrain,
     ];
 
     /// The toolbar label.
@@ -61,6 +113,7 @@ impl Tool {
             Tool::Start => "Start",
             Tool::Goal => "Goal",
             Tool::Select => "Select",
+            Tool::Terrain => "Terrain",
         }
     }
 
@@ -78,6 +131,9 @@ impl Tool {
             }
             Tool::Goal => "Click a free cell to put the goal there (G); or drag the red marker.",
             Tool::Select => "Drag a selection; Delete clears its obstacles (V).",
+            Tool::Terrain => {
+                "Paint terrain of the chosen class (grass, gravel, mud, …) with the brush, a rectangle or a fill; the number keys 1–9 pick the class (T)."
+            }
         }
     }
 }

@@ -4,6 +4,7 @@
 
 use super::session::SessionState;
 use super::{Algorithm, PlannerState, Staleness};
+use crate::map::{GridMap, path_length};
 use crate::plan::params::Switch;
 
 /// How a notice is drawn.
@@ -29,9 +30,12 @@ pub struct Notice {
 /// The numbers of the current run (A*'s result when A* is chosen).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunReport {
-    /// The best length found, in cells.
+    /// The cost of the best path found (its length on a map without terrain costs): what the
+    /// planners minimise, in cells.
     pub best: Option<f64>,
-    /// How much longer than the A* optimum it is, in per cent.
+    /// The length of that path, in cells.
+    pub best_length: Option<f64>,
+    /// How much costlier than the A* optimum it is, in per cent.
     pub gap_pct: Option<f64>,
     /// The iteration (1-based) that first found the best length.
     pub found_in: Option<usize>,
@@ -69,9 +73,10 @@ fn notice(kind: NoticeKind, text: impl Into<String>) -> Option<Notice> {
 }
 
 /// The numbers and the notice of the run of `planner` (A*'s result when A* is chosen), given
-/// the map's revision, how the run is stale and the A* optimum of the current map.
+/// the current map and its revision, how the run is stale and the cost of the A* optimum.
 pub fn run_report(
     planner: &PlannerState,
+    map: &GridMap,
     revision: u64,
     staleness: Option<Staleness>,
     optimum: Option<f64>,
@@ -81,7 +86,8 @@ pub fn run_report(
             .astar_result
             .as_ref()
             .filter(|(computed_on, _)| *computed_on == revision);
-        let best = current.and_then(|(_, p)| p.as_ref()).map(|p| p.length);
+        let path = current.and_then(|(_, p)| p.as_ref());
+        let best = path.map(|p| p.cost(map));
         let text = match current {
             None => "Press Run (Space) for the shortest path.",
             Some((_, Some(_))) => "A* finds the shortest path at once.",
@@ -89,6 +95,7 @@ pub fn run_report(
         };
         return RunReport {
             best,
+            best_length: path.map(|p| p.length),
             gap_pct: best.map(|_| 0.0),
             found_in: None,
             notice: notice(NoticeKind::Info, text),
@@ -99,6 +106,7 @@ pub fn run_report(
     let Some(session) = &planner.session else {
         return RunReport {
             best: None,
+            best_length: None,
             gap_pct: None,
             found_in: None,
             notice: notice(
@@ -108,6 +116,11 @@ pub fn run_report(
         };
     };
     let best = session.snapshots.last().and_then(|f| f.record.best_so_far);
+    let best_length = session
+        .snapshots
+        .last()
+        .filter(|f| !f.best_so_far.is_empty())
+        .map(|f| path_length(&f.best_so_far));
     let found_in = best.and_then(|best| {
         session
             .snapshots
@@ -148,6 +161,7 @@ pub fn run_report(
     };
     RunReport {
         best,
+        best_length,
         gap_pct,
         found_in,
         notice,

@@ -44,6 +44,29 @@ impl Studio {
             return;
         }
         let target = map.is_blocked(seed);
+        let region = self.region_of(seed, |map, cell| map.is_blocked(cell) == target);
+        self.doc.paint(region, !target);
+        self.doc.end_stroke();
+    }
+
+    /// Fills the 4-connected free cells of `seed`'s cost with the Terrain tool's cost (one
+    /// undo step); an obstacle takes no terrain.
+    pub fn terrain_fill(&mut self, seed: Cell) {
+        let map = self.doc.map();
+        if map.is_blocked(seed) {
+            return;
+        }
+        let cost = map.cost(seed);
+        let region = self.region_of(seed, |map, cell| {
+            map.is_free(cell) && map.cost(cell) == cost
+        });
+        self.doc.paint_terrain(region, self.terrain_pen.cost);
+        self.doc.end_stroke();
+    }
+
+    /// The 4-connected region of `seed` (inside the map) whose cells all pass `same`.
+    fn region_of(&self, seed: Cell, same: impl Fn(&GridMap, Cell) -> bool) -> Vec<Cell> {
+        let map = self.doc.map();
         let mut seen = vec![false; map.len()];
         let mut stack = vec![seed];
         let mut region = Vec::new();
@@ -58,15 +81,14 @@ impl Studio {
             ] {
                 if let Some(next) = map.step(cell, direction)
                     && !seen[map.index(next)]
-                    && map.is_blocked(next) == target
+                    && same(map, next)
                 {
                     seen[map.index(next)] = true;
                     stack.push(next);
                 }
             }
         }
-        self.doc.paint(region, !target);
-        self.doc.end_stroke();
+        region
     }
 
     /// Clears the obstacles inside the selection.
@@ -85,10 +107,12 @@ impl Studio {
             Err(error) => return self.fail(error.to_string()),
         };
         let _ = map.set_cell_size_m(old.cell_size_m());
+        map.set_terrain(old.terrain().clone());
         for row in 0..height.min(old.height()) {
             for col in 0..width.min(old.width()) {
                 let cell = Cell::new(col, row);
                 map.set_blocked(cell, old.is_blocked(cell));
+                let _ = map.set_cost(cell, old.cost(cell));
             }
         }
         let (start, goal) = (old.start(), old.goal());

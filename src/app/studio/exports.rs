@@ -64,7 +64,7 @@ impl Studio {
             self.fail("Export run needs a finished ACO or DIACO run: press Run and let it finish");
             return;
         };
-        let optimal_length = self.optimal_path().map(|p| p.length);
+        let optimal_length = self.optimal_cost();
         let run = RunFile {
             algorithm: match self.planner.algorithm {
                 Algorithm::Aco => "aco",

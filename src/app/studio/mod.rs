@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use crate::app::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
 use crate::app::editor::document::MapDocument;
-use crate::app::editor::{Pending, Tool};
+use crate::app::editor::{Pending, TerrainPen, Tool};
 use crate::app::planning::session::{PlannerSession, SessionState};
 use crate::app::planning::{
     Algorithm, CompareState, PlannerState, RunBasis, Staleness, StatsJob, Timeline,
@@ -49,6 +49,8 @@ pub struct Studio {
     pub tool: Tool,
     /// Brush radius in cells (0 = one cell).
     pub brush: usize,
+    /// What the Terrain tool paints.
+    pub terrain_pen: TerrainPen,
     /// Cell where a rectangle or selection drag began.
     pub drag_anchor: Option<Cell>,
     /// The selection rectangle, inclusive corners.
@@ -113,6 +115,7 @@ impl Studio {
             doc: MapDocument::new(map),
             tool: Tool::default(),
             brush: 0,
+            terrain_pen: TerrainPen::default(),
             drag_anchor: None,
             selection: None,
             hovered: None,

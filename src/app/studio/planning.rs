@@ -32,6 +32,13 @@ impl Studio {
         self.optimal.as_ref().and_then(|(_, _, p)| p.as_ref())
     }
 
+    /// The cost of the A* optimum on the current map (its length on a map without terrain
+    /// costs): what every colony result is measured against.
+    pub fn optimal_cost(&mut self) -> Option<f64> {
+        let cells = self.optimal_path()?.cells.clone();
+        Some(self.doc.map().path_cost(&cells))
+    }
+
     /// The parameters the chosen algorithm runs with (ACO forces every switch off).
     pub fn effective_params(&self) -> Parameters {
         let mut params = self.planner.params.clone();
@@ -55,6 +62,10 @@ impl Studio {
         if self.planner.algorithm == Algorithm::Astar {
             let path = self.optimal_path().cloned();
             match &path {
+                Some(p) if self.doc.map().has_costs() => {
+                    let cost = p.cost(self.doc.map());
+                    self.inform(format!("A*: length {:.4}, cost {cost:.4}", p.length));
+                }
                 Some(p) => self.inform(format!("A*: length {:.4}", p.length)),
                 None => self.fail("A*: no path from start to goal"),
             }
@@ -192,7 +203,7 @@ impl Studio {
             names.push(name.to_owned());
             params.push(p);
         }
-        let optimum = self.optimal_path().map(|p| p.length);
+        let optimum = self.optimal_cost();
         let progress = Arc::new(BatchProgress::default());
         let worker_progress = progress.clone();
         let wake = self.wake.clone();
@@ -333,9 +344,10 @@ impl Studio {
 
     /// The numbers and the notice of the current run, for the planner panel.
     pub fn run_report(&mut self) -> RunReport {
-        let optimum = self.optimal_path().map(|p| p.length);
+        let optimum = self.optimal_cost();
         run_report(
             &self.planner,
+            self.doc.map(),
             self.doc.revision(),
             self.planner_staleness(),
             optimum,
@@ -354,8 +366,13 @@ impl Studio {
                 let found = report
                     .found_in
                     .map_or_else(String::new, |k| format!(", found in iteration {k}"));
+                let what = if self.doc.map().has_costs() {
+                    "cost"
+                } else {
+                    "length"
+                };
                 self.inform(format!(
-                    "{name} finished: best length {best:.3}{gap}{found}"
+                    "{name} finished: best {what} {best:.3}{gap}{found}"
                 ));
             }
             (None, Some(notice)) => self.fail(notice.text),

@@ -73,7 +73,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         .default_size((full_height * 0.2).max(80.0))
         .min_size(80.0)
         .show(ui, |ui| stats_ui(ui, studio));
-    let optimum = studio.optimal_path().map(|p| p.length);
+    let optimum = studio.optimal_cost();
     let Some(sessions) = &studio.compare.sessions else {
         ui.label("Press Compare (or Space) to run both planners side by side.");
         return;

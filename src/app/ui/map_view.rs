@@ -4,12 +4,12 @@
 
 use egui::{Color32, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 
-use crate::app::editor::Tool;
 use crate::app::editor::edit::line_cells;
+use crate::app::editor::{TerrainShape, Tool};
 use crate::app::studio::Studio;
 use crate::map::Cell;
 use crate::render::colormap::Rgba;
-use crate::render::layers::{MapScene, Primitive};
+use crate::render::layers::{MapScene, Primitive, terrain_color};
 
 /// Zoom, pan and the cached heat-map texture of one map canvas.
 pub struct MapCanvas {
@@ -243,8 +243,10 @@ pub fn map_canvas_ui(
     studio.hovered = response
         .hover_pos()
         .and_then(|pos| canvas.cell_at(rect.min, pos, width, height));
+    let drags_a_rectangle = matches!(studio.tool, Tool::Rectangle | Tool::Select)
+        || (studio.tool == Tool::Terrain && studio.terrain_pen.shape == TerrainShape::Rectangle);
     if let Some((a, b)) = studio.selection.or_else(|| {
-        matches!(studio.tool, Tool::Rectangle | Tool::Select)
+        drags_a_rectangle
             .then_some(())
             .and(studio.drag_anchor.zip(pointer_cell))
     }) {
@@ -260,7 +262,75 @@ pub fn map_canvas_ui(
             egui::StrokeKind::Inside,
         );
     }
+    if studio.doc.map().has_costs() || studio.tool == Tool::Terrain {
+        terrain_legend_ui(ui, &painter, rect, studio);
+    }
     apply_tool(ui, studio, canvas, &response, pointer_cell);
+}
+
+/// The terrain legend in the canvas's upper-left corner: each class of the map's table with
+/// its colour and cost, the Terrain tool's class outlined.
+fn terrain_legend_ui(ui: &egui::Ui, painter: &egui::Painter, rect: Rect, studio: &Studio) {
+    let font = egui::FontId::proportional(12.0);
+    let row_height = 16.0;
+    let classes = studio.doc.map().terrain().classes();
+    let width = 110.0;
+    let frame = Rect::from_min_size(
+        rect.min + Vec2::splat(6.0),
+        Vec2::new(width, row_height * classes.len() as f32 + 6.0),
+    );
+    painter.rect_filled(
+        frame,
+        4.0,
+        ui.visuals().extreme_bg_color.gamma_multiply(0.85),
+    );
+    for (index, class) in classes.iter().enumerate() {
+        let top = frame.min + Vec2::new(4.0, 3.0 + row_height * index as f32);
+        let swatch = Rect::from_min_size(top + Vec2::new(0.0, 2.0), Vec2::splat(12.0));
+        painter.rect_filled(swatch, 2.0, color(terrain_color(class.cost)));
+        let chosen = studio.tool == Tool::Terrain && studio.terrain_pen.cost == class.cost;
+        let outline = if chosen {
+            Stroke::new(2.0, Color32::from_rgb(60, 140, 255))
+        } else {
+            Stroke::new(1.0, Color32::from_gray(120))
+        };
+        painter.rect_stroke(swatch, 2.0, outline, egui::StrokeKind::Outside);
+        painter.text(
+            top + Vec2::new(18.0, 0.0),
+            egui::Align2::LEFT_TOP,
+            format!("{} {} ({})", index + 1, class.name, class.cost),
+            font.clone(),
+            ui.visuals().text_color(),
+        );
+    }
+}
+
+/// The cells the brush covers this frame: the brush around every cell between the last pointer
+/// position and `cell`, however fast the drag (none while the button is up). The caller paints
+/// them, then ends the stroke (one undo step) on `released`.
+fn brush_stroke(
+    ui: &egui::Ui,
+    studio: &mut Studio,
+    canvas: &mut MapCanvas,
+    response: &egui::Response,
+    cell: Cell,
+    primary_down: bool,
+    released: bool,
+) -> Vec<Cell> {
+    let mut cells = Vec::new();
+    if primary_down || response.clicked() {
+        let new_stroke = ui.input(|i| i.pointer.primary_pressed());
+        let from = canvas.stroke_cell.filter(|_| !new_stroke).unwrap_or(cell);
+        cells = line_cells(from, cell)
+            .into_iter()
+            .flat_map(|c| studio.brush_cells(c))
+            .collect();
+        canvas.stroke_cell = Some(cell);
+    }
+    if released {
+        canvas.stroke_cell = None;
+    }
+    cells
 }
 
 fn apply_tool(
@@ -308,21 +378,10 @@ fn apply_tool(
     }
     match studio.tool {
         Tool::Paint | Tool::Erase => {
-            if primary_down || response.clicked() {
-                // Every cell between the last pointer position and this one, however fast
-                // the drag.
-                let new_stroke = ui.input(|i| i.pointer.primary_pressed());
-                let from = canvas.stroke_cell.filter(|_| !new_stroke).unwrap_or(cell);
-                let cells: Vec<Cell> = line_cells(from, cell)
-                    .into_iter()
-                    .flat_map(|c| studio.brush_cells(c))
-                    .collect();
-                studio.doc.paint(cells, studio.tool == Tool::Paint);
-                canvas.stroke_cell = Some(cell);
-            }
+            let cells = brush_stroke(ui, studio, canvas, response, cell, primary_down, released);
+            studio.doc.paint(cells, studio.tool == Tool::Paint);
             if released {
                 studio.doc.end_stroke();
-                canvas.stroke_cell = None;
             }
         }
         Tool::Rectangle | Tool::Select => {
@@ -342,6 +401,36 @@ fn apply_tool(
         Tool::Fill => {
             if response.clicked() {
                 studio.flood_fill(cell);
+            }
+        }
+        Tool::Terrain => {
+            let cost = studio.terrain_pen.cost;
+            match studio.terrain_pen.shape {
+                TerrainShape::Brush => {
+                    let cells =
+                        brush_stroke(ui, studio, canvas, response, cell, primary_down, released);
+                    studio.doc.paint_terrain(cells, cost);
+                    if released {
+                        studio.doc.end_stroke();
+                    }
+                }
+                TerrainShape::Rectangle => {
+                    if pressed {
+                        studio.drag_anchor = Some(cell);
+                        studio.selection = None;
+                    }
+                    if released && let Some(anchor) = studio.drag_anchor.take() {
+                        studio
+                            .doc
+                            .paint_terrain(Studio::rect_cells(anchor, cell), cost);
+                        studio.doc.end_stroke();
+                    }
+                }
+                TerrainShape::Fill => {
+                    if response.clicked() {
+                        studio.terrain_fill(cell);
+                    }
+                }
             }
         }
         Tool::Start => {

@@ -176,8 +176,14 @@ fn run_report_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let dash = || "—".to_owned();
     egui::Grid::new("run-report").num_columns(2).show(ui, |ui| {
         ui.label("best length");
-        ui.monospace(report.best.map_or_else(dash, |b| format!("{b:.3}")));
+        ui.monospace(report.best_length.map_or_else(dash, |b| format!("{b:.3}")));
         ui.end_row();
+        if studio.doc.map().has_costs() {
+            ui.label("best cost");
+            ui.monospace(report.best.map_or_else(dash, |b| format!("{b:.3}")))
+                .on_hover_text("the path's terrain cost: each move costs d · (c_i + c_j) / 2");
+            ui.end_row();
+        }
         ui.label("gap to A*");
         ui.monospace(report.gap_pct.map_or_else(dash, |g| format!("{g:.2} %")));
         ui.end_row();

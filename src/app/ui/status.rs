@@ -19,6 +19,9 @@ fn hover_text(studio: &Studio, map_shown: bool) -> Option<String> {
     ];
     if map.is_blocked(cell) {
         parts.push("obstacle".to_owned());
+    } else if map.has_costs() {
+        let cost = map.cost(cell);
+        parts.push(format!("{} · cost {cost}", map.terrain().name_of(cost)));
     }
     let shown_tau = studio.shown_snapshot().and_then(|frame| {
         let session = studio.planner.session.as_ref()?;

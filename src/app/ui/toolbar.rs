@@ -1,7 +1,30 @@
 //! The editing toolbar: tools, brush size and selection actions.
 
-use crate::app::editor::Tool;
+use crate::app::editor::{TerrainShape, Tool};
 use crate::app::studio::Studio;
+
+/// The Terrain tool's shape and class (the number keys pick the class too).
+fn terrain_pen_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    ui.separator();
+    for shape in TerrainShape::ALL {
+        ui.selectable_value(&mut studio.terrain_pen.shape, shape, shape.label());
+    }
+    ui.separator();
+    let classes = studio.doc.map().terrain().classes().to_vec();
+    for (index, class) in classes.iter().enumerate() {
+        ui.selectable_value(
+            &mut studio.terrain_pen.cost,
+            class.cost,
+            format!("{} {}", index + 1, class.name),
+        )
+        .on_hover_text(format!(
+            "paint {} (cost {}): a move between cells of costs a and b costs d · (a + b) / 2 (key {})",
+            class.name,
+            class.cost,
+            index + 1
+        ));
+    }
+}
 
 /// The toolbar above the map.
 pub fn toolbar_ui(ui: &mut egui::Ui, studio: &mut Studio) {
@@ -10,6 +33,9 @@ pub fn toolbar_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         for tool in Tool::ALL {
             ui.selectable_value(&mut studio.tool, tool, tool.label())
                 .on_hover_text(tool.help());
+        }
+        if studio.tool == Tool::Terrain {
+            terrain_pen_ui(ui, studio);
         }
         ui.separator();
         ui.add(egui::Slider::new(&mut studio.brush, 0..=10).text("brush radius"))
