@@ -35,7 +35,8 @@ pub struct GaitArgs {
     pub preset: Option<Preset>,
     /// Set a gait parameter, NAME=VALUE (repeatable): swing_s, stance_s, stride_m,
     /// step_height_m, max_turn_deg, turn (in_place|blended), shortcut (true|false),
-    /// clearance_m, rate_hz; with --preset steering also turn_deg (default 90).
+    /// clearance_m, rate_hz, slow_on_terrain (true|false); with --preset steering also
+    /// turn_deg (default 90).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub settings: Vec<String>,
     /// A robot model file (`format: "diaco-robot"`) instead of the built-in one.

@@ -42,8 +42,8 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub walk: WalkArgs,
     /// Set a gait or simulation parameter, NAME=VALUE (repeatable). Gait: swing_s, stance_s,
-    /// stride_m, step_height_m, max_turn_deg, turn, shortcut, clearance_m, rate_hz, and with
-    /// --preset steering turn_deg. Simulation: step_s, substeps, solver_iterations (per
+    /// stride_m, step_height_m, max_turn_deg, turn, shortcut, clearance_m, rate_hz,
+    /// slow_on_terrain, and with --preset steering turn_deg. Simulation: step_s, substeps, solver_iterations (per
     /// substep; unless set 1 × 8, or 4 × 2 with foot springs), contact_recycling, kp, kd,
     /// friction, record_hz, motors, foot_spring, foot_shape (sphere|box), feedback,
     /// feedback_gain, duration_s (0: whole plan). The settings before 1 substep of 8
