@@ -51,11 +51,33 @@ pub struct MapArgs {
     /// PNG import: pixels darker than this (mean of R, G, B, 0–255) are obstacles.
     #[arg(long, default_value_t = MapArgs::DEFAULT_THRESHOLD, value_name = "0-255")]
     pub threshold: u8,
+    /// PNG import: read the grey level of free pixels as terrain costs (white 1, the
+    /// threshold's grey 9).
+    #[arg(long)]
+    pub png_costs: bool,
+    /// ROS maps in `scale` mode: cells between the thresholds are terrain of cost 2–9 instead
+    /// of obstacles.
+    #[arg(long)]
+    pub ros_scale_costs: bool,
 }
 
 impl MapArgs {
     /// The PNG threshold unless `--threshold` says otherwise.
     pub const DEFAULT_THRESHOLD: u8 = 128;
+
+    /// The arguments of a map file given by another command's flag: `start` and `goal` from
+    /// that command, every import option at its default.
+    pub fn with_endpoints(map: PathBuf, start: Option<CellArg>, goal: Option<CellArg>) -> Self {
+        let defaults = LoadOptions::default();
+        Self {
+            map,
+            start,
+            goal,
+            threshold: Self::DEFAULT_THRESHOLD,
+            png_costs: defaults.png_costs,
+            ros_scale_costs: defaults.ros_scale_costs,
+        }
+    }
 
     /// Loads the map, prints its warnings on stderr and applies `--start` / `--goal`; tells
     /// where the endpoints went when the format has none and no flag gave them.
@@ -71,6 +93,8 @@ impl MapArgs {
     fn load_inner(&self, uses_endpoints: bool) -> Result<GridMap, CliError> {
         let options = LoadOptions {
             png_threshold: self.threshold,
+            png_costs: self.png_costs,
+            ros_scale_costs: self.ros_scale_costs,
         };
         let loaded = load_map(&self.map, &options)?;
         let warn = |text: &str| eprintln!("warning: {}: {text}", self.map.display());
@@ -160,15 +184,7 @@ impl WalkArgs {
     pub fn load_map(&self) -> Result<Option<GridMap>, CliError> {
         self.map
             .as_ref()
-            .map(|map| {
-                MapArgs {
-                    map: map.clone(),
-                    start: self.start,
-                    goal: self.goal,
-                    threshold: MapArgs::DEFAULT_THRESHOLD,
-                }
-                .load()
-            })
+            .map(|map| MapArgs::with_endpoints(map.clone(), self.start, self.goal).load())
             .transpose()
     }
 

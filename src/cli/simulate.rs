@@ -42,8 +42,8 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub walk: WalkArgs,
     /// Set a gait or simulation parameter, NAME=VALUE (repeatable). Gait: swing_s, stance_s,
-    /// stride_m, step_height_m, max_turn_deg, turn, shortcut, clearance_m, rate_hz, and with
-    /// --preset steering turn_deg. Simulation: step_s, substeps, solver_iterations (per
+    /// stride_m, step_height_m, max_turn_deg, turn, shortcut, clearance_m, rate_hz,
+    /// slow_on_terrain, and with --preset steering turn_deg. Simulation: step_s, substeps, solver_iterations (per
     /// substep; unless set 1 × 8, or 4 × 2 with foot springs), contact_recycling, kp, kd,
     /// friction, record_hz, motors, foot_spring, foot_shape (sphere|box), feedback,
     /// feedback_gain, duration_s (0: whole plan). The settings before 1 substep of 8
@@ -195,8 +195,19 @@ fn one_line(s: &Summary) -> String {
         Some(false) => ", missed the goal",
         None => "",
     };
+    // Time per terrain class, when the robot walked on more than plain floor.
+    let terrain = if s.time_per_terrain.iter().any(|t| t.cost > 1) {
+        let times: Vec<String> = s
+            .time_per_terrain
+            .iter()
+            .map(|t| format!("{} {:.1} s", t.class, t.time_s))
+            .collect();
+        format!("; time on {}", times.join(", "))
+    } else {
+        String::new()
+    };
     format!(
-        "simulate: {:?} after {:.1} s; yaw {:.1}° of {:.1}° commanded; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{goal}",
+        "simulate: {:?} after {:.1} s; yaw {:.1}° of {:.1}° commanded; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{goal}{terrain}",
         s.status,
         s.sim_time_s,
         s.achieved_yaw_deg,

@@ -43,11 +43,20 @@ pub struct GaitParams {
     pub clearance_m: f64,
     /// Sample rate of the timeline, in hertz.
     pub rate_hz: f64,
+    /// Whether the trot slows on costly ground: over cells of cost `c` the stride is
+    /// `stride_m / c` (ours, for terrain costs; it changes nothing on a map without costs).
+    #[serde(default = "slow_on_terrain_default")]
+    pub slow_on_terrain: bool,
+}
+
+/// Gait files written before terrain costs lack `slow_on_terrain`: it is on by default.
+const fn slow_on_terrain_default() -> bool {
+    true
 }
 
 impl Default for GaitParams {
     /// The paper's steering experiment (§5.2): `T_sw = T_st = 2 s`, `S = 0.25 m`,
-    /// `H = 0.08 m`, `θ_max = 22.5°`, turns in place, 100 Hz.
+    /// `H = 0.08 m`, `θ_max = 22.5°`, turns in place, 100 Hz; slower on costly terrain.
     fn default() -> Self {
         Self {
             swing_s: 2.0,
@@ -59,6 +68,7 @@ impl Default for GaitParams {
             shortcut: false,
             clearance_m: 0.30,
             rate_hz: 100.0,
+            slow_on_terrain: slow_on_terrain_default(),
         }
     }
 }
@@ -66,7 +76,7 @@ impl Default for GaitParams {
 /// Every gait parameter, in the order the Robot panel shows them: the one place their names,
 /// ranges, units, help texts and drag steps are written down. The stance time must also be at
 /// least the swing time, which [`GaitParams::validate`] checks after the ranges.
-pub const GAIT_PARAMETERS: [Param<GaitParams>; 9] = [
+pub const GAIT_PARAMETERS: [Param<GaitParams>; 10] = [
     real_param!(
         swing_s,
         label: "T_sw swing (s)",
@@ -153,6 +163,11 @@ pub const GAIT_PARAMETERS: [Param<GaitParams>; 9] = [
         },
         step: 1.0,
         help: "samples per second of the gait timeline (the gait CSV and the playback of the plan).",
+    ),
+    switch_param!(
+        slow_on_terrain,
+        label: "Slow on costly terrain (ours)",
+        help: "on a map with terrain costs, walk over cells of cost c with the stride S / c (mud, cost 5, takes five times the steps of floor); nothing changes on a map without costs",
     ),
 ];
 
