@@ -408,6 +408,7 @@ impl DiacoApp {
                             optimum,
                             shown,
                             PlotStyle::BestAndMean,
+                            self.studio.doc.map().has_costs(),
                         );
                     }
                     None => {

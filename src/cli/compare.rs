@@ -255,7 +255,11 @@ impl Comparison<'_> {
             "optimal",
             "first_best med/mean/p90",
             "stable med/mean/p90",
-            "length mean±std (min)",
+            if map.has_costs() {
+                "cost mean±std (min)"
+            } else {
+                "length mean±std (min)"
+            },
             "gap %",
             "ms/run"
         );

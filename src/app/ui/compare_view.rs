@@ -101,6 +101,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                 optimum,
                 shown,
                 PlotStyle::BestSoFar,
+                studio.doc.map().has_costs(),
             );
         });
     let map = studio.doc.map();

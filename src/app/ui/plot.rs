@@ -67,7 +67,8 @@ pub enum PlotStyle {
     BestSoFar,
 }
 
-/// Plots lengths per iteration for each run, the optimum and the shown iteration.
+/// Plots lengths per iteration for each run, the optimum and the shown iteration; on a map
+/// with terrain (`costed`) the values are path costs, and the axis says so.
 pub fn convergence_plot_ui(
     ui: &mut egui::Ui,
     id: &str,
@@ -75,6 +76,7 @@ pub fn convergence_plot_ui(
     optimum: Option<f64>,
     shown: Option<usize>,
     style: PlotStyle,
+    costed: bool,
 ) {
     let mut legend = Vec::new();
     for (curve, &color) in curves.iter().zip(RUN_COLORS.iter().cycle()) {
@@ -100,7 +102,11 @@ pub fn convergence_plot_ui(
     legend_row(ui, &legend);
     Plot::new(id.to_owned())
         .x_axis_label("iteration")
-        .y_axis_label("path length (cells)")
+        .y_axis_label(if costed {
+            "path cost (cells)"
+        } else {
+            "path length (cells)"
+        })
         .allow_scroll(false)
         .show(ui, |plot| {
             for (curve, &color) in curves.iter().zip(RUN_COLORS.iter().cycle()) {
