@@ -261,7 +261,10 @@ mod tests {
         params.slow_on_terrain = false;
         let steady = plan_along_path(&robot, &params, &map, &l_path()).unwrap();
         let floor = plan_along_path(&robot, &params, &map.without_costs(), &l_path()).unwrap();
-        assert_eq!(steady, floor);
+        // The same steps; only the route's cost differs.
+        assert_eq!(steady.phases(), floor.phases());
+        let cost_m = |plan: &GaitPlan| plan.route_metrics().map(|m| m.cost_m);
+        assert!(cost_m(&steady) > cost_m(&floor));
         assert!(slow.duration_s() > steady.duration_s() + 10.0);
     }
 
