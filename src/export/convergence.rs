@@ -4,6 +4,7 @@
 
 use std::path::Path;
 
+use super::table::csv_text;
 use crate::file_error::FileError;
 use crate::fsutil;
 use crate::plan::history::IterationRecord;
@@ -13,20 +14,30 @@ pub const HEADER: &str = "iteration,best,mean,worst,successes,best_so_far";
 
 /// The curve of `records` as CSV text, header first.
 pub fn convergence_csv<'a>(records: impl IntoIterator<Item = &'a IterationRecord>) -> String {
-    let mut csv = format!("{HEADER}\n");
-    let cell = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
-    for r in records {
-        csv.push_str(&format!(
-            "{},{},{},{},{},{}\n",
-            r.iteration,
-            cell(r.best),
-            cell(r.mean),
-            cell(r.worst),
-            r.successes,
-            cell(r.best_so_far)
-        ));
+    csv_text(HEADER, |rows| {
+        for r in records {
+            rows.field(r.iteration)?;
+            for length in [r.best, r.mean, r.worst] {
+                rows.field(LengthOrBlank(length))?;
+            }
+            rows.field(r.successes)?;
+            rows.field(LengthOrBlank(r.best_so_far))?;
+            rows.end_row()?;
+        }
+        Ok(())
+    })
+}
+
+/// A length in its shortest exact form, or nothing where no ant arrived.
+struct LengthOrBlank(Option<f64>);
+
+impl std::fmt::Display for LengthOrBlank {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0 {
+            Some(length) => write!(f, "{length}"),
+            None => Ok(()),
+        }
     }
-    csv
 }
 
 /// Writes the curve of `records` to `out`, atomically.

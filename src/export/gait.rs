@@ -5,14 +5,13 @@
 //! with the parameters, the cycle schedule and the phases — which [`read_gait_json`] reads
 //! back into the same plan, so `diaco simulate --gait` walks exactly what was exported.
 
-use std::fmt::Write as _;
 use std::path::Path;
 
 use serde::Deserialize;
 use serde::de::IgnoredAny;
 use serde_json::json;
 
-use super::table::{flag, for_each_row};
+use super::table::{csv_text, flag, for_each_row};
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::fsutil::read_text;
@@ -45,47 +44,31 @@ pub fn csv_header() -> String {
     columns.join(",")
 }
 
-/// Appends `value` with [`CSV_DECIMALS`] places, writing a rounded negative zero as zero so
-/// equal plans give equal files.
-fn push_number(out: &mut String, value: f64) {
-    let start = out.len();
-    let _ = write!(out, "{value:.CSV_DECIMALS$}");
-    if out[start..]
-        .bytes()
-        .all(|b| matches!(b, b'-' | b'0' | b'.'))
-        && out[start..].starts_with('-')
-    {
-        out.remove(start);
-    }
-}
-
-/// The timeline as CSV text, one line per sample after the header.
+/// The timeline as CSV text, one line per sample after the header, every number with
+/// [`CSV_DECIMALS`] places (a rounded negative zero written as zero).
 pub fn gait_csv(timeline: &[GaitSample]) -> String {
-    let mut out = csv_header();
-    out.push('\n');
-    for sample in timeline {
-        let body = sample.body;
-        let head = [sample.t_s, body.x_m, body.y_m, body.z_m, body.yaw_rad];
-        let feet = sample
-            .feet_body_m
-            .iter()
-            .flat_map(|foot| [foot.x, foot.y, foot.z]);
-        let joints = sample
-            .joints
-            .iter()
-            .flat_map(|q| Joint::ALL.map(|joint| q.get(joint)));
-        for (index, value) in head.into_iter().chain(feet).chain(joints).enumerate() {
-            if index > 0 {
-                out.push(',');
+    csv_text(&csv_header(), |rows| {
+        for sample in timeline {
+            let body = sample.body;
+            let head = [sample.t_s, body.x_m, body.y_m, body.z_m, body.yaw_rad];
+            let feet = sample
+                .feet_body_m
+                .iter()
+                .flat_map(|foot| [foot.x, foot.y, foot.z]);
+            let joints = sample
+                .joints
+                .iter()
+                .flat_map(|q| Joint::ALL.map(|joint| q.get(joint)));
+            for value in head.into_iter().chain(feet).chain(joints) {
+                rows.fixed(value, CSV_DECIMALS)?;
             }
-            push_number(&mut out, value);
+            for contact in sample.contact {
+                rows.field(u8::from(contact))?;
+            }
+            rows.end_row()?;
         }
-        for contact in sample.contact {
-            out.push_str(if contact { ",1" } else { ",0" });
-        }
-        out.push('\n');
-    }
-    out
+        Ok(())
+    })
 }
 
 /// What the reader calls the file in its errors.
@@ -498,17 +481,6 @@ mod tests {
         );
         assert_eq!(columns[17..20], ["RF_hip_swing", "RF_hip_pitch", "RF_knee"]);
         assert_eq!(columns[32], "LF_contact");
-    }
-
-    #[test]
-    fn numbers_are_fixed_and_never_negative_zero() {
-        let mut out = String::new();
-        push_number(&mut out, -1e-9);
-        out.push(' ');
-        push_number(&mut out, -0.25);
-        out.push(' ');
-        push_number(&mut out, 1.0 / 3.0);
-        assert_eq!(out, "0.000000 -0.250000 0.333333");
     }
 
     #[test]

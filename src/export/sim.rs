@@ -7,7 +7,6 @@
 //! and `path_deviation_m`; legs in the order RF, RH, LH, LF. Numbers are written in their
 //! shortest exact form, so equal runs give byte-identical files.
 
-use std::fmt::Write as _;
 use std::path::Path;
 
 use serde_json::json;
@@ -48,39 +47,35 @@ pub fn csv_header() -> String {
 
 /// The records as CSV text, one line per record after the header.
 pub fn sim_csv(records: &[Record]) -> String {
-    let mut out = csv_header();
-    out.push('\n');
-    for r in records {
-        let head = [
-            r.t_s,
-            r.body_m[0],
-            r.body_m[1],
-            r.body_m[2],
-            r.roll_rad,
-            r.pitch_rad,
-            r.yaw_rad,
-            r.yaw_rate_rad_per_s,
-            r.com_m[0],
-            r.com_m[1],
-            r.com_m[2],
-        ];
-        let contacts = r.foot_contact.map(|c| if c { 1.0 } else { 0.0 });
-        let joints = r
-            .target
-            .iter()
-            .chain(r.measured.iter())
-            .flat_map(|q| Joint::ALL.map(|joint| q.get(joint)));
-        let tail = [f64::from(r.obstacle_contacts), r.path_deviation_m];
-        let values = head.into_iter().chain(contacts).chain(joints).chain(tail);
-        for (index, value) in values.enumerate() {
-            if index > 0 {
-                out.push(',');
+    table::csv_text(&csv_header(), |rows| {
+        for r in records {
+            let head = [
+                r.t_s,
+                r.body_m[0],
+                r.body_m[1],
+                r.body_m[2],
+                r.roll_rad,
+                r.pitch_rad,
+                r.yaw_rad,
+                r.yaw_rate_rad_per_s,
+                r.com_m[0],
+                r.com_m[1],
+                r.com_m[2],
+            ];
+            let contacts = r.foot_contact.map(|c| if c { 1.0 } else { 0.0 });
+            let joints = r
+                .target
+                .iter()
+                .chain(r.measured.iter())
+                .flat_map(|q| Joint::ALL.map(|joint| q.get(joint)));
+            let tail = [f64::from(r.obstacle_contacts), r.path_deviation_m];
+            for value in head.into_iter().chain(contacts).chain(joints).chain(tail) {
+                rows.field(value)?;
             }
-            let _ = write!(out, "{value}");
+            rows.end_row()?;
         }
-        out.push('\n');
-    }
-    out
+        Ok(())
+    })
 }
 
 /// Writes the records as CSV to `out`, atomically.

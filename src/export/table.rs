@@ -1,8 +1,68 @@
-//! Reading back the numeric CSV files our writers make (gait timelines, simulation logs)
-//! with the `csv` crate: the exact header, then rows of finite numbers in time order, with
-//! `LINE: reason` errors.
+//! The numeric CSV files we write (gait timelines, simulation logs, convergence curves) and
+//! read back (the first two), both through the `csv` crate: [`csv_text`] writes a header and
+//! rows of numbers formatted by the caller; [`for_each_row`] reads the exact header, then rows
+//! of finite numbers in time order, with `LINE: reason` errors.
+
+use std::fmt::{Display, Write as _};
 
 use crate::file_error::ParseError;
+
+/// The rows of a table that [`csv_text`] is writing: fields are appended one at a time (the
+/// `csv` crate quotes any that need it) and [`CsvRows::end_row`] ends each line.
+pub(crate) struct CsvRows {
+    writer: csv::Writer<Vec<u8>>,
+    /// The text of the field being written, kept to spare an allocation per field.
+    field: String,
+}
+
+impl CsvRows {
+    /// Appends a field with the text of `value` (`Display`: a number's shortest exact form).
+    pub(crate) fn field(&mut self, value: impl Display) -> csv::Result<()> {
+        self.field.clear();
+        let _ = write!(self.field, "{value}");
+        self.writer.write_field(&self.field)
+    }
+
+    /// Appends `value` with `decimals` places; a negative value that rounds to zero is
+    /// written as zero, so equal data give equal files.
+    pub(crate) fn fixed(&mut self, value: f64, decimals: usize) -> csv::Result<()> {
+        self.field.clear();
+        let _ = write!(self.field, "{value:.decimals$}");
+        let negative_zero = self.field.starts_with('-')
+            && self.field.bytes().all(|b| matches!(b, b'-' | b'0' | b'.'));
+        self.writer
+            .write_field(&self.field[usize::from(negative_zero)..])
+    }
+
+    /// Ends the line.
+    pub(crate) fn end_row(&mut self) -> csv::Result<()> {
+        self.writer.write_record(None::<&[u8]>)
+    }
+}
+
+/// A CSV table as text, written with the `csv` crate: the comma-separated names of `header`
+/// on the first line, then what `rows` appends; every line ends in `\n`.
+pub(crate) fn csv_text(header: &str, rows: impl FnOnce(&mut CsvRows) -> csv::Result<()>) -> String {
+    let mut table = CsvRows {
+        writer: csv::WriterBuilder::new()
+            .terminator(csv::Terminator::Any(b'\n'))
+            .from_writer(Vec::new()),
+        field: String::new(),
+    };
+    let written = table
+        .writer
+        .write_record(header.split(','))
+        .and_then(|()| rows(&mut table))
+        .map_err(|e| e.to_string())
+        .and_then(|()| table.writer.into_inner().map_err(|e| e.to_string()))
+        .and_then(|bytes| String::from_utf8(bytes).map_err(|e| e.to_string()));
+    match written {
+        Ok(text) => text,
+        // The fields are Rust strings and a `Vec` takes any number of bytes, so neither the
+        // writer nor the UTF-8 check can fail.
+        Err(error) => unreachable!("writing CSV to memory failed: {error}"),
+    }
+}
 
 /// A CSV error of the `csv` crate as a parse error at its line.
 fn csv_error(error: &csv::Error) -> ParseError {
@@ -132,6 +192,24 @@ mod tests {
             Ok(())
         })?;
         Ok(rows)
+    }
+
+    #[test]
+    fn numbers_are_written_as_asked_never_negative_zero_and_quoted_only_when_needed() {
+        let text = csv_text("t,a,b", |rows| {
+            rows.fixed(-1e-9, 6)?;
+            rows.fixed(-0.25, 6)?;
+            rows.fixed(1.0 / 3.0, 6)?;
+            rows.end_row()?;
+            rows.field(0.1 + 0.2)?;
+            rows.field("")?;
+            rows.field("x,\"y\"")?;
+            rows.end_row()
+        });
+        assert_eq!(
+            text,
+            "t,a,b\n0.000000,-0.250000,0.333333\n0.30000000000000004,,\"x,\"\"y\"\"\"\n"
+        );
     }
 
     #[test]
