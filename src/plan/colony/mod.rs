@@ -15,4 +15,4 @@ mod run;
 mod setup;
 
 pub use run::{ColonyRun, NO_ANT_ARRIVED_HINT, PARALLEL_ANTS_MIN_CELLS, RunResult, no_ant_arrived};
-pub use setup::{Colony, ColonyError};
+pub use setup::{CellField, Colony, ColonyError, cell_field};

@@ -58,6 +58,156 @@ pub struct Colony<'map> {
     pub(super) step_limit: usize,
 }
 
+/// What the per-cell tables of a colony (η, τ(0), the walls) are computed from: the map the
+/// ants walk on, the parameters, and the goal and start distance fields where a switch needs
+/// them. [`Colony::new`] builds every table from it; [`cell_field`] only the one a picture
+/// shows.
+struct CellBasis<'a> {
+    walked: &'a GridMap,
+    params: &'a Parameters,
+    graph: MoveGraph,
+    goal_field: Option<Vec<f64>>,
+    start_field: Option<Vec<f64>>,
+    start: usize,
+    goal: usize,
+    /// The start's goal distance `d_SG`.
+    d_sg: f64,
+}
+
+impl<'a> CellBasis<'a> {
+    fn new(map: &GridMap, walked: &'a GridMap, params: &'a Parameters) -> Self {
+        let switches = params.switches;
+        let start = map.index(map.start());
+        let goal = map.index(map.goal());
+        let graph = MoveGraph::new(walked, params.move_rule());
+        let goal_field =
+            (switches.geodesic || switches.step_budget).then(|| distance_field(&graph, goal));
+        let start_field =
+            (switches.geodesic && switches.init).then(|| distance_field(&graph, start));
+        let mut basis = Self {
+            walked,
+            params,
+            graph,
+            goal_field,
+            start_field,
+            start,
+            goal,
+            d_sg: 0.0,
+        };
+        basis.d_sg = basis.goal_distance(start);
+        basis
+    }
+
+    /// The distance from cell `from` to cell `j` in `field` with `geodesic` on, else the
+    /// straight line between their centres.
+    fn geodesic(&self, field: Option<&Vec<f64>>, from: usize, j: usize) -> f64 {
+        match field {
+            Some(field) if self.params.switches.geodesic => field[j],
+            _ => euclid(self.walked.width(), from, j),
+        }
+    }
+
+    /// The goal distance `h_j` of cell `j`.
+    fn goal_distance(&self, j: usize) -> f64 {
+        self.geodesic(self.goal_field.as_ref(), self.goal, j)
+    }
+
+    /// Whether the ants may enter cell `j`: free, and the goal can be reached from it (a
+    /// cell from which it cannot is a wall for the ants).
+    fn is_free(&self, j: usize, goal_distance: f64) -> bool {
+        self.walked.is_free(self.walked.cell_at(j)) && goal_distance.is_finite()
+    }
+
+    /// `ln η` of a straight and a diagonal step onto cell `j`.
+    fn ln_eta(&self, j: usize, free: bool, d_jg: f64) -> [f64; 2] {
+        let params = self.params;
+        let kind = params.heuristic_kind();
+        [1.0, std::f64::consts::SQRT_2].map(|step| {
+            if !free {
+                0.0
+            } else if params.switches.progress {
+                progress_ln_eta(params.kappa, step, d_jg)
+            } else if kind == HeuristicKind::Goal && j == self.goal {
+                0.0
+            } else {
+                heuristic(kind, step, d_jg, params.omega1, params.omega2).ln()
+            }
+        })
+    }
+
+    /// τ(0) of cell `j` with `n_exit` free neighbours (0 on a wall).
+    fn initial_tau(&self, j: usize, free: bool, n_exit: u8, d_jg: f64) -> f64 {
+        if !free {
+            return 0.0;
+        }
+        initial_pheromone(
+            self.params.tau0,
+            n_exit,
+            self.geodesic(self.start_field.as_ref(), self.start, j),
+            d_jg,
+            self.d_sg,
+            self.params.switches.init,
+        )
+    }
+
+    /// The free neighbours of cell `j` on the walked map.
+    fn n_exit(&self, j: usize) -> u8 {
+        self.walked.n_exit(self.walked.cell_at(j))
+    }
+}
+
+/// The η layer's value of a cell: the heuristic of a straight step onto it (0 on a wall), or
+/// with the progress heuristic the factor `exp(−κ·(h_j − h_S))` (exponent clamped to ±700).
+fn eta_shown(params: &Parameters, free: bool, ln_eta_straight: f64, h_j: f64, h_s: f64) -> f64 {
+    match (free, params.switches.progress) {
+        (false, _) => 0.0,
+        (true, true) => (-params.kappa * (h_j - h_s)).clamp(-700.0, 700.0).exp(),
+        (true, false) => ln_eta_straight.exp(),
+    }
+}
+
+/// A per-cell field of a colony that a map picture shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CellField {
+    /// [`Colony::initial_pheromone`].
+    InitialPheromone,
+    /// [`Colony::heuristic_field`].
+    Heuristic,
+}
+
+/// The `field` of the colony that `map` and `params` set up, the very numbers of
+/// [`Colony::initial_pheromone`] or [`Colony::heuristic_field`], computed without the rest of
+/// the colony: on a 4096 × 4096 map that is one table of 134 MB instead of a colony of
+/// nearly a gigabyte.
+pub fn cell_field(
+    map: &GridMap,
+    params: &Parameters,
+    field: CellField,
+) -> Result<Vec<f64>, ColonyError> {
+    params.validate()?;
+    map.validate()?;
+    let filled = params
+        .switches
+        .fill_dead_ends
+        .then(|| fill_dead_ends(map, params.move_rule(), &[map.start(), map.goal()]));
+    let walked = filled.as_ref().map_or(map, |(filled, _)| filled);
+    let basis = CellBasis::new(map, walked, params);
+    let h_s = basis.d_sg;
+    Ok((0..map.len())
+        .map(|j| {
+            let d_jg = basis.goal_distance(j);
+            let free = basis.is_free(j, d_jg);
+            match field {
+                CellField::InitialPheromone => basis.initial_tau(j, free, basis.n_exit(j), d_jg),
+                CellField::Heuristic => {
+                    let [straight, _] = basis.ln_eta(j, free, d_jg);
+                    eta_shown(params, free, straight, d_jg, h_s)
+                }
+            }
+        })
+        .collect())
+}
+
 impl<'map> Colony<'map> {
     /// Sets up a colony on `map` after checking `params` and the map's endpoints.
     pub fn new(map: &'map GridMap, params: Parameters) -> Result<Self, ColonyError> {
@@ -68,74 +218,41 @@ impl<'map> Colony<'map> {
             .fill_dead_ends
             .then(|| fill_dead_ends(map, params.move_rule(), &[map.start(), map.goal()]));
         let walked = filled.as_ref().map_or(map, |(filled, _)| filled);
-        let width = map.width();
-        let start = map.index(map.start());
-        let goal = map.index(map.goal());
-        let graph = MoveGraph::new(walked, params.move_rule());
-        let kind = params.heuristic_kind();
+        let basis = CellBasis::new(map, walked, &params);
         let cells = 0..map.len();
-        let goal_field =
-            (switches.geodesic || switches.step_budget).then(|| distance_field(&graph, goal));
-        let start_field =
-            (switches.geodesic && switches.init).then(|| distance_field(&graph, start));
-        let geodesic = |field: &Option<Vec<f64>>, from: usize, j: usize| match field {
-            Some(field) if switches.geodesic => field[j],
-            _ => euclid(width, from, j),
-        };
-        let goal_distance: Vec<f64> = cells
-            .clone()
-            .map(|j| geodesic(&goal_field, goal, j))
-            .collect();
-        // A cell from which the goal cannot be reached is a wall for the ants.
+        let goal_distance: Vec<f64> = cells.clone().map(|j| basis.goal_distance(j)).collect();
         let free: Vec<bool> = cells
             .clone()
-            .map(|i| walked.is_free(walked.cell_at(i)) && goal_distance[i].is_finite())
+            .map(|j| basis.is_free(j, goal_distance[j]))
             .collect();
         let ln_eta = cells
             .clone()
-            .map(|j| {
-                let d_jg = goal_distance[j];
-                [1.0, std::f64::consts::SQRT_2].map(|step| {
-                    if !free[j] {
-                        0.0
-                    } else if switches.progress {
-                        progress_ln_eta(params.kappa, step, d_jg)
-                    } else if kind == HeuristicKind::Goal && j == goal {
-                        0.0
-                    } else {
-                        heuristic(kind, step, d_jg, params.omega1, params.omega2).ln()
-                    }
-                })
-            })
+            .map(|j| basis.ln_eta(j, free[j], goal_distance[j]))
             .collect();
         let bands = switches
             .progress
             .then(|| goal_distance.iter().map(|&h| band_of(h)).collect());
-        let n_exit: Vec<u8> = cells
-            .clone()
-            .map(|i| walked.n_exit(walked.cell_at(i)))
-            .collect();
+        let n_exit: Vec<u8> = cells.clone().map(|j| basis.n_exit(j)).collect();
         let deposit_factor = n_exit
             .iter()
             .map(|&exits| deposit_amount(1.0, 1.0, 8 - exits, params.mu, switches.deposit))
             .collect();
-        let d_sg = geodesic(&goal_field, goal, start);
         let initial_tau = cells
             .clone()
-            .map(|j| {
-                if !free[j] {
-                    return 0.0;
-                }
-                initial_pheromone(
-                    params.tau0,
-                    n_exit[j],
-                    geodesic(&start_field, start, j),
-                    goal_distance[j],
-                    d_sg,
-                    switches.init,
-                )
-            })
+            .map(|j| basis.initial_tau(j, free[j], n_exit[j], goal_distance[j]))
             .collect();
+        let shortest = basis
+            .goal_field
+            .as_ref()
+            .map_or(f64::INFINITY, |field| field[basis.start]);
+        let step_limit = if switches.step_budget && shortest.is_finite() {
+            ((params.step_factor * shortest).ceil() as usize).clamp(1, map.len())
+        } else {
+            map.len()
+        };
+        let CellBasis {
+            graph, start, goal, ..
+        } = basis;
         let (field, kernel) = if switches.diffusion {
             let field = ForceField::new(walked, &params);
             let kernel = DiffusionKernel::new(walked, &params, &field);
@@ -143,14 +260,7 @@ impl<'map> Colony<'map> {
         } else {
             (None, None)
         };
-        let shortest = goal_field
-            .as_ref()
-            .map_or(f64::INFINITY, |field| field[start]);
-        let step_limit = if switches.step_budget && shortest.is_finite() {
-            ((params.step_factor * shortest).ceil() as usize).clamp(1, map.len())
-        } else {
-            map.len()
-        };
+        let kind = params.heuristic_kind();
         Ok(Self {
             map,
             filled,
@@ -226,25 +336,15 @@ impl Colony<'_> {
     /// `exp(−κ·(h_j − h_S))` that a cell's goal distance gives every step onto it, relative to
     /// the start (its exponent clamped to ±700 so it stays finite).
     pub fn heuristic_field(&self) -> Vec<f64> {
-        if let Some(distance) = &self.progress_distance {
-            let from_start = distance[self.start];
-            let kappa = self.params.kappa;
-            return distance
-                .iter()
-                .zip(&self.free)
-                .map(|(&h, &free)| {
-                    if free {
-                        (-kappa * (h - from_start)).clamp(-700.0, 700.0).exp()
-                    } else {
-                        0.0
-                    }
-                })
-                .collect();
-        }
-        self.ln_eta
-            .iter()
-            .zip(&self.free)
-            .map(|(&[straight, _], &free)| if free { straight.exp() } else { 0.0 })
+        let h_s = self
+            .progress_distance
+            .as_ref()
+            .map_or(0.0, |distance| distance[self.start]);
+        (0..self.free.len())
+            .map(|j| {
+                let h_j = self.progress_distance.as_ref().map_or(0.0, |h| h[j]);
+                eta_shown(&self.params, self.free[j], self.ln_eta[j][0], h_j, h_s)
+            })
             .collect()
     }
 }
@@ -315,6 +415,25 @@ mod tests {
         for pair in optimum.cells.windows(2) {
             assert!(field[map.index(pair[1])] > field[map.index(pair[0])]);
         }
+    }
+
+    #[test]
+    fn a_cell_field_alone_is_the_colony_s_field_bit_for_bit() {
+        let map = crate::map::generate::wide_maze(24, 24, 3, 5).unwrap();
+        for name in ["aco", "diaco", "diaco+", "diaco+-no-progress", "diaco-no-init"] {
+            let params = Parameters::for_algorithm(name).unwrap();
+            let colony = Colony::new(&map, params.clone()).unwrap();
+            let tau0 = cell_field(&map, &params, CellField::InitialPheromone).unwrap();
+            let eta = cell_field(&map, &params, CellField::Heuristic).unwrap();
+            let bits = |values: &[f64]| values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&tau0), bits(colony.initial_pheromone()), "{name}: τ(0)");
+            assert_eq!(bits(&eta), bits(&colony.heuristic_field()), "{name}: η");
+        }
+        let bad = Parameters {
+            rho: 2.0,
+            ..Parameters::default()
+        };
+        assert!(cell_field(&map, &bad, CellField::Heuristic).is_err());
     }
 
     #[test]
