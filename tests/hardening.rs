@@ -519,3 +519,107 @@ fn a_large_open_map_is_a_bounded_number_of_shapes() {
         "{count} shapes for an open {SIDE}² map"
     );
 }
+
+/// Class 3: the picture of a map larger than the asked size fits that size — each pixel the
+/// mean colour of a square of cells — with its path and markers still drawn. What `render-map`
+/// of a 4096² map at `--size 1024x1024` draws (a 2048² map at 512 × 512 here, on the CPU
+/// rasteriser, whose shapes the GPU draws the same way), and the per-cell layers it cannot
+/// show there are refused before anything big is made.
+#[test]
+fn the_picture_of_a_large_map_fits_the_asked_size() {
+    use diaco::map::{Cell, GridMap};
+    use diaco::plan::colony::{CellField, cell_field};
+    use diaco::plan::params::Parameters;
+    use diaco::render::layers::{GOAL, LayerSet, PathStyle, Primitive, START, SceneData, compose};
+    use diaco::render::map_shapes::{CellScale, fit_scale};
+    use diaco::render::raster::rasterise;
+    const SIDE: usize = 2048;
+    let mut map = GridMap::new("open", SIDE, SIDE).expect("a legal map");
+    // A wall over the left half of row 1000..1003: pixels there mix wall and free cells.
+    for col in 0..SIDE / 2 {
+        for row in 1000..1003 {
+            map.set_blocked(Cell::new(col, row), true);
+        }
+    }
+    let params = Parameters::for_algorithm("diaco").expect("preset");
+    let tau0 = cell_field(&map, &params, CellField::InitialPheromone).expect("τ(0)");
+    let diagonal: Vec<Cell> = (0..SIDE).map(|i| Cell::new(i, i)).collect();
+    let data = SceneData {
+        pheromone: Some(&tau0),
+        optimal: Some(&diagonal),
+        ..SceneData::default()
+    };
+    let scene = compose(&map, &data, &LayerSet::default());
+    let scale = fit_scale(&scene, 512, 512);
+    // 512 − 84 px of legend leave 428 px for 2048 cells: 5 cells a pixel.
+    assert_eq!(scale, CellScale::CellsPerPixel(5));
+    let image = rasterise(&scene, scale);
+    assert!(
+        image.width() <= 512 && image.height() <= 512,
+        "{}x{}",
+        image.width(),
+        image.height()
+    );
+    assert_eq!(image.height(), SIDE.div_ceil(5) as u32);
+    let pixel = |x: u32, y: u32| image.get_pixel(x, y).0;
+    // The markers are discs 4 px in radius (not a fifth of a pixel), whole inside the map
+    // although their cells are in its corners.
+    assert_eq!(pixel(4, 4), START);
+    let far = image.height() - 4;
+    assert_eq!(pixel(far, far), GOAL);
+    assert_ne!(pixel(0, 8), START, "no bigger than 4 px");
+    // The optimum runs along the diagonal, at least two pixels wide.
+    let (path_colour, _) = PathStyle::Optimal.stroke();
+    let halfway = pixel(200, 200);
+    assert!(
+        halfway[..3]
+            .iter()
+            .zip(&path_colour[..3])
+            .all(|(&a, &b)| a.abs_diff(b) < 60),
+        "{halfway:?} is not the path colour {path_colour:?}"
+    );
+    // A pixel is the rounded mean colour of its 5 × 5 cells: at (50, 200) three rows of wall
+    // and two of heat map.
+    let Some(Primitive::Cells { colors }) = scene.primitives.first() else {
+        panic!("the cells come first");
+    };
+    let block: Vec<[u8; 4]> = (1000..1005)
+        .flat_map(|row| (250..255).map(move |col| colors[row * SIDE + col]))
+        .collect();
+    let mean: Vec<u8> = (0..4)
+        .map(|channel| {
+            let sum: u32 = block.iter().map(|c| u32::from(c[channel])).sum();
+            ((sum + 12) / 25) as u8
+        })
+        .collect();
+    assert_eq!(pixel(50, 200).to_vec(), mean);
+    assert_ne!(pixel(50, 200), pixel(350, 200), "wall and heat map mixed");
+
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let map_file = dir.path().join("open.json");
+    let generated = diaco(&[
+        "generate",
+        "random",
+        arg(&map_file),
+        "--size",
+        "300x300",
+        "--density",
+        "0",
+    ]);
+    assert!(generated.status.success(), "{}", stderr_of(&generated));
+    let out = dir.path().join("o.png");
+    for layers in ["apf", "numbers,grid"] {
+        let output = diaco(&[
+            "render-map",
+            arg(&map_file),
+            "--layers",
+            layers,
+            "--size",
+            "200x200",
+            "--out",
+            arg(&out),
+        ]);
+        assert_refused(&output, "cannot show when the 300x300 cells");
+        assert!(!out.exists());
+    }
+}

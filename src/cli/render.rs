@@ -12,14 +12,14 @@ use crate::export::sim::read_sim_csv;
 use crate::gait::{GaitParams, plan_along_path};
 use crate::map::{Cell, GridMap};
 use crate::plan::astar::astar;
-use crate::plan::colony::Colony;
+use crate::plan::colony::{CellField, Colony, ColonyError, cell_field};
 use crate::plan::params::Parameters;
 use crate::plan::run_file::RunFile;
 use crate::render::camera::Camera;
 use crate::render::colormap::Scale;
 use crate::render::gpu::{RenderError, write_png};
 use crate::render::layers::{FieldLayer, LayerSet, SceneData, compose};
-use crate::render::map_shapes::fit_cell_px;
+use crate::render::map_shapes::{LEGEND_WIDTH_PX, fit_scale};
 use crate::render::offscreen::Offscreen;
 use crate::render::scene3d::Scene3d;
 use crate::walk::Trajectory;
@@ -400,7 +400,8 @@ fn run_view(run: &RunFile, file: &Path, iter: Option<usize>) -> Result<RunView, 
     })
 }
 
-/// Runs `diaco render-map`.
+/// Runs `diaco render-map`. Only what the chosen layers show is computed: the A* optimum for
+/// `optimal`, one per-cell field for the heat map, the planner's potential field for `apf`.
 pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
     let layers = layer_set(&args.layers, args.scale)?;
     let map: GridMap = args.map.load()?;
@@ -414,45 +415,82 @@ pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
             args.map.map.display()
         )));
     }
-    let mut params = match &run {
+    let params = match &run {
         Some(run) => run.parameters.clone(),
         None => Parameters::for_algorithm("diaco").map_err(|e| CliError::Failed(e.to_string()))?,
     };
-    // Only the apf layer draws the potential field; without it the colony is built without
-    // diffusion (τ(0) and η do not depend on it), which spares a 4096² map its diffusion
-    // kernel (a dozen entries per cell).
-    params.switches.diffusion &= layers.force_arrows;
-    let colony = Colony::new(&map, params.clone())
-        .map_err(|e| CliError::BadInput(format!("{}: {e}", map.name())))?;
-    let forces: Option<Vec<[f64; 2]>> = colony
-        .force_field()
-        .map(|field| (0..map.len()).map(|i| field.force_at_index(i)).collect());
-    let heuristic = colony.heuristic_field();
-    let view = match (&run, &args.run) {
+    let colony_error = |e: ColonyError| CliError::BadInput(format!("{}: {e}", map.name()));
+    map.validate()
+        .map_err(|e| colony_error(ColonyError::Map(e)))?;
+    params
+        .validate()
+        .map_err(|e| colony_error(ColonyError::Parameters(e)))?;
+    let [width, height] = args.size.0;
+    let legend_px = if layers.field == FieldLayer::None {
+        0
+    } else {
+        LEGEND_WIDTH_PX
+    };
+    let map_width_px = width.saturating_sub(legend_px) as usize;
+    if (layers.force_arrows || layers.grid_numbers)
+        && (map.width() > map_width_px || map.height() > height as usize)
+    {
+        return Err(CliError::BadInput(format!(
+            "--layers apf and numbers draw a mark in every cell, which cannot show when the {}x{} cells of {} are smaller than the pixels of --size {width}x{height}",
+            map.width(),
+            map.height(),
+            map.name()
+        )));
+    }
+    let mut view = match (&run, &args.run) {
         (Some(run), Some(file)) => Some(run_view(run, file, args.iter)?),
         _ => None,
     };
-    let optimal = astar(&map, map.start(), map.goal(), params.move_rule()).map(|p| p.cells);
-    let data = SceneData {
-        pheromone: Some(
-            view.as_ref()
-                .map_or(colony.initial_pheromone(), |v| v.pheromone.as_slice()),
-        ),
-        initial_pheromone: Some(colony.initial_pheromone()),
-        heuristic: Some(&heuristic),
+    // The optimum first: its search tables are gone before the per-cell field is made.
+    let optimal = layers
+        .optimal
+        .then(|| astar(&map, map.start(), map.goal(), params.move_rule()))
+        .flatten()
+        .map(|p| p.cells);
+    // Only the apf layer draws the potential field; without it no colony is built at all.
+    let forces: Option<Vec<[f64; 2]>> = if layers.force_arrows {
+        let colony = Colony::new(&map, params.clone()).map_err(colony_error)?;
+        colony
+            .force_field()
+            .map(|field| (0..map.len()).map(|i| field.force_at_index(i)).collect())
+    } else {
+        None
+    };
+    let field = match (layers.field, view.as_mut()) {
+        (FieldLayer::None, _) => None,
+        (FieldLayer::Pheromone, Some(view)) => Some(std::mem::take(&mut view.pheromone)),
+        (FieldLayer::Pheromone | FieldLayer::InitialPheromone, _) => {
+            Some(cell_field(&map, &params, CellField::InitialPheromone).map_err(colony_error)?)
+        }
+        (FieldLayer::Heuristic, _) => {
+            Some(cell_field(&map, &params, CellField::Heuristic).map_err(colony_error)?)
+        }
+    };
+    let mut data = SceneData {
         forces: forces.as_deref(),
-        kernel: None,
-        ant_paths: &[],
         iteration_best: view.as_ref().map(|v| v.best.as_slice()),
         iteration_worst: view.as_ref().map(|v| v.worst.as_slice()),
         best_so_far: view.as_ref().map(|v| v.best_so_far.as_slice()),
         optimal: optimal.as_deref(),
+        ..SceneData::default()
     };
+    let shown = field.as_deref();
+    match layers.field {
+        FieldLayer::None => {}
+        FieldLayer::Pheromone => data.pheromone = shown,
+        FieldLayer::InitialPheromone => data.initial_pheromone = shown,
+        FieldLayer::Heuristic => data.heuristic = shown,
+    }
     let scene = compose(&map, &data, &layers);
-    let [width, height] = args.size.0;
+    drop(field);
     let (offscreen, device_s) = open_device()?;
     let started = Instant::now();
-    let image = offscreen.render_map(&scene, fit_cell_px(&scene, width, height))?;
+    let image = offscreen.render_map(&scene, fit_scale(&scene, width, height))?;
     write_png(&args.out, &image)?;
     eprintln!("wrote {}", args.out.display());
     print_stdout(&format!(

@@ -79,14 +79,27 @@ impl ValueRange {
 
     /// Where `value` falls in the range, in `[0, 1]`.
     pub fn normalise(&self, value: f64) -> f64 {
-        let (lo, hi, v) = match self.scale {
-            Scale::Linear => (self.min, self.max, value),
-            Scale::Log => (self.min.ln(), self.max.ln(), value.max(self.min).ln()),
+        self.normaliser()(value)
+    }
+
+    /// [`ValueRange::normalise`] with the range's ends (their logarithms) worked out once, for
+    /// colouring millions of cells.
+    pub fn normaliser(&self) -> impl Fn(f64) -> f64 + use<> {
+        let (scale, min) = (self.scale, self.min);
+        let (lo, hi) = match scale {
+            Scale::Linear => (self.min, self.max),
+            Scale::Log => (self.min.ln(), self.max.ln()),
         };
-        if hi > lo {
-            ((v - lo) / (hi - lo)).clamp(0.0, 1.0)
-        } else {
-            0.5
+        move |value| {
+            let v = match scale {
+                Scale::Linear => value,
+                Scale::Log => value.max(min).ln(),
+            };
+            if hi > lo {
+                ((v - lo) / (hi - lo)).clamp(0.0, 1.0)
+            } else {
+                0.5
+            }
         }
     }
 

@@ -270,27 +270,25 @@ pub fn compose_in_range(
         FieldLayer::Heuristic => data.heuristic,
     }
     .filter(|values| values.len() == map.len());
-    let free_values = |values: &'_ [f64]| {
-        values
-            .iter()
-            .zip(map.obstacle_mask())
-            .filter(|&(_, &blocked)| !blocked)
-            .map(|(&v, _)| v)
-            .collect::<Vec<f64>>()
-    };
     let range = field.and_then(|values| {
-        range
-            .filter(|r| r.scale == layers.scale)
-            .or_else(|| ValueRange::of(free_values(values), layers.scale))
+        range.filter(|r| r.scale == layers.scale).or_else(|| {
+            let free_values = values
+                .iter()
+                .zip(map.obstacle_mask())
+                .filter(|&(_, &blocked)| !blocked)
+                .map(|(&v, _)| v);
+            ValueRange::of(free_values, layers.scale)
+        })
     });
+    let normalise = range.map(|range| range.normaliser());
     let colors = map
         .obstacle_mask()
         .iter()
         .enumerate()
-        .map(|(index, &blocked)| match (blocked, field, range) {
+        .map(|(index, &blocked)| match (blocked, field, &normalise) {
             (true, Some(_), Some(_)) => OBSTACLE_OVER_HEAT,
             (true, _, _) => OBSTACLE,
-            (false, Some(values), Some(range)) => viridis(range.normalise(values[index])),
+            (false, Some(values), Some(normalise)) => viridis(normalise(values[index])),
             _ => FREE,
         })
         .collect();

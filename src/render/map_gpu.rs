@@ -8,7 +8,7 @@ use image::RgbaImage;
 
 use super::gpu::{check_size, color_texture, f32_bytes, read_texture};
 use super::layers::MapScene;
-use super::map_shapes::{MapLayout, Shape, shapes};
+use super::map_shapes::{CellScale, MapLayout, Shape, shapes};
 
 /// The colour format of map pictures: not sRGB, so blending matches the CPU's.
 pub const MAP_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -136,16 +136,16 @@ impl MapRenderer {
         }
     }
 
-    /// Draws `scene` with `cell_px` pixels per cell (clamped as the CPU rasteriser does) and
-    /// reads the picture back.
+    /// Draws `scene` at `scale` (pixels per cell, clamped as the CPU rasteriser does, or cells
+    /// per pixel) and reads the picture back.
     pub fn render(
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         scene: &MapScene,
-        cell_px: u32,
+        scale: impl Into<CellScale>,
     ) -> Result<RgbaImage, super::gpu::RenderError> {
-        let layout = MapLayout::new(scene, cell_px);
+        let layout = MapLayout::new(scene, scale);
         check_size(layout.width_px, layout.height_px)?;
         let size = [layout.width_px, layout.height_px];
         let target = color_texture(device, "map picture", size, MAP_FORMAT, 1);

@@ -48,11 +48,44 @@ pub enum Shape {
     },
 }
 
+/// How cells become pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CellScale {
+    /// Each cell is a square of this many pixels a side (at least 1).
+    PixelsPerCell(u32),
+    /// Each pixel shows a square of this many cells a side (at least 2), their colours
+    /// averaged: the picture of a map larger than the picture.
+    CellsPerPixel(u32),
+}
+
+impl From<u32> for CellScale {
+    fn from(cell_px: u32) -> Self {
+        CellScale::PixelsPerCell(cell_px)
+    }
+}
+
+impl CellScale {
+    /// Pixels per cell, below 1 when cells share a pixel.
+    pub fn pixels_per_cell(self) -> f64 {
+        match self {
+            CellScale::PixelsPerCell(px) => f64::from(px),
+            CellScale::CellsPerPixel(cells) => 1.0 / f64::from(cells),
+        }
+    }
+}
+
+/// Under [`CellScale::CellsPerPixel`], the narrowest path, pixels, so a path stays visible
+/// over the averaged cells.
+const SUBPIXEL_MIN_PATH_PX: f64 = 2.0;
+/// Under [`CellScale::CellsPerPixel`], the smallest radius of the start and goal markers,
+/// pixels; they are drawn whole inside the map.
+const SUBPIXEL_MIN_MARKER_RADIUS_PX: f64 = 4.0;
+
 /// How a scene is laid out in pixels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct MapLayout {
-    /// Pixels per cell.
-    pub cell_px: u32,
+    /// Pixels per cell, or cells per pixel.
+    pub scale: CellScale,
     /// Width of the map part, pixels.
     pub map_width_px: u32,
     /// Height of the map part, pixels.
@@ -78,18 +111,49 @@ pub fn fit_cell_px(scene: &MapScene, max_width_px: u32, max_height_px: u32) -> u
     by_width.min(by_height).max(1)
 }
 
+/// The scale at which the map (and legend) fits `max_width_px × max_height_px`: whole pixels
+/// per cell ([`fit_cell_px`]) when a cell gets at least one, else the fewest cells per pixel.
+pub fn fit_scale(scene: &MapScene, max_width_px: u32, max_height_px: u32) -> CellScale {
+    let map_width_px = max_width_px.saturating_sub(legend_width_px(scene)).max(1);
+    let [cols, rows] = [scene.width, scene.height].map(|side| side.max(1) as u32);
+    if cols <= map_width_px && rows <= max_height_px.max(1) {
+        CellScale::PixelsPerCell(fit_cell_px(scene, max_width_px, max_height_px))
+    } else {
+        CellScale::CellsPerPixel(
+            cols.div_ceil(map_width_px)
+                .max(rows.div_ceil(max_height_px.max(1))),
+        )
+    }
+}
+
 impl MapLayout {
-    /// The layout with `cell_px` pixels per cell, clamped so the picture stays within
-    /// [`MAX_IMAGE_SIDE_PX`]; the legend goes to the right of the map.
-    pub fn new(scene: &MapScene, cell_px: u32) -> Self {
+    /// The layout at `scale`; whole pixels per cell are clamped so the picture stays within
+    /// [`MAX_IMAGE_SIDE_PX`]. The legend goes to the right of the map.
+    pub fn new(scene: &MapScene, scale: impl Into<CellScale>) -> Self {
         let longest = scene.width.max(scene.height).max(1) as u32;
-        let cell_px = cell_px
-            .clamp(1, (MAX_IMAGE_SIDE_PX - LEGEND_WIDTH_PX) / longest)
-            .max(1);
-        let map_width_px = scene.width as u32 * cell_px;
-        let map_height_px = scene.height as u32 * cell_px;
+        let [cols, rows] = [scene.width, scene.height].map(|side| side as u32);
+        let (scale, map_width_px, map_height_px) = match scale.into() {
+            CellScale::PixelsPerCell(cell_px) => {
+                let cell_px = cell_px
+                    .clamp(1, (MAX_IMAGE_SIDE_PX - LEGEND_WIDTH_PX) / longest)
+                    .max(1);
+                (
+                    CellScale::PixelsPerCell(cell_px),
+                    cols * cell_px,
+                    rows * cell_px,
+                )
+            }
+            CellScale::CellsPerPixel(cells) => {
+                let cells = cells.max(2);
+                (
+                    CellScale::CellsPerPixel(cells),
+                    cols.div_ceil(cells),
+                    rows.div_ceil(cells),
+                )
+            }
+        };
         Self {
-            cell_px,
+            scale,
             map_width_px,
             map_height_px,
             width_px: map_width_px + legend_width_px(scene),
@@ -103,7 +167,11 @@ impl MapLayout {
 pub fn shapes(scene: &MapScene, layout: &MapLayout) -> Vec<Shape> {
     let mut out = Shapes {
         shapes: Vec::new(),
-        scale: f64::from(layout.cell_px),
+        scale: layout.scale.pixels_per_cell(),
+        cells_per_px: match layout.scale {
+            CellScale::PixelsPerCell(_) => None,
+            CellScale::CellsPerPixel(cells) => Some(cells as usize),
+        },
     };
     for primitive in &scene.primitives {
         out.primitive(primitive, scene);
@@ -123,6 +191,8 @@ struct Shapes {
     shapes: Vec<Shape>,
     /// Pixels per cell.
     scale: f64,
+    /// How many cells a side one pixel shows, when cells are smaller than a pixel.
+    cells_per_px: Option<usize>,
 }
 
 impl Shapes {
@@ -132,6 +202,27 @@ impl Shapes {
             max: [x1.round() as i64, y1.round() as i64],
             color,
         });
+    }
+
+    /// One rectangle per run of equal colours in each row of `colors` (`width` a row),
+    /// each entry `block_px` pixels a side: the same pixels as one rectangle per entry.
+    fn colour_runs(&mut self, colors: &[Rgba], width: usize, block_px: f64) {
+        for (row, line) in colors.chunks(width.max(1)).enumerate() {
+            let row = row as f64;
+            let mut start = 0;
+            while let Some(&color) = line.get(start) {
+                let run = line[start..].iter().take_while(|&&c| c == color).count();
+                let end = start + run;
+                self.rect(
+                    start as f64 * block_px,
+                    row * block_px,
+                    end as f64 * block_px,
+                    (row + 1.0) * block_px,
+                    color,
+                );
+                start = end;
+            }
+        }
     }
 
     /// A stroke between two points in cell units, at least one pixel wide.
@@ -178,26 +269,14 @@ impl Shapes {
     fn primitive(&mut self, primitive: &Primitive, scene: &MapScene) {
         let s = self.scale;
         match primitive {
-            Primitive::Cells { colors } => {
-                // One rectangle per run of equal colours in a row: the same pixels as one per
-                // cell, and a uniform layer of a 4096 × 4096 map is 4096 shapes, not 16 million.
-                for (row, line) in colors.chunks(scene.width.max(1)).enumerate() {
-                    let row = row as f64;
-                    let mut start = 0;
-                    while let Some(&color) = line.get(start) {
-                        let run = line[start..].iter().take_while(|&&c| c == color).count();
-                        let end = start + run;
-                        self.rect(
-                            start as f64 * s,
-                            row * s,
-                            end as f64 * s,
-                            (row + 1.0) * s,
-                            color,
-                        );
-                        start = end;
-                    }
+            Primitive::Cells { colors } => match self.cells_per_px {
+                // A uniform layer of a 4096 × 4096 map is 4096 runs, not 16 million cells.
+                None => self.colour_runs(colors, scene.width, s),
+                Some(cells) => {
+                    let pixels = average_blocks(colors, scene.width, cells);
+                    self.colour_runs(&pixels, scene.width.div_ceil(cells), 1.0);
                 }
-            }
+            },
             Primitive::GridLines { color } => {
                 if s < 4.0 {
                     return;
@@ -217,15 +296,38 @@ impl Shapes {
                 width,
                 color,
             } => {
+                let width_px = match self.cells_per_px {
+                    None => width * s,
+                    Some(_) => (width * s).max(SUBPIXEL_MIN_PATH_PX),
+                };
                 for pair in points.windows(2) {
-                    self.segment(pair[0], pair[1], width * s, *color);
+                    self.segment(pair[0], pair[1], width_px, *color);
                 }
             }
             Primitive::Disc {
                 centre,
                 radius,
                 color,
-            } => self.disc(*centre, radius * s, *color),
+            } => match self.cells_per_px {
+                None => self.disc(*centre, radius * s, *color),
+                Some(_) => {
+                    // Drawn whole inside the map: a marker in a corner cell keeps its disc.
+                    let radius_px = (radius * s).max(SUBPIXEL_MIN_MARKER_RADIUS_PX);
+                    let inside = |at: f64, cells: usize| {
+                        (at * s).clamp(radius_px, (cells as f64 * s - radius_px).max(radius_px))
+                    };
+                    let at = [
+                        inside(centre[0], scene.width),
+                        inside(centre[1], scene.height),
+                    ];
+                    self.shapes.push(Shape::Capsule {
+                        a: at,
+                        b: at,
+                        half_width: radius_px,
+                        color: *color,
+                    });
+                }
+            },
             Primitive::Arrow {
                 from,
                 to,
@@ -279,6 +381,33 @@ impl Shapes {
             self.text([bar_right + 4.0 + width / 2.0, y], &text, 10.0, LEGEND_TEXT);
         }
     }
+}
+
+/// The colours of `colors` (`width` a row) averaged over squares of `cells × cells` (those
+/// cut off at the right and bottom edges over the cells they have), row-major: one colour
+/// per pixel. Each channel is the rounded mean, so a uniform square keeps its colour.
+fn average_blocks(colors: &[Rgba], width: usize, cells: usize) -> Vec<Rgba> {
+    let width = width.max(1);
+    let pixel_width = width.div_ceil(cells);
+    let mut pixels = Vec::with_capacity(pixel_width * (colors.len() / width).div_ceil(cells));
+    let mut sums = vec![[0u32; 5]; pixel_width];
+    for block in colors.chunks(width * cells) {
+        sums.fill([0; 5]);
+        for line in block.chunks(width) {
+            for (col, color) in line.iter().enumerate() {
+                let sum = &mut sums[col / cells];
+                for (total, &channel) in sum.iter_mut().zip(color) {
+                    *total += u32::from(channel);
+                }
+                sum[4] += 1;
+            }
+        }
+        pixels.extend(sums.iter().map(|sum| {
+            let count = sum[4].max(1);
+            std::array::from_fn(|channel| ((sum[channel] + count / 2) / count) as u8)
+        }));
+    }
+    pixels
 }
 
 /// The side of one dot of the bitmap font for text `height_px` high (five dots).
@@ -335,6 +464,46 @@ mod tests {
         let layout = MapLayout::new(&scene, 50);
         assert!(layout.width_px <= MAX_IMAGE_SIDE_PX && layout.height_px <= MAX_IMAGE_SIDE_PX);
         assert_eq!(layout.height_px, MIN_HEIGHT_PX);
+    }
+
+    #[test]
+    fn a_map_larger_than_the_picture_gets_cells_per_pixel_and_averaged_squares() {
+        let mut map = GridMap::new("t", 5, 3).unwrap();
+        map.set_blocked(crate::map::Cell::new(4, 2), true);
+        map.set_blocked(crate::map::Cell::new(1, 0), true);
+        let layers = LayerSet {
+            grid_lines: false,
+            ..LayerSet::default()
+        };
+        let scene = compose(&map, &SceneData::default(), &layers);
+        assert_eq!(fit_scale(&scene, 5, 3), CellScale::PixelsPerCell(1));
+        assert_eq!(fit_scale(&scene, 10, 9), CellScale::PixelsPerCell(2));
+        assert_eq!(fit_scale(&scene, 3, 3), CellScale::CellsPerPixel(2));
+        assert_eq!(fit_scale(&scene, 5, 1), CellScale::CellsPerPixel(3));
+        let layout = MapLayout::new(&scene, CellScale::CellsPerPixel(2));
+        assert_eq!((layout.map_width_px, layout.map_height_px), (3, 2));
+        let rects: Vec<([i64; 2], Rgba)> = shapes(&scene, &layout)
+            .into_iter()
+            .filter_map(|shape| match shape {
+                Shape::Rect { min, color, .. } => Some((min, color)),
+                Shape::Capsule { .. } => None,
+            })
+            .collect();
+        let mean =
+            |a: u8, b: u8, n: u16| ((u16::from(a) * (n - 1) + u16::from(b) + n / 2) / n) as u8;
+        let [free, wall] = [crate::render::layers::FREE, crate::render::layers::OBSTACLE];
+        let one_wall_in_four: Rgba = std::array::from_fn(|c| mean(free[c], wall[c], 4));
+        // Row 0: cells 0–1 × 0–1 hold one wall, the rest is free; row 1 ends in the lone
+        // wall cell (4, 2), a square cut to one cell.
+        assert_eq!(
+            rects,
+            [
+                ([0, 0], one_wall_in_four),
+                ([1, 0], free),
+                ([0, 1], free),
+                ([2, 1], wall),
+            ]
+        );
     }
 
     #[test]

@@ -9,6 +9,7 @@ use super::camera::Camera;
 use super::gpu::{Gpu, RenderError, check_size, checked, read_texture};
 use super::layers::MapScene;
 use super::map_gpu::MapRenderer;
+use super::map_shapes::CellScale;
 use super::mesh;
 use super::scene_renderer::{SceneRenderer, SceneTargets, frame_globals};
 use super::scene3d::Scene3d;
@@ -86,11 +87,17 @@ impl Offscreen {
         })?
     }
 
-    /// The map picture of `scene` with `cell_px` pixels per cell, drawn on the GPU.
-    pub fn render_map(&self, scene: &MapScene, cell_px: u32) -> Result<RgbaImage, RenderError> {
+    /// The map picture of `scene` at `scale` (pixels per cell, or cells per pixel), drawn on
+    /// the GPU.
+    pub fn render_map(
+        &self,
+        scene: &MapScene,
+        scale: impl Into<CellScale>,
+    ) -> Result<RgbaImage, RenderError> {
+        let scale = scale.into();
         checked(&self.gpu.device, || {
             self.map
-                .render(&self.gpu.device, &self.gpu.queue, scene, cell_px)
+                .render(&self.gpu.device, &self.gpu.queue, scene, scale)
         })?
     }
 }

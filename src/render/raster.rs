@@ -6,14 +6,14 @@ use image::RgbaImage;
 
 use super::colormap::Rgba;
 use super::layers::MapScene;
-use super::map_shapes::{MapLayout, Shape, shapes};
+use super::map_shapes::{CellScale, MapLayout, Shape, shapes};
 
-pub use super::map_shapes::{MAX_IMAGE_SIDE_PX, fit_cell_px, short_number};
+pub use super::map_shapes::{MAX_IMAGE_SIDE_PX, fit_cell_px, fit_scale, short_number};
 
-/// Rasterises the scene with `cell_px` pixels per cell (clamped so the picture stays within
-/// [`MAX_IMAGE_SIDE_PX`]), the legend to the right of the map.
-pub fn rasterise(scene: &MapScene, cell_px: u32) -> RgbaImage {
-    let layout = MapLayout::new(scene, cell_px);
+/// Rasterises the scene at `scale`: pixels per cell (clamped so the picture stays within
+/// [`MAX_IMAGE_SIDE_PX`]) or cells per pixel; the legend to the right of the map.
+pub fn rasterise(scene: &MapScene, scale: impl Into<CellScale>) -> RgbaImage {
+    let layout = MapLayout::new(scene, scale);
     let mut image = RgbaImage::from_pixel(layout.width_px, layout.height_px, image::Rgba([255; 4]));
     for shape in shapes(scene, &layout) {
         fill(&mut image, &shape);

@@ -65,7 +65,6 @@ pub struct Colony<'map> {
 struct CellBasis<'a> {
     walked: &'a GridMap,
     params: &'a Parameters,
-    graph: MoveGraph,
     goal_field: Option<Vec<f64>>,
     start_field: Option<Vec<f64>>,
     start: usize,
@@ -75,19 +74,26 @@ struct CellBasis<'a> {
 }
 
 impl<'a> CellBasis<'a> {
-    fn new(map: &GridMap, walked: &'a GridMap, params: &'a Parameters) -> Self {
+    /// The basis on `walked` (`map` or its filled copy). The distance fields the switches ask
+    /// for are walked on `graph`, the move table of `walked`; without one, every distance is
+    /// the straight line.
+    fn new(
+        map: &GridMap,
+        walked: &'a GridMap,
+        params: &'a Parameters,
+        graph: Option<&MoveGraph>,
+    ) -> Self {
         let switches = params.switches;
         let start = map.index(map.start());
         let goal = map.index(map.goal());
-        let graph = MoveGraph::new(walked, params.move_rule());
-        let goal_field =
-            (switches.geodesic || switches.step_budget).then(|| distance_field(&graph, goal));
+        let graph = |wanted: bool| graph.filter(|_| wanted);
+        let goal_field = graph(switches.geodesic || switches.step_budget)
+            .map(|graph| distance_field(graph, goal));
         let start_field =
-            (switches.geodesic && switches.init).then(|| distance_field(&graph, start));
+            graph(switches.geodesic && switches.init).map(|graph| distance_field(graph, start));
         let mut basis = Self {
             walked,
             params,
-            graph,
             goal_field,
             start_field,
             start,
@@ -191,7 +197,12 @@ pub fn cell_field(
         .fill_dead_ends
         .then(|| fill_dead_ends(map, params.move_rule(), &[map.start(), map.goal()]));
     let walked = filled.as_ref().map_or(map, |(filled, _)| filled);
-    let basis = CellBasis::new(map, walked, params);
+    // The fields need the move table only for obstacle-aware distances.
+    let graph = params
+        .switches
+        .geodesic
+        .then(|| MoveGraph::new(walked, params.move_rule()));
+    let basis = CellBasis::new(map, walked, params, graph.as_ref());
     let h_s = basis.d_sg;
     Ok((0..map.len())
         .map(|j| {
@@ -218,7 +229,8 @@ impl<'map> Colony<'map> {
             .fill_dead_ends
             .then(|| fill_dead_ends(map, params.move_rule(), &[map.start(), map.goal()]));
         let walked = filled.as_ref().map_or(map, |(filled, _)| filled);
-        let basis = CellBasis::new(map, walked, &params);
+        let graph = MoveGraph::new(walked, params.move_rule());
+        let basis = CellBasis::new(map, walked, &params, Some(&graph));
         let cells = 0..map.len();
         let goal_distance: Vec<f64> = cells.clone().map(|j| basis.goal_distance(j)).collect();
         let free: Vec<bool> = cells
@@ -250,9 +262,7 @@ impl<'map> Colony<'map> {
         } else {
             map.len()
         };
-        let CellBasis {
-            graph, start, goal, ..
-        } = basis;
+        let CellBasis { start, goal, .. } = basis;
         let (field, kernel) = if switches.diffusion {
             let field = ForceField::new(walked, &params);
             let kernel = DiffusionKernel::new(walked, &params, &field);
@@ -420,13 +430,23 @@ mod tests {
     #[test]
     fn a_cell_field_alone_is_the_colony_s_field_bit_for_bit() {
         let map = crate::map::generate::wide_maze(24, 24, 3, 5).unwrap();
-        for name in ["aco", "diaco", "diaco+", "diaco+-no-progress", "diaco-no-init"] {
+        for name in [
+            "aco",
+            "diaco",
+            "diaco+",
+            "diaco+-no-progress",
+            "diaco-no-init",
+        ] {
             let params = Parameters::for_algorithm(name).unwrap();
             let colony = Colony::new(&map, params.clone()).unwrap();
             let tau0 = cell_field(&map, &params, CellField::InitialPheromone).unwrap();
             let eta = cell_field(&map, &params, CellField::Heuristic).unwrap();
             let bits = |values: &[f64]| values.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-            assert_eq!(bits(&tau0), bits(colony.initial_pheromone()), "{name}: τ(0)");
+            assert_eq!(
+                bits(&tau0),
+                bits(colony.initial_pheromone()),
+                "{name}: τ(0)"
+            );
             assert_eq!(bits(&eta), bits(&colony.heuristic_field()), "{name}: η");
         }
         let bad = Parameters {
