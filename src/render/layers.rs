@@ -6,6 +6,8 @@
 //! [`super::raster`], so a PNG export is the very picture on screen. Coordinates are in cell
 //! units: cell `(c, r)` covers `[c, c+1] × [r, r+1]`, y grows downward.
 
+use rayon::prelude::*;
+
 use super::colormap::{Rgba, Scale, ValueRange, viridis};
 use crate::map::{Cell, GridMap};
 
@@ -281,9 +283,10 @@ pub fn compose_in_range(
         })
     });
     let normalise = range.map(|range| range.normaliser());
+    // On every core: a 4096² map has 16.7 M cells to colour.
     let colors = map
         .obstacle_mask()
-        .iter()
+        .par_iter()
         .enumerate()
         .map(|(index, &blocked)| match (blocked, field, &normalise) {
             (true, Some(_), Some(_)) => OBSTACLE_OVER_HEAT,

@@ -2,6 +2,8 @@
 //! deposit factors, initial pheromone, the potential field and diffusion kernel), computed once
 //! and shared by every run.
 
+use rayon::prelude::*;
+
 use crate::map::{GridMap, MapError};
 
 use super::formulas::{deposit_amount, heuristic, initial_pheromone};
@@ -204,7 +206,9 @@ pub fn cell_field(
         .then(|| MoveGraph::new(walked, params.move_rule()));
     let basis = CellBasis::new(map, walked, params, graph.as_ref());
     let h_s = basis.d_sg;
+    // One cell at a time on every core: the same numbers in the same order.
     Ok((0..map.len())
+        .into_par_iter()
         .map(|j| {
             let d_jg = basis.goal_distance(j);
             let free = basis.is_free(j, d_jg);
