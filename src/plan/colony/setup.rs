@@ -186,7 +186,7 @@ pub enum CellField {
 /// The `field` of the colony that `map` and `params` set up, the very numbers of
 /// [`Colony::initial_pheromone`] or [`Colony::heuristic_field`], computed without the rest of
 /// the colony: on a 4096 × 4096 map that is one table of 134 MB instead of a colony of
-/// nearly a gigabyte.
+/// 700 MB and more (the move table, both η tables, the deposit factors, τ(0)).
 pub fn cell_field(
     map: &GridMap,
     params: &Parameters,
