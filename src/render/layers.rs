@@ -6,6 +6,8 @@
 //! [`super::raster`], so a PNG export is the very picture on screen. Coordinates are in cell
 //! units: cell `(c, r)` covers `[c, c+1] × [r, r+1]`, y grows downward.
 
+use rayon::prelude::*;
+
 use super::colormap::{Rgba, Scale, ValueRange, viridis};
 use crate::map::{Cell, GridMap};
 
@@ -290,31 +292,32 @@ pub fn compose_in_range(
         FieldLayer::Heuristic => data.heuristic,
     }
     .filter(|values| values.len() == map.len());
-    let free_values = |values: &'_ [f64]| {
-        values
-            .iter()
-            .zip(map.obstacle_mask())
-            .filter(|&(_, &blocked)| !blocked)
-            .map(|(&v, _)| v)
-            .collect::<Vec<f64>>()
-    };
     let range = field.and_then(|values| {
-        range
-            .filter(|r| r.scale == layers.scale)
-            .or_else(|| ValueRange::of(free_values(values), layers.scale))
+        range.filter(|r| r.scale == layers.scale).or_else(|| {
+            let free_values = values
+                .iter()
+                .zip(map.obstacle_mask())
+                .filter(|&(_, &blocked)| !blocked)
+                .map(|(&v, _)| v);
+            ValueRange::of(free_values, layers.scale)
+        })
     });
+    let normalise = range.map(|range| range.normaliser());
     // Terrain lies under the heat map: free cells show their terrain unless a field covers them.
+    // On every core: a 4096² map has 16.7 M cells to colour.
     let colors = map
         .obstacle_mask()
-        .iter()
-        .zip(map.costs())
+        .par_iter()
+        .zip(map.costs().par_iter())
         .enumerate()
-        .map(|(index, (&blocked, &cost))| match (blocked, field, range) {
-            (true, Some(_), Some(_)) => OBSTACLE_OVER_HEAT,
-            (true, _, _) => OBSTACLE,
-            (false, Some(values), Some(range)) => viridis(range.normalise(values[index])),
-            _ => terrain_color(cost),
-        })
+        .map(
+            |(index, (&blocked, &cost))| match (blocked, field, &normalise) {
+                (true, Some(_), Some(_)) => OBSTACLE_OVER_HEAT,
+                (true, _, _) => OBSTACLE,
+                (false, Some(values), Some(normalise)) => viridis(normalise(values[index])),
+                _ => terrain_color(cost),
+            },
+        )
         .collect();
     primitives.push(Primitive::Cells { colors });
     if layers.grid_lines {
