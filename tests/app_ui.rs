@@ -275,13 +275,7 @@ fn compare_both(harness: &mut Harness<'static, DiacoApp>, iterations: usize, ant
     harness.get_by_label("Compare").click();
     harness.run_steps(1);
     for index in 0..2 {
-        let sessions = harness
-            .state_mut()
-            .studio
-            .compare
-            .sessions
-            .as_mut()
-            .unwrap();
+        let sessions = harness.state_mut().studio.compare.sessions_mut().unwrap();
         assert!(sessions[index].wait_for_snapshots(iterations, Duration::from_secs(20)));
     }
     harness.run_steps(4);
@@ -295,8 +289,8 @@ fn compare_view_runs_both_planners() {
     );
     compare_both(&mut harness, 10, 10);
     assert_eq!(harness.state().studio.snapshots_available(), 10);
-    harness.get_by_label("ACO map");
-    harness.get_by_label("DIACO map");
+    harness.get_by_label("Left map");
+    harness.get_by_label("Right map");
     // The statistics table: every preset and ablation over a few seeds, in the background.
     harness.state_mut().studio.compare.stats_seeds = 2;
     harness.get_by_label("Run statistics").click();
@@ -628,4 +622,71 @@ fn menus_open_again_after_an_export_through_the_in_app_dialog() {
     harness.run_steps(2);
     harness.get_by_label("Messages");
     click_cell(&mut harness, Cell::new(2, 3));
+}
+
+#[test]
+fn compare_panes_take_any_configuration_on_one_colour_scale_and_keep_earlier_comparisons() {
+    use diaco::app::planning::PaneConfig;
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    {
+        let compare = &mut harness.state_mut().studio.compare;
+        compare.panes[0] = PaneConfig::MATLAB_BASELINE;
+        let mut plus_one = PaneConfig::named("aco").unwrap();
+        plus_one.switches.best_worst = true;
+        compare.panes[1] = plus_one;
+    }
+    compare_both(&mut harness, 6, 10);
+    let names = |harness: &Harness<'static, DiacoApp>| {
+        harness
+            .state()
+            .studio
+            .compare
+            .current
+            .as_ref()
+            .unwrap()
+            .names
+            .clone()
+    };
+    assert_eq!(
+        names(&harness),
+        ["aco (aco_heuristic=goal)", "aco+best-worst"]
+    );
+    harness.get_by_label_contains("aco (aco_heuristic=goal): best so far");
+    harness.get_by_label_contains("aco+best-worst: best so far");
+    // One colour scale: one legend under both panes, with its τ values.
+    assert_eq!(
+        harness
+            .query_all_by_label_contains("pheromone τ legend")
+            .count(),
+        1
+    );
+    harness.get_by_label("One colour scale").click();
+    harness.run_steps(2);
+    assert_eq!(
+        harness
+            .query_all_by_label_contains("pheromone τ legend")
+            .count(),
+        2,
+        "each pane's own scale has its own legend"
+    );
+    // Hovering one pane reads the cell out in both.
+    let centre = harness.get_by_label("Left map").rect().center();
+    harness.hover_at(centre);
+    harness.run_steps(2);
+    assert_eq!(harness.query_all_by_label_contains("n = ").count(), 2);
+    // A second comparison keeps the first in the list, and the list brings it back.
+    harness.state_mut().studio.compare.panes[0] = PaneConfig::named("diaco").unwrap();
+    compare_both(&mut harness, 6, 10);
+    assert_eq!(names(&harness), ["diaco", "aco+best-worst"]);
+    assert_eq!(harness.state().studio.compare.earlier.len(), 1);
+    harness.state_mut().studio.show_earlier_comparison(0);
+    harness.run_steps(2);
+    assert_eq!(
+        names(&harness),
+        ["aco (aco_heuristic=goal)", "aco+best-worst"]
+    );
+    assert_eq!(harness.state().studio.compare.earlier.len(), 1);
 }

@@ -39,6 +39,61 @@ fn walled_map(dir: &Path) -> PathBuf {
 }
 
 #[test]
+fn a_run_is_named_by_its_switches_not_by_the_preset_it_started_from() {
+    let output = diaco(&[
+        "plan",
+        LIU,
+        "--algo",
+        "aco",
+        "--ants",
+        "4",
+        "--iters",
+        "3",
+        "--set",
+        "switches.backtrack=true",
+        "--json",
+    ]);
+    assert_eq!(json_of(&output)["algorithm"], "aco+backtrack");
+    let output = diaco(&[
+        "plan",
+        LIU,
+        "--algo",
+        "aco",
+        "--ants",
+        "4",
+        "--iters",
+        "3",
+        "--set",
+        "aco_heuristic=goal",
+        "--set",
+        "switches.backtrack=true",
+        "--json",
+    ]);
+    assert_eq!(
+        json_of(&output)["algorithm"],
+        "aco+backtrack (aco_heuristic=goal)",
+        "the MATLAB-style baseline says its heuristic"
+    );
+    let output = diaco(&[
+        "compare",
+        LIU,
+        "--seeds",
+        "1",
+        "--algos",
+        "aco,diaco-no-init",
+        "--ants",
+        "4",
+        "--iters",
+        "3",
+        "--set",
+        "switches.init=true",
+        "--json",
+    ]);
+    let value = json_of(&output);
+    assert_eq!(value["order"], serde_json::json!(["aco+init", "diaco"]));
+}
+
+#[test]
 fn plan_diaco_json_reports_convergence_and_history() {
     let output = diaco(&[
         "plan", LIU, "--algo", "diaco", "--ants", "8", "--iters", "6", "--seed", "3", "--json",

@@ -9,6 +9,7 @@ use crate::app::planning::Algorithm;
 use crate::app::studio::Studio;
 use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
 use crate::app::ui::file_dialog::InAppDialog;
+use crate::app::ui::legend::colour_legend_ui;
 use crate::app::ui::map_view::{MapCanvas, map_canvas_ui};
 use crate::app::ui::menu::{MapShape, MenuRequest, menu_bar_ui};
 use crate::app::ui::planner_panel::planner_panel_ui;
@@ -360,14 +361,7 @@ impl DiacoApp {
             .default_size(320.0)
             .show(ui, |ui| {
                 if let Some(legend) = &scene.legend {
-                    ui.label(format!(
-                        "{}: {} … {} ({:?})",
-                        legend.label,
-                        crate::render::raster::short_number(legend.range.min),
-                        crate::render::raster::short_number(legend.range.max),
-                        legend.range.scale
-                    ));
-                    legend_bar_ui(ui);
+                    colour_legend_ui(ui, legend);
                 }
                 ui.heading("Convergence");
                 let optimum = self.studio.optimal_path().map(|p| p.length);
@@ -448,8 +442,9 @@ impl DiacoApp {
         if now != self.fitted_to {
             self.fitted_to = now;
             self.canvas.cell_px = 0.0;
-            self.compare_canvases.aco.cell_px = 0.0;
-            self.compare_canvases.diaco.cell_px = 0.0;
+            for pane in &mut self.compare_canvases.panes {
+                pane.cell_px = 0.0;
+            }
         }
     }
 
@@ -495,24 +490,6 @@ fn caption_ui(ui: &egui::Ui, rect: egui::Rect, text: &str) {
         galley,
         egui::Color32::WHITE,
     );
-}
-
-/// A horizontal viridis bar for the legend.
-fn legend_bar_ui(ui: &mut egui::Ui) {
-    let (rect, _) =
-        ui.allocate_exact_size(egui::vec2(ui.available_width(), 12.0), egui::Sense::hover());
-    let steps = 64;
-    for step in 0..steps {
-        let t = step as f64 / (steps - 1) as f64;
-        let [r, g, b, _] = crate::render::colormap::viridis(t);
-        let x0 = rect.left() + rect.width() * step as f32 / steps as f32;
-        let x1 = rect.left() + rect.width() * (step + 1) as f32 / steps as f32;
-        ui.painter().rect_filled(
-            egui::Rect::from_x_y_ranges(x0..=x1, rect.y_range()),
-            0.0,
-            egui::Color32::from_rgb(r, g, b),
-        );
-    }
 }
 
 impl eframe::App for DiacoApp {

@@ -15,7 +15,7 @@ use crate::map::GridMap;
 use crate::plan::astar::astar;
 use crate::plan::batch::{BatchProgress, run_batch};
 use crate::plan::metrics::{RunOutcome, Statistics};
-use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches};
+use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches, configuration_name};
 
 use super::plan::ColonyArgs;
 use super::{CliError, MapArgs, print_json, print_stdout};
@@ -95,6 +95,14 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     for name in names {
         algorithm_switches(&name).map_err(|e| CliError::BadInput(format!("--algos: {e}")))?;
         let params = args.colony.parameters(&name, None, args.corner_cutting)?;
+        // Named by what runs (`--set` may change the switches); where two become the same
+        // configuration, the requested name tells them apart.
+        let runs = configuration_name(&params);
+        let name = if entries.iter().any(|e: &Entry| e.name == runs) {
+            format!("{name} = {runs}")
+        } else {
+            runs
+        };
         entries.push(Entry {
             name,
             params,

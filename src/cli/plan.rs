@@ -15,7 +15,7 @@ use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::colony::Colony;
 use crate::plan::metrics::RunMetrics;
-use crate::plan::params::{Parameters, Switches};
+use crate::plan::params::{Parameters, Switches, configuration_name};
 use crate::plan::run_file::RunFile;
 
 use super::{CliError, MapArgs, print_json, print_stdout};
@@ -202,14 +202,9 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     let params = args
         .colony
         .parameters(algorithm.name(), switches, args.corner_cutting)?;
-    plan_colony(
-        args,
-        &map,
-        algorithm.name(),
-        &params,
-        args.seed.unwrap_or(1),
-        None,
-    )
+    // Named by what runs: `--algo aco --set switches.best_worst=true` is `aco+best-worst`.
+    let name = configuration_name(&params);
+    plan_colony(args, &map, &name, &params, args.seed.unwrap_or(1), None)
 }
 
 /// Re-runs a saved run and reports whether it reproduced (exit 1 if not).

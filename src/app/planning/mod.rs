@@ -13,7 +13,9 @@ use crate::map::GridMap;
 use crate::plan::GridPath;
 use crate::plan::batch::BatchProgress;
 use crate::plan::metrics::Statistics;
-use crate::plan::params::Parameters;
+use crate::plan::params::{
+    HeuristicKind, Parameters, Switches, algorithm_switches, configuration_name,
+};
 
 /// The planners of the planner panel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -130,13 +132,81 @@ impl Timeline {
     }
 }
 
-/// The compare view: ACO and DIACO on the same map and seed.
+/// What one compare pane runs, beside the panel's ants, iterations and constants: a switch set
+/// and the heuristic classic ACO uses while the `heuristic` switch is off.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PaneConfig {
+    /// Which improvements are on.
+    pub switches: Switches,
+    /// The heuristic while `heuristic` is off (`goal` is the MATLAB-style baseline).
+    pub aco_heuristic: HeuristicKind,
+}
+
+impl PaneConfig {
+    /// The configuration of the named preset or ablation, with the paper's `η = 1/d_ij`.
+    pub fn named(name: &str) -> Option<Self> {
+        Some(Self {
+            switches: algorithm_switches(name).ok()?,
+            aco_heuristic: HeuristicKind::Step,
+        })
+    }
+
+    /// The MATLAB-style baseline: classic ACO with `η = 1/d_jG`.
+    pub const MATLAB_BASELINE: Self = Self {
+        switches: Switches::NONE,
+        aco_heuristic: HeuristicKind::Goal,
+    };
+
+    /// `base` (the panel's parameters) running this configuration.
+    pub fn params(&self, base: &Parameters) -> Parameters {
+        Parameters {
+            switches: self.switches,
+            aco_heuristic: self.aco_heuristic,
+            ..base.clone()
+        }
+    }
+
+    /// The name of what this pane runs (see [`configuration_name`]).
+    pub fn name(&self) -> String {
+        configuration_name(&self.params(&Parameters::default()))
+    }
+}
+
+/// One comparison: two configurations on the same map and seed, run side by side.
+#[derive(Debug)]
+pub struct Comparison {
+    /// The two panes' runs, left and right.
+    pub sessions: [PlannerSession; 2],
+    /// What each pane runs, by name.
+    pub names: [String; 2],
+    /// The map, revision and seed they planned on (`params` is the left pane's).
+    pub basis: RunBasis,
+    /// The right pane's parameters.
+    pub right_params: Parameters,
+}
+
+impl Comparison {
+    /// `left vs right, seed S`: how the list of comparisons names it.
+    pub fn title(&self) -> String {
+        format!(
+            "{} vs {} · seed {}",
+            self.names[0], self.names[1], self.basis.seed
+        )
+    }
+}
+
+/// At most this many earlier comparisons are kept (each holds two runs' frames).
+pub const EARLIER_COMPARISONS: usize = 8;
+
+/// The compare view: any two configurations on the same map and seed.
 #[derive(Debug)]
 pub struct CompareState {
-    /// `[ACO, DIACO]` sessions.
-    pub sessions: Option<[PlannerSession; 2]>,
-    /// What they planned on (the DIACO side's parameters).
-    pub basis: Option<RunBasis>,
+    /// What the next Compare runs in the left and the right pane.
+    pub panes: [PaneConfig; 2],
+    /// The comparison shown.
+    pub current: Option<Comparison>,
+    /// Earlier comparisons, newest first, kept so a lecture can go back to them.
+    pub earlier: Vec<Comparison>,
     /// Whether both heat maps share one colour scale (the union of their ranges).
     pub shared_scale: bool,
     /// How many seeds the statistics table runs.
@@ -148,12 +218,57 @@ pub struct CompareState {
 impl Default for CompareState {
     fn default() -> Self {
         Self {
-            sessions: None,
-            basis: None,
-            shared_scale: false,
+            panes: [
+                PaneConfig::named("aco").unwrap_or(PaneConfig::MATLAB_BASELINE),
+                PaneConfig {
+                    switches: Parameters::default().switches,
+                    aco_heuristic: HeuristicKind::Step,
+                },
+            ],
+            current: None,
+            earlier: Vec::new(),
+            shared_scale: true,
             stats_seeds: 20,
             stats: None,
         }
+    }
+}
+
+impl CompareState {
+    /// The shown comparison's two runs.
+    pub fn sessions(&self) -> Option<&[PlannerSession; 2]> {
+        self.current.as_ref().map(|c| &c.sessions)
+    }
+
+    /// The shown comparison's two runs, to poll or pause.
+    pub fn sessions_mut(&mut self) -> Option<&mut [PlannerSession; 2]> {
+        self.current.as_mut().map(|c| &mut c.sessions)
+    }
+
+    /// Shows `comparison`, keeping the one shown so far at the head of the earlier ones.
+    pub fn show_new(&mut self, comparison: Comparison) {
+        if let Some(previous) = self.current.replace(comparison) {
+            self.earlier.insert(0, previous);
+            self.earlier.truncate(EARLIER_COMPARISONS);
+        }
+    }
+
+    /// Shows the earlier comparison at `index` (in [`CompareState::earlier`]); the one shown
+    /// so far takes its place in the list.
+    pub fn show_earlier(&mut self, index: usize) {
+        if index >= self.earlier.len() {
+            return;
+        }
+        let chosen = self.earlier.remove(index);
+        if let Some(previous) = self.current.replace(chosen) {
+            self.earlier.insert(index, previous);
+        }
+    }
+
+    /// Forgets every comparison (a new map was opened).
+    pub fn forget_runs(&mut self) {
+        self.current = None;
+        self.earlier.clear();
     }
 }
 

@@ -154,7 +154,7 @@ impl Studio {
     fn after_map_replaced(&mut self) {
         self.planner.session = None;
         self.planner.astar_result = None;
-        self.compare.sessions = None;
+        self.compare.forget_runs();
         self.timeline = Timeline::default();
         self.selection = None;
         self.optimal = None;

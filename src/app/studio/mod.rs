@@ -10,7 +10,7 @@ use crate::app::editor::document::MapDocument;
 use crate::app::editor::{Pending, Tool};
 use crate::app::planning::session::{PlannerSession, SessionState};
 use crate::app::planning::{
-    Algorithm, CompareState, PlannerState, RunBasis, Staleness, StatsJob, Timeline,
+    Algorithm, CompareState, Comparison, PlannerState, RunBasis, Staleness, StatsJob, Timeline,
 };
 use crate::app::robot::RobotState;
 use crate::map::{Cell, GridMap, MoveRule};
@@ -195,8 +195,10 @@ impl Studio {
                 self.report_finished_run();
             }
         }
-        if let Some(sessions) = &mut self.compare.sessions {
-            for session in sessions {
+        // Earlier comparisons still running keep streaming in their frames.
+        let compare = &mut self.compare;
+        for comparison in compare.current.iter_mut().chain(&mut compare.earlier) {
+            for session in &mut comparison.sessions {
                 changed |= session.poll();
             }
         }
@@ -234,8 +236,7 @@ impl Studio {
             .is_some_and(PlannerSession::is_running)
             || self
                 .compare
-                .sessions
-                .as_ref()
+                .sessions()
                 .is_some_and(|s| s.iter().any(PlannerSession::is_running))
     }
 

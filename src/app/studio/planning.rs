@@ -8,7 +8,7 @@ use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::batch::{BatchProgress, run_batch};
 use crate::plan::metrics::Statistics;
-use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches};
+use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches, configuration_name};
 
 use super::*;
 use crate::app::job::Job;
@@ -147,32 +147,59 @@ impl Studio {
         })
     }
 
-    /// Whether the compare runs planned on another map, parameters or seed than shown now.
-    pub fn compare_is_stale(&self) -> bool {
-        self.compare.sessions.is_some()
-            && self.compare.basis.as_ref().is_none_or(|basis| {
-                (basis.revision != self.doc.revision() && &basis.map != self.doc.map())
-                    || basis.params != self.planner.params
-                    || basis.seed != self.planner.seed
-            })
+    /// The parameters pane `pane` (0 left, 1 right) runs: the panel's with the pane's
+    /// switches and classic heuristic.
+    pub fn pane_params(&self, pane: usize) -> Parameters {
+        self.compare.panes[pane.min(1)].params(&self.planner.params)
     }
 
-    /// Starts ACO and DIACO side by side with the same seed, ants and iterations.
+    /// Whether the shown comparison planned on another map, parameters or seed than the
+    /// panel and the pane selectors say now.
+    pub fn compare_is_stale(&self) -> bool {
+        self.compare.current.as_ref().is_some_and(|comparison| {
+            let basis = &comparison.basis;
+            (basis.revision != self.doc.revision() && &basis.map != self.doc.map())
+                || basis.params != self.pane_params(0)
+                || comparison.right_params != self.pane_params(1)
+                || basis.seed != self.planner.seed
+        })
+    }
+
+    /// Starts the two panes' configurations side by side with the same seed, ants and
+    /// iterations; the comparison shown so far goes to the list of earlier ones.
     pub fn start_compare(&mut self) {
-        let diaco = self.planner.params.clone();
-        let mut aco = diaco.clone();
-        aco.switches = crate::plan::params::Switches::NONE;
-        let mut sessions = [self.new_session(aco), self.new_session(diaco.clone())];
+        let [left, right] = [0, 1].map(|pane| self.pane_params(pane));
+        let names = [&left, &right].map(configuration_name);
+        let mut sessions = [
+            self.new_session(left.clone()),
+            self.new_session(right.clone()),
+        ];
         for session in &mut sessions {
             session.run();
         }
-        self.compare.sessions = Some(sessions);
-        self.compare.basis = Some(RunBasis {
-            revision: self.doc.revision(),
-            map: self.doc.map().clone(),
-            params: diaco,
-            seed: self.planner.seed,
+        if let Some(shown) = self.compare.sessions_mut() {
+            shown.iter_mut().for_each(PlannerSession::pause);
+        }
+        self.compare.show_new(Comparison {
+            sessions,
+            names,
+            basis: RunBasis {
+                revision: self.doc.revision(),
+                map: self.doc.map().clone(),
+                params: left,
+                seed: self.planner.seed,
+            },
+            right_params: right,
         });
+        self.timeline.shown = None;
+    }
+
+    /// Shows the earlier comparison at `index` of the list, pausing the one shown so far.
+    pub fn show_earlier_comparison(&mut self, index: usize) {
+        if let Some(shown) = self.compare.sessions_mut() {
+            shown.iter_mut().for_each(PlannerSession::pause);
+        }
+        self.compare.show_earlier(index);
         self.timeline.shown = None;
     }
 
@@ -260,7 +287,7 @@ impl Studio {
         };
         let target = current as isize + delta;
         if target > available as isize {
-            if self.compare.sessions.is_none() {
+            if self.compare.current.is_none() {
                 self.step();
             }
             return;
@@ -270,7 +297,7 @@ impl Studio {
 
     /// How many frames the timeline can show (the shorter run in the compare view).
     pub fn snapshots_available(&self) -> usize {
-        match (&self.compare.sessions, &self.planner.session) {
+        match (self.compare.sessions(), &self.planner.session) {
             (Some(sessions), _) => sessions
                 .iter()
                 .map(|s| s.snapshots.len())
@@ -307,7 +334,7 @@ impl Studio {
     pub fn toggle_play(&mut self, in_compare: bool) {
         if self.planners_running() {
             self.pause();
-            if let Some(sessions) = &mut self.compare.sessions {
+            if let Some(sessions) = self.compare.sessions_mut() {
                 sessions.iter_mut().for_each(PlannerSession::pause);
             }
             return;
@@ -317,7 +344,7 @@ impl Studio {
             return;
         }
         let available = self.snapshots_available();
-        if in_compare && (self.compare.sessions.is_none() || self.compare_is_stale()) {
+        if in_compare && (self.compare.current.is_none() || self.compare_is_stale()) {
             self.start_compare();
             return;
         }

@@ -1,12 +1,19 @@
-//! The compare / teach view: ACO and DIACO on the same map and seed, side by side, one shared
-//! timeline, both convergence curves on one plot, and what each DIACO improvement does.
+//! The compare / teach view: any two configurations (presets, ablations, switch sets, the
+//! MATLAB-style baseline) on the same map and seed, side by side on one colour scale with its
+//! legend, one shared timeline, both convergence curves (best so far and mean) and the ants
+//! that arrived on one plot, earlier comparisons kept in a list, and what each DIACO
+//! improvement does.
 
+use super::legend::colour_legend_ui;
 use super::map_view::MapCanvas;
-use super::plot::{Curve, PlotStyle, convergence_plot_ui};
+use super::plot::{Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui};
 use super::scene::{SceneCache, SceneKey, session_scene, session_scene_in_range};
+use super::status::cell_readout;
 use crate::app::planning::teaching::switch_text;
+use crate::app::planning::{Comparison, PaneConfig};
 use crate::app::studio::Studio;
-use crate::plan::params::Switch;
+use crate::map::Cell;
+use crate::plan::params::{ALGORITHM_NAMES, HeuristicKind, Switch};
 use crate::render::colormap::{Scale, ValueRange};
 use crate::render::raster::short_number;
 use egui_extras::{Column, TableBuilder};
@@ -14,22 +21,30 @@ use egui_extras::{Column, TableBuilder};
 /// The two map canvases of the compare view.
 #[derive(Default)]
 pub struct CompareCanvases {
-    /// ACO's canvas.
-    pub aco: MapCanvas,
-    /// DIACO's canvas.
-    pub diaco: MapCanvas,
+    /// The left and the right pane's canvas.
+    pub panes: [MapCanvas; 2],
+    /// The cell under the pointer in either pane (both panes read it out).
+    hovered: Option<Cell>,
     /// The two panes' last scenes, each on its own colour scale.
     own_scale: [SceneCache; 2],
     /// The two panes' last scenes on the shared colour scale.
     shared_scale: [SceneCache; 2],
 }
 
-/// The teaching panel: each improvement with its formula and a switch to turn it off.
+/// The height of the plot of the ants that arrived, in points.
+const ARRIVALS_PLOT_HEIGHT: f32 = 56.0;
+
+/// What the panes are called in labels and tooltips.
+const SIDES: [&str; 2] = ["Left", "Right"];
+
+/// The teaching panel: each improvement with its formula and a switch (the right pane's) to
+/// turn it off.
 pub fn teaching_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.heading("What DIACO changes");
-    ui.label("Each switch is one improvement over classic ACO. Turn one off and press Compare to see what it buys on this map and seed.");
+    ui.label("Each switch is one improvement over classic ACO. The boxes are the right pane's switches: turn one off and press Compare to see what it buys on this map and seed.");
     for switch in Switch::ALL {
-        let mut on = studio.planner.params.switches.get(switch);
+        let pane = &mut studio.compare.panes[1];
+        let mut on = pane.switches.get(switch);
         ui.collapsing(switch.name(), |ui| {
             ui.label(switch_text(switch));
         });
@@ -37,19 +52,61 @@ pub fn teaching_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             .checkbox(&mut on, format!("use {}", switch.name()))
             .changed()
         {
-            studio.planner.params.switches.set(switch, on);
+            pane.switches.set(switch, on);
         }
     }
 }
 
-/// The compare view: the Compare button, then the statistics table (bottom) and the shared
-/// convergence plot (above it) in resizable panels, and the two maps in the rest.
-pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut CompareCanvases) {
-    ui.horizontal(|ui| {
+/// The selector of what a pane runs: any preset or ablation by name, the MATLAB-style
+/// baseline, and every switch and classic ACO's heuristic one by one.
+fn pane_config_ui(ui: &mut egui::Ui, side: usize, config: &mut PaneConfig) {
+    let label = ui.label(format!("{}:", SIDES[side]));
+    egui::ComboBox::from_id_salt(("pane-config", side))
+        .selected_text(config.name())
+        .show_ui(ui, |ui| {
+            for name in ALGORITHM_NAMES {
+                if let Some(named) = PaneConfig::named(name) {
+                    ui.selectable_value(config, named, name);
+                }
+            }
+            let baseline = PaneConfig::MATLAB_BASELINE;
+            ui.selectable_value(config, baseline, baseline.name())
+                .on_hover_text("Classic ACO with η = 1/d_jG, the common MATLAB baseline: fairer to ACO than the paper's η = 1/d_ij");
+        })
+        .response
+        .labelled_by(label.id);
+    ui.menu_button("switches", |ui| {
+        for switch in Switch::ALL {
+            let mut on = config.switches.get(switch);
+            if ui.checkbox(&mut on, switch.name()).changed() {
+                config.switches.set(switch, on);
+            }
+        }
+        ui.separator();
+        ui.label("Heuristic while `heuristic` is off:");
+        for (kind, text) in [
+            (HeuristicKind::Step, "η = 1/d_ij (the paper's ACO)"),
+            (HeuristicKind::Goal, "η = 1/d_jG (MATLAB-style)"),
+            (HeuristicKind::Weighted, "η = 1/(ω1·d_ij + ω2·d_jG)"),
+        ] {
+            ui.radio_value(&mut config.aco_heuristic, kind, text);
+        }
+    })
+    .response
+    .on_hover_text(format!(
+        "Every switch of the {} pane",
+        SIDES[side].to_lowercase()
+    ));
+}
+
+/// The Compare button, the colour-scale choices, the list of comparisons and the two panes'
+/// selectors.
+fn compare_controls_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    ui.horizontal_wrapped(|ui| {
         if ui
             .button("Compare")
             .on_hover_text(
-                "Run ACO and DIACO (the panel's switches) with the same seed, ants and iterations",
+                "Run the two panes' configurations with the same seed, ants and iterations",
             )
             .clicked()
         {
@@ -57,15 +114,54 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         }
         ui.checkbox(&mut studio.compare.shared_scale, "One colour scale")
             .on_hover_text(
-                "Draw both heat maps on one value range, so equal colours mean equal values",
+                "Draw both heat maps on one value range, so equal colours mean equal τ (off: each pane is stretched over its own range, which makes a weak colony look as strong as a strong one)",
             );
+        ui.selectable_value(&mut studio.layers.scale, Scale::Linear, "Linear");
+        ui.selectable_value(&mut studio.layers.scale, Scale::Log, "Log")
+            .on_hover_text("A log scale shows the faint trails next to the strong ones");
+        if !studio.compare.earlier.is_empty() {
+            let shown = studio
+                .compare
+                .current
+                .as_ref()
+                .map_or_else(String::new, Comparison::title);
+            let mut chosen = None;
+            let label = ui.label("Shown:");
+            egui::ComboBox::from_id_salt("comparisons")
+                .selected_text(shown)
+                .show_ui(ui, |ui| {
+                    for (index, comparison) in studio.compare.earlier.iter().enumerate() {
+                        if ui.selectable_label(false, comparison.title()).clicked() {
+                            chosen = Some(index);
+                        }
+                    }
+                })
+                .response
+                .labelled_by(label.id)
+                .on_hover_text("Earlier comparisons: pick one to show it again");
+            if let Some(index) = chosen {
+                studio.show_earlier_comparison(index);
+            }
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        for side in 0..2 {
+            pane_config_ui(ui, side, &mut studio.compare.panes[side]);
+            ui.add_space(12.0);
+        }
         if studio.compare_is_stale() {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
-                "The map or the settings changed since this comparison: Compare (Space) runs anew.",
+                "The map, the settings or a pane changed since this comparison: Compare (Space) runs anew.",
             );
         }
     });
+}
+
+/// The compare view: the controls, then the statistics table (bottom) and the shared
+/// convergence plot (above it) in resizable panels, and the two maps in the rest.
+pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut CompareCanvases) {
+    compare_controls_ui(ui, studio);
     // First sizes: a fifth of the height for the table, a third of the rest for the plot.
     let full_height = ui.available_height();
     egui::Panel::bottom("compare-stats")
@@ -73,81 +169,110 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         .default_size((full_height * 0.2).max(80.0))
         .min_size(80.0)
         .show(ui, |ui| stats_ui(ui, studio));
-    let optimum = studio.optimal_path().map(|p| p.length);
-    let Some(sessions) = &studio.compare.sessions else {
-        ui.label("Press Compare (or Space) to run both planners side by side.");
+    let optimal = studio.optimal_path().cloned();
+    let Some(comparison) = &studio.compare.current else {
+        ui.label("Press Compare (or Space) to run both panes' configurations side by side.");
         return;
     };
+    let sessions = &comparison.sessions;
     let shown = studio.timeline.current(studio.snapshots_available());
-    let curves = [
-        Curve {
-            name: "ACO",
-            session: &sessions[0],
-        },
-        Curve {
-            name: "DIACO",
-            session: &sessions[1],
-        },
-    ];
+    let curves = [0, 1].map(|i| Curve {
+        name: &comparison.names[i],
+        session: &sessions[i],
+    });
     egui::Panel::bottom("compare-plot")
         .resizable(true)
-        .default_size((full_height * 0.3).max(120.0))
+        .default_size((full_height * 0.38).max(150.0))
         .min_size(100.0)
         .show(ui, |ui| {
-            convergence_plot_ui(
-                ui,
-                "compare-convergence",
-                &curves,
-                optimum,
-                shown,
-                PlotStyle::BestSoFar,
+            // The arrivals get a strip under the lengths.
+            let strip = ARRIVALS_PLOT_HEIGHT + 24.0;
+            ui.allocate_ui(
+                egui::vec2(
+                    ui.available_width(),
+                    (ui.available_height() - strip).max(80.0),
+                ),
+                |ui| {
+                    convergence_plot_ui(
+                        ui,
+                        "compare-convergence",
+                        &curves,
+                        optimal.as_ref().map(|p| p.length),
+                        shown,
+                        PlotStyle::BestSoFarAndMean,
+                    );
+                },
             );
+            arrivals_plot_ui(ui, "compare-arrivals", &curves, shown, ARRIVALS_PLOT_HEIGHT);
         });
     let map = studio.doc.map();
+    let optimal_cells = optimal
+        .as_ref()
+        .filter(|_| studio.layers.optimal)
+        .map(|p| p.cells.as_slice());
+    let hovered = canvases.hovered;
     let frames = sessions
         .each_ref()
         .map(|session| shown.and_then(|k| session.snapshots.get(k - 1)));
     let mut scenes = [0, 1].map(|i| {
-        let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], None, None);
+        let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], hovered, None);
         canvases.own_scale[i].get(key, || {
-            session_scene(map, &sessions[i], frames[i], &studio.layers, None, None)
+            session_scene(
+                map,
+                &sessions[i],
+                frames[i],
+                &studio.layers,
+                hovered,
+                optimal_cells,
+            )
         })
     });
-    if studio.compare.shared_scale
-        && let Some(shared) = shared_colour_scale(&scenes)
-    {
+    let shared = studio
+        .compare
+        .shared_scale
+        .then(|| shared_colour_scale(&scenes))
+        .flatten();
+    if let Some(shared) = shared {
         scenes = [0, 1].map(|i| {
-            let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], None, Some(shared));
+            let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], hovered, Some(shared));
             canvases.shared_scale[i].get(key, || {
-                session_scene_in_range(map, &sessions[i], frames[i], &studio.layers, shared)
+                session_scene_in_range(
+                    map,
+                    &sessions[i],
+                    frames[i],
+                    &studio.layers,
+                    (hovered, optimal_cells),
+                    shared,
+                )
             })
         });
     }
-    let height = (ui.available_height() - 24.0).max(80.0);
+    let ants = comparison.basis.params.ants;
+    // Room under the maps for the readout and, on the shared scale, the one legend.
+    let legend_height = 32.0;
+    let height = (ui.available_height() - 48.0 - legend_height).max(80.0);
     let width = (ui.available_width() / 2.0 - 8.0).max(120.0);
+    let mut hovered_now = None;
     ui.horizontal(|ui| {
-        for ((frame, canvas), (name, scene)) in frames
-            .iter()
-            .zip([&mut canvases.aco, &mut canvases.diaco])
-            .zip(["ACO", "DIACO"].into_iter().zip(&scenes))
-        {
+        for (side, canvas) in canvases.panes.iter_mut().enumerate() {
+            let (frame, scene, name) = (frames[side], &scenes[side], &comparison.names[side]);
             ui.vertical(|ui| {
+                ui.set_width(width);
                 let best = frame
                     .and_then(|f| f.record.best_so_far)
                     .map_or_else(|| "—".to_owned(), short_number);
-                let range = scene.legend.as_ref().map_or_else(String::new, |l| {
-                    format!(
-                        " · {} {} … {}",
-                        l.label,
-                        short_number(l.range.min),
-                        short_number(l.range.max)
-                    )
+                let arrived = frame.map_or_else(String::new, |f| {
+                    format!(" · arrived {}/{ants}", f.record.successes)
                 });
-                ui.label(format!("{name}: best so far {best}{range}"));
+                ui.label(format!("{name}: best so far {best}{arrived}"));
                 let (response, painter) =
                     ui.allocate_painter(egui::vec2(width, height), egui::Sense::hover());
                 response.widget_info(|| {
-                    egui::WidgetInfo::labeled(egui::Role::Canvas, true, format!("{name} map"))
+                    egui::WidgetInfo::labeled(
+                        egui::Role::Canvas,
+                        true,
+                        format!("{} map", SIDES[side]),
+                    )
                 });
                 if canvas.cell_px <= 0.0 || canvas.last_rect.size() != response.rect.size() {
                     canvas.fit(response.rect.size(), map.width(), map.height());
@@ -158,9 +283,38 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                     response.rect,
                     scene,
                 );
+                if let Some(pos) = response.hover_pos() {
+                    hovered_now = canvas.cell_at(response.rect.min, pos, map.width(), map.height());
+                }
+                let readout = hovered.map_or_else(
+                    || "Hover a cell for its τ in both panes".to_owned(),
+                    |cell| {
+                        cell_readout(
+                            map,
+                            cell,
+                            Some(&sessions[side]),
+                            frame.map(|f| f.record.iteration),
+                        )
+                    },
+                );
+                ui.add(egui::Label::new(egui::RichText::new(readout).monospace()).truncate());
+                if shared.is_none()
+                    && let Some(legend) = &scene.legend
+                {
+                    colour_legend_ui(ui, legend);
+                }
             });
         }
     });
+    if shared.is_some()
+        && let Some(legend) = &scenes[0].legend
+    {
+        ui.scope(|ui| {
+            ui.set_width(2.0 * width + 8.0);
+            colour_legend_ui(ui, legend);
+        });
+    }
+    canvases.hovered = hovered_now;
 }
 
 /// The bottom of the shared log colour scale, as a fraction of its top (four decades).
@@ -227,15 +381,17 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                     |s| format!("{:.0} / {:.1} / {:.0}", s.median, s.mean, s.p90),
                 )
             };
-            let headers = [
-                "algorithm",
-                "success",
-                "optimal",
-                "first best (med / mean / p90)",
-                "stable (med / mean / p90)",
-                "best length",
-                "gap %",
-                "ms/run",
+            let iterations = studio.planner.params.iterations;
+            let never = iterations + 1;
+            let headers: [(&str, String); 8] = [
+                ("algorithm", "The preset or ablation; every row runs the panel's ants, iterations and constants on seeds 1..=N".to_owned()),
+                ("success", "The share of seeds whose run found any path: at least one ant reached G in some iteration".to_owned()),
+                ("optimal", "The share of seeds whose final best length equals the A* optimum".to_owned()),
+                ("first best (med / mean / p90)", format!("The first iteration whose best equals the run's final best. A run that never reached G counts as {never} (K + 1), so failures are not left out")),
+                ("stable (med / mean / p90)", format!("The first iteration from which every later iteration's best equals the final best: when the colony settled. {never} (K + 1) means it never settled (the last iteration missed the best) or never reached G")),
+                ("best length", "The final best length over the successful seeds, mean ± standard deviation (cells; a diagonal step is √2)".to_owned()),
+                ("gap %", "How much longer than the A* optimum the final best is, 100·(L − L*)/L*, mean over the successful seeds".to_owned()),
+                ("ms/run", "Median wall-clock time of one run, in milliseconds".to_owned()),
             ];
             let row_height = ui.text_style_height(&egui::TextStyle::Body) + 4.0;
             egui::ScrollArea::horizontal().show(ui, |ui| {
@@ -254,9 +410,9 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 }
                 table
                     .header(row_height, |mut header| {
-                        for title in headers {
+                        for (title, help) in &headers {
                             header.col(|ui| {
-                                ui.strong(title);
+                                ui.strong(*title).on_hover_text(help);
                             });
                         }
                     })

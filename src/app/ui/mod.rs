@@ -3,6 +3,7 @@
 
 pub mod compare_view;
 pub mod file_dialog;
+pub mod legend;
 pub mod map_view;
 pub mod menu;
 pub mod planner_panel;

@@ -49,6 +49,7 @@ const OPTIMUM: Color32 = Color32::from_rgb(44, 160, 44);
 const SHOWN: Color32 = Color32::from_gray(150);
 
 use crate::app::planning::session::PlannerSession;
+use crate::plan::history::IterationRecord;
 
 /// One curve set: a run's name and its session.
 pub struct Curve<'a> {
@@ -63,8 +64,9 @@ pub struct Curve<'a> {
 pub enum PlotStyle {
     /// Each iteration's best and mean length (Figure 9 of the paper).
     BestAndMean,
-    /// The best length so far: one falling staircase per run, for comparing runs.
-    BestSoFar,
+    /// The best length so far (one falling staircase per run) and each iteration's mean
+    /// length (dashed, the paper's stability claim), for comparing runs.
+    BestSoFarAndMean,
 }
 
 /// Plots lengths per iteration for each run, the optimum and the shown iteration.
@@ -80,7 +82,7 @@ pub fn convergence_plot_ui(
     for (curve, &color) in curves.iter().zip(RUN_COLORS.iter().cycle()) {
         let names: &[(&str, bool)] = match style {
             PlotStyle::BestAndMean => &[("best", false), ("mean", true)],
-            PlotStyle::BestSoFar => &[("best so far", false)],
+            PlotStyle::BestSoFarAndMean => &[("best so far", false), ("mean", true)],
         };
         for &(what, dashed) in names {
             legend.push(LegendEntry {
@@ -104,7 +106,7 @@ pub fn convergence_plot_ui(
         .allow_scroll(false)
         .show(ui, |plot| {
             for (curve, &color) in curves.iter().zip(RUN_COLORS.iter().cycle()) {
-                let points = |pick: fn(&crate::plan::history::IterationRecord) -> Option<f64>| {
+                let points = |pick: fn(&IterationRecord) -> Option<f64>| {
                     curve
                         .session
                         .snapshots
@@ -112,37 +114,62 @@ pub fn convergence_plot_ui(
                         .filter_map(|f| pick(&f.record).map(|v| [f.record.iteration as f64, v]))
                         .collect::<Vec<[f64; 2]>>()
                 };
-                match style {
-                    PlotStyle::BestAndMean => {
-                        plot.line(
-                            Line::new(
-                                format!("{} best", curve.name),
-                                PlotPoints::from(points(|r| r.best)),
-                            )
-                            .color(color),
-                        );
-                        plot.line(
-                            Line::new(
-                                format!("{} mean", curve.name),
-                                PlotPoints::from(points(|r| r.mean)),
-                            )
-                            .color(color)
-                            .style(LineStyle::dashed_dense()),
-                        );
-                    }
-                    PlotStyle::BestSoFar => {
-                        plot.line(
-                            Line::new(
-                                format!("{} best so far", curve.name),
-                                PlotPoints::from(points(|r| r.best_so_far)),
-                            )
-                            .color(color),
-                        );
-                    }
-                }
+                let (first, first_name): (fn(&IterationRecord) -> Option<f64>, _) = match style {
+                    PlotStyle::BestAndMean => (|r| r.best, "best"),
+                    PlotStyle::BestSoFarAndMean => (|r| r.best_so_far, "best so far"),
+                };
+                plot.line(
+                    Line::new(
+                        format!("{} {first_name}", curve.name),
+                        PlotPoints::from(points(first)),
+                    )
+                    .color(color),
+                );
+                plot.line(
+                    Line::new(
+                        format!("{} mean", curve.name),
+                        PlotPoints::from(points(|r| r.mean)),
+                    )
+                    .color(color)
+                    .style(LineStyle::dashed_dense()),
+                );
             }
             if let Some(optimum) = optimum {
                 plot.hline(HLine::new("A* optimum", optimum).color(OPTIMUM));
+            }
+            if let Some(k) = shown {
+                plot.vline(VLine::new("shown iteration", k as f64).color(SHOWN));
+            }
+        });
+}
+
+/// Plots, `height` points high, how many ants of each iteration reached the goal, per run
+/// ("arrived m/M"): where classic ACO loses its ants and DIACO does not.
+pub fn arrivals_plot_ui(
+    ui: &mut egui::Ui,
+    id: &str,
+    curves: &[Curve<'_>],
+    shown: Option<usize>,
+    height: f32,
+) {
+    Plot::new(id.to_owned())
+        .height(height)
+        .x_axis_label("iteration")
+        .y_axis_label("ants arrived")
+        .allow_scroll(false)
+        .include_y(0.0)
+        .show(ui, |plot| {
+            for (curve, &color) in curves.iter().zip(RUN_COLORS.iter().cycle()) {
+                let points: Vec<[f64; 2]> = curve
+                    .session
+                    .snapshots
+                    .iter()
+                    .map(|f| [f.record.iteration as f64, f.record.successes as f64])
+                    .collect();
+                plot.line(
+                    Line::new(format!("{} arrived", curve.name), PlotPoints::from(points))
+                        .color(color),
+                );
             }
             if let Some(k) = shown {
                 plot.vline(VLine::new("shown iteration", k as f64).color(SHOWN));

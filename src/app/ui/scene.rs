@@ -24,15 +24,16 @@ pub fn session_scene(
 }
 
 /// [`session_scene`] with the heat map coloured over `range` (a scale shared by two views),
-/// nothing hovered and no optimum.
+/// with the `hovered` cell and the `optimal` path as given.
 pub fn session_scene_in_range(
     map: &GridMap,
     session: &PlannerSession,
     frame: Option<&Snapshot>,
     layers: &LayerSet,
+    (hovered, optimal): (Option<Cell>, Option<&[Cell]>),
     range: ValueRange,
 ) -> MapScene {
-    scene_of(map, session, frame, layers, (None, None), Some(range))
+    scene_of(map, session, frame, layers, (hovered, optimal), Some(range))
 }
 
 fn scene_of(

@@ -1,7 +1,9 @@
 //! The status bar: the hovered cell's grid number, column and row, τ, η, `N_exit` and
 //! potential-field force, the last message, and the frame time.
 
+use crate::app::planning::session::PlannerSession;
 use crate::app::studio::{Message, Studio};
+use crate::map::{Cell, GridMap};
 use crate::render::raster::short_number;
 
 /// What the status bar says about the hovered cell, or a hint when none is.
@@ -10,7 +12,23 @@ fn hover_text(studio: &Studio, map_shown: bool) -> Option<String> {
         return map_shown
             .then(|| "Hover a cell for its grid number, τ, η, N_exit and force".to_owned());
     };
-    let map = studio.doc.map();
+    let session = studio
+        .planner
+        .session
+        .as_ref()
+        .filter(|_| studio.session_fits_map());
+    let frame = studio.shown_snapshot().map(|f| f.record.iteration);
+    Some(cell_readout(studio.doc.map(), cell, session, frame))
+}
+
+/// The readout of `cell`: its grid number, column and row, `N_exit`, and from `session` (a
+/// run on this map) τ at iteration `frame`, η and the potential-field force.
+pub fn cell_readout(
+    map: &GridMap,
+    cell: Cell,
+    session: Option<&PlannerSession>,
+    frame: Option<usize>,
+) -> String {
     let index = map.index(cell);
     let mut parts = vec![
         format!("n = {}", map.grid_number(cell)),
@@ -20,22 +38,13 @@ fn hover_text(studio: &Studio, map_shown: bool) -> Option<String> {
     if map.is_blocked(cell) {
         parts.push("obstacle".to_owned());
     }
-    let shown_tau = studio.shown_snapshot().and_then(|frame| {
-        let session = studio.planner.session.as_ref()?;
-        session
-            .pheromone_at(frame.record.iteration)?
-            .get(index)
-            .copied()
-    });
+    let shown_tau = frame
+        .zip(session)
+        .and_then(|(k, session)| session.pheromone_at(k)?.get(index).copied());
     if let Some(tau) = shown_tau {
         parts.push(format!("τ {}", short_number(f64::from(tau))));
     }
-    if let Some(view) = studio
-        .planner
-        .session
-        .as_ref()
-        .and_then(|s| s.view.as_ref())
-    {
+    if let Some(view) = session.and_then(|s| s.view.as_ref()) {
         if let Some(&eta) = view.heuristic.get(index) {
             parts.push(format!("η {}", short_number(eta)));
         }
@@ -43,7 +52,7 @@ fn hover_text(studio: &Studio, map_shown: bool) -> Option<String> {
             parts.push(format!("F ({}, {})", short_number(fx), short_number(fy)));
         }
     }
-    Some(parts.join("  ·  "))
+    parts.join("  ·  ")
 }
 
 fn message_color(ui: &egui::Ui, message: &Message) -> egui::Color32 {

@@ -4,10 +4,12 @@
 //! `NAME=VALUE` editing for the command line and the GUI.
 
 mod error;
+mod naming;
 mod parameters;
 mod switches;
 
 pub use error::ParamError;
+pub use naming::{configuration_name, switches_name};
 pub use parameters::{
     CLASSIC_REAL_PARAMETERS, HeuristicKind, MAX_ANT_WALKS, MAX_ANTS, MAX_ITERATIONS,
     OUR_REAL_PARAMETERS, Parameters, REAL_PARAMETERS, RealParameter,
