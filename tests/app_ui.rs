@@ -302,10 +302,18 @@ fn compare_view_runs_both_planners() {
     }
     let job = harness.state().studio.compare.stats.as_ref().unwrap();
     let rows = job.result.as_ref().unwrap().as_ref().unwrap();
-    assert_eq!(rows.len(), diaco::plan::params::ALGORITHM_NAMES.len());
+    // Every preset and ablation, and ACO plus each of the paper's six switches.
+    assert_eq!(rows.len(), diaco::plan::params::ALGORITHM_NAMES.len() + 6);
     assert!(rows.iter().all(|(_, stats)| stats.runs == 2));
     harness.run_steps(1);
     harness.get_by_label("diaco-no-diffusion");
+    harness.get_by_label("aco+best-worst");
+    // The same statistics as the ablation chart: one bar per configuration of both groups.
+    harness.get_by_label("Chart").click();
+    harness.run_steps(2);
+    harness.get_by_label_contains("diaco-no-diffusion: gap");
+    harness.get_by_label_contains("aco+diffusion: gap");
+    assert_eq!(harness.query_all_by_label_contains(": gap ").count(), 14);
 }
 
 fn snapshot_harness(map: GridMap) -> Harness<'static, DiacoApp> {

@@ -212,7 +212,7 @@ impl Comparison<'_> {
                 "stable_iter": spread(stats.stable_iter),
                 "stable_runs": stats.stable_runs,
                 "best_length": stats.best_length.map(|l| json!({ "mean": l.mean, "std": l.std, "min": l.min })),
-                "gap_pct": { "mean": stats.gap_pct_mean },
+                "gap_pct": { "mean": stats.gap_pct_mean, "ci95": stats.gap_pct_ci95 },
                 "elapsed_ms": { "median": stats.elapsed_ms_median },
                 "switches": entry.params.switches.names(),
             });

@@ -185,6 +185,9 @@ pub struct Statistics {
     pub best_length: Option<LengthSummary>,
     /// The mean gap to the optimum in percent, over the successful runs.
     pub gap_pct_mean: Option<f64>,
+    /// The half width of the 95 % confidence interval of that mean (Student's t over the
+    /// successful runs); `None` for fewer than two.
+    pub gap_pct_ci95: Option<f64>,
     /// The median time per run in milliseconds.
     pub elapsed_ms_median: f64,
 }
@@ -224,10 +227,30 @@ impl Statistics {
                 .count(),
             best_length: LengthSummary::of(outcomes.iter().filter_map(|o| o.metrics.best_length)),
             gap_pct_mean: (!gaps.is_empty()).then(|| mean(&gaps)),
+            gap_pct_ci95: ci95_half_width(&gaps),
             elapsed_ms_median: Spread::of(outcomes.iter().map(|o| o.elapsed_ms))
                 .map_or(0.0, |spread| spread.median),
         }
     }
+}
+
+/// Student's t at 97.5 % for 1 to 30 degrees of freedom (two-sided 95 %).
+const T_975: [f64; 30] = [
+    12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
+    2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056,
+    2.052, 2.048, 2.045, 2.042,
+];
+
+/// The half width of the 95 % confidence interval of the mean of `values`: `t·s/√n` with
+/// Student's t of n − 1 degrees of freedom (the normal 1.96 beyond 30); `None` for n < 2.
+pub fn ci95_half_width(values: &[f64]) -> Option<f64> {
+    let n = values.len();
+    if n < 2 {
+        return None;
+    }
+    let summary = LengthSummary::of(values.iter().copied())?;
+    let t = T_975.get(n - 2).copied().unwrap_or(1.96);
+    Some(t * summary.std / (n as f64).sqrt())
 }
 
 #[cfg(test)]
@@ -296,6 +319,9 @@ mod tests {
         assert_eq!(summary.mean, 3.0);
         assert!((summary.std - 2f64.sqrt()).abs() < 1e-12);
         assert_eq!(summary.min, 2.0);
+        // n = 2: t(1) = 12.706, s = √2, so the half width is 12.706·√2/√2.
+        assert!((ci95_half_width(&[2.0, 4.0]).unwrap() - 12.706).abs() < 1e-9);
+        assert_eq!(ci95_half_width(&[2.0]), None);
     }
 
     #[test]
@@ -322,5 +348,9 @@ mod tests {
         assert_eq!(stats.stable_runs, 1);
         assert_eq!(stats.elapsed_ms_median, 2.0);
         assert_eq!(stats.gap_pct_mean, Some(0.0));
+        assert_eq!(
+            stats.gap_pct_ci95, None,
+            "one successful run gives no interval"
+        );
     }
 }

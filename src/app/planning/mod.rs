@@ -213,6 +213,8 @@ pub struct CompareState {
     pub stats_seeds: u64,
     /// The statistics table being computed or shown.
     pub stats: Option<StatsJob>,
+    /// Whether the statistics show as the ablation chart rather than the table.
+    pub stats_as_chart: bool,
 }
 
 impl Default for CompareState {
@@ -230,6 +232,7 @@ impl Default for CompareState {
             shared_scale: true,
             stats_seeds: 20,
             stats: None,
+            stats_as_chart: false,
         }
     }
 }

@@ -8,7 +8,10 @@ use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::batch::{BatchProgress, run_batch};
 use crate::plan::metrics::Statistics;
-use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches, configuration_name};
+use crate::plan::params::{
+    ALGORITHM_NAMES, Parameters, Switch, Switches, algorithm_switches, configuration_name,
+    switches_name,
+};
 
 use super::*;
 use crate::app::job::Job;
@@ -36,7 +39,7 @@ impl Studio {
     pub fn effective_params(&self) -> Parameters {
         let mut params = self.planner.params.clone();
         if self.planner.algorithm == Algorithm::Aco {
-            params.switches = crate::plan::params::Switches::NONE;
+            params.switches = Switches::NONE;
         }
         params
     }
@@ -203,20 +206,26 @@ impl Studio {
         self.timeline.shown = None;
     }
 
-    /// Starts the statistics table: every preset and ablation on seeds 1..=N with the panel's
-    /// parameters, on every core, in the background.
+    /// Starts the statistics table: every preset and ablation, and classic ACO plus each of the
+    /// paper's switches, on seeds 1..=N with the panel's parameters, on every core, in the
+    /// background.
     pub fn start_stats(&mut self) {
         let map = self.doc.map().clone();
         let seeds = self.compare.stats_seeds.max(1);
         let mut names = Vec::new();
         let mut params = Vec::new();
-        for name in ALGORITHM_NAMES {
-            let Ok(switches) = algorithm_switches(name) else {
-                continue;
+        // Every preset and ablation ("DIACO minus one"), then classic ACO with one of the
+        // paper's switches on ("ACO plus one").
+        let named = ALGORITHM_NAMES
+            .iter()
+            .filter_map(|name| algorithm_switches(name).ok());
+        let plus_one = Switch::PAPER.map(|switch| Switches::only(&[switch]));
+        for switches in named.chain(plus_one) {
+            let p = Parameters {
+                switches,
+                ..self.planner.params.clone()
             };
-            let mut p = self.planner.params.clone();
-            p.switches = switches;
-            names.push(name.to_owned());
+            names.push(switches_name(&switches));
             params.push(p);
         }
         let optimum = self.optimal_path().map(|p| p.length);

@@ -4,6 +4,7 @@
 //! that arrived on one plot, earlier comparisons kept in a list, and what each DIACO
 //! improvement does.
 
+use super::ablation_chart::ablation_chart_ui;
 use super::legend::colour_legend_ui;
 use super::map_view::MapCanvas;
 use super::plot::{Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui};
@@ -337,7 +338,8 @@ fn shared_colour_scale(
     Some(shared)
 }
 
-/// The multi-seed statistics table of every preset and ablation, with progress and cancel.
+/// The multi-seed statistics of every preset and ablation, as a table or as the ablation
+/// chart, with progress and cancel.
 pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.horizontal(|ui| {
         let label = ui.label("Seeds");
@@ -350,11 +352,14 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             }
         } else if ui
             .button("Run statistics")
-            .on_hover_text("aco, diaco, diaco+ and the six ablations, on every core")
+            .on_hover_text("aco, diaco, diaco+, every ablation (DIACO minus one) and classic ACO plus each of the paper's switches, on every core")
             .clicked()
         {
             studio.start_stats();
         }
+        ui.selectable_value(&mut studio.compare.stats_as_chart, false, "Table");
+        ui.selectable_value(&mut studio.compare.stats_as_chart, true, "Chart")
+            .on_hover_text("What each switch buys: the gap to A* with its confidence interval, DIACO minus one and ACO plus one");
     });
     let Some(job) = &studio.compare.stats else {
         return;
@@ -373,6 +378,11 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         }
         Some(Err(error)) => {
             ui.colored_label(ui.visuals().error_fg_color, error);
+        }
+        Some(Ok(rows)) if studio.compare.stats_as_chart => {
+            egui::ScrollArea::vertical()
+                .id_salt("ablation-chart")
+                .show(ui, |ui| ablation_chart_ui(ui, rows));
         }
         Some(Ok(rows)) => {
             let spread = |s: Option<crate::plan::metrics::Spread>| {

@@ -1,6 +1,7 @@
 //! Everything the app draws, one file per panel; each `*_ui` function draws one part and
 //! calls into [`crate::app::studio::Studio`] for every action.
 
+pub mod ablation_chart;
 pub mod compare_view;
 pub mod file_dialog;
 pub mod legend;
