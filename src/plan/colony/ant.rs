@@ -14,25 +14,31 @@ impl Colony<'_> {
     ///
     /// With the progress heuristic each weight is also multiplied by the factor of the band
     /// difference between the target and the current cell (see [`progress_ln_eta`]).
-    pub(super) fn walk(
+    ///
+    /// `observer` sees every move (see [`MoveObserver`]); the untraced walk passes `&mut ()`,
+    /// whose calls compile to nothing, so tracing one ant costs the others no time and a
+    /// traced ant walks exactly as it would untraced.
+    pub(super) fn walk<O: MoveObserver>(
         &self,
         weights: &Weights,
         scratch: &mut AntScratch,
         rng: &mut Pcg32,
+        observer: &mut O,
     ) -> (bool, usize) {
         match &self.bands {
-            Some(bands) => self.walk_with::<true>(weights, bands, scratch, rng),
-            None => self.walk_with::<false>(weights, &[], scratch, rng),
+            Some(bands) => self.walk_with::<true, O>(weights, bands, scratch, rng, observer),
+            None => self.walk_with::<false, O>(weights, &[], scratch, rng, observer),
         }
     }
 
     /// [`Colony::walk`], with or without band factors.
-    fn walk_with<const BANDED: bool>(
+    fn walk_with<const BANDED: bool, O: MoveObserver>(
         &self,
         weights: &Weights,
         bands: &[u32],
         scratch: &mut AntScratch,
         rng: &mut Pcg32,
+        observer: &mut O,
     ) -> (bool, usize) {
         let colony = self;
         let (factors, weights) = (weights.band_factors, weights.per_cell.as_slice());
@@ -85,6 +91,13 @@ impl Colony<'_> {
                 path.pop();
                 match path.last() {
                     Some(&previous) => {
+                        observer.observe(
+                            current,
+                            &cumulative,
+                            open,
+                            previous as usize,
+                            Choice::Backtrack,
+                        );
                         current = previous as usize;
                         continue;
                     }
@@ -93,6 +106,7 @@ impl Colony<'_> {
             } else if colony.goal_absorbs
                 && (0..8).any(|d| is_open(d) && graph.neighbour(current, d) == colony.goal)
             {
+                observer.observe(current, &cumulative, open, colony.goal, Choice::GoalAbsorbs);
                 colony.goal
             } else if total > 0.0 && total.is_finite() {
                 // Pass two: the first direction whose running sum exceeds the draw, which is
@@ -105,14 +119,24 @@ impl Colony<'_> {
                 } else {
                     7 - open.leading_zeros() as usize
                 };
-                graph.neighbour(current, direction)
+                let next = graph.neighbour(current, direction);
+                observer.observe(
+                    current,
+                    &cumulative,
+                    open,
+                    next,
+                    Choice::Roulette { draw: r },
+                );
+                next
             } else {
                 // Every weight underflowed to zero (or overflowed): choose uniformly.
                 let pick = rng.below(open.count_ones()) as usize;
-                (0..8)
+                let next = (0..8)
                     .filter(|&d| is_open(d))
                     .nth(pick)
-                    .map_or(current, |d| graph.neighbour(current, d))
+                    .map_or(current, |d| graph.neighbour(current, d));
+                observer.observe(current, &cumulative, open, next, Choice::Uniform);
+                next
             };
             taboo[next] = stamp;
             path.push(next as u32);
@@ -136,6 +160,44 @@ impl Colony<'_> {
             out.extend_from_slice(&scratch.path);
         }
     }
+}
+
+/// How a traced ant chose its move.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Choice {
+    /// The roulette wheel: the draw `r` in `[0, Σ weights)` fell into the chosen move's slice.
+    Roulette {
+        /// Where the draw fell, in the units of the weights (the wheel's total is their sum).
+        draw: f64,
+    },
+    /// The goal was a legal neighbour under an infinite heuristic (`η = 1/d_jG`): the ant
+    /// stepped onto it.
+    GoalAbsorbs,
+    /// Every weight underflowed to zero (or overflowed): a uniform choice among the open moves.
+    Uniform,
+    /// No open move: the ant stepped back to the previous cell of its path (`backtrack`).
+    Backtrack,
+}
+
+/// Sees each move of one ant's walk: the cell it stood on, the running sums of its eight
+/// moves' weights (clockwise from north; a closed move adds nothing), which moves were open
+/// (bit d for direction d), the cell it went to and how it chose.
+pub(super) trait MoveObserver {
+    /// One move.
+    fn observe(
+        &mut self,
+        current: usize,
+        cumulative: &[f64; 8],
+        open: u8,
+        next: usize,
+        choice: Choice,
+    );
+}
+
+/// The untraced walk: sees nothing.
+impl MoveObserver for () {
+    #[inline(always)]
+    fn observe(&mut self, _: usize, _: &[f64; 8], _: u8, _: usize, _: Choice) {}
 }
 
 /// The transition weights of one iteration: `τ_j^α · η^β(k)` of a straight and a diagonal

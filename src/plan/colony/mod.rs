@@ -13,6 +13,9 @@ mod ant;
 pub mod formulas;
 mod run;
 mod setup;
+mod trace;
 
+pub use ant::Choice;
 pub use run::{ColonyRun, NO_ANT_ARRIVED_HINT, PARALLEL_ANTS_MIN_CELLS, RunResult, no_ant_arrived};
 pub use setup::{Colony, ColonyError};
+pub use trace::{AntFate, AntTrace, Candidate, TracedMove};

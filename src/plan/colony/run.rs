@@ -9,6 +9,8 @@ use crate::rng::Pcg32;
 use super::ant::{AntPath, AntScratch, Weights, cells_length};
 use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at};
 use super::setup::Colony;
+use super::trace::{AntFate, AntTrace, Tracer};
+use crate::map::Cell;
 use crate::plan::GridPath;
 use crate::plan::guidance::band_factors;
 use crate::plan::history::{History, IterationRecord};
@@ -45,6 +47,26 @@ impl<'map> Colony<'map> {
         let mut run = self.start(seed);
         while run.step().is_some() {}
         run.finish()
+    }
+
+    /// Ant `ant` (from 1) of iteration `iteration` (from 1) of the run with `seed`, move by
+    /// move: the run is replayed up to that iteration and the ant traced (see
+    /// [`ColonyRun::trace_next_ant`]); `None` for an iteration or ant the run does not have.
+    pub fn trace_ant(&self, seed: u64, iteration: usize, ant: usize) -> Option<AntTrace> {
+        let mut run = self.start(seed);
+        for _ in 1..iteration {
+            run.step()?;
+        }
+        run.trace_next_ant(ant)
+    }
+}
+
+/// `τ^α` of a cell as the transition weights use it (0 on obstacles).
+fn tau_power(tau: f64, alpha: f64, free: bool) -> f64 {
+    match (free, alpha == 1.0) {
+        (false, _) => 0.0,
+        (true, true) => tau,
+        (true, false) => tau.powf(alpha),
     }
 }
 
@@ -154,7 +176,8 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         } else {
             for ant in 0..params.ants {
                 let mut rng = Pcg32::new(self.seed, ant_stream(k, ant));
-                let (reached, steps) = colony.walk(&self.weights, &mut self.scratch, &mut rng);
+                let (reached, steps) =
+                    colony.walk(&self.weights, &mut self.scratch, &mut rng, &mut ());
                 self.ant_steps += steps as u64;
                 if reached {
                     let begin = self.ant_cells.len();
@@ -236,13 +259,65 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             .zip(&self.tau)
             .zip(&colony.free);
         for (((weight, eta_pow), &tau), &free) in cells {
-            let tau_pow = match (free, alpha == 1.0) {
-                (false, _) => 0.0,
-                (true, true) => tau,
-                (true, false) => tau.powf(alpha),
-            };
+            let tau_pow = tau_power(tau, alpha, free);
             *weight = eta_pow.map(|eta| tau_pow * eta);
         }
+    }
+
+    /// Traces ant `ant` (from 1) of the next iteration move by move, without running the
+    /// iteration; `None` once every iteration ran or for an ant the colony does not have. The
+    /// ant walks with the iteration's weights and its own random stream through the same walk
+    /// as every other ant, so its trace is the walk [`ColonyRun::step`] then makes.
+    pub fn trace_next_ant(&mut self, ant: usize) -> Option<AntTrace> {
+        let colony = self.colony;
+        let params = &colony.params;
+        let k = self.next_iteration;
+        if k >= params.iterations || self.stopped || ant == 0 || ant > params.ants {
+            return None;
+        }
+        self.prepare_weights(k);
+        let tau_pow: Vec<f64> = self
+            .tau
+            .iter()
+            .zip(&colony.free)
+            .map(|(&tau, &free)| tau_power(tau, params.alpha, free))
+            .collect();
+        let mut scratch = AntScratch::new(colony.map.len());
+        let mut rng = Pcg32::new(self.seed, ant_stream(k, ant - 1));
+        let mut tracer = Tracer {
+            colony,
+            tau_pow: &tau_pow,
+            moves: Vec::new(),
+        };
+        let (reached, _) = colony.walk(&self.weights, &mut scratch, &mut rng, &mut tracer);
+        let map = colony.map;
+        let cells = |indices: &[u32]| -> Vec<Cell> {
+            indices.iter().map(|&i| map.cell_at(i as usize)).collect()
+        };
+        let walked = cells(&scratch.path);
+        let stuck = scratch.path.last().is_none_or(|&last| {
+            colony
+                .graph
+                .moves(last as usize)
+                .all(|(target, _)| scratch.taboo[target] == scratch.stamp)
+        });
+        let (fate, deposited) = if reached {
+            let mut out = Vec::new();
+            colony.append_final_path(&mut scratch, &mut out);
+            (AntFate::Arrived, cells(&out))
+        } else if stuck {
+            (AntFate::DeadEnd, Vec::new())
+        } else {
+            (AntFate::OutOfSteps, Vec::new())
+        };
+        Some(AntTrace {
+            iteration: k + 1,
+            ant,
+            moves: tracer.moves,
+            fate,
+            walked,
+            deposited,
+        })
     }
 
     /// Records the ant path stored in `ant_cells[begin..]` for the deposit.
@@ -278,7 +353,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
                 (first..(first + per_share).min(ants))
                     .map(|ant| {
                         let mut rng = Pcg32::new(seed, ant_stream(k, ant));
-                        let (reached, steps) = colony.walk(weights, scratch, &mut rng);
+                        let (reached, steps) = colony.walk(weights, scratch, &mut rng, &mut ());
                         let path = reached.then(|| {
                             let mut path = Vec::new();
                             colony.append_final_path(scratch, &mut path);
@@ -441,7 +516,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
 /// What the app's layers show of a run in progress.
 impl ColonyRun<'_, '_> {
     /// The cells of the best path found so far (empty before any ant reached the goal).
-    pub fn best_path_cells(&self) -> Vec<crate::map::Cell> {
+    pub fn best_path_cells(&self) -> Vec<Cell> {
         let map = self.colony.map;
         self.best
             .as_ref()
@@ -450,7 +525,7 @@ impl ColonyRun<'_, '_> {
     }
 
     /// The paths of the ants that reached the goal in the last iteration.
-    pub fn last_ant_paths(&self) -> Vec<Vec<crate::map::Cell>> {
+    pub fn last_ant_paths(&self) -> Vec<Vec<Cell>> {
         let map = self.colony.map;
         self.ant_paths
             .iter()
@@ -468,7 +543,8 @@ impl ColonyRun<'_, '_> {
 mod tests {
     use super::*;
     use crate::map::map_from_rows;
-    use crate::map::{Cell, GridMap, MoveRule, path_length};
+    use crate::map::{GridMap, MoveRule, path_length};
+    use crate::plan::colony::Choice;
     use crate::plan::params::{HeuristicKind, Parameters, Switch, Switches, algorithm_switches};
 
     fn small(switches: Switches) -> Parameters {
@@ -518,6 +594,86 @@ mod tests {
                 .unwrap();
             assert!(run.pheromone()[map.index(only_worst)] < 0.7 + 4.0 / worst);
         }
+    }
+
+    #[test]
+    fn a_traced_ant_walks_the_path_the_untraced_walk_gives() {
+        let map = map_from_rows(&["........", ".@@@@@..", "......@.", ".@@@..@.", "...@...."]);
+        for name in ["aco", "diaco", "diaco+"] {
+            let mut params = small(algorithm_switches(name).unwrap());
+            params.alpha = 1.3;
+            let colony = Colony::new(&map, params.clone()).unwrap();
+            let mut run = colony.start(5);
+            for iteration in 1..=4 {
+                let traces: Vec<AntTrace> = (1..=params.ants)
+                    .map(|ant| run.trace_next_ant(ant).unwrap())
+                    .collect();
+                let untouched = {
+                    let mut copy = run.clone();
+                    copy.step().cloned()
+                };
+                let record = run.step().cloned();
+                assert_eq!(record, untouched, "{name}: tracing changes nothing");
+                let arrived: Vec<Vec<Cell>> = traces
+                    .iter()
+                    .filter(|t| t.fate == AntFate::Arrived)
+                    .map(|t| t.deposited.clone())
+                    .collect();
+                assert_eq!(
+                    arrived,
+                    run.last_ant_paths(),
+                    "{name}, iteration {iteration}"
+                );
+                assert_eq!(Some(arrived.len()), record.map(|r| r.successes));
+                for trace in &traces {
+                    assert_eq!(trace.iteration, iteration);
+                    assert_eq!(trace.walked.first(), Some(&map.start()));
+                    for step in &trace.moves {
+                        let sum: f64 = step.candidates.iter().map(|c| c.probability).sum();
+                        assert!((sum - 1.0).abs() < 1e-9, "{sum}");
+                        for c in &step.candidates {
+                            let product = c.tau_part * c.eta_part;
+                            assert!((product - c.weight).abs() <= 1e-12 * c.weight.max(1.0));
+                        }
+                        if let Choice::Roulette { draw } = step.choice {
+                            // The draw falls into the chosen move's slice of the wheel.
+                            let mut below = 0.0;
+                            let slice = step.candidates.iter().find_map(|c| {
+                                below += c.weight;
+                                (c.cell == step.to).then_some((below - c.weight, below))
+                            });
+                            let (lo, hi) = slice.unwrap();
+                            assert!(lo <= draw && draw < hi + 1e-12, "{lo} {draw} {hi}");
+                        }
+                    }
+                }
+            }
+            assert!(run.trace_next_ant(0).is_none());
+            assert!(run.trace_next_ant(params.ants + 1).is_none());
+            let again = colony.trace_ant(5, 2, 3).unwrap();
+            let mut replay = colony.start(5);
+            replay.step();
+            assert_eq!(Some(again), replay.trace_next_ant(3));
+        }
+    }
+
+    #[test]
+    fn classic_aco_ants_die_in_dead_ends_and_the_trace_says_so() {
+        // A dead-end pocket next to the start: without backtracking some ants enter and die.
+        let map = map_from_rows(&[
+            "..@......",
+            "..@.@@@@.",
+            "..@.@..@.",
+            "....@.@@.",
+            "@@@@@@@@.",
+        ]);
+        let colony = Colony::new(&map, small(Switches::NONE)).unwrap();
+        let fates: Vec<AntFate> = (1..=8)
+            .filter_map(|ant| colony.trace_ant(1, 1, ant))
+            .map(|t| t.fate)
+            .collect();
+        assert_eq!(fates.len(), 8);
+        assert!(fates.contains(&AntFate::DeadEnd), "{fates:?}");
     }
 
     #[test]
