@@ -698,3 +698,96 @@ fn compare_panes_take_any_configuration_on_one_colour_scale_and_keep_earlier_com
     );
     assert_eq!(harness.state().studio.compare.earlier.len(), 1);
 }
+
+/// Opens the ant-by-ant view on `pane`'s ant `ant` and waits for its trace.
+fn trace_ant(harness: &mut Harness<'static, DiacoApp>, pane: usize, ant: usize) {
+    harness.get_by_label("Ant by ant").click();
+    harness.run_steps(1);
+    {
+        let view = &mut harness.state_mut().studio.compare.ant_view;
+        view.pane = pane;
+        view.ant = ant;
+    }
+    let deadline = std::time::Instant::now() + Duration::from_secs(20);
+    while harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_trace()
+        .is_none()
+        && std::time::Instant::now() < deadline
+    {
+        std::thread::sleep(Duration::from_millis(10));
+        harness.run_steps(1);
+    }
+    harness.run_steps(2);
+}
+
+#[test]
+fn ant_by_ant_shows_each_move_s_roulette_wheel_and_how_the_walk_ended() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    compare_both(&mut harness, 3, 10);
+    trace_ant(&mut harness, 0, 4);
+    let trace = harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_trace()
+        .unwrap()
+        .clone();
+    assert_eq!(
+        (trace.iteration, trace.ant),
+        (3, 4),
+        "the shown iteration's ant"
+    );
+    let moves = trace.moves.len();
+    harness.get_by_label(&format!("move 0 / {moves}"));
+    // The first move's wheel: one bar per open neighbour of S, the chosen one marked.
+    let first = &trace.moves[0];
+    assert_eq!(
+        harness.query_all_by_label_contains("neighbour (").count(),
+        first.candidates.len()
+    );
+    harness.get_by_label_contains("(chosen)");
+    harness.get_by_label("Move on").click();
+    harness.run_steps(2);
+    harness.get_by_label(&format!("move 1 / {moves}"));
+    harness.get_by_label("To the end").click();
+    harness.run_steps(2);
+    harness.get_by_label_contains(&format!(
+        "Ant 4 of iteration 3: {} after {moves} moves",
+        trace.fate.text()
+    ));
+    // The trace is the walk the run made: an ant that arrived is among the frame's ant paths.
+    let session = &harness.state().studio.compare.sessions().unwrap()[0];
+    let frame = &session.snapshots[2];
+    assert_eq!(
+        trace.fate == diaco::plan::colony::AntFate::Arrived,
+        frame.ant_paths.contains(&trace.deposited)
+    );
+}
+
+#[test]
+fn snapshot_of_an_aco_ant_dying() {
+    let mut harness = snapshot_harness(diaco::map::default_map().unwrap());
+    compare_both(&mut harness, 2, 10);
+    // Ant 1 of classic ACO's second iteration dies on this map and seed.
+    trace_ant(&mut harness, 0, 1);
+    let trace = harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_trace()
+        .unwrap()
+        .clone();
+    assert_ne!(trace.fate, diaco::plan::colony::AntFate::Arrived);
+    harness.state_mut().studio.compare.ant_view.moves_shown = trace.moves.len() / 2;
+    harness.run_steps(3);
+    harness.snapshot("ant_by_ant");
+}

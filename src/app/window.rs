@@ -7,6 +7,7 @@ use crate::app::dialogs::DialogPurpose;
 use crate::app::editor::{Pending, Tool};
 use crate::app::planning::Algorithm;
 use crate::app::studio::Studio;
+use crate::app::ui::ant_view::ant_view_ui;
 use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
 use crate::app::ui::file_dialog::InAppDialog;
 use crate::app::ui::legend::colour_legend_ui;
@@ -600,6 +601,9 @@ impl eframe::App for DiacoApp {
         self.file_dialog_ui(&ctx);
         self.catch_menu_clicks(&ctx);
         messages_window_ui(&ctx, &self.studio, &mut self.show_messages);
+        if self.tab == Tab::Compare {
+            ant_view_ui(&ctx, &mut self.studio);
+        }
         self.prompts_ui(&ctx);
 
         if self.last_autosave.elapsed() >= AUTOSAVE_EVERY {

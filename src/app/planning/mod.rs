@@ -1,6 +1,7 @@
 //! The planner views' data: the chosen planner and its parameters, what a run planned on,
 //! the iteration timeline, the compare view and the statistics table. Imports no studio.
 
+pub mod ant_view;
 pub mod run_report;
 pub mod session;
 pub mod teaching;
@@ -8,6 +9,7 @@ pub mod teaching;
 use std::sync::Arc;
 
 use crate::app::job::Job;
+use crate::app::planning::ant_view::AntView;
 use crate::app::planning::session::PlannerSession;
 use crate::map::GridMap;
 use crate::plan::GridPath;
@@ -215,6 +217,8 @@ pub struct CompareState {
     pub stats: Option<StatsJob>,
     /// Whether the statistics show as the ablation chart rather than the table.
     pub stats_as_chart: bool,
+    /// One ant of the shown iteration, move by move.
+    pub ant_view: AntView,
 }
 
 impl Default for CompareState {
@@ -233,6 +237,7 @@ impl Default for CompareState {
             stats_seeds: 20,
             stats: None,
             stats_as_chart: false,
+            ant_view: AntView::default(),
         }
     }
 }

@@ -205,6 +205,8 @@ impl Studio {
         if let Some(job) = &mut self.compare.stats {
             changed |= job.poll();
         }
+        self.follow_ant_trace();
+        changed |= self.compare.ant_view.poll();
         let simulating = self.robot.simulating();
         changed |= self.robot.poll();
         changed |= self.poll_frame_export();
@@ -244,6 +246,7 @@ impl Studio {
     pub fn is_busy(&self) -> bool {
         self.planners_running()
             || self.stats_running()
+            || self.compare.ant_view.tracing()
             || self.robot.checking()
             || self.robot.simulating()
     }

@@ -3,10 +3,12 @@
 
 use std::sync::Arc;
 
+use crate::app::planning::ant_view::TraceRequest;
 use crate::app::planning::session::{PlannerSession, Snapshot};
 use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::batch::{BatchProgress, run_batch};
+use crate::plan::colony::Colony;
 use crate::plan::metrics::Statistics;
 use crate::plan::params::{
     ALGORITHM_NAMES, Parameters, Switch, Switches, algorithm_switches, configuration_name,
@@ -195,6 +197,49 @@ impl Studio {
             right_params: right,
         });
         self.timeline.shown = None;
+    }
+
+    /// Keeps the ant-by-ant view's trace on the chosen pane's ant of the shown iteration:
+    /// when the pane, the ant or the iteration changed, replays that run up to the iteration
+    /// in the background and traces the ant.
+    pub fn follow_ant_trace(&mut self) {
+        let view = &self.compare.ant_view;
+        if !view.open {
+            return;
+        }
+        let Some(comparison) = &self.compare.current else {
+            return;
+        };
+        let pane = view.pane.min(1);
+        let available = self.snapshots_available();
+        let Some(iteration) = self.timeline.current(available) else {
+            return;
+        };
+        let request = TraceRequest {
+            session: comparison.sessions[pane].id,
+            iteration,
+            ant: view.ant.max(1),
+        };
+        if view.request == Some(request) {
+            return;
+        }
+        let map = comparison.basis.map.clone();
+        let params = if pane == 0 {
+            comparison.basis.params.clone()
+        } else {
+            comparison.right_params.clone()
+        };
+        let seed = comparison.basis.seed;
+        let job = Job::spawn("ant-trace", self.wake.clone(), move |reporter| {
+            let trace = Colony::new(&map, params)
+                .map(|colony| colony.trace_ant(seed, request.iteration, request.ant))
+                .map_err(|e| e.to_string());
+            reporter.send(trace);
+        });
+        match job {
+            Ok(job) => self.compare.ant_view.begin(request, job),
+            Err(error) => self.fail(error),
+        }
     }
 
     /// Shows the earlier comparison at `index` of the list, pausing the one shown so far.

@@ -5,6 +5,7 @@
 //! improvement does.
 
 use super::ablation_chart::ablation_chart_ui;
+use super::ant_view::ant_overlay;
 use super::legend::colour_legend_ui;
 use super::map_view::MapCanvas;
 use super::plot::{Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui};
@@ -113,6 +114,8 @@ fn compare_controls_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         {
             studio.start_compare();
         }
+        ui.toggle_value(&mut studio.compare.ant_view.open, "Ant by ant")
+            .on_hover_text("Follow one ant of the shown iteration move by move: the roulette wheel of each move, and where it dies");
         ui.checkbox(&mut studio.compare.shared_scale, "One colour scale")
             .on_hover_text(
                 "Draw both heat maps on one value range, so equal colours mean equal τ (off: each pane is stretched over its own range, which makes a weak colony look as strong as a strong one)",
@@ -284,6 +287,18 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                     response.rect,
                     scene,
                 );
+                let view = &studio.compare.ant_view;
+                if view.open
+                    && view.pane == side
+                    && let Some(trace) = view.shown_trace()
+                {
+                    ant_overlay(
+                        &painter.with_clip_rect(response.rect),
+                        canvas,
+                        trace,
+                        view.moves_shown,
+                    );
+                }
                 if let Some(pos) = response.hover_pos() {
                     hovered_now = canvas.cell_at(response.rect.min, pos, map.width(), map.height());
                 }

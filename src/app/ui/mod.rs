@@ -2,6 +2,7 @@
 //! calls into [`crate::app::studio::Studio`] for every action.
 
 pub mod ablation_chart;
+pub mod ant_view;
 pub mod compare_view;
 pub mod file_dialog;
 pub mod legend;
