@@ -791,3 +791,40 @@ fn snapshot_of_an_aco_ant_dying() {
     harness.run_steps(3);
     harness.snapshot("ant_by_ant");
 }
+
+#[test]
+fn clicking_a_cell_of_a_compare_pane_plots_its_tau_over_the_iterations() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    compare_both(&mut harness, 4, 10);
+    harness.get_by_label("Left map").click();
+    harness.run_steps(3);
+    let cell = harness.state().studio.compare.probe.expect("a probed cell");
+    harness.get_by_label_contains(&format!("Cell probe {cell}"));
+    let studio = &harness.state().studio;
+    let index = studio.doc.map().index(cell);
+    let rho = studio.planner.params.rho;
+    let sessions = studio.compare.sessions().unwrap();
+    for session in sessions {
+        let tau = diaco::app::ui::cell_probe::tau_over_iterations(session, index);
+        assert_eq!(tau.len(), 5, "τ(0) and one value per iteration");
+    }
+    // Classic ACO (the left pane): in an iteration where no ant arrived, nothing is deposited
+    // and τ only evaporates, by the factor 1 − ρ.
+    let aco = &sessions[0];
+    let tau = diaco::app::ui::cell_probe::tau_over_iterations(aco, index);
+    let mut evaporation_only = 0;
+    for (k, pair) in tau.windows(2).enumerate() {
+        if aco.snapshots[k].record.successes == 0 {
+            let evaporated = (1.0 - rho) * pair[0][1];
+            assert!((pair[1][1] - evaporated).abs() <= 1e-5 * evaporated);
+            evaporation_only += 1;
+        }
+    }
+    assert!(
+        evaporation_only > 0,
+        "classic ACO loses every ant in some early iteration"
+    );
+}

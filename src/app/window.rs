@@ -8,6 +8,7 @@ use crate::app::editor::{Pending, Tool};
 use crate::app::planning::Algorithm;
 use crate::app::studio::Studio;
 use crate::app::ui::ant_view::ant_view_ui;
+use crate::app::ui::cell_probe::cell_probe_ui;
 use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
 use crate::app::ui::file_dialog::InAppDialog;
 use crate::app::ui::legend::colour_legend_ui;
@@ -603,6 +604,7 @@ impl eframe::App for DiacoApp {
         messages_window_ui(&ctx, &self.studio, &mut self.show_messages);
         if self.tab == Tab::Compare {
             ant_view_ui(&ctx, &mut self.studio);
+            cell_probe_ui(&ctx, &mut self.studio);
         }
         self.prompts_ui(&ctx);
 

@@ -11,7 +11,7 @@ use std::sync::Arc;
 use crate::app::job::Job;
 use crate::app::planning::ant_view::AntView;
 use crate::app::planning::session::PlannerSession;
-use crate::map::GridMap;
+use crate::map::{Cell, GridMap};
 use crate::plan::GridPath;
 use crate::plan::batch::BatchProgress;
 use crate::plan::metrics::Statistics;
@@ -219,6 +219,8 @@ pub struct CompareState {
     pub stats_as_chart: bool,
     /// One ant of the shown iteration, move by move.
     pub ant_view: AntView,
+    /// The cell whose τ over the iterations the cell probe plots.
+    pub probe: Option<Cell>,
 }
 
 impl Default for CompareState {
@@ -238,6 +240,7 @@ impl Default for CompareState {
             stats: None,
             stats_as_chart: false,
             ant_view: AntView::default(),
+            probe: None,
         }
     }
 }

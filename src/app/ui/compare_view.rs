@@ -257,6 +257,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
     let height = (ui.available_height() - 48.0 - legend_height).max(80.0);
     let width = (ui.available_width() / 2.0 - 8.0).max(120.0);
     let mut hovered_now = None;
+    let mut probe_clicked = None;
     ui.horizontal(|ui| {
         for (side, canvas) in canvases.panes.iter_mut().enumerate() {
             let (frame, scene, name) = (frames[side], &scenes[side], &comparison.names[side]);
@@ -270,7 +271,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                 });
                 ui.label(format!("{name}: best so far {best}{arrived}"));
                 let (response, painter) =
-                    ui.allocate_painter(egui::vec2(width, height), egui::Sense::hover());
+                    ui.allocate_painter(egui::vec2(width, height), egui::Sense::click());
                 response.widget_info(|| {
                     egui::WidgetInfo::labeled(
                         egui::Role::Canvas,
@@ -302,8 +303,26 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                 if let Some(pos) = response.hover_pos() {
                     hovered_now = canvas.cell_at(response.rect.min, pos, map.width(), map.height());
                 }
+                if response.clicked() && hovered_now.is_some() {
+                    probe_clicked = hovered_now;
+                }
+                if let Some(cell) = studio.compare.probe {
+                    let half = canvas.cell_px * 0.5;
+                    painter.with_clip_rect(response.rect).rect_stroke(
+                        egui::Rect::from_center_size(
+                            canvas.screen_centre(cell),
+                            egui::vec2(2.0 * half, 2.0 * half),
+                        ),
+                        0.0,
+                        egui::Stroke::new(2.5, egui::Color32::WHITE),
+                        egui::StrokeKind::Outside,
+                    );
+                }
                 let readout = hovered.map_or_else(
-                    || "Hover a cell for its τ in both panes".to_owned(),
+                    || {
+                        "Hover a cell for its τ in both panes; click it for τ over the iterations"
+                            .to_owned()
+                    },
                     |cell| {
                         cell_readout(
                             map,
@@ -331,6 +350,9 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         });
     }
     canvases.hovered = hovered_now;
+    if probe_clicked.is_some() {
+        studio.compare.probe = probe_clicked;
+    }
 }
 
 /// The bottom of the shared log colour scale, as a fraction of its top (four decades).

@@ -39,14 +39,14 @@ pub fn legend_row(ui: &mut egui::Ui, entries: &[LegendEntry]) {
 }
 
 /// Colours of the convergence curves, one per run (Tableau 10).
-const RUN_COLORS: [Color32; 2] = [
+pub const RUN_COLORS: [Color32; 2] = [
     Color32::from_rgb(31, 119, 180),
     Color32::from_rgb(214, 39, 40),
 ];
 /// The A* optimum line.
 const OPTIMUM: Color32 = Color32::from_rgb(44, 160, 44);
 /// The shown-iteration line.
-const SHOWN: Color32 = Color32::from_gray(150);
+pub const SHOWN: Color32 = Color32::from_gray(150);
 
 use crate::app::planning::session::PlannerSession;
 use crate::plan::history::IterationRecord;
