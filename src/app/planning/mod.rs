@@ -2,6 +2,7 @@
 //! the iteration timeline, the compare view and the statistics table. Imports no studio.
 
 pub mod ant_view;
+pub mod lesson;
 pub mod run_report;
 pub mod session;
 pub mod teaching;

@@ -1,0 +1,240 @@
+//! Lesson files: everything a lecture set up in the compare view, as one JSON file — the map,
+//! the panel's parameters and seed, the layers, the shown iteration, the two panes'
+//! configurations, the colour scale, the statistics' seeds, the traced ant and the probed
+//! cell. The runs themselves are not stored: they are deterministic, so opening a lesson runs
+//! the comparison again and gets the same frames.
+//!
+//! ```json
+//! {"format": "diaco-lesson", "version": 1, "map": {"format": "diaco-map", …},
+//!  "parameters": {…}, "seed": 1, "layers": {…}, "shown_iteration": 12,
+//!  "panes": [{"switches": {…}, "aco_heuristic": "step"}, …], "shared_scale": true,
+//!  "stats_seeds": 20, "ant": {"pane": 0, "ant": 4, "moves_shown": 3}, "probe": [5, 7]}
+//! ```
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::app::planning::PaneConfig;
+use crate::file_error::{FileError, ParseError};
+use crate::fsutil;
+use crate::map::formats::diaco_json;
+use crate::map::{Cell, GridMap};
+use crate::plan::params::Parameters;
+use crate::render::layers::LayerSet;
+
+/// The value of the `format` field.
+pub const FORMAT_TAG: &str = "diaco-lesson";
+/// The only version this build reads and writes.
+pub const VERSION: u32 = 1;
+
+/// The ant the ant-by-ant view follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LessonAnt {
+    /// The pane: 0 left, 1 right.
+    pub pane: usize,
+    /// The ant, from 1.
+    pub ant: usize,
+    /// How many of its moves are shown.
+    pub moves_shown: usize,
+}
+
+/// A lesson: what the compare view shows, to open again in front of a class.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Lesson {
+    /// The map.
+    pub map: GridMap,
+    /// The panel's parameters (ants, iterations, constants; the panes choose the switches).
+    pub parameters: Parameters,
+    /// The seed of both runs.
+    pub seed: u64,
+    /// The layers shown.
+    pub layers: LayerSet,
+    /// The iteration the timeline shows (`None`: the newest).
+    pub shown_iteration: Option<usize>,
+    /// What the left and the right pane run.
+    pub panes: [PaneConfig; 2],
+    /// Whether both panes share one colour scale.
+    pub shared_scale: bool,
+    /// How many seeds the statistics run.
+    pub stats_seeds: u64,
+    /// The ant followed ant by ant, if that view was open.
+    pub ant: Option<LessonAnt>,
+    /// The probed cell, if any.
+    pub probe: Option<Cell>,
+}
+
+/// The file's fields; `M` is the map: a JSON value when writing, its raw text when reading
+/// (so the map reader sees every key).
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Stored<M> {
+    format: String,
+    version: u32,
+    map: M,
+    parameters: Parameters,
+    seed: u64,
+    layers: LayerSet,
+    shown_iteration: Option<usize>,
+    panes: [PaneConfig; 2],
+    shared_scale: bool,
+    stats_seeds: u64,
+    ant: Option<LessonAnt>,
+    probe: Option<Cell>,
+}
+
+impl Lesson {
+    /// The lesson as pretty JSON text.
+    pub fn to_json(&self) -> Result<String, serde_json::Error> {
+        let map: serde_json::Value = serde_json::from_str(&diaco_json::to_string(&self.map))?;
+        let stored = Stored {
+            format: FORMAT_TAG.to_owned(),
+            version: VERSION,
+            map,
+            parameters: self.parameters.clone(),
+            seed: self.seed,
+            layers: self.layers,
+            shown_iteration: self.shown_iteration,
+            panes: self.panes,
+            shared_scale: self.shared_scale,
+            stats_seeds: self.stats_seeds,
+            ant: self.ant,
+            probe: self.probe,
+        };
+        let mut text = serde_json::to_string_pretty(&stored)?;
+        text.push('\n');
+        Ok(text)
+    }
+
+    /// Reads a lesson's text; other formats, other versions, bad parameters and cells off the
+    /// map are refused with the reason.
+    pub fn from_json(text: &str) -> Result<Self, ParseError> {
+        diaco_json::check_header(text, FORMAT_TAG, VERSION)?;
+        let stored: Stored<Box<serde_json::value::RawValue>> =
+            serde_json::from_str(text).map_err(|e| diaco_json::json_error(&e))?;
+        let map = diaco_json::parse(stored.map.get())
+            .map_err(|e| ParseError::whole(format!("\"map\": {e}")))?;
+        for pane in &stored.panes {
+            pane.params(&stored.parameters)
+                .validate()
+                .map_err(|e| ParseError::whole(format!("\"parameters\": {e}")))?;
+        }
+        if let Some(cell) = stored.probe
+            && (cell.col >= map.width() || cell.row >= map.height())
+        {
+            return Err(ParseError::whole(format!(
+                "\"probe\": {cell} is outside the {}×{} map",
+                map.width(),
+                map.height()
+            )));
+        }
+        if let Some(ant) = stored.ant
+            && (ant.pane > 1 || ant.ant == 0 || ant.ant > stored.parameters.ants)
+        {
+            return Err(ParseError::whole(format!(
+                "\"ant\": pane {} ant {} is not one of the 2 panes × {} ants",
+                ant.pane, ant.ant, stored.parameters.ants
+            )));
+        }
+        if stored.stats_seeds == 0 {
+            return Err(ParseError::whole("\"stats_seeds\" must be at least 1"));
+        }
+        Ok(Self {
+            map,
+            parameters: stored.parameters,
+            seed: stored.seed,
+            layers: stored.layers,
+            shown_iteration: stored.shown_iteration,
+            panes: stored.panes,
+            shared_scale: stored.shared_scale,
+            stats_seeds: stored.stats_seeds,
+            ant: stored.ant,
+            probe: stored.probe,
+        })
+    }
+
+    /// Writes the lesson atomically.
+    pub fn save(&self, path: &Path) -> Result<(), FileError> {
+        let text = self
+            .to_json()
+            .map_err(|e| FileError::whole(path, e.to_string()))?;
+        fsutil::write_atomic(path, text.as_bytes()).map_err(|e| FileError::io(path, &e))
+    }
+
+    /// Reads a lesson file.
+    pub fn load(path: &Path) -> Result<Self, FileError> {
+        let text = fsutil::read_text(path)?;
+        Self::from_json(&text).map_err(|e| FileError::parse(path, e))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lesson() -> Lesson {
+        Lesson {
+            map: crate::map::default_map().unwrap(),
+            parameters: Parameters::default(),
+            seed: 7,
+            layers: LayerSet::default(),
+            shown_iteration: Some(12),
+            panes: [
+                PaneConfig::MATLAB_BASELINE,
+                PaneConfig::named("diaco+").unwrap(),
+            ],
+            shared_scale: true,
+            stats_seeds: 20,
+            ant: Some(LessonAnt {
+                pane: 0,
+                ant: 4,
+                moves_shown: 3,
+            }),
+            probe: Some(Cell::new(5, 7)),
+        }
+    }
+
+    #[test]
+    fn a_lesson_reads_back_as_written() {
+        let lesson = lesson();
+        let text = lesson.to_json().unwrap();
+        assert_eq!(Lesson::from_json(&text).unwrap(), lesson);
+    }
+
+    #[test]
+    fn bad_lessons_say_what_is_wrong() {
+        let text = lesson().to_json().unwrap();
+        let other = text.replace("\"diaco-lesson\"", "\"diaco-run\"");
+        assert!(
+            Lesson::from_json(&other)
+                .unwrap_err()
+                .reason
+                .contains("expected \"diaco-lesson\"")
+        );
+        let off_map = text.replace("\"probe\": [\n    5,\n    7\n  ]", "\"probe\": [99, 7]");
+        assert_ne!(off_map, text);
+        assert!(
+            Lesson::from_json(&off_map)
+                .unwrap_err()
+                .reason
+                .contains("outside the 20×20 map")
+        );
+        let no_ant = text.replace("\"ant\": 4", "\"ant\": 0");
+        assert!(
+            Lesson::from_json(&no_ant)
+                .unwrap_err()
+                .reason
+                .contains("\"ant\"")
+        );
+        let bad_alpha = text.replace("\"alpha\": 1.0", "\"alpha\": -1.0");
+        assert_ne!(bad_alpha, text);
+        assert!(
+            Lesson::from_json(&bad_alpha)
+                .unwrap_err()
+                .reason
+                .contains("\"parameters\"")
+        );
+        assert!(Lesson::from_json("{").is_err());
+    }
+}
