@@ -828,3 +828,155 @@ fn clicking_a_cell_of_a_compare_pane_plots_its_tau_over_the_iterations() {
         "classic ACO loses every ant in some early iteration"
     );
 }
+
+#[test]
+fn a_saved_lesson_reopens_with_its_map_settings_panes_and_the_same_runs() {
+    use diaco::app::planning::PaneConfig;
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("lecture.json");
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness(small_map(), dialogs.clone());
+    {
+        let studio = &mut harness.state_mut().studio;
+        studio.planner.seed = 9;
+        studio.compare.panes = [
+            PaneConfig::MATLAB_BASELINE,
+            PaneConfig::named("diaco").unwrap(),
+        ];
+        studio.compare.probe = Some(Cell::new(2, 3));
+    }
+    compare_both(&mut harness, 5, 8);
+    harness.state_mut().studio.timeline.shown = Some(3);
+    trace_ant(&mut harness, 1, 2);
+    harness.state_mut().studio.compare.ant_view.moves_shown = 2;
+    let saved = harness.state().studio.lesson();
+    let records = |harness: &Harness<'static, DiacoApp>| -> Vec<Vec<_>> {
+        harness
+            .state()
+            .studio
+            .compare
+            .sessions()
+            .unwrap()
+            .iter()
+            .map(|s| s.snapshots.iter().map(|f| f.record.clone()).collect())
+            .collect()
+    };
+    let runs = records(&harness);
+    dialogs.saves.lock().unwrap().push_back(path.clone());
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Save lesson…").click();
+    harness.run_steps(2);
+    assert!(path.exists(), "the lesson was written");
+
+    // A fresh app on another map opens it and shows the same comparison.
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = self::harness(diaco::map::default_map().unwrap(), dialogs.clone());
+    harness.state_mut().tab = Tab::Compare;
+    harness.run_steps(2);
+    dialogs.opens.lock().unwrap().push_back(path.clone());
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Open lesson…").click();
+    harness.run_steps(2);
+    for index in 0..2 {
+        let sessions = harness.state_mut().studio.compare.sessions_mut().unwrap();
+        assert!(sessions[index].wait_for_snapshots(5, Duration::from_secs(20)));
+    }
+    harness.run_steps(3);
+    assert_eq!(harness.state().studio.lesson(), saved);
+    assert_eq!(
+        records(&harness),
+        runs,
+        "the same frames: the runs are deterministic"
+    );
+    assert_eq!(harness.state().studio.doc.map(), &small_map());
+}
+
+#[test]
+fn the_statistics_export_as_csv_and_each_part_of_the_view_as_a_png() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("table.csv");
+    let png = dir.path().join("maps.png");
+    let studio = headless_studio(
+        diaco::map::default_map().unwrap(),
+        Box::new({
+            let dialogs = ScriptedDialogs::default();
+            dialogs.saves.lock().unwrap().push_back(csv.clone());
+            dialogs.saves.lock().unwrap().push_back(png.clone());
+            dialogs
+        }),
+    );
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1200.0, 800.0))
+        .wgpu()
+        .build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.run_steps(3);
+    compare_both(&mut harness, 3, 6);
+    harness.state_mut().studio.compare.stats_seeds = 2;
+    harness.get_by_label("Run statistics").click();
+    harness.run_steps(1);
+    let deadline = std::time::Instant::now() + Duration::from_secs(60);
+    while harness.state().studio.stats_running() && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+        harness.run_steps(1);
+    }
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Statistics as CSV…").click();
+    harness.run_steps(2);
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = table.lines();
+    assert!(
+        lines
+            .next()
+            .unwrap()
+            .starts_with("algorithm,runs,success_rate")
+    );
+    assert_eq!(
+        lines.count(),
+        diaco::plan::params::ALGORITHM_NAMES.len() + 6
+    );
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Maps as PNG…").click();
+    harness.run_steps(4);
+    let picture = image::open(&png).unwrap();
+    // The two maps side by side with their legend: wider than high, and not the whole window.
+    assert!(
+        picture.width() > picture.height(),
+        "{}×{}",
+        picture.width(),
+        picture.height()
+    );
+    assert!(picture.width() < 1200 && picture.height() < 800);
+}
+
+#[test]
+fn presentation_mode_enlarges_the_fonts_hides_the_side_panel_and_refits_the_maps() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    compare_both(&mut harness, 2, 6);
+    harness.get_by_label("What DIACO changes");
+    harness.get_by_label("Presentation").click();
+    harness.run_steps(4);
+    assert!(harness.query_by_label("What DIACO changes").is_none());
+    let zoom = harness.ctx.zoom_factor();
+    assert!((zoom - 1.5).abs() < 1e-6, "{zoom}");
+    // Both maps still lie inside the window (today's Ctrl+plus clipped them), each refitted.
+    let screen = harness.ctx.content_rect();
+    for side in ["Left map", "Right map"] {
+        let pane = harness.get_by_label(side).rect();
+        assert!(pane.is_positive(), "{side}: {pane:?}");
+        assert!(
+            screen.contains_rect(pane),
+            "{side}: {pane:?} outside {screen:?}"
+        );
+    }
+    harness.get_by_label("Presentation").click();
+    harness.run_steps(4);
+    assert!((harness.ctx.zoom_factor() - 1.0).abs() < 1e-6);
+    harness.get_by_label("What DIACO changes");
+}

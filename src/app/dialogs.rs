@@ -35,6 +35,14 @@ pub enum DialogPurpose {
     ExportFrame,
     /// Name a PNG sequence of the walk (its frames are numbered after the name).
     ExportFrameSequence,
+    /// Save a lesson (JSON).
+    SaveLesson,
+    /// Open a lesson (JSON).
+    OpenLesson,
+    /// Save the statistics table (CSV).
+    ExportStatsCsv,
+    /// Save a part of the compare view as seen (PNG), for a slide.
+    ExportSlide,
 }
 
 impl DialogPurpose {
@@ -55,12 +63,19 @@ impl DialogPurpose {
             DialogPurpose::OpenSimLog => "Open simulation log",
             DialogPurpose::ExportFrame => "Export 3D view",
             DialogPurpose::ExportFrameSequence => "Export the walk as PNG frames",
+            DialogPurpose::SaveLesson => "Save lesson",
+            DialogPurpose::OpenLesson => "Open lesson",
+            DialogPurpose::ExportStatsCsv => "Export statistics table",
+            DialogPurpose::ExportSlide => "Export view for a slide",
         }
     }
 
     /// Whether the dialog names a file to write (a save dialog) rather than one to read.
     pub fn is_save(self) -> bool {
-        !matches!(self, DialogPurpose::OpenMap | DialogPurpose::OpenSimLog)
+        !matches!(
+            self,
+            DialogPurpose::OpenMap | DialogPurpose::OpenSimLog | DialogPurpose::OpenLesson
+        )
     }
 
     /// Whether a file named `path` is one this dialog lists (its extension is in a filter).
@@ -108,7 +123,10 @@ impl DialogPurpose {
             DialogPurpose::ExportConvergence => &[("CSV", &["csv"])],
             DialogPurpose::ExportImage
             | DialogPurpose::ExportFrame
-            | DialogPurpose::ExportFrameSequence => &[("PNG image", &["png"])],
+            | DialogPurpose::ExportFrameSequence
+            | DialogPurpose::ExportSlide => &[("PNG image", &["png"])],
+            DialogPurpose::SaveLesson | DialogPurpose::OpenLesson => &[("DIACO lesson", &["json"])],
+            DialogPurpose::ExportStatsCsv => &[("CSV", &["csv"])],
             DialogPurpose::ExportGaitCsv | DialogPurpose::ExportSimCsv => &[("CSV", &["csv"])],
             DialogPurpose::OpenSimLog => &[("Simulation CSV", &["csv"])],
             DialogPurpose::ExportGaitJson | DialogPurpose::ExportSimJson => &[("JSON", &["json"])],

@@ -20,6 +20,7 @@ use crate::app::ui::robot_panel::robot_panel_ui;
 use crate::app::ui::robot_plots::{RobotPlots, robot_plots_ui};
 use crate::app::ui::robot_view::robot_view_area;
 use crate::app::ui::scene::{SceneCache, diffusion_caption, editor_scene};
+use crate::app::ui::slides::SlideShots;
 use crate::app::ui::status::{messages_window_ui, status_bar_ui};
 use crate::app::ui::timeline::{robot_timeline_ui, timeline_ui};
 use crate::app::ui::toolbar::toolbar_ui;
@@ -28,6 +29,9 @@ use crate::render::raster::{fit_cell_px, rasterise};
 
 /// The key under which settings persist between launches.
 const SETTINGS_KEY: &str = "diaco-studio-settings";
+
+/// How much presentation mode enlarges everything.
+const PRESENTATION_ZOOM: f32 = 1.5;
 /// How often unsaved changes are written to the autosave file.
 const AUTOSAVE_EVERY: Duration = Duration::from_secs(20);
 
@@ -98,6 +102,10 @@ pub struct DiacoApp {
     frame_ms: f32,
     /// Whether the status bar shows the frame time (the debug overlay, F12).
     pub show_frame_time: bool,
+    /// The compare view's slide exports.
+    slides: SlideShots,
+    /// The zoom before presentation mode, while it is on.
+    zoom_before_presentation: Option<f32>,
 }
 
 impl DiacoApp {
@@ -132,6 +140,8 @@ impl DiacoApp {
             last_autosave: Instant::now(),
             frame_ms: 0.0,
             show_frame_time: false,
+            slides: SlideShots::default(),
+            zoom_before_presentation: None,
         }
     }
 
@@ -254,6 +264,9 @@ impl DiacoApp {
             }
             if pressed(Key::F12) {
                 self.show_frame_time = !self.show_frame_time;
+            }
+            if pressed(Key::F5) {
+                studio.compare.presentation = !studio.compare.presentation;
             }
             if pressed(Key::CloseBracket) {
                 studio.brush = (studio.brush + 1).min(10);
@@ -456,10 +469,40 @@ impl DiacoApp {
             return;
         };
         if !self.studio.resume_file_action(purpose) {
-            self.export_image();
+            if purpose == DialogPurpose::ExportSlide {
+                self.slides.request(ctx, &mut self.studio);
+            } else {
+                self.export_image();
+            }
+        }
+        if purpose == DialogPurpose::OpenLesson && self.studio.compare.current.is_some() {
+            self.tab = Tab::Compare;
         }
         if purpose == DialogPurpose::OpenSimLog && self.studio.robot.simulation.is_some() {
             self.tab = Tab::Robot;
+        }
+    }
+
+    /// Presentation mode: on, the fonts grow by [`PRESENTATION_ZOOM`] (over the zoom chosen
+    /// before) and every map view is refitted; off, the zoom chosen before comes back.
+    fn apply_presentation(&mut self, ctx: &egui::Context) {
+        let wanted = self.studio.compare.presentation;
+        let before = match (wanted, self.zoom_before_presentation) {
+            (true, None) => {
+                let zoom = ctx.zoom_factor();
+                ctx.set_zoom_factor(zoom * PRESENTATION_ZOOM);
+                Some(zoom)
+            }
+            (false, Some(zoom)) => {
+                ctx.set_zoom_factor(zoom);
+                None
+            }
+            (_, unchanged) => return self.zoom_before_presentation = unchanged,
+        };
+        self.zoom_before_presentation = before;
+        self.canvas.cell_px = 0.0;
+        for pane in &mut self.compare_canvases.panes {
+            pane.cell_px = 0.0;
         }
     }
 
@@ -563,6 +606,7 @@ impl eframe::App for DiacoApp {
             screen.max,
         );
         self.fit_new_map();
+        self.apply_presentation(&ctx);
         if self.tab == Tab::Robot {
             // Nothing on the map is hovered while the map is not shown.
             self.studio.hovered = None;
@@ -580,27 +624,39 @@ impl eframe::App for DiacoApp {
                 self.tab != Tab::Robot,
             );
         });
-        egui::Panel::left("planner")
-            .resizable(true)
-            .default_size(280.0)
-            .show(ui, |ui| match self.tab {
-                Tab::Editor => planner_panel_ui(ui, &mut self.studio),
-                Tab::Compare => {
-                    egui::ScrollArea::vertical().show(ui, |ui| teaching_ui(ui, &mut self.studio));
-                }
-                Tab::Robot => robot_panel_ui(ui, &mut self.studio),
-            });
+        // Presentation mode gives the compare view's maps the side panel's room.
+        let presenting = self.tab == Tab::Compare && self.studio.compare.presentation;
+        if !presenting {
+            egui::Panel::left("planner")
+                .resizable(true)
+                .default_size(280.0)
+                .show(ui, |ui| match self.tab {
+                    Tab::Editor => planner_panel_ui(ui, &mut self.studio),
+                    Tab::Compare => {
+                        egui::ScrollArea::vertical()
+                            .show(ui, |ui| teaching_ui(ui, &mut self.studio));
+                    }
+                    Tab::Robot => robot_panel_ui(ui, &mut self.studio),
+                });
+        }
         match self.tab {
             Tab::Editor => self.editor_ui(ui),
             Tab::Compare => {
                 egui::CentralPanel::default().show(ui, |ui| {
                     compare_view_ui(ui, &mut self.studio, &mut self.compare_canvases);
                 });
+                self.slides
+                    .shoot(&ctx, &mut self.studio, &self.compare_canvases.regions);
+                if let Some(part) = self.compare_canvases.wanted_slide.take() {
+                    self.slides.wanted = Some(part);
+                    self.slides.request(&ctx, &mut self.studio);
+                }
             }
             Tab::Robot => self.robot_ui(ui),
         }
         self.file_dialog_ui(&ctx);
         self.catch_menu_clicks(&ctx);
+        self.slides.write_arrived(&mut self.studio);
         messages_window_ui(&ctx, &self.studio, &mut self.show_messages);
         if self.tab == Tab::Compare {
             ant_view_ui(&ctx, &mut self.studio);

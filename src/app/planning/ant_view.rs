@@ -27,6 +27,8 @@ pub struct AntView {
     pub ant: usize,
     /// How many of its moves are shown (0: the ant stands on S).
     pub moves_shown: usize,
+    /// How many moves to show once the next trace comes (an opened lesson's), instead of 0.
+    pub resume_at: Option<usize>,
     /// What the trace shown (or being computed) was asked for.
     pub request: Option<TraceRequest>,
     /// The worker computing the trace; it sends it once (or why it could not).
@@ -42,6 +44,7 @@ impl Default for AntView {
             pane: 0,
             ant: 1,
             moves_shown: 0,
+            resume_at: None,
             request: None,
             job: None,
             trace: None,
@@ -67,6 +70,7 @@ impl AntView {
             Some(trace) => {
                 self.trace = Some(trace);
                 self.job = None;
+                self.moves_shown = self.resume_at.take().unwrap_or(0);
                 true
             }
             None => false,

@@ -222,6 +222,8 @@ pub struct CompareState {
     pub ant_view: AntView,
     /// The cell whose τ over the iterations the cell probe plots.
     pub probe: Option<Cell>,
+    /// Presentation mode: large fonts, the side panel hidden, the maps refitted.
+    pub presentation: bool,
 }
 
 impl Default for CompareState {
@@ -242,6 +244,7 @@ impl Default for CompareState {
             stats_as_chart: false,
             ant_view: AntView::default(),
             probe: None,
+            presentation: false,
         }
     }
 }

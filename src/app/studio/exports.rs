@@ -109,6 +109,17 @@ impl Studio {
         let Some(out) = self.pick_save(DialogPurpose::ExportImage, &suggested) else {
             return;
         };
+        self.write_png(&out, image);
+    }
+
+    /// The file for a slide of the compare view, once chosen (see [`Self::pick_save`]).
+    pub fn pick_slide_file(&mut self, suggested: &Path) -> Option<PathBuf> {
+        self.pick_save(DialogPurpose::ExportSlide, suggested)
+    }
+
+    /// Writes `image` to `out` as PNG, atomically, and says how it went.
+    pub fn write_png(&mut self, out: &Path, image: &image::RgbaImage) {
+        let out = out.to_owned();
         let mut bytes = Vec::new();
         let result = image
             .write_to(

@@ -74,7 +74,10 @@ impl Studio {
             DialogPurpose::ExportPath => self.export_path(),
             DialogPurpose::ExportRun => self.export_run(),
             DialogPurpose::ExportConvergence => self.export_convergence(),
-            DialogPurpose::ExportImage => return false,
+            DialogPurpose::ExportImage | DialogPurpose::ExportSlide => return false,
+            DialogPurpose::SaveLesson => self.save_lesson(),
+            DialogPurpose::OpenLesson => self.open_lesson_dialog(),
+            DialogPurpose::ExportStatsCsv => self.export_stats_csv(),
             DialogPurpose::ExportGaitCsv => self.export_gait(false),
             DialogPurpose::ExportGaitJson => self.export_gait(true),
             DialogPurpose::ExportSimCsv => self.export_simulation(false),
@@ -151,7 +154,7 @@ impl Studio {
         }
     }
 
-    fn after_map_replaced(&mut self) {
+    pub(super) fn after_map_replaced(&mut self) {
         self.planner.session = None;
         self.planner.astar_result = None;
         self.compare.forget_runs();

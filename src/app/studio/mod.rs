@@ -23,6 +23,7 @@ mod exports;
 mod files;
 mod planning;
 mod robot;
+mod teaching;
 
 /// A line for the status bar and the message log: information or an error.
 #[derive(Debug, Clone, PartialEq, Eq)]

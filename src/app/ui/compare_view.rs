@@ -10,6 +10,7 @@ use super::legend::colour_legend_ui;
 use super::map_view::MapCanvas;
 use super::plot::{Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui};
 use super::scene::{SceneCache, SceneKey, session_scene, session_scene_in_range};
+use super::slides::{SlidePart, SlideRegions};
 use super::status::cell_readout;
 use crate::app::planning::teaching::switch_text;
 use crate::app::planning::{Comparison, PaneConfig};
@@ -31,6 +32,10 @@ pub struct CompareCanvases {
     own_scale: [SceneCache; 2],
     /// The two panes' last scenes on the shared colour scale.
     shared_scale: [SceneCache; 2],
+    /// Where the maps, the plots and the statistics were drawn last (for slides).
+    pub regions: SlideRegions,
+    /// The part of the view the user asked to export as a slide.
+    pub wanted_slide: Option<SlidePart>,
 }
 
 /// The height of the plot of the ants that arrived, in points.
@@ -101,9 +106,51 @@ fn pane_config_ui(ui: &mut egui::Ui, side: usize, config: &mut PaneConfig) {
     ));
 }
 
-/// The Compare button, the colour-scale choices, the list of comparisons and the two panes'
-/// selectors.
-fn compare_controls_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+/// The lesson and export menu: save or open a lesson, each part of the view as a PNG for a
+/// slide, the statistics as CSV; and the presentation mode.
+fn lesson_menu_ui(ui: &mut egui::Ui, studio: &mut Studio, wanted_slide: &mut Option<SlidePart>) {
+    ui.menu_button("Lesson", |ui| {
+        if ui
+            .button("Save lesson…")
+            .on_hover_text("The map, settings, seed, layers, shown iteration and both panes, as one file")
+            .clicked()
+        {
+            studio.save_lesson();
+            ui.close();
+        }
+        if ui
+            .button("Open lesson…")
+            .on_hover_text("Opens a lesson and runs its comparison again (the same frames: runs are deterministic)")
+            .clicked()
+        {
+            studio.open_lesson_dialog();
+            ui.close();
+        }
+        ui.separator();
+        for part in SlidePart::ALL {
+            if ui.button(part.label()).clicked() {
+                *wanted_slide = Some(part);
+                ui.close();
+            }
+        }
+        if ui.button("Statistics as CSV…").clicked() {
+            studio.export_stats_csv();
+            ui.close();
+        }
+    });
+    ui.toggle_value(&mut studio.compare.presentation, "Presentation")
+        .on_hover_text(
+            "Large fonts, the side panel hidden and the maps refitted: for a projector (F5)",
+        );
+}
+
+/// The lesson menu, the Compare button, the colour-scale choices, the list of comparisons and
+/// the two panes' selectors.
+fn compare_controls_ui(
+    ui: &mut egui::Ui,
+    studio: &mut Studio,
+    wanted_slide: &mut Option<SlidePart>,
+) {
     ui.horizontal_wrapped(|ui| {
         if ui
             .button("Compare")
@@ -147,6 +194,7 @@ fn compare_controls_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 studio.show_earlier_comparison(index);
             }
         }
+        lesson_menu_ui(ui, studio, wanted_slide);
     });
     ui.horizontal_wrapped(|ui| {
         for side in 0..2 {
@@ -165,14 +213,18 @@ fn compare_controls_ui(ui: &mut egui::Ui, studio: &mut Studio) {
 /// The compare view: the controls, then the statistics table (bottom) and the shared
 /// convergence plot (above it) in resizable panels, and the two maps in the rest.
 pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut CompareCanvases) {
-    compare_controls_ui(ui, studio);
+    compare_controls_ui(ui, studio, &mut canvases.wanted_slide);
     // First sizes: a fifth of the height for the table, a third of the rest for the plot.
     let full_height = ui.available_height();
-    egui::Panel::bottom("compare-stats")
+    let statistics = egui::Panel::bottom("compare-stats")
         .resizable(true)
         .default_size((full_height * 0.2).max(80.0))
         .min_size(80.0)
         .show(ui, |ui| stats_ui(ui, studio));
+    canvases.regions = SlideRegions {
+        statistics: Some(statistics.response.rect),
+        ..SlideRegions::default()
+    };
     let optimal = studio.optimal_path().cloned();
     let Some(comparison) = &studio.compare.current else {
         ui.label("Press Compare (or Space) to run both panes' configurations side by side.");
@@ -184,7 +236,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         name: &comparison.names[i],
         session: &sessions[i],
     });
-    egui::Panel::bottom("compare-plot")
+    let plots = egui::Panel::bottom("compare-plot")
         .resizable(true)
         .default_size((full_height * 0.38).max(150.0))
         .min_size(100.0)
@@ -209,6 +261,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
             );
             arrivals_plot_ui(ui, "compare-arrivals", &curves, shown, ARRIVALS_PLOT_HEIGHT);
         });
+    canvases.regions.plots = Some(plots.response.rect);
     let map = studio.doc.map();
     let optimal_cells = optimal
         .as_ref()
@@ -258,7 +311,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
     let width = (ui.available_width() / 2.0 - 8.0).max(120.0);
     let mut hovered_now = None;
     let mut probe_clicked = None;
-    ui.horizontal(|ui| {
+    let maps = ui.horizontal(|ui| {
         for (side, canvas) in canvases.panes.iter_mut().enumerate() {
             let (frame, scene, name) = (frames[side], &scenes[side], &comparison.names[side]);
             ui.vertical(|ui| {
@@ -341,14 +394,17 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
             });
         }
     });
+    let mut maps_rect = maps.response.rect;
     if shared.is_some()
         && let Some(legend) = &scenes[0].legend
     {
-        ui.scope(|ui| {
+        let legend = ui.scope(|ui| {
             ui.set_width(2.0 * width + 8.0);
             colour_legend_ui(ui, legend);
         });
+        maps_rect = maps_rect.union(legend.response.rect);
     }
+    canvases.regions.maps = Some(maps_rect);
     canvases.hovered = hovered_now;
     if probe_clicked.is_some() {
         studio.compare.probe = probe_clicked;

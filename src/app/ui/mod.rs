@@ -15,6 +15,7 @@ pub mod robot_panel;
 pub mod robot_plots;
 pub mod robot_view;
 pub mod scene;
+pub mod slides;
 pub mod status;
 pub mod timeline;
 pub mod toolbar;

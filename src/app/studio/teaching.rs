@@ -1,0 +1,139 @@
+//! Teaching: saving and opening a lesson (what the compare view shows, as one file), and the
+//! statistics table as CSV for slides.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use crate::app::dialogs::DialogPurpose;
+use crate::app::editor::document::MapDocument;
+use crate::app::planning::lesson::{Lesson, LessonAnt};
+use crate::file_error::FileError;
+use crate::fsutil::write_atomic;
+
+use super::*;
+
+impl Studio {
+    /// The lesson the compare view shows now.
+    pub fn lesson(&self) -> Lesson {
+        let view = &self.compare.ant_view;
+        Lesson {
+            map: self.doc.map().clone(),
+            parameters: self.planner.params.clone(),
+            seed: self.planner.seed,
+            layers: self.layers,
+            shown_iteration: self.timeline.shown,
+            panes: self.compare.panes,
+            shared_scale: self.compare.shared_scale,
+            stats_seeds: self.compare.stats_seeds,
+            ant: view.open.then_some(LessonAnt {
+                pane: view.pane,
+                ant: view.ant,
+                moves_shown: view.moves_shown,
+            }),
+            probe: self.compare.probe,
+        }
+    }
+
+    /// Asks for a file and saves the lesson to it.
+    pub fn save_lesson(&mut self) {
+        let suggested = PathBuf::from(format!("{}-lesson.json", self.doc.map().name()));
+        let Some(out) = self.pick_save(DialogPurpose::SaveLesson, &suggested) else {
+            return;
+        };
+        let result = self.lesson().save(&out);
+        self.report_write(&out, result);
+    }
+
+    /// Asks for a lesson file and opens it.
+    pub fn open_lesson_dialog(&mut self) {
+        if let Some(path) = self.pick_open(DialogPurpose::OpenLesson) {
+            self.open_lesson(&path);
+        }
+    }
+
+    /// Opens the lesson at `path`: its map, settings and panes, and runs its comparison again
+    /// (the runs are deterministic, so the frames are the ones the lesson was saved with). A
+    /// bad file, or unsaved changes to the map, leave everything as it was.
+    pub fn open_lesson(&mut self, path: &std::path::Path) {
+        if self.doc.dirty {
+            self.fail("The map has unsaved changes: save them before opening a lesson, which replaces the map");
+            return;
+        }
+        let lesson = match Lesson::load(path) {
+            Ok(lesson) => lesson,
+            Err(error) => {
+                self.fail(format!("Could not open the lesson: {error}"));
+                return;
+            }
+        };
+        self.doc = MapDocument::new(lesson.map);
+        self.after_map_replaced();
+        self.planner.params = lesson.parameters;
+        self.planner.seed = lesson.seed;
+        self.layers = lesson.layers;
+        self.compare.panes = lesson.panes;
+        self.compare.shared_scale = lesson.shared_scale;
+        self.compare.stats_seeds = lesson.stats_seeds;
+        self.compare.probe = lesson.probe;
+        self.start_compare();
+        self.timeline.shown = lesson.shown_iteration;
+        let view = &mut self.compare.ant_view;
+        view.open = lesson.ant.is_some();
+        if let Some(ant) = lesson.ant {
+            view.pane = ant.pane;
+            view.ant = ant.ant;
+            view.resume_at = Some(ant.moves_shown);
+        }
+        self.inform(format!("Opened the lesson {}", path.display()));
+    }
+
+    /// The statistics table as CSV: one row per configuration, the columns of the table.
+    pub fn stats_csv(&self) -> Option<String> {
+        let rows = self
+            .compare
+            .stats
+            .as_ref()?
+            .result
+            .as_ref()?
+            .as_ref()
+            .ok()?;
+        let mut text = String::from(
+            "algorithm,runs,success_rate,optimal_rate,first_best_median,first_best_mean,first_best_p90,stable_median,stable_mean,stable_p90,best_length_mean,best_length_std,gap_pct_mean,gap_pct_ci95,ms_per_run\n",
+        );
+        let number = |v: Option<f64>| v.map_or_else(String::new, |v| v.to_string());
+        for (name, stats) in rows {
+            let spread = |s: Option<crate::plan::metrics::Spread>| {
+                [s.map(|s| s.median), s.map(|s| s.mean), s.map(|s| s.p90)].map(number)
+            };
+            let [fm, fa, fp] = spread(stats.first_best_iter);
+            let [sm, sa, sp] = spread(stats.stable_iter);
+            let _ = writeln!(
+                text,
+                "{name},{},{},{},{fm},{fa},{fp},{sm},{sa},{sp},{},{},{},{},{}",
+                stats.runs,
+                stats.success_rate,
+                stats.optimal_rate,
+                number(stats.best_length.map(|l| l.mean)),
+                number(stats.best_length.map(|l| l.std)),
+                number(stats.gap_pct_mean),
+                number(stats.gap_pct_ci95),
+                stats.elapsed_ms_median,
+            );
+        }
+        Some(text)
+    }
+
+    /// Asks for a file and writes the statistics table to it as CSV.
+    pub fn export_stats_csv(&mut self) {
+        let Some(text) = self.stats_csv() else {
+            self.fail("Run the statistics first: there is no table to export");
+            return;
+        };
+        let suggested = PathBuf::from(format!("{}-statistics.csv", self.doc.map().name()));
+        let Some(out) = self.pick_save(DialogPurpose::ExportStatsCsv, &suggested) else {
+            return;
+        };
+        let result = write_atomic(&out, text.as_bytes()).map_err(|e| FileError::io(&out, &e));
+        self.report_write(&out, result);
+    }
+}
