@@ -1,6 +1,6 @@
 //! The artificial potential field that steers DIACO's pheromone diffusion (SPEC §3.6 items 4–5,
-//! paper eqs. 12–14 and 17): the goal attracts, the nearest obstacle repels within ρ0, and a
-//! dead point (no net force) gets a unit push toward the goal.
+//! paper eqs. 12–14 and 17): the goal attracts, the nearest obstacle repels within d_o (`rho0`), and a
+//! dead point (no net force) gets a push of size K_a toward the goal.
 //!
 //! Positions are cell centres in cell units with X east and Y north: `x = col + 0.5`,
 //! `y = H − row − 0.5`. The field depends only on the map, so it is computed once per map and
@@ -31,8 +31,8 @@ pub fn attractive_force(k_a: f64, position: Vector2, goal: Vector2) -> Vector2 {
     [k_a * (goal[0] - position[0]), k_a * (goal[1] - position[1])]
 }
 
-/// `F_rep = K_r · (1/ρ − 1/ρ0) · (1/ρ²) · (p_i − p_o)/ρ` for an obstacle at distance
-/// `0 < ρ ≤ ρ0`, else zero (paper eq. 13).
+/// `F_rep = K_r · (1/d − 1/d_o) · (1/d²) · (p_i − p_o)/d` for an obstacle at distance
+/// `0 < d ≤ d_o`, else zero (paper eq. 13).
 pub fn repulsive_force(k_r: f64, rho0: f64, position: Vector2, obstacle: Vector2) -> Vector2 {
     let away = [position[0] - obstacle[0], position[1] - obstacle[1]];
     let rho = norm(away);
@@ -213,7 +213,7 @@ mod tests {
         let (distance, tied) = nearest_obstacles(&map, Cell::new(0, 0), 2.0).unwrap();
         assert_eq!(distance, 1.0);
         assert_eq!(tied.len(), 2);
-        // The centre of a 3×3 map has none within ρ0 = 1.
+        // The centre of a 3×3 map has none within d_o = 1.
         assert!(nearest_obstacles(&map, Cell::new(1, 1), 1.0).is_none());
     }
 }

@@ -4,32 +4,41 @@
 
 use crate::plan::params::Switch;
 
+/// The switch's name as the panels show it: our switches (not in the paper) marked "(ours)".
+pub fn switch_label(switch: Switch) -> String {
+    if Switch::PAPER.contains(&switch) {
+        switch.name().to_owned()
+    } else {
+        format!("{} (ours)", switch.name())
+    }
+}
+
 /// A few sentences on what a switch changes, with its formula.
 pub fn switch_text(switch: Switch) -> &'static str {
     match switch {
         Switch::Init => {
-            "Non-uniform initial pheromone (§3.1). Classic ACO starts with τ0 everywhere, so the first ants wander. DIACO starts with more pheromone near the straight line S–G and away from obstacles:\nτ_j(0) = τ0 · (N_exit(j)/8) · d_SG / (d_Sj + d_jG)."
+            "Non-uniform initial pheromone (paper §3.1, eq. 4):\nτ_j(0) = τ0 · (N_exit(j)/8) · d_SG / (d_Sj + d_jG).\nOn Liu 2017 the distance factor d_SG/(d_Sj + d_jG) spans only 0.71–1 and the obstacle factor N_exit/8 0.125–1, so the τ(0) picture mostly shows the obstacles. On its own it does little for classic ACO (gap to A* 29.3 % against 30.0 %, 20 seeds): ACO does not wander for want of a start, it wanders because η = 1/d_ij ignores the goal — see `heuristic`."
         }
         Switch::Heuristic => {
-            "Goal-aware heuristic (§3.2). The classic η = 1/d_ij only prefers short steps; DIACO's η also looks at the goal:\nη_ij = 1 / (ω1·d_ij + ω2·d_jG)."
+            "Goal-aware heuristic (paper §3.1, eq. 5). The classic η = 1/d_ij only prefers short steps, and with β = 7 a diagonal step is (1/√2)^7 ≈ 0.088 times, about 11× less, likely than a straight one: classic ACO's best paths are staircases (on Liu 2017 exactly 38.00 = 19 + 19). DIACO's η also looks at the goal:\nη_ij = 1 / (ω1·d_ij + ω2·d_jG).\nOn its own it cuts classic ACO's gap to A* from 30.0 % to 7.9 % (Liu 2017, 20 seeds)."
         }
         Switch::BetaDecay => {
-            "Decreasing heuristic factor (§3.3). Early on the heuristic leads; later the pheromone the colony has learnt does:\nβ(k) = β0 · (1 − ξ·k/K)."
+            "Decreasing heuristic factor (paper §3.1, eq. 6). Early on the heuristic leads; later the pheromone the colony has learnt does:\nβ(k) = β0 · (1 − ξ·k/K)."
         }
         Switch::Deposit => {
-            "Obstacle-aware deposit (§3.4). Cells with many obstacle neighbours get less pheromone, pulling paths off walls and corners:\nΔτ_j = (Q/L_k) · (1 − μ·n_obs(j)/8)."
+            "Obstacle-aware deposit (paper §3.1, eq. 7). Cells with many obstacle neighbours get less pheromone, pulling paths off walls and corners:\nΔτ_j = (Q/L_k) · (1 − μ·n_obs(j)/8).\nThe paper's deposit (eq. 2) is a local update made while walking, so later ants of the same iteration already smell it; ours collects every deposit and applies it once per iteration, with eq. 3 (SPEC §2)."
         }
         Switch::BestWorst => {
-            "Best/worst update with a growing gain (§3.5). After evaporation the iteration's best path is rewarded and its worst path punished, more and more as the run goes on:\nλ(k) = λ0 + (λ1 − λ0)·k/(K−1), then τ ≥ τ_min."
+            "Best/worst update with a growing gain (paper §3.1, eq. 8). After evaporation the iteration's best path is rewarded and its worst path punished, more and more as the run goes on:\nλ(k) = λ0 + (λ1 − λ0)·k/(K−1), then τ ≥ τ_min.\nOur tuned DIACO uses λ0 = 0.5 → λ1 = 10 (the SPEC's 0.1 → 1.0): close to elitist, τ on the best path reaches about 60. It is the one switch that lets classic ACO settle (ACO plus one in the ablation chart)."
         }
         Switch::Diffusion => {
-            "Pheromone diffusion guided by a potential field (§3.6). What an ant leaves at a cell also spreads into a fan of cells toward the goal, split along the attractive/repulsive force, so neighbouring good cells learn too. Draw the fan of the hovered cell with the kernel layer."
+            "Pheromone diffusion guided by a potential field (paper §3.2, eqs. 9–17). What an ant leaves at a cell also spreads into a fan of cells toward the goal (eqs. 9–11), split along the attractive/repulsive force (eqs. 12–15; the combined rule is eq. 16), so neighbouring good cells learn too. Draw the fan of the hovered cell with the kernel layer. On its own it makes classic ACO worse (gap 38.7 % against 30.0 %): it spreads the deposits of bad paths too."
         }
         Switch::Straighten => {
-            "Path straightening (ours, after Liu 2017). Before depositing, each ant's path is shortened by jumping to the furthest later cell that is a legal neighbour."
+            "Path straightening (ours, after Liu 2017; not in the paper). Before depositing, each ant's path is shortened by jumping to the furthest later cell that is a legal neighbour."
         }
         Switch::Backtrack => {
-            "Backtracking (ours). An ant in a dead end steps back and marks the cell dead instead of dying, so fewer ants are lost in traps."
+            "Backtracking (ours; not in the paper). An ant in a dead end steps back and marks the cell dead instead of dying, so fewer ants are lost in traps."
         }
         Switch::Geodesic => {
             "Obstacle-aware distances (ours, as in A*-guided ant colonies). d_jG, d_Sj and d_SG in the heuristic and in τ(0) are the lengths of the shortest legal paths (one Dijkstra from G, one from S), not straight lines, so walls no longer hide the way round them. Cells that cannot reach G are never entered."

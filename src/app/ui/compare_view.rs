@@ -12,7 +12,7 @@ use super::plot::{Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui};
 use super::scene::{SceneCache, SceneKey, session_scene, session_scene_in_range};
 use super::slides::{SlidePart, SlideRegions};
 use super::status::cell_readout;
-use crate::app::planning::teaching::switch_text;
+use crate::app::planning::teaching::{switch_label, switch_text};
 use crate::app::planning::{Comparison, PaneConfig};
 use crate::app::studio::Studio;
 use crate::map::Cell;
@@ -52,7 +52,7 @@ pub fn teaching_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     for switch in Switch::ALL {
         let pane = &mut studio.compare.panes[1];
         let mut on = pane.switches.get(switch);
-        ui.collapsing(switch.name(), |ui| {
+        ui.collapsing(switch_label(switch), |ui| {
             ui.label(switch_text(switch));
         });
         if ui
@@ -85,7 +85,7 @@ fn pane_config_ui(ui: &mut egui::Ui, side: usize, config: &mut PaneConfig) {
     ui.menu_button("switches", |ui| {
         for switch in Switch::ALL {
             let mut on = config.switches.get(switch);
-            if ui.checkbox(&mut on, switch.name()).changed() {
+            if ui.checkbox(&mut on, switch_label(switch)).changed() {
                 config.switches.set(switch, on);
             }
         }

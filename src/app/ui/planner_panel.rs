@@ -4,7 +4,7 @@
 use super::widgets::param_row;
 use crate::app::planning::Algorithm;
 use crate::app::planning::run_report::NoticeKind;
-use crate::app::planning::teaching::switch_text;
+use crate::app::planning::teaching::{switch_label, switch_text};
 use crate::app::studio::Studio;
 use crate::plan::params::{
     ALLOW_CORNER_CUTTING, CLASSIC_PARAMETERS, COLONY_CONSTANTS, PLANNER_PARAMETERS, Parameters,
@@ -64,14 +64,8 @@ pub fn switches_ui(ui: &mut egui::Ui, params: &mut Parameters, enabled: bool) {
     ui.add_enabled_ui(enabled, |ui| {
         for switch in Switch::ALL {
             let mut on = params.switches.get(switch);
-            let ours = !Switch::PAPER.contains(&switch);
-            let label = if ours {
-                format!("{} (ours)", switch.name())
-            } else {
-                switch.name().to_owned()
-            };
             if ui
-                .checkbox(&mut on, label)
+                .checkbox(&mut on, switch_label(switch))
                 .on_hover_text(switch_text(switch))
                 .changed()
             {

@@ -68,7 +68,7 @@ pub struct Parameters {
     pub k_a: f64,
     /// K_r, the repulsive constant of the potential field.
     pub k_r: f64,
-    /// ρ0, the range of the obstacles' repulsion in cells.
+    /// d_o (`rho0`), the range of the obstacles' repulsion in cells.
     pub rho0: f64,
     /// ε, the dead-point threshold: `|F| < ε·K_a` gets a push of size K_a toward the goal.
     pub epsilon: f64,

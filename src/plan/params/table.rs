@@ -82,7 +82,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::closed(0.0, 20.0),
         step: 0.1,
-        help: "Weight of the heuristic η in eq. 1. With β decay (§3.3) this is the value at the first iteration:\nβ(k) = β0 · (1 − ξ·k/K).",
+        help: "Weight of the heuristic η in eq. 1. With β decay (paper §3.1, eq. 6) this is the value at the first iteration:\nβ(k) = β0 · (1 − ξ·k/K).",
     ),
     real_param!(
         rho,
@@ -98,7 +98,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::above(0.0),
         step: 0.1,
-        help: "Deposit constant (eq. 2): every ant that reached G puts Δτ = Q / L_k on each cell of its path; shorter paths leave more.",
+        help: "Deposit constant (eq. 2): every ant that reached G puts Δτ = Q / L_k on each cell of its path; shorter paths leave more. The paper's eq. 2 is a local update made while walking; ours collects the deposits and applies them once per iteration, with eq. 3.",
     ),
     real_param!(
         tau0,
@@ -106,7 +106,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::above(0.0),
         step: 0.1,
-        help: "Initial pheromone on free cells. With `init` (§3.1):\nτ_j(0) = τ0 · (N_exit(j)/8) · d_SG / (d_Sj + d_jG).",
+        help: "Initial pheromone on free cells. With `init` (paper §3.1, eq. 4):\nτ_j(0) = τ0 · (N_exit(j)/8) · d_SG / (d_Sj + d_jG).",
     ),
     real_param!(
         omega1,
@@ -114,7 +114,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::above(0.0),
         step: 0.05,
-        help: "Weight of the step length in DIACO's heuristic (§3.2):\nη_ij = 1 / (ω1·d_ij + ω2·d_jG). Must be > 0.",
+        help: "Weight of the step length in DIACO's heuristic (paper §3.1, eq. 5):\nη_ij = 1 / (ω1·d_ij + ω2·d_jG). Must be > 0.",
     ),
     real_param!(
         omega2,
@@ -122,7 +122,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::at_least(0.0),
         step: 0.05,
-        help: "Weight of the remaining distance to the goal in DIACO's heuristic (§3.2):\nη_ij = 1 / (ω1·d_ij + ω2·d_jG).",
+        help: "Weight of the remaining distance to the goal in DIACO's heuristic (paper §3.1, eq. 5):\nη_ij = 1 / (ω1·d_ij + ω2·d_jG).",
     ),
     real_param!(
         xi,
@@ -133,7 +133,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
             high: End::Open(1.0),
         },
         step: 0.01,
-        help: "How far β falls over the run (§3.3): β(k) = β0 · (1 − ξ·k/K), ξ ∈ [0, 1). Later iterations trust the pheromone more.",
+        help: "How far β falls over the run (paper §3.1, eq. 6): β(k) = β0 · (1 − ξ·k/K), ξ ∈ [0, 1). Later iterations trust the pheromone more.",
     ),
     real_param!(
         mu,
@@ -141,7 +141,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::closed(0.0, 1.0),
         step: 0.01,
-        help: "Obstacle-aware deposit (§3.4): Δτ_j = (Q / L_k) · (1 − μ · n_obs(j)/8), μ ∈ [0, 1]. Cells hugging obstacles get less pheromone.",
+        help: "Obstacle-aware deposit (paper §3.1, eq. 7): Δτ_j = (Q / L_k) · (1 − μ · n_obs(j)/8), μ ∈ [0, 1]. Cells hugging obstacles get less pheromone.",
     ),
     real_param!(
         lambda0,
@@ -149,7 +149,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::at_least(0.0),
         step: 0.01,
-        help: "Best/worst gain at the first iteration (§3.5): λ(k) = λ0 + (λ1 − λ0)·k/(K−1).\nBest path: τ += λ·m·Q/L_best; worst path: τ −= λ·m·Q/L_worst.",
+        help: "Best/worst gain at the first iteration (paper §3.1, eq. 8): λ(k) = λ0 + (λ1 − λ0)·k/(K−1).\nBest path: τ += λ·m·Q/L_best; worst path: τ −= λ·m·Q/L_worst.\nOur tuned DIACO: 0.5 (the SPEC's 0.1).",
     ),
     real_param!(
         lambda1,
@@ -157,7 +157,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::at_least(0.0),
         step: 0.01,
-        help: "Best/worst gain at the last iteration (§3.5); the reward of the best path grows over the run.",
+        help: "Best/worst gain at the last iteration (paper §3.1, eq. 8); the reward of the best path grows over the run. Our tuned DIACO: 10 (the SPEC's 1.0), close to elitist: τ on the best path reaches about 60.",
     ),
     real_param!(
         tau_min_ratio,
@@ -165,7 +165,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::closed(0.0, 1.0),
         step: 0.001,
-        help: "Floor of the best/worst update (§3.5): τ_j ← max(τ_j, τ_min) so no free cell is ever ruled out.",
+        help: "Floor of the best/worst update (paper §3.1, eq. 8): τ_j ← max(τ_j, τ_min) so no free cell is ever ruled out.",
     ),
     real_param!(
         delta,
@@ -173,7 +173,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::closed(0.0, 1.0),
         step: 0.01,
-        help: "Diffusion trigger (§3.6): pheromone spreads from cell i only if N_exit(i)/8 ≥ δ. In corridors diffusion changes nothing.",
+        help: "Diffusion trigger (paper §3.2): pheromone spreads from cell i only if N_exit(i)/8 ≥ δ. In corridors diffusion changes nothing.",
     ),
     real_param!(
         gamma,
@@ -181,7 +181,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::at_least(0.0),
         step: 0.01,
-        help: "Diffusion strength (eq. 11): a fan cell c at distance d ≤ r_max receives γ·φ·(r_max − d)/r_max · w_F(i, c).",
+        help: "Diffusion strength (paper §3.2, eq. 11): a fan cell c at distance d ≤ r_max receives γ·φ·(r_max − d)/r_max · w_F(i, c) — the paper's eq. 16, \"combining (11) and (15)\".",
     ),
     real_param!(
         r_max,
@@ -208,18 +208,18 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::at_least(0.0),
         step: 0.05,
-        help: "Repulsion of the nearest obstacle (eq. 13): F_rep = K_r · (1/ρ − 1/ρ0) · (1/ρ²) · (p_i − p_o)/ρ for ρ ≤ ρ0.",
+        help: "Repulsion of the nearest obstacle (eq. 13): F_rep = K_r · (1/d − 1/d_o) · (1/d²) · (p_i − p_o)/d for d ≤ d_o, d the distance to the obstacle cell o.",
     ),
     real_param!(
         rho0,
-        label: "ρ0",
+        label: "d_o",
         unit: "cells",
         bounds: Bounds {
             low: End::Open(0.0),
             high: End::Closed(16.0),
         },
         step: 0.05,
-        help: "Range of obstacle repulsion in cells (eq. 13); the paper uses twice the step length.",
+        help: "Range d_o of obstacle repulsion in cells (eq. 13; the SPEC and --set call it rho0, not to be read as an evaporation rate like ρ); the paper uses twice the step length.",
     ),
     real_param!(
         epsilon,
@@ -227,7 +227,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
         unit: "",
         bounds: Bounds::at_least(0.0),
         step: 0.0001,
-        help: "Dead point (eq. 17): where |F| < ε·K_a, a unit push toward the goal is added so every cell has a direction.",
+        help: "Dead point (eq. 17): where |F| < ε·K_a, a push of size K_a toward the goal is added so every cell has a direction.",
     ),
     real_param!(
         kappa,
