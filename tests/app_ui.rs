@@ -980,3 +980,35 @@ fn presentation_mode_enlarges_the_fonts_hides_the_side_panel_and_refits_the_maps
     assert!((harness.ctx.zoom_factor() - 1.0).abs() < 1e-6);
     harness.get_by_label("What DIACO changes");
 }
+
+#[test]
+fn snapshot_of_the_ablation_chart_and_the_cell_probe() {
+    // Tall enough for the chart's fourteen bars in the statistics panel.
+    let studio = headless_studio(
+        diaco::map::default_map().unwrap(),
+        Box::new(ScriptedDialogs::default()),
+    );
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1100.0, 1300.0))
+        .wgpu()
+        .build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.set_render_cursor(false);
+    harness.run_steps(3);
+    compare_both(&mut harness, 8, 20);
+    harness.state_mut().studio.compare.stats_seeds = 3;
+    harness.get_by_label("Run statistics").click();
+    harness.run_steps(1);
+    let deadline = std::time::Instant::now() + Duration::from_secs(60);
+    while harness.state().studio.stats_running() && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+        harness.run_steps(1);
+    }
+    harness.get_by_label("Chart").click();
+    harness.run_steps(2);
+    assert!(harness.state().studio.compare.stats_as_chart);
+    // A cell next to the start, where both colonies walk.
+    harness.state_mut().studio.compare.probe = Some(Cell::new(1, 1));
+    harness.run_steps(4);
+    harness.get_by_label_contains("Cell probe (1, 1)");
+    harness.snapshot("ablation_chart_and_probe");
+}

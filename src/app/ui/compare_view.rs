@@ -216,10 +216,21 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
     compare_controls_ui(ui, studio, &mut canvases.wanted_slide);
     // First sizes: a fifth of the height for the table, a third of the rest for the plot.
     let full_height = ui.available_height();
+    // Once there is a table or chart, the panel keeps room for it (a quarter of the height).
+    let has_statistics = studio
+        .compare
+        .stats
+        .as_ref()
+        .is_some_and(|job| job.result.is_some());
+    let min_statistics = if has_statistics {
+        (full_height * 0.25).max(80.0)
+    } else {
+        80.0
+    };
     let statistics = egui::Panel::bottom("compare-stats")
         .resizable(true)
         .default_size((full_height * 0.2).max(80.0))
-        .min_size(80.0)
+        .min_size(min_statistics)
         .show(ui, |ui| stats_ui(ui, studio));
     canvases.regions = SlideRegions {
         statistics: Some(statistics.response.rect),
@@ -499,10 +510,15 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             let row_height = ui.text_style_height(&egui::TextStyle::Body) + 4.0;
             egui::ScrollArea::horizontal().show(ui, |ui| {
                 // The header stays put while the rows scroll under it.
+                // The rows scroll within the panel's height rather than growing it over the
+                // maps.
+                let height = (ui.available_height() - row_height).max(row_height);
                 let mut table = TableBuilder::new(ui)
                     .id_salt("stats-table")
                     .striped(true)
                     .auto_shrink([false, true])
+                    .min_scrolled_height(0.0)
+                    .max_scroll_height(height)
                     .cell_layout(egui::Layout::left_to_right(egui::Align::Center));
                 for (i, _) in headers.iter().enumerate() {
                     table = table.column(if i == 0 {
