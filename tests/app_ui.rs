@@ -709,15 +709,17 @@ fn trace_ant(harness: &mut Harness<'static, DiacoApp>, pane: usize, ant: usize) 
         view.ant = ant;
     }
     let deadline = std::time::Instant::now() + Duration::from_secs(20);
-    while harness
-        .state()
-        .studio
-        .compare
-        .ant_view
-        .shown_trace()
-        .is_none()
-        && std::time::Instant::now() < deadline
-    {
+    let traced = |harness: &Harness<'static, DiacoApp>| {
+        let studio = &harness.state().studio;
+        let view = &studio.compare.ant_view;
+        let session = studio.compare.sessions().unwrap()[pane].id;
+        !view.tracing()
+            && view
+                .request
+                .is_some_and(|r| r.session == session && r.ant == ant)
+            && view.shown_trace().is_some_and(|t| t.ant == ant)
+    };
+    while !traced(harness) && std::time::Instant::now() < deadline {
         std::thread::sleep(Duration::from_millis(10));
         harness.run_steps(1);
     }
@@ -884,6 +886,20 @@ fn a_saved_lesson_reopens_with_its_map_settings_panes_and_the_same_runs() {
         assert!(sessions[index].wait_for_snapshots(5, Duration::from_secs(20)));
     }
     harness.run_steps(3);
+    // The followed ant is traced again, and shown at the saved move.
+    let deadline = std::time::Instant::now() + Duration::from_secs(20);
+    while harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_trace()
+        .is_none()
+        && std::time::Instant::now() < deadline
+    {
+        std::thread::sleep(Duration::from_millis(10));
+        harness.run_steps(1);
+    }
     assert_eq!(harness.state().studio.lesson(), saved);
     assert_eq!(
         records(&harness),

@@ -53,12 +53,11 @@ impl Default for AntView {
 }
 
 impl AntView {
-    /// Starts tracing `request` with `job`, forgetting the trace shown so far.
+    /// Starts tracing `request` with `job`; the trace shown so far stays until the new one
+    /// comes.
     pub fn begin(&mut self, request: TraceRequest, job: Job<Result<Option<AntTrace>, String>>) {
         self.request = Some(request);
         self.job = Some(job);
-        self.trace = None;
-        self.moves_shown = 0;
     }
 
     /// Takes in the trace if it came; returns whether it did.
@@ -71,6 +70,11 @@ impl AntView {
                 self.trace = Some(trace);
                 self.job = None;
                 self.moves_shown = self.resume_at.take().unwrap_or(0);
+                true
+            }
+            None if job.has_ended() => {
+                self.trace = Some(Err("the trace stopped without a result".to_owned()));
+                self.job = None;
                 true
             }
             None => false,

@@ -201,10 +201,12 @@ impl Studio {
 
     /// Keeps the ant-by-ant view's trace on the chosen pane's ant of the shown iteration:
     /// when the pane, the ant or the iteration changed, replays that run up to the iteration
-    /// in the background and traces the ant.
+    /// in the background and traces the ant (one trace at a time).
     pub fn follow_ant_trace(&mut self) {
         let view = &self.compare.ant_view;
-        if !view.open {
+        // One trace at a time: while a run streams in iterations, the next trace starts when
+        // the last one is done, not once per new iteration.
+        if !view.open || view.tracing() {
             return;
         }
         let Some(comparison) = &self.compare.current else {

@@ -60,15 +60,14 @@ fn ant_view_contents(ui: &mut egui::Ui, studio: &mut Studio) {
             .on_hover_text(
                 "Which of the iteration's ants to follow (the timeline picks the iteration)",
             );
-        if let Some(request) = view.request {
-            ui.label(format!("of {ants}, iteration {}", request.iteration));
+        if let Some(trace) = view.shown_trace() {
+            ui.label(format!("of {ants}, iteration {}", trace.iteration));
+        }
+        if view.tracing() {
+            ui.spinner();
         }
     });
     let trace = match &view.trace {
-        None if view.tracing() => {
-            ui.spinner();
-            return;
-        }
         None => return,
         Some(Err(error)) => {
             ui.colored_label(ui.visuals().error_fg_color, error);
