@@ -1028,3 +1028,44 @@ fn snapshot_of_the_ablation_chart_and_the_cell_probe() {
     harness.get_by_label_contains("Cell probe (1, 1)");
     harness.snapshot("ablation_chart_and_probe");
 }
+
+#[test]
+fn an_exported_run_reopens_in_the_app_with_every_iteration() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("run.json");
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness(small_map(), dialogs.clone());
+    harness.state_mut().studio.planner.params.iterations = 6;
+    harness.state_mut().studio.planner.params.ants = 8;
+    harness.state_mut().studio.planner.seed = 4;
+    harness.get_by_label("Run").click();
+    harness.run_steps(1);
+    wait_frames(&mut harness, 6);
+    harness.run_steps(3);
+    let session = harness.state().studio.planner.session.as_ref().unwrap();
+    let records: Vec<_> = session.snapshots.iter().map(|f| f.record.clone()).collect();
+    let last = session.snapshots.last().unwrap().clone();
+    dialogs.saves.lock().unwrap().push_back(path.clone());
+    harness.state_mut().studio.export_run();
+    assert!(path.exists());
+
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = self::harness(diaco::map::default_map().unwrap(), dialogs.clone());
+    dialogs.opens.lock().unwrap().push_back(path.clone());
+    harness.state_mut().studio.open_dialog();
+    harness.run_steps(3);
+    let studio = &harness.state().studio;
+    assert_eq!(studio.doc.map(), &small_map());
+    assert_eq!(studio.planner.seed, 4);
+    assert!(
+        !studio.planner_is_stale(),
+        "the reopened run matches the panel"
+    );
+    let session = studio.planner.session.as_ref().unwrap();
+    let reopened: Vec<_> = session.snapshots.iter().map(|f| f.record.clone()).collect();
+    assert_eq!(reopened, records);
+    let shown = studio.shown_snapshot().unwrap();
+    assert_eq!(shown.best_so_far, last.best_so_far);
+    // The run file keeps the pheromone of the last iteration: the heat map shows it.
+    assert_eq!(session.pheromone_at(6), Some(last.pheromone.as_slice()));
+}

@@ -9,6 +9,7 @@ use crate::map::{Cell, GridMap};
 use crate::plan::colony::{Colony, RunResult};
 use crate::plan::history::IterationRecord;
 use crate::plan::params::Parameters;
+use crate::plan::run_file::RunFile;
 
 /// What the UI tells the worker.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -140,6 +141,52 @@ impl PlannerSession {
             state,
             result: None,
         }
+    }
+
+    /// A finished session from a saved run (an exported `diaco-run` file), for the timeline:
+    /// each iteration's record; the pheromone of the iterations the file kept a snapshot of
+    /// (the frames in between show the nearest earlier one); the best path so far from the
+    /// iterations' best paths; no ant paths (run files do not keep them). The colony's view
+    /// (τ(0), η, forces, diffusion fans) is computed from the map and the parameters.
+    pub fn from_run(run: &RunFile) -> Result<Self, String> {
+        let colony = Colony::new(&run.map, run.parameters.clone()).map_err(|e| e.to_string())?;
+        let view = view_of(&colony, &run.map);
+        let history = &run.result.history;
+        let mut best: Option<(f64, &[Cell])> = None;
+        let mut snapshots = Vec::with_capacity(history.iterations.len());
+        for record in &history.iterations {
+            if let Some(length) = record.best
+                && !record.best_path.is_empty()
+                && best.is_none_or(|(shortest, _)| length < shortest)
+            {
+                best = Some((length, &record.best_path));
+            }
+            let pheromone = history
+                .snapshots
+                .iter()
+                .find(|snapshot| snapshot.iteration == record.iteration)
+                .map(|snapshot| snapshot.values.clone())
+                .unwrap_or_default();
+            snapshots.push(Snapshot {
+                record: record.clone(),
+                pheromone,
+                best_so_far: best.map(|(_, cells)| cells.to_vec()).unwrap_or_default(),
+                ant_paths: Vec::new(),
+            });
+        }
+        // No worker: the commands go nowhere, and the session is finished.
+        let (commands, _) = mpsc::channel();
+        Ok(Self {
+            id: crate::app::next_id(),
+            commands,
+            worker: None,
+            view: Some(view),
+            iterations: snapshots.len(),
+            snapshots,
+            pheromone_stride: history.snapshot_stride.max(1),
+            state: SessionState::Finished,
+            result: Some(run.result.clone()),
+        })
     }
 
     /// Takes in whatever the worker sent since the last call; returns whether anything came.

@@ -9,6 +9,7 @@ use crate::export::path::{PathProvenance, write_path};
 use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
 use crate::plan::GridPath;
+use crate::plan::params::configuration_name;
 use crate::plan::run_file::RunFile;
 
 use super::*;
@@ -66,11 +67,7 @@ impl Studio {
         };
         let optimal_length = self.optimal_path().map(|p| p.length);
         let run = RunFile {
-            algorithm: match self.planner.algorithm {
-                Algorithm::Aco => "aco",
-                _ => "diaco",
-            }
-            .to_owned(),
+            algorithm: configuration_name(&self.effective_params()),
             seed: self.planner.seed,
             parameters: self.effective_params(),
             map: self.doc.map().clone(),

@@ -8,6 +8,7 @@ use crate::app::editor::document::MapDocument;
 use crate::fsutil::write_atomic;
 use crate::map::GridMap;
 use crate::map::formats::diaco_json;
+use crate::plan::run_file::RunFile;
 
 use super::*;
 
@@ -15,10 +16,64 @@ use super::*;
 /// portal answered, so the in-app dialog takes over.
 const NATIVE_DIALOG_MIN: Duration = Duration::from_millis(400);
 
+/// Whether `path` holds a saved run: a JSON file whose `format` is `diaco-run` (read no further
+/// than its first kilobytes).
+fn is_run_file(path: &Path) -> bool {
+    use std::io::Read as _;
+    let mut head = [0u8; 4096];
+    let read = std::fs::File::open(path).and_then(|mut file| file.read(&mut head));
+    read.is_ok_and(|n| {
+        String::from_utf8_lossy(&head[..n]).contains(&format!(
+            "\"format\": \"{}\"",
+            crate::plan::run_file::FORMAT_TAG
+        ))
+    })
+}
+
 /// The most recent files remembered.
 const MAX_RECENT: usize = 10;
 
 impl Studio {
+    /// Opens the saved run at `path` in the planner view: its map (as a new document), its
+    /// parameters, seed and every iteration, finished and current.
+    fn open_run(&mut self, path: &Path) {
+        let opened = RunFile::load(path)
+            .map_err(|e| e.to_string())
+            .and_then(|run| PlannerSession::from_run(&run).map(|session| (run, session)));
+        let (run, session) = match opened {
+            Ok(opened) => opened,
+            Err(error) => {
+                self.fail(format!("Could not open the run: {error}"));
+                return;
+            }
+        };
+        self.doc = MapDocument::new(run.map.clone());
+        self.after_map_replaced();
+        self.remember(path);
+        self.planner.algorithm = if run.parameters.switches == crate::plan::params::Switches::NONE {
+            Algorithm::Aco
+        } else {
+            Algorithm::Diaco
+        };
+        self.planner.params = run.parameters.clone();
+        self.planner.seed = run.seed;
+        self.planner.session = Some(session);
+        self.planner.end_told = true;
+        self.planner.session_basis = Some(RunBasis {
+            revision: self.doc.revision(),
+            map: run.map,
+            params: self.effective_params(),
+            seed: run.seed,
+        });
+        self.inform(format!(
+            "Opened the run {} ({}, seed {}, {} iterations)",
+            path.display(),
+            run.algorithm,
+            run.seed,
+            run.result.history.iterations.len()
+        ));
+    }
+
     /// Asks for a file to read. The in-app dialog answers over later frames: then this returns
     /// `None`, and once the user chose, the app calls the action again ([`Self::resume_file_action`])
     /// and this returns the chosen file.
@@ -106,8 +161,14 @@ impl Studio {
         }
     }
 
-    /// Opens `path`, replacing the document; a bad file leaves everything as it was.
+    /// Opens `path`, replacing the document; a bad file leaves everything as it was. A saved
+    /// run (`diaco-run`, File ▸ Export run or `diaco plan --save-run`) opens with its map,
+    /// parameters and seed, its iterations on the timeline.
     pub fn open_now(&mut self, path: &Path) {
+        if is_run_file(path) {
+            self.open_run(path);
+            return;
+        }
         match MapDocument::open(path) {
             Ok((doc, warnings)) => {
                 self.doc = doc;
