@@ -772,11 +772,23 @@ fn ant_by_ant_shows_each_move_s_roulette_wheel_and_how_the_walk_ended() {
         trace.fate == diaco::plan::colony::AntFate::Arrived,
         frame.ant_paths.contains(&trace.deposited)
     );
+    // The ant-path layer has the ants that died too: every ant of the frame is drawn.
+    assert_eq!(
+        frame.ant_paths.len() + frame.dead_ant_paths.len(),
+        10,
+        "arrived and dead ants of the frame"
+    );
+    assert_eq!(
+        trace.fate != diaco::plan::colony::AntFate::Arrived,
+        frame.dead_ant_paths.contains(&trace.walked)
+    );
 }
 
 #[test]
 fn snapshot_of_an_aco_ant_dying() {
     let mut harness = snapshot_harness(diaco::map::default_map().unwrap());
+    // With the ant-path layer: the walks of the ants that died (red) and those that arrived.
+    harness.state_mut().studio.layers.ant_paths = true;
     compare_both(&mut harness, 2, 10);
     // Ant 1 of classic ACO's second iteration dies on this map and seed.
     trace_ant(&mut harness, 0, 1);

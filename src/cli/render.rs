@@ -443,6 +443,7 @@ pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
         forces: forces.as_deref(),
         kernel: None,
         ant_paths: &[],
+        dead_ant_paths: &[],
         iteration_best: view.as_ref().map(|v| v.best.as_slice()),
         iteration_worst: view.as_ref().map(|v| v.worst.as_slice()),
         best_so_far: view.as_ref().map(|v| v.best_so_far.as_slice()),

@@ -197,6 +197,8 @@ impl Default for LayerSet {
 pub enum PathStyle {
     /// One ant's path (thin, translucent).
     Ant,
+    /// The walk of an ant that died (thin, translucent red).
+    DeadAnt,
     /// The iteration's best path.
     IterationBest,
     /// The iteration's worst path.
@@ -212,6 +214,7 @@ impl PathStyle {
     pub fn stroke(self) -> (Rgba, f64) {
         match self {
             PathStyle::Ant => ([90, 90, 90, 60], 0.06),
+            PathStyle::DeadAnt => ([220, 50, 50, 110], 0.06),
             PathStyle::IterationBest => ([255, 140, 0, 230], 0.16),
             PathStyle::IterationWorst => ([200, 40, 160, 200], 0.12),
             PathStyle::BestSoFar => ([230, 60, 30, 255], 0.22),
@@ -235,6 +238,8 @@ pub struct SceneData<'a> {
     pub kernel: Option<(Cell, &'a [(Cell, f64)])>,
     /// Every ant path of the shown iteration.
     pub ant_paths: &'a [Vec<Cell>],
+    /// The walk of every ant that died in the shown iteration.
+    pub dead_ant_paths: &'a [Vec<Cell>],
     /// The shown iteration's best path.
     pub iteration_best: Option<&'a [Cell]>,
     /// The shown iteration's worst path.
@@ -371,6 +376,9 @@ pub fn compose_in_range(
             color,
         });
     };
+    for dead in data.dead_ant_paths {
+        path(Some(dead), layers.ant_paths, PathStyle::DeadAnt);
+    }
     for ant in data.ant_paths {
         path(Some(ant), layers.ant_paths, PathStyle::Ant);
     }

@@ -36,6 +36,8 @@ pub struct Snapshot {
     /// The paths of every ant that reached the goal (kept for recent frames only on large
     /// maps, see [`ANT_PATH_HISTORY_CELLS`]).
     pub ant_paths: Vec<Vec<Cell>>,
+    /// The cells every ant that died walked (kept like `ant_paths`).
+    pub dead_ant_paths: Vec<Vec<Cell>>,
 }
 
 /// On maps with more cells than this, only the newest frame keeps its ants' paths.
@@ -172,6 +174,7 @@ impl PlannerSession {
                 pheromone,
                 best_so_far: best.map(|(_, cells)| cells.to_vec()).unwrap_or_default(),
                 ant_paths: Vec::new(),
+                dead_ant_paths: Vec::new(),
             });
         }
         // No worker: the commands go nowhere, and the session is finished.
@@ -203,6 +206,7 @@ impl PlannerSession {
                     if let Some(previous) = self.snapshots.last_mut() {
                         if frame.pheromone.len() > ANT_PATH_HISTORY_CELLS {
                             previous.ant_paths = Vec::new();
+                            previous.dead_ant_paths = Vec::new();
                         }
                         if !previous
                             .record
@@ -321,6 +325,8 @@ fn work(
         return;
     }
     let mut run = colony.start(seed);
+    // The ant-path layer draws the ants that died too.
+    run.keep_dead_ant_paths(true);
     let mut running = false;
     loop {
         let command = if running {
@@ -361,6 +367,7 @@ fn work(
             pheromone: run.pheromone().iter().map(|&v| v as f32).collect(),
             best_so_far: run.best_path_cells(),
             ant_paths: run.last_ant_paths(),
+            dead_ant_paths: run.last_dead_ant_paths(),
             record,
         };
         if !send(Update::Iteration(Box::new(snapshot))) {

@@ -270,7 +270,8 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
                 &mut layers.diffusion_kernel,
                 "Diffusion fan of the hovered cell",
             );
-            ui.checkbox(&mut layers.ant_paths, "All ant paths of the iteration");
+            ui.checkbox(&mut layers.ant_paths, "All ant paths of the iteration")
+                .on_hover_text("Grey: the ants that reached G; red: the walks of the ants that died");
             ui.checkbox(&mut layers.iteration_best, "Iteration best path");
             ui.checkbox(&mut layers.iteration_worst, "Iteration worst path");
             ui.checkbox(&mut layers.best_so_far, "Best path so far");

@@ -61,6 +61,7 @@ fn scene_of(
         forces: view.and_then(|v| v.forces.as_deref()),
         kernel,
         ant_paths: frame.map_or(&[], |f| f.ant_paths.as_slice()),
+        dead_ant_paths: frame.map_or(&[], |f| f.dead_ant_paths.as_slice()),
         iteration_best: frame.map(|f| f.record.best_path.as_slice()),
         iteration_worst: frame.map(|f| f.record.worst_path.as_slice()),
         best_so_far: frame.map(|f| f.best_so_far.as_slice()),

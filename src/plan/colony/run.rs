@@ -61,6 +61,14 @@ impl<'map> Colony<'map> {
     }
 }
 
+/// One ant's walk on a worker thread: whether it arrived, the path it deposits on (or, when
+/// kept, the cells a dead ant walked), and its steps.
+struct Walk {
+    reached: bool,
+    cells: Option<Vec<u32>>,
+    steps: usize,
+}
+
 /// `τ^α` of a cell as the transition weights use it (0 on obstacles).
 fn tau_power(tau: f64, alpha: f64, free: bool) -> f64 {
     match (free, alpha == 1.0) {
@@ -106,6 +114,11 @@ pub struct ColonyRun<'colony, 'map> {
     parallel_scratch: Vec<AntScratch>,
     ant_cells: Vec<u32>,
     ant_paths: Vec<AntPath>,
+    /// Whether the walks of the ants that died are kept (for the app's ant-path layer).
+    keep_dead: bool,
+    /// The cells the ants that died this iteration walked, one range of `dead_cells` each.
+    dead_cells: Vec<u32>,
+    dead_paths: Vec<std::ops::Range<usize>>,
     best_marks: Vec<u32>,
     best: Option<(f64, Vec<u32>)>,
     history: History,
@@ -138,6 +151,9 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             parallel_scratch: Vec::new(),
             ant_cells: Vec::new(),
             ant_paths: Vec::with_capacity(colony.params.ants),
+            keep_dead: false,
+            dead_cells: Vec::new(),
+            dead_paths: Vec::new(),
             best_marks: vec![0; cells],
             best: None,
             history,
@@ -155,6 +171,12 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         &self.history
     }
 
+    /// Keeps (or not) the walks of the ants that die from the next iteration on, for
+    /// [`ColonyRun::last_dead_ant_paths`]; the run itself does not change.
+    pub fn keep_dead_ant_paths(&mut self, keep: bool) {
+        self.keep_dead = keep;
+    }
+
     /// How many iterations have run.
     pub fn iterations_done(&self) -> usize {
         self.next_iteration
@@ -170,6 +192,8 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         self.prepare_weights(k);
         self.ant_cells.clear();
         self.ant_paths.clear();
+        self.dead_cells.clear();
+        self.dead_paths.clear();
         let colony = self.colony;
         if colony.map.len() >= PARALLEL_ANTS_MIN_CELLS {
             self.walk_ants_in_parallel(k);
@@ -183,6 +207,10 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
                     let begin = self.ant_cells.len();
                     colony.append_final_path(&mut self.scratch, &mut self.ant_cells);
                     self.close_ant_path(begin);
+                } else if self.keep_dead {
+                    let begin = self.dead_cells.len();
+                    self.dead_cells.extend_from_slice(&self.scratch.path);
+                    self.dead_paths.push(begin..self.dead_cells.len());
                 }
             }
         }
@@ -345,7 +373,8 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         }
         let per_share = ants.div_ceil(shares);
         let weights = &self.weights;
-        let walks: Vec<Vec<(Option<Vec<u32>>, usize)>> = self.parallel_scratch[..shares]
+        let keep_dead = self.keep_dead;
+        let walks: Vec<Vec<Walk>> = self.parallel_scratch[..shares]
             .par_iter_mut()
             .enumerate()
             .map(|(share, scratch)| {
@@ -354,22 +383,36 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
                     .map(|ant| {
                         let mut rng = Pcg32::new(seed, ant_stream(k, ant));
                         let (reached, steps) = colony.walk(weights, scratch, &mut rng, &mut ());
-                        let path = reached.then(|| {
+                        let cells = if reached {
                             let mut path = Vec::new();
                             colony.append_final_path(scratch, &mut path);
-                            path
-                        });
-                        (path, steps)
+                            Some(path)
+                        } else {
+                            keep_dead.then(|| scratch.path.clone())
+                        };
+                        Walk {
+                            reached,
+                            cells,
+                            steps,
+                        }
                     })
                     .collect()
             })
             .collect();
-        for (path, steps) in walks.into_iter().flatten() {
-            self.ant_steps += steps as u64;
-            if let Some(path) = path {
-                let begin = self.ant_cells.len();
-                self.ant_cells.extend_from_slice(&path);
-                self.close_ant_path(begin);
+        for walk in walks.into_iter().flatten() {
+            self.ant_steps += walk.steps as u64;
+            match (walk.reached, walk.cells) {
+                (true, Some(path)) => {
+                    let begin = self.ant_cells.len();
+                    self.ant_cells.extend_from_slice(&path);
+                    self.close_ant_path(begin);
+                }
+                (false, Some(walked)) => {
+                    let begin = self.dead_cells.len();
+                    self.dead_cells.extend_from_slice(&walked);
+                    self.dead_paths.push(begin..self.dead_cells.len());
+                }
+                (_, None) => {}
             }
         }
     }
@@ -524,6 +567,21 @@ impl ColonyRun<'_, '_> {
             .unwrap_or_default()
     }
 
+    /// The cells each ant that died in the last iteration walked, in ant order (empty unless
+    /// [`ColonyRun::keep_dead_ant_paths`] is on).
+    pub fn last_dead_ant_paths(&self) -> Vec<Vec<Cell>> {
+        let map = self.colony.map;
+        self.dead_paths
+            .iter()
+            .map(|range| {
+                self.dead_cells[range.clone()]
+                    .iter()
+                    .map(|&i| map.cell_at(i as usize))
+                    .collect()
+            })
+            .collect()
+    }
+
     /// The paths of the ants that reached the goal in the last iteration.
     pub fn last_ant_paths(&self) -> Vec<Vec<Cell>> {
         let map = self.colony.map;
@@ -654,6 +712,55 @@ mod tests {
             let mut replay = colony.start(5);
             replay.step();
             assert_eq!(Some(again), replay.trace_next_ant(3));
+        }
+    }
+
+    #[test]
+    fn the_walks_of_dead_ants_are_kept_on_request_and_change_nothing() {
+        // A small map (ants walked one by one) and one of 64 × 64 cells (on every core), both
+        // with a dead-end pocket next to the start.
+        let small_map = map_from_rows(&[
+            "..@......",
+            "..@.@@@@.",
+            "..@.@..@.",
+            "....@.@@.",
+            "@@@@@@@@.",
+        ]);
+        let mut large_map = GridMap::new("t", 64, 64).unwrap();
+        for row in 0..60 {
+            large_map.set_blocked(Cell::new(2, row), true);
+        }
+        assert!(large_map.len() >= PARALLEL_ANTS_MIN_CELLS);
+        for (map, iterations) in [(&small_map, 4), (&large_map, 2)] {
+            let params = Parameters {
+                ants: 8,
+                iterations,
+                switches: Switches::NONE,
+                ..Parameters::default()
+            };
+            let colony = Colony::new(map, params).unwrap();
+            let (mut plain, mut keeping) = (colony.start(2), colony.start(2));
+            keeping.keep_dead_ant_paths(true);
+            let mut died = 0;
+            for iteration in 1..=iterations {
+                let record = plain.step().cloned().unwrap();
+                assert_eq!(
+                    keeping.step(),
+                    Some(&record),
+                    "keeping the dead changes nothing"
+                );
+                assert!(plain.last_dead_ant_paths().is_empty());
+                let dead = keeping.last_dead_ant_paths();
+                assert_eq!(dead.len() + record.successes, 8, "iteration {iteration}");
+                let traces: Vec<Vec<Cell>> = (1..=8)
+                    .filter_map(|ant| colony.trace_ant(2, iteration, ant))
+                    .filter(|t| t.fate != AntFate::Arrived)
+                    .map(|t| t.walked)
+                    .collect();
+                assert_eq!(dead, traces, "the dead ants' walks, in ant order");
+                died += dead.len();
+            }
+            assert!(died > 0, "{}×{}", map.width(), map.height());
         }
     }
 
