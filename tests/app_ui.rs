@@ -926,15 +926,12 @@ fn the_statistics_export_as_csv_and_each_part_of_the_view_as_a_png() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("table.csv");
     let png = dir.path().join("maps.png");
-    let studio = headless_studio(
-        diaco::map::default_map().unwrap(),
-        Box::new({
-            let dialogs = ScriptedDialogs::default();
-            dialogs.saves.lock().unwrap().push_back(csv.clone());
-            dialogs.saves.lock().unwrap().push_back(png.clone());
-            dialogs
-        }),
-    );
+    let window = dir.path().join("window.png");
+    let dialogs = ScriptedDialogs::default();
+    for path in [&csv, &png, &window] {
+        dialogs.saves.lock().unwrap().push_back(path.clone());
+    }
+    let studio = headless_studio(diaco::map::default_map().unwrap(), Box::new(dialogs));
     let mut harness = Harness::builder()
         .with_size(egui::vec2(1200.0, 800.0))
         .wgpu()
@@ -978,6 +975,13 @@ fn the_statistics_export_as_csv_and_each_part_of_the_view_as_a_png() {
         picture.height()
     );
     assert!(picture.width() < 1200 && picture.height() < 800);
+    // The whole window, for a slide with the ant-by-ant or cell-probe window on it.
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Whole window as PNG…").click();
+    harness.run_steps(4);
+    let picture = image::open(&window).unwrap();
+    assert_eq!((picture.width(), picture.height()), (1200, 800));
 }
 
 #[test]

@@ -234,6 +234,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         .show(ui, |ui| stats_ui(ui, studio));
     canvases.regions = SlideRegions {
         statistics: Some(statistics.response.rect),
+        window: Some(ui.ctx().content_rect()),
         ..SlideRegions::default()
     };
     let optimal = studio.optimal_path().cloned();

@@ -1,5 +1,6 @@
-//! Slides: a part of the compare view (the two maps with their legend, the plots, or the
-//! statistics) saved as a PNG exactly as it is drawn, from a screenshot of the window.
+//! Slides: a part of the compare view (the two maps with their legend, the plots, the
+//! statistics, or the whole window with the ant-by-ant and cell-probe windows) saved as a PNG
+//! exactly as it is drawn, from a screenshot of the window.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -16,11 +17,18 @@ pub enum SlidePart {
     Plots,
     /// The statistics table or the ablation chart.
     Statistics,
+    /// The whole window, with the ant-by-ant and cell-probe windows where they are open.
+    Window,
 }
 
 impl SlidePart {
     /// Every part, for the export menu.
-    pub const ALL: [SlidePart; 3] = [SlidePart::Maps, SlidePart::Plots, SlidePart::Statistics];
+    pub const ALL: [SlidePart; 4] = [
+        SlidePart::Maps,
+        SlidePart::Plots,
+        SlidePart::Statistics,
+        SlidePart::Window,
+    ];
 
     /// The menu entry.
     pub fn label(self) -> &'static str {
@@ -28,6 +36,7 @@ impl SlidePart {
             SlidePart::Maps => "Maps as PNG…",
             SlidePart::Plots => "Plots as PNG…",
             SlidePart::Statistics => "Statistics as PNG…",
+            SlidePart::Window => "Whole window as PNG…",
         }
     }
 
@@ -37,6 +46,7 @@ impl SlidePart {
             SlidePart::Maps => "compare-maps",
             SlidePart::Plots => "compare-plots",
             SlidePart::Statistics => "compare-statistics",
+            SlidePart::Window => "compare-window",
         }
     }
 }
@@ -50,6 +60,8 @@ pub struct SlideRegions {
     pub plots: Option<egui::Rect>,
     /// The statistics.
     pub statistics: Option<egui::Rect>,
+    /// The whole window.
+    pub window: Option<egui::Rect>,
 }
 
 impl SlideRegions {
@@ -58,6 +70,7 @@ impl SlideRegions {
             SlidePart::Maps => self.maps,
             SlidePart::Plots => self.plots,
             SlidePart::Statistics => self.statistics,
+            SlidePart::Window => self.window,
         }
     }
 }
