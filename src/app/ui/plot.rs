@@ -45,6 +45,8 @@ pub const RUN_COLORS: [Color32; 2] = [
 ];
 /// The A* optimum line.
 const OPTIMUM: Color32 = Color32::from_rgb(44, 160, 44);
+/// The least height of a convergence plot, in points.
+const CONVERGENCE_MIN_HEIGHT: f32 = 120.0;
 /// The shown-iteration line.
 pub const SHOWN: Color32 = Color32::from_gray(150);
 
@@ -103,6 +105,8 @@ pub fn convergence_plot_ui(
     Plot::new(id.to_owned())
         .x_axis_label("iteration")
         .y_axis_label("path length (cells)")
+        // Never squeezed to a strip: a panel holding the plot grows to this.
+        .min_size(egui::vec2(64.0, CONVERGENCE_MIN_HEIGHT))
         .allow_scroll(false)
         .show(ui, |plot| {
             for (curve, &color) in curves.iter().zip(RUN_COLORS.iter().cycle()) {
