@@ -276,13 +276,7 @@ fn compare_both(harness: &mut Harness<'static, DiacoApp>, iterations: usize, ant
     harness.get_by_label("Compare").click();
     harness.run_steps(1);
     for index in 0..2 {
-        let sessions = harness
-            .state_mut()
-            .studio
-            .compare
-            .sessions
-            .as_mut()
-            .unwrap();
+        let sessions = harness.state_mut().studio.compare.sessions_mut().unwrap();
         assert!(sessions[index].wait_for_snapshots(iterations, Duration::from_secs(20)));
     }
     harness.run_steps(4);
@@ -296,8 +290,8 @@ fn compare_view_runs_both_planners() {
     );
     compare_both(&mut harness, 10, 10);
     assert_eq!(harness.state().studio.snapshots_available(), 10);
-    harness.get_by_label("ACO map");
-    harness.get_by_label("DIACO map");
+    harness.get_by_label("Left map");
+    harness.get_by_label("Right map");
     // The statistics table: every preset and ablation over a few seeds, in the background.
     harness.state_mut().studio.compare.stats_seeds = 2;
     harness.get_by_label("Run statistics").click();
@@ -309,10 +303,18 @@ fn compare_view_runs_both_planners() {
     }
     let job = harness.state().studio.compare.stats.as_ref().unwrap();
     let rows = job.result.as_ref().unwrap().as_ref().unwrap();
-    assert_eq!(rows.len(), diaco::plan::params::ALGORITHM_NAMES.len());
+    // Every preset and ablation, and ACO plus each of the paper's six switches.
+    assert_eq!(rows.len(), diaco::plan::params::ALGORITHM_NAMES.len() + 6);
     assert!(rows.iter().all(|(_, stats)| stats.runs == 2));
     harness.run_steps(1);
     harness.get_by_label("diaco-no-diffusion");
+    harness.get_by_label("aco+best-worst");
+    // The same statistics as the ablation chart: one bar per configuration of both groups.
+    harness.get_by_label("Chart").click();
+    harness.run_steps(2);
+    harness.get_by_label_contains("diaco-no-diffusion: gap");
+    harness.get_by_label_contains("aco+diffusion: gap");
+    assert_eq!(harness.query_all_by_label_contains(": gap ").count(), 14);
 }
 
 fn snapshot_harness(map: GridMap) -> Harness<'static, DiacoApp> {
@@ -686,4 +688,458 @@ fn menus_open_again_after_an_export_through_the_in_app_dialog() {
     harness.run_steps(2);
     harness.get_by_label("Messages");
     click_cell(&mut harness, Cell::new(2, 3));
+}
+
+#[test]
+fn compare_panes_take_any_configuration_on_one_colour_scale_and_keep_earlier_comparisons() {
+    use diaco::app::planning::PaneConfig;
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    {
+        let compare = &mut harness.state_mut().studio.compare;
+        compare.panes[0] = PaneConfig::MATLAB_BASELINE;
+        let mut plus_one = PaneConfig::named("aco").unwrap();
+        plus_one.switches.best_worst = true;
+        compare.panes[1] = plus_one;
+    }
+    compare_both(&mut harness, 6, 10);
+    let names = |harness: &Harness<'static, DiacoApp>| {
+        harness
+            .state()
+            .studio
+            .compare
+            .current
+            .as_ref()
+            .unwrap()
+            .names
+            .clone()
+    };
+    assert_eq!(
+        names(&harness),
+        ["aco (aco_heuristic=goal)", "aco+best-worst"]
+    );
+    harness.get_by_label_contains("aco (aco_heuristic=goal): best so far");
+    harness.get_by_label_contains("aco+best-worst: best so far");
+    // One colour scale: one legend under both panes, with its τ values.
+    assert_eq!(
+        harness
+            .query_all_by_label_contains("pheromone τ legend")
+            .count(),
+        1
+    );
+    harness.get_by_label("One colour scale").click();
+    harness.run_steps(2);
+    assert_eq!(
+        harness
+            .query_all_by_label_contains("pheromone τ legend")
+            .count(),
+        2,
+        "each pane's own scale has its own legend"
+    );
+    // Hovering one pane reads the cell out in both.
+    let centre = harness.get_by_label("Left map").rect().center();
+    harness.hover_at(centre);
+    harness.run_steps(2);
+    assert_eq!(harness.query_all_by_label_contains("n = ").count(), 2);
+    // A second comparison keeps the first in the list, and the list brings it back.
+    harness.state_mut().studio.compare.panes[0] = PaneConfig::named("diaco").unwrap();
+    compare_both(&mut harness, 6, 10);
+    assert_eq!(names(&harness), ["diaco", "aco+best-worst"]);
+    assert_eq!(harness.state().studio.compare.earlier.len(), 1);
+    harness.state_mut().studio.show_earlier_comparison(0);
+    harness.run_steps(2);
+    assert_eq!(
+        names(&harness),
+        ["aco (aco_heuristic=goal)", "aco+best-worst"]
+    );
+    assert_eq!(harness.state().studio.compare.earlier.len(), 1);
+}
+
+/// Opens the ant-by-ant view on `pane`'s ant `ant` and waits for its trace.
+fn trace_ant(harness: &mut Harness<'static, DiacoApp>, pane: usize, ant: usize) {
+    harness.get_by_label("Ant by ant").click();
+    harness.run_steps(1);
+    {
+        let view = &mut harness.state_mut().studio.compare.ant_view;
+        view.pane = pane;
+        view.ant = ant;
+    }
+    let deadline = std::time::Instant::now() + Duration::from_secs(20);
+    let traced = |harness: &Harness<'static, DiacoApp>| {
+        let studio = &harness.state().studio;
+        let view = &studio.compare.ant_view;
+        let session = studio.compare.sessions().unwrap()[pane].id;
+        !view.tracing()
+            && view
+                .request
+                .is_some_and(|r| r.session == session && r.ant == ant)
+            && view.shown_trace().is_some_and(|t| t.ant == ant)
+    };
+    while !traced(harness) && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(10));
+        harness.run_steps(1);
+    }
+    harness.run_steps(2);
+}
+
+#[test]
+fn ant_by_ant_shows_each_move_s_roulette_wheel_and_how_the_walk_ended() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    compare_both(&mut harness, 3, 10);
+    trace_ant(&mut harness, 0, 4);
+    let trace = harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_trace()
+        .unwrap()
+        .clone();
+    assert_eq!(
+        (trace.iteration, trace.ant),
+        (3, 4),
+        "the shown iteration's ant"
+    );
+    let moves = trace.moves.len();
+    harness.get_by_label(&format!("move 0 / {moves}"));
+    // The first move's wheel: one bar per open neighbour of S, the chosen one marked.
+    let first = &trace.moves[0];
+    assert_eq!(
+        harness.query_all_by_label_contains("neighbour (").count(),
+        first.candidates.len()
+    );
+    harness.get_by_label_contains("(chosen)");
+    harness.get_by_label("Move on").click();
+    harness.run_steps(2);
+    harness.get_by_label(&format!("move 1 / {moves}"));
+    harness.get_by_label("To the end").click();
+    harness.run_steps(2);
+    harness.get_by_label_contains(&format!(
+        "Ant 4 of iteration 3: {} after {moves} moves",
+        trace.fate.text()
+    ));
+    // The trace is the walk the run made: an ant that arrived is among the frame's ant paths.
+    let session = &harness.state().studio.compare.sessions().unwrap()[0];
+    let frame = &session.snapshots[2];
+    assert_eq!(
+        trace.fate == diaco::plan::colony::AntFate::Arrived,
+        frame.ant_paths.contains(&trace.deposited)
+    );
+    // The ant-path layer has the ants that died too: every ant of the frame is drawn.
+    assert_eq!(
+        frame.ant_paths.len() + frame.dead_ant_paths.len(),
+        10,
+        "arrived and dead ants of the frame"
+    );
+    assert_eq!(
+        trace.fate != diaco::plan::colony::AntFate::Arrived,
+        frame.dead_ant_paths.contains(&trace.walked)
+    );
+}
+
+#[test]
+fn snapshot_of_an_aco_ant_dying() {
+    let mut harness = snapshot_harness(diaco::map::default_map().unwrap());
+    // With the ant-path layer: the walks of the ants that died (red) and those that arrived.
+    harness.state_mut().studio.layers.ant_paths = true;
+    compare_both(&mut harness, 2, 10);
+    // Ant 1 of classic ACO's second iteration dies on this map and seed.
+    trace_ant(&mut harness, 0, 1);
+    let trace = harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_trace()
+        .unwrap()
+        .clone();
+    assert_ne!(trace.fate, diaco::plan::colony::AntFate::Arrived);
+    harness.state_mut().studio.compare.ant_view.moves_shown = trace.moves.len() / 2;
+    harness.run_steps(3);
+    harness.snapshot("ant_by_ant");
+}
+
+#[test]
+fn clicking_a_cell_of_a_compare_pane_plots_its_tau_over_the_iterations() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    compare_both(&mut harness, 4, 10);
+    harness.get_by_label("Left map").click();
+    harness.run_steps(3);
+    let cell = harness.state().studio.compare.probe.expect("a probed cell");
+    harness.get_by_label_contains(&format!("Cell probe {cell}"));
+    let studio = &harness.state().studio;
+    let index = studio.doc.map().index(cell);
+    let rho = studio.planner.params.rho;
+    let sessions = studio.compare.sessions().unwrap();
+    for session in sessions {
+        let tau = diaco::app::ui::cell_probe::tau_over_iterations(session, index);
+        assert_eq!(tau.len(), 5, "τ(0) and one value per iteration");
+    }
+    // Classic ACO (the left pane): in an iteration where no ant arrived, nothing is deposited
+    // and τ only evaporates, by the factor 1 − ρ.
+    let aco = &sessions[0];
+    let tau = diaco::app::ui::cell_probe::tau_over_iterations(aco, index);
+    let mut evaporation_only = 0;
+    for (k, pair) in tau.windows(2).enumerate() {
+        if aco.snapshots[k].record.successes == 0 {
+            let evaporated = (1.0 - rho) * pair[0][1];
+            assert!((pair[1][1] - evaporated).abs() <= 1e-5 * evaporated);
+            evaporation_only += 1;
+        }
+    }
+    assert!(
+        evaporation_only > 0,
+        "classic ACO loses every ant in some early iteration"
+    );
+}
+
+#[test]
+fn a_saved_lesson_reopens_with_its_map_settings_panes_and_the_same_runs() {
+    use diaco::app::planning::PaneConfig;
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("lecture.json");
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness(small_map(), dialogs.clone());
+    {
+        let studio = &mut harness.state_mut().studio;
+        studio.planner.seed = 9;
+        studio.compare.panes = [
+            PaneConfig::MATLAB_BASELINE,
+            PaneConfig::named("diaco").unwrap(),
+        ];
+        studio.compare.probe = Some(Cell::new(2, 3));
+    }
+    compare_both(&mut harness, 5, 8);
+    harness.state_mut().studio.timeline.shown = Some(3);
+    trace_ant(&mut harness, 1, 2);
+    harness.state_mut().studio.compare.ant_view.moves_shown = 2;
+    let saved = harness.state().studio.lesson();
+    let records = |harness: &Harness<'static, DiacoApp>| -> Vec<Vec<_>> {
+        harness
+            .state()
+            .studio
+            .compare
+            .sessions()
+            .unwrap()
+            .iter()
+            .map(|s| s.snapshots.iter().map(|f| f.record.clone()).collect())
+            .collect()
+    };
+    let runs = records(&harness);
+    dialogs.saves.lock().unwrap().push_back(path.clone());
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Save lesson…").click();
+    harness.run_steps(2);
+    assert!(path.exists(), "the lesson was written");
+
+    // A fresh app on another map opens it and shows the same comparison.
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = self::harness(diaco::map::default_map().unwrap(), dialogs.clone());
+    harness.state_mut().tab = Tab::Compare;
+    harness.run_steps(2);
+    dialogs.opens.lock().unwrap().push_back(path.clone());
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Open lesson…").click();
+    harness.run_steps(2);
+    for index in 0..2 {
+        let sessions = harness.state_mut().studio.compare.sessions_mut().unwrap();
+        assert!(sessions[index].wait_for_snapshots(5, Duration::from_secs(20)));
+    }
+    harness.run_steps(3);
+    // The followed ant is traced again, and shown at the saved move.
+    let deadline = std::time::Instant::now() + Duration::from_secs(20);
+    while harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_trace()
+        .is_none()
+        && std::time::Instant::now() < deadline
+    {
+        std::thread::sleep(Duration::from_millis(10));
+        harness.run_steps(1);
+    }
+    assert_eq!(harness.state().studio.lesson(), saved);
+    assert_eq!(
+        records(&harness),
+        runs,
+        "the same frames: the runs are deterministic"
+    );
+    assert_eq!(harness.state().studio.doc.map(), &small_map());
+}
+
+#[test]
+fn the_statistics_export_as_csv_and_each_part_of_the_view_as_a_png() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("table.csv");
+    let png = dir.path().join("maps.png");
+    let window = dir.path().join("window.png");
+    let dialogs = ScriptedDialogs::default();
+    for path in [&csv, &png, &window] {
+        dialogs.saves.lock().unwrap().push_back(path.clone());
+    }
+    let studio = headless_studio(diaco::map::default_map().unwrap(), Box::new(dialogs));
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1200.0, 800.0))
+        .wgpu()
+        .build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.run_steps(3);
+    compare_both(&mut harness, 3, 6);
+    harness.state_mut().studio.compare.stats_seeds = 2;
+    harness.get_by_label("Run statistics").click();
+    harness.run_steps(1);
+    let deadline = std::time::Instant::now() + Duration::from_secs(60);
+    while harness.state().studio.stats_running() && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+        harness.run_steps(1);
+    }
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Statistics as CSV…").click();
+    harness.run_steps(2);
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = table.lines();
+    assert!(
+        lines
+            .next()
+            .unwrap()
+            .starts_with("algorithm,runs,success_rate")
+    );
+    assert_eq!(
+        lines.count(),
+        diaco::plan::params::ALGORITHM_NAMES.len() + 6
+    );
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Maps as PNG…").click();
+    harness.run_steps(4);
+    let picture = image::open(&png).unwrap();
+    // The two maps side by side with their legend: wider than high, and not the whole window.
+    assert!(
+        picture.width() > picture.height(),
+        "{}×{}",
+        picture.width(),
+        picture.height()
+    );
+    assert!(picture.width() < 1200 && picture.height() < 800);
+    // The whole window, for a slide with the ant-by-ant or cell-probe window on it.
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Whole window as PNG…").click();
+    harness.run_steps(4);
+    let picture = image::open(&window).unwrap();
+    assert_eq!((picture.width(), picture.height()), (1200, 800));
+}
+
+#[test]
+fn presentation_mode_enlarges_the_fonts_hides_the_side_panel_and_refits_the_maps() {
+    let mut harness = harness(
+        diaco::map::default_map().unwrap(),
+        ScriptedDialogs::default(),
+    );
+    compare_both(&mut harness, 2, 6);
+    harness.get_by_label("What DIACO changes");
+    harness.get_by_label("Presentation").click();
+    harness.run_steps(4);
+    assert!(harness.query_by_label("What DIACO changes").is_none());
+    let zoom = harness.ctx.zoom_factor();
+    assert!((zoom - 1.5).abs() < 1e-6, "{zoom}");
+    // Both maps still lie inside the window (today's Ctrl+plus clipped them), each refitted.
+    let screen = harness.ctx.content_rect();
+    for side in ["Left map", "Right map"] {
+        let pane = harness.get_by_label(side).rect();
+        assert!(pane.is_positive(), "{side}: {pane:?}");
+        assert!(
+            screen.contains_rect(pane),
+            "{side}: {pane:?} outside {screen:?}"
+        );
+    }
+    harness.get_by_label("Presentation").click();
+    harness.run_steps(4);
+    assert!((harness.ctx.zoom_factor() - 1.0).abs() < 1e-6);
+    harness.get_by_label("What DIACO changes");
+}
+
+#[test]
+fn snapshot_of_the_ablation_chart_and_the_cell_probe() {
+    // Tall enough for the chart's fourteen bars in the statistics panel.
+    let studio = headless_studio(
+        diaco::map::default_map().unwrap(),
+        Box::new(ScriptedDialogs::default()),
+    );
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1100.0, 1300.0))
+        .wgpu()
+        .build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.set_render_cursor(false);
+    harness.run_steps(3);
+    compare_both(&mut harness, 8, 20);
+    harness.state_mut().studio.compare.stats_seeds = 3;
+    harness.get_by_label("Run statistics").click();
+    harness.run_steps(1);
+    let deadline = std::time::Instant::now() + Duration::from_secs(60);
+    while harness.state().studio.stats_running() && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+        harness.run_steps(1);
+    }
+    harness.get_by_label("Chart").click();
+    harness.run_steps(2);
+    assert!(harness.state().studio.compare.stats_as_chart);
+    // A cell next to the start, where both colonies walk.
+    harness.state_mut().studio.compare.probe = Some(Cell::new(1, 1));
+    harness.run_steps(4);
+    harness.get_by_label_contains("Cell probe (1, 1)");
+    harness.snapshot("ablation_chart_and_probe");
+}
+
+#[test]
+fn an_exported_run_reopens_in_the_app_with_every_iteration() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("run.json");
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness(small_map(), dialogs.clone());
+    harness.state_mut().studio.planner.params.iterations = 6;
+    harness.state_mut().studio.planner.params.ants = 8;
+    harness.state_mut().studio.planner.seed = 4;
+    harness.get_by_label("Run").click();
+    harness.run_steps(1);
+    wait_frames(&mut harness, 6);
+    harness.run_steps(3);
+    let session = harness.state().studio.planner.session.as_ref().unwrap();
+    let records: Vec<_> = session.snapshots.iter().map(|f| f.record.clone()).collect();
+    let last = session.snapshots.last().unwrap().clone();
+    dialogs.saves.lock().unwrap().push_back(path.clone());
+    harness.state_mut().studio.export_run();
+    assert!(path.exists());
+
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = self::harness(diaco::map::default_map().unwrap(), dialogs.clone());
+    dialogs.opens.lock().unwrap().push_back(path.clone());
+    harness.state_mut().studio.open_dialog();
+    harness.run_steps(3);
+    let studio = &harness.state().studio;
+    assert_eq!(studio.doc.map(), &small_map());
+    assert_eq!(studio.planner.seed, 4);
+    assert!(
+        !studio.planner_is_stale(),
+        "the reopened run matches the panel"
+    );
+    let session = studio.planner.session.as_ref().unwrap();
+    let reopened: Vec<_> = session.snapshots.iter().map(|f| f.record.clone()).collect();
+    assert_eq!(reopened, records);
+    let shown = studio.shown_snapshot().unwrap();
+    assert_eq!(shown.best_so_far, last.best_so_far);
+    // The run file keeps the pheromone of the last iteration: the heat map shows it.
+    assert_eq!(session.pheromone_at(6), Some(last.pheromone.as_slice()));
 }

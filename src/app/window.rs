@@ -7,8 +7,11 @@ use crate::app::dialogs::DialogPurpose;
 use crate::app::editor::{Pending, Tool};
 use crate::app::planning::Algorithm;
 use crate::app::studio::Studio;
+use crate::app::ui::ant_view::ant_view_ui;
+use crate::app::ui::cell_probe::cell_probe_ui;
 use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
 use crate::app::ui::file_dialog::InAppDialog;
+use crate::app::ui::legend::colour_legend_ui;
 use crate::app::ui::map_view::{MapCanvas, map_canvas_ui};
 use crate::app::ui::menu::{MapShape, MenuRequest, menu_bar_ui};
 use crate::app::ui::planner_panel::planner_panel_ui;
@@ -17,6 +20,7 @@ use crate::app::ui::robot_panel::robot_panel_ui;
 use crate::app::ui::robot_plots::{RobotPlots, robot_plots_ui};
 use crate::app::ui::robot_view::robot_view_area;
 use crate::app::ui::scene::{SceneCache, diffusion_caption, editor_scene};
+use crate::app::ui::slides::SlideShots;
 use crate::app::ui::status::{messages_window_ui, status_bar_ui};
 use crate::app::ui::timeline::{robot_timeline_ui, timeline_ui};
 use crate::app::ui::toolbar::toolbar_ui;
@@ -25,6 +29,9 @@ use crate::render::raster::{fit_cell_px, rasterise};
 
 /// The key under which settings persist between launches.
 const SETTINGS_KEY: &str = "diaco-studio-settings";
+
+/// How much presentation mode enlarges everything.
+const PRESENTATION_ZOOM: f32 = 1.5;
 /// How often unsaved changes are written to the autosave file.
 const AUTOSAVE_EVERY: Duration = Duration::from_secs(20);
 
@@ -95,6 +102,10 @@ pub struct DiacoApp {
     frame_ms: f32,
     /// Whether the status bar shows the frame time (the debug overlay, F12).
     pub show_frame_time: bool,
+    /// The compare view's slide exports.
+    slides: SlideShots,
+    /// The zoom before presentation mode, while it is on.
+    zoom_before_presentation: Option<f32>,
 }
 
 impl DiacoApp {
@@ -129,6 +140,8 @@ impl DiacoApp {
             last_autosave: Instant::now(),
             frame_ms: 0.0,
             show_frame_time: false,
+            slides: SlideShots::default(),
+            zoom_before_presentation: None,
         }
     }
 
@@ -272,6 +285,9 @@ impl DiacoApp {
             if pressed(Key::F12) {
                 self.show_frame_time = !self.show_frame_time;
             }
+            if pressed(Key::F5) {
+                studio.compare.presentation = !studio.compare.presentation;
+            }
             if pressed(Key::CloseBracket) {
                 studio.brush = (studio.brush + 1).min(10);
             }
@@ -380,14 +396,7 @@ impl DiacoApp {
             .default_size(320.0)
             .show(ui, |ui| {
                 if let Some(legend) = &scene.legend {
-                    ui.label(format!(
-                        "{}: {} … {} ({:?})",
-                        legend.label,
-                        crate::render::raster::short_number(legend.range.min),
-                        crate::render::raster::short_number(legend.range.max),
-                        legend.range.scale
-                    ));
-                    legend_bar_ui(ui);
+                    colour_legend_ui(ui, legend);
                 }
                 ui.heading("Convergence");
                 let optimum = self.studio.optimal_cost();
@@ -469,8 +478,9 @@ impl DiacoApp {
         if now != self.fitted_to {
             self.fitted_to = now;
             self.canvas.cell_px = 0.0;
-            self.compare_canvases.aco.cell_px = 0.0;
-            self.compare_canvases.diaco.cell_px = 0.0;
+            for pane in &mut self.compare_canvases.panes {
+                pane.cell_px = 0.0;
+            }
         }
     }
 
@@ -480,10 +490,40 @@ impl DiacoApp {
             return;
         };
         if !self.studio.resume_file_action(purpose) {
-            self.export_image();
+            if purpose == DialogPurpose::ExportSlide {
+                self.slides.request(ctx, &mut self.studio);
+            } else {
+                self.export_image();
+            }
+        }
+        if purpose == DialogPurpose::OpenLesson && self.studio.compare.current.is_some() {
+            self.tab = Tab::Compare;
         }
         if purpose == DialogPurpose::OpenSimLog && self.studio.robot.simulation.is_some() {
             self.tab = Tab::Robot;
+        }
+    }
+
+    /// Presentation mode: on, the fonts grow by [`PRESENTATION_ZOOM`] (over the zoom chosen
+    /// before) and every map view is refitted; off, the zoom chosen before comes back.
+    fn apply_presentation(&mut self, ctx: &egui::Context) {
+        let wanted = self.studio.compare.presentation;
+        let before = match (wanted, self.zoom_before_presentation) {
+            (true, None) => {
+                let zoom = ctx.zoom_factor();
+                ctx.set_zoom_factor(zoom * PRESENTATION_ZOOM);
+                Some(zoom)
+            }
+            (false, Some(zoom)) => {
+                ctx.set_zoom_factor(zoom);
+                None
+            }
+            (_, unchanged) => return self.zoom_before_presentation = unchanged,
+        };
+        self.zoom_before_presentation = before;
+        self.canvas.cell_px = 0.0;
+        for pane in &mut self.compare_canvases.panes {
+            pane.cell_px = 0.0;
         }
     }
 
@@ -516,24 +556,6 @@ fn caption_ui(ui: &egui::Ui, rect: egui::Rect, text: &str) {
         galley,
         egui::Color32::WHITE,
     );
-}
-
-/// A horizontal viridis bar for the legend.
-fn legend_bar_ui(ui: &mut egui::Ui) {
-    let (rect, _) =
-        ui.allocate_exact_size(egui::vec2(ui.available_width(), 12.0), egui::Sense::hover());
-    let steps = 64;
-    for step in 0..steps {
-        let t = step as f64 / (steps - 1) as f64;
-        let [r, g, b, _] = crate::render::colormap::viridis(t);
-        let x0 = rect.left() + rect.width() * step as f32 / steps as f32;
-        let x1 = rect.left() + rect.width() * (step + 1) as f32 / steps as f32;
-        ui.painter().rect_filled(
-            egui::Rect::from_x_y_ranges(x0..=x1, rect.y_range()),
-            0.0,
-            egui::Color32::from_rgb(r, g, b),
-        );
-    }
 }
 
 impl eframe::App for DiacoApp {
@@ -605,6 +627,7 @@ impl eframe::App for DiacoApp {
             screen.max,
         );
         self.fit_new_map();
+        self.apply_presentation(&ctx);
         if self.tab == Tab::Robot {
             // Nothing on the map is hovered while the map is not shown.
             self.studio.hovered = None;
@@ -622,28 +645,44 @@ impl eframe::App for DiacoApp {
                 self.tab != Tab::Robot,
             );
         });
-        egui::Panel::left("planner")
-            .resizable(true)
-            .default_size(280.0)
-            .show(ui, |ui| match self.tab {
-                Tab::Editor => planner_panel_ui(ui, &mut self.studio),
-                Tab::Compare => {
-                    egui::ScrollArea::vertical().show(ui, |ui| teaching_ui(ui, &mut self.studio));
-                }
-                Tab::Robot => robot_panel_ui(ui, &mut self.studio),
-            });
+        // Presentation mode gives the compare view's maps the side panel's room.
+        let presenting = self.tab == Tab::Compare && self.studio.compare.presentation;
+        if !presenting {
+            egui::Panel::left("planner")
+                .resizable(true)
+                .default_size(280.0)
+                .show(ui, |ui| match self.tab {
+                    Tab::Editor => planner_panel_ui(ui, &mut self.studio),
+                    Tab::Compare => {
+                        egui::ScrollArea::vertical()
+                            .show(ui, |ui| teaching_ui(ui, &mut self.studio));
+                    }
+                    Tab::Robot => robot_panel_ui(ui, &mut self.studio),
+                });
+        }
         match self.tab {
             Tab::Editor => self.editor_ui(ui),
             Tab::Compare => {
                 egui::CentralPanel::default().show(ui, |ui| {
                     compare_view_ui(ui, &mut self.studio, &mut self.compare_canvases);
                 });
+                self.slides
+                    .shoot(&ctx, &mut self.studio, &self.compare_canvases.regions);
+                if let Some(part) = self.compare_canvases.wanted_slide.take() {
+                    self.slides.wanted = Some(part);
+                    self.slides.request(&ctx, &mut self.studio);
+                }
             }
             Tab::Robot => self.robot_ui(ui),
         }
         self.file_dialog_ui(&ctx);
         self.catch_menu_clicks(&ctx);
+        self.slides.write_arrived(&mut self.studio);
         messages_window_ui(&ctx, &self.studio, &mut self.show_messages);
+        if self.tab == Tab::Compare {
+            ant_view_ui(&ctx, &mut self.studio);
+            cell_probe_ui(&ctx, &mut self.studio);
+        }
         self.prompts_ui(&ctx);
 
         if self.last_autosave.elapsed() >= AUTOSAVE_EVERY {

@@ -9,6 +9,7 @@ use crate::map::{Cell, GridMap};
 use crate::plan::colony::{Colony, RunResult};
 use crate::plan::history::IterationRecord;
 use crate::plan::params::Parameters;
+use crate::plan::run_file::RunFile;
 
 /// What the UI tells the worker.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,6 +36,8 @@ pub struct Snapshot {
     /// The paths of every ant that reached the goal (kept for recent frames only on large
     /// maps, see [`ANT_PATH_HISTORY_CELLS`]).
     pub ant_paths: Vec<Vec<Cell>>,
+    /// The cells every ant that died walked (kept like `ant_paths`).
+    pub dead_ant_paths: Vec<Vec<Cell>>,
 }
 
 /// On maps with more cells than this, only the newest frame keeps its ants' paths.
@@ -142,6 +145,53 @@ impl PlannerSession {
         }
     }
 
+    /// A finished session from a saved run (an exported `diaco-run` file), for the timeline:
+    /// each iteration's record; the pheromone of the iterations the file kept a snapshot of
+    /// (the frames in between show the nearest earlier one); the best path so far from the
+    /// iterations' best paths; no ant paths (run files do not keep them). The colony's view
+    /// (τ(0), η, forces, diffusion fans) is computed from the map and the parameters.
+    pub fn from_run(run: &RunFile) -> Result<Self, String> {
+        let colony = Colony::new(&run.map, run.parameters.clone()).map_err(|e| e.to_string())?;
+        let view = view_of(&colony, &run.map);
+        let history = &run.result.history;
+        let mut best: Option<(f64, &[Cell])> = None;
+        let mut snapshots = Vec::with_capacity(history.iterations.len());
+        for record in &history.iterations {
+            if let Some(length) = record.best
+                && !record.best_path.is_empty()
+                && best.is_none_or(|(shortest, _)| length < shortest)
+            {
+                best = Some((length, &record.best_path));
+            }
+            let pheromone = history
+                .snapshots
+                .iter()
+                .find(|snapshot| snapshot.iteration == record.iteration)
+                .map(|snapshot| snapshot.values.clone())
+                .unwrap_or_default();
+            snapshots.push(Snapshot {
+                record: record.clone(),
+                pheromone,
+                best_so_far: best.map(|(_, cells)| cells.to_vec()).unwrap_or_default(),
+                ant_paths: Vec::new(),
+                dead_ant_paths: Vec::new(),
+            });
+        }
+        // No worker: the commands go nowhere, and the session is finished.
+        let (commands, _) = mpsc::channel();
+        Ok(Self {
+            id: crate::app::next_id(),
+            commands,
+            worker: None,
+            view: Some(view),
+            iterations: snapshots.len(),
+            snapshots,
+            pheromone_stride: history.snapshot_stride.max(1),
+            state: SessionState::Finished,
+            result: Some(run.result.clone()),
+        })
+    }
+
     /// Takes in whatever the worker sent since the last call; returns whether anything came.
     pub fn poll(&mut self) -> bool {
         let Some(worker) = &mut self.worker else {
@@ -156,6 +206,7 @@ impl PlannerSession {
                     if let Some(previous) = self.snapshots.last_mut() {
                         if frame.pheromone.len() > ANT_PATH_HISTORY_CELLS {
                             previous.ant_paths = Vec::new();
+                            previous.dead_ant_paths = Vec::new();
                         }
                         if !previous
                             .record
@@ -274,6 +325,8 @@ fn work(
         return;
     }
     let mut run = colony.start(seed);
+    // The ant-path layer draws the ants that died too.
+    run.keep_dead_ant_paths(true);
     let mut running = false;
     loop {
         let command = if running {
@@ -314,6 +367,7 @@ fn work(
             pheromone: run.pheromone().iter().map(|&v| v as f32).collect(),
             best_so_far: run.best_path_cells(),
             ant_paths: run.last_ant_paths(),
+            dead_ant_paths: run.last_dead_ant_paths(),
             record,
         };
         if !send(Update::Iteration(Box::new(snapshot))) {

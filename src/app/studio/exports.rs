@@ -10,6 +10,7 @@ use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
 use crate::path::PathProvenance;
 use crate::plan::GridPath;
+use crate::plan::params::configuration_name;
 use crate::plan::run_file::RunFile;
 
 use super::*;
@@ -67,11 +68,7 @@ impl Studio {
         };
         let optimal_length = self.optimal_cost();
         let run = RunFile {
-            algorithm: match self.planner.algorithm {
-                Algorithm::Aco => "aco",
-                _ => "diaco",
-            }
-            .to_owned(),
+            algorithm: configuration_name(&self.effective_params()),
             seed: self.planner.seed,
             parameters: self.effective_params(),
             map: self.doc.map().clone(),
@@ -110,6 +107,17 @@ impl Studio {
         let Some(out) = self.pick_save(DialogPurpose::ExportImage, &suggested) else {
             return;
         };
+        self.write_png(&out, image);
+    }
+
+    /// The file for a slide of the compare view, once chosen (see [`Self::pick_save`]).
+    pub fn pick_slide_file(&mut self, suggested: &Path) -> Option<PathBuf> {
+        self.pick_save(DialogPurpose::ExportSlide, suggested)
+    }
+
+    /// Writes `image` to `out` as PNG, atomically, and says how it went.
+    pub fn write_png(&mut self, out: &Path, image: &image::RgbaImage) {
+        let out = out.to_owned();
         let mut bytes = Vec::new();
         let result = image
             .write_to(

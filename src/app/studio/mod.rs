@@ -10,7 +10,7 @@ use crate::app::editor::{Pending, TerrainPen, Tool};
 use crate::app::job::Wake;
 use crate::app::planning::session::{PlannerSession, SessionState};
 use crate::app::planning::{
-    Algorithm, CompareState, PlannerState, RunBasis, Staleness, StatsJob, Timeline,
+    Algorithm, CompareState, Comparison, PlannerState, RunBasis, Staleness, StatsJob, Timeline,
 };
 use crate::app::robot::RobotState;
 use crate::map::{Cell, GridMap, MoveRule};
@@ -23,6 +23,7 @@ mod exports;
 mod files;
 mod planning;
 mod robot;
+mod teaching;
 
 /// A line for the status bar and the message log: information or an error.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -194,14 +195,18 @@ impl Studio {
                 self.report_finished_run();
             }
         }
-        if let Some(sessions) = &mut self.compare.sessions {
-            for session in sessions {
+        // Earlier comparisons still running keep streaming in their frames.
+        let compare = &mut self.compare;
+        for comparison in compare.current.iter_mut().chain(&mut compare.earlier) {
+            for session in &mut comparison.sessions {
                 changed |= session.poll();
             }
         }
         if let Some(job) = &mut self.compare.stats {
             changed |= job.poll();
         }
+        self.follow_ant_trace();
+        changed |= self.compare.ant_view.poll();
         let simulating = self.robot.simulating();
         changed |= self.robot.poll();
         changed |= self.poll_frame_export();
@@ -233,8 +238,7 @@ impl Studio {
             .is_some_and(PlannerSession::is_running)
             || self
                 .compare
-                .sessions
-                .as_ref()
+                .sessions()
                 .is_some_and(|s| s.iter().any(PlannerSession::is_running))
     }
 
@@ -242,6 +246,7 @@ impl Studio {
     pub fn is_busy(&self) -> bool {
         self.planners_running()
             || self.stats_running()
+            || self.compare.ant_view.tracing()
             || self.robot.checking()
             || self.robot.simulating()
     }

@@ -3,12 +3,17 @@
 
 use std::sync::Arc;
 
+use crate::app::planning::ant_view::TraceRequest;
 use crate::app::planning::session::{PlannerSession, Snapshot};
 use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::batch::{BatchProgress, run_batch};
+use crate::plan::colony::Colony;
 use crate::plan::metrics::Statistics;
-use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches};
+use crate::plan::params::{
+    ALGORITHM_NAMES, Parameters, Switch, Switches, algorithm_switches, configuration_name,
+    switches_name,
+};
 
 use super::*;
 use crate::app::job::Job;
@@ -43,7 +48,7 @@ impl Studio {
     pub fn effective_params(&self) -> Parameters {
         let mut params = self.planner.params.clone();
         if self.planner.algorithm == Algorithm::Aco {
-            params.switches = crate::plan::params::Switches::NONE;
+            params.switches = Switches::NONE;
         }
         params
     }
@@ -158,49 +163,127 @@ impl Studio {
         })
     }
 
-    /// Whether the compare runs planned on another map, parameters or seed than shown now.
-    pub fn compare_is_stale(&self) -> bool {
-        self.compare.sessions.is_some()
-            && self.compare.basis.as_ref().is_none_or(|basis| {
-                (basis.revision != self.doc.revision() && &basis.map != self.doc.map())
-                    || basis.params != self.planner.params
-                    || basis.seed != self.planner.seed
-            })
+    /// The parameters pane `pane` (0 left, 1 right) runs: the panel's with the pane's
+    /// switches and classic heuristic.
+    pub fn pane_params(&self, pane: usize) -> Parameters {
+        self.compare.panes[pane.min(1)].params(&self.planner.params)
     }
 
-    /// Starts ACO and DIACO side by side with the same seed, ants and iterations.
+    /// Whether the shown comparison planned on another map, parameters or seed than the
+    /// panel and the pane selectors say now.
+    pub fn compare_is_stale(&self) -> bool {
+        self.compare.current.as_ref().is_some_and(|comparison| {
+            let basis = &comparison.basis;
+            (basis.revision != self.doc.revision() && &basis.map != self.doc.map())
+                || basis.params != self.pane_params(0)
+                || comparison.right_params != self.pane_params(1)
+                || basis.seed != self.planner.seed
+        })
+    }
+
+    /// Starts the two panes' configurations side by side with the same seed, ants and
+    /// iterations; the comparison shown so far goes to the list of earlier ones.
     pub fn start_compare(&mut self) {
-        let diaco = self.planner.params.clone();
-        let mut aco = diaco.clone();
-        aco.switches = crate::plan::params::Switches::NONE;
-        let mut sessions = [self.new_session(aco), self.new_session(diaco.clone())];
+        let [left, right] = [0, 1].map(|pane| self.pane_params(pane));
+        let names = [&left, &right].map(configuration_name);
+        let mut sessions = [
+            self.new_session(left.clone()),
+            self.new_session(right.clone()),
+        ];
         for session in &mut sessions {
             session.run();
         }
-        self.compare.sessions = Some(sessions);
-        self.compare.basis = Some(RunBasis {
-            revision: self.doc.revision(),
-            map: self.doc.map().clone(),
-            params: diaco,
-            seed: self.planner.seed,
+        if let Some(shown) = self.compare.sessions_mut() {
+            shown.iter_mut().for_each(PlannerSession::pause);
+        }
+        self.compare.show_new(Comparison {
+            sessions,
+            names,
+            basis: RunBasis {
+                revision: self.doc.revision(),
+                map: self.doc.map().clone(),
+                params: left,
+                seed: self.planner.seed,
+            },
+            right_params: right,
         });
         self.timeline.shown = None;
     }
 
-    /// Starts the statistics table: every preset and ablation on seeds 1..=N with the panel's
-    /// parameters, on every core, in the background.
+    /// Keeps the ant-by-ant view's trace on the chosen pane's ant of the shown iteration:
+    /// when the pane, the ant or the iteration changed, replays that run up to the iteration
+    /// in the background and traces the ant (one trace at a time).
+    pub fn follow_ant_trace(&mut self) {
+        let view = &self.compare.ant_view;
+        // One trace at a time: while a run streams in iterations, the next trace starts when
+        // the last one is done, not once per new iteration.
+        if !view.open || view.tracing() {
+            return;
+        }
+        let Some(comparison) = &self.compare.current else {
+            return;
+        };
+        let pane = view.pane.min(1);
+        let available = self.snapshots_available();
+        let Some(iteration) = self.timeline.current(available) else {
+            return;
+        };
+        let request = TraceRequest {
+            session: comparison.sessions[pane].id,
+            iteration,
+            ant: view.ant.max(1),
+        };
+        if view.request == Some(request) {
+            return;
+        }
+        let map = comparison.basis.map.clone();
+        let params = if pane == 0 {
+            comparison.basis.params.clone()
+        } else {
+            comparison.right_params.clone()
+        };
+        let seed = comparison.basis.seed;
+        let job = Job::spawn("ant-trace", self.wake.clone(), move |reporter| {
+            let trace = Colony::new(&map, params)
+                .map(|colony| colony.trace_ant(seed, request.iteration, request.ant))
+                .map_err(|e| e.to_string());
+            reporter.send(trace);
+        });
+        match job {
+            Ok(job) => self.compare.ant_view.begin(request, job),
+            Err(error) => self.fail(error),
+        }
+    }
+
+    /// Shows the earlier comparison at `index` of the list, pausing the one shown so far.
+    pub fn show_earlier_comparison(&mut self, index: usize) {
+        if let Some(shown) = self.compare.sessions_mut() {
+            shown.iter_mut().for_each(PlannerSession::pause);
+        }
+        self.compare.show_earlier(index);
+        self.timeline.shown = None;
+    }
+
+    /// Starts the statistics table: every preset and ablation, and classic ACO plus each of the
+    /// paper's switches, on seeds 1..=N with the panel's parameters, on every core, in the
+    /// background.
     pub fn start_stats(&mut self) {
         let map = self.doc.map().clone();
         let seeds = self.compare.stats_seeds.max(1);
         let mut names = Vec::new();
         let mut params = Vec::new();
-        for name in ALGORITHM_NAMES {
-            let Ok(switches) = algorithm_switches(name) else {
-                continue;
+        // Every preset and ablation ("DIACO minus one"), then classic ACO with one of the
+        // paper's switches on ("ACO plus one").
+        let named = ALGORITHM_NAMES
+            .iter()
+            .filter_map(|name| algorithm_switches(name).ok());
+        let plus_one = Switch::PAPER.map(|switch| Switches::only(&[switch]));
+        for switches in named.chain(plus_one) {
+            let p = Parameters {
+                switches,
+                ..self.planner.params.clone()
             };
-            let mut p = self.planner.params.clone();
-            p.switches = switches;
-            names.push(name.to_owned());
+            names.push(switches_name(&switches));
             params.push(p);
         }
         let optimum = self.optimal_cost();
@@ -271,7 +354,7 @@ impl Studio {
         };
         let target = current as isize + delta;
         if target > available as isize {
-            if self.compare.sessions.is_none() {
+            if self.compare.current.is_none() {
                 self.step();
             }
             return;
@@ -281,7 +364,7 @@ impl Studio {
 
     /// How many frames the timeline can show (the shorter run in the compare view).
     pub fn snapshots_available(&self) -> usize {
-        match (&self.compare.sessions, &self.planner.session) {
+        match (self.compare.sessions(), &self.planner.session) {
             (Some(sessions), _) => sessions
                 .iter()
                 .map(|s| s.snapshots.len())
@@ -318,7 +401,7 @@ impl Studio {
     pub fn toggle_play(&mut self, in_compare: bool) {
         if self.planners_running() {
             self.pause();
-            if let Some(sessions) = &mut self.compare.sessions {
+            if let Some(sessions) = self.compare.sessions_mut() {
                 sessions.iter_mut().for_each(PlannerSession::pause);
             }
             return;
@@ -328,7 +411,7 @@ impl Studio {
             return;
         }
         let available = self.snapshots_available();
-        if in_compare && (self.compare.sessions.is_none() || self.compare_is_stale()) {
+        if in_compare && (self.compare.current.is_none() || self.compare_is_stale()) {
             self.start_compare();
             return;
         }

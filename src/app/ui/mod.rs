@@ -1,8 +1,12 @@
 //! Everything the app draws, one file per panel; each `*_ui` function draws one part and
 //! calls into [`crate::app::studio::Studio`] for every action.
 
+pub mod ablation_chart;
+pub mod ant_view;
+pub mod cell_probe;
 pub mod compare_view;
 pub mod file_dialog;
+pub mod legend;
 pub mod map_view;
 pub mod menu;
 pub mod planner_panel;
@@ -11,6 +15,7 @@ pub mod robot_panel;
 pub mod robot_plots;
 pub mod robot_view;
 pub mod scene;
+pub mod slides;
 pub mod status;
 pub mod timeline;
 pub mod toolbar;

@@ -24,15 +24,16 @@ pub fn session_scene(
 }
 
 /// [`session_scene`] with the heat map coloured over `range` (a scale shared by two views),
-/// nothing hovered and no optimum.
+/// with the `hovered` cell and the `optimal` path as given.
 pub fn session_scene_in_range(
     map: &GridMap,
     session: &PlannerSession,
     frame: Option<&Snapshot>,
     layers: &LayerSet,
+    (hovered, optimal): (Option<Cell>, Option<&[Cell]>),
     range: ValueRange,
 ) -> MapScene {
-    scene_of(map, session, frame, layers, (None, None), Some(range))
+    scene_of(map, session, frame, layers, (hovered, optimal), Some(range))
 }
 
 fn scene_of(
@@ -60,6 +61,7 @@ fn scene_of(
         forces: view.and_then(|v| v.forces.as_deref()),
         kernel,
         ant_paths: frame.map_or(&[], |f| f.ant_paths.as_slice()),
+        dead_ant_paths: frame.map_or(&[], |f| f.dead_ant_paths.as_slice()),
         iteration_best: frame.map(|f| f.record.best_path.as_slice()),
         iteration_worst: frame.map(|f| f.record.worst_path.as_slice()),
         best_so_far: frame.map(|f| f.best_so_far.as_slice()),

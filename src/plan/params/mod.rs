@@ -5,11 +5,13 @@
 //! and the GUI.
 
 mod error;
+mod naming;
 mod parameters;
 mod switches;
 mod table;
 
 pub use error::ParamError;
+pub use naming::{configuration_name, switches_name};
 pub use parameters::{HeuristicKind, MAX_ANT_WALKS, MAX_ANTS, MAX_ITERATIONS, Parameters};
 pub use switches::{ALGORITHM_NAMES, Switch, Switches, algorithm_switches, plus_switches};
 pub use table::{
