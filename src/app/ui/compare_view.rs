@@ -227,13 +227,27 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
     } else {
         80.0
     };
-    let statistics = egui::Panel::bottom("compare-stats")
-        .resizable(true)
-        .default_size((full_height * 0.2).max(80.0))
-        .min_size(min_statistics)
-        .show(ui, |ui| stats_ui(ui, studio));
+    // Presentation mode has panels of its own: the sizes dragged at the normal zoom would take
+    // half of the enlarged view and squeeze the maps.
+    let presenting = studio.compare.presentation;
+    let panel_id = |name: &str| {
+        if presenting {
+            format!("{name}-presenting")
+        } else {
+            name.to_owned()
+        }
+    };
+    let plot_share = if presenting { 0.3 } else { 0.38 };
+    // On a slide without results the statistics panel would only take room from the maps.
+    let statistics = (!presenting || has_statistics).then(|| {
+        egui::Panel::bottom(panel_id("compare-stats"))
+            .resizable(true)
+            .default_size((full_height * 0.2).max(80.0))
+            .min_size(min_statistics)
+            .show(ui, |ui| stats_ui(ui, studio))
+    });
     canvases.regions = SlideRegions {
-        statistics: Some(statistics.response.rect),
+        statistics: statistics.map(|panel| panel.response.rect),
         window: Some(ui.ctx().content_rect()),
         ..SlideRegions::default()
     };
@@ -250,9 +264,9 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         name: &comparison.names[i],
         session: &sessions[i],
     });
-    let plots = egui::Panel::bottom("compare-plot")
+    let plots = egui::Panel::bottom(panel_id("compare-plot"))
         .resizable(true)
-        .default_size((full_height * 0.38).max(150.0))
+        .default_size((full_height * plot_share).max(150.0))
         .min_size(100.0)
         .show(ui, |ui| {
             // The arrivals get a strip under the lengths.
