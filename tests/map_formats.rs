@@ -227,3 +227,25 @@ fn png_import_reads_dark_pixels_as_obstacles() {
     .unwrap();
     assert!(strict.map.is_blocked(Cell::new(3, 1)));
 }
+
+/// A MovingAI map holds only swamp and water: writing mud there would lose it, so the save is
+/// refused with the cell and the formats that keep it, and nothing is written.
+#[test]
+fn terrain_a_movingai_map_cannot_hold_is_not_written() {
+    let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+    let mut map = GridMap::new("mud", 4, 3).unwrap_or_else(|e| panic!("{e}"));
+    map.set_cost(Cell::new(2, 1), 5)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let out = dir.path().join("mud.map");
+    let error = save_map(&map, &out).map(|_| ()).unwrap_err().to_string();
+    assert!(
+        error.contains("cell (2, 1) costs 5 and would be lost"),
+        "{error}"
+    );
+    assert!(!out.exists());
+    // Swamp is what the format has a letter for.
+    map.set_cost(Cell::new(2, 1), 7)
+        .unwrap_or_else(|e| panic!("{e}"));
+    save_map(&map, &out).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(round_trip(&map, "m.map").cost(Cell::new(2, 1)), 7);
+}

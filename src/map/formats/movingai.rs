@@ -143,8 +143,7 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
 /// map's `swamp` and `water` classes). Start, goal, cell size and other costs are not part of
 /// the format: those cells are written as `.`.
 pub fn to_string(map: &GridMap) -> String {
-    let swamp = class_cost(map.terrain(), SWAMP_CLASS);
-    let water = class_cost(map.terrain(), WATER_CLASS);
+    let (swamp, water) = swamp_and_water(map);
     let mut text = format!(
         "type octile\nheight {}\nwidth {}\nmap\n",
         map.height(),
@@ -168,6 +167,28 @@ pub fn to_string(map: &GridMap) -> String {
         text.push('\n');
     }
     text
+}
+
+/// The costs the map's swamp and water classes have: the only terrain a MovingAI file holds.
+fn swamp_and_water(map: &GridMap) -> (Option<u8>, Option<u8>) {
+    (
+        class_cost(map.terrain(), SWAMP_CLASS),
+        class_cost(map.terrain(), WATER_CLASS),
+    )
+}
+
+/// The first free cell whose terrain a MovingAI file cannot hold (neither floor, nor the
+/// map's swamp or water), with its cost: writing the map there would lose it.
+pub fn first_unwritable_cost(map: &GridMap) -> Option<(Cell, u8)> {
+    let (swamp, water) = swamp_and_water(map);
+    (0..map.len()).map(|i| map.cell_at(i)).find_map(|cell| {
+        let cost = map.cost(cell);
+        let kept = map.is_blocked(cell)
+            || cost == FLOOR_COST
+            || Some(cost) == swamp
+            || Some(cost) == water;
+        (!kept).then_some((cell, cost))
+    })
 }
 
 #[cfg(test)]
