@@ -71,6 +71,25 @@ pub fn read_text(path: &Path) -> Result<String, FileError> {
     })
 }
 
+/// Writes `text` to `path` atomically, or says why it could not be made (a serialiser's
+/// error), naming the file either way.
+pub fn write_text_file<E: std::fmt::Display>(
+    path: &Path,
+    text: Result<String, E>,
+) -> Result<(), FileError> {
+    let text = text.map_err(|e| FileError::whole(path, e.to_string()))?;
+    write_atomic(path, text.as_bytes()).map_err(|e| FileError::io(path, &e))
+}
+
+/// Reads `path` as text (see [`read_text`]) and parses it, naming the file and the line of a
+/// parse error.
+pub fn read_parsed<T>(
+    path: &Path,
+    parse: impl FnOnce(&str) -> Result<T, crate::file_error::ParseError>,
+) -> Result<T, FileError> {
+    parse(&read_text(path)?).map_err(|e| FileError::parse(path, e))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -15,7 +15,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
-use crate::fsutil::read_text;
 use crate::map::GridMap;
 use crate::map::formats::diaco_json;
 
@@ -165,16 +164,12 @@ impl RunFile {
 
     /// Writes the run file atomically.
     pub fn save(&self, path: &Path) -> Result<(), FileError> {
-        let text = self
-            .to_json()
-            .map_err(|e| FileError::whole(path, e.to_string()))?;
-        fsutil::write_atomic(path, text.as_bytes()).map_err(|e| FileError::io(path, &e))
+        fsutil::write_text_file(path, self.to_json())
     }
 
     /// Reads a run file.
     pub fn load(path: &Path) -> Result<Self, FileError> {
-        let text = read_text(path)?;
-        Self::from_json(&text).map_err(|e| FileError::parse(path, e))
+        fsutil::read_parsed(path, Self::from_json)
     }
 
     /// Whether `text` looks like a run file (its `format` field says so).

@@ -156,16 +156,12 @@ impl Lesson {
 
     /// Writes the lesson atomically.
     pub fn save(&self, path: &Path) -> Result<(), FileError> {
-        let text = self
-            .to_json()
-            .map_err(|e| FileError::whole(path, e.to_string()))?;
-        fsutil::write_atomic(path, text.as_bytes()).map_err(|e| FileError::io(path, &e))
+        fsutil::write_text_file(path, self.to_json())
     }
 
     /// Reads a lesson file.
     pub fn load(path: &Path) -> Result<Self, FileError> {
-        let text = fsutil::read_text(path)?;
-        Self::from_json(&text).map_err(|e| FileError::parse(path, e))
+        fsutil::read_parsed(path, Self::from_json)
     }
 }
 
