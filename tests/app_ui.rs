@@ -663,7 +663,7 @@ fn classic_aco_in_the_corridors_says_no_ant_arrived_and_what_to_try() {
     studio.planner.params.ants = 20;
     run_to_end(&mut harness, 20);
     let optimum = harness.state_mut().studio.optimal_path().unwrap().length;
-    let expected = diaco::plan::colony::no_ant_arrived(20, optimum);
+    let expected = diaco::plan::colony::no_ant_arrived(20, optimum, false);
     let notice = harness.state_mut().studio.run_report().notice.unwrap();
     assert!(notice.text.contains(&expected), "{}", notice.text);
     assert!(notice.text.contains("backtrack"), "{}", notice.text);

@@ -369,7 +369,11 @@ fn plan_colony(
         return Err(CliError::NoAntArrived(format!(
             "{}: {}",
             args.map.map.display(),
-            crate::plan::colony::no_ant_arrived(result.history.iterations.len(), optimal_length)
+            crate::plan::colony::no_ant_arrived(
+                result.history.iterations.len(),
+                optimal_length,
+                map.has_costs(),
+            )
         )));
     }
     reported?;

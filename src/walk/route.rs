@@ -96,7 +96,11 @@ pub fn plan_route(map: &GridMap, request: &RouteRequest) -> Result<Vec<Cell>, Ro
                 return Err(RouteError::NoAntArrived(format!(
                     "{}: {}",
                     map.name(),
-                    no_ant_arrived(result.history.iterations.len(), optimum.cost(map))
+                    no_ant_arrived(
+                        result.history.iterations.len(),
+                        optimum.cost(map),
+                        map.has_costs(),
+                    )
                 )));
             }
             result.best

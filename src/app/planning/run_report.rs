@@ -143,7 +143,7 @@ pub fn run_report(
                 format!(
                     "{} finished: {}. {}",
                     algorithm.label(),
-                    crate::plan::colony::no_ant_arrived(done, optimum),
+                    crate::plan::colony::no_ant_arrived(done, optimum, map.has_costs()),
                     what_to_try(algorithm, backtrack)
                 ),
             ),

@@ -60,6 +60,10 @@ pub struct Settings {
     /// Whether the Robot tab's playback loops.
     #[serde(default)]
     pub robot_loop: bool,
+    /// The zoom chosen before presentation mode, when the app was closed while presenting
+    /// (egui keeps the enlarged zoom; the next start puts this one back).
+    #[serde(default)]
+    pub zoom_before_presentation: Option<f32>,
 }
 
 /// Playback at real time, for settings saved before the Robot tab.
@@ -108,11 +112,14 @@ pub struct DiacoApp {
     slides: SlideShots,
     /// The zoom before presentation mode, while it is on.
     zoom_before_presentation: Option<f32>,
+    /// The zoom to put back at the first frame: the app was closed while presenting.
+    zoom_to_restore: Option<f32>,
 }
 
 impl DiacoApp {
     /// An app around `studio`, restoring settings from `storage` when given.
     pub fn new(mut studio: Studio, storage: Option<&dyn eframe::Storage>) -> Self {
+        let mut zoom_to_restore = None;
         if let Some(settings) = storage.and_then(|s| eframe::get_value::<Settings>(s, SETTINGS_KEY))
         {
             studio.recent = settings.recent;
@@ -124,6 +131,7 @@ impl DiacoApp {
             studio.timeline.speed = settings.speed;
             studio.robot.playback.speed = settings.robot_speed;
             studio.robot.playback.looping = settings.robot_loop;
+            zoom_to_restore = settings.zoom_before_presentation;
         }
         studio.check_recovery();
         Self {
@@ -144,6 +152,7 @@ impl DiacoApp {
             show_frame_time: false,
             slides: SlideShots::default(),
             zoom_before_presentation: None,
+            zoom_to_restore,
         }
     }
 
@@ -164,6 +173,7 @@ impl DiacoApp {
             speed: s.timeline.speed,
             robot_speed: s.robot.playback.speed,
             robot_loop: s.robot.playback.looping,
+            zoom_before_presentation: self.zoom_before_presentation,
         }
     }
 
@@ -330,6 +340,9 @@ impl DiacoApp {
     /// Presentation mode: on, the fonts grow by [`PRESENTATION_ZOOM`] (over the zoom chosen
     /// before) and every map view is refitted; off, the zoom chosen before comes back.
     fn apply_presentation(&mut self, ctx: &egui::Context) {
+        if let Some(zoom) = self.zoom_to_restore.take() {
+            ctx.set_zoom_factor(zoom);
+        }
         let wanted = self.studio.compare.presentation;
         let before = match (wanted, self.zoom_before_presentation) {
             (true, None) => {

@@ -16,10 +16,12 @@ use crate::plan::guidance::band_factors;
 use crate::plan::history::{History, IterationRecord};
 
 /// What a run that no ant finished says, the same words in the CLI (exit 4) and the app:
-/// `no ant reached the goal in K iterations (A* finds a path of length L)`.
-pub fn no_ant_arrived(iterations: usize, optimal_length: f64) -> String {
+/// `no ant reached the goal in K iterations (A* finds a path of length L)`; on a map with
+/// terrain (`costed`) the optimum is a cost and the words say so.
+pub fn no_ant_arrived(iterations: usize, optimum: f64, costed: bool) -> String {
+    let what = if costed { "cost" } else { "length" };
     format!(
-        "no ant reached the goal in {iterations} iterations (A* finds a path of length {optimal_length:.6})"
+        "no ant reached the goal in {iterations} iterations (A* finds a path of {what} {optimum:.6})"
     )
 }
 
