@@ -282,6 +282,19 @@ fn compare_both(harness: &mut Harness<'static, DiacoApp>, iterations: usize, ant
     harness.run_steps(4);
 }
 
+/// Runs the statistics table over `seeds` seeds through its button and waits for it (at most
+/// a minute).
+fn run_statistics(harness: &mut Harness<'static, DiacoApp>, seeds: u64) {
+    harness.state_mut().studio.compare.stats_seeds = seeds;
+    harness.get_by_label("Run statistics").click();
+    harness.run_steps(1);
+    let deadline = std::time::Instant::now() + Duration::from_secs(60);
+    while harness.state().studio.stats_running() && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(20));
+        harness.run_steps(1);
+    }
+}
+
 #[test]
 fn compare_view_runs_both_planners() {
     let mut harness = harness(
@@ -293,14 +306,7 @@ fn compare_view_runs_both_planners() {
     harness.get_by_label("Left map");
     harness.get_by_label("Right map");
     // The statistics table: every preset and ablation over a few seeds, in the background.
-    harness.state_mut().studio.compare.stats_seeds = 2;
-    harness.get_by_label("Run statistics").click();
-    harness.run_steps(1);
-    let deadline = std::time::Instant::now() + Duration::from_secs(60);
-    while harness.state().studio.stats_running() && std::time::Instant::now() < deadline {
-        std::thread::sleep(Duration::from_millis(20));
-        harness.run_steps(1);
-    }
+    run_statistics(&mut harness, 2);
     let job = harness.state().studio.compare.stats.as_ref().unwrap();
     let rows = job.result.as_ref().unwrap().as_ref().unwrap();
     // Every preset and ablation, and ACO plus each of the paper's six switches.
@@ -996,14 +1002,7 @@ fn the_statistics_export_as_csv_and_each_part_of_the_view_as_a_png() {
         .build_eframe(|_cc| DiacoApp::new(studio, None));
     harness.run_steps(3);
     compare_both(&mut harness, 3, 6);
-    harness.state_mut().studio.compare.stats_seeds = 2;
-    harness.get_by_label("Run statistics").click();
-    harness.run_steps(1);
-    let deadline = std::time::Instant::now() + Duration::from_secs(60);
-    while harness.state().studio.stats_running() && std::time::Instant::now() < deadline {
-        std::thread::sleep(Duration::from_millis(20));
-        harness.run_steps(1);
-    }
+    run_statistics(&mut harness, 2);
     harness.get_by_label("Lesson").click();
     harness.run_steps(2);
     harness.get_by_label("Statistics as CSV…").click();
@@ -1085,14 +1084,7 @@ fn snapshot_of_the_ablation_chart_and_the_cell_probe() {
     harness.set_render_cursor(false);
     harness.run_steps(3);
     compare_both(&mut harness, 8, 20);
-    harness.state_mut().studio.compare.stats_seeds = 3;
-    harness.get_by_label("Run statistics").click();
-    harness.run_steps(1);
-    let deadline = std::time::Instant::now() + Duration::from_secs(60);
-    while harness.state().studio.stats_running() && std::time::Instant::now() < deadline {
-        std::thread::sleep(Duration::from_millis(20));
-        harness.run_steps(1);
-    }
+    run_statistics(&mut harness, 3);
     harness.get_by_label("Chart").click();
     harness.run_steps(2);
     assert!(harness.state().studio.compare.stats_as_chart);

@@ -10,8 +10,6 @@ use super::plot::{LegendEntry, legend_row};
 use super::robot_plots::{CURSOR, LEG_COLORS, MEASURED, PLANNED};
 use crate::app::robot::channels::thin_track;
 use crate::app::studio::Studio;
-use crate::map::GridMap;
-use crate::map::rects::merge_obstacles;
 use crate::render::egui_view::{follow_checkbox_ui, scene_view};
 use crate::robot::{Leg, Robot};
 use crate::walk::WalkState;
@@ -52,15 +50,6 @@ pub fn robot_view_area(ui: &mut egui::Ui, studio: &mut Studio) {
     });
     ui.separator();
     top_down_plot_ui(ui, studio);
-}
-
-/// The map's obstacles as the simulation's boxes, in metres (none past [`MAX_OBSTACLE_BOXES`]).
-fn obstacle_boxes(map: &GridMap) -> Vec<[[f64; 2]; 2]> {
-    let rects = merge_obstacles(map);
-    if rects.len() > MAX_OBSTACLE_BOXES {
-        return Vec::new();
-    }
-    rects.iter().map(|rect| rect.extent_m(map)).collect()
 }
 
 /// The body outline and the feet of `robot` in `state`, seen from above (yaw only).
@@ -134,9 +123,17 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         .x_axis_label("x (m), east")
         .y_axis_label("y (m), north")
         .show(ui, |plot| {
-            if let Some(map) = &gait.map {
-                for [min, max] in obstacle_boxes(map) {
-                    let corners = vec![min, [max[0], min[1]], max, [min[0], max[1]]];
+            // The 3D view's boxes, built just above for this walk (merged once per walk, as the
+            // simulation has them).
+            let boxes = robot
+                .scene
+                .as_ref()
+                .filter(|(revision, _)| *revision == robot.walk_revision)
+                .map_or(&[][..], |(_, scene)| scene.obstacles.as_slice());
+            if boxes.len() <= MAX_OBSTACLE_BOXES {
+                for obstacle in boxes {
+                    let ([x0, y0, _], [x1, y1, _]) = (obstacle.min_m, obstacle.max_m);
+                    let corners = vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]];
                     plot.polygon(
                         Polygon::new("obstacles", PlotPoints::from(corners))
                             .fill_color(OBSTACLE_FILL)
