@@ -47,6 +47,9 @@ pub struct GridMap {
     blocked: Vec<bool>,
     /// Row-major cell costs, 1–9; an obstacle's entry is always [`FLOOR_COST`].
     costs: Vec<u8>,
+    /// How many entries of `costs` are above [`FLOOR_COST`], kept by every write through
+    /// [`GridMap::put_cost`], so [`GridMap::has_costs`] is no scan of the map.
+    costly_cells: usize,
     terrain: TerrainTable,
     origin_m: Option<[f64; 3]>,
 }
@@ -78,6 +81,7 @@ impl GridMap {
             goal: Cell::new(width - 1, height - 1),
             blocked: vec![false; width * height],
             costs: vec![FLOOR_COST; width * height],
+            costly_cells: 0,
             terrain: TerrainTable::default(),
             origin_m: None,
         })
@@ -122,7 +126,7 @@ impl GridMap {
         }
         for (index, cost) in costs.into_iter().enumerate() {
             if !map.blocked[index] {
-                map.costs[index] = check_cost(cost)?;
+                map.put_cost(index, check_cost(cost)?);
             }
         }
         Ok(map)
@@ -289,7 +293,7 @@ impl GridMap {
         if self.contains(cell) {
             let index = self.index(cell);
             if self.blocked[index] != blocked {
-                self.costs[index] = FLOOR_COST;
+                self.put_cost(index, FLOOR_COST);
             }
             self.blocked[index] = blocked;
         }
@@ -313,8 +317,16 @@ impl GridMap {
             return Ok(false);
         }
         let index = self.index(cell);
-        self.costs[index] = cost;
+        self.put_cost(index, cost);
         Ok(true)
+    }
+
+    /// Writes one cell's cost, keeping the count of costly cells.
+    fn put_cost(&mut self, index: usize, cost: u8) {
+        let was_costly = self.costs[index] != FLOOR_COST;
+        let is_costly = cost != FLOOR_COST;
+        self.costly_cells = self.costly_cells + usize::from(is_costly) - usize::from(was_costly);
+        self.costs[index] = cost;
     }
 
     /// The row-major cell costs (an obstacle's entry is [`FLOOR_COST`]).
@@ -325,13 +337,14 @@ impl GridMap {
     /// Whether any cell costs more than plain floor: a map without costs plans, and is
     /// saved, exactly as before terrain existed.
     pub fn has_costs(&self) -> bool {
-        self.costs.iter().any(|&cost| cost != FLOOR_COST)
+        self.costly_cells > 0
     }
 
     /// The same map with every cell plain floor (the terrain table kept).
     pub fn without_costs(&self) -> GridMap {
         let mut map = self.clone();
         map.costs.fill(FLOOR_COST);
+        map.costly_cells = 0;
         map
     }
 
@@ -539,6 +552,33 @@ mod tests {
         assert!(map.set_start(Cell::new(0, 1)).is_err());
         assert!(map.set_goal(Cell::new(2, 0)).is_err());
         assert!(map.set_goal(Cell::new(1, 0)).is_ok());
+    }
+
+    #[test]
+    fn the_costly_cell_count_follows_every_write() {
+        let mut map = GridMap::new("t", 3, 2).unwrap();
+        map.set_cost(Cell::new(0, 0), 5).unwrap();
+        map.set_cost(Cell::new(0, 0), 7).unwrap();
+        map.set_cost(Cell::new(1, 0), 2).unwrap();
+        assert!(map.has_costs());
+        map.set_blocked(Cell::new(1, 0), true);
+        map.set_cost(Cell::new(0, 0), 1).unwrap();
+        assert!(
+            !map.has_costs(),
+            "blocking and resetting leave no costly cell"
+        );
+        map.set_cost(Cell::new(2, 1), 9).unwrap();
+        assert!(!map.without_costs().has_costs());
+        let again = GridMap::from_mask_and_costs(
+            "t",
+            3,
+            2,
+            map.obstacle_mask().to_vec(),
+            map.costs().to_vec(),
+        )
+        .unwrap();
+        assert!(again.has_costs());
+        assert_eq!(again, map);
     }
 
     #[test]
