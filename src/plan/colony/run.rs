@@ -666,16 +666,16 @@ mod tests {
             params.alpha = 1.3;
             let colony = Colony::new(&map, params.clone()).unwrap();
             let mut run = colony.start(5);
+            // The same seed never traced: tracing must leave the run exactly as it was.
+            let mut untraced = colony.start(5);
             for iteration in 1..=4 {
                 let traces: Vec<AntTrace> = (1..=params.ants)
                     .map(|ant| run.trace_next_ant(ant).unwrap())
                     .collect();
-                let untouched = {
-                    let mut copy = run.clone();
-                    copy.step().cloned()
-                };
                 let record = run.step().cloned();
+                let untouched = untraced.step().cloned();
                 assert_eq!(record, untouched, "{name}: tracing changes nothing");
+                assert_eq!(run.pheromone(), untraced.pheromone(), "{name}");
                 let arrived: Vec<Vec<Cell>> = traces
                     .iter()
                     .filter(|t| t.fate == AntFate::Arrived)
