@@ -8,8 +8,8 @@ use serde::de::IgnoredAny;
 use serde::{Deserialize, Serialize};
 
 use crate::file_error::{FileError, ParseError};
-use crate::fsutil::read_text;
-use crate::map::formats::diaco_json::check_header;
+use crate::fsutil;
+use crate::map::formats::diaco_json::{check_header, json_error};
 use crate::map::{Cell, GridMap};
 
 /// What produced a path: the planner's name, its parameters and seed.
@@ -69,14 +69,13 @@ struct StoredPath {
 /// Reads a path file and checks that its cells form a walk of free, neighbouring cells on
 /// `map`.
 pub fn read_path_file(path: &Path, map: &GridMap) -> Result<PathFile, FileError> {
-    parse_path_file(&read_text(path)?, map).map_err(|e| FileError::parse(path, e))
+    fsutil::read_parsed(path, |text| parse_path_file(text, map))
 }
 
 /// Parses a path file's text and checks its cells against `map` like [`read_path_file`].
 pub fn parse_path_file(text: &str, map: &GridMap) -> Result<PathFile, ParseError> {
     check_header(text, FORMAT_TAG, VERSION)?;
-    let stored: StoredPath =
-        serde_json::from_str(text).map_err(|e| ParseError::at(e.line(), e.to_string()))?;
+    let stored: StoredPath = serde_json::from_str(text).map_err(|e| json_error(&e))?;
     check_cells(&stored.cells, map).map_err(ParseError::whole)?;
     Ok(PathFile {
         map: stored.map,

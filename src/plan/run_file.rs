@@ -133,14 +133,7 @@ impl RunFile {
     pub fn from_json(text: &str) -> Result<Self, ParseError> {
         diaco_json::check_header(text, FORMAT_TAG, VERSION)?;
         let stored: Stored<Box<serde_json::value::RawValue>> =
-            serde_json::from_str(text).map_err(|e| {
-                ParseError::at(
-                    e.line(),
-                    e.to_string()
-                        .rsplit_once(" at line ")
-                        .map_or(e.to_string(), |(reason, _)| reason.to_owned()),
-                )
-            })?;
+            serde_json::from_str(text).map_err(|e| diaco_json::json_error(&e))?;
         stored
             .parameters
             .validate()

@@ -4,6 +4,7 @@
 use serde::Deserialize;
 use serde::de::IgnoredAny;
 
+use super::diaco_json::json_error;
 use crate::file_error::ParseError;
 use crate::map::{GridMap, check_size};
 
@@ -45,12 +46,10 @@ pub fn looks_like_literature(text: &str) -> bool {
 /// Parses a literature map; `fallback_name` is used when the file has no `name`.
 pub fn parse(text: &str, fallback_name: &str) -> Result<GridMap, ParseError> {
     let file: LiteratureFile = serde_json::from_str(text).map_err(|e| {
-        ParseError::at(e.line().max(1), {
-            let reason = e.to_string();
-            reason
-                .rfind(" at line ")
-                .map_or(reason.clone(), |at| reason[..at].to_owned())
-        })
+        // Every literature error names a line (the first when serde gives none).
+        let mut error = json_error(&e);
+        error.line.get_or_insert(1);
+        error
     })?;
     let (width, height) = check_size(file.width, file.height)?;
     let mut map = GridMap::new(file.name.as_deref().unwrap_or(fallback_name), width, height)?;
