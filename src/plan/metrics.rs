@@ -10,6 +10,20 @@ use super::history::History;
 /// Two lengths closer than this are equal (SPEC §4).
 pub const LENGTH_TOLERANCE: f64 = 1e-6;
 
+/// How much longer (or costlier) than `optimum` `best` is, in per cent; `None` for a zero
+/// optimum (start and goal in one cell). An optimal result's gap is exactly 0, not the last
+/// bits of two summation orders ([`LENGTH_TOLERANCE`]). The statistics and the app's planner
+/// panel both use it.
+pub fn gap_pct(best: f64, optimum: f64) -> Option<f64> {
+    if optimum <= 0.0 {
+        None
+    } else if (best - optimum).abs() <= LENGTH_TOLERANCE {
+        Some(0.0)
+    } else {
+        Some(100.0 * (best - optimum) / optimum)
+    }
+}
+
 /// The convergence metrics of one run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -62,14 +76,7 @@ impl RunMetrics {
             first_best_iter,
             stable_iter,
             optimal,
-            // An optimal run's gap is exactly 0, not the last bits of two summation orders.
-            gap_pct: optimum.filter(|&optimum| optimum > 0.0).map(|optimum| {
-                if optimal == Some(true) {
-                    0.0
-                } else {
-                    100.0 * (best - optimum) / optimum
-                }
-            }),
+            gap_pct: optimum.and_then(|optimum| gap_pct(best, optimum)),
         }
     }
 }

@@ -303,11 +303,16 @@ pub struct StatsJob {
 }
 
 impl StatsJob {
-    /// Takes in the result if it came; returns whether it did.
+    /// Takes in the result if it came, or says the worker stopped without one (it panicked):
+    /// a table never stays "running" for ever. Returns whether anything changed.
     pub fn poll(&mut self) -> bool {
         match self.job.drain().pop() {
             Some(result) => {
                 self.result = Some(result);
+                true
+            }
+            None if self.job.has_ended() && self.result.is_none() => {
+                self.result = Some(Err("the statistics thread stopped".to_owned()));
                 true
             }
             None => false,

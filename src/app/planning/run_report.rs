@@ -5,6 +5,7 @@
 use super::session::SessionState;
 use super::{Algorithm, PlannerState, Staleness};
 use crate::map::{GridMap, path_length};
+use crate::plan::metrics::gap_pct;
 use crate::plan::params::Switch;
 
 /// How a notice is drawn.
@@ -41,13 +42,6 @@ pub struct RunReport {
     pub found_in: Option<usize>,
     /// What to tell about the run.
     pub notice: Option<Notice>,
-}
-
-/// How much longer than `optimum` `best` is, in per cent; a difference of summation order
-/// (below 1e-9 of the length) is no gap.
-fn gap_pct(best: f64, optimum: f64) -> f64 {
-    let gap = (best - optimum) / optimum;
-    if gap.abs() < 1e-9 { 0.0 } else { 100.0 * gap }
 }
 
 /// What to try after a run without a path, given the algorithm and its switches.
@@ -132,7 +126,7 @@ pub fn run_report(
     let map_changed = staleness == Some(Staleness::MapChanged);
     let gap_pct = best
         .zip(optimum.filter(|_| !map_changed))
-        .map(|(best, optimum)| gap_pct(best, optimum));
+        .and_then(|(best, optimum)| gap_pct(best, optimum));
     let done = session.snapshots.len();
     let notice = match (&session.state, staleness) {
         (SessionState::Failed(message), _) => notice(NoticeKind::Error, message.clone()),

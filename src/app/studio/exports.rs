@@ -3,11 +3,9 @@
 use std::path::{Path, PathBuf};
 
 use crate::app::dialogs::DialogPurpose;
-use crate::app::planning::session::SessionState;
 use crate::export::convergence::write_convergence_csv;
 use crate::export::path::write_path;
 use crate::file_error::FileError;
-use crate::fsutil::write_atomic;
 use crate::path::PathProvenance;
 use crate::plan::GridPath;
 use crate::plan::params::configuration_name;
@@ -117,30 +115,14 @@ impl Studio {
 
     /// Writes `image` to `out` as PNG, atomically, and says how it went.
     pub fn write_png(&mut self, out: &Path, image: &image::RgbaImage) {
-        let out = out.to_owned();
-        let mut bytes = Vec::new();
-        let result = image
-            .write_to(
-                &mut std::io::Cursor::new(&mut bytes),
-                image::ImageFormat::Png,
-            )
-            .map_err(|e| FileError::whole(&out, e.to_string()))
-            .and_then(|()| write_atomic(&out, &bytes).map_err(|e| FileError::io(&out, &e)));
-        self.report_write(&out, result);
+        let result = crate::render::gpu::write_png(out, image);
+        self.report_write(out, result);
     }
 
     pub(super) fn report_write(&mut self, out: &Path, result: Result<(), FileError>) {
         match result {
             Ok(()) => self.inform(format!("Wrote {}", out.display())),
             Err(error) => self.fail(format!("Could not write: {error}")),
-        }
-    }
-
-    /// Whether the planner session failed, and why.
-    pub fn planner_failure(&self) -> Option<&str> {
-        match &self.planner.session.as_ref()?.state {
-            SessionState::Failed(message) => Some(message),
-            _ => None,
         }
     }
 }

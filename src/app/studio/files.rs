@@ -47,8 +47,7 @@ impl Studio {
                 return;
             }
         };
-        self.doc = MapDocument::new(run.map.clone());
-        self.after_map_replaced();
+        self.replace_document(MapDocument::new(run.map.clone()));
         self.remember(path);
         self.planner.algorithm = if run.parameters.switches == crate::plan::params::Switches::NONE {
             Algorithm::Aco
@@ -171,8 +170,7 @@ impl Studio {
         }
         match MapDocument::open(path) {
             Ok((doc, warnings)) => {
-                self.doc = doc;
-                self.after_map_replaced();
+                self.replace_document(doc);
                 self.remember(path);
                 let mut text = format!("Opened {}", path.display());
                 if !warnings.is_empty() {
@@ -197,8 +195,7 @@ impl Studio {
         if self.doc.dirty {
             self.pending = Some(Pending::Replace(Box::new(map)));
         } else {
-            self.doc = MapDocument::new(map);
-            self.after_map_replaced();
+            self.replace_document(MapDocument::new(map));
         }
     }
 
@@ -207,15 +204,18 @@ impl Studio {
         match self.pending.take() {
             Some(Pending::Open(path)) => self.open_now(&path),
             Some(Pending::Replace(map)) => {
-                self.doc = MapDocument::new(*map);
-                self.after_map_replaced();
+                self.replace_document(MapDocument::new(*map));
             }
             Some(Pending::Quit) => self.quit_confirmed = true,
             None => {}
         }
     }
 
-    pub(super) fn after_map_replaced(&mut self) {
+    /// Puts `doc` in place of the map being edited and forgets everything computed on the old
+    /// one: runs, the A* optimum, the timeline, the selection. Every way a map is replaced
+    /// (open, new, recover, a run or a lesson) comes through here.
+    pub fn replace_document(&mut self, doc: MapDocument) {
+        self.doc = doc;
         self.planner.session = None;
         self.planner.astar_result = None;
         self.compare.forget_runs();

@@ -66,8 +66,7 @@ impl Studio {
                 return;
             }
         };
-        self.doc = MapDocument::new(lesson.map);
-        self.after_map_replaced();
+        self.replace_document(MapDocument::new(lesson.map));
         self.planner.params = lesson.parameters;
         self.planner.seed = lesson.seed;
         self.layers = lesson.layers;

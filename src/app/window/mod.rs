@@ -210,8 +210,9 @@ impl DiacoApp {
                 ui.horizontal(|ui| {
                     if ui.button("Recover").clicked() {
                         studio.recovered = None;
-                        studio.doc = crate::app::editor::document::MapDocument::new(*map);
-                        studio.doc.dirty = true;
+                        let mut doc = crate::app::editor::document::MapDocument::new(*map);
+                        doc.dirty = true;
+                        studio.replace_document(doc);
                     }
                     if ui.button("Discard autosave").clicked() {
                         studio.recovered = None;
