@@ -293,6 +293,10 @@ fn run_statistics(harness: &mut Harness<'static, DiacoApp>, seeds: u64) {
         std::thread::sleep(Duration::from_millis(20));
         harness.run_steps(1);
     }
+    assert!(
+        !harness.state().studio.stats_running(),
+        "timed out waiting for the statistics"
+    );
 }
 
 #[test]
@@ -787,6 +791,10 @@ fn trace_ant(harness: &mut Harness<'static, DiacoApp>, pane: usize, ant: usize) 
         std::thread::sleep(Duration::from_millis(10));
         harness.run_steps(1);
     }
+    assert!(
+        traced(harness),
+        "timed out waiting for the trace of ant {ant}"
+    );
     harness.run_steps(2);
 }
 
@@ -976,6 +984,16 @@ fn a_saved_lesson_reopens_with_its_map_settings_panes_and_the_same_runs() {
         std::thread::sleep(Duration::from_millis(10));
         harness.run_steps(1);
     }
+    assert!(
+        harness
+            .state()
+            .studio
+            .compare
+            .ant_view
+            .shown_trace()
+            .is_some(),
+        "timed out waiting for the reopened lesson's trace"
+    );
     assert_eq!(harness.state().studio.lesson(), saved);
     assert_eq!(
         records(&harness),
