@@ -493,9 +493,9 @@ pub fn simulate_with(
         let yaw_rate = f64::from(body.angvel().z);
         yaw_unwrapped_rad += crate::path::wrap_angle_rad(f64::from(yaw) - yaw_unwrapped_rad);
         let z_m = f64::from(position.z);
-        if !(position.is_finite() && rotation.is_finite() && yaw_rate.is_finite())
-            || quadruped.diverged(&world, DIVERGED_SPEED)
-        {
+        // Every body, this one included: a position, rotation or speed that is not finite or
+        // past any physical speed.
+        if quadruped.diverged(&world, DIVERGED_SPEED) {
             totals.status = Status::NonFinite;
             break;
         }
