@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use super::table::csv_text;
+use super::table::{OrBlank, csv_text};
 use crate::file_error::FileError;
 use crate::fsutil;
 use crate::plan::history::IterationRecord;
@@ -18,26 +18,14 @@ pub fn convergence_csv<'a>(records: impl IntoIterator<Item = &'a IterationRecord
         for r in records {
             rows.field(r.iteration)?;
             for length in [r.best, r.mean, r.worst] {
-                rows.field(LengthOrBlank(length))?;
+                rows.field(OrBlank(length))?;
             }
             rows.field(r.successes)?;
-            rows.field(LengthOrBlank(r.best_so_far))?;
+            rows.field(OrBlank(r.best_so_far))?;
             rows.end_row()?;
         }
         Ok(())
     })
-}
-
-/// A length in its shortest exact form, or nothing where no ant arrived.
-struct LengthOrBlank(Option<f64>);
-
-impl std::fmt::Display for LengthOrBlank {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self.0 {
-            Some(length) => write!(f, "{length}"),
-            None => Ok(()),
-        }
-    }
 }
 
 /// Writes the curve of `records` to `out`, atomically.

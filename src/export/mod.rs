@@ -6,4 +6,5 @@ pub mod convergence;
 pub mod gait;
 pub mod path;
 pub mod sim;
+pub mod statistics;
 mod table;

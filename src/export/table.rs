@@ -41,6 +41,19 @@ impl CsvRows {
 }
 
 /// A CSV table as text, written with the `csv` crate: the comma-separated names of `header`
+/// A number in its shortest exact form, or an empty field where there is none (no ant
+/// arrived, no seed succeeded).
+pub(crate) struct OrBlank(pub(crate) Option<f64>);
+
+impl Display for OrBlank {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0 {
+            Some(value) => write!(f, "{value}"),
+            None => Ok(()),
+        }
+    }
+}
+
 /// on the first line, then what `rows` appends; every line ends in `\n`.
 pub(crate) fn csv_text(header: &str, rows: impl FnOnce(&mut CsvRows) -> csv::Result<()>) -> String {
     let mut table = CsvRows {

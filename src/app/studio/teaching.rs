@@ -1,12 +1,12 @@
 //! Teaching: saving and opening a lesson (what the compare view shows, as one file), and the
 //! statistics table as CSV for slides.
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use crate::app::dialogs::DialogPurpose;
 use crate::app::editor::document::MapDocument;
 use crate::app::planning::lesson::{Lesson, LessonAnt};
+use crate::export::statistics::statistics_csv;
 use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
 
@@ -96,30 +96,7 @@ impl Studio {
             .as_ref()?
             .as_ref()
             .ok()?;
-        let mut text = String::from(
-            "algorithm,runs,success_rate,optimal_rate,first_best_median,first_best_mean,first_best_p90,stable_median,stable_mean,stable_p90,best_length_mean,best_length_std,gap_pct_mean,gap_pct_ci95,ms_per_run\n",
-        );
-        let number = |v: Option<f64>| v.map_or_else(String::new, |v| v.to_string());
-        for (name, stats) in rows {
-            let spread = |s: Option<crate::plan::metrics::Spread>| {
-                [s.map(|s| s.median), s.map(|s| s.mean), s.map(|s| s.p90)].map(number)
-            };
-            let [fm, fa, fp] = spread(stats.first_best_iter);
-            let [sm, sa, sp] = spread(stats.stable_iter);
-            let _ = writeln!(
-                text,
-                "{name},{},{},{},{fm},{fa},{fp},{sm},{sa},{sp},{},{},{},{},{}",
-                stats.runs,
-                stats.success_rate,
-                stats.optimal_rate,
-                number(stats.best_length.map(|l| l.mean)),
-                number(stats.best_length.map(|l| l.std)),
-                number(stats.gap_pct_mean),
-                number(stats.gap_pct_ci95),
-                stats.elapsed_ms_median,
-            );
-        }
-        Some(text)
+        Some(statistics_csv(rows))
     }
 
     /// Asks for a file and writes the statistics table to it as CSV.
