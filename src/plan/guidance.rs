@@ -15,15 +15,6 @@ use crate::map::{Cell, Direction, GridMap, MoveRule};
 
 use super::graph::MoveGraph;
 
-/// The length of a step in direction number `direction` (0 = north, clockwise): 1 or √2.
-fn step_length(direction: usize) -> f64 {
-    if MoveGraph::is_diagonal(direction) {
-        std::f64::consts::SQRT_2
-    } else {
-        1.0
-    }
-}
-
 /// An entry of the Dijkstra queue: the smallest distance first, then the smallest index.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Queued {
@@ -67,7 +58,11 @@ pub fn distance_field(graph: &MoveGraph, costs: &[u8], source: usize) -> Vec<f64
         let moves = graph.mask(index);
         for direction in (0..8).filter(|&direction| moves & (1 << direction) != 0) {
             let next = graph.neighbour(index, direction);
-            let through = d + move_cost(step_length(direction), costs[index], costs[next]);
+            let through = d + move_cost(
+                Direction::ALL[direction].step_length(),
+                costs[index],
+                costs[next],
+            );
             if through < distance[next] {
                 distance[next] = through;
                 queue.push(Queued {

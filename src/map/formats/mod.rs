@@ -194,15 +194,15 @@ pub fn save_map(map: &GridMap, path: &Path) -> Result<Vec<PathBuf>, FileError> {
             Ok(vec![path.to_owned()])
         }
         MapFormat::MovingAi => {
-            if let Some((cell, cost)) = movingai::first_unwritable_cost(map) {
-                return Err(FileError::whole(
+            let text = movingai::to_string(map).map_err(|(cell, cost)| {
+                FileError::whole(
                     path,
                     format!(
                         "a MovingAI map holds no terrain but swamp (S) and water (W); cell {cell} costs {cost} and would be lost (write .json or .yaml/.yml)"
                     ),
-                ));
-            }
-            write(path, movingai::to_string(map).as_bytes())?;
+                )
+            })?;
+            write(path, text.as_bytes())?;
             Ok(vec![path.to_owned()])
         }
         MapFormat::Ros => {

@@ -139,11 +139,15 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
     )?)
 }
 
-/// Writes a map as MovingAI `.map` (`.` free, `@` blocked, `S` and `W` for cells of the
-/// map's `swamp` and `water` classes). Start, goal, cell size and other costs are not part of
-/// the format: those cells are written as `.`.
-pub fn to_string(map: &GridMap) -> String {
-    let (swamp, water) = swamp_and_water(map);
+/// The map as MovingAI `.map` text (`type octile`; `.` floor, `@` blocked, `S` and `W` for cells
+/// of the map's `swamp` and `water` classes). Start, goal and cell size are not part of the
+/// format; nor is other terrain: the first cell that has some is returned with its cost
+/// instead of being written as floor.
+pub fn to_string(map: &GridMap) -> Result<String, (Cell, u8)> {
+    let (swamp, water) = (
+        class_cost(map.terrain(), SWAMP_CLASS).filter(|&cost| cost != FLOOR_COST),
+        class_cost(map.terrain(), WATER_CLASS).filter(|&cost| cost != FLOOR_COST),
+    );
     let mut text = format!(
         "type octile\nheight {}\nwidth {}\nmap\n",
         map.height(),
@@ -153,42 +157,18 @@ pub fn to_string(map: &GridMap) -> String {
     for row in 0..map.height() {
         for col in 0..map.width() {
             let cell = Cell::new(col, row);
-            let cost = Some(map.cost(cell));
-            text.push(if map.is_blocked(cell) {
-                '@'
-            } else if cost == swamp && swamp != Some(FLOOR_COST) {
-                'S'
-            } else if cost == water && water != Some(FLOOR_COST) {
-                'W'
-            } else {
-                '.'
+            let cost = map.cost(cell);
+            text.push(match cost {
+                _ if map.is_blocked(cell) => '@',
+                FLOOR_COST => '.',
+                _ if Some(cost) == swamp => 'S',
+                _ if Some(cost) == water => 'W',
+                _ => return Err((cell, cost)),
             });
         }
         text.push('\n');
     }
-    text
-}
-
-/// The costs the map's swamp and water classes have: the only terrain a MovingAI file holds.
-fn swamp_and_water(map: &GridMap) -> (Option<u8>, Option<u8>) {
-    (
-        class_cost(map.terrain(), SWAMP_CLASS),
-        class_cost(map.terrain(), WATER_CLASS),
-    )
-}
-
-/// The first free cell whose terrain a MovingAI file cannot hold (neither floor, nor the
-/// map's swamp or water), with its cost: writing the map there would lose it.
-pub fn first_unwritable_cost(map: &GridMap) -> Option<(Cell, u8)> {
-    let (swamp, water) = swamp_and_water(map);
-    (0..map.len()).map(|i| map.cell_at(i)).find_map(|cell| {
-        let cost = map.cost(cell);
-        let kept = map.is_blocked(cell)
-            || cost == FLOOR_COST
-            || Some(cost) == swamp
-            || Some(cost) == water;
-        (!kept).then_some((cell, cost))
-    })
+    Ok(text)
 }
 
 #[cfg(test)]
@@ -213,8 +193,11 @@ mod tests {
         let mut warnings = Vec::new();
         let text = "type octile\nheight 2\nwidth 4\nmap\nS.@W\nWWS.\n";
         let map = parse(text, "t", &mut warnings).unwrap();
-        assert_eq!(to_string(&map), text);
-        assert_eq!(parse(&to_string(&map), "t", &mut warnings).unwrap(), map);
+        assert_eq!(to_string(&map), Ok(text.to_owned()));
+        assert_eq!(
+            parse(&to_string(&map).unwrap(), "t", &mut warnings).unwrap(),
+            map
+        );
     }
 
     #[test]
@@ -246,7 +229,7 @@ mod tests {
             &mut warnings,
         )
         .unwrap();
-        let again = parse(&to_string(&map), "t", &mut warnings).unwrap();
+        let again = parse(&to_string(&map).unwrap(), "t", &mut warnings).unwrap();
         assert_eq!(map, again);
     }
 }
