@@ -1088,9 +1088,20 @@ mod tests {
             iterations: 5,
             ..Parameters::for_algorithm("diaco+").unwrap()
         };
+        let (walked, filled) = crate::plan::guidance::fill_dead_ends(
+            &map,
+            params.move_rule(),
+            &[map.start(), map.goal()],
+        );
+        assert!(filled > 0);
         let colony = Colony::new(&map, params).unwrap();
-        assert!(colony.filled_cells() > 0);
-        let walked = colony.walked_map();
+        for index in 0..map.len() {
+            assert_eq!(
+                colony.is_walkable(index),
+                walked.is_free(walked.cell_at(index)),
+                "the ants walk the filled map"
+            );
+        }
         let result = colony.run(3);
         for record in &result.history.iterations {
             for cell in record.best_path.iter().chain(&record.worst_path) {

@@ -38,8 +38,6 @@ fn euclid(width: usize, a: usize, b: usize) -> f64 {
 #[derive(Debug, Clone)]
 pub struct Colony<'map> {
     pub(super) map: &'map GridMap,
-    /// The map with its dead ends filled, when `fill_dead_ends` is on: what the ants walk on.
-    pub(super) filled: Option<(GridMap, usize)>,
     pub(super) params: Parameters,
     pub(super) graph: MoveGraph,
     /// The band of each cell's goal distance, when the progress heuristic is on.
@@ -323,7 +321,6 @@ impl<'map> Colony<'map> {
         let kind = params.heuristic_kind();
         Ok(Self {
             map,
-            filled,
             goal_absorbs: kind == HeuristicKind::Goal && params.beta > 0.0 && !switches.progress,
             step_limit,
             params,
@@ -377,16 +374,6 @@ impl<'map> Colony<'map> {
     /// from which the goal can be reached.
     pub fn is_walkable(&self, index: usize) -> bool {
         self.free[index]
-    }
-
-    /// How many cells dead-end filling turned into walls (0 with the switch off).
-    pub fn filled_cells(&self) -> usize {
-        self.filled.as_ref().map_or(0, |(_, count)| *count)
-    }
-
-    /// The map the ants walk on: the map itself, or with `fill_dead_ends` the filled copy.
-    pub fn walked_map(&self) -> &GridMap {
-        self.filled.as_ref().map_or(self.map, |(filled, _)| filled)
     }
 }
 
