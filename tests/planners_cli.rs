@@ -38,39 +38,21 @@ fn walled_map(dir: &Path) -> PathBuf {
     path
 }
 
+/// The name `plan` gives a short classic-ACO run on Liu 2017 with the `--set` settings given.
+fn aco_run_name(settings: &[&str]) -> Value {
+    let mut args = vec!["plan", LIU, "--algo", "aco", "--ants", "4", "--iters", "3"];
+    for setting in settings {
+        args.extend(["--set", setting]);
+    }
+    args.push("--json");
+    json_of(&diaco(&args))["algorithm"].clone()
+}
+
 #[test]
 fn a_run_is_named_by_its_switches_not_by_the_preset_it_started_from() {
-    let output = diaco(&[
-        "plan",
-        LIU,
-        "--algo",
-        "aco",
-        "--ants",
-        "4",
-        "--iters",
-        "3",
-        "--set",
-        "switches.backtrack=true",
-        "--json",
-    ]);
-    assert_eq!(json_of(&output)["algorithm"], "aco+backtrack");
-    let output = diaco(&[
-        "plan",
-        LIU,
-        "--algo",
-        "aco",
-        "--ants",
-        "4",
-        "--iters",
-        "3",
-        "--set",
-        "aco_heuristic=goal",
-        "--set",
-        "switches.backtrack=true",
-        "--json",
-    ]);
+    assert_eq!(aco_run_name(&["switches.backtrack=true"]), "aco+backtrack");
     assert_eq!(
-        json_of(&output)["algorithm"],
+        aco_run_name(&["aco_heuristic=goal", "switches.backtrack=true"]),
         "aco+backtrack (aco_heuristic=goal)",
         "the MATLAB-style baseline says its heuristic"
     );
