@@ -25,7 +25,13 @@ trap cleanup EXIT
 
 Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
 xvfb_pid=$!
-for _ in $(seq 50); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
+# A loaded machine can take seconds to bring the server up: wait up to 30 s, and say so if not.
+for _ in $(seq 300); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
+if ! xdpyinfo -display "$display" >/dev/null 2>&1; then
+  echo "gui smoke: Xvfb did not come up on $display within 30 s:" >&2
+  cat "$work/xvfb.log" >&2
+  exit 1
+fi
 
 # A fresh home, so settings and autosave of the person running this are left alone; the
 # working folder is where the in-app dialog starts, so the exports land in $exports. No
