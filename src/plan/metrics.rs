@@ -249,20 +249,42 @@ const T_975: [f64; 30] = [
 ];
 
 /// The half width of the 95 % confidence interval of the mean of `values`: `t·s/√n` with
-/// Student's t of n − 1 degrees of freedom (the normal 1.96 beyond 30); `None` for n < 2.
+/// Student's t of n − 1 degrees of freedom (its expansion beyond 30); `None` for n < 2.
 pub fn ci95_half_width(values: &[f64]) -> Option<f64> {
     let n = values.len();
     if n < 2 {
         return None;
     }
     let summary = LengthSummary::of(values.iter().copied())?;
-    let t = T_975.get(n - 2).copied().unwrap_or(1.96);
+    // Past the table, the first two terms of the Cornish–Fisher expansion of t about the
+    // normal quantile z = 1.96: z + (z³ + z)/(4·df) + (5z⁵ + 16z³ + 3z)/(96·df²), within 0.001
+    // of t from 31 degrees of freedom on (a flat 1.96 made the interval up to 4 % too narrow).
+    let df = n - 1;
+    let t = T_975.get(df - 1).copied().unwrap_or_else(|| {
+        let (z, df) = (1.96_f64, df as f64);
+        z + (z.powi(3) + z) / (4.0 * df)
+            + (5.0 * z.powi(5) + 16.0 * z.powi(3) + 3.0 * z) / (96.0 * df * df)
+    });
     Some(t * summary.std / (n as f64).sqrt())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_t_quantile_past_the_table_stays_close_to_students() {
+        // Student's t, 97.5 % quantile (standard tables): df 31 → 2.0395, 60 → 2.0003,
+        // 120 → 1.9799.
+        for (df, quantile) in [(31_usize, 2.0395), (60, 2.0003), (120, 1.9799)] {
+            let values: Vec<f64> = (0..=df).map(|i| (i % 2) as f64).collect();
+            let summary =
+                LengthSummary::of(values.iter().copied()).unwrap_or_else(|| panic!("values"));
+            let half = ci95_half_width(&values).unwrap_or_else(|| panic!("an interval"));
+            let t = half * ((df + 1) as f64).sqrt() / summary.std;
+            assert!((t - quantile).abs() < 0.001, "df {df}: t {t}");
+        }
+    }
     use crate::plan::history::IterationRecord;
 
     fn history_of(bests: &[Option<f64>]) -> History {
