@@ -3,9 +3,12 @@
 //! `tests/fuzz_smoke.rs` (the seed corpus and deterministic mutations of it, in every CI run)
 //! call the same functions, so a crash one finds the other replays.
 //!
-//! A target returns whether the reader accepted the input; it must never panic, hang or
-//! allocate without bound, whatever the bytes.
+//! A target returns what the reader read, or `None` if it refused the input; it must never
+//! panic, hang or allocate without bound, whatever the bytes. The smoke test compares what was
+//! read from a mutated input with what was read from its seed: a reader that reads the same
+//! from bytes that mean something else has ignored part of its input (accepted garbage).
 
+use std::fmt::Debug;
 use std::ops::ControlFlow;
 
 use crate::export::gait::{parse_gait_csv, parse_gait_json};
@@ -26,8 +29,15 @@ pub struct Target {
     pub name: &'static str,
     /// File name endings of its seed files.
     pub seeds: &'static [&'static str],
-    /// Feeds one input to the reader; `true` if it was accepted.
-    pub run: fn(&[u8]) -> bool,
+    /// Feeds one input to the reader: what it read, or `None` if it refused the input.
+    pub run: fn(&[u8]) -> Option<Reading>,
+}
+
+/// What a reader read from an input, to compare by its `Debug` text.
+pub type Reading = Box<dyn Debug>;
+
+fn reading(value: impl Debug + 'static) -> Reading {
+    Box::new(value)
 }
 
 /// Every target, one per reader.
@@ -108,69 +118,86 @@ fn text(data: &[u8]) -> Option<&str> {
     std::str::from_utf8(data).ok()
 }
 
+/// Reads `data` as UTF-8 text with `parse`.
+fn read_text<T: Debug + 'static, E>(
+    data: &[u8],
+    parse: impl FnOnce(&str) -> Result<T, E>,
+) -> Option<Reading> {
+    text(data).and_then(|text| parse(text).ok()).map(reading)
+}
+
 /// Our map JSON.
-pub fn map_json(data: &[u8]) -> bool {
-    text(data).is_some_and(|text| diaco_json::parse(text).is_ok())
+pub fn map_json(data: &[u8]) -> Option<Reading> {
+    read_text(data, diaco_json::parse)
 }
 
-/// The literature's map JSON.
-pub fn map_literature(data: &[u8]) -> bool {
-    text(data).is_some_and(|text| literature::parse(text, "fuzz").is_ok())
+/// The literature's map JSON, with its notes: free text for people that the reader lets
+/// through by design, read here so that a changed note is not taken for ignored input.
+pub fn map_literature(data: &[u8]) -> Option<Reading> {
+    read_text(data, |text| {
+        let map = literature::parse(text, "fuzz").map_err(|e| e.to_string())?;
+        let file: serde_json::Map<String, serde_json::Value> =
+            serde_json::from_str(text).map_err(|e| e.to_string())?;
+        let notes: Vec<_> = literature::NOTE_KEYS
+            .iter()
+            .map(|key| file.get(*key).cloned())
+            .collect();
+        Ok::<_, String>((map, notes))
+    })
 }
 
-/// MovingAI `.map`.
-pub fn map_movingai(data: &[u8]) -> bool {
-    text(data).is_some_and(|text| movingai::parse(text, "fuzz", &mut Vec::new()).is_ok())
+/// MovingAI `.map`, with the warnings the reader gave.
+pub fn map_movingai(data: &[u8]) -> Option<Reading> {
+    read_text(data, |text| {
+        let mut warnings = Vec::new();
+        movingai::parse(text, "fuzz", &mut warnings).map(|map| (map, warnings))
+    })
 }
 
 /// ROS map_server YAML.
-pub fn map_ros_yaml(data: &[u8]) -> bool {
-    text(data).is_some_and(|text| ros::parse_meta(text).is_ok())
+pub fn map_ros_yaml(data: &[u8]) -> Option<Reading> {
+    read_text(data, ros::parse_meta)
 }
 
 /// PGM images.
-pub fn map_pgm(data: &[u8]) -> bool {
-    pgm::decode(data).is_ok()
+pub fn map_pgm(data: &[u8]) -> Option<Reading> {
+    pgm::decode(data).ok().map(reading)
 }
 
 /// PNG maps.
-pub fn map_png(data: &[u8]) -> bool {
+pub fn map_png(data: &[u8]) -> Option<Reading> {
     let options = crate::map::formats::LoadOptions {
         png_costs: true,
         ..Default::default()
     };
-    png::parse(data, "fuzz", &options).is_ok()
+    png::parse(data, "fuzz", &options).ok().map(reading)
 }
 
 /// MovingAI `.scen`.
-pub fn scenarios(data: &[u8]) -> bool {
-    text(data).is_some_and(|text| scen::parse(text).is_ok())
+pub fn scenarios(data: &[u8]) -> Option<Reading> {
+    read_text(data, scen::parse)
 }
 
 /// Run files of `diaco plan --save-run`.
-pub fn run_file(data: &[u8]) -> bool {
-    text(data).is_some_and(|text| RunFile::from_json(text).is_ok())
+pub fn run_file(data: &[u8]) -> Option<Reading> {
+    read_text(data, RunFile::from_json)
 }
 
 /// Path files of `diaco plan --out`, checked against the built-in avoidance map.
-pub fn path_file(data: &[u8]) -> bool {
-    let Ok(map) = avoidance_map() else {
-        return false;
-    };
-    text(data).is_some_and(|text| parse_path_file(text, &map).is_ok())
+pub fn path_file(data: &[u8]) -> Option<Reading> {
+    let map = avoidance_map().ok()?;
+    read_text(data, |text| parse_path_file(text, &map))
 }
 
 /// Gait JSON of `diaco gait --json`, for the built-in robot.
-pub fn gait_json(data: &[u8]) -> bool {
-    let Ok(robot) = Robot::builtin() else {
-        return false;
-    };
-    text(data).is_some_and(|text| parse_gait_json(text, &robot).is_ok())
+pub fn gait_json(data: &[u8]) -> Option<Reading> {
+    let robot = Robot::builtin().ok()?;
+    read_text(data, |text| parse_gait_json(text, &robot))
 }
 
 /// Gait timeline CSV of `diaco gait --out`.
-pub fn gait_csv(data: &[u8]) -> bool {
-    text(data).is_some_and(|text| parse_gait_csv(text).is_ok())
+pub fn gait_csv(data: &[u8]) -> Option<Reading> {
+    read_text(data, parse_gait_csv)
 }
 
 /// How long an accepted robot is simulated, seconds: enough steps for a bad model to blow up.
@@ -178,22 +205,19 @@ const ROBOT_SIM_S: f64 = 0.25;
 
 /// Robot files; an accepted robot is also built and simulated for [`ROBOT_SIM_S`], which must
 /// end without a panic whatever its status.
-pub fn robot(data: &[u8]) -> bool {
-    let Some(robot) = text(data).and_then(|text| Robot::from_json(text).ok()) else {
-        return false;
-    };
-    let Ok(plan) = steering(&robot, &GaitParams::default(), 0.4) else {
-        return true;
-    };
-    let config = SimConfig {
-        duration_s: ROBOT_SIM_S,
-        ..SimConfig::default()
-    };
-    let _ = simulate_with(&plan, None, &config, &mut |_| ControlFlow::Continue(()));
-    true
+pub fn robot(data: &[u8]) -> Option<Reading> {
+    let robot = text(data).and_then(|text| Robot::from_json(text).ok())?;
+    if let Ok(plan) = steering(&robot, &GaitParams::default(), 0.4) {
+        let config = SimConfig {
+            duration_s: ROBOT_SIM_S,
+            ..SimConfig::default()
+        };
+        let _ = simulate_with(&plan, None, &config, &mut |_| ControlFlow::Continue(()));
+    }
+    Some(reading(robot))
 }
 
 /// Simulation logs of `diaco simulate --out`.
-pub fn sim_log(data: &[u8]) -> bool {
-    text(data).is_some_and(|text| parse_sim_csv(text).is_ok())
+pub fn sim_log(data: &[u8]) -> Option<Reading> {
+    read_text(data, parse_sim_csv)
 }

@@ -8,6 +8,7 @@
 pub mod app;
 #[cfg(feature = "gui")]
 pub mod cli;
+pub mod derived;
 pub mod export;
 pub mod file_error;
 pub mod fsutil;

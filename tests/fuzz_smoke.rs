@@ -1,13 +1,15 @@
 //! The CI smoke run of every fuzz target (`diaco::fuzz`): its seed files from `tests/data/`,
 //! `maps/` and `assets/`, then deterministic mutations of them (bit flips, interesting bytes
 //! and numbers, deleted, duplicated and truncated spans) for a bounded number of inputs and
-//! seconds per target. A panic anywhere fails the test with the target and the input's recipe.
+//! seconds per target. A panic anywhere fails the test with the target and the input's recipe,
+//! and so does accepted garbage: a mutation that changes what the input says (see
+//! [`says_the_same`]) while the reader reads exactly what it read from the seed.
 //! Long coverage-guided campaigns run with `scripts/fuzz.sh TARGET SECONDS` (cargo-afl).
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use diaco::fuzz::{TARGETS, Target};
+use diaco::fuzz::{Reading, TARGETS, Target};
 
 /// Inputs per target, at most (`DIACO_FUZZ_INPUTS` overrides it for a longer run).
 const INPUTS_PER_TARGET: usize = 20_000;
@@ -38,6 +40,132 @@ fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
             out.push(path);
         }
     }
+}
+
+/// Targets whose reader may read two different inputs alike by design, so the accepted-garbage
+/// check does not apply: a PNG map thresholds its grey levels (a pixel a little lighter reads
+/// the same free cell).
+const READS_ALIKE_BY_DESIGN: [&str; 1] = ["map_png"];
+
+/// One piece of what a text says: a number by its value, a word, or a mark.
+#[derive(Debug)]
+enum Token<'a> {
+    Number(f64),
+    Word(&'a [u8]),
+    Mark(u8),
+}
+
+/// What a line-based input says, as tokens: whitespace separates them and is dropped, the
+/// marks of CSV and headers stand alone, and a word that is a number is its value (`8`, `08`
+/// and `8.0` say the same; see [`same_number`]).
+fn tokens(data: &[u8]) -> Vec<Token<'_>> {
+    let mut tokens = Vec::new();
+    // C's isspace, the whitespace of Netpbm headers: ASCII's and the vertical tab.
+    for word in data.split(|b| b.is_ascii_whitespace() || *b == 0x0b) {
+        let mut rest = word;
+        while !rest.is_empty() {
+            let mark = rest.iter().position(|b| b",;:=#".contains(b));
+            let (head, tail) = rest.split_at(mark.unwrap_or(rest.len()));
+            if !head.is_empty() {
+                let number = std::str::from_utf8(head).ok().and_then(|t| t.parse().ok());
+                tokens.push(number.map_or(Token::Word(head), Token::Number));
+            }
+            rest = match tail.split_first() {
+                Some((&mark, tail)) => {
+                    tokens.push(Token::Mark(mark));
+                    tail
+                }
+                None => tail,
+            };
+        }
+    }
+    tokens
+}
+
+/// Whether two token lists say the same, numbers by [`same_number`].
+fn same_tokens(a: &[Token], b: &[Token]) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|pair| match pair {
+            (Token::Number(a), Token::Number(b)) => same_number(*a, *b),
+            (Token::Word(a), Token::Word(b)) => a == b,
+            (Token::Mark(a), Token::Mark(b)) => a == b,
+            _ => false,
+        })
+}
+
+/// A JSON or YAML input as a JSON value, for the targets that read those.
+fn structured(target: &Target, data: &[u8]) -> Option<serde_json::Value> {
+    if target.seeds.iter().any(|end| end.ends_with(".json")) {
+        serde_json::from_slice(data).ok()
+    } else if target.seeds.contains(&".yaml") {
+        let value: serde_yaml_ng::Value = serde_yaml_ng::from_slice(data).ok()?;
+        serde_json::to_value(value).ok()
+    } else {
+        None
+    }
+}
+
+/// Whether two numbers are the same to a millionth (relative beyond 1): the precision our
+/// readers keep or check to (a run's pheromone in single precision, a gait's poses to a
+/// micrometre), so a change below it is not something a reader should see.
+fn same_number(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(1.0)
+}
+
+/// Whether `mutated` says what `seed` says, or only leaves out some of its keys (which a
+/// reader may fill with their defaults): the same structure, numbers the same by
+/// [`same_number`], everything else equal.
+fn leaves_out_only(mutated: &serde_json::Value, seed: &serde_json::Value) -> bool {
+    use serde_json::Value;
+    match (mutated, seed) {
+        (Value::Object(mutated), Value::Object(seed)) => mutated
+            .iter()
+            .all(|(key, value)| seed.get(key).is_some_and(|s| leaves_out_only(value, s))),
+        (Value::Array(mutated), Value::Array(seed)) => {
+            mutated.len() == seed.len()
+                && mutated.iter().zip(seed).all(|(m, s)| leaves_out_only(m, s))
+        }
+        (Value::Number(a), Value::Number(b)) => match (a.as_f64(), b.as_f64()) {
+            (Some(a), Some(b)) => same_number(a, b),
+            _ => a == b,
+        },
+        _ => mutated == seed,
+    }
+}
+
+/// Whether a mutation may be read as its seed: it says the same thing (JSON and YAML by their
+/// values, other texts by their tokens), or it only leaves keys out.
+fn says_the_same(target: &Target, seed: &[u8], mutated: &[u8]) -> bool {
+    match (structured(target, seed), structured(target, mutated)) {
+        (Some(seed), Some(mutated)) => leaves_out_only(&mutated, &seed),
+        _ => same_tokens(&tokens(seed), &tokens(mutated)),
+    }
+}
+
+/// Where `mutated` differs from `seed`: `…before[seed's bytes → mutated bytes]after…`.
+fn change(seed: &[u8], mutated: &[u8]) -> String {
+    let prefix = seed.iter().zip(mutated).take_while(|(a, b)| a == b).count();
+    let suffix = seed[prefix..]
+        .iter()
+        .rev()
+        .zip(mutated[prefix..].iter().rev())
+        .take_while(|(a, b)| a == b)
+        .count();
+    let show = |bytes: &[u8]| format!("{:?}", String::from_utf8_lossy(bytes));
+    let before = &seed[prefix.saturating_sub(30)..prefix];
+    let after = &seed[seed.len() - suffix..][..suffix.min(30)];
+    format!(
+        "{} [{} -> {}] {}",
+        show(before),
+        show(&seed[prefix..seed.len() - suffix]),
+        show(&mutated[prefix..mutated.len() - suffix]),
+        show(after)
+    )
+}
+
+/// The `Debug` text of a reading, what two readings are compared by.
+fn said(reading: &Option<Reading>) -> Option<String> {
+    reading.as_ref().map(|reading| format!("{reading:?}"))
 }
 
 /// The seed files of a target, sorted, so every run mutates the same inputs.
@@ -142,10 +270,14 @@ fn every_fuzz_target_survives_its_seeds_and_their_mutations() {
     let max_inputs = budget("DIACO_FUZZ_INPUTS", INPUTS_PER_TARGET as u64) as usize;
     let max_time = Duration::from_secs(budget("DIACO_FUZZ_SECONDS", SECONDS_PER_TARGET));
     let mut report = Vec::new();
+    let mut garbage = Vec::new();
     for target in TARGETS {
         let seeds = seeds(&target);
         assert!(!seeds.is_empty(), "{}: no seed files", target.name);
-        let accepted = seeds.iter().filter(|seed| (target.run)(seed)).count();
+        let seed_readings: Vec<Option<String>> =
+            seeds.iter().map(|seed| said(&(target.run)(seed))).collect();
+        let accepted = seed_readings.iter().flatten().count();
+        let check_garbage = !READS_ALIKE_BY_DESIGN.contains(&target.name);
         assert!(
             accepted > 0,
             "{}: none of its {} seeds is accepted, so mutations would not reach the reader's depth",
@@ -156,15 +288,28 @@ fn every_fuzz_target_survives_its_seeds_and_their_mutations() {
         let started = Instant::now();
         let mut inputs = seeds.len();
         while inputs < max_inputs && started.elapsed() < max_time {
-            let seed = &seeds[mix.below(seeds.len())];
+            let index = mix.below(seeds.len());
+            let seed = &seeds[index];
             let data = mutate(seed, &mut mix);
             let outcome = std::panic::catch_unwind(|| (target.run)(&data));
-            assert!(
-                outcome.is_ok(),
-                "{}: input {inputs} panicked: {:?}",
-                target.name,
-                String::from_utf8_lossy(&data)
-            );
+            let Ok(reading) = outcome else {
+                panic!(
+                    "{}: input {inputs} panicked: {:?}",
+                    target.name,
+                    String::from_utf8_lossy(&data)
+                );
+            };
+            if check_garbage
+                && seed_readings[index].is_some()
+                && said(&reading) == seed_readings[index]
+                && !says_the_same(&target, seed, &data)
+            {
+                garbage.push(format!(
+                    "{}: input {inputs} reads as its seed {index} though it changes {}",
+                    target.name,
+                    change(seed, &data)
+                ));
+            }
             inputs += 1;
         }
         report.push(format!(
@@ -173,4 +318,10 @@ fn every_fuzz_target_survives_its_seeds_and_their_mutations() {
         ));
     }
     eprintln!("fuzz smoke: {}", report.join(", "));
+    assert!(
+        garbage.is_empty(),
+        "{} inputs with accepted garbage, the first ones:\n{}",
+        garbage.len(),
+        garbage[..garbage.len().min(4000)].join("\n")
+    );
 }

@@ -623,3 +623,152 @@ fn the_picture_of_a_large_map_fits_the_asked_size() {
         assert!(!out.exists());
     }
 }
+
+/// Class 9 (the accepted-garbage check of `tests/fuzz_smoke.rs`): input that the readers used
+/// to read exactly as the file it was mutated from, though it says something else, is refused
+/// by name.
+#[test]
+fn input_that_used_to_be_read_as_something_else_is_refused() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let rows = "........\n".repeat(8);
+    for (header, expected) in [
+        (
+            "type octile\nHeight 8\nwidth 8\nmap\n",
+            "2: unexpected header line \"Height\"",
+        ),
+        (
+            "type octile\nheight 8\nheight 8\nwidth 8\nmap\n",
+            "3: a second header line \"height\" (the first is line 2)",
+        ),
+    ] {
+        let path = write(dir.path(), "header.map", &format!("{header}{rows}"));
+        assert_refused(&diaco(&["plan", arg(&path)]), expected);
+    }
+
+    // ROS: `negate` is required, as in map_server; a key without a value is refused.
+    let yaml = fs::read_to_string(repo("tests/data/ros/testmap.yaml")).expect("ROS YAML");
+    fs::copy(
+        repo("tests/data/ros/testmap.png"),
+        dir.path().join("testmap.png"),
+    )
+    .expect("copy");
+    for (text, expected) in [
+        (yaml.replace("negate: 0\n", ""), "missing field `negate`"),
+        (
+            yaml.replace("negate: 0", "negate:"),
+            "\"negate\" has no value",
+        ),
+        (
+            yaml.replace("mode: \"trinary\"", "mode:"),
+            "\"mode\" has no value",
+        ),
+    ] {
+        assert_ne!(text, yaml);
+        let path = write(dir.path(), "edited.yaml", &text);
+        assert_refused(&diaco(&["plan", arg(&path)]), expected);
+    }
+    // PGM: bytes after the raster, and no whitespace after the magic number.
+    let pixels = [255u8; 4];
+    for (bytes, expected) in [
+        (
+            [b"P5\n2 2\n255\n".as_slice(), &pixels, b"junk"].concat(),
+            "4 bytes after the 2×2 raster",
+        ),
+        (
+            [b"P52 2\n255\n".as_slice(), &pixels].concat(),
+            "no whitespace after the magic number P5",
+        ),
+    ] {
+        fs::write(dir.path().join("m.pgm"), bytes).expect("write PGM");
+        let path = write(
+            dir.path(),
+            "pgm.yaml",
+            &yaml.replace("testmap.png", "m.pgm"),
+        );
+        assert_refused(&diaco(&["plan", arg(&path)]), expected);
+    }
+    // Literature: an obstacle listed twice.
+    let literature = fs::read_to_string(repo("tests/data/literature/liu2017-20x20.json"))
+        .expect("literature map");
+    let twice = literature.replacen("[\n  37,", "[\n  37,\n  37,", 1);
+    assert_ne!(twice, literature);
+    let path = write(dir.path(), "lit.json", &twice);
+    assert_refused(
+        &diaco(&["plan", arg(&path)]),
+        "obstacle grid number 37 is listed twice",
+    );
+
+    // Values a file repeats from its data must agree with it.
+    let path_file = dir.path().join("path.json");
+    let run_file = dir.path().join("run.json");
+    let gait_json = dir.path().join("gait.json");
+    let gait_csv = dir.path().join("gait.csv");
+    let planned = diaco(&[
+        "plan",
+        LIU,
+        "--algo",
+        "diaco",
+        "--ants",
+        "4",
+        "--iters",
+        "3",
+        "--out",
+        arg(&path_file),
+        "--save-run",
+        arg(&run_file),
+    ]);
+    assert!(planned.status.success(), "{}", stderr_of(&planned));
+    let walked = diaco(&[
+        "gait",
+        "--preset",
+        "steering",
+        "--out",
+        arg(&gait_csv),
+        "--json-out",
+        arg(&gait_json),
+    ]);
+    assert!(walked.status.success(), "{}", stderr_of(&walked));
+    let edited = |file: &Path, edit: &dyn Fn(&mut serde_json::Value)| {
+        let mut value: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(file).expect("file")).expect("JSON");
+        edit(&mut value);
+        write(dir.path(), "edited.json", &value.to_string())
+    };
+    let walk_path = |path: &Path| {
+        diaco(&[
+            "gait",
+            "--map",
+            LIU,
+            "--path",
+            arg(path),
+            "--out",
+            arg(&gait_csv),
+        ])
+    };
+    let path = edited(&path_file, &|v| v["length"] = 99.0.into());
+    assert_refused(&walk_path(&path), "\"length\" is 99.0 where its data gives");
+    let path = edited(&path_file, &|v| v["waypoints"][1]["x_m"] = 99.0.into());
+    assert_refused(&walk_path(&path), "\"waypoints\"[1].x_m is 99.0");
+    let path = edited(&path_file, &|v| v["seed"] = "three".into());
+    assert_refused(&walk_path(&path), "invalid type");
+    let path = edited(&run_file, &|v| v["metrics"]["best_length"] = 99.0.into());
+    assert_refused(
+        &diaco(&["plan", arg(&path)]),
+        "\"metrics\".best_length is 99.0 where its data gives",
+    );
+    let path = edited(&gait_json, &|v| {
+        v["phases"][0]["feet_end_m"][0][0] = 9.0.into();
+    });
+    assert_refused(
+        &diaco(&["simulate", "--gait", arg(&path)]),
+        "\"phases\"[0].feet_end_m[0][0] is 9.0",
+    );
+    let path = edited(&gait_json, &|v| v["source"]["turn_deg"] = "many".into());
+    assert_refused(&diaco(&["simulate", "--gait", arg(&path)]), "invalid type");
+    // Leaving a repeated value out is not an edit.
+    let path = edited(&path_file, &|v| {
+        v.as_object_mut().expect("object").remove("waypoints");
+    });
+    let walked = walk_path(&path);
+    assert!(walked.status.success(), "{}", stderr_of(&walked));
+}

@@ -79,7 +79,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let robot = load_robot(args.robot.as_deref())?;
     let steering = args.preset == Some(Preset::Steering);
     let gait_file = match &args.gait {
-        Some(path) => Some((path, read_gait_json(path, &robot)?)),
+        Some(path) => Some((path, read_gait_json(path, &robot)?.plan)),
         None => None,
     };
     let mut params = args.preset.map_or_else(GaitParams::default, Preset::params);

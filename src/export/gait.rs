@@ -12,6 +12,7 @@ use serde::de::IgnoredAny;
 use serde_json::json;
 
 use super::table::{csv_text, flag, for_each_row};
+use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::fsutil::read_text;
@@ -164,8 +165,9 @@ pub fn write_gait_json(
     fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
 }
 
-/// The parts of a gait file that decide the plan; the rest (timing, phases' poses, metrics
-/// of the samples) follows from them and is checked against the rebuilt plan.
+/// The parts of a gait file that decide the plan, and where it came from; the rest (timing,
+/// phases' poses, metrics of the samples) follows from them and is checked against the
+/// rebuilt plan.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct StoredGait {
@@ -173,8 +175,7 @@ struct StoredGait {
     _format: Option<IgnoredAny>,
     #[serde(rename = "version")]
     _version: Option<IgnoredAny>,
-    #[serde(rename = "source")]
-    _source: Option<IgnoredAny>,
+    source: Option<WalkProvenance>,
     #[serde(rename = "duration_s")]
     _duration_s: Option<IgnoredAny>,
     #[serde(rename = "rate_hz")]
@@ -309,10 +310,20 @@ struct StoredPhase {
 /// only an edit makes them differ).
 const REPLAY_TOLERANCE: f64 = 1e-6;
 
+/// A gait file as read: the plan and where it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GaitFile {
+    /// The plan, rebuilt from the file's parameters and schedule.
+    pub plan: GaitPlan,
+    /// What the walk was made from, as far as the file says.
+    pub source: WalkProvenance,
+}
+
 /// Parses a gait file's text into its plan for `robot`: the schedule is laid out again with
-/// the stored parameters from the stored initial pose, and every entry's times and end pose,
-/// and every phase's swinging pair, must match what the file says.
-pub fn parse_gait_json(text: &str, robot: &Robot) -> Result<GaitPlan, ParseError> {
+/// the stored parameters from the stored initial pose, every entry's times and end pose and
+/// every phase's swinging pair must match what the file says, and so must every other value
+/// the file repeats from the plan.
+pub fn parse_gait_json(text: &str, robot: &Robot) -> Result<GaitFile, ParseError> {
     check_header(text, FORMAT_TAG, VERSION)?;
     let stored: StoredGait = serde_json::from_str(text).map_err(|e| json_error(&e))?;
     if stored.robot != robot.name {
@@ -364,7 +375,16 @@ pub fn parse_gait_json(text: &str, robot: &Robot) -> Result<GaitPlan, ParseError
         )));
     }
     check_replay(&plan, &motions, &stored.schedule, &stored.phases)?;
-    Ok(plan)
+    let given: serde_json::Value = serde_json::from_str(text).map_err(|e| json_error(&e))?;
+    let source = stored.source.unwrap_or_default();
+    let derived: serde_json::Value =
+        serde_json::from_str(&gait_json(&plan, &source)).map_err(|e| json_error(&e))?;
+    check_agrees(&given, &derived, REPLAY_TOLERANCE).map_err(|e| {
+        ParseError::whole(format!(
+            "{e}: it does not follow from \"parameters\" and the schedule (was the file edited?)"
+        ))
+    })?;
+    Ok(GaitFile { plan, source })
 }
 
 /// Fails, naming the first entry or phase, where the rebuilt plan differs from the file.
@@ -459,7 +479,7 @@ fn same_motion(a: &Motion, b: &Motion) -> bool {
 }
 
 /// Reads a gait file (`format: "diaco-gait"`) into its plan for `robot`.
-pub fn read_gait_json(path: &Path, robot: &Robot) -> Result<GaitPlan, FileError> {
+pub fn read_gait_json(path: &Path, robot: &Robot) -> Result<GaitFile, FileError> {
     let text = read_text(path)?;
     parse_gait_json(&text, robot).map_err(|e| FileError::parse(path, e))
 }
@@ -544,7 +564,7 @@ mod tests {
         let steering = preset::steering(&robot, &preset::Preset::Steering.params(), 1.0).unwrap();
         for plan in [steering, route_plan(&robot)] {
             let text = gait_json(&plan, &WalkProvenance::default());
-            assert_eq!(parse_gait_json(&text, &robot).unwrap(), plan);
+            assert_eq!(parse_gait_json(&text, &robot).unwrap().plan, plan);
         }
     }
 

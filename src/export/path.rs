@@ -4,52 +4,12 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use serde::Serialize;
-
 use crate::file_error::FileError;
 use crate::fsutil;
-use crate::map::{Cell, GridMap};
+use crate::map::GridMap;
 use crate::path::PathProvenance;
-use crate::path::{Waypoint, waypoints};
+use crate::path::path_json;
 use crate::plan::GridPath;
-
-#[derive(Serialize)]
-struct PathFile<'a> {
-    format: &'static str,
-    version: u32,
-    map: &'a str,
-    algorithm: &'a str,
-    parameters: &'a serde_json::Value,
-    seed: Option<u64>,
-    length: f64,
-    length_m: f64,
-    /// The cost under the terrain cost rule (the length on a map without costs).
-    cost: f64,
-    cells: &'a [Cell],
-    grid_numbers: Vec<usize>,
-    waypoints: Vec<Waypoint>,
-}
-
-/// The path as our JSON (`format: "diaco-path"`, version 1).
-pub fn path_json(map: &GridMap, path: &GridPath, provenance: &PathProvenance) -> String {
-    let file = PathFile {
-        format: "diaco-path",
-        version: 1,
-        map: map.name(),
-        algorithm: &provenance.algorithm,
-        parameters: &provenance.parameters,
-        seed: provenance.seed,
-        length: path.length,
-        length_m: path.length * map.cell_size_m(),
-        cost: path.cost(map),
-        cells: &path.cells,
-        grid_numbers: path.grid_numbers(map),
-        waypoints: waypoints(map, &path.cells),
-    };
-    let mut text = serde_json::to_string_pretty(&file).unwrap_or_default();
-    text.push('\n');
-    text
-}
 
 /// The path as CSV: `step,col,row,grid_number,x_m,y_m`, one line per cell.
 pub fn path_csv(map: &GridMap, path: &GridPath) -> String {
@@ -94,6 +54,7 @@ pub fn write_path(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::map::Cell;
 
     #[test]
     fn csv_has_one_line_per_cell() {

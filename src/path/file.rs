@@ -1,16 +1,21 @@
-//! What produced a path ([`PathProvenance`]), and reading a path saved by
+//! What produced a path ([`PathProvenance`]), and writing and reading a path file of
 //! `diaco plan --out path.json` (`format: "diaco-path"`, version 1). The file names its map
-//! only by name, so the caller supplies the map; the cells are checked against it.
+//! only by name, so the caller supplies the map; the cells are checked against it, and every
+//! value the file repeats from them (length, cost, grid numbers, waypoints) against what they
+//! give.
 
 use std::path::Path;
 
 use serde::de::IgnoredAny;
 use serde::{Deserialize, Serialize};
 
+use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::map::formats::diaco_json::{check_header, json_error};
 use crate::map::{Cell, GridMap};
+use crate::path::{Waypoint, waypoints};
+use crate::plan::GridPath;
 
 /// What produced a path: the planner's name, its parameters and seed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -28,17 +33,63 @@ pub const FORMAT_TAG: &str = "diaco-path";
 /// The only version this build reads.
 pub const VERSION: u32 = 1;
 
-/// What a path file holds that a gait needs.
+/// What a path file holds.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PathFile {
     /// The name of the map the path was planned on.
     pub map: String,
     /// The cells from start to goal.
     pub cells: Vec<Cell>,
+    /// What produced the path, as far as the file says (a hand-written file may say nothing).
+    pub provenance: PathProvenance,
 }
 
-/// Every key `diaco plan --out` writes, and no other: the ones a gait does not need may be
-/// left out of a hand-written file, and are never read.
+/// A path file as `diaco plan --out` writes it.
+#[derive(Serialize)]
+struct WrittenPath<'a> {
+    format: &'static str,
+    version: u32,
+    map: &'a str,
+    algorithm: &'a str,
+    parameters: &'a serde_json::Value,
+    seed: Option<u64>,
+    length: f64,
+    length_m: f64,
+    /// The cost under the terrain cost rule (the length on a map without costs).
+    cost: f64,
+    cells: &'a [Cell],
+    grid_numbers: Vec<usize>,
+    waypoints: Vec<Waypoint>,
+}
+
+/// The path as our JSON (`format: "diaco-path"`, version 1): cells, grid numbers, waypoints
+/// in metres with yaw, length, terrain cost, map name, algorithm, parameters and seed.
+pub fn path_json(map: &GridMap, path: &GridPath, provenance: &PathProvenance) -> String {
+    let file = WrittenPath {
+        format: FORMAT_TAG,
+        version: VERSION,
+        map: map.name(),
+        algorithm: &provenance.algorithm,
+        parameters: &provenance.parameters,
+        seed: provenance.seed,
+        length: path.length,
+        length_m: path.length * map.cell_size_m(),
+        cost: path.cost(map),
+        cells: &path.cells,
+        grid_numbers: path.grid_numbers(map),
+        waypoints: waypoints(map, &path.cells),
+    };
+    let mut text = serde_json::to_string_pretty(&file).unwrap_or_default();
+    text.push('\n');
+    text
+}
+
+/// Values the file repeats from its cells agree with them to this (relative beyond 1).
+const DERIVED_TOLERANCE: f64 = 1e-9;
+
+/// Every key `diaco plan --out` writes, and no other. Only `map` and `cells` must be there;
+/// the rest may be left out of a hand-written file, and what is given is checked: the
+/// provenance by its type, the values that follow from the cells against them.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct StoredPath {
@@ -47,12 +98,9 @@ struct StoredPath {
     #[serde(rename = "version")]
     _version: Option<IgnoredAny>,
     map: String,
-    #[serde(rename = "algorithm")]
-    _algorithm: Option<IgnoredAny>,
-    #[serde(rename = "parameters")]
-    _parameters: Option<IgnoredAny>,
-    #[serde(rename = "seed")]
-    _seed: Option<IgnoredAny>,
+    algorithm: Option<String>,
+    parameters: Option<serde_json::Map<String, serde_json::Value>>,
+    seed: Option<u64>,
     #[serde(rename = "length")]
     _length: Option<IgnoredAny>,
     #[serde(rename = "length_m")]
@@ -77,9 +125,25 @@ pub fn parse_path_file(text: &str, map: &GridMap) -> Result<PathFile, ParseError
     check_header(text, FORMAT_TAG, VERSION)?;
     let stored: StoredPath = serde_json::from_str(text).map_err(|e| json_error(&e))?;
     check_cells(&stored.cells, map).map_err(ParseError::whole)?;
+    let provenance = PathProvenance {
+        algorithm: stored.algorithm.unwrap_or_default(),
+        parameters: stored
+            .parameters
+            .map_or(serde_json::Value::Null, serde_json::Value::Object),
+        seed: stored.seed,
+    };
+    let path = GridPath::from_cells(stored.cells);
+    let given: serde_json::Value = serde_json::from_str(text).map_err(|e| json_error(&e))?;
+    // The map's own name is not checked: the caller may walk the path on a renamed copy.
+    let mut derived: serde_json::Value =
+        serde_json::from_str(&path_json(map, &path, &provenance)).map_err(|e| json_error(&e))?;
+    derived["map"] = serde_json::Value::String(stored.map.clone());
+    check_agrees(&given, &derived, DERIVED_TOLERANCE)
+        .map_err(|e| ParseError::whole(format!("{e} (was the file edited?)")))?;
     Ok(PathFile {
         map: stored.map,
-        cells: stored.cells,
+        cells: path.cells,
+        provenance,
     })
 }
 

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use crate::map::{Cell, GridMap};
 
 pub use clearance::{keeps_clearance, segment_clearance_m};
-pub use file::{PathFile, PathProvenance, parse_path_file, read_path_file};
+pub use file::{PathFile, PathProvenance, parse_path_file, path_json, read_path_file};
 pub use metrics::{PathMetrics, metrics, wrap_angle_rad};
 
 /// A corner of the robot path: a cell centre in world metres and the heading of the segment

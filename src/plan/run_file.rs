@@ -13,6 +13,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::map::GridMap;
@@ -140,7 +141,9 @@ impl RunFile {
             .map_err(|e| ParseError::whole(format!("\"parameters\": {e}")))?;
         let map = diaco_json::parse(stored.map.get())
             .map_err(|e| ParseError::whole(format!("\"map\": {e}")))?;
-        Ok(Self {
+        // The metrics and the best path's length repeat what the history and the cells give.
+        let given = serde_json::json!({ "metrics": stored.metrics, "best": stored.best });
+        let run = Self {
             algorithm: stored.algorithm,
             seed: stored.seed,
             parameters: stored.parameters,
@@ -152,7 +155,15 @@ impl RunFile {
                 history: stored.history,
                 ant_steps: stored.ant_steps,
             },
-        })
+        };
+        let best = run.result.best.as_ref();
+        let derived = serde_json::json!({
+            "metrics": run.metrics(),
+            "best": best.map(|best| GridPath::from_cells(best.cells.clone())),
+        });
+        check_agrees(&given, &derived, REPRODUCE_TOLERANCE)
+            .map_err(|e| ParseError::whole(format!("{e} (was the file edited?)")))?;
+        Ok(run)
     }
 
     /// Writes the run file atomically.

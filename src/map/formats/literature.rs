@@ -17,19 +17,28 @@ struct LiteratureFile {
     start: u64,
     goal: u64,
     obstacles: Vec<u64>,
-    /// Notes the reference files carry for a reader (how the numbers run, where the map comes
-    /// from, the lengths the papers report): allowed, not used.
+    /// Notes the reference files carry for people (how the numbers run, where the map comes
+    /// from, the lengths the papers report): free text and numbers, allowed and not used.
     #[serde(rename = "numbering")]
-    _numbering: Option<IgnoredAny>,
+    _numbering: Option<String>,
     #[serde(rename = "source")]
-    _source: Option<IgnoredAny>,
+    _source: Option<String>,
     #[serde(rename = "optimal_length_no_corner_cutting")]
-    _optimal_no_corner_cutting: Option<IgnoredAny>,
+    _optimal_no_corner_cutting: Option<f64>,
     #[serde(rename = "optimal_length_with_corner_cutting")]
-    _optimal_with_corner_cutting: Option<IgnoredAny>,
+    _optimal_with_corner_cutting: Option<f64>,
     #[serde(rename = "length_unit")]
-    _length_unit: Option<IgnoredAny>,
+    _length_unit: Option<String>,
 }
+
+/// The keys of a literature map that are notes for people, which the reader lets through.
+pub const NOTE_KEYS: [&str; 5] = [
+    "numbering",
+    "source",
+    "optimal_length_no_corner_cutting",
+    "optimal_length_with_corner_cutting",
+    "length_unit",
+];
 
 /// Whether a JSON text is a literature map rather than our format: it has an `obstacles`
 /// list and no `format` tag.
@@ -69,6 +78,15 @@ pub fn parse(text: &str, fallback_name: &str) -> Result<GridMap, ParseError> {
         .iter()
         .map(|&n| cell("obstacle", n))
         .collect::<Result<Vec<_>, _>>()?;
+    let mut listed = vec![false; map.len()];
+    for (&number, &obstacle) in file.obstacles.iter().zip(&obstacles) {
+        let index = map.index(obstacle);
+        if std::mem::replace(&mut listed[index], true) {
+            return Err(ParseError::whole(format!(
+                "obstacle grid number {number} is listed twice"
+            )));
+        }
+    }
     let start = cell("start", file.start)?;
     let goal = cell("goal", file.goal)?;
     for obstacle in obstacles {

@@ -1,5 +1,6 @@
 //! MovingAI benchmark maps (Sturtevant 2012): a header of `type`, `height`, `width` lines in
-//! any order (`type` may be missing), the line `map`, then the rows. `.` and `G` are free,
+//! any order, each at most once and spelt in lower case as the benchmark's files are (`type`
+//! may be missing), the line `map`, then the rows. `.` and `G` are free,
 //! `@`, `O` and `T` blocked; `S` (swamp) and `W` (water) are free cells of the terrain classes
 //! `swamp` and `water` of the default table (costs 7 and 9). Writing turns those two classes
 //! back into `S` and `W`; the format has no other costs.
@@ -24,9 +25,17 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
     let mut width = None;
     let mut height = None;
     let mut saw_map = false;
+    let mut seen: Vec<(&str, usize)> = Vec::new();
     for (line_no, line) in lines.by_ref() {
         let mut parts = line.split_whitespace();
         let Some(key) = parts.next() else { continue };
+        if let Some((_, first)) = seen.iter().find(|(seen, _)| *seen == key) {
+            return Err(ParseError::at(
+                line_no,
+                format!("a second header line \"{key}\" (the first is line {first})"),
+            ));
+        }
+        seen.push((key, line_no));
         let value = parts.next();
         if let Some(extra) = parts.next() {
             return Err(ParseError::at(
@@ -45,7 +54,7 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
                 )
             })
         };
-        match key.to_ascii_lowercase().as_str() {
+        match key {
             "type" => {
                 if value != Some("octile") {
                     warnings.push(format!(
@@ -70,7 +79,7 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
                 return Err(ParseError::at(
                     line_no,
                     format!(
-                        "unexpected header line {other:?} (expected type, height, width or map)"
+                        "unexpected header line {other:?} (expected type, height, width or map, in lower case)"
                     ),
                 ));
             }

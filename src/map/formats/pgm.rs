@@ -20,7 +20,8 @@ pub struct Greymap {
 }
 
 /// Decodes a PGM image (binary `P5` or plain `P2`, 8- or 16-bit) with `image`'s PNM decoder;
-/// the size is checked before the raster is allocated, and other PNM kinds are refused.
+/// the size is checked before the raster is allocated, and other PNM kinds are refused, as is
+/// anything but whitespace after the raster.
 pub fn decode(bytes: &[u8]) -> Result<Greymap, ParseError> {
     if !(bytes.starts_with(b"P5") || bytes.starts_with(b"P2")) {
         let magic = String::from_utf8_lossy(bytes.get(..2).unwrap_or(bytes)).into_owned();
@@ -28,7 +29,19 @@ pub fn decode(bytes: &[u8]) -> Result<Greymap, ParseError> {
             "not a PGM greymap (magic {magic:?}, expected P5 or P2)"
         )));
     }
-    let decoder = PnmDecoder::new(bytes)
+    // Netpbm separates the header's fields by whitespace (C's isspace: ASCII's and the
+    // vertical tab), the magic number included.
+    if bytes
+        .get(2)
+        .is_some_and(|b| !b.is_ascii_whitespace() && *b != 0x0b)
+    {
+        return Err(ParseError::whole(format!(
+            "PGM header is malformed: no whitespace after the magic number {}",
+            String::from_utf8_lossy(&bytes[..2])
+        )));
+    }
+    let mut unread = bytes;
+    let decoder = PnmDecoder::new(&mut unread)
         .map_err(|e| ParseError::whole(format!("PGM header is malformed: {e}")))?;
     let (width, height) = decoder.dimensions();
     let (width, height) = check_size(u64::from(width), u64::from(height))?;
@@ -37,6 +50,13 @@ pub fn decode(bytes: &[u8]) -> Result<Greymap, ParseError> {
             "PGM raster is truncated or malformed for {width}×{height} pixels: {e}"
         ))
     })?;
+    if let Some(offset) = unread.iter().position(|b| !b.is_ascii_whitespace()) {
+        return Err(ParseError::whole(format!(
+            "{} bytes after the {width}×{height} raster (from byte {}); a PGM map holds one image",
+            unread.len(),
+            bytes.len() - unread.len() + offset
+        )));
+    }
     Ok(Greymap {
         width,
         height,
@@ -86,5 +106,17 @@ mod tests {
         assert!(decode(b"P6\n1 1\n255\n\x00").is_err());
         assert!(decode(b"P5\n1 1\n0\n\x00").is_err());
         assert!(decode(b"").is_err());
+    }
+
+    #[test]
+    fn bytes_after_the_raster_are_refused() {
+        let error = decode(b"P5\n2 1\n255\n\x00\xffjunk").unwrap_err();
+        assert!(
+            error.to_string().contains("4 bytes after the 2×1 raster"),
+            "{error}"
+        );
+        assert!(decode(b"P2\n2 1\n15\n0 15 7\n").is_err());
+        assert!(decode(b"P5\n2 1\n255\n\x00\xff\n").is_ok());
+        assert!(decode(b"P52 1\n255\n\x00\xff").is_err());
     }
 }

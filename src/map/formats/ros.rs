@@ -71,14 +71,15 @@ pub struct OccupancyGrid {
 /// larger is not a map description (and is refused before it is parsed).
 pub const MAX_YAML_BYTES: usize = 64 * 1024;
 
-/// A map_server YAML file as written: every key map_server knows, no other.
+/// A map_server YAML file as written: every key map_server knows, no other. All are required
+/// but `mode` (trinary when missing), as map_server and nav2's map_io require them.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct YamlFile {
     image: String,
     resolution: f64,
     origin: Vec<f64>,
-    negate: Option<serde_yaml_ng::Value>,
+    negate: serde_yaml_ng::Value,
     occupied_thresh: f64,
     free_thresh: f64,
     mode: Option<String>,
@@ -147,11 +148,16 @@ pub fn parse_meta(text: &str) -> Result<RosMapMeta, ParseError> {
         finite("origin", value)?;
     }
     let negate = match &file.negate {
-        None => false,
-        Some(serde_yaml_ng::Value::Bool(negate)) => *negate,
-        Some(serde_yaml_ng::Value::Number(n)) if n.as_u64() == Some(0) => false,
-        Some(serde_yaml_ng::Value::Number(n)) if n.as_u64() == Some(1) => true,
-        Some(other) => {
+        serde_yaml_ng::Value::Bool(negate) => *negate,
+        serde_yaml_ng::Value::Number(n) if n.as_u64() == Some(0) => false,
+        serde_yaml_ng::Value::Number(n) if n.as_u64() == Some(1) => true,
+        serde_yaml_ng::Value::Null => {
+            return Err(ParseError::at(
+                line("negate"),
+                "\"negate\" has no value (expected 0 or 1)",
+            ));
+        }
+        other => {
             return Err(ParseError::at(
                 line("negate"),
                 format!("\"negate\" must be 0 or 1, found {other:?}"),
@@ -172,6 +178,12 @@ pub fn parse_meta(text: &str) -> Result<RosMapMeta, ParseError> {
             format!(
                 "\"free_thresh\" {free_thresh} must be below \"occupied_thresh\" {occupied_thresh}"
             ),
+        ));
+    }
+    if file.mode.is_none() && key_line(text, "mode").is_some() {
+        return Err(ParseError::at(
+            line("mode"),
+            "\"mode\" has no value (expected trinary, scale or raw)",
         ));
     }
     let mode = match file.mode.as_deref() {
