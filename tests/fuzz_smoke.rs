@@ -99,9 +99,32 @@ fn structured(target: &Target, data: &[u8]) -> Option<serde_json::Value> {
         serde_json::from_slice(data).ok()
     } else if target.seeds.contains(&".yaml") {
         let value: serde_yaml_ng::Value = serde_yaml_ng::from_slice(data).ok()?;
-        serde_json::to_value(value).ok()
+        serde_json::to_value(value).ok().map(numbers_as_read)
     } else {
         None
+    }
+}
+
+/// A YAML value with its plain scalars that are numbers as numbers: `00` stays a string in a
+/// YAML value, but a reader asking for a number reads 0.
+fn numbers_as_read(value: serde_json::Value) -> serde_json::Value {
+    use serde_json::Value;
+    match value {
+        Value::String(text) => match text
+            .parse::<f64>()
+            .ok()
+            .and_then(serde_json::Number::from_f64)
+        {
+            Some(number) => Value::Number(number),
+            None => Value::String(text),
+        },
+        Value::Array(items) => Value::Array(items.into_iter().map(numbers_as_read).collect()),
+        Value::Object(map) => Value::Object(
+            map.into_iter()
+                .map(|(k, v)| (k, numbers_as_read(v)))
+                .collect(),
+        ),
+        other => other,
     }
 }
 

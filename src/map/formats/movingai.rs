@@ -1,6 +1,6 @@
 //! MovingAI benchmark maps (Sturtevant 2012): a header of `type`, `height`, `width` lines in
 //! any order, each at most once and spelt in lower case as the benchmark's files are (`type`
-//! may be missing), the line `map`, then the rows. `.` and `G` are free,
+//! may be missing: the map is read as octile, with a warning), the line `map`, then the rows. `.` and `G` are free,
 //! `@`, `O` and `T` blocked; `S` (swamp) and `W` (water) are free cells of the terrain classes
 //! `swamp` and `water` of the default table (costs 7 and 9). Writing turns those two classes
 //! back into `S` and `W`; the format has no other costs.
@@ -96,6 +96,9 @@ pub fn parse(text: &str, name: &str, warnings: &mut Vec<String>) -> Result<GridM
             "the header has no \"{missing}\" line"
         )));
     };
+    if !seen.iter().any(|(key, _)| *key == "type") {
+        warnings.push("the header has no \"type\" line; read as octile".to_owned());
+    }
     let (width, height) = check_size(width, height)?;
     let table = TerrainTable::default();
     let swamp = class_cost(&table, SWAMP_CLASS).unwrap_or(FLOOR_COST);
@@ -191,7 +194,10 @@ mod tests {
         let map = parse(text, "t", &mut warnings).unwrap();
         assert!(map.is_blocked(Cell::new(1, 0)));
         assert!(map.is_free(Cell::new(2, 1)));
-        assert!(warnings.is_empty(), "{warnings:?}");
+        assert_eq!(
+            warnings,
+            ["the header has no \"type\" line; read as octile"]
+        );
         assert_eq!(map.terrain().name_of(map.cost(Cell::new(1, 1))), "swamp");
         assert_eq!(map.terrain().name_of(map.cost(Cell::new(2, 1))), "water");
         assert_eq!(map.cost(Cell::new(0, 1)), 1);
