@@ -292,6 +292,8 @@ fn mutate(seed: &[u8], mix: &mut Mix) -> Vec<u8> {
 fn every_fuzz_target_survives_its_seeds_and_their_mutations() {
     let max_inputs = budget("DIACO_FUZZ_INPUTS", INPUTS_PER_TARGET as u64) as usize;
     let max_time = Duration::from_secs(budget("DIACO_FUZZ_SECONDS", SECONDS_PER_TARGET));
+    // Another sequence of mutations for a fresh run; CI always runs the same one.
+    let sequence = budget("DIACO_FUZZ_SEED", 0xD1AC0);
     let mut report = Vec::new();
     let mut garbage = Vec::new();
     for target in TARGETS {
@@ -307,7 +309,7 @@ fn every_fuzz_target_survives_its_seeds_and_their_mutations() {
             target.name,
             seeds.len()
         );
-        let mut mix = Mix(0xD1AC0);
+        let mut mix = Mix(sequence);
         let started = Instant::now();
         let mut inputs = seeds.len();
         while inputs < max_inputs && started.elapsed() < max_time {

@@ -96,7 +96,8 @@ fn line_of(position: &csv::Position) -> usize {
 /// Calls `row` with the 1-based line number and the numbers of every data line of `text`
 /// (read with the `csv` crate), which must start with `header` (the writer's header line) and
 /// have that many columns in every line, the first column (time) never decreasing. `what`
-/// names the file kind in errors.
+/// names the file kind in errors. Our files quote nothing (their fields are names and
+/// numbers), so a `"` is read as itself and refused where a number should be.
 pub(crate) fn for_each_row(
     text: &str,
     header: &str,
@@ -106,6 +107,7 @@ pub(crate) fn for_each_row(
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
+        .quoting(false)
         .from_reader(text.as_bytes());
     let mut records = reader.records();
     let expected: Vec<&str> = header.split(',').collect();
@@ -246,6 +248,10 @@ mod tests {
         );
         assert_eq!(line("t,a\n0,1\n1\n"), "3: 1 columns, expected 2");
         assert_eq!(line("t,a\n0,NaN\n"), "2: a: \"NaN\" is not a finite number");
+        assert_eq!(
+            line("t,a\n0,\"1\n"),
+            "2: a: \"\\\"1\" is not a finite number"
+        );
         assert!(line("t,a\n1,1\n0,1\n").starts_with("3: time 0 s comes after 1 s"));
         assert_eq!(line("t,a\n"), "a test table without rows");
         assert_eq!(flag("c", 1.0), Ok(true));

@@ -13,7 +13,7 @@ use std::fmt::Write as _;
 use serde::Deserialize;
 
 use crate::file_error::ParseError;
-use crate::map::terrain::{MAX_COST, TerrainTable};
+use crate::map::terrain::{FLOOR_COST, MAX_COST, TerrainTable};
 use crate::map::{Cell, GridMap, check_size};
 
 /// The value of the `format` field.
@@ -234,8 +234,16 @@ fn read_costs(text: &str, map: &mut GridMap, costs: &[String]) -> Result<(), Par
                     )));
                 }
             };
-            // An obstacle's digit is ignored: obstacles carry no cost.
-            map.set_cost(Cell::new(col, row), cost)?;
+            let cell = Cell::new(col, row);
+            if map.is_blocked(cell) {
+                if cost != FLOOR_COST {
+                    return Err(fail(format!(
+                        "column {col} is an obstacle with cost {cost} (obstacles carry no cost: write {FLOOR_COST})"
+                    )));
+                }
+                continue;
+            }
+            map.set_cost(cell, cost)?;
         }
     }
     Ok(())
@@ -355,11 +363,11 @@ mod tests {
     fn version_2_costs_and_terrain_round_trip_exactly() {
         let text = SMALL.replace("\"version\":1", "\"version\":2").replace(
             "\"...\"]",
-            "\"...\"], \"costs\": [\"159\", \"321\"], \"terrain\": [{\"name\": \"floor\", \"cost\": 1}, {\"name\": \"ice\", \"cost\": 5}]",
+            "\"...\"], \"costs\": [\"151\", \"321\"], \"terrain\": [{\"name\": \"floor\", \"cost\": 1}, {\"name\": \"ice\", \"cost\": 5}]",
         );
         let map = parse(&text).unwrap();
         assert_eq!(map.cost(Cell::new(1, 0)), 5);
-        // The obstacle's digit 9 is ignored.
+        // An obstacle's digit is 1: obstacles carry no cost.
         assert_eq!(map.cost(Cell::new(2, 0)), 1);
         assert_eq!(map.cost(Cell::new(0, 1)), 3);
         assert_eq!(map.terrain().name_of(5), "ice");
@@ -393,6 +401,11 @@ mod tests {
             "{error}"
         );
         assert_eq!(error.line, Some(4));
+        let error = parse(&with_costs("[\"113\", \"111\"]")).unwrap_err();
+        assert!(
+            error.reason.contains("column 2 is an obstacle with cost 3"),
+            "{error}"
+        );
         let error = parse(&with_costs("[\"11\", \"111\"]")).unwrap_err();
         assert!(error.reason.contains("has 2 cells"), "{error}");
         let error = parse(&with_costs("[\"111\"]")).unwrap_err();

@@ -37,22 +37,24 @@ pub struct Scenario {
 /// Parses a scenario file.
 pub fn parse(text: &str) -> Result<Vec<Scenario>, ParseError> {
     let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim_end()));
-    let Some((_, first)) = lines.by_ref().find(|(_, l)| !l.trim().is_empty()) else {
+    let Some((first_no, first)) = lines.by_ref().find(|(_, l)| !l.trim().is_empty()) else {
         return Err(ParseError::whole("the scenario file is empty"));
     };
-    let version = first.strip_prefix("version").map(str::trim);
-    match version {
-        Some("1" | "1.0") => {}
-        Some(other) => {
+    let words: Vec<&str> = first.split_whitespace().collect();
+    match words.as_slice() {
+        ["version", "1" | "1.0"] => {}
+        ["version", other] => {
             return Err(ParseError::at(
-                1,
+                first_no,
                 format!("unsupported scenario version {other:?} (expected 1)"),
             ));
         }
-        None => {
+        _ => {
             return Err(ParseError::at(
-                1,
-                "missing the \"version 1\" header (is this a MovingAI .scen file?)",
+                first_no,
+                format!(
+                    "expected the header \"version 1\", found {first:?} (is this a MovingAI .scen file?)"
+                ),
             ));
         }
     }
@@ -149,6 +151,13 @@ mod tests {
         let error = parse("version 1\n0\tm.map\t4\t3\t-1\t2\t3\t0\t3.5\n").unwrap_err();
         assert_eq!(error.line, Some(2));
         assert!(parse("version 2\n").is_err());
+        let error = parse("\nversion1\n").unwrap_err();
+        assert_eq!(error.line, Some(2));
+        assert!(
+            error.reason.contains("expected the header \"version 1\""),
+            "{error}"
+        );
+        assert!(parse("version 1 2\n").is_err());
         assert!(parse("").is_err());
         assert!(parse("version 1\n0\tm.map\t4\t3\t1\t2\t3\t0\tNaN\n").is_err());
     }
