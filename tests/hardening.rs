@@ -205,22 +205,30 @@ fn a_closed_or_full_stdout_never_panics() {
 #[test]
 fn movingai_headers_with_trailing_words_are_refused() {
     let dir = tempfile::tempdir().expect("temporary directory");
+    assert_headers_refused(
+        dir.path(),
+        &[
+            (
+                "type octile\nheight 8 garbage\nwidth 8\nmap\n",
+                "2: unexpected \"garbage\"",
+            ),
+            (
+                "type octile\nheight 8\nwidth 8 9 10\nmap\n",
+                "3: unexpected \"9\"",
+            ),
+            (
+                "type octile\nheight 8\nwidth 8\nmap now\n",
+                "4: unexpected \"now\"",
+            ),
+        ],
+    );
+}
+
+/// Asserts that an 8×8 open MovingAI map under each header is refused with its message.
+fn assert_headers_refused(dir: &Path, cases: &[(&str, &str)]) {
     let rows = "........\n".repeat(8);
-    for (header, expected) in [
-        (
-            "type octile\nheight 8 garbage\nwidth 8\nmap\n",
-            "2: unexpected \"garbage\"",
-        ),
-        (
-            "type octile\nheight 8\nwidth 8 9 10\nmap\n",
-            "3: unexpected \"9\"",
-        ),
-        (
-            "type octile\nheight 8\nwidth 8\nmap now\n",
-            "4: unexpected \"now\"",
-        ),
-    ] {
-        let path = write(dir.path(), "trailing.map", &format!("{header}{rows}"));
+    for (header, expected) in cases {
+        let path = write(dir, "header.map", &format!("{header}{rows}"));
         assert_refused(&diaco(&["plan", arg(&path)]), expected);
     }
 }
@@ -275,13 +283,23 @@ fn requests_without_a_bound_are_refused() {
     );
 }
 
-/// Class 7: unknown and duplicate keys are refused by name in path, gait, run and
-/// literature JSON.
-#[test]
-fn unknown_and_duplicate_keys_are_refused_by_name() {
-    let dir = tempfile::tempdir().expect("temporary directory");
-    let path_file = dir.path().join("path.json");
-    let run_file = dir.path().join("run.json");
+/// A path file, a run file and a gait's CSV and JSON, as our commands write them.
+struct WrittenFiles {
+    path_file: PathBuf,
+    run_file: PathBuf,
+    gait_csv: PathBuf,
+    gait_json: PathBuf,
+}
+
+/// Plans on Liu's map (a path file and a run file) and the steering gait (CSV and JSON) into
+/// `dir`.
+fn write_files(dir: &Path) -> WrittenFiles {
+    let files = WrittenFiles {
+        path_file: dir.join("path.json"),
+        run_file: dir.join("run.json"),
+        gait_csv: dir.join("gait.csv"),
+        gait_json: dir.join("gait.json"),
+    };
     let planned = diaco(&[
         "plan",
         LIU,
@@ -292,23 +310,35 @@ fn unknown_and_duplicate_keys_are_refused_by_name() {
         "--iters",
         "3",
         "--out",
-        arg(&path_file),
+        arg(&files.path_file),
         "--save-run",
-        arg(&run_file),
+        arg(&files.run_file),
     ]);
     assert!(planned.status.success(), "{}", stderr_of(&planned));
-    let gait_csv = dir.path().join("gait.csv");
-    let gait_json = dir.path().join("gait.json");
     let walked = diaco(&[
         "gait",
         "--preset",
         "steering",
         "--out",
-        arg(&gait_csv),
+        arg(&files.gait_csv),
         "--json-out",
-        arg(&gait_json),
+        arg(&files.gait_json),
     ]);
     assert!(walked.status.success(), "{}", stderr_of(&walked));
+    files
+}
+
+/// Class 7: unknown and duplicate keys are refused by name in path, gait, run and
+/// literature JSON.
+#[test]
+fn unknown_and_duplicate_keys_are_refused_by_name() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let WrittenFiles {
+        path_file,
+        run_file,
+        gait_csv,
+        gait_json,
+    } = write_files(dir.path());
     let unknown = |text: &str| text.replacen('{', "{\n  \"colour\": 1,", 1);
     let duplicate = |text: &str| text.replacen('{', "{\n  \"version\": 1,", 1);
     let path_text = fs::read_to_string(&path_file).expect("path file");
@@ -630,20 +660,19 @@ fn the_picture_of_a_large_map_fits_the_asked_size() {
 #[test]
 fn input_that_used_to_be_read_as_something_else_is_refused() {
     let dir = tempfile::tempdir().expect("temporary directory");
-    let rows = "........\n".repeat(8);
-    for (header, expected) in [
-        (
-            "type octile\nHeight 8\nwidth 8\nmap\n",
-            "2: unexpected header line \"Height\"",
-        ),
-        (
-            "type octile\nheight 8\nheight 8\nwidth 8\nmap\n",
-            "3: a second header line \"height\" (the first is line 2)",
-        ),
-    ] {
-        let path = write(dir.path(), "header.map", &format!("{header}{rows}"));
-        assert_refused(&diaco(&["plan", arg(&path)]), expected);
-    }
+    assert_headers_refused(
+        dir.path(),
+        &[
+            (
+                "type octile\nHeight 8\nwidth 8\nmap\n",
+                "2: unexpected header line \"Height\"",
+            ),
+            (
+                "type octile\nheight 8\nheight 8\nwidth 8\nmap\n",
+                "3: a second header line \"height\" (the first is line 2)",
+            ),
+        ],
+    );
 
     // ROS: `negate` is required, as in map_server; a key without a value is refused.
     let yaml = fs::read_to_string(repo("tests/data/ros/testmap.yaml")).expect("ROS YAML");
@@ -699,35 +728,7 @@ fn input_that_used_to_be_read_as_something_else_is_refused() {
     );
 
     // Values a file repeats from its data must agree with it.
-    let path_file = dir.path().join("path.json");
-    let run_file = dir.path().join("run.json");
-    let gait_json = dir.path().join("gait.json");
-    let gait_csv = dir.path().join("gait.csv");
-    let planned = diaco(&[
-        "plan",
-        LIU,
-        "--algo",
-        "diaco",
-        "--ants",
-        "4",
-        "--iters",
-        "3",
-        "--out",
-        arg(&path_file),
-        "--save-run",
-        arg(&run_file),
-    ]);
-    assert!(planned.status.success(), "{}", stderr_of(&planned));
-    let walked = diaco(&[
-        "gait",
-        "--preset",
-        "steering",
-        "--out",
-        arg(&gait_csv),
-        "--json-out",
-        arg(&gait_json),
-    ]);
-    assert!(walked.status.success(), "{}", stderr_of(&walked));
+    let files = write_files(dir.path());
     let edited = |file: &Path, edit: &dyn Fn(&mut serde_json::Value)| {
         let mut value: serde_json::Value =
             serde_json::from_str(&fs::read_to_string(file).expect("file")).expect("JSON");
@@ -742,31 +743,37 @@ fn input_that_used_to_be_read_as_something_else_is_refused() {
             "--path",
             arg(path),
             "--out",
-            arg(&gait_csv),
+            arg(&files.gait_csv),
         ])
     };
-    let path = edited(&path_file, &|v| v["length"] = 99.0.into());
+    let path = edited(&files.path_file, &|v| v["length"] = 99.0.into());
     assert_refused(&walk_path(&path), "\"length\" is 99.0 where its data gives");
-    let path = edited(&path_file, &|v| v["waypoints"][1]["x_m"] = 99.0.into());
+    let path = edited(&files.path_file, &|v| {
+        v["waypoints"][1]["x_m"] = 99.0.into()
+    });
     assert_refused(&walk_path(&path), "\"waypoints\"[1].x_m is 99.0");
-    let path = edited(&path_file, &|v| v["seed"] = "three".into());
+    let path = edited(&files.path_file, &|v| v["seed"] = "three".into());
     assert_refused(&walk_path(&path), "invalid type");
-    let path = edited(&run_file, &|v| v["metrics"]["best_length"] = 99.0.into());
+    let path = edited(&files.run_file, &|v| {
+        v["metrics"]["best_length"] = 99.0.into()
+    });
     assert_refused(
         &diaco(&["plan", arg(&path)]),
         "\"metrics\".best_length is 99.0 where its data gives",
     );
-    let path = edited(&gait_json, &|v| {
+    let path = edited(&files.gait_json, &|v| {
         v["phases"][0]["feet_end_m"][0][0] = 9.0.into();
     });
     assert_refused(
         &diaco(&["simulate", "--gait", arg(&path)]),
         "\"phases\"[0].feet_end_m[0][0] is 9.0",
     );
-    let path = edited(&gait_json, &|v| v["source"]["turn_deg"] = "many".into());
+    let path = edited(&files.gait_json, &|v| {
+        v["source"]["turn_deg"] = "many".into()
+    });
     assert_refused(&diaco(&["simulate", "--gait", arg(&path)]), "invalid type");
     // Leaving a repeated value out is not an edit.
-    let path = edited(&path_file, &|v| {
+    let path = edited(&files.path_file, &|v| {
         v.as_object_mut().expect("object").remove("waypoints");
     });
     let walked = walk_path(&path);
