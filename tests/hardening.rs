@@ -749,13 +749,13 @@ fn input_that_used_to_be_read_as_something_else_is_refused() {
     let path = edited(&files.path_file, &|v| v["length"] = 99.0.into());
     assert_refused(&walk_path(&path), "\"length\" is 99.0 where its data gives");
     let path = edited(&files.path_file, &|v| {
-        v["waypoints"][1]["x_m"] = 99.0.into()
+        v["waypoints"][1]["x_m"] = 99.0.into();
     });
     assert_refused(&walk_path(&path), "\"waypoints\"[1].x_m is 99.0");
     let path = edited(&files.path_file, &|v| v["seed"] = "three".into());
     assert_refused(&walk_path(&path), "invalid type");
     let path = edited(&files.run_file, &|v| {
-        v["metrics"]["best_length"] = 99.0.into()
+        v["metrics"]["best_length"] = 99.0.into();
     });
     assert_refused(
         &diaco(&["plan", arg(&path)]),
@@ -769,7 +769,7 @@ fn input_that_used_to_be_read_as_something_else_is_refused() {
         "\"phases\"[0].feet_end_m[0][0] is 9.0",
     );
     let path = edited(&files.gait_json, &|v| {
-        v["source"]["turn_deg"] = "many".into()
+        v["source"]["turn_deg"] = "many".into();
     });
     assert_refused(&diaco(&["simulate", "--gait", arg(&path)]), "invalid type");
     // Leaving a repeated value out is not an edit.
