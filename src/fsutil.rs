@@ -11,8 +11,28 @@ pub const MAX_INPUT_BYTES: u64 = 128 * 1024 * 1024;
 
 /// Writes `bytes` to `path` atomically: into a temporary file in the same directory, flushed to
 /// disk, then renamed over the target. A crash leaves either the old file or the new one,
-/// never a half-written file.
+/// never a half-written file. Through a symbolic link, the file it points to is replaced and
+/// the link kept; a device, pipe or socket (`--out /dev/null`, `--out /dev/stdout`) is written
+/// as it is, since renaming over it would put a regular file in its place.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    if let Ok(meta) = fs::metadata(path)
+        && !meta.is_file()
+        && !meta.is_dir()
+    {
+        return fs::OpenOptions::new()
+            .write(true)
+            .open(path)?
+            .write_all(bytes);
+    }
+    let is_link = fs::symlink_metadata(path).is_ok_and(|meta| meta.file_type().is_symlink());
+    match fs::canonicalize(path) {
+        Ok(target) if is_link => replace_file(&target, bytes),
+        _ => replace_file(path, bytes),
+    }
+}
+
+/// Writes a temporary file beside `path` and renames it over `path`.
+fn replace_file(path: &Path, bytes: &[u8]) -> io::Result<()> {
     let dir = match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent,
         _ => Path::new("."),
@@ -93,6 +113,32 @@ pub fn read_parsed<T>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[cfg(unix)]
+    #[test]
+    fn atomic_write_keeps_links_and_writes_pipes_as_they_are() -> io::Result<()> {
+        use std::os::unix::fs::FileTypeExt as _;
+        let dir = tempfile::tempdir()?;
+        let target = dir.path().join("target.txt");
+        let link = dir.path().join("link.txt");
+        fs::write(&target, b"old")?;
+        std::os::unix::fs::symlink(&target, &link)?;
+        write_atomic(&link, b"new")?;
+        assert!(fs::symlink_metadata(&link)?.file_type().is_symlink());
+        assert_eq!(fs::read(&target)?, b"new");
+
+        let fifo = dir.path().join("fifo");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status()?;
+        assert!(made.success());
+        let reader = std::thread::spawn({
+            let fifo = fifo.clone();
+            move || fs::read(fifo)
+        });
+        write_atomic(&fifo, b"through the pipe")?;
+        assert_eq!(reader.join().expect("reader thread")?, b"through the pipe");
+        assert!(fs::symlink_metadata(&fifo)?.file_type().is_fifo());
+        Ok(())
+    }
 
     #[test]
     fn atomic_write_replaces_and_leaves_no_temporary() -> io::Result<()> {
