@@ -128,11 +128,12 @@ fn numbers_as_read(value: serde_json::Value) -> serde_json::Value {
     }
 }
 
-/// Whether two numbers are the same to a millionth (relative beyond 1): the precision our
-/// readers keep or check to (a run's pheromone in single precision, a gait's poses to a
-/// micrometre), so a change below it is not something a reader should see.
+/// Whether two numbers are the same to two millionths (relative beyond 1). Our readers keep or
+/// check numbers to a millionth (a run's pheromone in single precision, a gait's poses to a
+/// micrometre), and two inputs that each lie within that of what the data gives may differ
+/// by twice it; a change below it is not something a reader should see.
 fn same_number(a: f64, b: f64) -> bool {
-    a == b || (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(1.0)
+    a == b || (a - b).abs() <= 2e-6 * a.abs().max(b.abs()).max(1.0)
 }
 
 /// Whether `mutated` says what `seed` says, or only leaves out some of its keys (which a
@@ -348,5 +349,69 @@ fn every_fuzz_target_survives_its_seeds_and_their_mutations() {
         "{} inputs with accepted garbage, the first ones:\n{}",
         garbage.len(),
         garbage[..garbage.len().min(4000)].join("\n")
+    );
+}
+
+/// The parent of an AFL queue entry (`id:000123,src:000045,…`; a splice names two, the first
+/// is the one it was mutated from), or `None` for a seed (`orig:`).
+fn afl_parent(name: &str) -> Option<usize> {
+    let source = name.split(',').find_map(|part| part.strip_prefix("src:"))?;
+    source.split('+').next()?.parse().ok()
+}
+
+/// The accepted-garbage check over the corpora of AFL campaigns (`scripts/fuzz.sh`): every
+/// queue entry against the entry it was mutated from. Run it after a campaign with
+/// `DIACO_FUZZ_QUEUES=fuzz/out cargo test --release --test fuzz_smoke -- --ignored`.
+#[test]
+#[ignore = "needs the output of AFL campaigns: DIACO_FUZZ_QUEUES=fuzz/out"]
+fn afl_corpora_hold_no_accepted_garbage() {
+    let root = PathBuf::from(std::env::var("DIACO_FUZZ_QUEUES").expect("DIACO_FUZZ_QUEUES"));
+    let mut garbage = Vec::new();
+    let mut report = Vec::new();
+    for target in TARGETS {
+        if READS_ALIKE_BY_DESIGN.contains(&target.name) {
+            continue;
+        }
+        let Ok(entries) = std::fs::read_dir(root.join(target.name).join("default/queue")) else {
+            continue;
+        };
+        let mut queue: Vec<(usize, String, Vec<u8>)> = entries
+            .filter_map(Result::ok)
+            .filter(|entry| entry.path().is_file())
+            .filter_map(|entry| {
+                let name = entry.file_name().to_string_lossy().into_owned();
+                let id = name.strip_prefix("id:")?.get(..6)?.parse().ok()?;
+                Some((id, name, std::fs::read(entry.path()).ok()?))
+            })
+            .collect();
+        queue.sort_by_key(|(id, _, _)| *id);
+        let readings: Vec<Option<String>> = queue
+            .iter()
+            .map(|(_, _, data)| said(&(target.run)(data)))
+            .collect();
+        let index_of = |id: usize| queue.iter().position(|(entry, _, _)| *entry == id);
+        for (index, (_, name, data)) in queue.iter().enumerate() {
+            let Some(parent) = afl_parent(name).and_then(index_of) else {
+                continue;
+            };
+            if readings[index].is_some()
+                && readings[index] == readings[parent]
+                && !says_the_same(&target, &queue[parent].2, data)
+            {
+                garbage.push(format!(
+                    "{}: {name} reads as its parent though it changes {}",
+                    target.name,
+                    change(&queue[parent].2, data)
+                ));
+            }
+        }
+        report.push(format!("{} {}", target.name, queue.len()));
+    }
+    eprintln!("AFL corpora: {}", report.join(", "));
+    assert!(
+        garbage.is_empty(),
+        "{} entries with accepted garbage:\n{}",
+        garbage.len(),
+        garbage[..garbage.len().min(40)].join("\n")
     );
 }
