@@ -90,37 +90,20 @@ impl<'map> AStar<'map> {
     pub fn new(map: &'map GridMap, rule: MoveRule) -> Self {
         let stride = map.width() + 2;
         let padded_len = stride * (map.height() + 2);
-        let mut free = vec![false; padded_len];
+        let mut moves = vec![0u8; padded_len];
         let mut costs = vec![1u8; padded_len];
         for row in 0..map.height() {
             for col in 0..map.width() {
                 let cell = Cell::new(col, row);
-                if map.is_free(cell) {
-                    free[(row + 1) * stride + col + 1] = true;
-                    costs[(row + 1) * stride + col + 1] = map.cost(cell);
+                if map.is_blocked(cell) {
+                    continue;
                 }
-            }
-        }
-        // `GridMap::can_move` on the padded grid, where every neighbour is one offset away: the
-        // target free and, for a diagonal without corner cutting, both cells beside it.
-        let offset = |dc: isize, dr: isize| dr * stride as isize + dc;
-        let checks = Direction::ALL.map(|direction| {
-            let (dc, dr) = direction.offset();
-            let sides = direction.is_diagonal() && rule == MoveRule::NoCornerCutting;
-            (
-                offset(dc, dr),
-                sides.then(|| (offset(dc, 0), offset(0, dr))),
-            )
-        });
-        let mut moves = vec![0u8; padded_len];
-        for (index, mask) in moves.iter_mut().enumerate() {
-            if !free[index] {
-                continue;
-            }
-            let open = |step: isize| free[index.wrapping_add_signed(step)];
-            for (bit, &(target, sides)) in checks.iter().enumerate() {
-                let legal = open(target) && sides.is_none_or(|(a, b)| open(a) && open(b));
-                *mask |= u8::from(legal) << bit;
+                costs[(row + 1) * stride + col + 1] = map.cost(cell);
+                moves[(row + 1) * stride + col + 1] = Direction::ALL
+                    .iter()
+                    .enumerate()
+                    .filter(|&(_, &direction)| map.can_move(cell, direction, rule).is_some())
+                    .fold(0u8, |mask, (bit, _)| mask | (1 << bit));
             }
         }
         let untouched = CellState {
