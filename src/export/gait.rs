@@ -17,7 +17,7 @@ use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::fsutil::read_text;
 use crate::gait::{BodyPose, GaitParams, GaitPlan, GaitSample, MAX_SAMPLES, Motion, Pair};
-use crate::map::formats::diaco_json::{check_header, json_error};
+use crate::map::formats::diaco_json::{json_error, parse_tagged};
 use crate::path::{PathMetrics, Waypoint};
 use crate::robot::{Joint, JointAngles, Leg, Robot, Vec3};
 use crate::walk::WalkProvenance;
@@ -324,8 +324,7 @@ pub struct GaitFile {
 /// every phase's swinging pair must match what the file says, and so must every other value
 /// the file repeats from the plan.
 pub fn parse_gait_json(text: &str, robot: &Robot) -> Result<GaitFile, ParseError> {
-    check_header(text, FORMAT_TAG, VERSION)?;
-    let stored: StoredGait = serde_json::from_str(text).map_err(|e| json_error(&e))?;
+    let stored: StoredGait = parse_tagged(text, FORMAT_TAG, VERSION)?;
     if stored.robot != robot.name {
         return Err(ParseError::whole(format!(
             "the gait was planned for the robot {:?}, not {:?}; pass its model file with --robot",

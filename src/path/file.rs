@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
-use crate::map::formats::diaco_json::{check_header, json_error};
+use crate::map::formats::diaco_json::{json_error, parse_tagged};
 use crate::map::{Cell, GridMap};
 use crate::path::{Waypoint, waypoints};
 use crate::plan::GridPath;
@@ -122,8 +122,7 @@ pub fn read_path_file(path: &Path, map: &GridMap) -> Result<PathFile, FileError>
 
 /// Parses a path file's text and checks its cells against `map` like [`read_path_file`].
 pub fn parse_path_file(text: &str, map: &GridMap) -> Result<PathFile, ParseError> {
-    check_header(text, FORMAT_TAG, VERSION)?;
-    let stored: StoredPath = serde_json::from_str(text).map_err(|e| json_error(&e))?;
+    let stored: StoredPath = parse_tagged(text, FORMAT_TAG, VERSION)?;
     check_cells(&stored.cells, map).map_err(ParseError::whole)?;
     let provenance = PathProvenance {
         algorithm: stored.algorithm.unwrap_or_default(),

@@ -132,9 +132,8 @@ impl RunFile {
 
     /// Reads a run file's text; other formats and other versions are refused with the reason.
     pub fn from_json(text: &str) -> Result<Self, ParseError> {
-        diaco_json::check_header(text, FORMAT_TAG, VERSION)?;
         let stored: Stored<Box<serde_json::value::RawValue>> =
-            serde_json::from_str(text).map_err(|e| diaco_json::json_error(&e))?;
+            diaco_json::parse_tagged(text, FORMAT_TAG, VERSION)?;
         stored
             .parameters
             .validate()

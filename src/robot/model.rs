@@ -10,7 +10,7 @@ use super::leg::{Joint, Leg};
 use super::vec3::Vec3;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil::read_text;
-use crate::map::formats::diaco_json::check_header;
+use crate::map::formats::diaco_json::parse_tagged;
 
 /// The value of the `format` field of a robot file.
 pub const FORMAT_TAG: &str = "diaco-robot";
@@ -95,10 +95,10 @@ pub const SPEED_RAD_PER_S: ValueRange = ValueRange::new(0.01, 100.0, "rad/s");
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Robot {
-    /// Checked by [`check_header`] before the rest is read.
+    /// Checked by [`parse_tagged`] before the rest is read.
     #[serde(rename = "format")]
     _format: serde::de::IgnoredAny,
-    /// Checked by [`check_header`] before the rest is read.
+    /// Checked by [`parse_tagged`] before the rest is read.
     #[serde(rename = "version")]
     _version: serde::de::IgnoredAny,
     /// The model's name (the URDF robot name).
@@ -270,9 +270,7 @@ impl Robot {
 
     /// Parses and checks a model from its JSON text.
     pub fn from_json(text: &str) -> Result<Self, ParseError> {
-        check_header(text, FORMAT_TAG, VERSION)?;
-        let robot: Robot =
-            serde_json::from_str(text).map_err(|e| ParseError::at(e.line(), e.to_string()))?;
+        let robot: Robot = parse_tagged(text, FORMAT_TAG, VERSION)?;
         robot.validate().map_err(ParseError::whole)?;
         Ok(robot)
     }

@@ -110,9 +110,8 @@ impl Lesson {
     /// Reads a lesson's text; other formats, other versions, bad parameters and cells off the
     /// map are refused with the reason.
     pub fn from_json(text: &str) -> Result<Self, ParseError> {
-        diaco_json::check_header(text, FORMAT_TAG, VERSION)?;
         let stored: Stored<Box<serde_json::value::RawValue>> =
-            serde_json::from_str(text).map_err(|e| diaco_json::json_error(&e))?;
+            diaco_json::parse_tagged(text, FORMAT_TAG, VERSION)?;
         let map = diaco_json::parse(stored.map.get())
             .map_err(|e| ParseError::whole(format!("\"map\": {e}")))?;
         for pane in &stored.panes {

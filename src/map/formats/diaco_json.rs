@@ -70,6 +70,17 @@ pub fn json_error(error: &serde_json::Error) -> ParseError {
     }
 }
 
+/// Reads one of our tagged JSON files (run, lesson, path, gait): its `format` and `version`
+/// checked with [`check_header`], then its fields, every error with its line.
+pub fn parse_tagged<T: serde::de::DeserializeOwned>(
+    text: &str,
+    tag: &str,
+    version: u32,
+) -> Result<T, ParseError> {
+    check_header(text, tag, version)?;
+    serde_json::from_str(text).map_err(|e| json_error(&e))
+}
+
 /// Checks the `format` and `version` fields of a map or run file, so other tools' JSON and
 /// newer versions get a clear message.
 pub fn check_header(text: &str, tag: &str, version: u32) -> Result<(), ParseError> {
