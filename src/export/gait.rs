@@ -17,7 +17,7 @@ use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::fsutil::read_text;
 use crate::gait::{BodyPose, GaitParams, GaitPlan, GaitSample, MAX_SAMPLES, Motion, Pair};
-use crate::map::formats::diaco_json::{json_error, parse_tagged};
+use crate::map::formats::diaco_json::{json_error, parse_tagged, pretty_text};
 use crate::path::{PathMetrics, Waypoint};
 use crate::robot::{Joint, JointAngles, Leg, Robot, Vec3};
 use crate::walk::WalkProvenance;
@@ -145,9 +145,7 @@ pub fn gait_json(plan: &GaitPlan, source: &WalkProvenance) -> String {
         "schedule": plan.schedule(),
         "phases": plan.phases(),
     });
-    let mut text = serde_json::to_string_pretty(&value).unwrap_or_default();
-    text.push('\n');
-    text
+    pretty_text(&value).unwrap_or_default()
 }
 
 /// Writes the timeline as CSV to `out`, atomically.

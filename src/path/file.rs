@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
-use crate::map::formats::diaco_json::{json_error, parse_tagged};
+use crate::map::formats::diaco_json::{json_error, parse_tagged, pretty_text};
 use crate::map::{Cell, GridMap};
 use crate::path::{Waypoint, waypoints};
 use crate::plan::GridPath;
@@ -79,9 +79,7 @@ pub fn path_json(map: &GridMap, path: &GridPath, provenance: &PathProvenance) ->
         grid_numbers: path.grid_numbers(map),
         waypoints: waypoints(map, &path.cells),
     };
-    let mut text = serde_json::to_string_pretty(&file).unwrap_or_default();
-    text.push('\n');
-    text
+    pretty_text(&file).unwrap_or_default()
 }
 
 /// Values the file repeats from its cells agree with them to this (relative beyond 1).

@@ -125,9 +125,7 @@ impl RunFile {
             ant_steps: self.result.ant_steps,
             history,
         };
-        let mut text = serde_json::to_string_pretty(&stored)?;
-        text.push('\n');
-        Ok(text)
+        diaco_json::pretty_text(&stored)
     }
 
     /// Reads a run file's text; other formats and other versions are refused with the reason.

@@ -102,9 +102,7 @@ impl Lesson {
             ant: self.ant,
             probe: self.probe,
         };
-        let mut text = serde_json::to_string_pretty(&stored)?;
-        text.push('\n');
-        Ok(text)
+        diaco_json::pretty_text(&stored)
     }
 
     /// Reads a lesson's text; other formats, other versions, bad parameters and cells off the

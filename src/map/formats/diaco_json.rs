@@ -70,6 +70,13 @@ pub fn json_error(error: &serde_json::Error) -> ParseError {
     }
 }
 
+/// One of our JSON files as text: indented, ending in a newline.
+pub fn pretty_text(value: &impl serde::Serialize) -> Result<String, serde_json::Error> {
+    let mut text = serde_json::to_string_pretty(value)?;
+    text.push('\n');
+    Ok(text)
+}
+
 /// Reads one of our tagged JSON files (run, lesson, path, gait): its `format` and `version`
 /// checked with [`check_header`], then its fields, every error with its line.
 pub fn parse_tagged<T: serde::de::DeserializeOwned>(
