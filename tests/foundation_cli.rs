@@ -91,7 +91,15 @@ fn no_path_exits_3() {
     let dir = tempfile::tempdir().unwrap();
     let map = dir.path().join("walled.map");
     std::fs::write(&map, "type octile\nheight 3\nwidth 3\nmap\n.@.\n.@.\n.@.\n").unwrap();
-    let output = diaco(&["plan", map.to_str().unwrap(), "--json"]);
+    let output = diaco(&[
+        "plan",
+        map.to_str().unwrap(),
+        "--start",
+        "0,0",
+        "--goal",
+        "2,0",
+        "--json",
+    ]);
     assert_eq!(output.status.code(), Some(3), "{output:?}");
     assert_eq!(stdout_json(&output)["found"], false);
     let stderr = String::from_utf8_lossy(&output.stderr);

@@ -6,11 +6,15 @@ use std::str::FromStr;
 use clap::Args;
 
 use crate::file_error::FileError;
+use crate::gait::GaitParams;
 use crate::gait::preset::{self, Preset};
+use crate::map::clearance::Inflation;
 use crate::map::formats::{LoadOptions, load_map};
 use crate::map::{Cell, GridMap};
 use crate::path::read_path_file;
-use crate::walk::{Route, RouteError, RoutePlanner, RouteRequest, WalkError, WalkSpec};
+use crate::robot::Robot;
+use crate::walk::route::RobotMap;
+use crate::walk::{Footprint, Route, RouteError, RoutePlanner, RouteRequest, WalkError, WalkSpec};
 
 use super::CliError;
 
@@ -101,7 +105,7 @@ impl MapArgs {
         loaded.warnings.iter().for_each(|w| warn(w));
         let has_override = self.start.is_some() || self.goal.is_some();
         if let Some(note) = loaded
-            .endpoints_note()
+            .endpoints_note("set them with --start/--goal")
             .filter(|_| uses_endpoints && !has_override)
         {
             warn(&note);
@@ -165,6 +169,50 @@ pub struct WalkArgs {
     /// The random seed of the DIACO planners.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// What the path is planned for: robot (the robot's inscribed radius plus the clearance is
+    /// a wall band around every obstacle, and nav2's inflation cost keeps the path in the middle
+    /// of the free space: the default on maps with cells narrower than the robot, SLAM maps) or
+    /// point (the default on grids whose cells are as wide as the robot — the paper's 1 m
+    /// grids — and of --preset avoidance, whose 1 m corridors the band would close).
+    #[arg(long, value_name = "robot|point", value_parser = parse_footprint)]
+    pub footprint: Option<Footprint>,
+}
+
+/// `--footprint` and `--robot` of the commands that plan for a point by default (`plan`,
+/// `compare`): the paper's grids and the MovingAI optima stay exact unless the robot is asked
+/// for.
+#[derive(Debug, Clone, Args)]
+pub struct FootprintArgs {
+    /// What the path is planned for: point (the default: the paper's grids and the MovingAI
+    /// optima stay exact) or robot (the robot's inscribed radius plus the default clearance is
+    /// a wall band around every obstacle, and nav2's inflation cost keeps the path in the
+    /// middle of the free space: the path `gait` and `simulate` walk).
+    #[arg(long, value_name = "point|robot", value_parser = parse_footprint)]
+    pub footprint: Option<Footprint>,
+    /// With --footprint robot: a robot model file instead of the built-in one.
+    #[arg(long, value_name = "FILE", requires = "footprint")]
+    pub robot: Option<PathBuf>,
+}
+
+impl FootprintArgs {
+    /// The robot's planning map of `map`, or `None` for a point (the default). Refused when
+    /// the start or the goal has no room for the robot (exit 3).
+    pub fn robot_map(&self, map: &GridMap) -> Result<Option<RobotMap>, CliError> {
+        if self.footprint.unwrap_or(Footprint::Point) == Footprint::Point {
+            return Ok(None);
+        }
+        let robot = super::robot::load_robot(self.robot.as_deref())?;
+        Footprint::Robot
+            .inflation(&robot, &GaitParams::default())
+            .map(|inflation| RobotMap::new(map, inflation))
+            .transpose()
+            .map_err(CliError::from)
+    }
+}
+
+/// The value of `--footprint`.
+pub fn parse_footprint(name: &str) -> Result<Footprint, String> {
+    name.parse()
 }
 
 fn parse_planner(name: &str) -> Result<RoutePlanner, String> {
@@ -207,12 +255,14 @@ impl WalkArgs {
         map: &GridMap,
         path_file: Option<&Path>,
         corner_cutting: bool,
+        footprint: Option<Inflation>,
     ) -> Result<Route, CliError> {
         let Some(path_file) = path_file else {
             return Ok(Route::Plan(RouteRequest {
                 planner: self.algo,
                 seed: self.seed,
                 corner_cutting,
+                footprint,
             }));
         };
         let file = read_path_file(path_file, map)?;
@@ -230,15 +280,30 @@ impl WalkArgs {
         })
     }
 
-    /// The walk on the map of `--map` (or the avoidance preset's), as the experiment `preset`.
+    /// What the path on `map` is planned for: `--footprint`, or without it
+    /// [`Footprint::default_for`] — except in the avoidance experiment, which walks the paper's
+    /// 1 m corridors as the paper does, for a point (the robot's band would close them).
+    pub fn footprint(&self, preset: Option<Preset>, map: &GridMap, robot: &Robot) -> Footprint {
+        self.footprint
+            .unwrap_or(if preset == Some(Preset::Avoidance) {
+                Footprint::Point
+            } else {
+                Footprint::default_for(map, robot)
+            })
+    }
+
+    /// The walk of `robot` with `params` on the map of `--map` (or the avoidance preset's), as
+    /// the experiment `preset`.
     pub fn on_map(
         &self,
         preset: Option<Preset>,
         path_file: Option<&Path>,
         corner_cutting: bool,
+        (robot, params): (&Robot, &GaitParams),
     ) -> Result<WalkSpec, CliError> {
         let map = self.map_or_avoidance()?;
-        let route = self.route(&map, path_file, corner_cutting)?;
+        let footprint = self.footprint(preset, &map, robot).inflation(robot, params);
+        let route = self.route(&map, path_file, corner_cutting, footprint)?;
         Ok(WalkSpec::OnMap {
             map: Box::new(map),
             map_file: self.map.clone(),
@@ -255,6 +320,7 @@ impl From<RouteError> for CliError {
             RouteError::Refused(text) => CliError::BadInput(text),
             RouteError::NoPath(text) => CliError::NoPath(text),
             RouteError::NoAntArrived(text) => CliError::NoAntArrived(text),
+            RouteError::NoRoom(no_room) => CliError::NoPath(no_room.message),
         }
     }
 }

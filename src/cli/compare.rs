@@ -17,6 +17,7 @@ use crate::plan::batch::{BatchProgress, run_batch};
 use crate::plan::metrics::{RunOutcome, Statistics};
 use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches, configuration_name};
 
+use super::args::FootprintArgs;
 use super::plan::ColonyArgs;
 use super::{CliError, MapArgs, print_json, print_stdout};
 
@@ -51,6 +52,9 @@ pub struct CompareArgs {
     /// Also write one CSV line per run to this file.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
+    /// What the paths are planned for (every configuration alike).
+    #[command(flatten)]
+    pub footprint: FootprintArgs,
 }
 
 /// The algorithm names of an `--algos` value, in order, without repeats.
@@ -90,7 +94,13 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     if names.is_empty() {
         return Err(CliError::BadInput("--algos names no algorithm".to_owned()));
     }
-    let map = args.map.load()?;
+    let loaded = args.map.load()?;
+    // For the robot, every configuration plans on the same inflated map, and its optimum is
+    // the A* optimum there.
+    let map = match args.footprint.robot_map(&loaded)? {
+        Some(robot_map) => robot_map.planning,
+        None => loaded,
+    };
     let mut entries = Vec::with_capacity(names.len());
     for name in names {
         algorithm_switches(&name).map_err(|e| CliError::BadInput(format!("--algos: {e}")))?;

@@ -79,10 +79,17 @@ pub fn run(args: &GaitArgs) -> Result<(), CliError> {
         }
         WalkSpec::Steering { turn_deg }
     } else {
-        args.walk
-            .on_map(args.preset, args.path.as_deref(), args.corner_cutting)?
+        args.walk.on_map(
+            args.preset,
+            args.path.as_deref(),
+            args.corner_cutting,
+            (&robot, &params),
+        )?
     };
     let walk = PlannedWalk::plan(&robot, &params, spec)?;
+    if let Some(problem) = walk.clearance_problem(params.clearance_m) {
+        eprintln!("warning: {problem}");
+    }
     let plan = &walk.plan;
     let timeline = plan.timeline()?;
     write_gait_csv(&args.out, &timeline)?;

@@ -72,6 +72,10 @@ pub enum CliError {
     /// A path exists but the colony found none within its iterations: exit code 4.
     #[error("{0}")]
     NoAntArrived(String),
+    /// The simulated walk failed (the robot fell, touched an obstacle or missed the goal):
+    /// exit code 5, after every output was written.
+    #[error("{0}")]
+    WalkFailed(String),
     /// Anything else: exit code 1.
     #[error("{0}")]
     Failed(String),
@@ -84,6 +88,7 @@ impl CliError {
             CliError::BadInput(_) => ExitCode::from(2),
             CliError::NoPath(_) => ExitCode::from(3),
             CliError::NoAntArrived(_) => ExitCode::from(4),
+            CliError::WalkFailed(_) => ExitCode::from(5),
             CliError::Failed(_) => ExitCode::from(1),
         }
     }

@@ -18,7 +18,9 @@ use crate::plan::colony::Colony;
 use crate::plan::metrics::RunMetrics;
 use crate::plan::params::{Parameters, Switches, configuration_name};
 use crate::plan::run_file::RunFile;
+use crate::walk::route::RobotMap;
 
+use super::args::FootprintArgs;
 use super::{CliError, MapArgs, print_json, print_stdout};
 
 /// The planners the command line offers.
@@ -139,6 +141,9 @@ pub struct PlanArgs {
     /// Save the whole ant colony run (map, parameters, seed, history) to this JSON file.
     #[arg(long, value_name = "FILE")]
     pub save_run: Option<PathBuf>,
+    /// What the path is planned for.
+    #[command(flatten)]
+    pub footprint: FootprintArgs,
 }
 
 impl PlanArgs {
@@ -183,6 +188,11 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         return replay(args, &saved);
     }
     let map = args.map.load()?;
+    let robot_map = args.footprint.robot_map(&map)?;
+    let on = Planning {
+        map: &map,
+        robot_map: robot_map.as_ref(),
+    };
     let algorithm = args.algo.unwrap_or(Algorithm::Astar);
     if algorithm == Algorithm::Astar {
         let refused = args.colony_flags_given();
@@ -192,7 +202,7 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
                 refused.join(", ")
             )));
         }
-        return plan_astar(args, &map);
+        return plan_astar(args, on);
     }
     let switches = args
         .switches
@@ -205,7 +215,31 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         .parameters(algorithm.name(), switches, args.corner_cutting)?;
     // Named by what runs: `--algo aco --set switches.best_worst=true` is `aco+best-worst`.
     let name = configuration_name(&params);
-    plan_colony(args, &map, &name, &params, args.seed.unwrap_or(1), None)
+    plan_colony(args, on, &name, &params, args.seed.unwrap_or(1), None)
+}
+
+/// The map a plan is reported on, and the robot's planning map when it is planned for the
+/// robot's footprint (`None`: for a point, on the map itself).
+#[derive(Clone, Copy)]
+struct Planning<'a> {
+    map: &'a GridMap,
+    robot_map: Option<&'a RobotMap>,
+}
+
+impl Planning<'_> {
+    /// The map the planner searches.
+    fn searched(&self) -> &GridMap {
+        self.robot_map
+            .map_or(self.map, |robot_map| &robot_map.planning)
+    }
+
+    /// The error for "no path": on a robot's map, whether a point could have gone.
+    fn no_path(&self, rule: MoveRule, message: String) -> CliError {
+        match self.robot_map {
+            Some(robot_map) => robot_map.no_path(self.map, rule, message).into(),
+            None => CliError::NoPath(message),
+        }
+    }
 }
 
 /// Re-runs a saved run and reports whether it reproduced (exit 1 if not).
@@ -217,6 +251,7 @@ fn replay(args: &PlanArgs, saved: &RunFile) -> Result<(), CliError> {
         ("--start", args.map.start.is_some()),
         ("--goal", args.map.goal.is_some()),
         ("--corner-cutting", args.corner_cutting),
+        ("--footprint", args.footprint.footprint.is_some()),
     ];
     refused.extend(fixed.into_iter().filter(|&(_, g)| g).map(|(flag, _)| flag));
     if !refused.is_empty() {
@@ -226,9 +261,13 @@ fn replay(args: &PlanArgs, saved: &RunFile) -> Result<(), CliError> {
             refused.join(", ")
         )));
     }
+    let on = Planning {
+        map: &saved.map,
+        robot_map: None,
+    };
     plan_colony(
         args,
-        &saved.map,
+        on,
         &saved.algorithm,
         &saved.parameters,
         saved.seed,
@@ -236,10 +275,11 @@ fn replay(args: &PlanArgs, saved: &RunFile) -> Result<(), CliError> {
     )
 }
 
-fn plan_astar(args: &PlanArgs, map: &GridMap) -> Result<(), CliError> {
+fn plan_astar(args: &PlanArgs, on: Planning) -> Result<(), CliError> {
     let rule = MoveRule::from_corner_cutting(args.corner_cutting);
+    let searched = on.searched();
     let began = Instant::now();
-    let path = astar(map, map.start(), map.goal(), rule);
+    let path = astar(searched, searched.start(), searched.goal(), rule);
     let elapsed_ms = began.elapsed().as_secs_f64() * 1e3;
     let provenance = PathProvenance {
         algorithm: Algorithm::Astar.name().to_owned(),
@@ -248,7 +288,7 @@ fn plan_astar(args: &PlanArgs, map: &GridMap) -> Result<(), CliError> {
     };
     report(
         args,
-        map,
+        on,
         path.as_ref(),
         &provenance,
         elapsed_ms,
@@ -259,21 +299,25 @@ fn plan_astar(args: &PlanArgs, map: &GridMap) -> Result<(), CliError> {
 
 fn plan_colony(
     args: &PlanArgs,
-    map: &GridMap,
+    on: Planning,
     name: &str,
     params: &Parameters,
     seed: u64,
     saved: Option<&RunFile>,
 ) -> Result<(), CliError> {
+    let map = on.searched();
     let colony = Colony::new(map, params.clone()).map_err(|e| CliError::BadInput(e.to_string()))?;
     let Some(optimum) = astar(map, map.start(), map.goal(), params.move_rule()) else {
         // A* proves there is no path: the ants would only exhaust their step limits.
-        return Err(CliError::NoPath(format!(
-            "{}: no path from start {} to goal {} (A* finds none, so the colony does not run)",
-            args.map.map.display(),
-            map.start(),
-            map.goal()
-        )));
+        return Err(on.no_path(
+            params.move_rule(),
+            format!(
+                "{}: no path from start {} to goal {} (A* finds none, so the colony does not run)",
+                args.map.map.display(),
+                map.start(),
+                map.goal()
+            ),
+        ));
     };
     // The optimum the colony is measured against is a cost (the length without costs).
     let optimal_length = optimum.cost(map);
@@ -357,7 +401,7 @@ fn plan_colony(
     };
     let reported = report(
         args,
-        map,
+        on,
         result.best.as_ref(),
         &provenance,
         elapsed_ms,
@@ -387,15 +431,18 @@ fn plan_colony(
 }
 
 /// Prints the result (JSON or one line), exports the path, and maps "no path" to exit 3.
+/// Lengths and costs are those of the map itself (a robot's path is planned on its inflated
+/// map, but walks, and is measured, on the real one).
 fn report(
     args: &PlanArgs,
-    map: &GridMap,
+    on: Planning,
     path: Option<&GridPath>,
     provenance: &PathProvenance,
     elapsed_ms: f64,
     extra: serde_json::Map<String, serde_json::Value>,
     summary: &str,
 ) -> Result<(), CliError> {
+    let map = on.map;
     if args.json {
         let mut value = json!({
             "algorithm": provenance.algorithm,
@@ -416,12 +463,15 @@ fn report(
         print_json(&value)?;
     }
     let Some(path) = path else {
-        return Err(CliError::NoPath(format!(
-            "{}: no path from start {} to goal {}",
-            args.map.map.display(),
-            map.start(),
-            map.goal()
-        )));
+        return Err(on.no_path(
+            MoveRule::from_corner_cutting(args.corner_cutting),
+            format!(
+                "{}: no path from start {} to goal {}",
+                args.map.map.display(),
+                map.start(),
+                map.goal()
+            ),
+        ));
     };
     if !args.json {
         let cost = if map.has_costs() {

@@ -10,6 +10,7 @@ use clap::{ArgGroup, Args, ValueEnum};
 use crate::export::gait::read_gait_csv;
 use crate::export::sim::read_sim_csv;
 use crate::gait::{GaitParams, plan_along_path};
+use crate::map::clearance::ClearanceField;
 use crate::map::{Cell, GridMap};
 use crate::plan::astar::astar;
 use crate::plan::colony::{CellField, Colony, ColonyError, cell_field};
@@ -22,7 +23,8 @@ use crate::render::layers::{FieldLayer, LayerSet, SceneData, compose};
 use crate::render::map_shapes::{LEGEND_WIDTH_PX, fit_scale};
 use crate::render::offscreen::Offscreen;
 use crate::render::scene3d::Scene3d;
-use crate::walk::Trajectory;
+use crate::robot::Robot;
+use crate::walk::{Footprint, Trajectory};
 
 use super::args::{WalkArgs, parse_sides};
 use super::robot::load_robot;
@@ -186,15 +188,20 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
     }
     let robot = load_robot(args.robot.as_deref())?;
     let map = args.walk.map_or_avoidance()?;
+    let params = GaitParams::default();
+    let footprint = args
+        .walk
+        .footprint(None, &map, &robot)
+        .inflation(&robot, &params);
     let cells = args
         .walk
-        .route(&map, args.path.as_deref(), false)?
+        .route(&map, args.path.as_deref(), false, footprint)?
         .cells(&map)?;
     let trajectory = match (&args.sim, &args.gait) {
         (Some(sim), _) => Trajectory::Recorded(read_sim_csv(sim)?.into()),
         (None, Some(gait)) => Trajectory::Planned(read_gait_csv(gait)?.into()),
         (None, None) => Trajectory::Planned(
-            plan_along_path(&robot, &GaitParams::default(), &map, &cells)?
+            plan_along_path(&robot, &params, &map, &cells)?
                 .timeline()?
                 .into(),
         ),
@@ -267,6 +274,9 @@ pub enum LayerName {
     BestSoFar,
     /// The A* optimal path.
     Optimal,
+    /// The built-in robot's footprint band: cells too near an obstacle for it (orange), and
+    /// the inflation cost beyond them (lighter).
+    Footprint,
 }
 
 /// Linear or logarithmic heat map.
@@ -342,6 +352,7 @@ fn layer_set(names: &[LayerName], scale: ScaleName) -> Result<LayerSet, CliError
         iteration_worst: has(LayerName::Worst),
         best_so_far: has(LayerName::BestSoFar) || has(LayerName::Paths),
         optimal: has(LayerName::Optimal) || has(LayerName::Paths),
+        footprint_band: has(LayerName::Footprint),
     })
 }
 
@@ -471,7 +482,16 @@ pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
             Some(cell_field(&map, &params, CellField::Heuristic).map_err(colony_error)?)
         }
     };
+    let band = if layers.footprint_band {
+        let robot = Robot::builtin().map_err(|e| CliError::Failed(e.to_string()))?;
+        Footprint::Robot
+            .inflation(&robot, &GaitParams::default())
+            .map(|inflation| inflation.band(&map, &ClearanceField::new(&map)))
+    } else {
+        None
+    };
     let mut data = SceneData {
+        footprint_band: band.as_deref(),
         forces: forces.as_deref(),
         iteration_best: view.as_ref().map(|v| v.best.as_slice()),
         iteration_worst: view.as_ref().map(|v| v.worst.as_slice()),

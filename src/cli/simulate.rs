@@ -134,8 +134,19 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         }
         PlannedWalk::plan(&robot, &params, WalkSpec::Steering { turn_deg })?
     } else {
-        PlannedWalk::plan(&robot, &params, args.walk.on_map(args.preset, None, false)?)?
+        let spec = args
+            .walk
+            .on_map(args.preset, None, false, (&robot, &params))?;
+        PlannedWalk::plan(&robot, &params, spec)?
     };
+    let clearance_m = if args.gait.is_some() {
+        walk.plan.params().clearance_m
+    } else {
+        params.clearance_m
+    };
+    if let Some(problem) = walk.clearance_problem(clearance_m) {
+        eprintln!("warning: {problem}");
+    }
     let PlannedWalk {
         plan,
         map,
@@ -171,7 +182,15 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         print_stdout(&format!("{}\n", one_line(&run.summary)))?;
     }
     eprintln!("{}", speed_line(&run.summary));
-    Ok(())
+    let failures = run.summary.failures();
+    if failures.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::WalkFailed(format!(
+            "the walk failed: {}",
+            failures.join(", ")
+        )))
+    }
 }
 
 /// How fast the run went, for the end of the output (on stderr, so `--json` stays JSON).
@@ -190,10 +209,21 @@ fn speed_line(s: &Summary) -> String {
 
 /// The summary in one line of text.
 fn one_line(s: &Summary) -> String {
-    let goal = match s.reached_goal {
-        Some(true) => ", reached the goal",
-        Some(false) => ", missed the goal",
-        None => "",
+    let failures = s.failures();
+    let verdict = if failures.is_empty() {
+        match s.reached_goal {
+            Some(true) => "walked to the goal".to_owned(),
+            _ => "walked the plan".to_owned(),
+        }
+    } else {
+        format!("FAILED: {}", failures.join(", "))
+    };
+    let yaw = match s.yaw_ratio_percent {
+        Some(percent) => format!(
+            "yaw {:.1}° of {:.1}° commanded ({percent:.1} %)",
+            s.achieved_yaw_deg, s.commanded_yaw_deg
+        ),
+        None => format!("yaw {:.1}°", s.achieved_yaw_deg),
     };
     // Time per terrain class, when the robot walked on more than plain floor.
     let terrain = if s.time_per_terrain.iter().any(|t| t.cost > 1) {
@@ -207,11 +237,9 @@ fn one_line(s: &Summary) -> String {
         String::new()
     };
     format!(
-        "simulate: {:?} after {:.1} s; yaw {:.1}° of {:.1}° commanded; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{goal}{terrain}",
+        "simulate: {verdict}; {:?} after {:.1} s; {yaw}; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{terrain}",
         s.status,
         s.sim_time_s,
-        s.achieved_yaw_deg,
-        s.commanded_yaw_deg,
         s.max_tilt_deg,
         s.min_body_height_m,
         s.max_body_height_m,

@@ -38,8 +38,10 @@ pub struct GaitParams {
     pub turn: TurnMode,
     /// Whether the line-of-sight shortcut (SPEC §5) simplifies the path first.
     pub shortcut: bool,
-    /// Clearance the shortcut and blended turns keep from obstacles, in metres: half the
-    /// default body's width (0.20 m) plus a 0.10 m margin.
+    /// Clearance the body centre keeps from obstacles, in metres: the gait check asks it of the
+    /// whole body track, the shortcut and blended turns keep it, and footprint planning adds it
+    /// to the robot's inscribed radius. Default: half the default body's width (0.20 m) plus a
+    /// 0.10 m margin.
     pub clearance_m: f64,
     /// Sample rate of the timeline, in hertz.
     pub rate_hz: f64,
@@ -47,6 +49,25 @@ pub struct GaitParams {
     /// `stride_m / c` (ours, for terrain costs; it changes nothing on a map without costs).
     #[serde(default = "slow_on_terrain_default")]
     pub slow_on_terrain: bool,
+    /// How far from obstacles a path planned for the robot's footprint still pays extra,
+    /// metres (nav2's `inflation_radius`); cells nearer than the inscribed radius plus
+    /// `clearance_m` are walls.
+    #[serde(default = "inflation_radius_default")]
+    pub inflation_radius_m: f64,
+    /// How fast that extra cost decays with the distance beyond the wall band, per metre
+    /// (nav2's `cost_scaling_factor`).
+    #[serde(default = "cost_scaling_default")]
+    pub cost_scaling: f64,
+}
+
+/// Gait files written before footprint planning lack `inflation_radius_m`: 1 m.
+const fn inflation_radius_default() -> f64 {
+    1.0
+}
+
+/// Gait files written before footprint planning lack `cost_scaling`: 3 per metre.
+const fn cost_scaling_default() -> f64 {
+    3.0
 }
 
 /// Gait files written before terrain costs lack `slow_on_terrain`: it is on by default.
@@ -69,6 +90,8 @@ impl Default for GaitParams {
             clearance_m: 0.30,
             rate_hz: 100.0,
             slow_on_terrain: slow_on_terrain_default(),
+            inflation_radius_m: inflation_radius_default(),
+            cost_scaling: cost_scaling_default(),
         }
     }
 }
@@ -76,7 +99,7 @@ impl Default for GaitParams {
 /// Every gait parameter, in the order the Robot panel shows them: the one place their names,
 /// ranges, units, help texts and drag steps are written down. The stance time must also be at
 /// least the swing time, which [`GaitParams::validate`] checks after the ranges.
-pub const GAIT_PARAMETERS: [Param<GaitParams>; 10] = [
+pub const GAIT_PARAMETERS: [Param<GaitParams>; 12] = [
     real_param!(
         swing_s,
         label: "T_sw swing (s)",
@@ -151,7 +174,7 @@ pub const GAIT_PARAMETERS: [Param<GaitParams>; 10] = [
         unit: "m",
         bounds: Bounds::at_least(0.0),
         step: 0.01,
-        help: "kept by the shortcut and by blended arcs, m (default: half the body width + 0.10 m).",
+        help: "kept by the body centre from every obstacle, m: the gait check asks it of the whole body track, the shortcut and blended arcs keep it, and footprint planning adds it to the robot's inscribed radius (default: half the body width + 0.10 m).",
     ),
     real_param!(
         rate_hz,
@@ -168,6 +191,25 @@ pub const GAIT_PARAMETERS: [Param<GaitParams>; 10] = [
         slow_on_terrain,
         label: "Slow on costly terrain (ours)",
         help: "on a map with terrain costs, walk over cells of cost c with the stride S / c (mud, cost 5, takes five times the steps of floor); nothing changes on a map without costs",
+    ),
+    real_param!(
+        inflation_radius_m,
+        label: "inflation radius (m)",
+        unit: "m",
+        bounds: Bounds::closed(0.0, 100.0),
+        step: 0.05,
+        help: "footprint planning (nav2's inflation_radius): cells nearer an obstacle than the robot's inscribed radius + clearance are walls; from there out to this distance a cell costs up to 8 more, round(8 exp(-cost_scaling (d - r_ins - clearance))), so paths keep to the middle of aisles.",
+    ),
+    real_param!(
+        cost_scaling,
+        label: "cost scaling (1/m)",
+        unit: "1/m",
+        bounds: Bounds {
+            low: End::Open(0.0),
+            high: End::Closed(100.0),
+        },
+        step: 0.1,
+        help: "footprint planning (nav2's cost_scaling_factor): how fast the extra cost near obstacles decays, per metre; larger keeps paths nearer the walls.",
     ),
 ];
 

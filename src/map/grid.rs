@@ -447,6 +447,76 @@ impl GridMap {
         Some(Cell::new(col as usize, (height - 1.0 - up) as usize))
     }
 
+    /// A point of the grid frame (metres from the map's lower-left corner, x east, y north:
+    /// what [`GridMap::centre_m`] gives, and what the gait and the physics use) in the map's
+    /// own frame, ROS's `map` frame: the origin's yaw turns it, then its offset moves it, as
+    /// map_server has it (cell (i, j) lies at origin + R(yaw)·((i + ½)·s, (H − j − ½)·s)).
+    /// A map without an origin has the two frames the same. Rounded to [`GridMap::round_m`].
+    pub fn to_map_frame(&self, [x, y]: [f64; 2]) -> [f64; 2] {
+        let Some([ox, oy, yaw]) = self.origin_m else {
+            return [self.round_m(x), self.round_m(y)];
+        };
+        let (sin, cos) = yaw.sin_cos();
+        let (x, y) = if yaw == 0.0 {
+            (x, y)
+        } else {
+            (cos * x - sin * y, sin * x + cos * y)
+        };
+        [self.round_m(ox + x), self.round_m(oy + y)]
+    }
+
+    /// A heading of the grid frame in the map's frame: the origin's yaw added, wrapped to
+    /// (−π, π].
+    pub fn yaw_to_map_frame(&self, yaw_rad: f64) -> f64 {
+        match self.origin_m {
+            Some([_, _, origin_yaw]) if origin_yaw != 0.0 => {
+                let turned = (yaw_rad + origin_yaw).rem_euclid(std::f64::consts::TAU);
+                if turned > std::f64::consts::PI {
+                    turned - std::f64::consts::TAU
+                } else {
+                    turned
+                }
+            }
+            _ => yaw_rad,
+        }
+    }
+
+    /// How many decimals a map-frame coordinate keeps: enough for a cell centre and the
+    /// origin to be exact (0.05 m cells: 3, 1 m cells: 1), at least millimetres when the
+    /// origin turns the map, at most 6.
+    pub fn frame_decimals(&self) -> i32 {
+        let exact = |value: f64| {
+            (0..=6)
+                .find(|&d| {
+                    let scaled = value * 10f64.powi(d);
+                    (scaled - scaled.round()).abs() < 1e-6
+                })
+                .unwrap_or(6)
+        };
+        let mut decimals = exact(self.cell_size_m / 2.0);
+        if let Some([x, y, yaw]) = self.origin_m {
+            decimals = decimals.max(exact(x)).max(exact(y));
+            if yaw != 0.0 {
+                decimals = decimals.max(3);
+            }
+        }
+        decimals
+    }
+
+    /// A map-frame coordinate rounded to [`GridMap::frame_decimals`] (7.475, not
+    /// 7.4750000000000005).
+    pub fn round_m(&self, value: f64) -> f64 {
+        let scale = 10f64.powi(self.frame_decimals());
+        (value * scale).round() / scale
+    }
+
+    /// A grid-frame point as a user reads it: `(x, y) m` in the map frame.
+    pub fn describe_point_m(&self, point: [f64; 2]) -> String {
+        let [x, y] = self.to_map_frame(point);
+        let decimals = self.frame_decimals() as usize;
+        format!("({x:.decimals$}, {y:.decimals$}) m")
+    }
+
     /// Whether two maps have the same cells, endpoints and cell size (names may differ).
     pub fn same_layout(&self, other: &GridMap) -> bool {
         self.width == other.width

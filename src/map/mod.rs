@@ -1,6 +1,8 @@
 //! Grid maps: cells, the move rule, `N_exit`, terrain costs, generators and every file format.
 
 mod cell;
+pub mod clearance;
+pub mod endpoints;
 mod error;
 pub mod examples;
 pub mod formats;

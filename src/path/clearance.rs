@@ -1,5 +1,6 @@
 //! Clearance: the distance from a straight segment in world metres to the nearest obstacle
-//! cell (a square of the cell size) or to the map's border (off-map counts as blocked).
+//! cell (a square of the cell size) or to the map's border (off-map counts as blocked), and
+//! the first place where a track comes nearer than it should.
 
 use crate::map::{Cell, GridMap};
 
@@ -40,6 +41,51 @@ pub fn keeps_clearance(map: &GridMap, a: [f64; 2], b: [f64; 2], clearance_m: f64
     let cap_m = clearance_m.max(map.cell_size_m());
     let distance_m = segment_clearance_m(map, a, b, cap_m);
     distance_m >= clearance_m && distance_m > 0.0
+}
+
+/// Where a track first comes nearer an obstacle than it should.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClearanceBreach {
+    /// The first point of the track (grid frame, metres) nearer than the clearance.
+    pub point_m: [f64; 2],
+    /// The least distance of that segment from an obstacle or the border, metres.
+    pub distance_m: f64,
+}
+
+/// The first place where the track through `points` (grid frame, metres, in walking order)
+/// comes nearer than `clearance_m` to an obstacle or the border, or `None` when it keeps the
+/// clearance everywhere. The place is found to a quarter cell along the first such segment.
+pub fn first_breach(
+    map: &GridMap,
+    points: &[[f64; 2]],
+    clearance_m: f64,
+) -> Option<ClearanceBreach> {
+    let cap_m = clearance_m.max(map.cell_size_m());
+    let single = points.len() == 1;
+    let segments = points
+        .windows(2)
+        .map(|pair| (pair[0], pair[1]))
+        .chain(single.then(|| (points[0], points[0])));
+    for (a, b) in segments {
+        let distance_m = segment_clearance_m(map, a, b, cap_m);
+        if distance_m >= clearance_m && distance_m > 0.0 {
+            continue;
+        }
+        let length_m = (b[0] - a[0]).hypot(b[1] - a[1]);
+        let samples = (length_m / (map.cell_size_m() / 4.0)).ceil().max(1.0) as usize;
+        let point_m = (0..=samples)
+            .map(|k| {
+                let t = k as f64 / samples as f64;
+                [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
+            })
+            .find(|&p| segment_clearance_m(map, p, p, cap_m) < clearance_m)
+            .unwrap_or(a);
+        return Some(ClearanceBreach {
+            point_m,
+            distance_m,
+        });
+    }
+    None
 }
 
 /// Distance between a segment and an axis-aligned box: zero when they meet, otherwise the
@@ -110,5 +156,25 @@ mod tests {
         assert_eq!(segment_clearance_m(&map, [0.5, 0.5], [0.5, 3.0], 0.2), 0.2);
         assert!(!keeps_clearance(&map, [1.0, 5.5], [9.0, 5.5], 0.0));
         assert!(keeps_clearance(&map, [1.0, 5.5], [4.0, 5.5], 0.3));
+    }
+
+    #[test]
+    fn the_first_breach_is_named_where_the_track_comes_too_near() {
+        let mut map = GridMap::new("t", 10, 10).unwrap();
+        // Obstacle cell (5, 4) covers x in [5, 6], y in [5, 6].
+        map.set_blocked(Cell::new(5, 4), true);
+        let clear = [[1.5, 2.5], [8.5, 2.5], [8.5, 8.5]];
+        assert_eq!(first_breach(&map, &clear, 1.0), None);
+        // Eastward along y = 4.5, 0.5 m below the obstacle: nearer than 0.6 m from x = 4.67 on,
+        // which the quarter-cell samples find at 4.75; the segment's least distance is 0.5 m.
+        let near = [[1.5, 2.5], [1.5, 4.5], [8.5, 4.5]];
+        let breach = first_breach(&map, &near, 0.6).unwrap();
+        assert_eq!(breach.distance_m, 0.5);
+        assert!((breach.point_m[1] - 4.5).abs() < 1e-12);
+        assert!((4.0..=4.75).contains(&breach.point_m[0]), "{breach:?}");
+        assert!(
+            first_breach(&map, &[[0.2, 0.2]], 0.3).is_some(),
+            "near the border"
+        );
     }
 }

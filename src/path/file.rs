@@ -77,7 +77,10 @@ pub fn path_json(map: &GridMap, path: &GridPath, provenance: &PathProvenance) ->
         cost: path.cost(map),
         cells: &path.cells,
         grid_numbers: path.grid_numbers(map),
-        waypoints: waypoints(map, &path.cells),
+        waypoints: waypoints(map, &path.cells)
+            .into_iter()
+            .map(|waypoint| waypoint.in_map_frame(map))
+            .collect(),
     };
     pretty_text(&file).unwrap_or_default()
 }

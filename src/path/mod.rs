@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::map::{Cell, GridMap};
 
-pub use clearance::{keeps_clearance, segment_clearance_m};
+pub use clearance::{ClearanceBreach, first_breach, keeps_clearance, segment_clearance_m};
 pub use file::{PathFile, PathProvenance, parse_path_file, path_json, read_path_file};
 pub use metrics::{PathMetrics, metrics, wrap_angle_rad};
 
@@ -32,6 +32,18 @@ impl Waypoint {
     /// The world position `[x, y]` in metres.
     pub const fn position_m(&self) -> [f64; 2] {
         [self.x_m, self.y_m]
+    }
+
+    /// The waypoint (given in the grid frame, as planned) in `map`'s own frame: what files
+    /// and the user see ([`GridMap::to_map_frame`]).
+    pub fn in_map_frame(self, map: &GridMap) -> Self {
+        let [x_m, y_m] = map.to_map_frame(self.position_m());
+        Self {
+            x_m,
+            y_m,
+            yaw_rad: map.yaw_to_map_frame(self.yaw_rad),
+            ..self
+        }
     }
 }
 

@@ -9,6 +9,7 @@
 use rayon::prelude::*;
 
 use super::colormap::{Rgba, Scale, ValueRange, viridis};
+use crate::map::clearance::{LETHAL, MAX_INFLATION_COST};
 use crate::map::{Cell, GridMap};
 
 /// Colour of free cells.
@@ -194,6 +195,10 @@ pub struct LayerSet {
     pub best_so_far: bool,
     /// The A* optimal path.
     pub optimal: bool,
+    /// The robot's footprint band: the cells too near an obstacle for the robot, and the
+    /// inflation cost beyond them.
+    #[serde(default)]
+    pub footprint_band: bool,
 }
 
 impl Default for LayerSet {
@@ -210,8 +215,29 @@ impl Default for LayerSet {
             iteration_worst: false,
             best_so_far: true,
             optimal: true,
+            footprint_band: false,
         }
     }
+}
+
+/// The colour of the robot's lethal band: cells too near an obstacle for the robot.
+pub const FOOTPRINT_LETHAL: Rgba = [232, 120, 40, 255];
+
+/// `base` with the footprint band of a cell laid over it: the lethal band half covers it, the
+/// inflation cost tints it in proportion.
+fn with_band(base: Rgba, band: u8) -> Rgba {
+    let share = match band {
+        0 => return base,
+        LETHAL => 0.5,
+        extra => 0.35 * f64::from(extra) / f64::from(MAX_INFLATION_COST),
+    };
+    let mix = |a: u8, b: u8| (f64::from(a) * (1.0 - share) + f64::from(b) * share).round() as u8;
+    [
+        mix(base[0], FOOTPRINT_LETHAL[0]),
+        mix(base[1], FOOTPRINT_LETHAL[1]),
+        mix(base[2], FOOTPRINT_LETHAL[2]),
+        base[3],
+    ]
 }
 
 /// What a path layer is, which decides its colour and width.
@@ -270,6 +296,8 @@ pub struct SceneData<'a> {
     pub best_so_far: Option<&'a [Cell]>,
     /// The A* optimum.
     pub optimal: Option<&'a [Cell]>,
+    /// The robot's footprint band, one entry per cell ([`crate::map::clearance::Inflation::band`]).
+    pub footprint_band: Option<&'a [u8]>,
 }
 
 fn centre(cell: Cell) -> Point {
@@ -308,6 +336,9 @@ pub fn compose_in_range(
         })
     });
     let normalise = range.map(|range| range.normaliser());
+    let band = data
+        .footprint_band
+        .filter(|band| layers.footprint_band && band.len() == map.len());
     // Terrain lies under the heat map: free cells show their terrain unless a field covers them.
     // On every core: a 4096² map has 16.7 M cells to colour.
     let colors = map
@@ -315,14 +346,15 @@ pub fn compose_in_range(
         .par_iter()
         .zip(map.costs().par_iter())
         .enumerate()
-        .map(
-            |(index, (&blocked, &cost))| match (blocked, field, &normalise) {
+        .map(|(index, (&blocked, &cost))| {
+            let color = match (blocked, field, &normalise) {
                 (true, Some(_), Some(_)) => OBSTACLE_OVER_HEAT,
                 (true, _, _) => OBSTACLE,
                 (false, Some(values), Some(normalise)) => viridis(normalise(values[index])),
                 _ => terrain_color(cost),
-            },
-        )
+            };
+            band.map_or(color, |band| with_band(color, band[index]))
+        })
         .collect();
     primitives.push(Primitive::Cells { colors });
     if layers.grid_lines {

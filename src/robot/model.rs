@@ -408,6 +408,37 @@ impl Robot {
         Vec3::new(hip.x, hip.y, self.foot.radius_m - self.nominal_height_m)
     }
 
+    /// Half the length and half the width of the robot's outline seen from above, metres: the
+    /// body box and the feet of the nominal stance (each a circle of the foot radius under its
+    /// hip), whichever reaches further.
+    pub fn footprint_half_extents_m(&self) -> [f64; 2] {
+        let [length, width, _] = self.body.size_m;
+        Leg::ALL
+            .into_iter()
+            .fold([length / 2.0, width / 2.0], |[x, y], leg| {
+                let foot = self.nominal_foot_m(leg);
+                [
+                    x.max(foot.x.abs() + self.foot.radius_m),
+                    y.max(foot.y.abs() + self.foot.radius_m),
+                ]
+            })
+    }
+
+    /// The radius of the largest circle inside the outline (nav2's inscribed radius), metres:
+    /// the half width for a robot longer than wide. A path that keeps this far plus the
+    /// clearance from every obstacle fits the body, sideways included.
+    pub fn inscribed_radius_m(&self) -> f64 {
+        let [half_length, half_width] = self.footprint_half_extents_m();
+        half_length.min(half_width)
+    }
+
+    /// The radius of the smallest circle around the outline (nav2's circumscribed radius),
+    /// metres: what a turn in place sweeps.
+    pub fn circumscribed_radius_m(&self) -> f64 {
+        let [half_length, half_width] = self.footprint_half_extents_m();
+        half_length.hypot(half_width)
+    }
+
     /// The whole robot's mass in kilograms.
     pub fn total_mass_kg(&self) -> f64 {
         let leg =
@@ -418,6 +449,16 @@ impl Robot {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_builtin_outline_is_its_body_and_feet() {
+        let robot = Robot::builtin().unwrap();
+        // Body 0.80 × 0.40 m; the feet stand 0.20 m out with a 0.02 m radius.
+        let [half_length, half_width] = robot.footprint_half_extents_m();
+        assert!((half_length - 0.40).abs() < 1e-12 && (half_width - 0.22).abs() < 1e-12);
+        assert!((robot.inscribed_radius_m() - 0.22).abs() < 1e-12);
+        assert!((robot.circumscribed_radius_m() - 0.40_f64.hypot(0.22)).abs() < 1e-12);
+    }
+
     use super::*;
 
     #[test]

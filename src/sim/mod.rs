@@ -571,7 +571,9 @@ pub fn simulate_with(
         totals.steps += 1;
     }
     totals.wall_time_s = clock.elapsed().as_secs_f64();
-    totals.reached_goal = map.map(|map| {
+    // The goal is judged at the end of the plan: a run cut short by `duration_s` says nothing.
+    let whole_plan = config.horizon_s(plan) >= plan.duration_s();
+    totals.reached_goal = map.filter(|_| whole_plan).map(|map| {
         records
             .last()
             .and_then(|r| map.cell_at_m(r.com_m[0], r.com_m[1]))

@@ -102,7 +102,8 @@ pub struct Summary {
     pub commanded_yaw_deg: f64,
     /// Yaw the body turned over the simulated time, degrees.
     pub achieved_yaw_deg: f64,
-    /// Achieved over commanded yaw, percent (`None` when nothing was commanded).
+    /// Achieved over commanded yaw, percent (`None` when less than [`MIN_RATIO_YAW_DEG`] was
+    /// commanded: a ratio to a sliver of a turn says nothing).
     pub yaw_ratio_percent: Option<f64>,
     /// Achieved yaw of each steering cycle, degrees.
     pub per_cycle_yaw_deg: Vec<Option<f64>>,
@@ -120,7 +121,8 @@ pub struct Summary {
     pub nominal_height_m: f64,
     /// How many times a non-foot part started touching an obstacle.
     pub obstacle_contacts: u32,
-    /// Whether the CoM ended in the goal cell (`None` without a map).
+    /// Whether the CoM ended in the goal cell (`None` without a map, or when `duration_s` cut
+    /// the run short of the plan's end).
     pub reached_goal: Option<bool>,
     /// Largest CoM distance from the planned path, metres.
     pub max_path_deviation_m: f64,
@@ -142,6 +144,39 @@ pub struct Summary {
     pub solver_iterations: usize,
     /// Physics steps taken.
     pub steps: u64,
+}
+
+/// The least commanded yaw, degrees, that the summary gives a percentage of.
+pub const MIN_RATIO_YAW_DEG: f64 = 1.0;
+
+impl Summary {
+    /// What went wrong with the walk, in words, worst first (empty when the robot walked the
+    /// whole plan upright, touched no obstacle and, on a map, ended in the goal cell).
+    pub fn failures(&self) -> Vec<String> {
+        let mut failures = Vec::new();
+        match self.status {
+            Status::Fell => failures.push(format!("fell after {:.1} s", self.sim_time_s)),
+            Status::NonFinite => failures.push(format!(
+                "the physics diverged after {:.1} s",
+                self.sim_time_s
+            )),
+            Status::Completed | Status::Stopped => {}
+        }
+        if self.obstacle_contacts > 0 {
+            failures.push(format!(
+                "{} obstacle contact{}",
+                self.obstacle_contacts,
+                if self.obstacle_contacts == 1 { "" } else { "s" }
+            ));
+        }
+        if self.reached_goal == Some(false) {
+            failures.push(format!(
+                "goal not reached (ended {:.2} m off the path at most)",
+                self.max_path_deviation_m
+            ));
+        }
+        failures
+    }
 }
 
 /// What the run loop tracked besides the records.
@@ -238,7 +273,7 @@ pub(super) fn summarise(
         fell: totals.status == Status::Fell,
         commanded_yaw_deg,
         achieved_yaw_deg,
-        yaw_ratio_percent: (commanded_yaw_deg.abs() > 1e-9)
+        yaw_ratio_percent: (commanded_yaw_deg.abs() >= MIN_RATIO_YAW_DEG)
             .then(|| 100.0 * achieved_yaw_deg / commanded_yaw_deg),
         per_cycle_yaw_deg: cycles.iter().map(|c| c.achieved_deg).collect(),
         cycles,

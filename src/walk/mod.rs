@@ -15,13 +15,13 @@ pub mod trajectory;
 use std::path::PathBuf;
 
 pub use provenance::WalkProvenance;
-pub use route::{RouteError, RoutePlanner, RouteRequest, plan_route};
+pub use route::{Footprint, NoRoom, RouteError, RoutePlanner, RouteRequest, plan_route};
 pub use trajectory::{Trajectory, WalkState};
 
 use crate::gait::preset::{self, Preset};
 use crate::gait::{GaitError, GaitParams, GaitPlan, plan_along_path};
 use crate::map::{Cell, GridMap};
-use crate::path::PathProvenance;
+use crate::path::{PathProvenance, Waypoint, first_breach};
 use crate::robot::Robot;
 use crate::settings::{Bounds, Kind, Param};
 
@@ -116,6 +116,21 @@ pub struct PlannedWalk {
 }
 
 impl PlannedWalk {
+    /// Where the planned body track first comes nearer than `clearance_m` to an obstacle (or
+    /// the map's border), in words with the place in the map frame; `None` when it keeps the
+    /// clearance everywhere, or walks no map. What the gait check reports, so that "Gait OK"
+    /// predicts a walk that touches nothing.
+    pub fn clearance_problem(&self, clearance_m: f64) -> Option<String> {
+        let map = self.map.as_ref()?;
+        let points: Vec<[f64; 2]> = self.plan.route().iter().map(Waypoint::position_m).collect();
+        let breach = first_breach(map, &points, clearance_m)?;
+        Some(format!(
+            "the body track comes within {:.3} m of an obstacle at {}, less than the clearance {clearance_m:.2} m (plan for the robot's footprint, or lower clearance_m)",
+            breach.distance_m,
+            map.describe_point_m(breach.point_m)
+        ))
+    }
+
     /// Plans `spec` for `robot` with the gait parameters `params`: the path first where it is
     /// to be planned, then the gait along it (or the steering experiment's turn in place).
     pub fn plan(robot: &Robot, params: &GaitParams, spec: WalkSpec) -> Result<Self, WalkError> {

@@ -42,13 +42,7 @@ impl MapDocument {
     pub fn open(path: &Path) -> Result<(Self, Vec<String>), FileError> {
         let loaded = load_map(path, &LoadOptions::default())?;
         let mut warnings = loaded.warnings.clone();
-        if loaded.endpoints_guessed {
-            warnings.push(format!(
-                "the file stores no start or goal: start put on {} and goal on {} (move them with the Start and Goal tools, S and G)",
-                loaded.map.start(),
-                loaded.map.goal()
-            ));
-        }
+        warnings.extend(loaded.endpoints_note("move them with the Start and Goal tools (S and G)"));
         let mut document = Self::new(loaded.map);
         if loaded.format == MapFormat::DiacoJson {
             document.path = Some(path.to_owned());

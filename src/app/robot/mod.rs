@@ -13,7 +13,7 @@ pub mod walk;
 use std::sync::Arc;
 
 use crate::app::job::Job;
-use crate::walk::{Trajectory, WalkState};
+use crate::walk::{Footprint, Trajectory, WalkState};
 
 use crate::app::robot::channels::Channels;
 use crate::app::robot::frame_export::FrameExport;
@@ -195,6 +195,9 @@ pub struct RobotState {
     pub robot: Result<Robot, String>,
     /// What is walked.
     pub source: WalkSource,
+    /// What the walked path is planned for (`None`: [`Footprint::default_for`] the map — the
+    /// robot on SLAM maps, a point on the paper's 1 m grids).
+    pub footprint: Option<Footprint>,
     /// The gait parameters.
     pub params: GaitParams,
     /// The steering experiment's total turn, degrees.
@@ -242,6 +245,7 @@ impl Default for RobotState {
         Self {
             robot,
             source: WalkSource::Path,
+            footprint: None,
             params: GaitParams::default(),
             turn_deg: STEERING_TURN_DEG,
             horizon_s: 0.0,

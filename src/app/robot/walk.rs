@@ -9,7 +9,9 @@ use crate::gait::{GaitParams, GaitPlan, GaitSample};
 use crate::map::{Cell, GridMap};
 use crate::path::PathProvenance;
 use crate::robot::Robot;
-use crate::walk::{PlannedWalk, Route, WalkProvenance, WalkSpec};
+use crate::walk::{
+    Footprint, PlannedWalk, Route, RoutePlanner, RouteRequest, WalkProvenance, WalkSpec,
+};
 
 /// What the robot walks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -43,6 +45,11 @@ pub struct GaitRequest {
     pub turn_deg: f64,
     /// The path, for [`WalkSource::Path`].
     pub path: Option<WalkPath>,
+    /// What the walked path is planned for: the robot (planned again on the map's inflated
+    /// configuration space, with the planner and seed that found the path) or a point (the
+    /// path as it is); `None`: [`Footprint::default_for`] the map. The avoidance experiment
+    /// always walks its path as it is.
+    pub footprint: Option<Footprint>,
 }
 
 /// A gait that passed the check: planned, and every sample of its timeline within reach and
@@ -61,6 +68,9 @@ pub struct PlannedGait {
     pub map: Option<GridMap>,
     /// Where it came from, for the files it is exported to.
     pub provenance: WalkProvenance,
+    /// Where the planned body track first comes nearer than the clearance to an obstacle, in
+    /// words (`None`: it keeps the clearance everywhere, and the gait is OK).
+    pub clearance_problem: Option<String>,
 }
 
 /// The app's name in the provenance of what it exports.
@@ -76,15 +86,35 @@ pub fn plan_gait(
         (WalkSource::Steering, _, _) => WalkSpec::Steering {
             turn_deg: request.turn_deg,
         },
-        (WalkSource::Path, Some(path), Some(map)) => WalkSpec::OnMap {
-            map: Box::new(map),
-            map_file: None,
-            route: Route::Found {
-                cells: path.cells.clone(),
-                by: path.provenance.clone(),
-            },
-            preset: (request.params == Preset::Avoidance.params()).then_some(Preset::Avoidance),
-        },
+        (WalkSource::Path, Some(path), Some(map)) => {
+            let preset =
+                (request.params == Preset::Avoidance.params()).then_some(Preset::Avoidance);
+            let footprint = match preset {
+                Some(Preset::Avoidance) => None,
+                _ => request
+                    .footprint
+                    .unwrap_or_else(|| Footprint::default_for(&map, robot))
+                    .inflation(robot, &request.params),
+            };
+            let route = match footprint {
+                None => Route::Found {
+                    cells: path.cells.clone(),
+                    by: path.provenance.clone(),
+                },
+                Some(footprint) => Route::Plan(RouteRequest {
+                    planner: planner_of(&path.provenance),
+                    seed: path.provenance.seed.unwrap_or(1),
+                    corner_cutting: false,
+                    footprint: Some(footprint),
+                }),
+            };
+            WalkSpec::OnMap {
+                map: Box::new(map),
+                map_file: None,
+                route,
+                preset,
+            }
+        }
         (WalkSource::Path, _, _) => return Err("no path to walk".to_owned()),
     };
     let mut walk = PlannedWalk::plan(robot, &request.params, spec).map_err(|e| e.to_string())?;
@@ -92,10 +122,21 @@ pub fn plan_gait(
     let timeline = walk.plan.timeline().map_err(|e| e.to_string())?;
     Ok(PlannedGait {
         channels: Channels::from_plan(&timeline),
+        clearance_problem: walk.clearance_problem(request.params.clearance_m),
         request,
         plan: walk.plan,
         timeline,
         map: walk.map,
         provenance: walk.provenance,
     })
+}
+
+/// The walk planner closest to the one that found the editor's path: A* for A*, the paper's
+/// DIACO for DIACO, and DIACO+ (which finds the optimum on large maps) for every other colony.
+fn planner_of(provenance: &PathProvenance) -> RoutePlanner {
+    match provenance.algorithm.as_str() {
+        "astar" => RoutePlanner::Astar,
+        "diaco" => RoutePlanner::Diaco,
+        _ => RoutePlanner::DiacoPlus,
+    }
 }

@@ -2,6 +2,7 @@
 //! tests drive them directly or through the UI.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::app::dialogs::{DialogPurpose, DialogRequest, FileDialogs};
@@ -17,6 +18,7 @@ use crate::map::{Cell, GridMap, MoveRule};
 use crate::plan::GridPath;
 use crate::plan::params::Parameters;
 use crate::render::layers::LayerSet;
+use robot::FootprintKey;
 
 mod editing;
 mod exports;
@@ -100,6 +102,9 @@ pub struct Studio {
     pub quit_confirmed: bool,
     /// The A* optimum, with the revision and move rule it was computed for.
     optimal: Option<(u64, MoveRule, Option<GridPath>)>,
+    /// The robot's footprint band of the map ([`Studio::footprint_band`]), with what it was
+    /// computed for.
+    footprint_band: Option<(FootprintKey, Arc<Vec<u8>>)>,
 }
 
 /// What the status bar says when the user cancels a file dialog.
@@ -144,6 +149,7 @@ impl Studio {
             wake,
             quit_confirmed: false,
             optimal: None,
+            footprint_band: None,
         }
     }
 

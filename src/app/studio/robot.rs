@@ -17,11 +17,72 @@ use crate::export::sim::{read_sim_csv, write_sim_csv, write_sim_json};
 use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
 use crate::gait::preset::Preset;
+use crate::map::clearance::{ClearanceField, LETHAL};
 use crate::robot::Robot;
 use crate::robot::urdf::to_urdf;
-use crate::walk::{Trajectory, WalkProvenance};
+use crate::walk::{Footprint, Trajectory, WalkProvenance};
+
+/// What a footprint band was computed for: the document and its revision, and the lethal
+/// distance, inflation radius and cost scaling (as bits).
+pub type FootprintKey = ((u64, u64), [u64; 3]);
+
+/// Maps up to this many cells get their footprint band (and the editor's "too near for the
+/// robot" warning) whether the layer is on or not: one distance transform takes a few
+/// milliseconds there.
+const ALWAYS_BANDED_CELLS: usize = 1 << 20;
 
 impl Studio {
+    /// The robot's footprint band of the map (cells too near an obstacle for the robot, and the
+    /// inflation cost beyond: [`crate::map::clearance::Inflation::band`]) for the Robot tab's
+    /// robot and gait parameters, computed once per edit; `None` when the layer is off on a
+    /// large map, or the robot model is unusable.
+    pub fn footprint_band(&mut self) -> Option<Arc<Vec<u8>>> {
+        let map = self.doc.map();
+        if !self.layers.footprint_band && map.len() > ALWAYS_BANDED_CELLS {
+            return None;
+        }
+        let robot = self.robot.robot.as_ref().ok()?;
+        let inflation = Footprint::Robot.inflation(robot, &self.robot.params)?;
+        let key = (
+            (self.doc.id(), self.doc.revision()),
+            [
+                inflation.lethal_m.to_bits(),
+                inflation.radius_m.to_bits(),
+                inflation.cost_scaling.to_bits(),
+            ],
+        );
+        if let Some((kept, band)) = &self.footprint_band
+            && *kept == key
+        {
+            return Some(Arc::clone(band));
+        }
+        let band = Arc::new(inflation.band(map, &ClearanceField::new(map)));
+        self.footprint_band = Some((key, Arc::clone(&band)));
+        Some(band)
+    }
+
+    /// The lethal distance of the robot's footprint, metres (inscribed radius plus clearance).
+    pub fn footprint_lethal_m(&self) -> Option<f64> {
+        let robot = self.robot.robot.as_ref().ok()?;
+        Footprint::Robot
+            .inflation(robot, &self.robot.params)
+            .map(|inflation| inflation.lethal_m)
+    }
+
+    /// How many cells of the shown path lie too near an obstacle for the robot, when any do
+    /// and the band is known: what the editor warns of.
+    pub fn shown_path_too_near(&mut self) -> Option<usize> {
+        let (path, _) = self.result_path()?;
+        let band = self.footprint_band()?;
+        let map = self.doc.map();
+        let near = path
+            .cells
+            .iter()
+            .filter(|&&cell| map.contains(cell) && band[map.index(cell)] == LETHAL)
+            .count();
+        (near > 0).then_some(near)
+    }
+
     /// The gait the Robot tab asks for now.
     fn gait_request(&self) -> Result<GaitRequest, String> {
         let path = match self.robot.source {
@@ -40,6 +101,7 @@ impl Studio {
             params: self.robot.params,
             turn_deg: self.robot.turn_deg,
             path,
+            footprint: self.robot.footprint,
         })
     }
 

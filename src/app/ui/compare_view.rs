@@ -309,7 +309,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                 frames[i],
                 &studio.layers,
                 hovered,
-                optimal_cells,
+                (optimal_cells, None),
             )
         })
     });

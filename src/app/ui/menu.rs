@@ -276,6 +276,8 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
             ui.checkbox(&mut layers.iteration_worst, "Iteration worst path");
             ui.checkbox(&mut layers.best_so_far, "Best path so far");
             ui.checkbox(&mut layers.optimal, "A* optimal path");
+            ui.checkbox(&mut layers.footprint_band, "Robot footprint band")
+                .on_hover_text("Orange: cells nearer an obstacle than the robot's inscribed radius + clearance, where the robot cannot go; lighter beyond: nav2's inflation cost, which keeps its paths in the middle of the free space (Robot tab: clearance, inflation radius, cost scaling)");
             ui.separator();
             if ui.button("Fit map to view").clicked() {
                 request = MenuRequest::FitView;

@@ -185,6 +185,16 @@ fn run_report_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         ui.monospace(report.found_in.map_or_else(dash, |k| k.to_string()));
         ui.end_row();
     });
+    if studio.layers.footprint_band
+        && let Some(near) = studio.shown_path_too_near()
+    {
+        let need = studio.footprint_lethal_m().unwrap_or(0.0);
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            format!("Not walkable: {near} cells of this path lie nearer an obstacle than the robot's {need:.2} m"),
+        )
+        .on_hover_text("The planners plan for a point. The Robot tab plans the walk again for the robot's footprint (View ▸ Robot footprint band shows where it cannot go).");
+    }
     let height = NOTICE_ROWS * ui.text_style_height(&egui::TextStyle::Body);
     let width = ui.available_width();
     let (rect, _) = ui.allocate_exact_size(egui::vec2(width, height), egui::Sense::hover());

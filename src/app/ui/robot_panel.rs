@@ -10,6 +10,7 @@ use crate::gait::preset::Preset;
 use crate::gait::{GAIT_PARAMETERS, GaitParams, TurnMode};
 use crate::settings::{Kind, Param};
 use crate::sim::{DURATION_S, FEEDBACK, FOOT_SPRING, Summary};
+use crate::walk::Footprint;
 
 /// The gait parameters, each from its descriptor in [`GAIT_PARAMETERS`]; returns whether one
 /// changed.
@@ -73,13 +74,26 @@ fn summary_ui(ui: &mut egui::Ui, summary: &Summary) {
         summary.substeps,
         summary.solver_iterations
     ));
-    let ratio = summary
-        .yaw_ratio_percent
-        .map_or_else(String::new, |r| format!(" ({r:.1} %)"));
-    ui.label(format!(
-        "yaw {:.1} of {:.1} deg commanded{ratio}",
-        summary.achieved_yaw_deg, summary.commanded_yaw_deg
-    ));
+    let failures = summary.failures();
+    if failures.is_empty() {
+        ui.label(if summary.reached_goal == Some(true) {
+            "Walk OK: the robot reached the goal"
+        } else {
+            "Walk OK: upright, no obstacle touched"
+        });
+    } else {
+        ui.colored_label(
+            ui.visuals().error_fg_color,
+            format!("The walk failed: {}", failures.join(", ")),
+        );
+    }
+    ui.label(match summary.yaw_ratio_percent {
+        Some(ratio) => format!(
+            "yaw {:.1} of {:.1} deg commanded ({ratio:.1} %)",
+            summary.achieved_yaw_deg, summary.commanded_yaw_deg
+        ),
+        None => format!("yaw {:.1} deg", summary.achieved_yaw_deg),
+    });
     if !summary.per_cycle_yaw_deg.is_empty() {
         let cycles: Vec<String> = summary
             .per_cycle_yaw_deg
@@ -105,13 +119,6 @@ fn summary_ui(ui: &mut egui::Ui, summary: &Summary) {
         "path deviation max {:.3} m, mean {:.3} m; {} obstacle contacts",
         summary.max_path_deviation_m, summary.mean_path_deviation_m, summary.obstacle_contacts
     ));
-    if let Some(reached) = summary.reached_goal {
-        ui.label(if reached {
-            "the CoM reached the goal cell"
-        } else {
-            "the CoM did not reach the goal cell"
-        });
-    }
 }
 
 /// A wall-clock time to read at a glance: `0.4 s`, `12 s`, `3 min 05 s`.
@@ -344,6 +351,18 @@ pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         ui.radio_value(source, WalkSource::Steering, "Steer in place")
             .on_hover_text("The paper's steering experiment on flat ground");
     });
+    if studio.robot.source == WalkSource::Path {
+        ui.horizontal(|ui| {
+            let footprint = &mut studio.robot.footprint;
+            ui.label("Plan for");
+            ui.radio_value(footprint, None, "auto")
+                .on_hover_text("The robot's footprint on maps with cells narrower than the robot (SLAM maps), a point on grids whose cells are as wide as the robot (the paper's 1 m grids, walked as the paper does)");
+            ui.radio_value(footprint, Some(Footprint::Robot), "the robot")
+                .on_hover_text("Plan the path again for the robot's footprint, with the planner and seed of the editor's path: cells nearer an obstacle than the inscribed radius + clearance are walls, and nav2's inflation cost keeps the path in the middle of the free space (the avoidance preset walks the paper's 1 m corridors as the paper does, for a point)");
+            ui.radio_value(footprint, Some(Footprint::Point), "a point")
+                .on_hover_text("Walk the editor's path as it is: it may run one cell from a wall, too near for the body");
+        });
+    }
     let settled = !ui.input(|i| i.pointer.any_down());
     studio.robot.commit_params(settled);
     studio.sync_robot();
@@ -397,12 +416,24 @@ fn gait_status_ui(ui: &mut egui::Ui, studio: &Studio) {
         ui.colored_label(ui.visuals().error_fg_color, problem.to_owned());
     } else if let Some(gait) = robot.current_gait() {
         let plan = &gait.plan;
-        ui.label(format!(
-            "Gait OK: {:.1} s, {} steering cycles, {} samples",
+        let figures = format!(
+            "{:.1} s, {} steering cycles, {} samples",
             plan.duration_s(),
             plan.steering_cycles(),
             gait.timeline.len()
-        ));
+        );
+        match &gait.clearance_problem {
+            None => {
+                ui.label(format!("Gait OK: {figures}"));
+            }
+            Some(problem) => {
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    format!("Gait too near an obstacle: {problem}"),
+                );
+                ui.label(figures);
+            }
+        }
     } else {
         ui.label("Checking the gait (IK and joint limits of every sample)...");
     }

@@ -18,9 +18,16 @@ pub fn session_scene(
     frame: Option<&Snapshot>,
     layers: &LayerSet,
     hovered: Option<Cell>,
-    optimal: Option<&[Cell]>,
+    (optimal, footprint_band): (Option<&[Cell]>, Option<&[u8]>),
 ) -> MapScene {
-    scene_of(map, session, frame, layers, (hovered, optimal), None)
+    scene_of(
+        map,
+        session,
+        frame,
+        layers,
+        (hovered, optimal, footprint_band),
+        None,
+    )
 }
 
 /// [`session_scene`] with the heat map coloured over `range` (a scale shared by two views),
@@ -33,7 +40,14 @@ pub fn session_scene_in_range(
     (hovered, optimal): (Option<Cell>, Option<&[Cell]>),
     range: ValueRange,
 ) -> MapScene {
-    scene_of(map, session, frame, layers, (hovered, optimal), Some(range))
+    scene_of(
+        map,
+        session,
+        frame,
+        layers,
+        (hovered, optimal, None),
+        Some(range),
+    )
 }
 
 fn scene_of(
@@ -41,7 +55,7 @@ fn scene_of(
     session: &PlannerSession,
     frame: Option<&Snapshot>,
     layers: &LayerSet,
-    (hovered, optimal): (Option<Cell>, Option<&[Cell]>),
+    (hovered, optimal, footprint_band): (Option<Cell>, Option<&[Cell]>, Option<&[u8]>),
     range: Option<ValueRange>,
 ) -> MapScene {
     let pheromone: Option<Vec<f64>> = frame
@@ -66,6 +80,7 @@ fn scene_of(
         iteration_worst: frame.map(|f| f.record.worst_path.as_slice()),
         best_so_far: frame.map(|f| f.best_so_far.as_slice()),
         optimal,
+        footprint_band,
     };
     compose_in_range(map, &data, layers, range)
 }
@@ -84,6 +99,9 @@ pub struct SceneKey {
     corner_cutting: bool,
     astar: Option<(u64, bool)>,
     range: Option<ValueRange>,
+    /// The footprint's lethal distance, while the band layer shows (the gait parameters change
+    /// it).
+    footprint_lethal: Option<u64>,
 }
 
 impl SceneKey {
@@ -109,6 +127,10 @@ impl SceneKey {
                 .as_ref()
                 .map(|(revision, path)| (*revision, path.is_some())),
             range,
+            footprint_lethal: studio
+                .footprint_lethal_m()
+                .filter(|_| studio.layers.footprint_band)
+                .map(f64::to_bits),
         }
     }
 }
@@ -204,6 +226,12 @@ fn compose_editor_scene(studio: &mut Studio) -> MapScene {
     } else {
         None
     };
+    let band = if studio.layers.footprint_band {
+        studio.footprint_band()
+    } else {
+        None
+    };
+    let band = band.as_deref().map(Vec::as_slice);
     let map = studio.doc.map();
     match (&studio.planner.session, studio.planner.algorithm) {
         (Some(session), Algorithm::Aco | Algorithm::Diaco) if studio.session_fits_map() => {
@@ -213,7 +241,7 @@ fn compose_editor_scene(studio: &mut Studio) -> MapScene {
                 studio.shown_snapshot(),
                 &studio.layers,
                 studio.hovered,
-                optimal.as_deref(),
+                (optimal.as_deref(), band),
             )
         }
         _ => {
@@ -227,6 +255,7 @@ fn compose_editor_scene(studio: &mut Studio) -> MapScene {
             let data = SceneData {
                 best_so_far: astar,
                 optimal: optimal.as_deref(),
+                footprint_band: band,
                 ..SceneData::default()
             };
             compose(map, &data, &studio.layers)
@@ -297,6 +326,7 @@ mod tests {
             corner_cutting: false,
             astar: None,
             range: None,
+            footprint_lethal: None,
         }
     }
 

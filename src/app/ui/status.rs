@@ -1,5 +1,5 @@
-//! The status bar: the hovered cell's grid number, column and row, τ, η, `N_exit` and
-//! potential-field force, the last message, and the frame time.
+//! The status bar: the hovered cell's grid number, column and row, its centre in the map frame,
+//! τ, η, `N_exit` and potential-field force, the last message, and the frame time.
 
 use crate::app::planning::session::PlannerSession;
 use crate::app::studio::{Message, Studio};
@@ -33,6 +33,7 @@ pub fn cell_readout(
     let mut parts = vec![
         format!("n = {}", map.grid_number(cell)),
         format!("col {} row {}", cell.col, cell.row),
+        map.describe_point_m(map.centre_m(cell)),
         format!("N_exit {}", map.n_exit(cell)),
     ];
     if map.is_blocked(cell) {

@@ -21,6 +21,7 @@ pub mod scen;
 
 use std::path::{Path, PathBuf};
 
+use super::endpoints::{self, PlacedEndpoints};
 use super::grid::GridMap;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil::{self, read_text};
@@ -107,21 +108,27 @@ pub struct LoadedMap {
     pub format: MapFormat,
     /// Non-fatal remarks (substituted characters, unknown cells, …).
     pub warnings: Vec<String>,
-    /// Whether the format stores no start and goal, so they were placed on the first and the
-    /// last free cell in reading order.
-    pub endpoints_guessed: bool,
+    /// Where start and goal were put when the format stores none
+    /// ([`endpoints::place_far_apart`]: far apart in the largest free area).
+    pub endpoints_placed: Option<PlacedEndpoints>,
 }
 
 impl LoadedMap {
-    /// A sentence telling where guessed endpoints were put, for formats without them.
-    pub fn endpoints_note(&self) -> Option<String> {
-        self.endpoints_guessed.then(|| {
-            format!(
-                "the format stores no start or goal: start placed on the first free cell {} and goal on the last free cell {} (set them with --start/--goal)",
-                self.map.start(),
-                self.map.goal()
-            )
-        })
+    /// A sentence telling where placed endpoints were put, for formats without them; `how`
+    /// says how to move them (a flag, or the app's tools).
+    pub fn endpoints_note(&self, how: &str) -> Option<String> {
+        let placed = self.endpoints_placed?;
+        let map = &self.map;
+        Some(format!(
+            "the format stores no start or goal: start {} {} and goal {} {} were placed {:.1} m apart in the largest free area ({} of the map's {} free cells, where a path can join them), each with room around it; {how}",
+            placed.start,
+            map.describe_point_m(map.centre_m(placed.start)),
+            placed.goal,
+            map.describe_point_m(map.centre_m(placed.goal)),
+            placed.distance_m,
+            placed.area_cells,
+            placed.free_cells,
+        ))
     }
 }
 
@@ -164,15 +171,19 @@ pub fn load_map(path: &Path, options: &LoadOptions) -> Result<LoadedMap, FileErr
             (map, format)
         }
     };
-    let endpoints_guessed = matches!(
-        format,
-        MapFormat::MovingAi | MapFormat::Ros | MapFormat::Png
-    );
+    let mut map = map;
+    let endpoints_placed = match format {
+        MapFormat::MovingAi | MapFormat::Ros | MapFormat::Png => Some(
+            endpoints::place_far_apart(&mut map)
+                .map_err(|e| FileError::whole(path, e.to_string()))?,
+        ),
+        MapFormat::DiacoJson | MapFormat::Literature => None,
+    };
     Ok(LoadedMap {
         map,
         format,
         warnings,
-        endpoints_guessed,
+        endpoints_placed,
     })
 }
 
