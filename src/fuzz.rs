@@ -16,6 +16,7 @@ use crate::export::sim::parse_sim_csv;
 use crate::gait::GaitParams;
 use crate::gait::preset::{avoidance_map, steering};
 use crate::map::formats::{diaco_json, literature, movingai, pgm, png, ros, scen};
+use crate::map::frame::Frame;
 use crate::path::parse_path_file;
 use crate::plan::run_file::RunFile;
 use crate::robot::Robot;
@@ -197,7 +198,7 @@ pub fn gait_json(data: &[u8]) -> Option<Reading> {
 
 /// Gait timeline CSV of `diaco gait --out`.
 pub fn gait_csv(data: &[u8]) -> Option<Reading> {
-    read_text(data, parse_gait_csv)
+    read_text(data, |text| parse_gait_csv(text, &Frame::IDENTITY))
 }
 
 /// How long an accepted robot is simulated, seconds: enough steps for a bad model to blow up.
@@ -219,5 +220,5 @@ pub fn robot(data: &[u8]) -> Option<Reading> {
 
 /// Simulation logs of `diaco simulate --out`.
 pub fn sim_log(data: &[u8]) -> Option<Reading> {
-    read_text(data, parse_sim_csv)
+    read_text(data, |text| parse_sim_csv(text, &Frame::IDENTITY))
 }

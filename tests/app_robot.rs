@@ -467,7 +467,11 @@ fn exports_write_files_through_the_dialog() {
     assert_eq!(sim["format"], "diaco-sim");
     assert_eq!(sim["status"], "completed");
     assert!(read("robot.urdf").contains("<robot"));
-    let records = diaco::export::sim::read_sim_csv(&dir.path().join("sim.csv")).unwrap();
+    let records = diaco::export::sim::read_sim_csv(
+        &dir.path().join("sim.csv"),
+        &diaco::map::frame::Frame::IDENTITY,
+    )
+    .unwrap();
     let simulated = harness
         .state()
         .studio

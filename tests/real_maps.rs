@@ -274,3 +274,63 @@ fn a_slam_map_without_endpoints_gets_them_where_a_path_joins_them() {
         "{text}"
     );
 }
+
+#[test]
+fn gait_and_simulation_files_are_in_the_map_frame_and_walk_back_from_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let (csv, json, sim) = (
+        dir.path().join("gait.csv"),
+        dir.path().join("gait.json"),
+        dir.path().join("sim.json"),
+    );
+    let planned = diaco(&[
+        "gait",
+        "--map",
+        DEPOT,
+        "--start",
+        "116,149",
+        "--goal",
+        "467,61",
+        "--algo",
+        "astar",
+        "--out",
+        csv.to_str().unwrap(),
+        "--json-out",
+        json.to_str().unwrap(),
+    ]);
+    assert!(planned.status.success(), "{planned:?}");
+    let gait: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(
+        gait["frame"]["origin_m"],
+        serde_json::json!([-7.14, -7.83, 0.0])
+    );
+    // Cell (116, 149) of the 604 × 307 map at 0.05 m, from the origin (−7.14, −7.83).
+    assert_eq!(gait["initial_pose"]["x_m"], -1.315);
+    assert_eq!(gait["initial_pose"]["y_m"], 0.045);
+    let first_row = std::fs::read_to_string(&csv).unwrap();
+    let first: Vec<&str> = first_row.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!((first[1], first[2]), ("-1.315000", "0.045000"));
+    // Walked back on the map it was planned on: the body starts where the file says.
+    let walked = diaco(&[
+        "simulate",
+        "--gait",
+        json.to_str().unwrap(),
+        "--map",
+        DEPOT,
+        "--set",
+        "duration_s=2",
+        "--json-out",
+        sim.to_str().unwrap(),
+    ]);
+    assert!(walked.status.success(), "{walked:?}");
+    assert!(!stderr(&walked).contains("origin"), "{walked:?}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&sim).unwrap()).unwrap();
+    let end_x = summary["final_pose"]["x_m"].as_f64().unwrap();
+    let end_y = summary["final_pose"]["y_m"].as_f64().unwrap();
+    assert!(
+        (end_x + 1.315).abs() < 0.05 && (end_y - 0.045).abs() < 0.05,
+        "{summary}"
+    );
+}

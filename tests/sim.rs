@@ -126,7 +126,8 @@ fn the_same_inputs_give_a_bit_identical_log() {
     };
     let (a, b) = (run(&plan, &config), run(&plan, &config));
     assert_eq!(a.records, b.records);
-    assert_eq!(sim_csv(&a.records), sim_csv(&b.records));
+    let grid = diaco::map::frame::Frame::IDENTITY;
+    assert_eq!(sim_csv(&a.records, &grid), sim_csv(&b.records, &grid));
 }
 
 #[test]

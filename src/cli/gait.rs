@@ -8,6 +8,8 @@ use clap::{ArgGroup, Args};
 use crate::export::gait::{write_gait_csv, write_gait_json};
 use crate::gait::preset::{Preset, STEERING_TURN_DEG};
 use crate::gait::{GaitError, GaitParams};
+use crate::map::GridMap;
+use crate::map::frame::Frame;
 use crate::walk::{PlannedWalk, WalkSpec};
 
 use super::args::{WalkArgs, parse_preset, split_setting, steering_turn_deg};
@@ -92,10 +94,11 @@ pub fn run(args: &GaitArgs) -> Result<(), CliError> {
     }
     let plan = &walk.plan;
     let timeline = plan.timeline()?;
-    write_gait_csv(&args.out, &timeline)?;
+    let frame = walk.map.as_ref().map_or(Frame::IDENTITY, GridMap::frame);
+    write_gait_csv(&args.out, &timeline, &frame)?;
     eprintln!("wrote {}", args.out.display());
     if let Some(json_out) = &args.json_out {
-        write_gait_json(json_out, plan, &walk.provenance)?;
+        write_gait_json(json_out, plan, &walk.provenance, &frame)?;
         eprintln!("wrote {}", json_out.display());
     }
     let end = plan.final_pose();

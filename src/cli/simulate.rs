@@ -10,6 +10,8 @@ use crate::export::gait::read_gait_json;
 use crate::export::sim::{summary_json, write_sim_csv, write_sim_json};
 use crate::gait::GaitParams;
 use crate::gait::preset::{Preset, STEERING_TURN_DEG};
+use crate::map::GridMap;
+use crate::map::frame::Frame;
 use crate::sim::{SimConfig, SimError, Summary, simulate};
 use crate::walk::{PlannedWalk, WalkProvenance, WalkSpec};
 
@@ -79,7 +81,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let robot = load_robot(args.robot.as_deref())?;
     let steering = args.preset == Some(Preset::Steering);
     let gait_file = match &args.gait {
-        Some(path) => Some((path, read_gait_json(path, &robot)?.plan)),
+        Some(path) => Some((path, read_gait_json(path, &robot)?)),
         None => None,
     };
     let mut params = args.preset.map_or_else(GaitParams::default, Preset::params);
@@ -87,7 +89,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         // Feedback follows a route: the avoidance walk, a map's path, a gait file with one.
         feedback: gait_file
             .as_ref()
-            .map_or(!steering, |(_, plan)| !plan.route().is_empty()),
+            .map_or(!steering, |(_, file)| !file.plan.route().is_empty()),
         foot_spring: robot.foot_spring.enabled,
         ..SimConfig::default()
     };
@@ -118,8 +120,18 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     }
     params.validate()?;
     config.validate()?;
-    let walk = if let Some((path, plan)) = gait_file {
+    let walk = if let Some((path, file)) = gait_file {
         let map = args.walk.load_map()?;
+        let walked_origin = map.as_ref().and_then(GridMap::origin_m);
+        if file.origin_m.is_some() && file.origin_m != walked_origin {
+            eprintln!(
+                "warning: {}: its poses are given from the map origin {:?}, but the map walked on has {:?}",
+                path.display(),
+                file.origin_m.unwrap_or_default(),
+                walked_origin.unwrap_or_default()
+            );
+        }
+        let plan = file.plan;
         let provenance = WalkProvenance::gait_file(path, map.as_ref(), args.walk.map.as_deref());
         PlannedWalk {
             plan,
@@ -164,20 +176,21 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     {
         bar.set_style(style);
     }
+    let frame = map.as_ref().map_or(Frame::IDENTITY, GridMap::frame);
     let run = simulate(&plan, map.as_ref(), &config, &mut |t_s| {
         bar.set_position(t_s as u64);
     })?;
     bar.finish_and_clear();
     if let Some(out) = &args.out {
-        write_sim_csv(out, &run.records)?;
+        write_sim_csv(out, &run.records, &frame)?;
         eprintln!("wrote {}", out.display());
     }
     if let Some(out) = &args.json_out {
-        write_sim_json(out, &run.summary, &config, &source)?;
+        write_sim_json(out, &run.summary, &config, &source, &frame)?;
         eprintln!("wrote {}", out.display());
     }
     if args.json {
-        print_json(&summary_json(&run.summary, &config, &source))?;
+        print_json(&summary_json(&run.summary, &config, &source, &frame))?;
     } else {
         print_stdout(&format!("{}\n", one_line(&run.summary)))?;
     }

@@ -18,6 +18,7 @@ use crate::fsutil;
 use crate::fsutil::read_text;
 use crate::gait::{BodyPose, GaitParams, GaitPlan, GaitSample, MAX_SAMPLES, Motion, Pair};
 use crate::map::formats::diaco_json::{json_error, parse_tagged, pretty_text};
+use crate::map::frame::Frame;
 use crate::path::{PathMetrics, Waypoint};
 use crate::robot::{Joint, JointAngles, Leg, Robot, Vec3};
 use crate::walk::WalkProvenance;
@@ -45,12 +46,34 @@ pub fn csv_header() -> String {
     columns.join(",")
 }
 
-/// The timeline as CSV text, one line per sample after the header, every number with
-/// [`CSV_DECIMALS`] places (a rounded negative zero written as zero).
-pub fn gait_csv(timeline: &[GaitSample]) -> String {
+/// A sample moved into `frame`: the body's position and heading (the feet in the body frame,
+/// the joints and the contacts are the same; the world feet follow the body).
+fn sample_in(frame: &Frame, sample: &GaitSample) -> GaitSample {
+    if frame.is_identity() {
+        return *sample;
+    }
+    let [x_m, y_m] = frame.point([sample.body.x_m, sample.body.y_m]);
+    let body = BodyPose {
+        x_m,
+        y_m,
+        yaw_rad: frame.yaw(sample.body.yaw_rad),
+        ..sample.body
+    };
+    let world_from_body = body.world_from_body();
+    GaitSample {
+        body,
+        feet_world_m: sample.feet_body_m.map(|foot| world_from_body.apply(foot)),
+        ..*sample
+    }
+}
+
+/// The timeline as CSV text in the map's `frame` (grid frame → map frame; the body's `x, y,
+/// yaw`), one line per sample after the header, every number with [`CSV_DECIMALS`] places (a
+/// rounded negative zero written as zero).
+pub fn gait_csv(timeline: &[GaitSample], frame: &Frame) -> String {
     csv_text(&csv_header(), |rows| {
         for sample in timeline {
-            let body = sample.body;
+            let body = sample_in(frame, sample).body;
             let head = [sample.t_s, body.x_m, body.y_m, body.z_m, body.yaw_rad];
             let feet = sample
                 .feet_body_m
@@ -75,9 +98,11 @@ pub fn gait_csv(timeline: &[GaitSample]) -> String {
 /// What the reader calls the file in its errors.
 const WHAT: &str = "a gait timeline of `diaco gait --out`";
 
-/// Reads the samples back from the CSV text of [`gait_csv`]; the world feet follow from the
-/// body pose and the body-frame feet.
-pub fn parse_gait_csv(text: &str) -> Result<Vec<GaitSample>, ParseError> {
+/// Reads the samples back from the CSV text of [`gait_csv`] written in `frame` (the map's
+/// frame the file is in), into the grid frame; the world feet follow from the body pose and
+/// the body-frame feet.
+pub fn parse_gait_csv(text: &str, frame: &Frame) -> Result<Vec<GaitSample>, ParseError> {
+    let back = frame.inverse();
     let header = csv_header();
     let mut samples = Vec::new();
     for_each_row(text, &header, WHAT, |_, v| {
@@ -100,32 +125,47 @@ pub fn parse_gait_csv(text: &str) -> Result<Vec<GaitSample>, ParseError> {
             let i = leg.index();
             contact[i] = flag(&format!("{leg}_contact"), v[29 + i])?;
         }
-        samples.push(GaitSample {
+        let sample = GaitSample {
             t_s: v[0],
             body,
             feet_world_m: feet_body_m.map(|foot| world_from_body.apply(foot)),
             feet_body_m,
             joints,
             contact,
+        };
+        samples.push(if frame.is_identity() {
+            sample
+        } else {
+            sample_in(&back, &sample)
         });
         Ok(())
     })?;
     Ok(samples)
 }
 
-/// Reads a gait timeline written by [`write_gait_csv`] (at most
-/// [`fsutil::MAX_INPUT_BYTES`]); errors name the file and line.
-pub fn read_gait_csv(path: &Path) -> Result<Vec<GaitSample>, FileError> {
-    parse_gait_csv(&read_text(path)?).map_err(|e| FileError::parse(path, e))
+/// Reads a gait timeline written by [`write_gait_csv`] in `frame` (at most
+/// [`fsutil::MAX_INPUT_BYTES`]) into the grid frame; errors name the file and line.
+pub fn read_gait_csv(path: &Path, frame: &Frame) -> Result<Vec<GaitSample>, FileError> {
+    parse_gait_csv(&read_text(path)?, frame).map_err(|e| FileError::parse(path, e))
 }
 
-/// The plan as JSON: where it came from (`source`), the robot's name,
-/// the parameters, timing, legs and pairs, the nominal feet, the route and its metrics, the
-/// schedule and the phases.
-pub fn gait_json(plan: &GaitPlan, source: &WalkProvenance) -> String {
+/// The plan (in the grid frame) as JSON in the map's `frame`: where it came from (`source`),
+/// the frame's origin (`frame`, left out for a map without one), the robot's name, the
+/// parameters, timing, legs and pairs, the nominal feet, the route and its metrics, the
+/// schedule and the phases, every pose and foot in that frame ([`GaitPlan::in_frame`]).
+pub fn gait_json(plan: &GaitPlan, source: &WalkProvenance, frame: &Frame) -> String {
+    match plan.in_frame(frame) {
+        Ok(shown) => gait_text(&shown, source, frame),
+        // A plan that was laid out once lays out again: this is not reached.
+        Err(_) => gait_text(plan, source, &Frame::IDENTITY),
+    }
+}
+
+/// [`gait_json`] of a plan already in `frame`.
+fn gait_text(plan: &GaitPlan, source: &WalkProvenance, frame: &Frame) -> String {
     let robot = plan.robot();
     let pairs = [Pair::LfRh, Pair::RfLh];
-    let value = json!({
+    let mut value = json!({
         "format": FORMAT_TAG,
         "version": VERSION,
         "source": source,
@@ -145,12 +185,16 @@ pub fn gait_json(plan: &GaitPlan, source: &WalkProvenance) -> String {
         "schedule": plan.schedule(),
         "phases": plan.phases(),
     });
+    if let (false, Some(fields)) = (frame.is_identity(), value.as_object_mut()) {
+        fields.insert("frame".to_owned(), json!({ "origin_m": frame.origin() }));
+    }
     pretty_text(&value).unwrap_or_default()
 }
 
-/// Writes the timeline as CSV to `out`, atomically.
-pub fn write_gait_csv(out: &Path, timeline: &[GaitSample]) -> Result<(), FileError> {
-    fsutil::write_atomic(out, gait_csv(timeline).as_bytes()).map_err(|e| FileError::io(out, &e))
+/// Writes the timeline as CSV in the map's `frame` to `out`, atomically.
+pub fn write_gait_csv(out: &Path, timeline: &[GaitSample], frame: &Frame) -> Result<(), FileError> {
+    fsutil::write_atomic(out, gait_csv(timeline, frame).as_bytes())
+        .map_err(|e| FileError::io(out, &e))
 }
 
 /// Writes the plan as JSON to `out`, atomically.
@@ -158,8 +202,9 @@ pub fn write_gait_json(
     out: &Path,
     plan: &GaitPlan,
     source: &WalkProvenance,
+    frame: &Frame,
 ) -> Result<(), FileError> {
-    let text = gait_json(plan, source);
+    let text = gait_json(plan, source, frame);
     fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
 }
 
@@ -174,6 +219,7 @@ struct StoredGait {
     #[serde(rename = "version")]
     _version: Option<IgnoredAny>,
     source: Option<WalkProvenance>,
+    frame: Option<StoredFrame>,
     #[serde(rename = "duration_s")]
     _duration_s: Option<IgnoredAny>,
     #[serde(rename = "rate_hz")]
@@ -196,6 +242,13 @@ struct StoredGait {
     route_metrics: Option<PathMetrics>,
     schedule: Vec<StoredEntry>,
     phases: Vec<StoredPhase>,
+}
+
+/// The frame a gait file is in: the map origin its poses are given from.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StoredFrame {
+    origin_m: [f64; 3],
 }
 
 /// The kinds of [`Motion`], as a schedule entry's `kind` names them.
@@ -311,10 +364,12 @@ const REPLAY_TOLERANCE: f64 = 1e-6;
 /// A gait file as read: the plan and where it came from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GaitFile {
-    /// The plan, rebuilt from the file's parameters and schedule.
+    /// The plan, rebuilt from the file's parameters and schedule, in the grid frame.
     pub plan: GaitPlan,
     /// What the walk was made from, as far as the file says.
     pub source: WalkProvenance,
+    /// The map origin the file's poses were given from (`None`: the grid frame itself).
+    pub origin_m: Option<[f64; 3]>,
 }
 
 /// Parses a gait file's text into its plan for `robot`: the schedule is laid out again with
@@ -374,14 +429,28 @@ pub fn parse_gait_json(text: &str, robot: &Robot) -> Result<GaitFile, ParseError
     check_replay(&plan, &motions, &stored.schedule, &stored.phases)?;
     let given: serde_json::Value = serde_json::from_str(text).map_err(|e| json_error(&e))?;
     let source = stored.source.unwrap_or_default();
+    let origin_m = stored.frame.map(|frame| frame.origin_m);
+    if let Some(origin) = origin_m.filter(|o| !o.iter().all(|v| v.is_finite())) {
+        return Err(ParseError::whole(format!(
+            "\"frame\".origin_m {origin:?}: not three finite numbers"
+        )));
+    }
+    let frame = origin_m.map_or(Frame::IDENTITY, |origin| Frame::of_origin(origin, None));
     let derived: serde_json::Value =
-        serde_json::from_str(&gait_json(&plan, &source)).map_err(|e| json_error(&e))?;
+        serde_json::from_str(&gait_text(&plan, &source, &frame)).map_err(|e| json_error(&e))?;
     check_agrees(&given, &derived, REPLAY_TOLERANCE).map_err(|e| {
         ParseError::whole(format!(
             "{e}: it does not follow from \"parameters\" and the schedule (was the file edited?)"
         ))
     })?;
-    Ok(GaitFile { plan, source })
+    let plan = plan
+        .in_frame(&frame.inverse())
+        .map_err(|e| ParseError::whole(e.to_string()))?;
+    Ok(GaitFile {
+        plan,
+        source,
+        origin_m,
+    })
 }
 
 /// Fails, naming the first entry or phase, where the rebuilt plan differs from the file.
@@ -506,7 +575,8 @@ mod tests {
         let params = preset::Preset::Steering.params();
         let plan = preset::steering(&robot, &params, 1.0).unwrap();
         let timeline = plan.timeline().unwrap();
-        let back = parse_gait_csv(&gait_csv(&timeline)).unwrap();
+        let back =
+            parse_gait_csv(&gait_csv(&timeline, &Frame::IDENTITY), &Frame::IDENTITY).unwrap();
         assert_eq!(back.len(), timeline.len());
         for (read, written) in back.iter().zip(&timeline) {
             assert_eq!(read.contact, written.contact);
@@ -518,9 +588,9 @@ mod tests {
                 assert!((read.joints[i].knee_rad - written.joints[i].knee_rad).abs() <= 5e-7);
             }
         }
-        let text = gait_csv(&timeline[..1]);
+        let text = gait_csv(&timeline[..1], &Frame::IDENTITY);
         assert!(
-            parse_gait_csv(&text.replace(",1,", ",x,"))
+            parse_gait_csv(&text.replace(",1,", ",x,"), &Frame::IDENTITY)
                 .unwrap_err()
                 .to_string()
                 .starts_with("2: ")
@@ -532,8 +602,12 @@ mod tests {
         let robot = Robot::builtin().unwrap();
         let params = preset::Preset::Steering.params();
         let plan = preset::steering(&robot, &params, std::f64::consts::FRAC_PI_2).unwrap();
-        let value: serde_json::Value =
-            serde_json::from_str(&gait_json(&plan, &WalkProvenance::steering(90.0))).unwrap();
+        let value: serde_json::Value = serde_json::from_str(&gait_json(
+            &plan,
+            &WalkProvenance::steering(90.0),
+            &Frame::IDENTITY,
+        ))
+        .unwrap();
         assert_eq!(value["format"], "diaco-gait");
         assert_eq!(value["parameters"]["swing_s"], 2.0);
         assert_eq!(value["steering_cycles"], 4);
@@ -556,11 +630,43 @@ mod tests {
     }
 
     #[test]
+    fn a_gait_file_in_a_map_frame_reads_back_into_the_grid_frame() {
+        let robot = Robot::builtin().unwrap();
+        let plan = route_plan(&robot);
+        let frame = Frame::of_origin([2.0, 3.0, 1.0], Some(3));
+        let text = gait_json(&plan, &WalkProvenance::default(), &frame);
+        let value: serde_json::Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(
+            value["frame"]["origin_m"],
+            serde_json::json!([2.0, 3.0, 1.0])
+        );
+        // The initial pose stands on the first cell centre, in the map frame.
+        let [x, y] = frame.cell_point([plan.initial_pose().x_m, plan.initial_pose().y_m]);
+        assert_eq!(value["initial_pose"]["x_m"], x);
+        assert_eq!(value["initial_pose"]["y_m"], y);
+        let back = parse_gait_json(&text, &robot).unwrap();
+        assert_eq!(back.origin_m, Some([2.0, 3.0, 1.0]));
+        assert_eq!(back.plan.schedule().len(), plan.schedule().len());
+        let (a, b) = (back.plan.final_pose(), plan.final_pose());
+        let off = (a.x_m - b.x_m).hypot(a.y_m - b.y_m);
+        assert!(off < 1e-3 && (a.yaw_rad - b.yaw_rad).abs() < 1e-9, "{off}");
+        // The timeline's CSV goes there and back the same way.
+        let timeline = plan.timeline().unwrap();
+        let csv = gait_csv(&timeline[..3], &frame);
+        let first = &parse_gait_csv(&csv, &frame).unwrap()[0];
+        assert!(
+            (first.body.x_m - timeline[0].body.x_m).abs() < 1e-5,
+            "{first:?}"
+        );
+        assert!((first.body.yaw_rad - timeline[0].body.yaw_rad).abs() < 1e-5);
+    }
+
+    #[test]
     fn a_gait_file_reads_back_into_the_same_plan() {
         let robot = Robot::builtin().unwrap();
         let steering = preset::steering(&robot, &preset::Preset::Steering.params(), 1.0).unwrap();
         for plan in [steering, route_plan(&robot)] {
-            let text = gait_json(&plan, &WalkProvenance::default());
+            let text = gait_json(&plan, &WalkProvenance::default(), &Frame::IDENTITY);
             assert_eq!(parse_gait_json(&text, &robot).unwrap().plan, plan);
         }
     }
@@ -568,7 +674,11 @@ mod tests {
     #[test]
     fn an_edited_or_foreign_gait_file_is_refused_with_the_reason() {
         let robot = Robot::builtin().unwrap();
-        let text = gait_json(&route_plan(&robot), &WalkProvenance::default());
+        let text = gait_json(
+            &route_plan(&robot),
+            &WalkProvenance::default(),
+            &Frame::IDENTITY,
+        );
         let error = |text: &str| parse_gait_json(text, &robot).unwrap_err().to_string();
         let edited = text.replacen("\"swing_s\": 5.0", "\"swing_s\": 4.0", 1);
         assert!(error(&edited).contains("\"schedule\"[0] does not follow"));
@@ -581,6 +691,7 @@ mod tests {
         let stand = gait_json(
             &preset::steering(&robot, &preset::Preset::Steering.params(), 1.0).unwrap(),
             &WalkProvenance::default(),
+            &Frame::IDENTITY,
         );
         let value: serde_json::Value = serde_json::from_str(&stand).unwrap();
         let last = value["schedule"].as_array().unwrap().len() - 1;

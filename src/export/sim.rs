@@ -4,8 +4,9 @@
 //! CSV columns: `t_s, body_x_m, body_y_m, body_z_m, roll_rad, pitch_rad, yaw_rad,
 //! yaw_rate_rad_per_s, com_x_m, com_y_m, com_z_m`, then `<LEG>_contact` (0/1), the twelve
 //! `<LEG>_<joint>_target_rad`, the twelve `<LEG>_<joint>_measured_rad`, `obstacle_contacts`
-//! and `path_deviation_m`; legs in the order RF, RH, LH, LF. Numbers are written in their
-//! shortest exact form, so equal runs give byte-identical files.
+//! and `path_deviation_m`; legs in the order RF, RH, LH, LF. Positions and headings are in the
+//! map's frame (a ROS map's origin applied; the same as the grid frame on a map without one).
+//! Numbers are written in their shortest exact form, so equal runs give byte-identical files.
 
 use std::path::Path;
 
@@ -14,6 +15,7 @@ use serde_json::json;
 use super::table;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
+use crate::map::frame::Frame;
 use crate::robot::{Joint, JointAngles, Leg};
 use crate::sim::{Record, SimConfig, Summary};
 use crate::walk::WalkProvenance;
@@ -45,10 +47,29 @@ pub fn csv_header() -> String {
     columns.join(",")
 }
 
-/// The records as CSV text, one line per record after the header.
-pub fn sim_csv(records: &[Record]) -> String {
+/// A record moved into `frame`: the body's and the CoM's position and the heading.
+fn record_in(frame: &Frame, record: &Record) -> Record {
+    if frame.is_identity() {
+        return *record;
+    }
+    let moved = |[x, y, z]: [f64; 3]| {
+        let [x, y] = frame.point([x, y]);
+        [x, y, z]
+    };
+    Record {
+        body_m: moved(record.body_m),
+        com_m: moved(record.com_m),
+        yaw_rad: frame.yaw(record.yaw_rad),
+        ..*record
+    }
+}
+
+/// The records (grid frame) as CSV text in the map's `frame`, one line per record after the
+/// header.
+pub fn sim_csv(records: &[Record], frame: &Frame) -> String {
     table::csv_text(&csv_header(), |rows| {
-        for r in records {
+        for record in records {
+            let r = &record_in(frame, record);
             let head = [
                 r.t_s,
                 r.body_m[0],
@@ -78,9 +99,10 @@ pub fn sim_csv(records: &[Record]) -> String {
     })
 }
 
-/// Writes the records as CSV to `out`, atomically.
-pub fn write_sim_csv(out: &Path, records: &[Record]) -> Result<(), FileError> {
-    fsutil::write_atomic(out, sim_csv(records).as_bytes()).map_err(|e| FileError::io(out, &e))
+/// Writes the records as CSV in the map's `frame` to `out`, atomically.
+pub fn write_sim_csv(out: &Path, records: &[Record], frame: &Frame) -> Result<(), FileError> {
+    fsutil::write_atomic(out, sim_csv(records, frame).as_bytes())
+        .map_err(|e| FileError::io(out, &e))
 }
 
 /// The summary as JSON (`format: "diaco-sim"`, version 1) with the settings and where the plan
@@ -89,6 +111,7 @@ pub fn summary_json(
     summary: &Summary,
     config: &SimConfig,
     source: &WalkProvenance,
+    frame: &Frame,
 ) -> serde_json::Value {
     let mut value = json!({
         "format": "diaco-sim",
@@ -96,8 +119,17 @@ pub fn summary_json(
         "source": source,
         "settings": config,
     });
+    if !frame.is_identity()
+        && let Some(object) = value.as_object_mut()
+    {
+        object.insert("frame".to_owned(), json!({ "origin_m": frame.origin() }));
+    }
+    let mut shown = summary.clone();
+    let end = &mut shown.final_pose;
+    [end.x_m, end.y_m] = frame.point([end.x_m, end.y_m]);
+    end.yaw_deg = frame.yaw(end.yaw_deg.to_radians()).to_degrees();
     if let (Some(object), Ok(serde_json::Value::Object(fields))) =
-        (value.as_object_mut(), serde_json::to_value(summary))
+        (value.as_object_mut(), serde_json::to_value(&shown))
     {
         object.extend(fields);
     }
@@ -110,22 +142,25 @@ pub fn write_sim_json(
     summary: &Summary,
     config: &SimConfig,
     source: &WalkProvenance,
+    frame: &Frame,
 ) -> Result<(), FileError> {
-    let text = serde_json::to_string_pretty(&summary_json(summary, config, source))
+    let text = serde_json::to_string_pretty(&summary_json(summary, config, source, frame))
         .map_err(|e| FileError::whole(out, e.to_string()))?;
     fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
 }
 
-/// Reads the records back from a CSV written by [`write_sim_csv`] (or `diaco simulate --out`):
-/// the header must be the one this build writes; a bad line is reported with its number.
-pub fn read_sim_csv(path: &Path) -> Result<Vec<Record>, FileError> {
+/// Reads the records back from a CSV written by [`write_sim_csv`] (or `diaco simulate --out`)
+/// in `frame`, into the grid frame: the header must be the one this build writes; a bad line
+/// is reported with its number.
+pub fn read_sim_csv(path: &Path, frame: &Frame) -> Result<Vec<Record>, FileError> {
     let bytes = fsutil::read_bounded(path).map_err(|e| FileError::io(path, &e))?;
     let text = std::str::from_utf8(&bytes).map_err(|_| FileError::whole(path, "not UTF-8 text"))?;
-    parse_sim_csv(text).map_err(|e| FileError::parse(path, e))
+    parse_sim_csv(text, frame).map_err(|e| FileError::parse(path, e))
 }
 
-/// Parses the records of a simulation CSV.
-pub fn parse_sim_csv(text: &str) -> Result<Vec<Record>, ParseError> {
+/// Parses the records of a simulation CSV written in `frame`, into the grid frame.
+pub fn parse_sim_csv(text: &str, frame: &Frame) -> Result<Vec<Record>, ParseError> {
+    let back = frame.inverse();
     let mut records = Vec::new();
     table::for_each_row(text, &csv_header(), "a simulation CSV", |_, v| {
         let joints = |first: usize| -> [JointAngles; 4] {
@@ -146,7 +181,7 @@ pub fn parse_sim_csv(text: &str) -> Result<Vec<Record>, ParseError> {
         if obstacles < 0.0 || obstacles.fract() != 0.0 || obstacles > f64::from(u32::MAX) {
             return Err(format!("obstacle_contacts: {obstacles} is not a count"));
         }
-        records.push(Record {
+        let record = Record {
             t_s: v[0],
             body_m: [v[1], v[2], v[3]],
             roll_rad: v[4],
@@ -159,6 +194,11 @@ pub fn parse_sim_csv(text: &str) -> Result<Vec<Record>, ParseError> {
             measured: joints(27),
             obstacle_contacts: obstacles as u32,
             path_deviation_m: v[40],
+        };
+        records.push(if frame.is_identity() {
+            record
+        } else {
+            record_in(&back, &record)
         });
         Ok(())
     })?;
@@ -194,19 +234,29 @@ mod tests {
     #[test]
     fn csv_round_trips_bit_for_bit() {
         let records = vec![record(0.0), record(1.0 / 60.0)];
-        let back = parse_sim_csv(&sim_csv(&records)).unwrap();
+        let back = parse_sim_csv(&sim_csv(&records, &Frame::IDENTITY), &Frame::IDENTITY).unwrap();
+        let frame = Frame::of_origin([-7.14, -7.83, 0.5], None);
+        let moved = parse_sim_csv(&sim_csv(&records, &frame), &frame).unwrap();
+        assert!((moved[0].body_m[0] - records[0].body_m[0]).abs() < 1e-12);
+        assert!((moved[0].yaw_rad - records[0].yaw_rad).abs() < 1e-12);
         assert_eq!(back, records);
         assert_eq!(csv_header().split(',').count(), 41);
     }
 
     #[test]
     fn bad_csv_names_the_line() {
-        let text = sim_csv(&[record(0.0)]);
+        let text = sim_csv(&[record(0.0)], &Frame::IDENTITY);
         let broken = text.replacen(",0.45,", ",x,", 1);
-        assert_eq!(parse_sim_csv(&broken).unwrap_err().line, Some(2));
+        assert_eq!(
+            parse_sim_csv(&broken, &Frame::IDENTITY).unwrap_err().line,
+            Some(2)
+        );
         let contact = text.replacen(",1,0,1,0,", ",1,0,2,0,", 1);
-        assert_eq!(parse_sim_csv(&contact).unwrap_err().line, Some(2));
-        assert!(parse_sim_csv(&format!("{}\n1,2,3\n", csv_header())).is_err());
-        assert!(parse_sim_csv("t,x\n1,2\n").is_err());
+        assert_eq!(
+            parse_sim_csv(&contact, &Frame::IDENTITY).unwrap_err().line,
+            Some(2)
+        );
+        assert!(parse_sim_csv(&format!("{}\n1,2,3\n", csv_header()), &Frame::IDENTITY).is_err());
+        assert!(parse_sim_csv("t,x\n1,2\n", &Frame::IDENTITY).is_err());
     }
 }

@@ -12,6 +12,7 @@ use serde::Serialize;
 use super::params::GaitParams;
 use super::pose::BodyPose;
 use super::{GaitError, Pair};
+use crate::map::frame::Frame;
 use crate::path::{PathMetrics, Waypoint};
 use crate::robot::{Leg, Robot, Vec3};
 
@@ -168,6 +169,57 @@ impl GaitPlan {
 }
 
 impl GaitPlan {
+    /// The same walk in another frame: laid out again ([`GaitPlan::replay`]) from the initial
+    /// pose and the route moved by `frame`, so every pose, foot and waypoint is in that frame
+    /// and the plan is one a gait file's reader rebuilds exactly. Cell centres (the route, and
+    /// the initial pose, which stands on the first) are rounded as the frame rounds them. The
+    /// identity gives the plan itself, bit for bit.
+    pub fn in_frame(&self, frame: &Frame) -> Result<GaitPlan, GaitError> {
+        if frame.is_identity() {
+            return Ok(self.clone());
+        }
+        let moved = |x_m: f64, y_m: f64| frame.cell_point([x_m, y_m]);
+        let [x_m, y_m] = moved(self.initial_pose.x_m, self.initial_pose.y_m);
+        let initial_pose = BodyPose {
+            x_m,
+            y_m,
+            yaw_rad: frame.yaw(self.initial_pose.yaw_rad),
+            ..self.initial_pose
+        };
+        let route = self
+            .route
+            .iter()
+            .map(|waypoint| {
+                let [x_m, y_m] = moved(waypoint.x_m, waypoint.y_m);
+                Waypoint {
+                    x_m,
+                    y_m,
+                    yaw_rad: frame.yaw(waypoint.yaw_rad),
+                    ..*waypoint
+                }
+            })
+            .collect();
+        let first_swing = self
+            .phases
+            .iter()
+            .find_map(|phase| phase.swing)
+            .unwrap_or(Pair::LfRh);
+        let motions: Vec<(Motion, f64)> = self
+            .schedule
+            .iter()
+            .map(|entry| (entry.motion, entry.end_s - entry.start_s))
+            .collect();
+        GaitPlan::replay(
+            &self.robot,
+            &self.params,
+            initial_pose,
+            first_swing,
+            &motions,
+            route,
+            self.route_metrics,
+        )
+    }
+
     /// Rebuilds a plan from the motions of its schedule, as a gait file stores them: the robot
     /// stands nominally at `initial_pose`, `first_swing` swings first, and each motion is laid
     /// out again exactly as the planner did (a stand lasts its `f64`, which the other motions

@@ -3,6 +3,7 @@
 
 use super::cell::{Cell, Direction};
 use super::error::MapError;
+use super::frame::Frame;
 use super::terrain::{FLOOR_COST, TerrainTable, check_cost, move_cost};
 
 /// The largest width or height a map may have, in cells.
@@ -447,22 +448,23 @@ impl GridMap {
         Some(Cell::new(col as usize, (height - 1.0 - up) as usize))
     }
 
-    /// A point of the grid frame (metres from the map's lower-left corner, x east, y north:
-    /// what [`GridMap::centre_m`] gives, and what the gait and the physics use) in the map's
-    /// own frame, ROS's `map` frame: the origin's yaw turns it, then its offset moves it, as
-    /// map_server has it (cell (i, j) lies at origin + R(yaw)·((i + ½)·s, (H − j − ½)·s)).
-    /// A map without an origin has the two frames the same. Rounded to [`GridMap::round_m`].
-    pub fn to_map_frame(&self, [x, y]: [f64; 2]) -> [f64; 2] {
-        let Some([ox, oy, yaw]) = self.origin_m else {
-            return [self.round_m(x), self.round_m(y)];
-        };
-        let (sin, cos) = yaw.sin_cos();
-        let (x, y) = if yaw == 0.0 {
-            (x, y)
-        } else {
-            (cos * x - sin * y, sin * x + cos * y)
-        };
-        [self.round_m(ox + x), self.round_m(oy + y)]
+    /// The map's own frame, ROS's `map` frame ([`Frame`]): its origin's yaw turns a point of
+    /// the grid frame (metres from the map's lower-left corner, x east, y north: what
+    /// [`GridMap::centre_m`] gives, and what the gait and the physics use), then its offset
+    /// moves it, as map_server has it (cell (i, j) lies at origin + R(yaw)·((i + ½)·s,
+    /// (H − j − ½)·s)). A map without an origin has the two frames the same. Cell centres are
+    /// rounded to [`GridMap::frame_decimals`].
+    pub fn frame(&self) -> Frame {
+        Frame::of_origin(
+            self.origin_m.unwrap_or([0.0, 0.0, 0.0]),
+            Some(self.frame_decimals()),
+        )
+    }
+
+    /// A cell centre (or another point of the grid frame that users read) in the map frame,
+    /// rounded to the map's resolution.
+    pub fn to_map_frame(&self, point: [f64; 2]) -> [f64; 2] {
+        self.frame().cell_point(point)
     }
 
     /// A heading of the grid frame in the map's frame: the origin's yaw added, wrapped to
@@ -501,13 +503,6 @@ impl GridMap {
             }
         }
         decimals
-    }
-
-    /// A map-frame coordinate rounded to [`GridMap::frame_decimals`] (7.475, not
-    /// 7.4750000000000005).
-    pub fn round_m(&self, value: f64) -> f64 {
-        let scale = 10f64.powi(self.frame_decimals());
-        (value * scale).round() / scale
     }
 
     /// A grid-frame point as a user reads it: `(x, y) m` in the map frame.

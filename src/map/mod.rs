@@ -6,6 +6,7 @@ pub mod endpoints;
 mod error;
 pub mod examples;
 pub mod formats;
+pub mod frame;
 pub mod generate;
 mod grid;
 pub mod rects;

@@ -298,6 +298,29 @@ pub struct SceneData<'a> {
     pub optimal: Option<&'a [Cell]>,
     /// The robot's footprint band, one entry per cell ([`crate::map::clearance::Inflation::band`]).
     pub footprint_band: Option<&'a [u8]>,
+    /// Where the map is too narrow for the robot (the place a "does not fit" names): circled.
+    pub too_narrow: Option<Cell>,
+}
+
+/// The colour of the circle round a place too narrow for the robot.
+pub const TOO_NARROW: Rgba = [200, 30, 200, 255];
+
+/// A circle round `cell` that shows at any zoom: at least 1.5 cells, and a sixtieth of the
+/// map's longer side, across.
+fn too_narrow_circle(map: &GridMap, cell: Cell) -> Primitive {
+    let radius = (map.width().max(map.height()) as f64 / 60.0).max(1.5);
+    let [cx, cy] = centre(cell);
+    let points = (0..=48)
+        .map(|k| {
+            let angle = std::f64::consts::TAU * f64::from(k) / 48.0;
+            [cx + radius * angle.cos(), cy + radius * angle.sin()]
+        })
+        .collect();
+    Primitive::Polyline {
+        points,
+        width: radius / 6.0,
+        color: TOO_NARROW,
+    }
 }
 
 fn centre(cell: Cell) -> Point {
@@ -457,6 +480,9 @@ pub fn compose_in_range(
             radius: 0.36,
             color,
         });
+    }
+    if let Some(cell) = data.too_narrow.filter(|&cell| map.contains(cell)) {
+        primitives.push(too_narrow_circle(map, cell));
     }
     MapScene {
         width: map.width(),

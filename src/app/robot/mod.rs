@@ -18,9 +18,10 @@ use crate::walk::{Footprint, Trajectory, WalkState};
 use crate::app::robot::channels::Channels;
 use crate::app::robot::frame_export::FrameExport;
 use crate::app::robot::simulation::Simulation;
-use crate::app::robot::walk::{GaitRequest, PlannedGait, WalkSource};
+use crate::app::robot::walk::{GaitFailure, GaitRequest, PlannedGait, WalkSource};
 use crate::gait::GaitParams;
 use crate::gait::preset::{Preset, STEERING_TURN_DEG};
+use crate::map::Cell;
 use crate::render::camera::Camera;
 use crate::render::scene3d::Scene3d;
 use crate::robot::{Joint, Leg, Robot};
@@ -35,14 +36,14 @@ pub struct GaitCheck {
     /// What was checked.
     pub request: GaitRequest,
     /// The gait, or why it cannot be walked.
-    pub outcome: Result<Arc<PlannedGait>, String>,
+    pub outcome: Result<Arc<PlannedGait>, GaitFailure>,
 }
 
 /// A gait check on a worker thread.
 #[derive(Debug)]
 pub(in crate::app) struct RunningCheck {
     pub(in crate::app) request: GaitRequest,
-    pub(in crate::app) job: Job<Result<PlannedGait, String>>,
+    pub(in crate::app) job: Job<Result<PlannedGait, GaitFailure>>,
 }
 
 /// The wall clock the playback follows.
@@ -289,7 +290,14 @@ impl RobotState {
             Err(message) => return Some(message),
         };
         let check = self.gait.as_ref().filter(|c| &c.request == wanted)?;
-        check.outcome.as_ref().err().map(String::as_str)
+        check.outcome.as_ref().err().map(|f| f.message.as_str())
+    }
+
+    /// Where the current map is too narrow for the robot, when the gait check failed for that.
+    pub fn too_narrow(&self) -> Option<Cell> {
+        let wanted = self.wanted.as_ref().ok()?;
+        let check = self.gait.as_ref().filter(|c| &c.request == wanted)?;
+        check.outcome.as_ref().err()?.too_narrow
     }
 
     /// Whether the gait is being checked.

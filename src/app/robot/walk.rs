@@ -10,7 +10,8 @@ use crate::map::{Cell, GridMap};
 use crate::path::PathProvenance;
 use crate::robot::Robot;
 use crate::walk::{
-    Footprint, PlannedWalk, Route, RoutePlanner, RouteRequest, WalkProvenance, WalkSpec,
+    Footprint, PlannedWalk, Route, RouteError, RoutePlanner, RouteRequest, WalkError,
+    WalkProvenance, WalkSpec,
 };
 
 /// What the robot walks.
@@ -73,6 +74,38 @@ pub struct PlannedGait {
     pub clearance_problem: Option<String>,
 }
 
+/// Why a gait cannot be walked, and where the map is too narrow for the robot when that is
+/// why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GaitFailure {
+    /// What the panel says.
+    pub message: String,
+    /// The cell a "does not fit" names (the editor's map circles it).
+    pub too_narrow: Option<Cell>,
+}
+
+impl From<String> for GaitFailure {
+    fn from(message: String) -> Self {
+        Self {
+            message,
+            too_narrow: None,
+        }
+    }
+}
+
+impl From<WalkError> for GaitFailure {
+    fn from(error: WalkError) -> Self {
+        let too_narrow = match &error {
+            WalkError::Route(RouteError::NoRoom(no_room)) => Some(no_room.cell),
+            _ => None,
+        };
+        Self {
+            message: error.to_string(),
+            too_narrow,
+        }
+    }
+}
+
 /// The app's name in the provenance of what it exports.
 const APP_NAME: &str = "DIACO Studio";
 
@@ -81,7 +114,7 @@ pub fn plan_gait(
     robot: &Robot,
     request: GaitRequest,
     map: Option<GridMap>,
-) -> Result<PlannedGait, String> {
+) -> Result<PlannedGait, GaitFailure> {
     let spec = match (&request.source, &request.path, map) {
         (WalkSource::Steering, _, _) => WalkSpec::Steering {
             turn_deg: request.turn_deg,
@@ -115,9 +148,9 @@ pub fn plan_gait(
                 preset,
             }
         }
-        (WalkSource::Path, _, _) => return Err("no path to walk".to_owned()),
+        (WalkSource::Path, _, _) => return Err("no path to walk".to_owned().into()),
     };
-    let mut walk = PlannedWalk::plan(robot, &request.params, spec).map_err(|e| e.to_string())?;
+    let mut walk = PlannedWalk::plan(robot, &request.params, spec)?;
     walk.provenance.app = Some(APP_NAME.to_owned());
     let timeline = walk.plan.timeline().map_err(|e| e.to_string())?;
     Ok(PlannedGait {

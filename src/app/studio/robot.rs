@@ -17,7 +17,9 @@ use crate::export::sim::{read_sim_csv, write_sim_csv, write_sim_json};
 use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
 use crate::gait::preset::Preset;
+use crate::map::GridMap;
 use crate::map::clearance::{ClearanceField, LETHAL};
+use crate::map::frame::Frame;
 use crate::robot::Robot;
 use crate::robot::urdf::to_urdf;
 use crate::walk::{Footprint, Trajectory, WalkProvenance};
@@ -125,7 +127,7 @@ impl Studio {
             Err(message) => {
                 self.robot.gait = Some(GaitCheck {
                     request: wanted.clone(),
-                    outcome: Err(message.clone()),
+                    outcome: Err(message.clone().into()),
                 });
                 return;
             }
@@ -282,10 +284,11 @@ impl Studio {
         let Some(out) = self.pick_save(purpose, &suggested) else {
             return;
         };
+        let frame = gait.map.as_ref().map_or(Frame::IDENTITY, GridMap::frame);
         let result = if json {
-            write_gait_json(&out, &gait.plan, &gait.provenance)
+            write_gait_json(&out, &gait.plan, &gait.provenance, &frame)
         } else {
-            write_gait_csv(&out, &gait.timeline)
+            write_gait_csv(&out, &gait.timeline, &frame)
         };
         self.report_write(&out, result);
     }
@@ -320,10 +323,15 @@ impl Studio {
             .gait
             .as_ref()
             .map_or_else(WalkProvenance::default, |g| g.provenance.clone());
+        let frame = sim
+            .gait
+            .as_ref()
+            .and_then(|g| g.map.as_ref())
+            .map_or(Frame::IDENTITY, GridMap::frame);
         let result = match (json, sim.summary()) {
-            (true, Some(summary)) => write_sim_json(&out, summary, &sim.config, &source),
+            (true, Some(summary)) => write_sim_json(&out, summary, &sim.config, &source, &frame),
             (true, None) => Err(FileError::whole(&out, "a loaded log has no summary")),
-            (false, _) => write_sim_csv(&out, &sim.records),
+            (false, _) => write_sim_csv(&out, &sim.records, &frame),
         };
         self.report_write(&out, result);
     }
@@ -364,7 +372,8 @@ impl Studio {
 
     /// Reads the simulation CSV at `path` and shows it; a bad file leaves everything as it was.
     pub fn load_simulation_log(&mut self, path: &Path) {
-        match read_sim_csv(path) {
+        // A log is read in the frame of the map on screen (the one it was walked on).
+        match read_sim_csv(path, &self.doc.map().frame()) {
             Ok(records) => {
                 let gait = self.robot.current_gait().cloned();
                 let count = records.len();

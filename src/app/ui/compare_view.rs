@@ -9,7 +9,7 @@ use super::ant_view::ant_overlay;
 use super::legend::colour_legend_ui;
 use super::map_view::MapCanvas;
 use super::plot::{Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui};
-use super::scene::{SceneCache, SceneKey, session_scene, session_scene_in_range};
+use super::scene::{Overlays, SceneCache, SceneKey, session_scene, session_scene_in_range};
 use super::slides::{SlidePart, SlideRegions};
 use super::status::cell_readout;
 use crate::app::planning::teaching::{switch_label, switch_text};
@@ -309,7 +309,10 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                 frames[i],
                 &studio.layers,
                 hovered,
-                (optimal_cells, None),
+                Overlays {
+                    optimal: optimal_cells,
+                    ..Overlays::default()
+                },
             )
         })
     });

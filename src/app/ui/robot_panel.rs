@@ -414,6 +414,9 @@ fn gait_status_ui(ui: &mut egui::Ui, studio: &Studio) {
     let robot = &studio.robot;
     if let Some(problem) = robot.gait_problem() {
         ui.colored_label(ui.visuals().error_fg_color, problem.to_owned());
+        if robot.too_narrow().is_some() {
+            ui.label("The place is circled on the Editor's map; View ▸ Robot footprint band shows where the robot cannot go. \"Plan for: a point\" walks the editor's path as it is.");
+        }
     } else if let Some(gait) = robot.current_gait() {
         let plan = &gait.plan;
         let figures = format!(

@@ -10,6 +10,8 @@ use super::plot::{LegendEntry, legend_row};
 use super::robot_plots::{CURSOR, LEG_COLORS, MEASURED, PLANNED};
 use crate::app::robot::channels::thin_track;
 use crate::app::studio::Studio;
+use crate::map::GridMap;
+use crate::map::frame::Frame;
 use crate::render::egui_view::{follow_checkbox_ui, scene_view};
 use crate::robot::{Leg, Robot};
 use crate::walk::WalkState;
@@ -118,6 +120,11 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     );
     // The legend is a row above the frame, never over the walk.
     legend_row(ui, &entries);
+    // Drawn in the map's own frame (a ROS map's origin applied), as the files give it.
+    let frame = gait.map.as_ref().map_or(Frame::IDENTITY, GridMap::frame);
+    let moved = |points: Vec<[f64; 2]>| -> Vec<[f64; 2]> {
+        points.into_iter().map(|p| frame.point(p)).collect()
+    };
     Plot::new("robot-top-down")
         .data_aspect(1.0)
         .x_axis_label("x (m), east")
@@ -133,7 +140,7 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             if boxes.len() <= MAX_OBSTACLE_BOXES {
                 for obstacle in boxes {
                     let ([x0, y0, _], [x1, y1, _]) = (obstacle.min_m, obstacle.max_m);
-                    let corners = vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]];
+                    let corners = moved(vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]);
                     plot.polygon(
                         Polygon::new("obstacles", PlotPoints::from(corners))
                             .fill_color(OBSTACLE_FILL)
@@ -149,7 +156,7 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 .collect();
             if !route.is_empty() {
                 plot.line(
-                    Line::new("planned path", PlotPoints::from(route))
+                    Line::new("planned path", PlotPoints::from(moved(route)))
                         .allow_band(false)
                         .color(PATH_COLOR)
                         .width(2.0),
@@ -159,12 +166,12 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             plot.line(
                 Line::new(
                     "planned body",
-                    PlotPoints::from(thin_track(
+                    PlotPoints::from(moved(thin_track(
                         &planned.x_m,
                         &planned.y_m,
                         planned.len(),
                         TRACK_POINTS,
-                    )),
+                    ))),
                 )
                 .color(PLANNED)
                 .allow_band(false)
@@ -175,7 +182,7 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 plot.line(
                     Line::new(
                         "CoM track",
-                        PlotPoints::from(thin_track(&c.x_m, &c.y_m, until, TRACK_POINTS)),
+                        PlotPoints::from(moved(thin_track(&c.x_m, &c.y_m, until, TRACK_POINTS))),
                     )
                     .color(MEASURED)
                     .allow_band(false)
@@ -185,14 +192,14 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             if let (Some(state), Ok(model)) = (&state, &studio.robot.robot) {
                 let (outline, feet) = footprint(model, state);
                 plot.line(
-                    Line::new("robot", PlotPoints::from(outline))
+                    Line::new("robot", PlotPoints::from(moved(outline)))
                         .color(CURSOR)
                         .allow_band(false),
                 );
                 for (leg, foot) in Leg::ALL.into_iter().zip(feet) {
                     let down = state.contact[leg.index()];
                     plot.points(
-                        Points::new(leg.name(), PlotPoints::from(vec![foot]))
+                        Points::new(leg.name(), PlotPoints::from(vec![frame.point(foot)]))
                             .radius(if down { 5.0 } else { 3.0 })
                             .filled(down)
                             .color(LEG_COLORS[leg.index()]),

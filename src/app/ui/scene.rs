@@ -18,16 +18,20 @@ pub fn session_scene(
     frame: Option<&Snapshot>,
     layers: &LayerSet,
     hovered: Option<Cell>,
-    (optimal, footprint_band): (Option<&[Cell]>, Option<&[u8]>),
+    overlays: Overlays<'_>,
 ) -> MapScene {
-    scene_of(
-        map,
-        session,
-        frame,
-        layers,
-        (hovered, optimal, footprint_band),
-        None,
-    )
+    scene_of(map, session, frame, layers, (hovered, overlays), None)
+}
+
+/// What the map view draws over a run besides its own layers.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Overlays<'a> {
+    /// The A* optimum.
+    pub optimal: Option<&'a [Cell]>,
+    /// The robot's footprint band.
+    pub footprint_band: Option<&'a [u8]>,
+    /// The place too narrow for the robot.
+    pub too_narrow: Option<Cell>,
 }
 
 /// [`session_scene`] with the heat map coloured over `range` (a scale shared by two views),
@@ -40,12 +44,16 @@ pub fn session_scene_in_range(
     (hovered, optimal): (Option<Cell>, Option<&[Cell]>),
     range: ValueRange,
 ) -> MapScene {
+    let overlays = Overlays {
+        optimal,
+        ..Overlays::default()
+    };
     scene_of(
         map,
         session,
         frame,
         layers,
-        (hovered, optimal, None),
+        (hovered, overlays),
         Some(range),
     )
 }
@@ -55,7 +63,7 @@ fn scene_of(
     session: &PlannerSession,
     frame: Option<&Snapshot>,
     layers: &LayerSet,
-    (hovered, optimal, footprint_band): (Option<Cell>, Option<&[Cell]>, Option<&[u8]>),
+    (hovered, overlays): (Option<Cell>, Overlays<'_>),
     range: Option<ValueRange>,
 ) -> MapScene {
     let pheromone: Option<Vec<f64>> = frame
@@ -79,8 +87,9 @@ fn scene_of(
         iteration_best: frame.map(|f| f.record.best_path.as_slice()),
         iteration_worst: frame.map(|f| f.record.worst_path.as_slice()),
         best_so_far: frame.map(|f| f.best_so_far.as_slice()),
-        optimal,
-        footprint_band,
+        optimal: overlays.optimal,
+        footprint_band: overlays.footprint_band,
+        too_narrow: overlays.too_narrow,
     };
     compose_in_range(map, &data, layers, range)
 }
@@ -102,6 +111,8 @@ pub struct SceneKey {
     /// The footprint's lethal distance, while the band layer shows (the gait parameters change
     /// it).
     footprint_lethal: Option<u64>,
+    /// The place the Robot tab found too narrow for the robot.
+    too_narrow: Option<Cell>,
 }
 
 impl SceneKey {
@@ -131,6 +142,7 @@ impl SceneKey {
                 .footprint_lethal_m()
                 .filter(|_| studio.layers.footprint_band)
                 .map(f64::to_bits),
+            too_narrow: studio.robot.too_narrow(),
         }
     }
 }
@@ -241,7 +253,11 @@ fn compose_editor_scene(studio: &mut Studio) -> MapScene {
                 studio.shown_snapshot(),
                 &studio.layers,
                 studio.hovered,
-                (optimal.as_deref(), band),
+                Overlays {
+                    optimal: optimal.as_deref(),
+                    footprint_band: band,
+                    too_narrow: studio.robot.too_narrow(),
+                },
             )
         }
         _ => {
@@ -256,6 +272,7 @@ fn compose_editor_scene(studio: &mut Studio) -> MapScene {
                 best_so_far: astar,
                 optimal: optimal.as_deref(),
                 footprint_band: band,
+                too_narrow: studio.robot.too_narrow(),
                 ..SceneData::default()
             };
             compose(map, &data, &studio.layers)
@@ -327,6 +344,7 @@ mod tests {
             astar: None,
             range: None,
             footprint_lethal: None,
+            too_narrow: None,
         }
     }
 

@@ -140,13 +140,24 @@ pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         .filter(|leg| state.contact[leg.index()])
         .map(|leg| leg.name())
         .collect();
-    let [x, y, z] = state.body_m;
+    // In the map's own frame, as the files give it.
+    let frame = studio
+        .robot
+        .shown()
+        .gait
+        .and_then(|gait| gait.map.as_ref())
+        .map_or(
+            crate::map::frame::Frame::IDENTITY,
+            crate::map::GridMap::frame,
+        );
+    let [x, y] = frame.point([state.body_m[0], state.body_m[1]]);
+    let z = state.body_m[2];
     ui.monospace(format!(
         "{} t {:.decimals$} / {:.decimals$} s | body ({x:.3}, {y:.3}, {z:.3}) m | yaw {:.1} roll {:.1} pitch {:.1} deg | feet down: {}",
         if state.recorded { "simulated" } else { "planned" },
         state.t_s,
         end_s,
-        state.roll_pitch_yaw_rad[2].to_degrees(),
+        frame.yaw(state.roll_pitch_yaw_rad[2]).to_degrees(),
         state.roll_pitch_yaw_rad[0].to_degrees(),
         state.roll_pitch_yaw_rad[1].to_degrees(),
         if feet.is_empty() { "none".to_owned() } else { feet.join(" ") }
