@@ -27,7 +27,8 @@ pub enum WalkSource {
 /// The path a gait walks and where it came from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WalkPath {
-    /// The grid path.
+    /// The grid path (empty when the Robot tab plans it itself, for the robot's footprint,
+    /// with the planner and seed of `provenance`).
     pub cells: Vec<Cell>,
     /// The planner that found it.
     pub provenance: PathProvenance,
@@ -130,6 +131,7 @@ pub fn plan_gait(
                     .inflation(robot, &request.params),
             };
             let route = match footprint {
+                None if path.cells.is_empty() => return Err("no path to walk".to_owned().into()),
                 None => Route::Found {
                     cells: path.cells.clone(),
                     by: path.provenance.clone(),

@@ -7,6 +7,7 @@ use std::sync::Arc;
 
 use crate::app::dialogs::DialogPurpose;
 use crate::app::job::Job;
+use crate::app::planning::Algorithm;
 use crate::app::robot::frame_export::{FrameExport, FrameJob, FrameTarget, sequence_times_s};
 use crate::app::robot::simulation::Simulation;
 use crate::app::robot::walk::{GaitRequest, PlannedGait, WalkPath, WalkSource, plan_gait};
@@ -20,6 +21,7 @@ use crate::gait::preset::Preset;
 use crate::map::GridMap;
 use crate::map::clearance::{ClearanceField, LETHAL};
 use crate::map::frame::Frame;
+use crate::path::PathProvenance;
 use crate::robot::Robot;
 use crate::robot::urdf::to_urdf;
 use crate::walk::{Footprint, Trajectory, WalkProvenance};
@@ -63,6 +65,19 @@ impl Studio {
         Some(band)
     }
 
+    /// Whether the Robot tab plans the walked path for the robot's footprint on this map (its
+    /// choice, or the automatic one), outside the avoidance experiment.
+    fn walks_for_the_robot(&self) -> bool {
+        let Ok(robot) = &self.robot.robot else {
+            return false;
+        };
+        let footprint = self
+            .robot
+            .footprint
+            .unwrap_or_else(|| Footprint::default_for(self.doc.map(), robot));
+        footprint == Footprint::Robot && self.robot.params != Preset::Avoidance.params()
+    }
+
     /// The lethal distance of the robot's footprint, metres (inscribed radius plus clearance).
     pub fn footprint_lethal_m(&self) -> Option<f64> {
         let robot = self.robot.robot.as_ref().ok()?;
@@ -90,12 +105,30 @@ impl Studio {
         let path = match self.robot.source {
             WalkSource::Steering => None,
             WalkSource::Path => {
-                let (path, provenance) = self.result_path().ok_or_else(|| NO_PATH.to_owned())?;
-                Some(WalkPath {
-                    cells: path.cells,
-                    provenance,
-                    map_version: (self.robot.map_generation, self.doc.revision()),
-                })
+                let map_version = (self.robot.map_generation, self.doc.revision());
+                match self.result_path() {
+                    Some((path, provenance)) => Some(WalkPath {
+                        cells: path.cells,
+                        provenance,
+                        map_version,
+                    }),
+                    // For the robot's footprint the tab plans the path itself: no Run needed.
+                    None if self.walks_for_the_robot() => Some(WalkPath {
+                        cells: Vec::new(),
+                        provenance: PathProvenance {
+                            algorithm: match self.planner.algorithm {
+                                Algorithm::Astar => "astar",
+                                // The paper's colonies get lost on large maps; ours does not.
+                                Algorithm::Aco | Algorithm::Diaco => "diaco+",
+                            }
+                            .to_owned(),
+                            parameters: serde_json::Value::Null,
+                            seed: Some(self.planner.seed),
+                        },
+                        map_version,
+                    }),
+                    None => return Err(NO_PATH.to_owned()),
+                }
             }
         };
         Ok(GaitRequest {
@@ -151,7 +184,7 @@ impl Studio {
     pub fn apply_robot_preset(&mut self, preset: Preset) {
         self.robot.apply_preset(preset);
         if preset == Preset::Avoidance && self.result_path().is_none() {
-            self.planner.algorithm = crate::app::planning::Algorithm::Diaco;
+            self.planner.algorithm = Algorithm::Diaco;
             self.run();
             self.inform("Planning the DIACO path for the avoidance walk (see the Editor tab)");
         }
