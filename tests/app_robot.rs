@@ -1,7 +1,8 @@
 //! The Robot tab driven headless through egui_kittest and AccessKit: the steering preset
 //! simulated over a short horizon in the background, playback that follows a (fake) wall
 //! clock whatever the frame rate, loops and follows the speed, the 3D view opening close on
-//! the robot or over the whole map and following it on one key, the expected wall time of a
+//! the robot or over the whole map and following it on one key (and following the robot on
+//! a map longer than 20 m), the expected wall time of a
 //! simulation, scrubbing that changes the pose, Cancel, a gait out of the legs' reach
 //! refused before anything is simulated, the avoidance preset planning DIACO's path in one
 //! click, the path of the planner walked on its map, every export written through a scripted
@@ -23,6 +24,7 @@ use diaco::app::robot::Clock;
 use diaco::app::robot::simulation::SimState;
 use diaco::app::window::{DiacoApp, Tab};
 use diaco::map::GridMap;
+use diaco::render::camera::FOLLOW_MAPS_LONGER_THAN_M;
 use diaco::sim::Status;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
@@ -299,6 +301,32 @@ fn the_3d_view_opens_close_on_a_robot_turning_on_the_spot_and_over_a_whole_map()
         (overview.target_m[0] - side_m / 2.0).abs() < 1e-6 && overview.distance_m > side_m,
         "{overview:?}"
     );
+}
+
+#[test]
+fn a_walk_on_a_map_longer_than_20_m_opens_following_the_robot() {
+    // The small map stretched to 21 cells of a metre: just over the threshold.
+    let mut map = GridMap::new("long", 21, 8).unwrap();
+    for row in 1..6 {
+        map.set_blocked(diaco::map::Cell::new(10, row), true);
+    }
+    assert!(map.width() as f64 * map.cell_size_m() > FOLLOW_MAPS_LONGER_THAN_M);
+    let mut harness = harness(map, ScriptedDialogs::default());
+    harness.state_mut().studio.planner.algorithm = Algorithm::Astar;
+    harness.get_by_label("Run").click();
+    harness.run_steps(1);
+    open_robot_tab(&mut harness);
+    run_until(&mut harness, "the gait check", |app| {
+        app.studio.robot.camera.is_some()
+    });
+    assert!(harness.state().studio.robot.camera.unwrap().follow);
+    // F lets the robot go, and F again follows it.
+    harness.key_press(egui::Key::F);
+    harness.run_steps(1);
+    assert!(!harness.state().studio.robot.camera.unwrap().follow);
+    harness.key_press(egui::Key::F);
+    harness.run_steps(1);
+    assert!(harness.state().studio.robot.camera.unwrap().follow);
 }
 
 #[test]

@@ -32,6 +32,27 @@ pub const FOLLOW_DISTANCE_M: f64 = 2.5;
 const MAX_ELEVATION_DEG: f64 = 89.0;
 /// The nearest and farthest the camera may be from its target, metres.
 const DISTANCE_RANGE_M: [f64; 2] = [0.2, 1.0e5];
+/// Maps longer than this on their longer side, metres, open following the robot (seen over
+/// the whole of such a map the robot is a speck); smaller maps open over the whole scene.
+pub const FOLLOW_MAPS_LONGER_THAN_M: f64 = 20.0;
+
+/// How large one pixel of a view is in the world, by how far a point lies from the camera:
+/// what keeps markers and lines a few pixels wide however far away they are.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PixelScale {
+    /// The camera's position, world metres.
+    pub eye_m: [f64; 3],
+    /// The side of one pixel one metre from the eye, metres.
+    pub pixel_m_per_m: f64,
+}
+
+impl PixelScale {
+    /// `size_m`, or `px` pixels at the point `at_m` (world metres) where that is larger.
+    pub fn at_least(&self, size_m: f64, px: f64, at_m: [f64; 3]) -> f64 {
+        let distance_m = (DVec3::from_array(at_m) - DVec3::from_array(self.eye_m)).length();
+        size_m.max(px * distance_m * self.pixel_m_per_m)
+    }
+}
 
 /// Where the camera is and what it looks at.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -113,6 +134,16 @@ impl Camera {
             elevation_deg: FOLLOW_ELEVATION_DEG,
             distance_m: FOLLOW_DISTANCE_M,
             follow: true,
+        }
+    }
+
+    /// The camera a walk on the map of `scene` opens with: following the robot on a map
+    /// longer than [`FOLLOW_MAPS_LONGER_THAN_M`], else the [`Camera::overview`].
+    pub fn opening(scene: &Scene3d) -> Self {
+        if scene.size_m[0].max(scene.size_m[1]) > FOLLOW_MAPS_LONGER_THAN_M {
+            Self::following(scene)
+        } else {
+            Self::overview(scene)
         }
     }
 
@@ -198,6 +229,15 @@ impl Camera {
             far as f32,
         );
         proj * view
+    }
+
+    /// The size of this camera's pixels in a view `height_px` pixels high.
+    pub fn pixel_scale(&self, scene: &Scene3d, height_px: u32) -> PixelScale {
+        let (eye, _) = self.eye_and_target(scene);
+        PixelScale {
+            eye_m: eye.to_array(),
+            pixel_m_per_m: 2.0 * (FOV_Y_DEG.to_radians() / 2.0).tan() / f64::from(height_px.max(1)),
+        }
     }
 
     /// Turns the camera around its target by `azimuth_deg` and tilts it by `elevation_deg`.
@@ -307,6 +347,39 @@ mod tests {
             close.distance_m
         );
         assert!(close.distance_m < Camera::overview(&scene).distance_m / 3.0);
+    }
+
+    #[test]
+    fn large_maps_open_following_the_robot_and_smaller_ones_over_the_whole_map() {
+        let map = |cols: usize, rows: usize, cell_m: f64| {
+            let mut map = GridMap::new("t", cols, rows).unwrap();
+            map.set_cell_size_m(cell_m).unwrap();
+            Scene3d::new(&map, &[])
+        };
+        // The built-in 20 m map and TurtleBot3's 19.2 m one keep the whole-map view.
+        for scene in [map(20, 20, 1.0), map(384, 384, 0.05), map(20, 10, 1.0)] {
+            assert_eq!(Camera::opening(&scene), Camera::overview(&scene));
+        }
+        // nav2's depot, 30 × 15 m, and a 512² map of 1 m cells: behind the robot.
+        for scene in [map(604, 307, 0.05), map(15, 512, 1.0)] {
+            assert_eq!(Camera::opening(&scene), Camera::following(&scene));
+        }
+    }
+
+    #[test]
+    fn a_pixel_grows_with_the_distance_from_the_eye() {
+        let scene = scene();
+        let camera = Camera::parse("orbit:-90,30,12", &scene).unwrap();
+        let pixels = camera.pixel_scale(&scene, 720);
+        let (eye, target) = camera.eye_and_target(&scene);
+        // 12 m away a 720 px view 45° high shows 9.94 m: 1.38 cm a pixel.
+        let pixel_m = 2.0 * 12.0 * (22.5f64).to_radians().tan() / 720.0;
+        let at_target = pixels.at_least(0.0, 1.0, target.to_array());
+        assert!((at_target - pixel_m).abs() < 1e-12, "{at_target}");
+        let farther = (target + (target - eye)).to_array();
+        assert!((pixels.at_least(0.0, 3.0, farther) - 6.0 * pixel_m).abs() < 1e-12);
+        // A size above the floor stays as it is.
+        assert_eq!(pixels.at_least(0.5, 3.0, target.to_array()), 0.5);
     }
 
     #[test]

@@ -227,7 +227,8 @@ pub struct RobotState {
     pub map_generation: u64,
     /// Bumped whenever the shown walk changes (plot caches key on it).
     pub walk_revision: u64,
-    /// The 3D view's camera (placed over the whole scene when a walk first shows).
+    /// The 3D view's camera (placed by `Camera::opening` when a walk on a map first shows:
+    /// over the whole scene, or following the robot on a large map).
     pub camera: Option<Camera>,
     /// A PNG export of the 3D view running in the background.
     pub frame_export: Option<FrameExport>,

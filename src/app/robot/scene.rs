@@ -26,8 +26,9 @@ fn still_scene(shown: &ShownWalk<'_>) -> Option<Scene3d> {
 
 impl RobotState {
     /// The 3D scene of the shown walk at the playback time, with the view's camera (the first
-    /// time: over the whole map for a walk on a map, close on the robot for a walk on the
-    /// spot); `None` before there is a walk or a robot.
+    /// time: [`Camera::opening`] for a walk on a map — over the whole map, or following the
+    /// robot on a large one — and close on the robot for a walk on the spot); `None` before
+    /// there is a walk or a robot.
     pub fn scene_and_camera(&mut self) -> Option<(&Scene3d, &mut Camera)> {
         let revision = self.walk_revision;
         let previous = self.scene.take();
@@ -51,7 +52,7 @@ impl RobotState {
         let on_a_map = shown.gait.is_some_and(|gait| gait.map.is_some());
         let camera = self.camera.get_or_insert_with(|| {
             if on_a_map {
-                Camera::overview(&scene)
+                Camera::opening(&scene)
             } else {
                 Camera::close_up(&scene)
             }
