@@ -217,6 +217,43 @@ fn the_cli_renders_frames_of_the_requested_size() {
 }
 
 #[test]
+fn render_map_draws_the_markers_of_a_256_map_at_their_floor() {
+    use diaco::render::layers::{GOAL, MIN_MARKER_RADIUS_PX, START};
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("boston.png");
+    // One pixel a cell: 0.36 of a cell would be a third of a pixel.
+    diaco_ok(&[
+        "render-map",
+        "maps/large/boston-0-256.json",
+        "--layers",
+        "grid",
+        "--size",
+        "300x300",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let image = image::open(&out).unwrap().to_rgba8();
+    assert_eq!(image.dimensions(), (256, 256));
+    for color in [START, GOAL] {
+        let (mut count, mut xs, mut ys) = (0, Vec::new(), Vec::new());
+        for (x, y, pixel) in image.enumerate_pixels() {
+            if pixel.0 == color {
+                count += 1;
+                xs.push(x);
+                ys.push(y);
+            }
+        }
+        // The pixels wholly inside a disc of the floor's radius (its last half pixel is soft).
+        let inner = MIN_MARKER_RADIUS_PX - 0.5;
+        let least = (0.9 * std::f64::consts::PI * inner * inner) as usize;
+        assert!(count >= least, "{count} pixels of {color:?}, want {least}");
+        let across = |v: &[u32]| v.iter().max().unwrap() - v.iter().min().unwrap() + 1;
+        let most = (2.0 * MIN_MARKER_RADIUS_PX) as u32;
+        assert!(across(&xs) <= most && across(&ys) <= most, "one disc");
+    }
+}
+
+#[test]
 fn the_cli_refuses_bad_input_with_exit_code_2() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("x.png");

@@ -209,10 +209,12 @@ pub fn scene_view(ui: &mut egui::Ui, scene: &Scene3d, camera: &mut Camera) -> eg
     let pixels_per_point = ui.ctx().pixels_per_point();
     let side = |points: f32| ((points * pixels_per_point).round() as u32).clamp(1, MAX_SIDE_PX);
     let size = [side(rect.width()), side(rect.height())];
+    // The markers' and lines' floors are in points, as the rest of the UI.
+    let pixels = camera.pixel_scale(scene, side(rect.height() / pixels_per_point));
     let callback = SceneCallback {
         id: response.id,
         globals: frame_globals(scene, camera, size),
-        mesh: mesh::build(scene),
+        mesh: mesh::build(scene, &pixels),
         size,
     };
     ui.painter()

@@ -48,6 +48,12 @@ pub const GRID: Rgba = [0, 0, 0, 40];
 pub const START: Rgba = [46, 160, 67, 255];
 /// Colour of the goal marker.
 pub const GOAL: Rgba = [214, 48, 49, 255];
+/// The smallest radius of the start and goal markers, pixels: on a map whose cells are
+/// smaller than that (256² and more cells in a window) they stay findable. The 3D view keeps
+/// the same floor.
+pub const MIN_MARKER_RADIUS_PX: f64 = 5.0;
+/// The smallest radius of the diffusion kernel's source dot, pixels.
+const MIN_KERNEL_RADIUS_PX: f64 = 2.0;
 
 /// A point in cell units.
 pub type Point = [f64; 2];
@@ -80,6 +86,8 @@ pub enum Primitive {
         centre: Point,
         /// Radius in cells.
         radius: f64,
+        /// The smallest radius it is drawn with, pixels, however small the cells are.
+        min_radius_px: f64,
         /// Fill colour.
         color: Rgba,
     },
@@ -393,6 +401,7 @@ pub fn compose_in_range(
         primitives.push(Primitive::Disc {
             centre: centre(source),
             radius: 0.2,
+            min_radius_px: MIN_KERNEL_RADIUS_PX,
             color: [255, 255, 255, 255],
         });
     }
@@ -455,6 +464,7 @@ pub fn compose_in_range(
         primitives.push(Primitive::Disc {
             centre: centre(cell),
             radius: 0.36,
+            min_radius_px: MIN_MARKER_RADIUS_PX,
             color,
         });
     }

@@ -77,9 +77,6 @@ impl CellScale {
 /// Under [`CellScale::CellsPerPixel`], the narrowest path, pixels, so a path stays visible
 /// over the averaged cells.
 const SUBPIXEL_MIN_PATH_PX: f64 = 2.0;
-/// Under [`CellScale::CellsPerPixel`], the smallest radius of the start and goal markers,
-/// pixels; they are drawn whole inside the map.
-const SUBPIXEL_MIN_MARKER_RADIUS_PX: f64 = 4.0;
 
 /// How a scene is laid out in pixels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -236,16 +233,6 @@ impl Shapes {
         });
     }
 
-    fn disc(&mut self, centre: Point, radius_px: f64, color: Rgba) {
-        let c = [centre[0] * self.scale, centre[1] * self.scale];
-        self.shapes.push(Shape::Capsule {
-            a: c,
-            b: c,
-            half_width: radius_px,
-            color,
-        });
-    }
-
     fn text(&mut self, centre_px: Point, text: &str, height_px: f64, color: Rgba) {
         let dot = font_dot(height_px);
         let advance = 4.0 * dot;
@@ -307,27 +294,30 @@ impl Shapes {
             Primitive::Disc {
                 centre,
                 radius,
+                min_radius_px,
                 color,
-            } => match self.cells_per_px {
-                None => self.disc(*centre, radius * s, *color),
-                Some(_) => {
-                    // Drawn whole inside the map: a marker in a corner cell keeps its disc.
-                    let radius_px = (radius * s).max(SUBPIXEL_MIN_MARKER_RADIUS_PX);
+            } => {
+                let radius_px = (radius * s).max(*min_radius_px);
+                let at = if radius_px > radius * s {
+                    // Larger than its cells: drawn whole inside the map, so a marker in a
+                    // corner cell keeps its disc.
                     let inside = |at: f64, cells: usize| {
                         (at * s).clamp(radius_px, (cells as f64 * s - radius_px).max(radius_px))
                     };
-                    let at = [
+                    [
                         inside(centre[0], scene.width),
                         inside(centre[1], scene.height),
-                    ];
-                    self.shapes.push(Shape::Capsule {
-                        a: at,
-                        b: at,
-                        half_width: radius_px,
-                        color: *color,
-                    });
-                }
-            },
+                    ]
+                } else {
+                    [centre[0] * s, centre[1] * s]
+                };
+                self.shapes.push(Shape::Capsule {
+                    a: at,
+                    b: at,
+                    half_width: radius_px,
+                    color: *color,
+                });
+            }
             Primitive::Arrow {
                 from,
                 to,
@@ -537,5 +527,40 @@ mod tests {
             panic!("the goal marker comes last");
         };
         assert_eq!((a, b), (&[15.0, 15.0], &[15.0, 15.0]));
+    }
+
+    #[test]
+    fn markers_keep_their_floor_in_pixels_whole_inside_the_map() {
+        use crate::render::layers::MIN_MARKER_RADIUS_PX;
+        let mut map = GridMap::new("t", 256, 256).unwrap();
+        map.set_start(crate::map::Cell::new(0, 0)).unwrap();
+        map.set_goal(crate::map::Cell::new(128, 128)).unwrap();
+        let scene = compose(&map, &SceneData::default(), &LayerSet::default());
+        let markers = |scale: CellScale| -> Vec<([f64; 2], f64)> {
+            let layout = MapLayout::new(&scene, scale);
+            let shapes = shapes(&scene, &layout);
+            shapes[shapes.len() - 2..]
+                .iter()
+                .map(|shape| match *shape {
+                    Shape::Capsule { a, half_width, .. } => (a, half_width),
+                    Shape::Rect { .. } => panic!("the markers come last"),
+                })
+                .collect()
+        };
+        let floor = MIN_MARKER_RADIUS_PX;
+        // One pixel a cell: the floor, the corner marker moved in whole, the other in place.
+        assert_eq!(
+            markers(CellScale::PixelsPerCell(1)),
+            [([floor, floor], floor), ([128.5, 128.5], floor)]
+        );
+        assert_eq!(
+            markers(CellScale::CellsPerPixel(2))[0],
+            ([floor, floor], floor)
+        );
+        // Cells of 20 pixels: 0.36 of a cell, where the cell is.
+        assert_eq!(
+            markers(CellScale::PixelsPerCell(20))[1],
+            ([2570.0, 2570.0], 0.36 * 20.0)
+        );
     }
 }

@@ -1,11 +1,14 @@
 //! The 3D scene as triangles: [`build`] turns a [`Scene3d`] into one vertex list (position,
 //! normal, linear colour) for the scene shader. The ground comes first and casts no shadow;
-//! everything after [`Mesh::casters_from`] does.
+//! everything after [`Mesh::casters_from`] does. The start and goal markers, the path and the
+//! trail are built for one view ([`PixelScale`]): far from the camera they widen so they never
+//! drop below a few pixels.
 
 use glam::{DVec3, Quat, Vec3};
 
+use super::camera::PixelScale;
 use super::colormap::Rgba;
-use super::layers::{GOAL, PathStyle, START};
+use super::layers::{GOAL, MIN_MARKER_RADIUS_PX, PathStyle, START};
 use super::scene3d::{RobotPose, Scene3d};
 
 /// Floats per vertex: position (3), normal (3), colour (4, linear RGBA).
@@ -20,6 +23,12 @@ const GRID_Z_M: f64 = 0.003;
 const MARKER_Z_M: f64 = 0.005;
 const PATH_Z_M: f64 = 0.007;
 const CONTACT_Z_M: f64 = 0.009;
+/// Radius of the start and goal markers, in cells.
+const MARKER_RADIUS_CELLS: f64 = 0.36;
+/// Radius of the CoM trail, metres.
+const TRAIL_RADIUS_M: f64 = 0.015;
+/// The narrowest the path and the trail are drawn, pixels.
+const MIN_LINE_WIDTH_PX: f64 = 2.0;
 
 const GROUND: Rgba = [196, 200, 192, 255];
 const FLOOR: Rgba = super::layers::FREE;
@@ -198,18 +207,33 @@ impl Mesh {
         }
     }
 
-    /// A flat band of `width` along `points` at height `z`, with round joins.
-    fn ribbon(&mut self, points: &[[f64; 2]], width: f64, z: f64, color: Rgba) {
+    /// A flat band along `points` at height `z`, with round joins: `width_m` wide, or
+    /// [`MIN_LINE_WIDTH_PX`] where that is wider (so its width changes along it).
+    fn ribbon(
+        &mut self,
+        points: &[[f64; 2]],
+        width_m: f64,
+        pixels: &PixelScale,
+        z: f64,
+        color: Rgba,
+    ) {
         let at = |p: [f64; 2]| Vec3::new(p[0] as f32, p[1] as f32, z as f32);
-        let half = (width / 2.0) as f32;
+        let half = |p: [f64; 2]| {
+            (pixels.at_least(width_m, MIN_LINE_WIDTH_PX, [p[0], p[1], z]) / 2.0) as f32
+        };
         for pair in points.windows(2) {
             let (a, b) = (at(pair[0]), at(pair[1]));
             let along = (b - a).normalize_or_zero();
-            let side = Vec3::new(-along.y, along.x, 0.0) * half;
-            self.quad([a - side, b - side, b + side, a + side], Vec3::Z, color);
+            let side = Vec3::new(-along.y, along.x, 0.0);
+            let (side_a, side_b) = (side * half(pair[0]), side * half(pair[1]));
+            self.quad(
+                [a - side_a, b - side_b, b + side_b, a + side_a],
+                Vec3::Z,
+                color,
+            );
         }
         for &p in points {
-            self.disc(at(p), half, color);
+            self.disc(at(p), half(p), color);
         }
     }
 
@@ -248,8 +272,8 @@ impl Mesh {
     }
 }
 
-/// The whole scene as triangles.
-pub fn build(scene: &Scene3d) -> Mesh {
+/// The whole scene as triangles, for a view with `pixels`.
+pub fn build(scene: &Scene3d, pixels: &PixelScale) -> Mesh {
     let mut mesh = Mesh::default();
     let [x0, y0] = scene.origin_m;
     let [x1, y1] = [x0 + scene.size_m[0], y0 + scene.size_m[1]];
@@ -288,18 +312,25 @@ pub fn build(scene: &Scene3d) -> Mesh {
         .into_iter()
         .flat_map(|[start, goal]| [(start, START), (goal, GOAL)])
     {
+        let radius = pixels.at_least(
+            MARKER_RADIUS_CELLS * s,
+            MIN_MARKER_RADIUS_PX,
+            [centre[0], centre[1], MARKER_Z_M],
+        );
         let at = Vec3::new(centre[0] as f32, centre[1] as f32, MARKER_Z_M as f32);
-        mesh.disc(at, (0.36 * s) as f32, color);
+        mesh.disc(at, radius as f32, color);
     }
     let (path_color, path_width) = PathStyle::BestSoFar.stroke();
-    mesh.ribbon(&scene.path_m, path_width * s, PATH_Z_M, path_color);
+    mesh.ribbon(&scene.path_m, path_width * s, pixels, PATH_Z_M, path_color);
     mesh.casters_from = mesh.vertex_count();
     for obstacle in &scene.obstacles {
         let (lo, hi) = (v3(obstacle.min_m), v3(obstacle.max_m));
         mesh.cuboid((lo + hi) / 2.0, (hi - lo) / 2.0, Quat::IDENTITY, OBSTACLE);
     }
     for pair in scene.trail_m.windows(2) {
-        mesh.tube(v3(pair[0]), v3(pair[1]), 0.015, 6, TRAIL);
+        let middle = (DVec3::from_array(pair[0]) + DVec3::from_array(pair[1])) / 2.0;
+        let radius = pixels.at_least(TRAIL_RADIUS_M, MIN_LINE_WIDTH_PX / 2.0, middle.to_array());
+        mesh.tube(v3(pair[0]), v3(pair[1]), radius as f32, 6, TRAIL);
     }
     if let Some(pose) = &scene.robot {
         mesh.robot(pose);
@@ -311,13 +342,107 @@ pub fn build(scene: &Scene3d) -> Mesh {
 mod tests {
     use super::*;
     use crate::map::{Cell, GridMap};
+    use crate::render::camera::Camera;
+
+    /// The height of the views these tests look through, pixels.
+    const VIEW_PX: [u32; 2] = [1280, 720];
+
+    fn overview_pixels(scene: &Scene3d) -> (Camera, PixelScale) {
+        let camera = Camera::overview(scene);
+        (camera, camera.pixel_scale(scene, VIEW_PX[1]))
+    }
+
+    /// The vertices of `mesh` in `color`, world metres.
+    fn vertices_in(mesh: &Mesh, color: Rgba) -> Vec<DVec3> {
+        let color = linear(color);
+        mesh.floats
+            .chunks(FLOATS_PER_VERTEX)
+            .filter(|v| v[6..10] == color)
+            .map(|v| Vec3::new(v[0], v[1], v[2]).as_dvec3())
+            .collect()
+    }
+
+    /// The start marker's centre and radius in `mesh` (its first vertex is the centre).
+    fn start_marker(mesh: &Mesh) -> (DVec3, f64) {
+        let disc = vertices_in(mesh, START);
+        let centre = disc[0];
+        let radius = disc
+            .iter()
+            .map(|p| (*p - centre).length())
+            .fold(0.0, f64::max);
+        (centre, radius)
+    }
+
+    /// How many pixels apart `a` and `b` appear through `camera`.
+    fn apart_px(camera: &Camera, scene: &Scene3d, a: DVec3, b: DVec3) -> f64 {
+        let aspect = f64::from(VIEW_PX[0]) / f64::from(VIEW_PX[1]);
+        let clip = camera.view_proj(scene, aspect);
+        let screen = |p: DVec3| {
+            let ndc = clip.project_point3(p.as_vec3()).as_dvec3();
+            glam::DVec2::new(
+                ndc.x * f64::from(VIEW_PX[0]) / 2.0,
+                ndc.y * f64::from(VIEW_PX[1]) / 2.0,
+            )
+        };
+        (screen(a) - screen(b)).length()
+    }
+
+    #[test]
+    fn markers_and_lines_keep_a_few_pixels_on_a_large_map() {
+        let mut map = GridMap::new("depot", 604, 307).unwrap();
+        map.set_cell_size_m(0.05).unwrap();
+        map.set_start(Cell::new(0, 306)).unwrap();
+        let path = [Cell::new(0, 306), Cell::new(603, 306)];
+        let scene = Scene3d::new(&map, &path);
+        let (camera, pixels) = overview_pixels(&scene);
+        let mesh = build(&scene, &pixels);
+        let (centre, radius) = start_marker(&mesh);
+        // 0.36 cells would be 1.8 cm, about a third of a pixel from 45 m away.
+        assert!(radius > 10.0 * MARKER_RADIUS_CELLS * 0.05, "{radius}");
+        // Across the view, the marker is at least its floor wide in pixels.
+        let (eye, _) = camera.eye_and_target(&scene);
+        let across = (centre - eye).cross(DVec3::Z).normalize() * radius;
+        let diameter_px = apart_px(&camera, &scene, centre - across, centre + across);
+        assert!(
+            diameter_px >= 2.0 * MIN_MARKER_RADIUS_PX - 1e-3,
+            "{diameter_px} px"
+        );
+        // The path is two pixels wide at both ends seen square-on (at least one seen 40° up,
+        // across it); without the floor it would be a fifth of a pixel.
+        let ribbon = vertices_in(&mesh, PathStyle::BestSoFar.stroke().0);
+        let half_width_at = |x: f64| {
+            ribbon
+                .iter()
+                .filter(|p| (p.x - x).abs() < 1e-3)
+                .map(|p| (p.y - centre.y).abs())
+                .fold(0.0, f64::max)
+        };
+        let (near, far) = (half_width_at(0.025), half_width_at(30.175));
+        for (x, half) in [(0.025, near), (30.175, far)] {
+            let a = DVec3::new(x, centre.y - half, PATH_Z_M);
+            let b = DVec3::new(x, centre.y + half, PATH_Z_M);
+            let px = apart_px(&camera, &scene, a, b);
+            assert!(px >= 0.5 * MIN_LINE_WIDTH_PX, "{px} px at x = {x}");
+        }
+    }
+
+    #[test]
+    fn on_a_small_map_markers_and_the_path_keep_their_size_in_cells() {
+        let map = GridMap::new("t", 20, 20).unwrap();
+        let scene = Scene3d::new(&map, &[Cell::new(0, 0), Cell::new(19, 0)]);
+        let (_, pixels) = overview_pixels(&scene);
+        let (_, radius) = start_marker(&build(&scene, &pixels));
+        assert!((radius - MARKER_RADIUS_CELLS).abs() < 1e-6, "{radius}");
+        let with_floor = pixels.at_least(0.22, MIN_LINE_WIDTH_PX, [20.0, 20.0, 0.0]);
+        assert_eq!(with_floor, 0.22, "the path is far wider than two pixels");
+    }
 
     #[test]
     fn ground_first_then_casters_and_whole_triangles() {
         let mut map = GridMap::new("t", 3, 3).unwrap();
         map.set_blocked(Cell::new(1, 1), true);
         let scene = Scene3d::new(&map, &[Cell::new(0, 0), Cell::new(0, 2)]);
-        let mesh = build(&scene);
+        let mesh = build(&scene, &overview_pixels(&scene).1);
         assert_eq!(mesh.floats.len() % (3 * FLOATS_PER_VERTEX), 0);
         // One box of 12 triangles casts shadows.
         assert_eq!(mesh.vertex_count() - mesh.casters_from, 36);

@@ -59,7 +59,7 @@ impl Offscreen {
         size: [u32; 2],
     ) -> Result<RgbaImage, RenderError> {
         check_size(size[0], size[1])?;
-        let mesh = mesh::build(scene);
+        let mesh = mesh::build(scene, &camera.pixel_scale(scene, size[1]));
         let Self {
             gpu,
             scene: renderer,

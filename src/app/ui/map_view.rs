@@ -148,11 +148,12 @@ impl MapCanvas {
                 Primitive::Disc {
                     centre,
                     radius,
+                    min_radius_px,
                     color: rgba,
                 } => {
                     painter.circle_filled(
                         self.to_screen(origin, *centre),
-                        (*radius as f32 * px).max(2.0),
+                        (*radius as f32 * px).max(*min_radius_px as f32),
                         color(*rgba),
                     );
                 }
