@@ -208,7 +208,10 @@ pub fn map_canvas_ui(
     canvas: &mut MapCanvas,
     scene: &MapScene,
 ) {
-    let size = ui.available_size().max(Vec2::splat(64.0));
+    // What is visible of the space left: a toolbar row wider than the panel must not push the
+    // canvas (and a wide map's far end) under the panel beside it.
+    let visible = ui.available_rect_before_wrap().intersect(ui.clip_rect());
+    let size = visible.size().max(Vec2::splat(64.0));
     let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Map canvas"));
     let rect = response.rect;
