@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the foundation: A* on a 512×512 maze (plain, and with corridors 4
-//! wide and random terrain costs 1–9), the 160 arena scenarios, and loading a 4096×4096 map
-//! (version 1, version 2 with random terrain, MovingAI, ROS).
+//! wide and random terrain costs 1–9), the 160 arena scenarios, A* across real-sized open maps
+//! (an open 4096×4096 grid, nav2's depot hall and warehouse; setup included), and loading a
+//! 4096×4096 map (version 1, version 2 with random terrain, MovingAI, ROS).
 //!
 //! Run with `cargo bench --bench astar`.
 
@@ -10,9 +11,9 @@ use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use diaco::fsutil::read_text;
-use diaco::map::MoveRule;
 use diaco::map::formats::{LoadOptions, load_map, save_map, scen};
 use diaco::map::generate::{maze, random_obstacles, random_terrain, wide_maze};
+use diaco::map::{Cell, GridMap, MoveRule};
 use diaco::plan::astar::AStar;
 use diaco::plan::scenarios::run_scenarios;
 
@@ -60,6 +61,42 @@ fn arena_scenarios(c: &mut Criterion) {
     });
 }
 
+/// One A* query per iteration with its setup (`AStar::new`) inside the timed closure, as a
+/// planner that is handed a map and two cells pays it: the open 4096×4096 grid corner to
+/// corner, nav2's depot hall (116,149) → (467,61), and nav2's warehouse between the endpoints
+/// the loader places (the first and the last free cell in reading order).
+fn astar_open_maps(c: &mut Criterion) {
+    let nav2 = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/ros-nav2");
+    let mut cases: Vec<(&str, GridMap, Cell, Cell)> = Vec::new();
+    if let Ok(open) = GridMap::new("open", 4096, 4096) {
+        cases.push((
+            "open_4096x4096",
+            open,
+            Cell::new(0, 0),
+            Cell::new(4095, 4095),
+        ));
+    }
+    if let Ok(depot) = load_map(&nav2.join("depot.yaml"), &LoadOptions::default()) {
+        cases.push((
+            "nav2_depot",
+            depot.map,
+            Cell::new(116, 149),
+            Cell::new(467, 61),
+        ));
+    }
+    if let Ok(warehouse) = load_map(&nav2.join("warehouse.yaml"), &LoadOptions::default()) {
+        let (start, goal) = (warehouse.map.start(), warehouse.map.goal());
+        cases.push(("nav2_warehouse", warehouse.map, start, goal));
+    }
+    let mut group = c.benchmark_group("astar_open");
+    for (name, map, start, goal) in &cases {
+        group.bench_function(*name, |b| {
+            b.iter(|| black_box(AStar::new(map, MoveRule::NoCornerCutting).find(*start, *goal)));
+        });
+    }
+    group.finish();
+}
+
 fn load_large_map(c: &mut Criterion) {
     let Ok(map) = random_obstacles(4096, 4096, 0.2, 1) else {
         return;
@@ -94,6 +131,7 @@ criterion_group!(
     astar_maze,
     astar_weighted_maze,
     arena_scenarios,
+    astar_open_maps,
     load_large_map
 );
 criterion_main!(benches);
