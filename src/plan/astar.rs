@@ -3,12 +3,18 @@
 //! `d · (c_i + c_j) / 2`); the octile distance stays admissible and consistent because no
 //! cost is below 1. On a map without costs the cost is the length, and the lengths match the
 //! MovingAI `.scen` optima exactly (no corner cutting).
+//!
+//! The search compares costs exactly ([`Cost`]): with `f64` sums, the many equally short paths
+//! of open ground got `f` values a rounding apart, no tie rule could fire, and the search
+//! flooded all of them. With exact ties, the node pushed last among equal `f` comes first
+//! ([`OpenList`]), so it runs along one of them. Its setup reads nothing per cell: legal moves
+//! come from the map's obstacle mask as each cell is expanded, and the per-cell state lives in
+//! 16×16 tiles allocated when the search first touches them.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use crate::map::terrain::move_cost;
-use crate::map::{Cell, Direction, GridMap, MoveRule, step_lengths};
+use crate::map::{Cell, Direction, GridMap, MAX_SIDE, MoveRule, step_lengths};
 
 use super::GridPath;
 
@@ -20,32 +26,107 @@ pub fn octile_distance(a: Cell, b: Cell) -> f64 {
     high + (std::f64::consts::SQRT_2 - 1.0) * low
 }
 
-/// An entry of the open list: 16 bytes, so the heap stays compact.
-#[derive(Debug, Clone, Copy)]
-struct OpenNode {
-    f: f64,
-    /// `g` rounded to `f32`: used only to break ties between equal `f`.
-    g_tie: f32,
-    index: u32,
+/// An exact cost `(a + b·√2) / 2`: every move costs `d·(c_i + c_j)/2` with `d` 1 or √2 and
+/// integer costs, so a straight move adds `c_i + c_j` to `a` and a diagonal one adds it to `b`;
+/// the octile distance is `(2·(high − low) + 2·low·√2) / 2`.
+///
+/// Bounds: a search path visits each of at most `MAX_SIDE²` = 2²⁴ cells once, and a move adds
+/// at most 18 (two costs of 9), so `a, b < 18·2²⁴ < 2²⁹` for `g`; the heuristic adds at most
+/// `2·MAX_SIDE` = 2¹³, so `f`'s `a, b < 2³⁰` fit `u32`, and the comparison's `x² < 2⁶⁰` and
+/// `2·y² < 2⁶¹` fit `i64` (checked at compile time below).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct Cost {
+    a: u32,
+    b: u32,
 }
 
-/// What the search knows of one cell, in one place so an expansion touches one cache line.
-#[derive(Debug, Clone, Copy)]
-struct CellState {
-    g: f64,
-    parent: u32,
-    /// `2·generation` when the cell was reached in the current query, `2·generation + 1` once
-    /// it is closed; anything smaller means untouched in this query.
-    stamp: u32,
-}
+const _: () = {
+    let steps = (MAX_SIDE * MAX_SIDE) as u64;
+    let largest = steps * 18 + 2 * MAX_SIDE as u64;
+    assert!(largest < 1 << 30);
+};
 
-impl PartialEq for OpenNode {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
+impl Cost {
+    /// This cost plus `half_units` (the two cells' costs summed) of a straight or diagonal move.
+    fn plus_move(self, diagonal: bool, half_units: u32) -> Cost {
+        if diagonal {
+            Cost {
+                a: self.a,
+                b: self.b + half_units,
+            }
+        } else {
+            Cost {
+                a: self.a + half_units,
+                b: self.b,
+            }
+        }
+    }
+
+    /// The octile distance from `(col, row)` to `goal`, exactly.
+    fn octile(col: usize, row: usize, goal: Cell) -> Cost {
+        let dx = col.abs_diff(goal.col) as u32;
+        let dy = row.abs_diff(goal.row) as u32;
+        let (low, high) = if dx < dy { (dx, dy) } else { (dy, dx) };
+        Cost {
+            a: 2 * (high - low),
+            b: 2 * low,
+        }
+    }
+
+    fn plus(self, other: Cost) -> Cost {
+        Cost {
+            a: self.a + other.a,
+            b: self.b + other.b,
+        }
     }
 }
 
-impl Eq for OpenNode {}
+impl PartialOrd for Cost {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Cost {
+    /// The sign of `x + y·√2` with `x = a − a'`, `y = b − b'`: by the signs of `x` and `y`,
+    /// and where they differ by `x²` against `2·y²` (never equal unless both are 0: √2 is
+    /// irrational).
+    fn cmp(&self, other: &Self) -> Ordering {
+        let x = i64::from(self.a) - i64::from(other.a);
+        let y = i64::from(self.b) - i64::from(other.b);
+        match (x >= 0, y >= 0) {
+            (true, true) => (x | y).cmp(&0),
+            (false, false) => Ordering::Less,
+            (true, false) => (x * x).cmp(&(2 * y * y)),
+            (false, true) => (2 * y * y).cmp(&(x * x)),
+        }
+    }
+}
+
+/// `√2·2⁶³`, rounded down.
+const SQRT2_Q63: u64 = 0xb504_f333_f9de_6484;
+
+impl Cost {
+    /// A key that orders costs exactly as [`Cost`]'s `Ord`: `⌊(a + b·√2)·2³²⌋` or one less
+    /// (`b·√2·2³²` is computed as `b·SQRT2_Q63 / 2³¹`, short by less than ½). Two
+    /// different costs differ by more than 2⁻³¹ (for `|x|, |y| < 2³⁰` not both 0,
+    /// `|x + y·√2| = |x² − 2y²| / |x − y·√2| ≥ 1 / (2·|x| + 1) > 2⁻³¹` where it is below 1), so
+    /// more than two units of the key: the error of one never swaps two keys. It fits `u64`
+    /// as `a + b·√2 < 2³⁰·(1 + √2) < 2³²`.
+    fn key(self) -> u64 {
+        let diagonal = (u128::from(self.b) * u128::from(SQRT2_Q63)) >> 31;
+        (u64::from(self.a) << 32) + diagonal as u64
+    }
+}
+
+/// An entry of the open list.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct OpenNode {
+    /// [`Cost::key`] of the cell's `f`.
+    key: u64,
+    /// `row << 16 | col`.
+    cell: u32,
+}
 
 impl PartialOrd for OpenNode {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
@@ -54,33 +135,150 @@ impl PartialOrd for OpenNode {
 }
 
 impl Ord for OpenNode {
-    /// The max-heap pops the lowest `f`; among equal `f`, the deepest node (largest `g`),
-    /// which expands far fewer cells on open ground.
+    /// The max-heap pops the lowest key, then the first cell in reading order.
     fn cmp(&self, other: &Self) -> Ordering {
         other
-            .f
-            .total_cmp(&self.f)
-            .then_with(|| self.g_tie.total_cmp(&other.g_tie))
-            .then_with(|| other.index.cmp(&self.index))
+            .key
+            .cmp(&self.key)
+            .then_with(|| other.cell.cmp(&self.cell))
     }
 }
 
-/// A reusable A* search over one map: its buffers are allocated once and reset in O(1) per
-/// query with a generation stamp, so running many scenarios costs no allocation.
+/// A band of the open list is `key >> BAND_BITS`: `2·f` in sixteenths, `⌊32·f⌋` or one less.
+const BAND_BITS: u32 = 28;
+/// Bands in the open list's ring, more than a band can grow in one move: a move costs at
+/// most `9·√2` and raises the heuristic by at most `√2`, so `2·f` grows by at most
+/// `20·√2 < 28.3`, the band by at most `16·28.3 + 1 < 454`.
+const RING: usize = 512;
+
+/// The open list. The heuristic is consistent, exactly so as costs are exact, so no node is
+/// pushed with a key below the last one popped; the list uses that three ways:
 ///
-/// The map is copied into a grid padded with one blocked cell on every side, so a neighbour is
-/// one index offset away and no move needs a bounds check.
+/// - a node with the key last popped goes on a stack and comes out next, last in first out:
+///   on open ground, where many paths are equally short, it is a child of the node just
+///   expanded, so the search runs along one of those paths instead of flooding them all;
+/// - a node of the same band (`f` within a thirty-second) goes on a binary heap;
+/// - a node of a later band waits, unordered, in a ring of bands; when its band is reached,
+///   the nodes of its lowest key go on the stack and the others on the heap (on open ground
+///   it is often one key for tens of thousands of nodes, which no heap should sift).
+struct OpenList {
+    /// The key of the last node popped.
+    last: u64,
+    /// The band in `heap`.
+    current: u64,
+    stack: Vec<OpenNode>,
+    heap: BinaryHeap<OpenNode>,
+    /// Band `k > current` at `ring[k % RING]`.
+    ring: [Vec<OpenNode>; RING],
+    /// How many nodes the ring holds.
+    waiting: usize,
+}
+
+impl OpenList {
+    fn new() -> Self {
+        Self {
+            last: 0,
+            current: 0,
+            stack: Vec::new(),
+            heap: BinaryHeap::new(),
+            ring: std::array::from_fn(|_| Vec::new()),
+            waiting: 0,
+        }
+    }
+
+    /// Empties the list, keeping its buffers, for a search whose start has `key`.
+    fn reset(&mut self, key: u64) {
+        self.last = key;
+        self.current = key >> BAND_BITS;
+        self.stack.clear();
+        self.heap.clear();
+        self.ring.iter_mut().for_each(Vec::clear);
+        self.waiting = 0;
+    }
+
+    fn push(&mut self, node: OpenNode) {
+        debug_assert!(node.key >= self.last, "the heuristic is consistent");
+        let band = node.key >> BAND_BITS;
+        debug_assert!(band < self.current + RING as u64);
+        if node.key == self.last {
+            self.stack.push(node);
+        } else if band == self.current {
+            self.heap.push(node);
+        } else {
+            self.ring[band as usize % RING].push(node);
+            self.waiting += 1;
+        }
+    }
+
+    /// A node of the lowest `f`.
+    fn pop(&mut self) -> Option<OpenNode> {
+        if let Some(node) = self.stack.pop() {
+            return Some(node);
+        }
+        if let Some(node) = self.heap.pop() {
+            self.last = node.key;
+            return Some(node);
+        }
+        // On to the next band that holds nodes: those of its lowest key go on the stack
+        // (often all of them: open ground gives many cells the same `f`), the others on the
+        // heap.
+        if self.waiting == 0 {
+            return None;
+        }
+        let mut band = loop {
+            self.current += 1;
+            let slot = &mut self.ring[self.current as usize % RING];
+            if !slot.is_empty() {
+                // The emptied heap's buffer becomes the slot's, so no query allocates twice.
+                break std::mem::replace(slot, std::mem::take(&mut self.heap).into_vec());
+            }
+        };
+        self.waiting -= band.len();
+        self.last = band.iter().map(|node| node.key).min()?;
+        let last = self.last;
+        self.stack
+            .extend(band.iter().filter(|node| node.key == last));
+        band.retain(|node| node.key != last);
+        self.heap = BinaryHeap::from(band);
+        self.stack.pop()
+    }
+}
+
+/// What the search knows of one cell.
+#[derive(Debug, Clone, Copy, Default)]
+struct CellState {
+    g: Cost,
+    /// `stamp << 3 | d`: `d` indexes [`Direction::ALL`], the move that reached the cell; the
+    /// stamp is `2·generation` once the cell is reached in the current query, `2·generation + 1`
+    /// once it is closed, and anything smaller means untouched in this query.
+    meta: u32,
+}
+
+/// Cells per side of a state tile.
+const TILE_SIDE: usize = 16;
+/// `log2(TILE_SIDE)`.
+const TILE_BITS: u32 = TILE_SIDE.trailing_zeros();
+/// Cells per state tile.
+const TILE_CELLS: usize = TILE_SIDE * TILE_SIDE;
+/// The largest generation whose stamps fit `CellState::meta` beside the direction.
+const MAX_GENERATION: u32 = (1 << 28) - 1;
+
+/// A reusable A* search over one map. Setting it up costs no pass over the map: the legal
+/// moves come from the obstacle mask as cells are expanded, and the state of each cell lives in
+/// a 16×16 tile allocated when the search first reaches it, so a query pays for the cells it
+/// touches only. Tiles stay between queries, and a generation stamp resets them in O(1), so
+/// running many scenarios costs no allocation after the first.
 pub struct AStar<'map> {
     map: &'map GridMap,
-    /// Width of the padded grid (`map.width() + 2`).
-    stride: usize,
-    /// Per padded cell, bit `d` set when the move in `Direction::ALL[d]` is legal.
-    moves: Vec<u8>,
-    /// Per padded cell, its terrain cost (1 for the padding, which is never entered).
-    costs: Vec<u8>,
-    state: Vec<CellState>,
+    rule: MoveRule,
+    /// Tiles per row of tiles.
+    tiles_wide: usize,
+    /// Per tile, where its states begin in `states`; 0 while it has none (the first tile of
+    /// `states` is never handed out).
+    tile_offsets: Vec<u32>,
+    states: Vec<CellState>,
     generation: u32,
-    open: BinaryHeap<OpenNode>,
+    open: OpenList,
     /// Cells expanded by the last query.
     pub expanded: usize,
 }
@@ -88,117 +286,130 @@ pub struct AStar<'map> {
 impl<'map> AStar<'map> {
     /// A search over `map` under `rule`.
     pub fn new(map: &'map GridMap, rule: MoveRule) -> Self {
-        let stride = map.width() + 2;
-        let padded_len = stride * (map.height() + 2);
-        let mut moves = vec![0u8; padded_len];
-        let mut costs = vec![1u8; padded_len];
-        for row in 0..map.height() {
-            for col in 0..map.width() {
-                let cell = Cell::new(col, row);
-                if map.is_blocked(cell) {
-                    continue;
-                }
-                costs[(row + 1) * stride + col + 1] = map.cost(cell);
-                moves[(row + 1) * stride + col + 1] = Direction::ALL
-                    .iter()
-                    .enumerate()
-                    .filter(|&(_, &direction)| map.can_move(cell, direction, rule).is_some())
-                    .fold(0u8, |mask, (bit, _)| mask | (1 << bit));
-            }
-        }
-        let untouched = CellState {
-            g: 0.0,
-            parent: u32::MAX,
-            stamp: 0,
-        };
+        let tiles_wide = map.width().div_ceil(TILE_SIDE);
+        let tiles_high = map.height().div_ceil(TILE_SIDE);
         Self {
             map,
-            stride,
-            moves,
-            costs,
-            state: vec![untouched; padded_len],
+            rule,
+            tiles_wide,
+            tile_offsets: vec![0; tiles_wide * tiles_high],
+            states: vec![CellState::default(); TILE_CELLS],
             generation: 0,
-            open: BinaryHeap::new(),
+            open: OpenList::new(),
             expanded: 0,
         }
     }
 
-    fn padded_index(&self, cell: Cell) -> usize {
-        (cell.row + 1) * self.stride + cell.col + 1
-    }
-
-    fn cell_of(&self, padded: usize) -> Cell {
-        Cell::new(padded % self.stride - 1, padded / self.stride - 1)
+    /// The index in `states` of the cell `(col, row)`, its tile allocated if it has none.
+    fn state_index(&mut self, col: usize, row: usize) -> usize {
+        let tile = (row >> TILE_BITS) * self.tiles_wide + (col >> TILE_BITS);
+        let mut offset = self.tile_offsets[tile] as usize;
+        if offset == 0 {
+            offset = self.states.len();
+            self.states
+                .resize(offset + TILE_CELLS, CellState::default());
+            // At most MAX_SIDE² cells plus the unused first tile: fits u32.
+            self.tile_offsets[tile] = offset as u32;
+        }
+        offset + ((row % TILE_SIDE) << TILE_BITS) + col % TILE_SIDE
     }
 
     /// The cheapest path from `start` to `goal` (the shortest on a map without costs), or
     /// `None` if there is none (or either end is outside the map or blocked). Its cost is
-    /// `map.path_cost(&path.cells)`, bit for bit what the search summed.
+    /// `map.path_cost(&path.cells)`.
     pub fn find(&mut self, start: Cell, goal: Cell) -> Option<GridPath> {
-        if self.map.is_blocked(start) || self.map.is_blocked(goal) {
+        let map = self.map;
+        if map.is_blocked(start) || map.is_blocked(goal) {
             return None;
         }
-        if self.generation >= u32::MAX / 2 - 1 {
-            self.state.iter_mut().for_each(|s| s.stamp = 0);
+        if self.generation >= MAX_GENERATION {
+            self.states.iter_mut().for_each(|s| s.meta = 0);
             self.generation = 0;
         }
         self.generation += 1;
         let reached = 2 * self.generation;
         let closed = reached + 1;
-        self.open.clear();
         self.expanded = 0;
-        let stride = self.stride as isize;
-        let start_index = self.padded_index(start);
-        let goal_index = self.padded_index(goal);
-        self.state[start_index] = CellState {
-            g: 0.0,
-            parent: u32::MAX,
-            stamp: reached,
+        let (width, height) = (map.width(), map.height());
+        let blocked = map.obstacle_mask();
+        // Without terrain every cost is 1: no cost to read.
+        let costs = map.has_costs().then(|| map.costs());
+        let cutting = self.rule == MoveRule::CornerCutting;
+        let free =
+            |col: usize, row: usize| col < width && row < height && !blocked[row * width + col];
+        let start_state = self.state_index(start.col, start.row);
+        self.states[start_state] = CellState {
+            g: Cost::default(),
+            meta: reached << 3,
         };
+        let key = Cost::octile(start.col, start.row, goal).key();
+        self.open.reset(key);
         self.open.push(OpenNode {
-            f: octile_distance(start, goal),
-            g_tie: 0.0,
-            index: start_index as u32,
+            key,
+            cell: pack(start),
         });
+        let goal_cell = pack(goal);
         while let Some(node) = self.open.pop() {
-            let index = node.index as usize;
-            let current = self.state[index];
-            if current.stamp == closed {
+            let (col, row) = unpack(node.cell);
+            let here = self.state_index(col, row);
+            let current = self.states[here];
+            if current.meta >> 3 == closed {
                 continue;
             }
-            self.state[index].stamp = closed;
+            self.states[here].meta = closed << 3 | (current.meta & 7);
             self.expanded += 1;
-            if index == goal_index {
-                return Some(self.trace(goal_index));
+            if node.cell == goal_cell {
+                return Some(self.trace(start, goal));
             }
-            let cell = self.cell_of(index);
-            let cost_here = self.costs[index];
-            let mut legal = self.moves[index];
-            while legal != 0 {
-                let bit = legal.trailing_zeros() as usize;
-                legal &= legal - 1;
-                let direction = Direction::ALL[bit];
+            // Which of the eight neighbours are free, in `Direction::ALL` order (off the map
+            // is blocked: `usize::MAX` for −1 fails the bound).
+            let (left, right) = (col.wrapping_sub(1), col + 1);
+            let (up, down) = (row.wrapping_sub(1), row + 1);
+            let n = free(col, up);
+            let e = free(right, row);
+            let s = free(col, down);
+            let w = free(left, row);
+            let open = [
+                n,
+                free(right, up) && (cutting || (n && e)),
+                e,
+                free(right, down) && (cutting || (s && e)),
+                s,
+                free(left, down) && (cutting || (s && w)),
+                w,
+                free(left, up) && (cutting || (n && w)),
+            ];
+            let cost_here = costs.map_or(1, |costs| u32::from(costs[row * width + col]));
+            // Inside its tile, a cell's neighbours are in the same tile, a fixed offset away.
+            let inner = 1..TILE_SIDE - 1;
+            let in_tile = inner.contains(&(col % TILE_SIDE)) && inner.contains(&(row % TILE_SIDE));
+            for (d, direction) in Direction::ALL.into_iter().enumerate() {
+                if !open[d] {
+                    continue;
+                }
                 let (dc, dr) = direction.offset();
-                let next_index = (index as isize + dr * stride + dc) as usize;
-                let step = move_cost(direction.step_length(), cost_here, self.costs[next_index]);
-                let next_state = &mut self.state[next_index];
-                let g = current.g + step;
-                let improves =
-                    next_state.stamp < reached || (next_state.stamp == reached && g < next_state.g);
-                if improves {
-                    *next_state = CellState {
+                let (next_col, next_row) =
+                    (col.wrapping_add_signed(dc), row.wrapping_add_signed(dr));
+                let half_units = match costs {
+                    Some(costs) => cost_here + u32::from(costs[next_row * width + next_col]),
+                    None => 2,
+                };
+                let g = current.g.plus_move(direction.is_diagonal(), half_units);
+                let next = if in_tile {
+                    here.wrapping_add_signed(dr * TILE_SIDE as isize + dc)
+                } else {
+                    self.state_index(next_col, next_row)
+                };
+                let state = &mut self.states[next];
+                let stamp = state.meta >> 3;
+                if stamp < reached || (stamp == reached && g < state.g) {
+                    *state = CellState {
                         g,
-                        parent: index as u32,
-                        stamp: reached,
+                        meta: reached << 3 | d as u32,
                     };
-                    let next = Cell::new(
-                        cell.col.wrapping_add_signed(dc),
-                        cell.row.wrapping_add_signed(dr),
-                    );
                     self.open.push(OpenNode {
-                        f: g + octile_distance(next, goal),
-                        g_tie: g as f32,
-                        index: next_index as u32,
+                        key: g.plus(Cost::octile(next_col, next_row, goal)).key(),
+                        cell: pack(Cell::new(next_col, next_row)),
                     });
                 }
             }
@@ -206,23 +417,35 @@ impl<'map> AStar<'map> {
         None
     }
 
-    fn trace(&self, goal_index: usize) -> GridPath {
-        let mut cells = Vec::new();
-        let mut index = goal_index;
-        loop {
-            cells.push(self.cell_of(index));
-            let parent = self.state[index].parent;
-            if parent == u32::MAX {
-                break;
-            }
-            index = parent as usize;
+    /// The path to `goal`, back along the moves that reached each cell.
+    fn trace(&mut self, start: Cell, goal: Cell) -> GridPath {
+        let mut cells = vec![goal];
+        let mut cell = goal;
+        while cell != start {
+            let index = self.state_index(cell.col, cell.row);
+            let (dc, dr) = Direction::ALL[(self.states[index].meta & 7) as usize].offset();
+            cell = Cell::new(
+                cell.col.wrapping_add_signed(-dc),
+                cell.row.wrapping_add_signed(-dr),
+            );
+            cells.push(cell);
         }
         cells.reverse();
-        // The length summed step by step from the start, as `g` was: on a map without costs
-        // it is `g` bit for bit.
+        // The length summed step by step from the start, as the cost is summed by
+        // `GridMap::path_cost`: on a map without costs the two agree bit for bit.
         let length = step_lengths(&cells).fold(0.0, |total, step| total + step);
         GridPath { length, cells }
     }
+}
+
+/// A cell as `row << 16 | col` (both below `MAX_SIDE` = 2¹²).
+fn pack(cell: Cell) -> u32 {
+    (cell.row as u32) << 16 | cell.col as u32
+}
+
+/// The `(col, row)` of a packed cell.
+fn unpack(cell: u32) -> (usize, usize) {
+    ((cell & 0xffff) as usize, (cell >> 16) as usize)
 }
 
 /// One A* query: the cheapest path from `start` to `goal` under `rule`.
@@ -235,6 +458,101 @@ mod tests {
     use super::*;
     use crate::map::map_from_rows;
     use crate::map::path_length;
+    use crate::map::terrain::move_cost;
+
+    /// Pairs of Pell numbers, `x² − 2·y² = ±1`: the closest an integer comes to `y·√2`, the
+    /// largest near the bound of [`Cost`], where `f64` sees no difference at all.
+    #[test]
+    fn costs_compare_exactly() {
+        let straight = |a| Cost { a, b: 0 };
+        let diagonal = |b| Cost { a: 0, b };
+        assert!(straight(3) > diagonal(2));
+        assert!(straight(1393) < diagonal(985));
+        assert!(straight(665_857) > diagonal(470_832));
+        assert!(straight(131_836_323) > diagonal(93_222_358));
+        assert!(straight(318_281_039) < diagonal(225_058_681));
+        assert!(Cost { a: 5, b: 7 } == Cost { a: 5, b: 7 });
+        assert!(Cost { a: 6, b: 7 } > Cost { a: 5, b: 7 });
+        assert!(Cost { a: 5, b: 6 } < Cost { a: 5, b: 7 });
+        assert!(Cost { a: 1, b: 1 } < Cost { a: 3, b: 0 });
+        for (a, b) in [
+            (3, 2),
+            (1393, 985),
+            (131_836_323, 93_222_358),
+            (318_281_039, 225_058_681),
+        ] {
+            let order = straight(a).cmp(&diagonal(b));
+            assert_eq!(
+                straight(a).key().cmp(&diagonal(b).key()),
+                order,
+                "{a} against {b}·√2"
+            );
+            let (high, low) = (
+                Cost {
+                    a: a + (1 << 29),
+                    b: 1 << 29,
+                },
+                Cost {
+                    a: 1 << 29,
+                    b: b + (1 << 29),
+                },
+            );
+            assert_eq!(high.key().cmp(&low.key()), order);
+        }
+    }
+
+    proptest::proptest! {
+        /// The open list's keys order costs as the exact comparison does, on pairs as close as
+        /// integers come to a multiple of √2 and on any pair within the bounds.
+        #[test]
+        fn keys_order_costs_exactly(
+            b in 1u32..1 << 28,
+            shift in -3i64..=3,
+            extra in 0u32..1 << 29,
+            other in (0u32..1 << 30, 0u32..1 << 30),
+        ) {
+            let root = (2 * u64::from(b) * u64::from(b)).isqrt() as i64;
+            let a = u32::try_from(root + shift).unwrap_or(0);
+            let pairs = [
+                (Cost { a: a + extra, b: extra }, Cost { a: extra, b: b + extra }),
+                (Cost { a: extra, b }, Cost { a: other.0, b: other.1 }),
+            ];
+            for (left, right) in pairs {
+                proptest::prop_assert_eq!(left.key().cmp(&right.key()), left.cmp(&right));
+            }
+        }
+    }
+
+    #[test]
+    fn open_ground_runs_along_one_shortest_path() {
+        // Many paths are equally short here; the exact ties let the search follow one of them,
+        // so it expands about the cells of one path rather than the parallelogram of all.
+        let map = GridMap::new("t", 300, 120).unwrap();
+        let mut search = AStar::new(&map, MoveRule::default());
+        let path = search.find(Cell::new(0, 0), Cell::new(299, 100)).unwrap();
+        assert_eq!(path.cells.len(), 300);
+        assert!(
+            search.expanded < 2 * path.cells.len(),
+            "{}",
+            search.expanded
+        );
+    }
+
+    #[test]
+    fn the_generation_wraps_round() {
+        let map = map_from_rows(&["....", ".@@.", "...."]);
+        let mut search = AStar::new(&map, MoveRule::default());
+        let first = search.find(Cell::new(0, 0), Cell::new(3, 2));
+        search.generation = MAX_GENERATION;
+        assert_eq!(search.find(Cell::new(0, 0), Cell::new(3, 2)), first);
+        assert_eq!(search.generation, 1);
+        assert_eq!(
+            search
+                .find(Cell::new(3, 2), Cell::new(0, 0))
+                .map(|p| p.length),
+            first.map(|p| p.length)
+        );
+    }
 
     #[test]
     fn open_grid_is_octile() {
