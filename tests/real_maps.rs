@@ -46,6 +46,15 @@ fn least_clearance_m(cells: &[Cell]) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// `diaco gait` across the depot hall, (116,149) → (467,61) by A*, with `extra` flags.
+fn depot_gait(extra: &[&str]) -> Output {
+    let mut args = vec![
+        "gait", "--map", DEPOT, "--start", "116,149", "--goal", "467,61", "--algo", "astar",
+    ];
+    args.extend(extra);
+    diaco(&args)
+}
+
 #[test]
 fn the_robot_plans_down_the_middle_of_the_depot_where_a_point_hugs_the_shelves() {
     let across = ["--start", "116,149", "--goal", "467,61", "--json"];
@@ -142,23 +151,8 @@ fn a_start_without_room_and_a_passage_too_narrow_exit_3_naming_the_place() {
 fn the_gait_check_names_where_a_point_path_comes_too_near() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("gait.csv");
-    let walk = |footprint: &str| {
-        diaco(&[
-            "gait",
-            "--map",
-            DEPOT,
-            "--start",
-            "116,149",
-            "--goal",
-            "467,61",
-            "--algo",
-            "astar",
-            "--footprint",
-            footprint,
-            "--out",
-            out.to_str().unwrap(),
-        ])
-    };
+    let walk =
+        |footprint: &str| depot_gait(&["--footprint", footprint, "--out", out.to_str().unwrap()]);
     let point = walk("point");
     assert!(point.status.success(), "{point:?}");
     let text = stderr(&point);
@@ -283,16 +277,7 @@ fn gait_and_simulation_files_are_in_the_map_frame_and_walk_back_from_it() {
         dir.path().join("gait.json"),
         dir.path().join("sim.json"),
     );
-    let planned = diaco(&[
-        "gait",
-        "--map",
-        DEPOT,
-        "--start",
-        "116,149",
-        "--goal",
-        "467,61",
-        "--algo",
-        "astar",
+    let planned = depot_gait(&[
         "--out",
         csv.to_str().unwrap(),
         "--json-out",
