@@ -141,10 +141,11 @@ pub struct RenderArgs {
     #[arg(long, value_name = "WxH", default_value = "1280x720")]
     pub size: Size,
     /// orbit:AZ,EL[,DIST] (degrees counter-clockwise from east, degrees above the ground,
-    /// metres from the map centre; DIST fits the map when left out), orbit (the default
-    /// orbit:-65,40) or follow (behind the body).
-    #[arg(long, value_name = "CAMERA", default_value = "orbit")]
-    pub camera: String,
+    /// metres from the map centre; DIST fits the map when left out), orbit (orbit:-65,40) or
+    /// follow (behind the body). Default: as the app opens, follow on maps longer than 20 m
+    /// (over the whole of one the robot is a speck), orbit on smaller ones.
+    #[arg(long, value_name = "CAMERA")]
+    pub camera: Option<String>,
     /// Render a sequence at START:END:STEP seconds into --out-dir (frame_00000.png, …).
     #[arg(long, value_name = "START:END:STEP", requires = "out_dir")]
     pub frames: Option<Frames>,
@@ -207,8 +208,12 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
         ),
     };
     let mut scene = Scene3d::new(&map, &cells);
-    let camera = Camera::parse(&args.camera, &scene)
-        .map_err(|e| CliError::BadInput(format!("--camera: {e}")))?;
+    let camera = match &args.camera {
+        Some(spec) => {
+            Camera::parse(spec, &scene).map_err(|e| CliError::BadInput(format!("--camera: {e}")))?
+        }
+        None => Camera::opening(&scene),
+    };
     let (mut offscreen, device_s) = open_device()?;
     let size = args.size.0;
     let started = Instant::now();

@@ -38,7 +38,8 @@ struct Series<'a> {
     name: String,
     t: &'a [f64],
     y: &'a [f64],
-    /// Added to every value (the gait diagram stacks its legs).
+    /// Added to every value (the gait diagram stacks its legs; the yaw plot adds the map
+    /// origin's yaw).
     offset: f64,
     color: Color32,
     dashed: bool,
@@ -246,6 +247,12 @@ pub fn robot_plots_ui(ui: &mut egui::Ui, studio: &mut Studio, plots: &mut RobotP
     let height = ((ui.available_height() - 200.0) / 4.0).max(70.0);
     let mut seek = None;
     ui.strong("Body yaw (paper Figure 12)");
+    // Headings in the map's own frame, as the files give them: the origin's yaw added.
+    let origin_yaw_deg = shown
+        .gait
+        .and_then(|gait| gait.map.as_ref())
+        .and_then(crate::map::GridMap::origin_m)
+        .map_or(0.0, |[_, _, yaw]| yaw.to_degrees());
     let yaw: Vec<Series<'_>> = [
         series("planned", (PLANNED, true), planned, extent_s, |c| {
             &c.yaw_deg
@@ -254,6 +261,10 @@ pub fn robot_plots_ui(ui: &mut egui::Ui, studio: &mut Studio, plots: &mut RobotP
     ]
     .into_iter()
     .flatten()
+    .map(|series| Series {
+        offset: origin_yaw_deg,
+        ..series
+    })
     .collect();
     seek = seek.or(time_plot_ui(
         ui,
