@@ -606,4 +606,48 @@ mod tests {
         assert_eq!(lines(&on), 1);
         assert_eq!(lines(&off), 0);
     }
+
+    #[test]
+    fn the_footprint_band_tints_cells_and_a_place_too_narrow_is_circled() {
+        let map = GridMap::new("t", 3, 1).unwrap();
+        let band = [LETHAL, 4, 0];
+        let data = SceneData {
+            footprint_band: Some(&band),
+            too_narrow: Some(Cell::new(1, 0)),
+            ..SceneData::default()
+        };
+        let layers = LayerSet {
+            field: FieldLayer::None,
+            footprint_band: true,
+            ..LayerSet::default()
+        };
+        let scene = compose(&map, &data, &layers);
+        let Primitive::Cells { colors } = &scene.primitives[0] else {
+            panic!("cells come first");
+        };
+        assert_eq!(colors[2], FREE, "no band, no tint");
+        assert_eq!(colors[0], with_band(FREE, LETHAL));
+        assert_ne!(colors[1], FREE);
+        assert_ne!(
+            colors[1], colors[0],
+            "the inflation tints less than the band"
+        );
+        let circled = scene
+            .primitives
+            .iter()
+            .any(|p| matches!(p, Primitive::Polyline { color, .. } if *color == TOO_NARROW));
+        assert!(circled);
+        let hidden = compose(
+            &map,
+            &data,
+            &LayerSet {
+                footprint_band: false,
+                ..layers
+            },
+        );
+        let Primitive::Cells { colors } = &hidden.primitives[0] else {
+            panic!("cells come first");
+        };
+        assert_eq!(colors[0], FREE, "the band is a layer");
+    }
 }
