@@ -106,6 +106,8 @@ pub struct DiacoApp {
     pub show_messages: bool,
     last_autosave: Instant,
     frame_ms: f32,
+    /// The window title last sent to the window.
+    window_title: String,
     /// Whether the status bar shows the frame time (the debug overlay, F12).
     pub show_frame_time: bool,
     /// The compare view's slide exports.
@@ -149,6 +151,7 @@ impl DiacoApp {
             show_messages: false,
             last_autosave: Instant::now(),
             frame_ms: 0.0,
+            window_title: String::new(),
             show_frame_time: false,
             slides: SlideShots::default(),
             zoom_before_presentation: None,
@@ -437,10 +440,13 @@ impl eframe::App for DiacoApp {
             self.studio.remove_autosave();
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
         }
-        ctx.send_viewport_cmd(egui::ViewportCommand::Title(format!(
-            "DIACO Studio — {}",
-            self.studio.doc.title()
-        )));
+        // Only a new title is sent: every viewport command asks for another frame, and sending
+        // it each frame kept the app repainting (a core busy) with nothing to show.
+        let title = format!("DIACO Studio — {}", self.studio.doc.title());
+        if title != self.window_title {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            self.window_title = title;
+        }
 
         let menu_panel = egui::Panel::top("menu").show(ui, |ui| {
             let request = menu_bar_ui(ui, &mut self.studio, &mut self.shape);
