@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 use crate::app::dialogs::DialogPurpose;
 use crate::app::editor::{Pending, Tool};
 use crate::app::planning::Algorithm;
-use crate::app::studio::Studio;
+use crate::app::studio::{INFO_SHOWN, Studio};
 use crate::app::ui::ant_view::ant_view_ui;
 use crate::app::ui::cell_probe::cell_probe_ui;
 use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
@@ -537,6 +537,10 @@ impl eframe::App for DiacoApp {
             || self.studio.robot.playback.playing
         {
             ctx.request_repaint();
+        }
+        // An information line goes when its time is up, without waiting for an event.
+        if let Some(message) = self.studio.current_message().filter(|m| !m.is_error) {
+            ctx.request_repaint_after(INFO_SHOWN.saturating_sub(message.at.elapsed()));
         }
         let elapsed_ms = began.elapsed().as_secs_f32() * 1e3;
         self.frame_ms = if self.frame_ms == 0.0 {
