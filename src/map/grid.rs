@@ -467,22 +467,6 @@ impl GridMap {
         self.frame().cell_point(point)
     }
 
-    /// A heading of the grid frame in the map's frame: the origin's yaw added, wrapped to
-    /// (−π, π].
-    pub fn yaw_to_map_frame(&self, yaw_rad: f64) -> f64 {
-        match self.origin_m {
-            Some([_, _, origin_yaw]) if origin_yaw != 0.0 => {
-                let turned = (yaw_rad + origin_yaw).rem_euclid(std::f64::consts::TAU);
-                if turned > std::f64::consts::PI {
-                    turned - std::f64::consts::TAU
-                } else {
-                    turned
-                }
-            }
-            _ => yaw_rad,
-        }
-    }
-
     /// How many decimals a map-frame coordinate keeps: enough for a cell centre and the
     /// origin to be exact (0.05 m cells: 3, 1 m cells: 1), at least millimetres when the
     /// origin turns the map, at most 6.

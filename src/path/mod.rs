@@ -37,11 +37,18 @@ impl Waypoint {
     /// The waypoint (given in the grid frame, as planned) in `map`'s own frame: what files
     /// and the user see ([`GridMap::to_map_frame`]).
     pub fn in_map_frame(self, map: &GridMap) -> Self {
-        let [x_m, y_m] = map.to_map_frame(self.position_m());
+        let frame = map.frame();
+        let [x_m, y_m] = frame.cell_point(self.position_m());
+        // A heading turned by the origin's yaw, wrapped again (untouched without one).
+        let yaw_rad = if frame.is_identity() {
+            self.yaw_rad
+        } else {
+            wrap_angle_rad(frame.yaw(self.yaw_rad))
+        };
         Self {
             x_m,
             y_m,
-            yaw_rad: map.yaw_to_map_frame(self.yaw_rad),
+            yaw_rad,
             ..self
         }
     }
