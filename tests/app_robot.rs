@@ -18,6 +18,7 @@
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
+use diaco::app::editor::document::MapDocument;
 use diaco::app::headless_studio;
 use diaco::app::planning::Algorithm;
 use diaco::app::robot::Clock;
@@ -713,4 +714,39 @@ fn a_log_opens_from_the_path_typed_in_the_file_menu() {
         .expect("the log opened");
     assert!(matches!(sim.state, SimState::Loaded(_)));
     assert_eq!(sim.records.len(), 31, "0.5 s at 60 Hz");
+}
+
+#[test]
+fn a_new_map_clears_the_walk_of_the_old_one_and_keeps_the_steering_experiment() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.state_mut().studio.planner.algorithm = Algorithm::Astar;
+    harness.get_by_label("Run").click();
+    harness.run_steps(1);
+    open_robot_tab(&mut harness);
+    run_until(&mut harness, "the gait check", |app| {
+        app.studio.robot.current_gait().is_some()
+    });
+    harness.state_mut().studio.robot.horizon_s = 1.0;
+    harness.get_by_label("Simulate").click();
+    harness.run_steps(1);
+    run_until(&mut harness, "the simulation", |app| {
+        !app.studio.robot.simulating()
+    });
+    harness.state_mut().studio.robot_seek(0.6);
+    harness.run_steps(1);
+    assert!(playback_s(&harness) > 0.5);
+    let other = || MapDocument::new(GridMap::new("other", 12, 9).unwrap());
+    harness.state_mut().studio.replace_document(other());
+    harness.run_steps(2);
+    let robot = &harness.state().studio.robot;
+    assert!(
+        robot.simulation.is_none() && robot.shown().simulation.is_none(),
+        "the old map's walk is no longer shown"
+    );
+    assert_eq!(playback_s(&harness), 0.0, "the time field starts over");
+    // The steering experiment walks on flat ground: a new map leaves it be.
+    simulate_steering(&mut harness, 1.0);
+    harness.state_mut().studio.replace_document(other());
+    harness.run_steps(2);
+    assert!(harness.state().studio.robot.simulation.is_some());
 }

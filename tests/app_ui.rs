@@ -1153,3 +1153,75 @@ fn an_exported_run_reopens_in_the_app_with_every_iteration() {
     // The run file keeps the pheromone of the last iteration: the heat map shows it.
     assert_eq!(session.pheromone_at(6), Some(last.pheromone.as_slice()));
 }
+
+/// Delivers a whole gesture in one frame, as a slow frame batches it: the press at `cells[0]`,
+/// a move to each cell after it, and the release at the last.
+fn gesture_in_one_frame(harness: &mut Harness<'static, DiacoApp>, cells: &[Cell]) {
+    let points: Vec<egui::Pos2> = {
+        let canvas = harness.state().canvas();
+        cells.iter().map(|&c| canvas.screen_centre(c)).collect()
+    };
+    let button = |pos, pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    };
+    harness.event(egui::Event::PointerMoved(points[0]));
+    harness.event(button(points[0], true));
+    for &point in &points[1..] {
+        harness.event(egui::Event::PointerMoved(point));
+    }
+    harness.event(button(points[points.len() - 1], false));
+    harness.run_steps(1);
+}
+
+#[test]
+fn a_whole_stroke_in_one_frame_paints_every_cell_and_erases_them_again() {
+    let mut harness = harness(
+        GridMap::new("wide", 24, 8).unwrap(),
+        ScriptedDialogs::default(),
+    );
+    // Press, 20 moves of one cell and the release: one slow frame of a quick flick.
+    let stroke: Vec<Cell> = (1..=21).map(|col| Cell::new(col, 3)).collect();
+    gesture_in_one_frame(&mut harness, &stroke);
+    let map = harness.state().studio.doc.map();
+    let missed: Vec<Cell> = stroke.iter().copied().filter(|&c| map.is_free(c)).collect();
+    assert!(missed.is_empty(), "cells left free: {missed:?}");
+    assert_eq!(
+        map.obstacle_count(),
+        stroke.len(),
+        "only the stroke is painted"
+    );
+    // Jumps of five cells per event paint the cells between them too.
+    harness.state_mut().studio.tool = diaco::app::editor::Tool::Erase;
+    let jumps: Vec<Cell> = (0..5).map(|k| Cell::new(1 + 5 * k, 3)).collect();
+    gesture_in_one_frame(&mut harness, &jumps);
+    let map = harness.state().studio.doc.map();
+    let kept: Vec<Cell> = (1..=21)
+        .map(|col| Cell::new(col, 3))
+        .filter(|&c| map.is_blocked(c))
+        .collect();
+    assert!(kept.is_empty(), "cells left painted: {kept:?}");
+    // Two strokes, two undo steps.
+    assert!(harness.state_mut().studio.doc.undo());
+    assert_eq!(harness.state().studio.doc.map().obstacle_count(), 21);
+}
+
+#[test]
+fn a_marker_dragged_in_one_frame_moves_and_is_one_undo_step() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    let goal = harness.state().studio.doc.map().goal();
+    let path: Vec<Cell> = (0..5).map(|k| Cell::new(goal.col - k, goal.row)).collect();
+    gesture_in_one_frame(&mut harness, &path);
+    let map = harness.state().studio.doc.map();
+    assert_eq!(map.goal(), path[4], "the goal follows the drag");
+    assert_eq!(map.obstacle_count(), 5, "the drag paints nothing");
+    assert!(harness.state_mut().studio.doc.undo());
+    assert_eq!(
+        harness.state().studio.doc.map().goal(),
+        goal,
+        "one step undoes the drag"
+    );
+    assert!(!harness.state().studio.doc.can_undo());
+}

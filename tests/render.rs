@@ -377,3 +377,26 @@ fn the_egui_view_composites_the_scene_and_orbits_on_drag() {
     );
     assert_eq!(after.distance_m, before.distance_m);
 }
+
+/// On a machine without a desktop session Mesa's Vulkan device-select layer would print
+/// "error: XDG_RUNTIME_DIR is invalid or not set" twice: a successful render prints no error.
+#[test]
+fn a_headless_render_prints_no_error_lines() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("map.png");
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_diaco"))
+        .args(["render-map", "maps/liu2017-20x20.json", "--out"])
+        .arg(&out)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("NODEVICE_SELECT")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "render-map failed: {stderr}");
+    assert!(
+        !stderr.contains("error"),
+        "stderr reads as a failure: {stderr}"
+    );
+    assert!(out.exists());
+}

@@ -21,6 +21,8 @@ pub struct MapDocument {
     revision: u64,
     history: EditHistory,
     stroke: Vec<(Cell, CellState, CellState)>,
+    /// Start and goal before the marker drag in progress (recorded at the stroke's end).
+    dragged_from: Option<(Cell, Cell)>,
 }
 
 impl MapDocument {
@@ -34,6 +36,7 @@ impl MapDocument {
             revision: 0,
             history: EditHistory::default(),
             stroke: Vec::new(),
+            dragged_from: None,
         }
     }
 
@@ -124,29 +127,44 @@ impl MapDocument {
         }
     }
 
-    /// Ends the brush stroke: everything painted since the last call is one undo step.
+    /// Ends the brush stroke or the marker drag: everything painted, and the markers' move,
+    /// since the last call is one undo step each.
     pub fn end_stroke(&mut self) {
         let stroke = std::mem::take(&mut self.stroke);
         self.history.record(Edit::Cells(stroke));
+        if let Some(before) = self.dragged_from.take() {
+            let after = (self.map.start(), self.map.goal());
+            if after != before {
+                self.history.record(Edit::Endpoints { before, after });
+            }
+        }
     }
 
-    /// Moves start and goal to free cells; returns whether anything changed.
+    /// Moves start and goal to free cells as one undo step; returns whether anything changed.
     pub fn set_endpoints(&mut self, start: Cell, goal: Cell) -> bool {
+        let moved = self.drag_endpoints(start, goal);
+        self.end_stroke();
+        moved
+    }
+
+    /// Moves start and goal to free cells as part of a marker drag: the whole drag is one undo
+    /// step at [`Self::end_stroke`]. Returns whether anything changed.
+    pub fn drag_endpoints(&mut self, start: Cell, goal: Cell) -> bool {
         let before = (self.map.start(), self.map.goal());
         if before == (start, goal) || self.map.is_blocked(start) || self.map.is_blocked(goal) {
             return false;
         }
-        // Goal first when the new start sits on the old goal, and the other way round.
-        let mut trial = self.map.clone();
-        let ok = trial.set_start(start).is_ok() && trial.set_goal(goal).is_ok();
-        if !ok {
+        // The goal's check first: once the start has moved, the goal cannot fail.
+        let moved = self.map.check_endpoint("goal", goal).is_ok()
+            && self
+                .map
+                .set_start(start)
+                .and_then(|()| self.map.set_goal(goal))
+                .is_ok();
+        if !moved {
             return false;
         }
-        self.map = trial;
-        self.history.record(Edit::Endpoints {
-            before,
-            after: (start, goal),
-        });
+        self.dragged_from.get_or_insert(before);
         self.changed();
         true
     }
@@ -182,7 +200,7 @@ impl MapDocument {
 
     /// Whether undo has something to do.
     pub fn can_undo(&self) -> bool {
-        self.history.can_undo() || !self.stroke.is_empty()
+        self.history.can_undo() || !self.stroke.is_empty() || self.dragged_from.is_some()
     }
 
     /// Whether redo has something to do.
@@ -255,5 +273,25 @@ mod tests {
         assert_eq!(doc.map().start(), Cell::new(4, 4));
         assert!(doc.undo());
         assert_eq!(doc.map().start(), Cell::new(0, 0));
+    }
+
+    #[test]
+    fn a_marker_drag_is_one_undo_step() {
+        let mut doc = MapDocument::new(GridMap::new("t", 5, 5).unwrap());
+        let goal = doc.map().goal();
+        for col in 1..4 {
+            assert!(doc.drag_endpoints(Cell::new(col, 0), goal));
+        }
+        doc.end_stroke();
+        assert_eq!(doc.map().start(), Cell::new(3, 0));
+        assert!(doc.undo());
+        assert_eq!(
+            doc.map().start(),
+            Cell::new(0, 0),
+            "the whole drag is undone"
+        );
+        assert!(!doc.undo(), "one step only");
+        assert!(doc.redo());
+        assert_eq!(doc.map().start(), Cell::new(3, 0));
     }
 }

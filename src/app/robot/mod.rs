@@ -311,6 +311,23 @@ impl RobotState {
         self.simulation.as_ref().is_some_and(Simulation::is_running)
     }
 
+    /// Another map replaced the document: a walk on the old map means nothing on this one, so
+    /// its simulation goes (a running one is cancelled) and playback starts over at 0 s. The
+    /// steering experiment walks on flat ground and stays.
+    pub fn map_replaced(&mut self) {
+        self.map_generation += 1;
+        let on_old_map = self
+            .simulation
+            .as_ref()
+            .is_some_and(|sim| sim.gait.as_ref().is_none_or(|gait| gait.map.is_some()));
+        if on_old_map {
+            self.simulation = None;
+            self.playback.t_s = 0.0;
+            self.playback.playing = false;
+            self.walk_revision += 1;
+        }
+    }
+
     /// Whether the simulation walked other parameters or another path than the panel's.
     pub fn simulation_is_stale(&self) -> bool {
         let Some(sim) = &self.simulation else {

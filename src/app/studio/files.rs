@@ -222,7 +222,7 @@ impl Studio {
         self.timeline = Timeline::default();
         self.selection = None;
         self.optimal = None;
-        self.robot.map_generation += 1;
+        self.robot.map_replaced();
     }
 
     /// Saves to the document's file, or asks for one.

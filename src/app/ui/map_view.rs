@@ -7,6 +7,7 @@ use egui::{Color32, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 use crate::app::editor::edit::line_cells;
 use crate::app::editor::{TerrainShape, Tool};
 use crate::app::studio::Studio;
+use crate::app::ui::pointer::{PointerStep, PrimaryGesture};
 use crate::map::Cell;
 use crate::render::colormap::Rgba;
 use crate::render::layers::{MapScene, Primitive, terrain_color};
@@ -19,10 +20,10 @@ pub struct MapCanvas {
     pub pan: Vec2,
     texture: Option<egui::TextureHandle>,
     texture_colors: Vec<Rgba>,
-    /// A marker being dragged: `true` for the start, `false` for the goal.
-    dragging_marker: Option<bool>,
-    /// The cell the brush stroke painted last (the next one is joined to it by a line).
-    stroke_cell: Option<Cell>,
+    /// The primary button's gesture, followed event by event.
+    gesture: PrimaryGesture,
+    /// What the held gesture does; `None` while the button is up.
+    action: Option<CanvasAction>,
     /// Where the canvas was drawn last frame, in screen points.
     pub last_rect: Rect,
 }
@@ -34,8 +35,8 @@ impl Default for MapCanvas {
             pan: Vec2::ZERO,
             texture: None,
             texture_colors: Vec::new(),
-            dragging_marker: None,
-            stroke_cell: None,
+            gesture: PrimaryGesture::default(),
+            action: None,
             last_rect: Rect::NOTHING,
         }
     }
@@ -73,6 +74,14 @@ impl MapCanvas {
         }
         let (col, row) = (local.x as usize, local.y as usize);
         (col < width && row < height).then_some(Cell::new(col, row))
+    }
+
+    /// The map cell nearest a screen position: a stroke that overshoots the map's edge paints
+    /// up to the edge.
+    fn nearest_cell(&self, origin: Pos2, pos: Pos2, width: usize, height: usize) -> Cell {
+        let local = (pos - origin - self.pan) / self.cell_px;
+        let clamp = |v: f32, size: usize| (v.max(0.0) as usize).min(size.saturating_sub(1));
+        Cell::new(clamp(local.x, width), clamp(local.y, height))
     }
 
     fn upload(&mut self, ctx: &egui::Context, width: usize, height: usize, colors: &[Rgba]) {
@@ -269,7 +278,7 @@ pub fn map_canvas_ui(
     if studio.doc.map().has_costs() || studio.tool == Tool::Terrain {
         terrain_legend_ui(ui, &painter, rect, studio);
     }
-    apply_tool(ui, studio, canvas, &response, pointer_cell);
+    apply_tool(ui, studio, canvas, rect);
 }
 
 /// The terrain legend in the canvas's upper-left corner: each class of the map's table with
@@ -309,147 +318,142 @@ fn terrain_legend_ui(ui: &egui::Ui, painter: &egui::Painter, rect: Rect, studio:
     }
 }
 
-/// The cells the brush covers this frame: the brush around every cell between the last pointer
-/// position and `cell`, however fast the drag (none while the button is up). The caller paints
-/// them, then ends the stroke (one undo step) on `released`.
-fn brush_stroke(
-    ui: &egui::Ui,
-    studio: &mut Studio,
-    canvas: &mut MapCanvas,
-    response: &egui::Response,
-    cell: Cell,
-    primary_down: bool,
-    released: bool,
-) -> Vec<Cell> {
-    let mut cells = Vec::new();
-    if primary_down || response.clicked() {
-        let new_stroke = ui.input(|i| i.pointer.primary_pressed());
-        let from = canvas.stroke_cell.filter(|_| !new_stroke).unwrap_or(cell);
-        cells = line_cells(from, cell)
-            .into_iter()
-            .flat_map(|c| studio.brush_cells(c))
-            .collect();
-        canvas.stroke_cell = Some(cell);
-    }
-    if released {
-        canvas.stroke_cell = None;
-    }
-    cells
+/// What the held gesture of the primary button does on the map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum CanvasAction {
+    /// A brush stroke (paint, erase, terrain) that reached `last`; one undo step.
+    Stroke {
+        /// The cell the stroke painted last; the next position is joined to it by a line.
+        last: Cell,
+    },
+    /// Start (`true`) or goal dragged to the pointer's cell; one undo step.
+    Marker(bool),
+    /// A rectangle from `Studio::drag_anchor` to the release (Rectangle, Select, terrain box).
+    Rectangle,
+    /// Nothing more to do until the release (a click tool, or a press beside the map).
+    Done,
 }
 
-fn apply_tool(
-    ui: &egui::Ui,
-    studio: &mut Studio,
-    canvas: &mut MapCanvas,
-    response: &egui::Response,
-    cell: Option<Cell>,
-) {
-    let primary_down =
-        response.is_pointer_button_down_on() && ui.input(|i| i.pointer.primary_down());
-    let pressed = response.drag_started_by(egui::PointerButton::Primary)
-        || (response.clicked() && studio.drag_anchor.is_none());
-    let released = response.drag_stopped_by(egui::PointerButton::Primary) || response.clicked();
+/// Applies the tool to every step of the primary button's gesture this frame, in order.
+fn apply_tool(ui: &egui::Ui, studio: &mut Studio, canvas: &mut MapCanvas, rect: Rect) {
     let shift = ui.input(|i| i.modifiers.shift);
-    let Some(cell) = cell else {
-        if released {
-            studio.doc.end_stroke();
-            studio.drag_anchor = None;
-            canvas.dragging_marker = None;
-            canvas.stroke_cell = None;
+    for step in canvas.gesture.steps(ui, rect) {
+        let map = studio.doc.map();
+        let (width, height) = (map.width(), map.height());
+        let on_map = canvas.cell_at(rect.min, step.pos(), width, height);
+        let cell = canvas.nearest_cell(rect.min, step.pos(), width, height);
+        match step {
+            PointerStep::Press(_) => {
+                canvas.action = Some(match on_map {
+                    Some(cell) => press(studio, cell),
+                    None => CanvasAction::Done,
+                });
+            }
+            PointerStep::Move(_) => follow(studio, canvas, cell),
+            PointerStep::Release(_) => {
+                follow(studio, canvas, cell);
+                release(studio, canvas.action.take(), cell, shift);
+            }
         }
-        return;
-    };
+    }
+}
+
+/// A press on `cell`: what the gesture will do, with its first edit done.
+fn press(studio: &mut Studio, cell: Cell) -> CanvasAction {
     let map = studio.doc.map();
     let (start, goal) = (map.start(), map.goal());
-    if pressed && canvas.dragging_marker.is_none() && (cell == start || cell == goal) {
-        canvas.dragging_marker = Some(cell == start);
+    if cell == start || cell == goal {
+        return CanvasAction::Marker(cell == start);
     }
-    if let Some(is_start) = canvas.dragging_marker {
-        if primary_down || released {
-            let (s, g) = if is_start {
-                (cell, goal)
-            } else {
-                (start, cell)
-            };
-            if s != g {
-                studio.doc.set_endpoints(s, g);
-            }
+    match (studio.tool, studio.terrain_pen.shape) {
+        (Tool::Paint | Tool::Erase, _) | (Tool::Terrain, TerrainShape::Brush) => {
+            paint_line(studio, cell, cell);
+            CanvasAction::Stroke { last: cell }
         }
-        if released {
-            canvas.dragging_marker = None;
+        (Tool::Rectangle | Tool::Select, _) | (Tool::Terrain, TerrainShape::Rectangle) => {
+            studio.drag_anchor = Some(cell);
+            studio.selection = None;
+            CanvasAction::Rectangle
         }
-        return;
-    }
-    match studio.tool {
-        Tool::Paint | Tool::Erase => {
-            let cells = brush_stroke(ui, studio, canvas, response, cell, primary_down, released);
-            studio.doc.paint(cells, studio.tool == Tool::Paint);
-            if released {
-                studio.doc.end_stroke();
-            }
+        (Tool::Fill, _) => {
+            studio.flood_fill(cell);
+            CanvasAction::Done
         }
-        Tool::Rectangle | Tool::Select => {
-            if pressed {
-                studio.drag_anchor = Some(cell);
-                studio.selection = None;
-            }
-            if released && let Some(anchor) = studio.drag_anchor.take() {
-                if studio.tool == Tool::Rectangle {
-                    studio.doc.paint(Studio::rect_cells(anchor, cell), !shift);
-                    studio.doc.end_stroke();
-                } else {
-                    studio.selection = Some((anchor, cell));
-                }
-            }
+        (Tool::Terrain, TerrainShape::Fill) => {
+            studio.terrain_fill(cell);
+            CanvasAction::Done
         }
-        Tool::Fill => {
-            if response.clicked() {
-                studio.flood_fill(cell);
-            }
-        }
-        Tool::Terrain => {
-            let cost = studio.terrain_pen.cost;
-            match studio.terrain_pen.shape {
-                TerrainShape::Brush => {
-                    let cells =
-                        brush_stroke(ui, studio, canvas, response, cell, primary_down, released);
-                    studio.doc.paint_terrain(cells, cost);
-                    if released {
-                        studio.doc.end_stroke();
-                    }
-                }
-                TerrainShape::Rectangle => {
-                    if pressed {
-                        studio.drag_anchor = Some(cell);
-                        studio.selection = None;
-                    }
-                    if released && let Some(anchor) = studio.drag_anchor.take() {
-                        studio
-                            .doc
-                            .paint_terrain(Studio::rect_cells(anchor, cell), cost);
-                        studio.doc.end_stroke();
-                    }
-                }
-                TerrainShape::Fill => {
-                    if response.clicked() {
-                        studio.terrain_fill(cell);
-                    }
-                }
-            }
-        }
-        Tool::Start => {
-            if response.clicked() && cell != goal && !studio.doc.set_endpoints(cell, goal) {
+        (Tool::Start, _) => {
+            if !studio.doc.set_endpoints(cell, goal) {
                 studio.fail(format!(
                     "The start must be on a free cell; {cell} is an obstacle"
                 ));
             }
+            CanvasAction::Done
         }
-        Tool::Goal => {
-            if response.clicked() && cell != start && !studio.doc.set_endpoints(start, cell) {
+        (Tool::Goal, _) => {
+            if !studio.doc.set_endpoints(start, cell) {
                 studio.fail(format!(
                     "The goal must be on a free cell; {cell} is an obstacle"
                 ));
             }
+            CanvasAction::Done
         }
+    }
+}
+
+/// The held gesture follows the pointer to `cell`: a stroke paints the line to it, a marker
+/// moves onto it when it is free and not the other marker.
+fn follow(studio: &mut Studio, canvas: &mut MapCanvas, cell: Cell) {
+    match canvas.action {
+        Some(CanvasAction::Stroke { last }) => {
+            paint_line(studio, last, cell);
+            canvas.action = Some(CanvasAction::Stroke { last: cell });
+        }
+        Some(CanvasAction::Marker(is_start)) => {
+            let map = studio.doc.map();
+            let (start, goal) = if is_start {
+                (cell, map.goal())
+            } else {
+                (map.start(), cell)
+            };
+            if start != goal {
+                studio.doc.drag_endpoints(start, goal);
+            }
+        }
+        Some(CanvasAction::Rectangle | CanvasAction::Done) | None => {}
+    }
+}
+
+/// The release at `cell` ends the gesture: a stroke or a marker drag becomes one undo step, a
+/// rectangle is painted (erased with Shift) or selected.
+fn release(studio: &mut Studio, action: Option<CanvasAction>, cell: Cell, shift: bool) {
+    match action {
+        Some(CanvasAction::Stroke { .. } | CanvasAction::Marker(_)) => studio.doc.end_stroke(),
+        Some(CanvasAction::Rectangle) => {
+            let Some(anchor) = studio.drag_anchor.take() else {
+                return;
+            };
+            let cells = Studio::rect_cells(anchor, cell);
+            match studio.tool {
+                Tool::Rectangle => studio.doc.paint(cells, !shift),
+                Tool::Select => studio.selection = Some((anchor, cell)),
+                _ => studio.doc.paint_terrain(cells, studio.terrain_pen.cost),
+            }
+            studio.doc.end_stroke();
+        }
+        Some(CanvasAction::Done) | None => {}
+    }
+}
+
+/// Paints the brush along the line from `from` to `to` with the stroke's tool.
+fn paint_line(studio: &mut Studio, from: Cell, to: Cell) {
+    let cells: Vec<Cell> = line_cells(from, to)
+        .into_iter()
+        .flat_map(|c| studio.brush_cells(c))
+        .collect();
+    match studio.tool {
+        Tool::Terrain => studio.doc.paint_terrain(cells, studio.terrain_pen.cost),
+        tool => studio.doc.paint(cells, tool == Tool::Paint),
     }
 }

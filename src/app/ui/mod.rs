@@ -11,6 +11,7 @@ pub mod map_view;
 pub mod menu;
 pub mod planner_panel;
 pub mod plot;
+pub mod pointer;
 pub mod robot_panel;
 pub mod robot_plots;
 pub mod robot_view;
