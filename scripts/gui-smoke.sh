@@ -5,11 +5,15 @@
 # the app's own opens) and checks the JSON; opens the Robot tab (Ctrl+3), picks the steering
 # preset, exports the gait CSV through the same dialog and checks it; simulates
 # (Ctrl+Enter), exports the simulation CSV, plays the walk back (Space) and takes a second
-# screenshot (OUT-robot.png), which must show the plots.
-# Usage: scripts/gui-smoke.sh [BINARY] [OUT.png]
+# screenshot (OUT-robot.png), which must show the plots. Under load as well as quiet: a quick
+# stroke (17 cells in 0.2 s, fake pointer events) must paint every cell, and the app at rest
+# after a run must use at most 5 % of a core over 10 s. Last, on the 512² maze with the heat
+# map on, it reports the time from a press to the painted cell on screen.
+# Usage: scripts/gui-smoke.sh [BINARY] [OUT.png]   (DIACO_PROBE: examples/pointer_probe)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 binary=$(realpath "${1:-target/debug/diaco}")
+probe=$(realpath "${DIACO_PROBE:-target/debug/examples/pointer_probe}")
 shot=$(realpath -m "${2:-target/gui-smoke.png}")
 robot_shot=${shot%.png}-robot.png
 display=:${DIACO_SMOKE_DISPLAY:-97}
@@ -36,27 +40,31 @@ fi
 # A fresh home, so settings and autosave of the person running this are left alone; the
 # working folder is where the in-app dialog starts, so the exports land in $exports. No
 # session bus: the system file dialog cannot open, as on a bare X server.
-(cd "$exports" && exec env -u DBUS_SESSION_BUS_ADDRESS HOME="$work" XDG_DATA_HOME="$work/data" \
-  XDG_CONFIG_HOME="$work/config" DISPLAY="$display" "$binary" gui >"$work/app.log" 2>&1) &
-app_pid=$!
-
-window=""
-for _ in $(seq 300); do
-  window=$(DISPLAY="$display" xdotool search --name "DIACO Studio" 2>/dev/null | head -n1 || true)
-  [ -n "$window" ] && break
-  if ! kill -0 "$app_pid" 2>/dev/null; then
-    echo "error: the app exited before showing a window:" >&2
+# Starts the app (on the map file "$1", if given) and waits for its window.
+launch() {
+  (cd "$exports" && exec env -u DBUS_SESSION_BUS_ADDRESS HOME="$work" XDG_DATA_HOME="$work/data" \
+    XDG_CONFIG_HOME="$work/config" DISPLAY="$display" "$binary" gui "$@" >"$work/app.log" 2>&1) &
+  app_pid=$!
+  window=""
+  for _ in $(seq 300); do
+    window=$(DISPLAY="$display" xdotool search --name "DIACO Studio" 2>/dev/null | head -n1 || true)
+    [ -n "$window" ] && break
+    if ! kill -0 "$app_pid" 2>/dev/null; then
+      echo "error: the app exited before showing a window:" >&2
+      cat "$work/app.log" >&2
+      exit 1
+    fi
+    sleep 0.1
+  done
+  if [ -z "$window" ]; then
+    echo "error: no DIACO Studio window after 30 s" >&2
     cat "$work/app.log" >&2
     exit 1
   fi
-  sleep 0.1
-done
-if [ -z "$window" ]; then
-  echo "error: no DIACO Studio window after 30 s" >&2
-  cat "$work/app.log" >&2
-  exit 1
-fi
-sleep 2
+  sleep 2
+}
+launch
+
 # Without a window manager the window sits at the origin, so window and screen coordinates
 # agree. The places clicked are those of the 1280×800 window (see docs/app.md).
 # A slow click at X Y: egui sees the pointer arrive, press and release in separate frames.
@@ -98,6 +106,17 @@ save_in_dialog() {
   click "${DIACO_DIALOG_SAVE_X:-850}" "${DIACO_DIALOG_SAVE_Y:-600}"
 }
 
+# A quick stroke along the bottom row of the built-in map, cells 1 to 17 (32 px a cell at
+# 1280×800), in 0.2 s: every cell must be painted however few frames the app draws meanwhile.
+stroke=$(DISPLAY="$display" "$probe" stroke "${DIACO_STROKE_X0:-352}" "${DIACO_STROKE_Y:-728}" "${DIACO_STROKE_X1:-866}" 200 17)
+case "$stroke" in
+  *": 17 painted") ;;
+  *) screenshot "${shot%.png}-failed.png"
+     echo "error: $stroke (screen: ${shot%.png}-failed.png)" >&2; exit 1 ;;
+esac
+DISPLAY="$display" xdotool key ctrl+z
+sleep 1
+
 # The Run button sits in the planner panel on the left.
 click "${DIACO_RUN_X:-27}" "${DIACO_RUN_Y:-130}"
 sleep 8
@@ -109,6 +128,17 @@ if [ "$colours" -lt 1000 ]; then
   exit 1
 fi
 still_running "after Run was clicked"
+
+# At rest after the run: the app's own CPU time (utime + stime, /proc) over 10 idle seconds.
+cpu_ticks() { awk '{print $14 + $15}' "/proc/$app_pid/stat"; }
+idle_from=$(cpu_ticks)
+sleep 10
+idle_to=$(cpu_ticks)
+idle_pct=$(awk -v t="$((idle_to - idle_from))" -v hz="$(getconf CLK_TCK)" 'BEGIN { printf "%.1f", 100 * t / (10 * hz) }')
+if awk -v p="$idle_pct" 'BEGIN { exit !(p > 5) }'; then
+  echo "error: the app at rest used $idle_pct % of a core over 10 s (at most 5 %)" >&2
+  exit 1
+fi
 
 # File ▸ Export path…, then Save in the in-app dialog (File ▸ Export gait CSV… and Export
 # simulation CSV… below are further down the same menu).
@@ -151,4 +181,17 @@ if [ "$robot_colours" -lt 500 ] || [ "$plots" -lt 50 ]; then
   echo "error: the Robot tab screenshot $robot_shot looks empty ($robot_colours colours, $plots in the plots)" >&2
   exit 1
 fi
+# The 512² maze with the heat map of a paused run: press to painted cell, ten presses.
+kill "$app_pid" 2>/dev/null || true
+wait "$app_pid" 2>/dev/null || true
+# A fresh start: no autosave of the first run to offer.
+rm -rf "$work/data" "$work/config"
+launch "$PWD/maps/large/maze-512-c32.json"
+click "${DIACO_RUN_X:-27}" "${DIACO_RUN_Y:-130}"
+sleep 5
+click "${DIACO_PAUSE_X:-80}" "${DIACO_PAUSE_Y:-130}"
+sleep 2
+latency=$(DISPLAY="$display" "$probe" latency 400 200 850 650 10)
+still_running "on the 512² maze"
+echo "gui smoke: $stroke; at rest $idle_pct % of a core; on the 512² maze $latency"
 echo "gui smoke: window up, Run clicked ($colours colours in $shot); through the in-app dialog wrote $(basename "$path_file"), $(basename "$gait_file") ($(wc -l <"$gait_file") lines) and $(basename "$sim_file") ($(wc -l <"$sim_file") lines); Robot tab simulated, $robot_shot has $robot_colours colours ($plots in the plots)"

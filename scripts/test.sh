@@ -26,5 +26,5 @@ export WGPU_BACKEND=vulkan
 cargo fmt --all -- --check
 cargo clippy --all-targets --locked -- -D warnings
 cargo test --locked
-cargo build --locked
+cargo build --locked --bins --example pointer_probe
 ./scripts/gui-smoke.sh target/debug/diaco target/gui-smoke.png

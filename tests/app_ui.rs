@@ -285,6 +285,8 @@ fn compare_both(harness: &mut Harness<'static, DiacoApp>, iterations: usize, ant
 /// Runs the statistics table over `seeds` seeds through its button and waits for it (at most
 /// a minute).
 fn run_statistics(harness: &mut Harness<'static, DiacoApp>, seeds: u64) {
+    harness.get_by_label("Statistics").click();
+    harness.run_steps(1);
     harness.state_mut().studio.compare.stats_seeds = seeds;
     harness.get_by_label("Run statistics").click();
     harness.run_steps(1);
@@ -1224,4 +1226,50 @@ fn a_marker_dragged_in_one_frame_moves_and_is_one_undo_step() {
         "one step undoes the drag"
     );
     assert!(!harness.state().studio.doc.can_undo());
+}
+
+#[test]
+fn at_1600_by_1000_the_plots_and_the_statistics_table_have_room() {
+    let studio = headless_studio(
+        diaco::map::default_map().unwrap(),
+        Box::new(ScriptedDialogs::default()),
+    );
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1600.0, 1000.0))
+        .build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.run_steps(3);
+    compare_both(&mut harness, 51, 10);
+    let height = |harness: &Harness<'static, DiacoApp>, label: &str| {
+        harness.get_by_label(label).rect().height()
+    };
+    let convergence = height(&harness, "convergence plot");
+    let arrivals = height(&harness, "ants arrived plot");
+    assert!(
+        convergence >= 200.0,
+        "convergence plot {convergence} points tall"
+    );
+    assert!(arrivals >= 90.0, "arrivals plot {arrivals} points tall");
+    run_statistics(&mut harness, 1);
+    harness.run_steps(2);
+    // Rows scrolled out of the table lie under its panel's bottom: the timeline bar's top.
+    let bottom = harness.get_by_label("Play").rect().top();
+    let job = harness.state().studio.compare.stats.as_ref().unwrap();
+    let names: Vec<String> = job
+        .result
+        .as_ref()
+        .unwrap()
+        .as_ref()
+        .unwrap()
+        .iter()
+        .map(|(name, _)| name.clone())
+        .collect();
+    let visible = names
+        .iter()
+        .filter(|name| {
+            harness
+                .query_by_label(name)
+                .is_some_and(|node| node.rect().bottom() <= bottom)
+        })
+        .count();
+    assert!(visible >= 12, "{visible} rows of {} visible", names.len());
 }

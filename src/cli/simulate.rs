@@ -250,13 +250,13 @@ fn one_line(s: &Summary) -> String {
         String::new()
     };
     format!(
-        "simulate: {verdict}; {:?} after {:.1} s; {yaw}; max tilt {:.1}°, body height {:.3}–{:.3} m; {} obstacle contacts; path deviation max {:.3} m, mean {:.3} m{terrain}",
+        "simulate: {verdict}; {:?} after {:.1} s; {yaw}; max tilt {:.1}°, body height {:.3}–{:.3} m; {}; path deviation max {:.3} m, mean {:.3} m{terrain}",
         s.status,
         s.sim_time_s,
         s.max_tilt_deg,
         s.min_body_height_m,
         s.max_body_height_m,
-        s.obstacle_contacts,
+        s.obstacle_contacts_text(),
         s.max_path_deviation_m,
         s.mean_path_deviation_m,
     )

@@ -150,6 +150,12 @@ pub struct Summary {
 pub const MIN_RATIO_YAW_DEG: f64 = 1.0;
 
 impl Summary {
+    /// "1 obstacle contact", "0 obstacle contacts": the count in words.
+    pub fn obstacle_contacts_text(&self) -> String {
+        let plural = if self.obstacle_contacts == 1 { "" } else { "s" };
+        format!("{} obstacle contact{plural}", self.obstacle_contacts)
+    }
+
     /// What went wrong with the walk, in words, worst first (empty when the robot walked the
     /// whole plan upright, touched no obstacle and, on a map, ended in the goal cell).
     pub fn failures(&self) -> Vec<String> {
@@ -163,11 +169,7 @@ impl Summary {
             Status::Completed | Status::Stopped => {}
         }
         if self.obstacle_contacts > 0 {
-            failures.push(format!(
-                "{} obstacle contact{}",
-                self.obstacle_contacts,
-                if self.obstacle_contacts == 1 { "" } else { "s" }
-            ));
+            failures.push(self.obstacle_contacts_text());
         }
         if self.reached_goal == Some(false) {
             failures.push(format!(

@@ -208,14 +208,18 @@ impl MapDocument {
         self.history.can_redo()
     }
 
-    /// The name shown in the title bar.
-    pub fn title(&self) -> String {
-        let name = self
-            .path
+    /// The document's name: its file's name, or the map's for a map without a file.
+    pub fn name(&self) -> String {
+        self.path
             .as_deref()
             .and_then(|p| p.file_name())
             .and_then(|n| n.to_str())
-            .map_or_else(|| self.map.name().to_owned(), str::to_owned);
+            .map_or_else(|| self.map.name().to_owned(), str::to_owned)
+    }
+
+    /// The name shown in the title bar, with `•` when there are unsaved changes.
+    pub fn title(&self) -> String {
+        let name = self.name();
         if self.dirty {
             format!("{name} •")
         } else {

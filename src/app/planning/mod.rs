@@ -218,6 +218,10 @@ pub struct CompareState {
     pub stats: Option<StatsJob>,
     /// Whether the statistics show as the ablation chart rather than the table.
     pub stats_as_chart: bool,
+    /// Whether the panel under the maps shows the statistics rather than the convergence
+    /// plots (each gets the whole panel: at 1600 × 1000 the two did not fit one above the
+    /// other). Compare shows the plots, Run statistics the statistics.
+    pub statistics_shown: bool,
     /// One ant of the shown iteration, move by move.
     pub ant_view: AntView,
     /// The cell whose τ over the iterations the cell probe plots.
@@ -242,6 +246,7 @@ impl Default for CompareState {
             stats_seeds: 20,
             stats: None,
             stats_as_chart: false,
+            statistics_shown: false,
             ant_view: AntView::default(),
             probe: None,
             presentation: false,

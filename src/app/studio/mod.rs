@@ -66,6 +66,9 @@ pub struct Studio {
     pub planner: PlannerState,
     /// The iteration timeline.
     pub timeline: Timeline,
+    /// Whether the compare view is on screen: the timeline then steps and plays its runs,
+    /// otherwise the planner panel's run (the window sets it each frame from the tab).
+    pub compare_on_screen: bool,
     /// The compare view.
     pub compare: CompareState,
     /// The Robot tab: gait, simulation, playback.
@@ -132,6 +135,7 @@ impl Studio {
                 astar_result: None,
             },
             timeline: Timeline::default(),
+            compare_on_screen: false,
             compare: CompareState::default(),
             robot: RobotState::default(),
             message: None,

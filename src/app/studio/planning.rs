@@ -184,6 +184,7 @@ impl Studio {
     /// Starts the two panes' configurations side by side with the same seed, ants and
     /// iterations; the comparison shown so far goes to the list of earlier ones.
     pub fn start_compare(&mut self) {
+        self.compare.statistics_shown = false;
         let [left, right] = [0, 1].map(|pane| self.pane_params(pane));
         let names = [&left, &right].map(configuration_name);
         let mut sessions = [
@@ -268,6 +269,7 @@ impl Studio {
     /// paper's switches, on seeds 1..=N with the panel's parameters, on every core, in the
     /// background.
     pub fn start_stats(&mut self) {
+        self.compare.statistics_shown = true;
         let map = self.doc.map().clone();
         let seeds = self.compare.stats_seeds.max(1);
         let mut names = Vec::new();
@@ -354,7 +356,7 @@ impl Studio {
         };
         let target = current as isize + delta;
         if target > available as isize {
-            if self.compare.current.is_none() {
+            if !self.compare_on_screen {
                 self.step();
             }
             return;
@@ -362,16 +364,22 @@ impl Studio {
         self.timeline.shown = Some(target.max(1) as usize);
     }
 
-    /// How many frames the timeline can show (the shorter run in the compare view).
+    /// How many frames the timeline can show: the planner's run, or in the compare view the
+    /// shorter of its runs.
     pub fn snapshots_available(&self) -> usize {
-        match (self.compare.sessions(), &self.planner.session) {
-            (Some(sessions), _) => sessions
-                .iter()
-                .map(|s| s.snapshots.len())
-                .min()
-                .unwrap_or(0),
-            (None, Some(session)) => session.snapshots.len(),
-            (None, None) => 0,
+        if self.compare_on_screen {
+            self.compare.sessions().map_or(0, |sessions| {
+                sessions
+                    .iter()
+                    .map(|s| s.snapshots.len())
+                    .min()
+                    .unwrap_or(0)
+            })
+        } else {
+            self.planner
+                .session
+                .as_ref()
+                .map_or(0, |s| s.snapshots.len())
         }
     }
 
@@ -396,9 +404,10 @@ impl Studio {
     }
 
     /// Space: pauses a running planner; runs anew when there is no run or it is stale; else
-    /// plays the timeline back (from the start when it stands at the newest frame).
-    /// `in_compare` says whether the compare view is shown (its runs are the ones to start).
-    pub fn toggle_play(&mut self, in_compare: bool) {
+    /// plays the timeline back (from the start when it stands at the newest frame). In the
+    /// compare view its runs are the ones to start.
+    pub fn toggle_play(&mut self) {
+        let in_compare = self.compare_on_screen;
         if self.planners_running() {
             self.pause();
             if let Some(sessions) = self.compare.sessions_mut() {

@@ -4,7 +4,7 @@
 
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 
-use super::plot::{LegendEntry, RUN_COLORS, SHOWN, legend_row};
+use super::plot::{LegendEntry, RUN_COLORS, SHOWN, legend_row, with_readable_ticks};
 use crate::app::planning::session::PlannerSession;
 use crate::app::studio::Studio;
 use crate::map::Cell;
@@ -68,7 +68,7 @@ fn probe_contents(ui: &mut egui::Ui, studio: &Studio, cell: Cell) {
         .collect();
     legend_row(ui, &entries);
     let shown = studio.timeline.current(studio.snapshots_available());
-    Plot::new("cell-probe-plot")
+    with_readable_ticks(Plot::new("cell-probe-plot"))
         .x_axis_label("iteration")
         .y_axis_label("τ")
         .allow_scroll(false)

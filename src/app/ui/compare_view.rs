@@ -8,7 +8,9 @@ use super::ablation_chart::ablation_chart_ui;
 use super::ant_view::ant_overlay;
 use super::legend::colour_legend_ui;
 use super::map_view::MapCanvas;
-use super::plot::{Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui};
+use super::plot::{
+    CONVERGENCE_MIN_HEIGHT, Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui,
+};
 use super::scene::{Overlays, SceneCache, SceneKey, session_scene, session_scene_in_range};
 use super::slides::{SlidePart, SlideRegions};
 use super::status::cell_readout;
@@ -38,8 +40,8 @@ pub struct CompareCanvases {
     pub wanted_slide: Option<SlidePart>,
 }
 
-/// The height of the plot of the ants that arrived, in points.
-const ARRIVALS_PLOT_HEIGHT: f32 = 56.0;
+/// The least height of the plot of the ants that arrived, in points (axes included).
+const ARRIVALS_PLOT_MIN_HEIGHT: f32 = 70.0;
 
 /// What the panes are called in labels and tooltips.
 const SIDES: [&str; 2] = ["Left", "Right"];
@@ -214,83 +216,36 @@ fn compare_controls_ui(
 /// convergence plot (above it) in resizable panels, and the two maps in the rest.
 pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut CompareCanvases) {
     compare_controls_ui(ui, studio, &mut canvases.wanted_slide);
-    // First sizes: a fifth of the height for the table, a third of the rest for the plot.
     let full_height = ui.available_height();
-    // Once there is a table or chart, the panel keeps room for it (a quarter of the height).
-    let has_statistics = studio
-        .compare
-        .stats
-        .as_ref()
-        .is_some_and(|job| job.result.is_some());
-    let min_statistics = if has_statistics {
-        (full_height * 0.25).max(80.0)
-    } else {
-        80.0
-    };
-    // Presentation mode has panels of its own: the sizes dragged at the normal zoom would take
+    // Presentation mode has a panel of its own: the size dragged at the normal zoom would take
     // half of the enlarged view and squeeze the maps.
     let presenting = studio.compare.presentation;
-    let panel_id = |name: &str| {
-        if presenting {
-            format!("{name}-presenting")
-        } else {
-            name.to_owned()
-        }
+    let panel_id = if presenting {
+        "compare-lower-presenting"
+    } else {
+        "compare-lower"
     };
-    let plot_share = if presenting { 0.3 } else { 0.38 };
-    // On a slide without results the statistics panel would only take room from the maps.
-    let statistics = (!presenting || has_statistics).then(|| {
-        egui::Panel::bottom(panel_id("compare-stats"))
-            .resizable(true)
-            .default_size((full_height * 0.2).max(80.0))
-            .min_size(min_statistics)
-            .show(ui, |ui| stats_ui(ui, studio))
-    });
+    let share = if presenting { 0.38 } else { 0.52 };
+    // The panel under the maps shows the convergence plots or the statistics, each in the
+    // whole panel, a fixed share of the height so both keep their room as the window resizes.
+    let lower = egui::Panel::bottom(panel_id)
+        .exact_size((full_height * share).max(LOWER_PANEL_MIN_HEIGHT))
+        .show(ui, |ui| lower_panel_ui(ui, studio))
+        .response
+        .rect;
     canvases.regions = SlideRegions {
-        statistics: statistics.map(|panel| panel.response.rect),
+        plots: (!studio.compare.statistics_shown).then_some(lower),
+        statistics: studio.compare.statistics_shown.then_some(lower),
         window: Some(ui.ctx().content_rect()),
         ..SlideRegions::default()
     };
-    let optimum = studio.optimal_cost();
     let optimal = studio.optimal_path().cloned();
     let Some(comparison) = &studio.compare.current else {
         ui.label("Press Compare (or Space) to run both panes' configurations side by side.");
         return;
     };
     let sessions = &comparison.sessions;
-    let costed = studio.doc.map().has_costs();
     let shown = studio.timeline.current(studio.snapshots_available());
-    let curves = [0, 1].map(|i| Curve {
-        name: &comparison.names[i],
-        session: &sessions[i],
-    });
-    let plots = egui::Panel::bottom(panel_id("compare-plot"))
-        .resizable(true)
-        .default_size((full_height * plot_share).max(150.0))
-        .min_size(100.0)
-        .show(ui, |ui| {
-            // The arrivals get a strip under the lengths.
-            let strip = ARRIVALS_PLOT_HEIGHT + 24.0;
-            ui.allocate_ui(
-                egui::vec2(
-                    ui.available_width(),
-                    (ui.available_height() - strip).max(80.0),
-                ),
-                |ui| {
-                    convergence_plot_ui(
-                        ui,
-                        "compare-convergence",
-                        &curves,
-                        optimum,
-                        shown,
-                        PlotStyle::BestSoFarAndMean,
-                        costed,
-                    );
-                },
-            );
-            arrivals_plot_ui(ui, "compare-arrivals", &curves, shown, ARRIVALS_PLOT_HEIGHT);
-        });
-    canvases.regions.plots = Some(plots.response.rect);
     let map = studio.doc.map();
     let optimal_cells = optimal
         .as_ref()
@@ -461,6 +416,62 @@ fn shared_colour_scale(
         shared.min = shared.min.max(shared.max * SHARED_LOG_FLOOR);
     }
     Some(shared)
+}
+
+/// The least height of the panel under the maps: its choice row, the plots' legend and both
+/// plots at their least heights, with the panel's margins (more would overflow the panel).
+const LOWER_PANEL_MIN_HEIGHT: f32 =
+    24.0 + 20.0 + CONVERGENCE_MIN_HEIGHT + ARRIVALS_PLOT_MIN_HEIGHT + 16.0;
+
+/// The panel under the maps: a choice of the convergence plots or the statistics, and the
+/// one chosen in the rest of the panel.
+fn lower_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    ui.horizontal(|ui| {
+        let compare = &mut studio.compare;
+        ui.selectable_value(&mut compare.statistics_shown, false, "Convergence")
+            .on_hover_text("The two runs' best-so-far and mean lengths per iteration, and the ants that arrived");
+        ui.selectable_value(&mut compare.statistics_shown, true, "Statistics")
+            .on_hover_text("Every preset and ablation over many seeds, as a table or as the ablation chart");
+    });
+    if studio.compare.statistics_shown {
+        stats_ui(ui, studio);
+    } else {
+        convergence_ui(ui, studio);
+    }
+}
+
+/// The convergence plot of the two runs (two thirds of the height) over the plot of the
+/// ants that arrived.
+fn convergence_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    let optimum = studio.optimal_cost();
+    let Some(comparison) = &studio.compare.current else {
+        ui.label("Compare (Space) runs both panes and plots their convergence here.");
+        return;
+    };
+    let curves = [0, 1].map(|i| Curve {
+        name: &comparison.names[i],
+        session: &comparison.sessions[i],
+    });
+    let shown = studio.timeline.current(studio.snapshots_available());
+    let arrivals_height = (ui.available_height() * 0.34).max(ARRIVALS_PLOT_MIN_HEIGHT);
+    ui.allocate_ui(
+        egui::vec2(
+            ui.available_width(),
+            (ui.available_height() - arrivals_height).max(CONVERGENCE_MIN_HEIGHT),
+        ),
+        |ui| {
+            convergence_plot_ui(
+                ui,
+                "compare-convergence",
+                &curves,
+                optimum,
+                shown,
+                PlotStyle::BestSoFarAndMean,
+                studio.doc.map().has_costs(),
+            );
+        },
+    );
+    arrivals_plot_ui(ui, "compare-arrivals", &curves, shown, arrivals_height);
 }
 
 /// The multi-seed statistics of every preset and ablation, as a table or as the ablation

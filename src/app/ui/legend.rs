@@ -3,7 +3,6 @@
 
 use crate::render::colormap::{Scale, viridis};
 use crate::render::layers::Legend;
-use crate::render::raster::short_number;
 
 /// How many values the legend writes under its bar.
 const TICKS: usize = 5;
@@ -37,9 +36,11 @@ fn colour_bar_ui(ui: &mut egui::Ui, legend: &Legend) {
             egui::Color32::from_rgb(r, g, b),
         );
     }
-    let values: Vec<String> = (0..TICKS)
-        .map(|i| short_number(legend.range.value_at(i as f64 / (TICKS - 1) as f64)))
-        .collect();
+    let values = tick_labels(
+        &(0..TICKS)
+            .map(|i| legend.range.value_at(i as f64 / (TICKS - 1) as f64))
+            .collect::<Vec<f64>>(),
+    );
     response.widget_info(|| {
         egui::WidgetInfo::labeled(
             egui::Role::Image,
@@ -66,5 +67,63 @@ fn colour_bar_ui(ui: &mut egui::Ui, legend: &Legend) {
             font.clone(),
             color,
         );
+    }
+}
+
+/// The fewest significant digits (2 to 6) that tell each tick from its neighbours: a narrow
+/// range such as 0.0100 … 0.0104 read "1.0e-2" five times at two.
+fn tick_labels(values: &[f64]) -> Vec<String> {
+    let at = |digits| -> Vec<String> {
+        values
+            .iter()
+            .map(|&v| with_significant_digits(v, digits))
+            .collect()
+    };
+    // Equal values (a field not yet changed) may read alike; different ones may not.
+    let tells_apart = |labels: &Vec<String>| {
+        labels
+            .windows(2)
+            .zip(values.windows(2))
+            .all(|(text, value)| value[0] == value[1] || text[0] != text[1])
+    };
+    (2..=6).map(at).find(tells_apart).unwrap_or_else(|| at(6))
+}
+
+/// `value` with `digits` significant digits: fixed-point from 0.01 to 9999, else scientific.
+fn with_significant_digits(value: f64, digits: usize) -> String {
+    if value == 0.0 || !value.is_finite() {
+        return format!("{value}");
+    }
+    let magnitude = value.abs().log10().floor() as i32;
+    if (-2..4).contains(&magnitude) {
+        let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
+        format!("{value:.decimals$}")
+    } else {
+        format!("{value:.*e}", digits - 1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_of_a_narrow_range_differ_and_a_wide_one_stays_short() {
+        let narrow = [0.0100, 0.0101, 0.0102, 0.0103, 0.0104];
+        assert_eq!(
+            tick_labels(&narrow),
+            ["0.0100", "0.0101", "0.0102", "0.0103", "0.0104"]
+        );
+        assert_eq!(
+            tick_labels(&[0.006, 0.06, 0.6, 6.0, 59.98]),
+            ["6.0e-3", "0.060", "0.60", "6.0", "60"]
+        );
+        assert_eq!(tick_labels(&[1.0, 1.5, 2.0]), ["1.0", "1.5", "2.0"]);
+        assert_eq!(
+            tick_labels(&[0.01; 3]),
+            ["0.010"; 3],
+            "a flat field stays short"
+        );
+        assert_eq!(with_significant_digits(0.0, 3), "0");
     }
 }

@@ -124,18 +124,22 @@ pub fn planner_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         if studio.planner.algorithm != Algorithm::Astar {
             ui.horizontal(|ui| {
                 ui.label("Switches");
-                ui.add_enabled_ui(!is_aco, |ui| {
-                    for (preset, tip) in [
-                        ("diaco", "The paper's six improvements (faithful DIACO)."),
-                        ("diaco+", "The paper's six and ours: straightening, backtracking, obstacle-aware distances, the progress heuristic, dead-end filling, the step budget and the early stop — the colony for large maps."),
-                    ] {
-                        if ui.small_button(preset).on_hover_text(tip).clicked()
-                            && let Ok(switches) = algorithm_switches(preset)
-                        {
-                            studio.planner.params.switches = switches;
-                        }
+                // Classic ACO has no switches: a preset picks DIACO with them.
+                let picks_diaco = if is_aco { " Selects DIACO." } else { "" };
+                for (preset, tip) in [
+                    ("diaco", "The paper's six improvements (faithful DIACO)."),
+                    ("diaco+", "The paper's six and ours: straightening, backtracking, obstacle-aware distances, the progress heuristic, dead-end filling, the step budget and the early stop — the colony for large maps."),
+                ] {
+                    if ui
+                        .small_button(preset)
+                        .on_hover_text(format!("{tip}{picks_diaco}"))
+                        .clicked()
+                        && let Ok(switches) = algorithm_switches(preset)
+                    {
+                        studio.planner.algorithm = Algorithm::Diaco;
+                        studio.planner.params.switches = switches;
                     }
-                });
+                }
             });
             switches_ui(ui, &mut studio.planner.params, !is_aco);
             ui.separator();

@@ -3,7 +3,37 @@
 //! no legend covers the data.
 
 use egui::Color32;
-use egui_plot::{HLine, Line, LineStyle, Plot, PlotPoints, VLine};
+use egui_plot::{GridInput, HLine, Line, LineStyle, Plot, PlotPoints, VLine, uniform_grid_spacer};
+
+/// How many labelled ticks an axis aims at, whatever its length in points.
+const AXIS_TICKS: f64 = 4.0;
+
+/// Grid steps of 1, 2 or 5 × 10ᵏ with about [`AXIS_TICKS`] labelled lines across the visible
+/// range, and finer lines at a half (a fifth of a 5) and a tenth of the step. egui_plot's own spacing goes by
+/// points per step, which left a narrow 51-iteration plot with the one label "0".
+fn readable_steps((low, high): (f64, f64)) -> [f64; 3] {
+    let wanted = ((high - low) / AXIS_TICKS).abs().max(f64::MIN_POSITIVE);
+    let decade = 10f64.powf(wanted.log10().floor());
+    let (leading, step) = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| (m, m * decade))
+        .find(|&(_, step)| step >= wanted)
+        .unwrap_or((10.0, 10.0 * decade));
+    // The finer lines split a step of 5 in fifths: halves (2.5) would be labelled "2".
+    let medium = if leading == 5.0 {
+        step / 5.0
+    } else {
+        step / 2.0
+    };
+    [step / 10.0, medium, step]
+}
+
+/// `plot` with readable ticks on both axes (see [`readable_steps`]).
+pub fn with_readable_ticks(plot: Plot<'_>) -> Plot<'_> {
+    let steps = |input: GridInput| readable_steps(input.bounds);
+    plot.x_grid_spacer(uniform_grid_spacer(steps))
+        .y_grid_spacer(uniform_grid_spacer(steps))
+}
 
 /// One entry of a legend row: a line's name, colour and style.
 #[derive(Debug, Clone, PartialEq)]
@@ -46,7 +76,7 @@ pub const RUN_COLORS: [Color32; 2] = [
 /// The A* optimum line.
 const OPTIMUM: Color32 = Color32::from_rgb(44, 160, 44);
 /// The least height of a convergence plot, in points.
-const CONVERGENCE_MIN_HEIGHT: f32 = 120.0;
+pub const CONVERGENCE_MIN_HEIGHT: f32 = 120.0;
 /// The shown-iteration line.
 pub const SHOWN: Color32 = Color32::from_gray(150);
 
@@ -104,8 +134,9 @@ pub fn convergence_plot_ui(
         });
     }
     legend_row(ui, &legend);
-    Plot::new(id.to_owned())
+    with_readable_ticks(Plot::new(id.to_owned()))
         .x_axis_label("iteration")
+        .include_x(0.0)
         .y_axis_label(if costed {
             "path cost (cells)"
         } else {
@@ -150,7 +181,10 @@ pub fn convergence_plot_ui(
             if let Some(k) = shown {
                 plot.vline(VLine::new("shown iteration", k as f64).color(SHOWN));
             }
-        });
+        })
+        .response
+        // Named for screen readers (and the layout tests).
+        .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "convergence plot"));
 }
 
 /// Plots, `height` points high, how many ants of each iteration reached the goal, per run
@@ -162,8 +196,9 @@ pub fn arrivals_plot_ui(
     shown: Option<usize>,
     height: f32,
 ) {
-    Plot::new(id.to_owned())
+    with_readable_ticks(Plot::new(id.to_owned()))
         .height(height)
+        .include_x(0.0)
         .x_axis_label("iteration")
         .y_axis_label("ants arrived")
         .allow_scroll(false)
@@ -184,5 +219,28 @@ pub fn arrivals_plot_ui(
             if let Some(k) = shown {
                 plot.vline(VLine::new("shown iteration", k as f64).color(SHOWN));
             }
-        });
+        })
+        .response
+        // Named for screen readers (and the layout tests).
+        .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "ants arrived plot"));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn steps(low: f64, high: f64) -> [f64; 3] {
+        readable_steps((low, high))
+    }
+
+    #[test]
+    fn an_axis_gets_about_four_labels_at_round_steps() {
+        assert_eq!(steps(0.0, 51.0), [2.0, 10.0, 20.0]);
+        assert_eq!(steps(0.0, 200.0), [5.0, 10.0, 50.0]);
+        let close = |got: [f64; 3], want: [f64; 3]| {
+            got.iter().zip(want).all(|(g, w)| (g - w).abs() < 1e-12 * w)
+        };
+        assert!(close(steps(30.38, 30.44), [0.002, 0.01, 0.02]));
+        assert!(close(steps(0.0, 1.0), [0.05, 0.1, 0.5]));
+    }
 }

@@ -116,8 +116,10 @@ fn summary_ui(ui: &mut egui::Ui, summary: &Summary) {
         summary.nominal_height_m
     ));
     ui.label(format!(
-        "path deviation max {:.3} m, mean {:.3} m; {} obstacle contacts",
-        summary.max_path_deviation_m, summary.mean_path_deviation_m, summary.obstacle_contacts
+        "path deviation max {:.3} m, mean {:.3} m; {}",
+        summary.max_path_deviation_m,
+        summary.mean_path_deviation_m,
+        summary.obstacle_contacts_text()
     ));
 }
 
@@ -202,17 +204,18 @@ fn simulation_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     };
     match &sim.state {
         SimState::Running => {
-            let pace = match (sim.real_time_factor(), sim.remaining_wall_s()) {
-                (Some(rate), Some(left_s)) => {
-                    format!(", {rate:.0}x real time, about {} left", wall_time(left_s))
-                }
-                _ => String::new(),
-            };
             ui.add(egui::ProgressBar::new(sim.progress()).text(format!(
-                "{:.1} / {:.1} s simulated{pace}",
+                "{:.1} / {:.1} s simulated",
                 sim.simulated_s(),
                 sim.horizon_s
             )));
+            // The pace on a line of its own: inside the bar it was cut at the panel's edge.
+            if let (Some(rate), Some(left_s)) = (sim.real_time_factor(), sim.remaining_wall_s()) {
+                ui.label(format!(
+                    "{rate:.0}x real time, about {} left",
+                    wall_time(left_s)
+                ));
+            }
         }
         SimState::Finished(summary) => summary_ui(ui, summary),
         SimState::Loaded(path) => {

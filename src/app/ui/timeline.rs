@@ -16,9 +16,9 @@ pub fn time_decimals(channels: Option<&Channels>) -> usize {
         })
 }
 
-/// The timeline bar under the map views; `in_compare` says whether the compare view is shown
-/// (Play starts its runs there).
-pub fn timeline_ui(ui: &mut egui::Ui, studio: &mut Studio, in_compare: bool) {
+/// The timeline bar under the map views (in the compare view it plays, and Play starts, the
+/// compare runs).
+pub fn timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let available = studio.snapshots_available();
     ui.horizontal(|ui| {
         let playing = studio.timeline.playing || studio.planners_running();
@@ -27,7 +27,7 @@ pub fn timeline_ui(ui: &mut egui::Ui, studio: &mut Studio, in_compare: bool) {
             .on_hover_text("Space: pause the planner, run anew when there is no current run, or play the stored iterations back")
             .clicked()
         {
-            studio.toggle_play(in_compare);
+            studio.toggle_play();
         }
         if ui
             .button("|<")

@@ -26,6 +26,7 @@ use crate::app::ui::slides::SlideShots;
 use crate::app::ui::status::{messages_window_ui, status_bar_ui};
 use crate::app::ui::timeline::{robot_timeline_ui, timeline_ui};
 use crate::app::ui::toolbar::toolbar_ui;
+use crate::plan::params::configuration_name;
 use crate::render::layers::LayerSet;
 use crate::render::raster::{fit_cell_px, rasterise};
 
@@ -186,8 +187,8 @@ impl DiacoApp {
             let modal = egui::Modal::new(egui::Id::unique("discard-changes")).show(ctx, |ui| {
                 ui.heading("Discard unsaved changes?");
                 ui.label(format!(
-                    "{} has changes that are not saved.",
-                    studio.doc.title()
+                    "“{}” has changes that are not saved.",
+                    studio.doc.name()
                 ));
                 ui.horizontal(|ui| {
                     if ui.button("Discard").clicked() {
@@ -243,8 +244,15 @@ impl DiacoApp {
                     .current(self.studio.snapshots_available());
                 match &self.studio.planner.session {
                     Some(session) => {
+                        // The run's own name: the algorithm box may have changed since.
+                        let name = self
+                            .studio
+                            .planner
+                            .session_basis
+                            .as_ref()
+                            .map_or_else(String::new, |b| configuration_name(&b.params));
                         let curve = Curve {
-                            name: self.studio.planner.algorithm.label(),
+                            name: &name,
                             session,
                         };
                         convergence_plot_ui(
@@ -415,6 +423,7 @@ impl eframe::App for DiacoApp {
             self.studio.acknowledge_message();
         }
         self.studio.poll();
+        self.studio.compare_on_screen = self.tab == Tab::Compare;
         let dt = ctx.input(|i| f64::from(i.stable_dt).min(0.1));
         self.studio.advance_playback(dt);
         self.studio.advance_robot_playback();
@@ -479,7 +488,7 @@ impl eframe::App for DiacoApp {
             if self.tab == Tab::Robot {
                 robot_timeline_ui(ui, &mut self.studio);
             } else {
-                timeline_ui(ui, &mut self.studio, self.tab == Tab::Compare);
+                timeline_ui(ui, &mut self.studio);
             }
             status_bar_ui(
                 ui,

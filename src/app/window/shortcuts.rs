@@ -68,7 +68,7 @@ impl DiacoApp {
         ctx.input_mut(|i| {
             let mut pressed = |key| i.consume_key(Modifiers::NONE, key);
             if pressed(Key::Space) {
-                studio.toggle_play(*tab == Tab::Compare);
+                studio.toggle_play();
             }
             if pressed(Key::ArrowRight) {
                 studio.scrub(1);
