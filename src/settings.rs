@@ -315,6 +315,45 @@ impl<P> Param<P> {
     pub fn tooltip(&self) -> String {
         format!("{}: {}\nAllowed: {}.", self.name, self.help, self.allowed())
     }
+
+    /// The help of a command-line flag that sets this parameter: `what`, then the allowed
+    /// values as the panel and the validation name them (`…; a whole number in [1, 10000]`).
+    pub fn flag_help(&self, what: &str) -> String {
+        format!("{what}; {}", self.expected())
+    }
+
+    /// What a value should be, in words: `a whole number in [1, 10000]`, `a number in
+    /// [0, 20]`, `on or off`.
+    pub fn expected(&self) -> String {
+        match self.kind {
+            Kind::Real { .. } => format!("a number in {}", self.allowed()),
+            Kind::Count { .. } => format!("a whole number in {}", self.allowed()),
+            Kind::Switch { .. } | Kind::Choice { .. } => self.allowed(),
+        }
+    }
+
+    /// The whole number a command-line flag of this count parameter gives in `text`, checked
+    /// against the parameter's range before anything is allocated or started: the error quotes
+    /// the text (cut to 40 characters) and names the allowed values ([`Self::expected`]).
+    pub fn count_value(&self, text: &str) -> Result<usize, String> {
+        let in_range = match self.kind {
+            Kind::Count { min, max, .. } => text
+                .trim()
+                .parse::<usize>()
+                .ok()
+                .filter(|value| (min..=max).contains(value)),
+            _ => None,
+        };
+        in_range.ok_or_else(|| {
+            let shown: String = text.chars().take(40).collect();
+            let cut = if shown.len() < text.len() { "…" } else { "" };
+            format!(
+                "{} must be {}, found {shown:?}{cut}",
+                self.name,
+                self.expected()
+            )
+        })
+    }
 }
 
 /// A [`Param`] row for the real field `$field` of the parameter struct (the name is the
@@ -419,6 +458,36 @@ mod tests {
             Err("expected on or off, found \"maybe\"".to_owned())
         );
         assert!(number("x").unwrap_err().contains("\"x\""));
+    }
+
+    /// A count flag is read and checked in one step, with the range in the table's words.
+    #[test]
+    fn count_values_are_checked_against_their_row() {
+        let seeds = crate::plan::batch::SEEDS;
+        assert_eq!(seeds.count_value(" 20 "), Ok(20));
+        assert_eq!(seeds.count_value("10000"), Ok(10_000));
+        for refused in [
+            "0",
+            "10001",
+            "-1",
+            "NaN",
+            "4294967296",
+            "9223372036854775807",
+            "1.5",
+        ] {
+            let error = seeds.count_value(refused).unwrap_err();
+            assert_eq!(
+                error,
+                format!("seeds must be a whole number in [1, 10000], found {refused:?}")
+            );
+        }
+        let huge = "9".repeat(100_000);
+        let error = seeds.count_value(&huge).unwrap_err();
+        assert!(error.len() < 120 && error.ends_with('…'), "{error}");
+        assert_eq!(
+            crate::plan::params::ANTS.flag_help("Ants"),
+            "Ants; a whole number in [1, 10000]"
+        );
     }
 
     #[test]

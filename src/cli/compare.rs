@@ -13,7 +13,7 @@ use crate::file_error::FileError;
 use crate::fsutil;
 use crate::map::GridMap;
 use crate::plan::astar::astar;
-use crate::plan::batch::{BatchProgress, run_batch};
+use crate::plan::batch::{BatchProgress, JOBS, SEEDS, run_batch, worker_threads};
 use crate::plan::metrics::{RunOutcome, Statistics};
 use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches, configuration_name};
 
@@ -28,7 +28,8 @@ pub struct CompareArgs {
     #[command(flatten)]
     pub map: MapArgs,
     /// Run every algorithm on seeds 1..=N.
-    #[arg(long, default_value_t = 50, value_name = "N")]
+    #[arg(long, default_value_t = 50, value_name = "N", value_parser = seeds_value,
+          help = SEEDS.flag_help("Run every algorithm on seeds 1..=N"))]
     pub seeds: u64,
     /// The ant colony's flags, applied to every algorithm.
     #[command(flatten)]
@@ -40,8 +41,9 @@ pub struct CompareArgs {
     /// diaco+-no-early-stop — or all.
     #[arg(long, default_value = "aco,diaco,diaco+", value_name = "LIST|all")]
     pub algos: String,
-    /// Worker threads (default: every core).
-    #[arg(long, value_name = "J")]
+    /// Worker threads (default: every core; more than the machine's cores are cut to them).
+    #[arg(long, value_name = "J", value_parser = jobs_value,
+          help = JOBS.flag_help("Worker threads (default: every core; more than the machine's cores are cut to them)"))]
     pub jobs: Option<usize>,
     /// Allow diagonal moves past obstacle corners (the classic MATLAB rule; off by default).
     #[arg(long)]
@@ -55,6 +57,16 @@ pub struct CompareArgs {
     /// What the paths are planned for (every configuration alike).
     #[command(flatten)]
     pub footprint: FootprintArgs,
+}
+
+/// The value of `--seeds`, within [`SEEDS`]' range.
+fn seeds_value(text: &str) -> Result<u64, String> {
+    SEEDS.count_value(text).map(|seeds| seeds as u64)
+}
+
+/// The value of `--jobs`, within [`JOBS`]' range.
+fn jobs_value(text: &str) -> Result<usize, String> {
+    JOBS.count_value(text)
 }
 
 /// The algorithm names of an `--algos` value, in order, without repeats.
@@ -84,12 +96,6 @@ struct Entry {
 
 /// Runs `diaco compare`.
 pub fn run(args: &CompareArgs) -> Result<(), CliError> {
-    if args.seeds == 0 {
-        return Err(CliError::BadInput("--seeds must be at least 1".to_owned()));
-    }
-    if args.jobs == Some(0) {
-        return Err(CliError::BadInput("--jobs must be at least 1".to_owned()));
-    }
     let names = algorithm_list(&args.algos);
     if names.is_empty() {
         return Err(CliError::BadInput("--algos names no algorithm".to_owned()));
@@ -130,8 +136,14 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     };
     // The optimum the colonies are measured against is a cost (the length without costs).
     let optimal_length = optimum.cost(&map);
+    let (threads, cores) = worker_threads(args.jobs);
+    if let Some(jobs) = args.jobs.filter(|&jobs| jobs > cores) {
+        eprintln!(
+            "warning: --jobs {jobs}: this machine has {cores} cores, so {threads} threads run"
+        );
+    }
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
+        .num_threads(threads)
         .build()
         .map_err(|e| CliError::Failed(format!("cannot start worker threads: {e}")))?;
     let runs = entries.len() as u64 * args.seeds;

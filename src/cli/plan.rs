@@ -16,7 +16,7 @@ use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::colony::Colony;
 use crate::plan::metrics::RunMetrics;
-use crate::plan::params::{Parameters, Switches, configuration_name};
+use crate::plan::params::{ANTS, ITERATIONS, Parameters, Switches, configuration_name};
 use crate::plan::run_file::RunFile;
 use crate::walk::route::RobotMap;
 
@@ -53,15 +53,27 @@ impl Algorithm {
 #[derive(Debug, Clone, Default, Args)]
 pub struct ColonyArgs {
     /// Ants per iteration (m; default 50).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = ants_value,
+          help = ANTS.flag_help("Ants per iteration (m; default 50)"))]
     pub ants: Option<usize>,
     /// Iterations (K; default 200).
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", value_parser = iterations_value,
+          help = ITERATIONS.flag_help("Iterations (K; default 200)"))]
     pub iters: Option<usize>,
     /// Set any planner parameter, e.g. `--set beta=5 --set switches.straighten=true`
     /// (repeatable; applied last).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+}
+
+/// The value of `--ants`, within [`ANTS`]' range.
+fn ants_value(text: &str) -> Result<usize, String> {
+    ANTS.count_value(text)
+}
+
+/// The value of `--iters`, within [`ITERATIONS`]' range.
+fn iterations_value(text: &str) -> Result<usize, String> {
+    ITERATIONS.count_value(text)
 }
 
 impl ColonyArgs {

@@ -13,6 +13,51 @@ use super::colony::{Colony, ColonyError};
 use super::metrics::{RunMetrics, RunOutcome};
 use super::params::Parameters;
 use crate::map::GridMap;
+use crate::settings::{Kind, Param};
+
+/// The most seeds a batch runs: 100 times the 100 runs a statistic of the paper's kind takes,
+/// so one batch keeps at most a few megabytes of outcomes.
+pub const MAX_SEEDS: usize = 10_000;
+
+/// How many seeds a batch runs, 1..=N: `diaco compare --seeds`, the compare view's statistics
+/// and the lesson files that store them.
+pub const SEEDS: Param<u64> = Param {
+    name: "seeds",
+    label: "Seeds",
+    unit: "",
+    help: "Each algorithm runs on seeds 1..=N with the same ants, iterations and constants",
+    kind: Kind::Count {
+        get: |seeds| usize::try_from(*seeds).unwrap_or(usize::MAX),
+        set: |seeds, value| *seeds = value as u64,
+        min: 1,
+        max: MAX_SEEDS,
+    },
+};
+
+/// The most worker threads `--jobs` may ask for; a number above the machine's cores is cut to
+/// them ([`worker_threads`]).
+pub const MAX_JOBS: usize = 1024;
+
+/// The worker threads of a batch (`diaco compare --jobs`).
+pub const JOBS: Param<usize> = Param {
+    name: "jobs",
+    label: "Threads",
+    unit: "",
+    help: "Worker threads of a batch, at most the machine's cores",
+    kind: Kind::Count {
+        get: |jobs| *jobs,
+        set: |jobs, value| *jobs = value,
+        min: 1,
+        max: MAX_JOBS,
+    },
+};
+
+/// The threads a batch asked for `jobs` runs on: every core when `None`, else `jobs` cut to
+/// the machine's cores (more threads than cores only share them), with the cores it has.
+pub fn worker_threads(jobs: Option<usize>) -> (usize, usize) {
+    let cores = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+    (jobs.map_or(cores, |jobs| jobs.clamp(1, cores)), cores)
+}
 
 /// How far a batch got, shared with whoever shows it; setting `cancel` stops it early.
 #[derive(Debug, Default)]

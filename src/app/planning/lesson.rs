@@ -20,6 +20,7 @@ use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::map::formats::diaco_json;
 use crate::map::{Cell, GridMap};
+use crate::plan::batch::SEEDS;
 use crate::plan::params::Parameters;
 use crate::render::layers::LayerSet;
 
@@ -134,8 +135,12 @@ impl Lesson {
                 ant.pane, ant.ant, stored.parameters.ants
             )));
         }
-        if stored.stats_seeds == 0 {
-            return Err(ParseError::whole("\"stats_seeds\" must be at least 1"));
+        if !SEEDS.allows(&stored.stats_seeds) {
+            return Err(ParseError::whole(format!(
+                "\"stats_seeds\" is {}: expected {}",
+                stored.stats_seeds,
+                SEEDS.expected()
+            )));
         }
         Ok(Self {
             map,

@@ -16,6 +16,7 @@ use crate::app::planning::teaching::{switch_label, switch_text};
 use crate::app::planning::{Comparison, PaneConfig};
 use crate::app::studio::Studio;
 use crate::map::Cell;
+use crate::plan::batch::SEEDS;
 use crate::plan::params::{ALGORITHM_NAMES, HeuristicKind, Switch};
 use crate::render::colormap::{Scale, ValueRange};
 use crate::render::raster::short_number;
@@ -467,10 +468,11 @@ fn shared_colour_scale(
 /// chart, with progress and cancel.
 pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.horizontal(|ui| {
-        let label = ui.label("Seeds");
-        ui.add(egui::DragValue::new(&mut studio.compare.stats_seeds).range(1..=1000))
+        let label = ui.label(SEEDS.label);
+        let range = SEEDS.drag_range().unwrap_or(1.0..=1.0);
+        ui.add(egui::DragValue::new(&mut studio.compare.stats_seeds).range(range))
             .labelled_by(label.id)
-            .on_hover_text("Each algorithm runs on seeds 1..=N with the panel's ants, iterations and constants");
+            .on_hover_text(SEEDS.tooltip());
         if studio.stats_running() {
             if ui.button("Cancel statistics").clicked() {
                 studio.compare.stats = None;

@@ -15,5 +15,6 @@ pub use naming::{configuration_name, switches_name};
 pub use parameters::{HeuristicKind, MAX_ANT_WALKS, MAX_ANTS, MAX_ITERATIONS, Parameters};
 pub use switches::{ALGORITHM_NAMES, Switch, Switches, algorithm_switches, plus_switches};
 pub use table::{
-    ACO_HEURISTIC, ALLOW_CORNER_CUTTING, CLASSIC_PARAMETERS, COLONY_CONSTANTS, PLANNER_PARAMETERS,
+    ACO_HEURISTIC, ALLOW_CORNER_CUTTING, ANTS, CLASSIC_PARAMETERS, COLONY_CONSTANTS, ITERATIONS,
+    PLANNER_PARAMETERS,
 };

@@ -48,26 +48,32 @@ pub const ALLOW_CORNER_CUTTING: Param<Parameters> = switch_param!(
     help: "Diagonal moves past obstacle corners (the classic MATLAB rule). Off: a diagonal needs both orthogonal neighbours free.",
 );
 
+/// Ants per iteration, m (`--ants`).
+pub const ANTS: Param<Parameters> = count_param!(
+    ants,
+    label: "m",
+    unit: "",
+    min: 1,
+    max: MAX_ANTS,
+    help: "Ants per iteration. Each ant walks from S until it reaches G, dies in a dead end, or runs out of W·H steps.",
+);
+
+/// Iterations of the colony, K (`--iters`).
+pub const ITERATIONS: Param<Parameters> = count_param!(
+    iterations,
+    label: "K",
+    unit: "",
+    min: 1,
+    max: MAX_ITERATIONS,
+    help: "Iterations of the colony. After all m ants walked, the pheromone is updated once (eq. 3).",
+);
+
 /// Every planner parameter but the switches, in the order the planner panel shows them: classic
 /// ACO's, the constants of the improvements, then the ACO heuristic and the move rule. The one
 /// place their names, ranges, help texts and drag steps are written down.
 pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
-    count_param!(
-        ants,
-        label: "m",
-        unit: "",
-        min: 1,
-        max: MAX_ANTS,
-        help: "Ants per iteration. Each ant walks from S until it reaches G, dies in a dead end, or runs out of W·H steps.",
-    ),
-    count_param!(
-        iterations,
-        label: "K",
-        unit: "",
-        min: 1,
-        max: MAX_ITERATIONS,
-        help: "Iterations of the colony. After all m ants walked, the pheromone is updated once (eq. 3).",
-    ),
+    ANTS,
+    ITERATIONS,
     real_param!(
         alpha,
         label: "α",
@@ -286,8 +292,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
 fn expected(param: &Param<Parameters>) -> String {
     match param.kind {
         Kind::Real { .. } => format!("{} in {}", param.label, param.allowed()),
-        Kind::Count { .. } => format!("a whole number in {}", param.allowed()),
-        Kind::Switch { .. } | Kind::Choice { .. } => param.allowed(),
+        _ => param.expected(),
     }
 }
 
