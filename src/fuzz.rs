@@ -127,9 +127,13 @@ fn read_text<T: Debug + 'static, E>(
     text(data).and_then(|text| parse(text).ok()).map(reading)
 }
 
-/// Our map JSON.
+/// Our map JSON, with the warnings the reader gave (an ignored obstacle cost is read, not
+/// silent).
 pub fn map_json(data: &[u8]) -> Option<Reading> {
-    read_text(data, diaco_json::parse)
+    read_text(data, |text| {
+        let mut warnings = Vec::new();
+        diaco_json::parse_with_warnings(text, &mut warnings).map(|map| (map, warnings))
+    })
 }
 
 /// The literature's map JSON, with its notes: free text for people that the reader lets

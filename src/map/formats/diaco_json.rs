@@ -4,9 +4,11 @@
 //!
 //! Version 2 adds terrain: an optional `"terrain": [{"name": "floor", "cost": 1}, …]` (the
 //! map's class table; the default table when absent) and an optional `"costs": ["1123", …]`,
-//! H strings of W digits 1–9 in the order of `rows` (an obstacle's digit is ignored; all 1
-//! when absent). A map with plain floor everywhere and the default table is written as
-//! version 1, byte for byte as before terrain existed.
+//! H strings of W digits 1–9 in the order of `rows` (an obstacle's digit is ignored, with a
+//! warning naming the first obstacle whose digit is not 1; all 1 when absent). A version-1
+//! file carries neither field, and neither field may be `null`. A map with plain floor
+//! everywhere and the default table is written as version 1, byte for byte as before terrain
+//! existed.
 
 use std::fmt::Write as _;
 
@@ -41,10 +43,22 @@ struct MapFile {
     #[serde(default)]
     origin_m: Option<[f64; 3]>,
     rows: Vec<String>,
-    #[serde(default)]
-    terrain: Option<TerrainTable>,
-    #[serde(default)]
-    costs: Option<Vec<String>>,
+    /// `None` when the key is absent, `Some(None)` when it is `null`.
+    #[serde(default, deserialize_with = "present")]
+    terrain: Option<Option<TerrainTable>>,
+    /// `None` when the key is absent, `Some(None)` when it is `null`.
+    #[serde(default, deserialize_with = "present")]
+    costs: Option<Option<Vec<String>>>,
+}
+
+/// A key that is there, its value or `null` (serde calls this only for a key it finds, so
+/// an absent key stays `None`, its default).
+fn present<'de, D, T>(deserializer: D) -> Result<Option<Option<T>>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    Option::<T>::deserialize(deserializer).map(Some)
 }
 
 /// Only the fields that decide how to read the rest, so a newer version is refused by its
@@ -152,22 +166,38 @@ fn endpoint(map: &GridMap, what: &'static str, [col, row]: [i64; 2]) -> Result<C
     Ok(Cell::new(col as usize, row as usize))
 }
 
-/// Parses our map JSON, version 1 or 2.
+/// Parses a map that our own writer wrote: the built-in maps and the map inside a run file,
+/// a lesson or an autosave. Such a map reads without a warning, so a warning
+/// ([`parse_with_warnings`]) is refused as the error.
 pub fn parse(text: &str) -> Result<GridMap, ParseError> {
+    let mut warnings = Vec::new();
+    let map = parse_with_warnings(text, &mut warnings)?;
+    match warnings.into_iter().next() {
+        Some(warning) => Err(ParseError::whole(warning)),
+        None => Ok(map),
+    }
+}
+
+/// Parses our map JSON, version 1 or 2, a map file as the format allows it: what it reads
+/// but ignores (an obstacle's cost digit) goes to `warnings`.
+pub fn parse_with_warnings(text: &str, warnings: &mut Vec<String>) -> Result<GridMap, ParseError> {
     let version = check_header_versions(text, FORMAT_TAG, &[VERSION, VERSION_TERRAIN])?;
     let file: MapFile = serde_json::from_str(text).map_err(|e| json_error(&e))?;
-    if version == VERSION {
-        for (field, present) in [
-            ("terrain", file.terrain.is_some()),
-            ("costs", file.costs.is_some()),
-        ] {
-            if present {
-                return Err(ParseError {
-                    line: line_of(text, &format!("\"{field}\"")),
-                    reason: format!("\"{field}\" needs \"version\": {VERSION_TERRAIN}"),
-                });
+    for (field, value) in [
+        ("terrain", file.terrain.as_ref().map(Option::is_some)),
+        ("costs", file.costs.as_ref().map(Option::is_some)),
+    ] {
+        let reason = match value {
+            Some(_) if version == VERSION => {
+                format!("\"{field}\" needs \"version\": {VERSION_TERRAIN}")
             }
-        }
+            Some(false) => format!("\"{field}\" is null: give its value or leave the key out"),
+            Some(true) | None => continue,
+        };
+        return Err(ParseError {
+            line: line_of(text, &format!("\"{field}\"")),
+            reason,
+        });
     }
     let (width, height) = check_size(file.width, file.height)?;
     let mut map = GridMap::new(file.name, width, height)?;
@@ -209,11 +239,13 @@ pub fn parse(text: &str) -> Result<GridMap, ParseError> {
             map.set_blocked(Cell::new(col, row), blocked);
         }
     }
-    if let Some(terrain) = file.terrain {
+    if let Some(terrain) = file.terrain.flatten() {
         map.set_terrain(terrain);
     }
-    if let Some(costs) = &file.costs {
-        read_costs(text, &mut map, costs)?;
+    if let Some(costs) = file.costs.flatten() {
+        if let Some(warning) = read_costs(text, &mut map, &costs)? {
+            warnings.push(warning);
+        }
     }
     let start = endpoint(&map, "start", file.start)?;
     let goal = endpoint(&map, "goal", file.goal)?;
@@ -222,8 +254,13 @@ pub fn parse(text: &str) -> Result<GridMap, ParseError> {
     Ok(map)
 }
 
-/// Reads the `costs` rows into `map`, whose obstacles are already set.
-fn read_costs(text: &str, map: &mut GridMap, costs: &[String]) -> Result<(), ParseError> {
+/// Reads the `costs` rows into `map`, whose obstacles are already set. An obstacle's digit is
+/// ignored; the warning names the first obstacle whose digit is not 1, and how many there are.
+fn read_costs(
+    text: &str,
+    map: &mut GridMap,
+    costs: &[String],
+) -> Result<Option<String>, ParseError> {
     let (width, height) = (map.width(), map.height());
     if costs.len() != height {
         return Err(ParseError {
@@ -234,6 +271,9 @@ fn read_costs(text: &str, map: &mut GridMap, costs: &[String]) -> Result<(), Par
             ),
         });
     }
+    // The first obstacle with a cost other than 1 (its line, cell and digit), and how many.
+    let mut ignored: Option<(Option<usize>, Cell, u8)> = None;
+    let mut ignored_count = 0_usize;
     for (row, digits) in costs.iter().enumerate() {
         let fail = |reason: String| ParseError {
             line: line_of(text, &format!("\"{digits}\"")),
@@ -255,16 +295,27 @@ fn read_costs(text: &str, map: &mut GridMap, costs: &[String]) -> Result<(), Par
             let cell = Cell::new(col, row);
             if map.is_blocked(cell) {
                 if cost != FLOOR_COST {
-                    return Err(fail(format!(
-                        "column {col} is an obstacle with cost {cost} (obstacles carry no cost: write {FLOOR_COST})"
-                    )));
+                    ignored_count += 1;
+                    if ignored.is_none() {
+                        ignored = Some((line_of(text, &format!("\"{digits}\"")), cell, cost));
+                    }
                 }
                 continue;
             }
             map.set_cost(cell, cost)?;
         }
     }
-    Ok(())
+    Ok(ignored.map(|(line, cell, cost)| {
+        let at = line.map_or_else(String::new, |line| format!("line {line}: "));
+        let others = match ignored_count - 1 {
+            0 => String::new(),
+            1 => " (and 1 more obstacle)".to_owned(),
+            more => format!(" (and {more} more obstacles)"),
+        };
+        format!(
+            "{at}\"costs\" gives the obstacle {cell} cost {cost}{others}: an obstacle's digit is ignored (obstacles carry no cost)"
+        )
+    }))
 }
 
 /// Writes a map as our JSON: one field per line, one map row per line, so files diff well.
@@ -421,8 +472,8 @@ mod tests {
         assert_eq!(error.line, Some(4));
         let error = parse(&with_costs("[\"113\", \"111\"]")).unwrap_err();
         assert!(
-            error.reason.contains("column 2 is an obstacle with cost 3"),
-            "{error}"
+            error.reason.contains("the obstacle (2, 0) cost 3"),
+            "our own files carry 1 under an obstacle: {error}"
         );
         let error = parse(&with_costs("[\"11\", \"111\"]")).unwrap_err();
         assert!(error.reason.contains("has 2 cells"), "{error}");
@@ -437,6 +488,48 @@ mod tests {
         );
         let error = parse(&twin).unwrap_err();
         assert!(error.reason.contains("both have cost 2"), "{error}");
+    }
+
+    /// The terrain spec: "an obstacle cell's digit is ignored" — read, with a warning that
+    /// names the first such cell.
+    #[test]
+    fn an_obstacle_cost_is_ignored_with_a_warning() {
+        let text = SMALL
+            .replace("\"version\":1", "\"version\":2")
+            .replace("\"...\"]", "\"...\"],\n\"costs\": [\"127\", \"111\"]");
+        let mut warnings = Vec::new();
+        let map = parse_with_warnings(&text, &mut warnings).unwrap();
+        assert!(map.is_blocked(Cell::new(2, 0)));
+        assert_eq!(map.cost(Cell::new(1, 0)), 2);
+        assert_eq!(
+            warnings,
+            [
+                "line 4: \"costs\" gives the obstacle (2, 0) cost 7: an obstacle's digit is ignored (obstacles carry no cost)"
+            ]
+        );
+        let mut one = Vec::new();
+        let plain = text.replace("\"127\"", "\"121\"");
+        assert_eq!(parse_with_warnings(&plain, &mut one).unwrap(), map);
+        assert!(one.is_empty());
+    }
+
+    /// A version-1 file carries neither `terrain` nor `costs`, `null` included; in version 2
+    /// a key that is there has a value.
+    #[test]
+    fn null_terrain_and_costs_are_refused() {
+        for field in ["terrain", "costs"] {
+            for (version, expected) in [(1, "needs \"version\": 2"), (2, "is null")] {
+                let text = SMALL
+                    .replace("\"version\":1", &format!("\"version\":{version}"))
+                    .replace("\"...\"]", &format!("\"...\"],\n\"{field}\": null"));
+                let error = parse(&text).unwrap_err();
+                assert!(
+                    error.reason.contains(expected),
+                    "{field} v{version}: {error}"
+                );
+                assert_eq!(error.line, Some(4), "{error}");
+            }
+        }
     }
 
     #[test]

@@ -150,7 +150,7 @@ pub fn load_map(path: &Path, options: &LoadOptions) -> Result<LoadedMap, FileErr
                 let map = literature::parse(&text, &stem_name(path)).map_err(parse)?;
                 (map, MapFormat::Literature)
             } else {
-                let map = diaco_json::parse(&text).map_err(parse)?;
+                let map = diaco_json::parse_with_warnings(&text, &mut warnings).map_err(parse)?;
                 (map, MapFormat::DiacoJson)
             }
         }
