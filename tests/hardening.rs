@@ -240,8 +240,33 @@ fn requests_without_a_bound_are_refused() {
         &diaco(&[
             "plan", LIU, "--algo", "diaco", "--ants", "100000", "--iters", "1000000",
         ]),
-        "parameter ants = 100000 is out of range",
+        "ants must be a whole number in [1, 10000], found \"100000\"",
     );
+    // Issue 26: --seeds and --jobs, each checked by its row before the map is read.
+    for (flag, value, expected) in [
+        (
+            "--seeds",
+            "9223372036854775807",
+            "seeds must be a whole number in [1, 10000]",
+        ),
+        (
+            "--seeds",
+            "4294967296",
+            "seeds must be a whole number in [1, 10000]",
+        ),
+        ("--seeds", "0", "seeds must be a whole number in [1, 10000]"),
+        (
+            "--jobs",
+            "100000",
+            "jobs must be a whole number in [1, 1024]",
+        ),
+        ("--jobs", "0", "jobs must be a whole number in [1, 1024]"),
+    ] {
+        assert_refused(
+            &diaco(&["compare", "no-such-map.json", flag, value]),
+            expected,
+        );
+    }
     assert_refused(
         &diaco(&[
             "plan", LIU, "--algo", "diaco", "--ants", "5000", "--iters", "5000",
@@ -778,4 +803,170 @@ fn input_that_used_to_be_read_as_something_else_is_refused() {
     });
     let walked = walk_path(&path);
     assert!(walked.status.success(), "{}", stderr_of(&walked));
+}
+
+/// Issue 26: `--jobs` above the machine's cores runs on the cores, with a warning, and gives
+/// the outcomes of one thread.
+#[test]
+fn jobs_above_the_cores_are_cut_to_them() {
+    let compare = |jobs: &str| {
+        diaco(&[
+            "compare", LIU, "--seeds", "3", "--ants", "4", "--iters", "5", "--json", "--jobs", jobs,
+        ])
+    };
+    let cut = compare("1024");
+    let stderr = stderr_of(&cut);
+    assert_eq!(cut.status.code(), Some(0), "{stderr}");
+    let cores = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+    assert!(
+        stderr.contains(&format!(
+            "warning: --jobs 1024: this machine has {cores} cores, so {cores} threads run"
+        )),
+        "{stderr}"
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&cut.stdout).expect("JSON");
+    assert_eq!(summary["threads"], cores);
+    let one: serde_json::Value = serde_json::from_slice(&compare("1").stdout).expect("JSON");
+    for name in ["aco", "diaco", "diaco+"] {
+        for field in [
+            "success_rate",
+            "best_length",
+            "first_best_iter",
+            "stable_iter",
+        ] {
+            assert_eq!(
+                summary["algorithms"][name][field], one["algorithms"][name][field],
+                "{name} {field}"
+            );
+        }
+    }
+}
+
+/// Issue 26: an output that cannot be written (its folder is missing, or is a file) is bad
+/// input, exit 2, in every subcommand that writes one.
+#[test]
+fn an_unwritable_output_exits_2_in_every_subcommand() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let blocker = write(dir.path(), "a-file", "");
+    // `render --out-dir` makes a missing folder; below a file it cannot.
+    let frames = blocker.join("frames").to_string_lossy().into_owned();
+    for parent in [dir.path().join("nodir"), blocker.clone()] {
+        let out = |name: &str| parent.join(name).to_string_lossy().into_owned();
+        let commands: Vec<Vec<String>> = [
+            vec!["plan", LIU, "--out", &out("o.json")],
+            vec![
+                "plan",
+                LIU,
+                "--algo",
+                "diaco",
+                "--ants",
+                "3",
+                "--iters",
+                "2",
+                "--save-run",
+                &out("r.json"),
+            ],
+            vec!["convert", LIU, &out("o.map")],
+            vec!["generate", "maze", &out("o.json"), "--size", "8x8"],
+            vec![
+                "compare",
+                LIU,
+                "--seeds",
+                "1",
+                "--ants",
+                "3",
+                "--iters",
+                "2",
+                "--csv",
+                &out("o.csv"),
+            ],
+            vec!["gait", "--preset", "steering", "--out", &out("o.csv")],
+            vec!["robot", "--urdf", &out("o.urdf")],
+            vec![
+                "simulate",
+                "--preset",
+                "steering",
+                "--set",
+                "duration_s=0.1",
+                "--out",
+                &out("o.csv"),
+            ],
+            vec![
+                "simulate",
+                "--preset",
+                "steering",
+                "--set",
+                "duration_s=0.1",
+                "--json-out",
+                &out("o.json"),
+            ],
+            vec![
+                "render",
+                "--map",
+                LIU,
+                "--size",
+                "32x32",
+                "--out",
+                &out("o.png"),
+            ],
+            vec![
+                "render",
+                "--map",
+                LIU,
+                "--size",
+                "32x32",
+                "--frames",
+                "0:0:1",
+                "--out-dir",
+                &frames,
+            ],
+            vec!["render-map", LIU, "--size", "32x32", "--out", &out("o.png")],
+        ]
+        .into_iter()
+        .map(|args| args.into_iter().map(str::to_owned).collect())
+        .collect();
+        for args in commands {
+            let args: Vec<&str> = args.iter().map(String::as_str).collect();
+            let output = diaco(&args);
+            let stderr = stderr_of(&output);
+            assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+            assert!(
+                stderr.lines().any(|line| line.starts_with("error: ")
+                    && (line.contains(&*parent.to_string_lossy())
+                        || line.contains(&*blocker.to_string_lossy()))),
+                "{args:?}: {stderr}"
+            );
+        }
+    }
+}
+
+/// Issue 26: a cost map written over a whole area, obstacles included, loads as the terrain
+/// spec says — the obstacle's digit ignored, with a warning naming the first such cell.
+#[test]
+fn a_cost_under_an_obstacle_is_read_with_a_warning() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let text = r#"{"format": "diaco-map", "version": 2, "name": "costly", "width": 4,
+"height": 2, "cell_size_m": 1.0, "start": [0, 0], "goal": [3, 1],
+"rows": ["..@.", "...."],
+"costs": ["1271", "1111"]}"#;
+    let map = write(dir.path(), "costly.json", text);
+    let output = diaco(&["plan", arg(&map), "--json"]);
+    let stderr = stderr_of(&output);
+    assert_eq!(output.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("warning: ")
+            && stderr.contains("line 4: \"costs\" gives the obstacle (2, 0) cost 7"),
+        "{stderr}"
+    );
+    let null = write(
+        dir.path(),
+        "null.json",
+        &text
+            .replace("\"version\": 2", "\"version\": 1")
+            .replace("\"costs\": [\"1271\", \"1111\"]", "\"costs\": null"),
+    );
+    assert_refused(
+        &diaco(&["plan", arg(&null)]),
+        "\"costs\" needs \"version\": 2",
+    );
 }

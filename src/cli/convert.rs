@@ -40,7 +40,7 @@ pub fn run(args: &ConvertArgs) -> Result<(), CliError> {
     if let Some(name) = &args.name {
         map.set_name(name.clone());
     }
-    let written = save_map(&map, &args.out).map_err(|e| CliError::Failed(e.to_string()))?;
+    let written = save_map(&map, &args.out)?;
     for written in written {
         eprintln!("wrote {}", written.display());
     }

@@ -70,7 +70,7 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
         MapKind::Random => random_obstacles(width, height, args.density, args.seed),
     }
     .map_err(|e| CliError::BadInput(format!("--size: {e}")))?;
-    let written = save_map(&map, &args.out).map_err(|e| CliError::Failed(e.to_string()))?;
+    let written = save_map(&map, &args.out)?;
     for written in written {
         eprintln!("wrote {}", written.display());
     }

@@ -1,7 +1,8 @@
 //! The `diaco` command line: one file per subcommand, exit codes shared by all of them.
 //!
 //! Exit codes: 0 success, 2 bad input or usage (one line `error: FILE:LINE: reason` on
-//! stderr), 3 no path exists, 4 a path exists but no ant found it, 1 anything else.
+//! stderr; a file named on the command line that cannot be read or written is one), 3 no path
+//! exists, 4 a path exists but no ant found it, 5 the simulated walk failed, 1 anything else.
 
 mod args;
 mod compare;
@@ -63,7 +64,8 @@ pub enum Command {
 /// A failed command, with the exit code it maps to.
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
-    /// Bad input or usage: exit code 2.
+    /// Bad input or usage, a file named on the command line that cannot be read or written
+    /// included (`--out nodir/o.json`): exit code 2.
     #[error("{0}")]
     BadInput(String),
     /// No path exists (A* proves it): exit code 3.

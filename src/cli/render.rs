@@ -9,6 +9,7 @@ use clap::{ArgGroup, Args, ValueEnum};
 
 use crate::export::gait::read_gait_csv;
 use crate::export::sim::read_sim_csv;
+use crate::file_error::FileError;
 use crate::gait::{GaitParams, plan_along_path};
 use crate::map::clearance::ClearanceField;
 use crate::map::{Cell, GridMap};
@@ -219,8 +220,7 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
     let started = Instant::now();
     let frames = match (&args.frames, &args.out_dir, &args.out) {
         (Some(frames), Some(dir), _) => {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| CliError::Failed(format!("{}: {e}", dir.display())))?;
+            std::fs::create_dir_all(dir).map_err(|e| FileError::io(dir, &e))?;
             for k in 0..frames.count() {
                 scene.show(&robot, &trajectory, frames.time_s(k));
                 let image = offscreen.render_scene(&scene, &camera, size)?;
