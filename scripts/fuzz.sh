@@ -6,6 +6,7 @@
 #        ./scripts/fuzz.sh list                 the targets and their seed file endings
 # Needs cargo-afl (`cargo install cargo-afl`, then `cargo afl config --build` once). The
 # instrumented build lives in fuzz/target; findings in fuzz/out/TARGET/default/crashes and hangs.
+# DIACO_FUZZ_GUI=1 builds the harness with the app's readers too (the `lesson` target).
 # Replay one with: fuzz/target/release/diaco-fuzz TARGET < FILE
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,7 +16,9 @@ if ! cargo afl --version >/dev/null 2>&1; then
   echo "error: cargo-afl is missing: cargo install cargo-afl && cargo afl config --build" >&2
   exit 1
 fi
-(cd fuzz && cargo afl build --release --quiet)
+features=()
+[ -n "${DIACO_FUZZ_GUI:-}" ] && features=(--features gui)
+(cd fuzz && cargo afl build --release --quiet "${features[@]}")
 harness=fuzz/target/release/diaco-fuzz
 # The targets and their seed endings come from the harness, which reads diaco::fuzz::TARGETS.
 listing=$("$harness" list)

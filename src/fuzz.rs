@@ -41,8 +41,9 @@ fn reading(value: impl Debug + 'static) -> Reading {
     Box::new(value)
 }
 
-/// Every target, one per reader.
-pub const TARGETS: [Target; 13] = [
+/// Every target, one per reader. The lesson files of the app are read only with the `gui`
+/// feature (the AFL harness of `fuzz/` builds without it unless told `--features gui`).
+pub const TARGETS: &[Target] = &[
     Target {
         name: "map_json",
         seeds: &[".json"],
@@ -108,11 +109,17 @@ pub const TARGETS: [Target; 13] = [
         seeds: &["sim.csv"],
         run: sim_log,
     },
+    #[cfg(feature = "gui")]
+    Target {
+        name: "lesson",
+        seeds: &["lesson.json"],
+        run: lesson,
+    },
 ];
 
 /// The target called `name`.
 pub fn target(name: &str) -> Option<Target> {
-    TARGETS.into_iter().find(|target| target.name == name)
+    TARGETS.iter().copied().find(|target| target.name == name)
 }
 
 fn text(data: &[u8]) -> Option<&str> {
@@ -225,4 +232,10 @@ pub fn robot(data: &[u8]) -> Option<Reading> {
 /// Simulation logs of `diaco simulate --out`.
 pub fn sim_log(data: &[u8]) -> Option<Reading> {
     read_text(data, |text| parse_sim_csv(text, &Frame::IDENTITY))
+}
+
+/// Lesson files of the app's compare view (`diaco-lesson`), which no command reads.
+#[cfg(feature = "gui")]
+pub fn lesson(data: &[u8]) -> Option<Reading> {
+    read_text(data, crate::app::planning::lesson::Lesson::from_json)
 }

@@ -297,7 +297,7 @@ fn every_fuzz_target_survives_its_seeds_and_their_mutations() {
     let sequence = budget("DIACO_FUZZ_SEED", 0xD1AC0);
     let mut report = Vec::new();
     let mut garbage = Vec::new();
-    for target in TARGETS {
+    for &target in TARGETS {
         let seeds = seeds(&target);
         assert!(!seeds.is_empty(), "{}: no seed files", target.name);
         let seed_readings: Vec<Option<String>> =
@@ -368,7 +368,7 @@ fn afl_corpora_hold_no_accepted_garbage() {
     let root = PathBuf::from(std::env::var("DIACO_FUZZ_QUEUES").expect("DIACO_FUZZ_QUEUES"));
     let mut garbage = Vec::new();
     let mut report = Vec::new();
-    for target in TARGETS {
+    for &target in TARGETS {
         if READS_ALIKE_BY_DESIGN.contains(&target.name) {
             continue;
         }

@@ -180,6 +180,7 @@ impl FieldLayer {
 
 /// The layers a user switched on.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct LayerSet {
     /// The heat map.
     pub field: FieldLayer,

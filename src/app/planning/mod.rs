@@ -138,6 +138,7 @@ impl Timeline {
 /// What one compare pane runs, beside the panel's ants, iterations and constants: a switch set
 /// and the heuristic classic ACO uses while the `heuristic` switch is off.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PaneConfig {
     /// Which improvements are on.
     pub switches: Switches,
