@@ -242,10 +242,10 @@ pub fn parse_with_warnings(text: &str, warnings: &mut Vec<String>) -> Result<Gri
     if let Some(terrain) = file.terrain.flatten() {
         map.set_terrain(terrain);
     }
-    if let Some(costs) = file.costs.flatten() {
-        if let Some(warning) = read_costs(text, &mut map, &costs)? {
-            warnings.push(warning);
-        }
+    if let Some(costs) = file.costs.flatten()
+        && let Some(warning) = read_costs(text, &mut map, &costs)?
+    {
+        warnings.push(warning);
     }
     let start = endpoint(&map, "start", file.start)?;
     let goal = endpoint(&map, "goal", file.goal)?;
