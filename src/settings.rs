@@ -553,6 +553,12 @@ mod tests {
             &crate::sim::SimConfig::default(),
             |p| p.validate().is_ok(),
         );
+        check(&[crate::plan::batch::SEEDS], &20, |seeds| {
+            crate::plan::batch::SEEDS.allows(seeds)
+        });
+        check(&[crate::plan::batch::JOBS], &2, |jobs| {
+            crate::plan::batch::JOBS.allows(jobs)
+        });
         check(
             &[crate::walk::TURN_DEG],
             &crate::gait::preset::STEERING_TURN_DEG,

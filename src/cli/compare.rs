@@ -100,13 +100,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     if names.is_empty() {
         return Err(CliError::BadInput("--algos names no algorithm".to_owned()));
     }
-    let loaded = args.map.load()?;
-    // For the robot, every configuration plans on the same inflated map, and its optimum is
-    // the A* optimum there.
-    let map = match args.footprint.robot_map(&loaded)? {
-        Some(robot_map) => robot_map.planning,
-        None => loaded,
-    };
+    // Every parameter set is checked (ants × iterations too) before the map is read.
     let mut entries = Vec::with_capacity(names.len());
     for name in names {
         algorithm_switches(&name).map_err(|e| CliError::BadInput(format!("--algos: {e}")))?;
@@ -125,6 +119,13 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             outcomes: Vec::new(),
         });
     }
+    let loaded = args.map.load()?;
+    // For the robot, every configuration plans on the same inflated map, and its optimum is
+    // the A* optimum there.
+    let map = match args.footprint.robot_map(&loaded)? {
+        Some(robot_map) => robot_map.planning,
+        None => loaded,
+    };
     let rule = crate::map::MoveRule::from_corner_cutting(args.corner_cutting);
     let Some(optimum) = astar(&map, map.start(), map.goal(), rule) else {
         return Err(CliError::NoPath(format!(

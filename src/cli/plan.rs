@@ -199,14 +199,9 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     if let Some(saved) = args.run_file()? {
         return replay(args, &saved);
     }
-    let map = args.map.load()?;
-    let robot_map = args.footprint.robot_map(&map)?;
-    let on = Planning {
-        map: &map,
-        robot_map: robot_map.as_ref(),
-    };
     let algorithm = args.algo.unwrap_or(Algorithm::Astar);
-    if algorithm == Algorithm::Astar {
+    // The flags and parameters are checked (ants × iterations too) before the map is read.
+    let params = if algorithm == Algorithm::Astar {
         let refused = args.colony_flags_given();
         if !refused.is_empty() {
             return Err(CliError::BadInput(format!(
@@ -214,17 +209,28 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
                 refused.join(", ")
             )));
         }
+        None
+    } else {
+        let switches = args
+            .switches
+            .as_deref()
+            .map(Switches::parse_list)
+            .transpose()
+            .map_err(|e| CliError::BadInput(format!("--switches: {e}")))?;
+        Some(
+            args.colony
+                .parameters(algorithm.name(), switches, args.corner_cutting)?,
+        )
+    };
+    let map = args.map.load()?;
+    let robot_map = args.footprint.robot_map(&map)?;
+    let on = Planning {
+        map: &map,
+        robot_map: robot_map.as_ref(),
+    };
+    let Some(params) = params else {
         return plan_astar(args, on);
-    }
-    let switches = args
-        .switches
-        .as_deref()
-        .map(Switches::parse_list)
-        .transpose()
-        .map_err(|e| CliError::BadInput(format!("--switches: {e}")))?;
-    let params = args
-        .colony
-        .parameters(algorithm.name(), switches, args.corner_cutting)?;
+    };
     // Named by what runs: `--algo aco --set switches.best_worst=true` is `aco+best-worst`.
     let name = configuration_name(&params);
     plan_colony(args, on, &name, &params, args.seed.unwrap_or(1), None)

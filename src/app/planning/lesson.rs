@@ -233,6 +233,16 @@ mod tests {
                 .reason
                 .contains("\"parameters\"")
         );
+        for seeds in ["0", "10001"] {
+            let many = text.replace("\"stats_seeds\": 20", &format!("\"stats_seeds\": {seeds}"));
+            assert_ne!(many, text);
+            assert!(
+                Lesson::from_json(&many)
+                    .unwrap_err()
+                    .reason
+                    .contains("expected a whole number in [1, 10000]")
+            );
+        }
         assert!(Lesson::from_json("{").is_err());
     }
 }
