@@ -9,6 +9,10 @@
 //!
 //! `DIACO_FUZZ_ARGS_SEED` picks another set, `DIACO_FUZZ_ARGS_PER_BASELINE` its size (`all`:
 //! every mutation of every baseline).
+//!
+//! Unix only: the limits come from `sh`'s `ulimit`, the peak memory from Linux's `/proc`.
+
+#![cfg(unix)]
 
 mod common;
 
