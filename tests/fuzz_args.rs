@@ -181,7 +181,14 @@ const BASELINES: &[Baseline] = &[
         slots: &["--robot={}", "--urdf={}"],
     },
     Baseline {
-        args: &["simulate", "--preset=steering", "--set=duration_s=0.2"],
+        // A coarse step, so that even the whole 20 s plan (`duration_s=0`) is quick.
+        args: &[
+            "simulate",
+            "--preset=steering",
+            "--set=duration_s=0.2",
+            "--set=step_s=0.01",
+            "--set=record_hz=50",
+        ],
         slots: &[
             "--set=duration_s={}",
             "--set=step_s={}",
