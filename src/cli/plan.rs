@@ -16,7 +16,7 @@ use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::colony::Colony;
 use crate::plan::metrics::RunMetrics;
-use crate::plan::params::{Parameters, Switches, configuration_name};
+use crate::plan::params::{ANTS, ITERATIONS, Parameters, Switches, configuration_name};
 use crate::plan::run_file::RunFile;
 use crate::walk::route::RobotMap;
 
@@ -53,15 +53,27 @@ impl Algorithm {
 #[derive(Debug, Clone, Default, Args)]
 pub struct ColonyArgs {
     /// Ants per iteration (m; default 50).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = ants_value,
+          help = ANTS.flag_help("Ants per iteration (m; default 50)"))]
     pub ants: Option<usize>,
     /// Iterations (K; default 200).
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", value_parser = iterations_value,
+          help = ITERATIONS.flag_help("Iterations (K; default 200)"))]
     pub iters: Option<usize>,
     /// Set any planner parameter, e.g. `--set beta=5 --set switches.straighten=true`
     /// (repeatable; applied last).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+}
+
+/// The value of `--ants`, within [`ANTS`]' range.
+fn ants_value(text: &str) -> Result<usize, String> {
+    ANTS.count_value(text)
+}
+
+/// The value of `--iters`, within [`ITERATIONS`]' range.
+fn iterations_value(text: &str) -> Result<usize, String> {
+    ITERATIONS.count_value(text)
 }
 
 impl ColonyArgs {
@@ -187,14 +199,9 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     if let Some(saved) = args.run_file()? {
         return replay(args, &saved);
     }
-    let map = args.map.load()?;
-    let robot_map = args.footprint.robot_map(&map)?;
-    let on = Planning {
-        map: &map,
-        robot_map: robot_map.as_ref(),
-    };
     let algorithm = args.algo.unwrap_or(Algorithm::Astar);
-    if algorithm == Algorithm::Astar {
+    // The flags and parameters are checked (ants × iterations too) before the map is read.
+    let params = if algorithm == Algorithm::Astar {
         let refused = args.colony_flags_given();
         if !refused.is_empty() {
             return Err(CliError::BadInput(format!(
@@ -202,17 +209,28 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
                 refused.join(", ")
             )));
         }
+        None
+    } else {
+        let switches = args
+            .switches
+            .as_deref()
+            .map(Switches::parse_list)
+            .transpose()
+            .map_err(|e| CliError::BadInput(format!("--switches: {e}")))?;
+        Some(
+            args.colony
+                .parameters(algorithm.name(), switches, args.corner_cutting)?,
+        )
+    };
+    let map = args.map.load()?;
+    let robot_map = args.footprint.robot_map(&map)?;
+    let on = Planning {
+        map: &map,
+        robot_map: robot_map.as_ref(),
+    };
+    let Some(params) = params else {
         return plan_astar(args, on);
-    }
-    let switches = args
-        .switches
-        .as_deref()
-        .map(Switches::parse_list)
-        .transpose()
-        .map_err(|e| CliError::BadInput(format!("--switches: {e}")))?;
-    let params = args
-        .colony
-        .parameters(algorithm.name(), switches, args.corner_cutting)?;
+    };
     // Named by what runs: `--algo aco --set switches.best_worst=true` is `aco+best-worst`.
     let name = configuration_name(&params);
     plan_colony(args, on, &name, &params, args.seed.unwrap_or(1), None)
