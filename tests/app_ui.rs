@@ -1273,3 +1273,89 @@ fn at_1600_by_1000_the_plots_and_the_statistics_table_have_room() {
         .count();
     assert!(visible >= 12, "{visible} rows of {} visible", names.len());
 }
+
+/// Dialogs that block like the native ones: each answers from the scripted queues after
+/// `delay`, on the worker thread the studio asks them on.
+#[derive(Clone)]
+struct SlowDialogs {
+    scripted: ScriptedDialogs,
+    delay: Duration,
+}
+
+impl diaco::app::dialogs::FileDialogs for SlowDialogs {
+    fn pick_open(
+        &mut self,
+        purpose: diaco::app::dialogs::DialogPurpose,
+    ) -> Option<std::path::PathBuf> {
+        std::thread::sleep(self.delay);
+        self.scripted.pick_open(purpose)
+    }
+
+    fn pick_save(
+        &mut self,
+        purpose: diaco::app::dialogs::DialogPurpose,
+        suggested: &Path,
+    ) -> Option<std::path::PathBuf> {
+        std::thread::sleep(self.delay);
+        self.scripted.pick_save(purpose, suggested)
+    }
+
+    fn for_worker(&self) -> Option<Box<dyn diaco::app::dialogs::FileDialogs + Send>> {
+        Some(Box::new(self.clone()))
+    }
+}
+
+#[test]
+fn a_blocking_native_dialog_leaves_the_window_drawing_and_its_answer_opens_the_map() {
+    use diaco::app::dialogs::FileDialogs as _;
+    let scripted = ScriptedDialogs::default();
+    let liu = common::repo("maps/liu2017-20x20.json");
+    scripted.opens.lock().unwrap().push_back(liu);
+    let slow = SlowDialogs {
+        scripted,
+        delay: Duration::from_millis(600),
+    };
+    assert!(slow.for_worker().is_some());
+    let studio = headless_studio(small_map(), Box::new(slow));
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1200.0, 760.0))
+        .build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.run_steps(2);
+    let asked = std::time::Instant::now();
+    harness.state_mut().studio.open_dialog();
+    assert!(
+        asked.elapsed() < Duration::from_millis(300),
+        "asking waited for the dialog"
+    );
+    let mut frames = 0;
+    while harness.state().studio.doc.map().width() != 20 {
+        assert!(
+            asked.elapsed() < Duration::from_secs(20),
+            "the answer never came"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+        harness.run_steps(1);
+        frames += 1;
+    }
+    assert!(
+        frames >= 5,
+        "only {frames} frames while the dialog was open"
+    );
+    // A cancelled dialog (an empty answer after the user took their time) opens nothing.
+    harness.state_mut().studio.open_dialog();
+    let deadline = std::time::Instant::now() + Duration::from_secs(20);
+    while harness
+        .state()
+        .studio
+        .current_message()
+        .is_none_or(|m| !m.text.contains(diaco::app::studio::NO_FILE_CHOSEN))
+    {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "no word of the cancel"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+        harness.run_steps(1);
+    }
+    assert_eq!(harness.state().studio.doc.map().width(), 20);
+}

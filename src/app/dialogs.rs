@@ -141,6 +141,12 @@ pub trait FileDialogs {
     fn pick_open(&mut self, purpose: DialogPurpose) -> Option<PathBuf>;
     /// A file to write, starting from `suggested`, or `None` when the user cancelled.
     fn pick_save(&mut self, purpose: DialogPurpose, suggested: &Path) -> Option<PathBuf>;
+    /// Dialogs that ask on a worker thread, for dialogs that block until the user answers
+    /// (the native ones): the window keeps drawing meanwhile instead of turning grey. `None`
+    /// (the default): ask on the UI thread, for dialogs that answer at once (scripted ones).
+    fn for_worker(&self) -> Option<Box<dyn FileDialogs + Send>> {
+        None
+    }
 }
 
 /// A file dialog the studio wants the app to show in its own window (the in-app dialog).
@@ -170,6 +176,11 @@ impl NativeDialogs {
 impl FileDialogs for NativeDialogs {
     fn pick_open(&mut self, purpose: DialogPurpose) -> Option<PathBuf> {
         Self::dialog(purpose).pick_file()
+    }
+
+    fn for_worker(&self) -> Option<Box<dyn FileDialogs + Send>> {
+        // The desktop portal answers any thread; macOS and Windows want their own UI thread.
+        cfg!(target_os = "linux").then(|| Box::new(NativeDialogs) as Box<dyn FileDialogs + Send>)
     }
 
     fn pick_save(&mut self, purpose: DialogPurpose, suggested: &Path) -> Option<PathBuf> {

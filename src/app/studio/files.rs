@@ -5,6 +5,7 @@ use std::time::{Duration, Instant};
 
 use crate::app::dialogs::{DialogPurpose, DialogRequest};
 use crate::app::editor::document::MapDocument;
+use crate::app::job::Job;
 use crate::fsutil::write_atomic;
 use crate::map::GridMap;
 use crate::map::formats::diaco_json;
@@ -95,6 +96,34 @@ impl Studio {
         {
             return Some(path);
         }
+        if !self.in_app_dialog
+            && let Some(mut dialogs) = self.dialogs.for_worker()
+        {
+            // One dialog at a time; its answer comes through `native_dialog_answer`.
+            if self.native_dialog.is_none() {
+                let wanted = suggested.map(Path::to_owned);
+                let asked = wanted.clone();
+                let job = Job::spawn("file-dialog", self.wake.clone(), move |reporter| {
+                    let picked = match &asked {
+                        Some(suggested) => dialogs.pick_save(purpose, suggested),
+                        None => dialogs.pick_open(purpose),
+                    };
+                    reporter.send(picked);
+                });
+                match job {
+                    Ok(job) => {
+                        self.native_dialog = Some(NativeDialog {
+                            purpose,
+                            suggested: wanted,
+                            asked: Instant::now(),
+                            job,
+                        });
+                    }
+                    Err(error) => self.fail(error),
+                }
+            }
+            return None;
+        }
         if !self.in_app_dialog {
             let asked = Instant::now();
             let picked = match suggested {
@@ -116,6 +145,37 @@ impl Studio {
             suggested: suggested.map(Path::to_owned),
         });
         None
+    }
+
+    /// The answer of the native dialog open on a worker thread, once the user gave it: the
+    /// file goes into [`Self::chosen_file`] and its purpose is returned, so the app runs the
+    /// action that asked again, as after the in-app dialog. A dialog that came back empty at
+    /// once showed nothing (no desktop portal): the in-app dialog asks instead.
+    pub fn native_dialog_answer(&mut self) -> Option<DialogPurpose> {
+        let dialog = self.native_dialog.as_mut()?;
+        let answer = dialog.job.drain().pop();
+        if answer.is_none() && !dialog.job.has_ended() {
+            return None;
+        }
+        let dialog = self.native_dialog.take()?;
+        match answer.flatten() {
+            Some(path) => {
+                self.chosen_file = Some((dialog.purpose, path));
+                Some(dialog.purpose)
+            }
+            None if dialog.asked.elapsed() >= NATIVE_DIALOG_MIN => {
+                self.inform(NO_FILE_CHOSEN);
+                None
+            }
+            None => {
+                self.in_app_dialog = true;
+                self.dialog_request = Some(DialogRequest {
+                    purpose: dialog.purpose,
+                    suggested: dialog.suggested,
+                });
+                None
+            }
+        }
     }
 
     /// Runs again the action that asked the in-app dialog for a file of `purpose`, now that
@@ -288,4 +348,13 @@ impl Studio {
             }
         }
     }
+}
+
+/// A native file dialog open on a worker thread, and what it was asked.
+#[derive(Debug)]
+pub(in crate::app) struct NativeDialog {
+    purpose: DialogPurpose,
+    suggested: Option<PathBuf>,
+    asked: Instant,
+    job: Job<Option<PathBuf>>,
 }

@@ -97,6 +97,8 @@ pub struct Studio {
     pub dialog_request: Option<DialogRequest>,
     /// The file the in-app dialog returned, waiting for the action that asked for it.
     pub chosen_file: Option<(DialogPurpose, PathBuf)>,
+    /// A native dialog open on a worker thread (see [`FileDialogs::for_worker`]).
+    pub(super) native_dialog: Option<files::NativeDialog>,
     /// The folder the in-app dialog starts in (the last one a file was chosen in).
     pub dialog_dir: Option<PathBuf>,
     /// Wakes the UI when a background worker has news.
@@ -149,6 +151,7 @@ impl Studio {
             in_app_dialog: false,
             dialog_request: None,
             chosen_file: None,
+            native_dialog: None,
             dialog_dir: None,
             wake,
             quit_confirmed: false,

@@ -331,7 +331,8 @@ impl DiacoApp {
 
     /// Shows the in-app file dialog; when the user chose a file, runs the action that asked.
     fn file_dialog_ui(&mut self, ctx: &egui::Context) {
-        let Some(purpose) = self.file_dialog.ui(ctx, &mut self.studio) else {
+        let answered = self.file_dialog.ui(ctx, &mut self.studio);
+        let Some(purpose) = answered.or_else(|| self.studio.native_dialog_answer()) else {
             return;
         };
         if !self.studio.resume_file_action(purpose) {
