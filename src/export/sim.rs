@@ -3,8 +3,9 @@
 //!
 //! CSV columns: `t_s, body_x_m, body_y_m, body_z_m, roll_rad, pitch_rad, yaw_rad,
 //! yaw_rate_rad_per_s, com_x_m, com_y_m, com_z_m`, then `<LEG>_contact` (0/1), the twelve
-//! `<LEG>_<joint>_target_rad`, the twelve `<LEG>_<joint>_measured_rad`, `obstacle_contacts`
-//! and `path_deviation_m`; legs in the order RF, RH, LH, LF. Positions and headings are in the
+//! `<LEG>_<joint>_target_rad`, the twelve `<LEG>_<joint>_measured_rad`, the twelve
+//! `<LEG>_<joint>_velocity_rad_per_s`, the twelve `<LEG>_<joint>_effort_n_m`,
+//! `obstacle_contacts` and `path_deviation_m`; legs in the order RF, RH, LH, LF. Positions and headings are in the
 //! map's frame (a ROS map's origin applied; the same as the grid frame on a map without one).
 //! Numbers are written in their shortest exact form, so equal runs give byte-identical files.
 
@@ -38,9 +39,14 @@ pub fn csv_header() -> String {
     .map(str::to_owned)
     .to_vec();
     columns.extend(Leg::ALL.map(|leg| format!("{leg}_contact")));
-    for kind in ["target", "measured"] {
+    for kind in [
+        "target_rad",
+        "measured_rad",
+        "velocity_rad_per_s",
+        "effort_n_m",
+    ] {
         for leg in Leg::ALL {
-            columns.extend(Joint::ALL.map(|joint| format!("{leg}_{joint}_{kind}_rad")));
+            columns.extend(Joint::ALL.map(|joint| format!("{leg}_{joint}_{kind}")));
         }
     }
     columns.extend(["obstacle_contacts", "path_deviation_m"].map(str::to_owned));
@@ -48,7 +54,7 @@ pub fn csv_header() -> String {
 }
 
 /// A record moved into `frame`: the body's and the CoM's position and the heading.
-fn record_in(frame: &Frame, record: &Record) -> Record {
+pub fn record_in(frame: &Frame, record: &Record) -> Record {
     if frame.is_identity() {
         return *record;
     }
@@ -88,7 +94,9 @@ pub fn sim_csv(records: &[Record], frame: &Frame) -> String {
                 .target
                 .iter()
                 .chain(r.measured.iter())
-                .flat_map(|q| Joint::ALL.map(|joint| q.get(joint)));
+                .flat_map(|q| Joint::ALL.map(|joint| q.get(joint)))
+                .chain(r.joint_velocity_rad_per_s.iter().flatten().copied())
+                .chain(r.joint_effort_n_m.iter().flatten().copied());
             let tail = [f64::from(r.obstacle_contacts), r.path_deviation_m];
             for value in head.into_iter().chain(contacts).chain(joints).chain(tail) {
                 rows.field(value)?;
@@ -177,7 +185,10 @@ pub fn parse_sim_csv(text: &str, frame: &Frame) -> Result<Vec<Record>, ParseErro
         for (leg, contact) in Leg::ALL.iter().zip(&mut foot_contact) {
             *contact = table::flag(&format!("{leg}_contact"), v[11 + leg.index()])?;
         }
-        let obstacles = v[39];
+        let per_joint = |first: usize| -> [[f64; 3]; 4] {
+            std::array::from_fn(|leg| std::array::from_fn(|j| v[first + 3 * leg + j]))
+        };
+        let obstacles = v[63];
         if obstacles < 0.0 || obstacles.fract() != 0.0 || obstacles > f64::from(u32::MAX) {
             return Err(format!("obstacle_contacts: {obstacles} is not a count"));
         }
@@ -192,8 +203,10 @@ pub fn parse_sim_csv(text: &str, frame: &Frame) -> Result<Vec<Record>, ParseErro
             foot_contact,
             target: joints(15),
             measured: joints(27),
+            joint_velocity_rad_per_s: per_joint(39),
+            joint_effort_n_m: per_joint(51),
             obstacle_contacts: obstacles as u32,
-            path_deviation_m: v[40],
+            path_deviation_m: v[64],
         };
         records.push(if frame.is_identity() {
             record
@@ -226,6 +239,12 @@ mod tests {
             foot_contact: [true, false, true, false],
             target: [q(1.0), q(2.0), q(3.0), q(4.0)],
             measured: [q(5.0), q(6.0), q(7.0), q(8.0)],
+            joint_velocity_rad_per_s: std::array::from_fn(|leg| {
+                std::array::from_fn(|j| (leg * 3 + j) as f64 / 9.0 - 0.5)
+            }),
+            joint_effort_n_m: std::array::from_fn(|leg| {
+                std::array::from_fn(|j| 12.5 - (leg * 3 + j) as f64 * 1.75)
+            }),
             obstacle_contacts: 2,
             path_deviation_m: 0.0125,
         }
@@ -240,7 +259,7 @@ mod tests {
         assert!((moved[0].body_m[0] - records[0].body_m[0]).abs() < 1e-12);
         assert!((moved[0].yaw_rad - records[0].yaw_rad).abs() < 1e-12);
         assert_eq!(back, records);
-        assert_eq!(csv_header().split(',').count(), 41);
+        assert_eq!(csv_header().split(',').count(), 65);
     }
 
     #[test]

@@ -28,7 +28,7 @@ use crate::gait::{GaitError, GaitPlan};
 use crate::map::GridMap;
 use crate::map::terrain::{FLOOR_COST, MAX_COST};
 use crate::path::Waypoint;
-use crate::robot::Leg;
+use crate::robot::{Joint, JointAngles, Leg};
 use crate::settings::{self, Bounds, Kind, Param, real_param, switch_param};
 
 use controller::{Controller, PlanarPose};
@@ -409,6 +409,29 @@ fn time_per_terrain(map: &GridMap, records: &[Record]) -> Vec<TerrainTime> {
         .collect()
 }
 
+/// The torque each force-based position motor applies for `targets` at the measured angles
+/// and speeds, N·m: `kp·(target − q) − kd·q̇`, limited to the joint's torque (0 with the
+/// motors off).
+fn motor_torques(
+    robot: &crate::robot::Robot,
+    config: &SimConfig,
+    targets: &[JointAngles; 4],
+    measured: &[JointAngles; 4],
+    velocity_rad_per_s: &[[f64; 3]; 4],
+) -> [[f64; 3]; 4] {
+    std::array::from_fn(|leg| {
+        std::array::from_fn(|j| {
+            if !config.motors {
+                return 0.0;
+            }
+            let joint = Joint::ALL[j];
+            let limit = robot.joint_spec(joint).torque_n_m;
+            let error = targets[leg].get(joint) - measured[leg].get(joint);
+            (config.kp * error - config.kd * velocity_rad_per_s[leg][j]).clamp(-limit, limit)
+        })
+    })
+}
+
 /// Simulates `plan` on `map` (or on flat ground), calling `progress` with the simulated time
 /// at every record.
 pub fn simulate(
@@ -540,6 +563,15 @@ pub fn simulate_with(
             } else {
                 (com_xy[0] - sample.body.x_m).hypot(com_xy[1] - sample.body.y_m)
             };
+            let measured = quadruped.joint_angles(&world);
+            let joint_velocity_rad_per_s = quadruped.joint_velocities(&world);
+            let joint_effort_n_m = motor_torques(
+                robot,
+                config,
+                &targets,
+                &measured,
+                &joint_velocity_rad_per_s,
+            );
             records.push(Record {
                 t_s,
                 body_m: [actual.x_m, actual.y_m, z_m],
@@ -550,7 +582,9 @@ pub fn simulate_with(
                 com_m,
                 foot_contact,
                 target: targets,
-                measured: quadruped.joint_angles(&world),
+                measured,
+                joint_velocity_rad_per_s,
+                joint_effort_n_m,
                 obstacle_contacts,
                 path_deviation_m,
             });
@@ -602,6 +636,8 @@ mod tests {
             foot_contact: [true; 4],
             target: Default::default(),
             measured: Default::default(),
+            joint_velocity_rad_per_s: [[0.0; 3]; 4],
+            joint_effort_n_m: [[0.0; 3]; 4],
             obstacle_contacts: 0,
             path_deviation_m: 0.0,
         }

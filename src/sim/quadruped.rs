@@ -262,6 +262,22 @@ impl Quadruped {
         })
     }
 
+    /// The measured joint speeds, rad/s, in [`Leg::ALL`] × [`Joint::ALL`] order.
+    pub(super) fn joint_velocities(&self, world: &PhysicsWorld) -> [[f64; 3]; 4] {
+        self.joints.map(|leg| {
+            leg.map(|handle| {
+                world
+                    .multibody_joints
+                    .get(handle)
+                    .and_then(|(mb, link)| {
+                        let link = mb.link(link)?;
+                        mb.joint_velocity(link).iter().next().copied()
+                    })
+                    .map_or(f64::NAN, f64::from)
+            })
+        })
+    }
+
     /// The whole robot's centre of mass in the world, metres.
     pub(super) fn centre_of_mass_m(&self, world: &PhysicsWorld) -> [f64; 3] {
         let (mut sum, mut mass) = ([0.0f64; 3], 0.0f64);

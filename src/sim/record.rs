@@ -29,6 +29,13 @@ pub struct Record {
     pub target: [JointAngles; 4],
     /// Joint angles measured.
     pub measured: [JointAngles; 4],
+    /// Joint speeds measured, rad/s, per leg in [`crate::robot::Joint::ALL`] order.
+    pub joint_velocity_rad_per_s: [[f64; 3]; 4],
+    /// The torque of each joint's motor, N·m, per leg in [`crate::robot::Joint::ALL`] order:
+    /// the force-based position motor's spring-damper `kp·(target − q) − kd·q̇` at the
+    /// record, limited to the joint's torque (rapier reports no impulse of a multibody motor);
+    /// 0 with the motors off.
+    pub joint_effort_n_m: [[f64; 3]; 4],
     /// How many non-foot parts of the robot touch an obstacle.
     pub obstacle_contacts: u32,
     /// Distance of the CoM from the planned path (or, without a path, from the planned body
