@@ -15,6 +15,15 @@ use super::vec3::Vec3;
 /// model does not need (the spring is passive).
 pub const FOOT_SPRING_SPEED_M_PER_S: f64 = 1.0;
 
+/// The URDF's root link, the body (a ROS `base_link` stands on it).
+pub const ROOT_LINK: &str = "body";
+
+/// The URDF's name of a leg's link `part` (`hip`, `thigh`, `shank`, `foot`) or joint
+/// (`hip_swing`, …): `<LEG>_<part>`.
+pub fn leg_link(leg: Leg, part: &str) -> String {
+    format!("{leg}_{part}")
+}
+
 /// The diagonal of an inertia tensor in kg·m², about the link's centre of mass.
 type Inertia = [f64; 3];
 
@@ -197,7 +206,7 @@ fn write_links(xml: &mut Xml, robot: &Robot) -> io::Result<()> {
     let [length, width, height] = robot.body.size_m;
     link(
         xml,
-        "body",
+        ROOT_LINK,
         &Geometry {
             shape: "box",
             attributes: vec![("size", format!("{length} {width} {height}"))],
@@ -213,12 +222,12 @@ fn write_links(xml: &mut Xml, robot: &Robot) -> io::Result<()> {
         attributes: vec![("radius", radius_m.to_string())],
     };
     for leg in Leg::ALL {
-        let link_name = |part: &str| format!("{leg}_{part}");
+        let link_name = |part: &str| leg_link(leg, part);
         let revolute = |joint: Joint, parent: String, child: &str, origin: Vec3| {
             let [lower, upper] = robot.joint_range_rad(leg, joint);
             let spec = robot.joint_spec(joint);
             JointTag {
-                name: format!("{leg}_{joint}"),
+                name: leg_link(leg, joint.name()),
                 kind: "revolute",
                 parent,
                 child: link_name(child),
@@ -251,7 +260,7 @@ fn write_links(xml: &mut Xml, robot: &Robot) -> io::Result<()> {
         let hip_at = robot.mount(leg).hip_m;
         joint(
             xml,
-            &revolute(Joint::HipSwing, "body".to_owned(), "hip", hip_at),
+            &revolute(Joint::HipSwing, ROOT_LINK.to_owned(), "hip", hip_at),
         )?;
         let hip = robot.hip_link;
         link(

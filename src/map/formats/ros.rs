@@ -293,6 +293,13 @@ pub fn scale_cost(occupancy: i8) -> u8 {
     FLOOR_COST + 1 + (above_free * u32::from(MAX_COST - FLOOR_COST) / 99) as u8
 }
 
+/// The occupancy (1–99) a map with costs shows a cell of terrain cost `cost` (2–9) with: the
+/// middle one of the occupancies that [`scale_cost`] reads back as that cost.
+pub fn cost_occupancy(cost: u8) -> i8 {
+    let matching: Vec<i8> = (1..=99).filter(|&o| scale_cost(o) == cost).collect();
+    matching.get(matching.len() / 2).copied().unwrap_or(99)
+}
+
 /// Loads a ROS map as a [`GridMap`]: free cells (occupancy 0) are free, everything else is an
 /// obstacle; with `scale_costs` a `scale` map's in-between cells are free with their
 /// [`scale_cost`]. `resolution` becomes the cell size and `origin` is kept.
@@ -398,6 +405,16 @@ pub fn yaml_text(map: &GridMap, image_name: &str) -> String {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn every_cost_has_an_occupancy_that_reads_back_as_it() {
+        use super::{FLOOR_COST, MAX_COST, cost_occupancy, scale_cost};
+        for cost in FLOOR_COST + 1..=MAX_COST {
+            let occupancy = cost_occupancy(cost);
+            assert!((1..=99).contains(&occupancy));
+            assert_eq!(scale_cost(occupancy), cost);
+        }
+    }
+
     use super::*;
 
     const YAML: &str = "image: m.pgm # the image\nresolution: 0.05\norigin: [-1.5, 2, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
