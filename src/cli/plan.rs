@@ -135,7 +135,8 @@ pub struct PlanArgs {
     /// Print one JSON object instead of a summary.
     #[arg(long)]
     pub json: bool,
-    /// Write the path to this file: .json (cells, grid numbers, waypoints) or .csv.
+    /// Write the path to this file: .json (cells, grid numbers, waypoints), .csv, or .yaml (a
+    /// nav_msgs/msg/Path in the map frame, as `ros2 topic pub` takes it, for nav2).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Save the whole ant colony run (map, parameters, seed, history) to this JSON file.

@@ -2,11 +2,13 @@
 //! on a map — in the Rapier3D simulation, prints a summary and writes the recorded channels.
 
 use std::path::PathBuf;
+use std::time::Instant;
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::export::gait::read_gait_json;
+use crate::export::recording::{WalkRecording, write_walk_mcap};
 use crate::export::sim::{summary_json, write_sim_csv, write_sim_json};
 use crate::gait::GaitParams;
 use crate::gait::preset::{Preset, STEERING_TURN_DEG};
@@ -61,6 +63,11 @@ pub struct SimulateArgs {
     /// Write the summary as JSON to this file.
     #[arg(long, value_name = "FILE")]
     pub json_out: Option<PathBuf>,
+    /// Write the walk as an MCAP recording of ROS 2 messages to this file (.mcap), for
+    /// Foxglove or `ros2 bag play`: the map, the plan, tf of every link, joint states, the
+    /// URDF, the CoM track and foot contacts (docs/ros.md).
+    #[arg(long, value_name = "FILE")]
+    pub mcap: Option<PathBuf>,
     /// Print the summary as JSON on stdout instead of a line of text.
     #[arg(long)]
     pub json: bool,
@@ -188,6 +195,23 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     if let Some(out) = &args.json_out {
         write_sim_json(out, &run.summary, &config, &source, &frame)?;
         eprintln!("wrote {}", out.display());
+    }
+    if let Some(out) = &args.mcap {
+        let clock = Instant::now();
+        let recording = WalkRecording {
+            robot: plan.robot(),
+            map: map.as_ref(),
+            route: plan.route(),
+            records: &run.records,
+        };
+        let size = write_walk_mcap(out, &recording)?;
+        eprintln!(
+            "wrote {}: {} messages, {} bytes in {:.2} s",
+            out.display(),
+            size.messages,
+            size.bytes,
+            clock.elapsed().as_secs_f64()
+        );
     }
     if args.json {
         print_json(&summary_json(&run.summary, &config, &source, &frame))?;

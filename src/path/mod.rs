@@ -60,6 +60,12 @@ pub fn waypoints(map: &GridMap, cells: &[Cell]) -> Vec<Waypoint> {
     with_headings(map, &merge_collinear(cells))
 }
 
+/// Every cell of a grid path as a waypoint, with the heading of the step that leaves it (the
+/// dense poses a ROS path gives a controller).
+pub fn cell_waypoints(map: &GridMap, cells: &[Cell]) -> Vec<Waypoint> {
+    with_headings(map, cells)
+}
+
 /// The line-of-sight shortcut *(ours)*: from each kept cell, the path jumps ahead along its
 /// cells as long as the straight segment keeps at least `clearance_m` from every obstacle
 /// and the map's border, then continues from where the view ended. A step the grid path
