@@ -511,6 +511,33 @@ fn exports_write_files_through_the_dialog() {
         .clone();
     assert_eq!(records, simulated, "the CSV holds every record exactly");
 
+    // The walk as MCAP, written on a worker thread: one message per record on /joint_states.
+    dialogs
+        .saves
+        .lock()
+        .unwrap()
+        .push_back(dir.path().join("walk.mcap"));
+    click_in_panel(&mut harness, "Walk as MCAP");
+    run_until(&mut harness, "the MCAP export", |app| {
+        app.studio.robot.recording_export.is_none()
+    });
+    let message = harness.state().studio.message.clone().unwrap();
+    assert!(!message.is_error, "{message:?}");
+    let bytes = std::fs::read(dir.path().join("walk.mcap")).unwrap();
+    let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+    let stats = summary.stats.unwrap();
+    let joints = summary
+        .channels
+        .values()
+        .find(|c| c.topic == "/joint_states")
+        .unwrap();
+    assert_eq!(
+        stats.channel_message_counts[&joints.id],
+        simulated.len() as u64
+    );
+    // The steering experiment walks on flat ground: no map, no plan.
+    assert!(summary.channels.values().all(|c| c.topic != "/map"));
+
     // The log opens again for playback.
     dialogs
         .opens

@@ -29,6 +29,8 @@ pub enum DialogPurpose {
     ExportSimJson,
     /// Save the robot model (URDF).
     ExportUrdf,
+    /// Save the walk as an MCAP recording of ROS 2 messages.
+    ExportMcap,
     /// Open a simulation log (CSV of `diaco simulate --out`).
     OpenSimLog,
     /// Save the 3D view at the playback time (PNG).
@@ -60,6 +62,7 @@ impl DialogPurpose {
             DialogPurpose::ExportSimCsv => "Export simulation records",
             DialogPurpose::ExportSimJson => "Export simulation summary",
             DialogPurpose::ExportUrdf => "Export robot URDF",
+            DialogPurpose::ExportMcap => "Export the walk as MCAP",
             DialogPurpose::OpenSimLog => "Open simulation log",
             DialogPurpose::ExportFrame => "Export 3D view",
             DialogPurpose::ExportFrameSequence => "Export the walk as PNG frames",
@@ -118,7 +121,11 @@ impl DialogPurpose {
                 ("MovingAI map", &["map"]),
                 ("ROS map", &["yaml"]),
             ],
-            DialogPurpose::ExportPath => &[("Path JSON", &["json"]), ("Path CSV", &["csv"])],
+            DialogPurpose::ExportPath => &[
+                ("Path JSON", &["json"]),
+                ("Path CSV", &["csv"]),
+                ("nav_msgs Path YAML", &["yaml"]),
+            ],
             DialogPurpose::ExportRun => &[("Run JSON", &["json"])],
             DialogPurpose::ExportConvergence => &[("CSV", &["csv"])],
             DialogPurpose::ExportImage
@@ -131,6 +138,7 @@ impl DialogPurpose {
             DialogPurpose::OpenSimLog => &[("Simulation CSV", &["csv"])],
             DialogPurpose::ExportGaitJson | DialogPurpose::ExportSimJson => &[("JSON", &["json"])],
             DialogPurpose::ExportUrdf => &[("URDF", &["urdf"])],
+            DialogPurpose::ExportMcap => &[("MCAP recording", &["mcap"])],
         }
     }
 }

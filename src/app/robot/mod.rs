@@ -233,6 +233,9 @@ pub struct RobotState {
     pub camera: Option<Camera>,
     /// A PNG export of the 3D view running in the background.
     pub frame_export: Option<FrameExport>,
+    /// The walk's MCAP recording being written in the background: what to say when it is
+    /// written, or why it is not.
+    pub recording_export: Option<Job<Result<String, String>>>,
     /// The 3D scene of the shown walk, for the `walk_revision` it was built for.
     pub(in crate::app) scene: Option<(u64, Scene3d)>,
     pub(in crate::app) check: Option<RunningCheck>,
@@ -264,6 +267,7 @@ impl Default for RobotState {
             walk_revision: 0,
             camera: None,
             frame_export: None,
+            recording_export: None,
             scene: None,
             check: None,
             history: ParamHistory::default(),

@@ -137,6 +137,7 @@ impl Studio {
             DialogPurpose::ExportSimCsv => self.export_simulation(false),
             DialogPurpose::ExportSimJson => self.export_simulation(true),
             DialogPurpose::ExportUrdf => self.export_urdf(),
+            DialogPurpose::ExportMcap => self.export_walk_mcap(),
             DialogPurpose::OpenSimLog => self.open_simulation_log(),
             DialogPurpose::ExportFrame => self.export_frame_png(),
             DialogPurpose::ExportFrameSequence => self.export_walk_pngs(),

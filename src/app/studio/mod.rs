@@ -216,6 +216,7 @@ impl Studio {
         let simulating = self.robot.simulating();
         changed |= self.robot.poll();
         changed |= self.poll_frame_export();
+        changed |= self.poll_recording_export();
         if simulating
             && let Some(summary) = self.robot.simulation.as_ref().and_then(|s| s.summary())
         {

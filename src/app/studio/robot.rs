@@ -14,6 +14,7 @@ use crate::app::robot::walk::{GaitRequest, PlannedGait, WalkPath, WalkSource, pl
 use crate::app::robot::{GaitCheck, NO_PATH, RunningCheck};
 use crate::app::studio::Studio;
 use crate::export::gait::{write_gait_csv, write_gait_json};
+use crate::export::recording::{WalkRecording, write_walk_mcap};
 use crate::export::sim::{read_sim_csv, write_sim_csv, write_sim_json};
 use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
@@ -326,16 +327,28 @@ impl Studio {
         self.report_write(&out, result);
     }
 
+    /// Whether there is a simulation to export; says why not when there is none: not
+    /// simulated yet, or still running.
+    fn simulation_finished(&mut self) -> bool {
+        let problem = match &self.robot.simulation {
+            None => "No simulation to export yet: press Simulate",
+            Some(sim) if sim.is_running() => {
+                "The simulation is still running: wait for it or cancel it first"
+            }
+            Some(_) => return true,
+        };
+        self.fail(problem);
+        false
+    }
+
     /// Exports the simulation: its records as CSV, or the summary as JSON.
     pub fn export_simulation(&mut self, json: bool) {
-        let Some(sim) = &self.robot.simulation else {
-            self.fail("No simulation to export yet: press Simulate");
-            return;
-        };
-        if sim.is_running() {
-            self.fail("The simulation is still running: wait for it or cancel it first");
+        if !self.simulation_finished() {
             return;
         }
+        let Some(sim) = &self.robot.simulation else {
+            return;
+        };
         if json && sim.summary().is_none() {
             self.fail("A loaded log has no summary to export: export it as CSV");
             return;
@@ -367,6 +380,87 @@ impl Studio {
             (false, _) => write_sim_csv(&out, &sim.records, &frame),
         };
         self.report_write(&out, result);
+    }
+
+    /// Writes the finished (or loaded) simulation as an MCAP recording of ROS 2 messages, on
+    /// a worker thread: the map, route and robot of the gait it walked, and every record.
+    pub fn export_walk_mcap(&mut self) {
+        if self.robot.recording_export.is_some() {
+            self.fail("The last MCAP export is still being written");
+            return;
+        }
+        if !self.simulation_finished() {
+            return;
+        }
+        let Some(sim) = &self.robot.simulation else {
+            return;
+        };
+        if sim.records.is_empty() {
+            self.fail("The simulation recorded nothing to export");
+            return;
+        }
+        let walked = sim.gait.as_ref().map(|g| g.plan.robot().clone());
+        let Some(robot) = walked.or_else(|| self.robot_model()) else {
+            return;
+        };
+        let suggested = PathBuf::from(format!("{}-walk.mcap", self.walk_name()));
+        let Some(out) = self.pick_save(DialogPurpose::ExportMcap, &suggested) else {
+            return;
+        };
+        let Some(sim) = &self.robot.simulation else {
+            return;
+        };
+        let records = sim.records.clone();
+        let (map, route) = sim.gait.as_ref().map_or((None, Vec::new()), |g| {
+            (g.map.clone(), g.plan.route().to_vec())
+        });
+        let job = Job::spawn("mcap-export", self.wake.clone(), move |reporter| {
+            let recording = WalkRecording {
+                robot: &robot,
+                map: map.as_ref(),
+                route: &route,
+                records: &records,
+            };
+            reporter.send(
+                write_walk_mcap(&out, &recording)
+                    .map(|size| {
+                        format!(
+                            "Wrote {} ({} messages, {:.1} MB)",
+                            out.display(),
+                            size.messages,
+                            size.bytes as f64 / 1e6
+                        )
+                    })
+                    .map_err(|error| format!("Could not write: {error}")),
+            );
+        });
+        match job {
+            Ok(job) => {
+                self.robot.recording_export = Some(job);
+                self.inform("Writing the MCAP recording in the background");
+            }
+            Err(error) => self.fail(error),
+        }
+    }
+
+    /// Takes in the end of the MCAP export; returns whether it ended.
+    pub(super) fn poll_recording_export(&mut self) -> bool {
+        let Some(job) = &mut self.robot.recording_export else {
+            return false;
+        };
+        let outcome = job.drain().pop();
+        let ended = job.has_ended();
+        let text = match outcome {
+            Some(outcome) => outcome,
+            None if ended => Err("The MCAP export stopped before it wrote the file".to_owned()),
+            None => return false,
+        };
+        self.robot.recording_export = None;
+        match text {
+            Ok(text) => self.inform(text),
+            Err(text) => self.fail(text),
+        }
+        true
     }
 
     /// A copy of the robot model, or `None` after saying why it is unusable.

@@ -249,7 +249,7 @@ pub struct RobotExport {
 }
 
 /// Every export of the Robot tab, in the order they are offered.
-pub const ROBOT_EXPORTS: [RobotExport; 7] = [
+pub const ROBOT_EXPORTS: [RobotExport; 8] = [
     RobotExport {
         button: "Gait CSV",
         what: "gait CSV",
@@ -273,6 +273,12 @@ pub const ROBOT_EXPORTS: [RobotExport; 7] = [
         what: "simulation JSON",
         help: "The simulation's summary with its settings",
         run: |s| s.export_simulation(true),
+    },
+    RobotExport {
+        button: "Walk as MCAP",
+        what: "walk as MCAP",
+        help: "The simulated walk as ROS 2 messages in an MCAP file, for Foxglove or ros2 bag play: map, plan, tf of every link, joint states, URDF, CoM track, foot contacts",
+        run: Studio::export_walk_mcap,
     },
     RobotExport {
         button: "Robot URDF",
@@ -307,6 +313,12 @@ fn exports_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             }
         }
     });
+    if studio.robot.recording_export.is_some() {
+        ui.horizontal(|ui| {
+            ui.spinner();
+            ui.label("Writing the MCAP recording");
+        });
+    }
     if let Some(export) = &studio.robot.frame_export {
         let done = export.done as f32 / export.total.max(1) as f32;
         ui.horizontal(|ui| {
