@@ -138,8 +138,12 @@ pub fn top_down_plot_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 .filter(|(revision, _)| *revision == robot.walk_revision)
                 .map_or(&[][..], |(_, scene)| scene.obstacles.as_slice());
             if boxes.len() <= MAX_OBSTACLE_BOXES {
+                // Each box grows by half a pixel: the anti-aliased edges of two boxes side by
+                // side would otherwise leave a dark seam (streaks across a wall).
+                let [half_x, half_y] = plot.transform().dvalue_dpos().map(|d| 0.5 * d.abs());
                 for obstacle in boxes {
                     let ([x0, y0, _], [x1, y1, _]) = (obstacle.min_m, obstacle.max_m);
+                    let (x0, x1, y0, y1) = (x0 - half_x, x1 + half_x, y0 - half_y, y1 + half_y);
                     let corners = moved(vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]);
                     plot.polygon(
                         Polygon::new("obstacles", PlotPoints::from(corners))
