@@ -26,6 +26,8 @@ pub struct MapCanvas {
     action: Option<CanvasAction>,
     /// Where the canvas was drawn last frame, in screen points.
     pub last_rect: Rect,
+    /// The layer it was drawn in last frame (`None` before the first frame).
+    last_layer: Option<egui::LayerId>,
 }
 
 impl Default for MapCanvas {
@@ -38,6 +40,7 @@ impl Default for MapCanvas {
             gesture: PrimaryGesture::default(),
             action: None,
             last_rect: Rect::NOTHING,
+            last_layer: None,
         }
     }
 }
@@ -278,7 +281,7 @@ pub fn map_canvas_ui(
     if studio.doc.map().has_costs() || studio.tool == Tool::Terrain {
         terrain_legend_ui(ui, &painter, rect, studio);
     }
-    apply_tool(ui, studio, canvas, rect);
+    canvas.last_layer = Some(ui.layer_id());
 }
 
 /// The terrain legend in the canvas's upper-left corner: each class of the map's table with
@@ -334,10 +337,19 @@ enum CanvasAction {
     Done,
 }
 
-/// Applies the tool to every step of the primary button's gesture this frame, in order.
-fn apply_tool(ui: &egui::Ui, studio: &mut Studio, canvas: &mut MapCanvas, rect: Rect) {
-    let shift = ui.input(|i| i.modifiers.shift);
-    for step in canvas.gesture.steps(ui, rect) {
+/// Applies the tool to every step of the primary button's gesture this frame, in order, on
+/// the canvas as it was drawn last frame (where the user saw the cells they pressed). Called
+/// before the scene is composed, so an edit shows in the frame of its press.
+pub fn apply_canvas_input(ctx: &egui::Context, studio: &mut Studio, canvas: &mut MapCanvas) {
+    // Nothing was drawn yet, or the map was just replaced and is fitted this frame.
+    let (Some(layer), rect) = (canvas.last_layer, canvas.last_rect) else {
+        return;
+    };
+    if canvas.cell_px <= 0.0 {
+        return;
+    }
+    let shift = ctx.input(|i| i.modifiers.shift);
+    for step in canvas.gesture.steps(ctx, layer, rect) {
         let map = studio.doc.map();
         let (width, height) = (map.width(), map.height());
         let on_map = canvas.cell_at(rect.min, step.pos(), width, height);

@@ -6,7 +6,7 @@
 //! where it was pressed. [`PrimaryGesture::steps`] replays the frame's events in order, so a
 //! tool sees the press where it happened, every position in between and the release.
 
-use egui::{Event, Pos2, Rect};
+use egui::{Event, LayerId, Pos2, Rect};
 
 /// One event of the primary button's gesture, at its screen position.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,15 +35,13 @@ pub struct PrimaryGesture {
 }
 
 impl PrimaryGesture {
-    /// The primary button's steps on the canvas at `rect` in `ui`'s layer this frame, in the
+    /// The primary button's steps this frame on the canvas drawn at `rect` in `layer`, in the
     /// order they happened. A gesture begins only with a press inside `rect` where nothing is
     /// drawn above the canvas (a menu, the layer that catches a menu's closing click, a
     /// modal); once begun it follows the pointer anywhere until the release.
-    pub fn steps(&mut self, ui: &egui::Ui, rect: Rect) -> Vec<PointerStep> {
-        let ctx = ui.ctx();
-        let layer = ui.layer_id();
+    pub fn steps(&mut self, ctx: &egui::Context, layer: LayerId, rect: Rect) -> Vec<PointerStep> {
         let owns = |pos: Pos2| rect.contains(pos) && ctx.layer_id_at(pos) == Some(layer);
-        let events = ui.input(|i| i.events.clone());
+        let events = ctx.input(|i| i.events.clone());
         let mut steps = Vec::new();
         for event in events {
             match event {
@@ -71,9 +69,9 @@ impl PrimaryGesture {
         }
         // A release the canvas never saw (the window lost the pointer, focus went elsewhere)
         // ends the gesture where the pointer was last.
-        if self.held && !ui.input(|i| i.pointer.primary_down()) {
+        if self.held && !ctx.input(|i| i.pointer.primary_down()) {
             self.held = false;
-            if let Some(pos) = ui.input(|i| i.pointer.latest_pos()) {
+            if let Some(pos) = ctx.input(|i| i.pointer.latest_pos()) {
                 steps.push(PointerStep::Release(pos));
             }
         }

@@ -14,7 +14,7 @@ use crate::app::ui::cell_probe::cell_probe_ui;
 use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
 use crate::app::ui::file_dialog::InAppDialog;
 use crate::app::ui::legend::colour_legend_ui;
-use crate::app::ui::map_view::{MapCanvas, map_canvas_ui};
+use crate::app::ui::map_view::{MapCanvas, apply_canvas_input, map_canvas_ui};
 use crate::app::ui::menu::{MapShape, MenuRequest, menu_bar_ui};
 use crate::app::ui::planner_panel::planner_panel_ui;
 use crate::app::ui::plot::{Curve, PlotStyle, convergence_plot_ui};
@@ -228,6 +228,7 @@ impl DiacoApp {
     }
 
     fn editor_ui(&mut self, ui: &mut egui::Ui) {
+        apply_canvas_input(ui.ctx(), &mut self.studio, &mut self.canvas);
         let scene = editor_scene(&mut self.studio, &mut self.editor_scene);
         egui::Panel::right("convergence")
             .resizable(true)
