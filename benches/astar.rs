@@ -63,8 +63,9 @@ fn arena_scenarios(c: &mut Criterion) {
 
 /// One A* query per iteration with its setup (`AStar::new`) inside the timed closure, as a
 /// planner that is handed a map and two cells pays it: the open 4096×4096 grid corner to
-/// corner, nav2's depot hall (116,149) → (467,61), and nav2's warehouse between the endpoints
-/// the loader places (the first and the last free cell in reading order).
+/// corner, nav2's depot hall (116,149) → (467,61), and nav2's warehouse between its corners
+/// (10,0) → (753,1673) and between the endpoints the loader places (`map/endpoints.rs`: far
+/// apart in the largest free area, where the path runs round a wall the straight line crosses).
 fn astar_open_maps(c: &mut Criterion) {
     let nav2 = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/ros-nav2");
     let mut cases: Vec<(&str, GridMap, Cell, Cell)> = Vec::new();
@@ -86,7 +87,13 @@ fn astar_open_maps(c: &mut Criterion) {
     }
     if let Ok(warehouse) = load_map(&nav2.join("warehouse.yaml"), &LoadOptions::default()) {
         let (start, goal) = (warehouse.map.start(), warehouse.map.goal());
-        cases.push(("nav2_warehouse", warehouse.map, start, goal));
+        cases.push((
+            "nav2_warehouse_corners",
+            warehouse.map.clone(),
+            Cell::new(10, 0),
+            Cell::new(753, 1673),
+        ));
+        cases.push(("nav2_warehouse_placed", warehouse.map, start, goal));
     }
     let mut group = c.benchmark_group("astar_open");
     for (name, map, start, goal) in &cases {
