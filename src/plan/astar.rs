@@ -8,8 +8,9 @@
 //! of open ground got `f` values a rounding apart, no tie rule could fire, and the search
 //! flooded all of them. With exact ties, the node pushed last among equal `f` comes first
 //! ([`OpenList`]), so it runs along one of them. Its setup reads nothing per cell: legal moves
-//! come from the map's obstacle mask as each cell is expanded, and the per-cell state lives in
-//! 16×16 tiles allocated when the search first touches them.
+//! come from the map's obstacle mask as each cell is expanded, and the per-cell state (one
+//! word: the exact `g`, the move that reached the cell, whether it is expanded) lives in 16×16
+//! tiles allocated when the search first touches them.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -47,21 +48,6 @@ const _: () = {
 };
 
 impl Cost {
-    /// This cost plus `half_units` (the two cells' costs summed) of a straight or diagonal move.
-    fn plus_move(self, diagonal: bool, half_units: u32) -> Cost {
-        if diagonal {
-            Cost {
-                a: self.a,
-                b: self.b + half_units,
-            }
-        } else {
-            Cost {
-                a: self.a + half_units,
-                b: self.b,
-            }
-        }
-    }
-
     /// The octile distance from `(col, row)` to `goal`, exactly.
     fn octile(col: usize, row: usize, goal: Cell) -> Cost {
         let dx = col.abs_diff(goal.col) as u32;
@@ -157,16 +143,23 @@ const RING: usize = 512;
 /// - a node with the key last popped goes on a stack and comes out next, last in first out:
 ///   on open ground, where many paths are equally short, it is a child of the node just
 ///   expanded, so the search runs along one of those paths instead of flooding them all;
-/// - a node of the same band (`f` within a thirty-second) goes on a binary heap;
-/// - a node of a later band waits, unordered, in a ring of bands; when its band is reached,
-///   the nodes of its lowest key go on the stack and the others on the heap (on open ground
-///   it is often one key for tens of thousands of nodes, which no heap should sift).
+/// - a node of a later band (`f` in thirty-seconds) waits, unordered, in a ring of bands; when
+///   its band is reached, the nodes of cells expanded meanwhile (reached again more cheaply)
+///   are dropped, those of its lowest key go on the stack (on open ground it is often one key
+///   for tens of thousands of nodes) and the others are sorted once;
+/// - a node of the band being taken, above the key last popped, goes on a binary heap (on a
+///   map without costs none does: a move changes `f` by 0 or by more than a half).
+///
+/// Sorted band and heap give up their nodes by one order, the lowest key and then the first
+/// cell in reading order.
 struct OpenList {
     /// The key of the last node popped.
     last: u64,
-    /// The band in `heap`.
+    /// The band in `sorted` and `heap`.
     current: u64,
     stack: Vec<OpenNode>,
+    /// The rest of the current band as it was reached, the next node last.
+    sorted: Vec<OpenNode>,
     heap: BinaryHeap<OpenNode>,
     /// Band `k > current` at `ring[k % RING]`.
     ring: [Vec<OpenNode>; RING],
@@ -180,6 +173,7 @@ impl OpenList {
             last: 0,
             current: 0,
             stack: Vec::new(),
+            sorted: Vec::new(),
             heap: BinaryHeap::new(),
             ring: std::array::from_fn(|_| Vec::new()),
             waiting: 0,
@@ -191,11 +185,13 @@ impl OpenList {
         self.last = key;
         self.current = key >> BAND_BITS;
         self.stack.clear();
+        self.sorted.clear();
         self.heap.clear();
         self.ring.iter_mut().for_each(Vec::clear);
         self.waiting = 0;
     }
 
+    #[inline(always)]
     fn push(&mut self, node: OpenNode) {
         debug_assert!(node.key >= self.last, "the heuristic is consistent");
         let band = node.key >> BAND_BITS;
@@ -210,49 +206,100 @@ impl OpenList {
         }
     }
 
-    /// A node of the lowest `f`.
-    fn pop(&mut self) -> Option<OpenNode> {
-        if let Some(node) = self.stack.pop() {
-            return Some(node);
-        }
-        if let Some(node) = self.heap.pop() {
-            self.last = node.key;
-            return Some(node);
-        }
-        // On to the next band that holds nodes: those of its lowest key go on the stack
-        // (often all of them: open ground gives many cells the same `f`), the others on the
-        // heap.
-        if self.waiting == 0 {
-            return None;
-        }
-        let mut band = loop {
-            self.current += 1;
-            let slot = &mut self.ring[self.current as usize % RING];
-            if !slot.is_empty() {
-                // The emptied heap's buffer becomes the slot's, so no query allocates twice.
-                break std::mem::replace(slot, std::mem::take(&mut self.heap).into_vec());
+    /// A node of the lowest `f`; `closed` tells the cells expanded since they were pushed,
+    /// whose nodes a band drops when it is reached.
+    fn pop(&mut self, closed: impl Fn(u32) -> bool) -> Option<OpenNode> {
+        loop {
+            if let Some(node) = self.stack.pop() {
+                return Some(node);
             }
-        };
-        self.waiting -= band.len();
-        self.last = band.iter().map(|node| node.key).min()?;
-        let last = self.last;
-        self.stack
-            .extend(band.iter().filter(|node| node.key == last));
-        band.retain(|node| node.key != last);
-        self.heap = BinaryHeap::from(band);
-        self.stack.pop()
+            let node = match (self.sorted.last(), self.heap.peek()) {
+                (Some(sorted), Some(heap)) if heap > sorted => self.heap.pop(),
+                (Some(_), _) => self.sorted.pop(),
+                (None, Some(_)) => self.heap.pop(),
+                (None, None) => {
+                    if !self.next_band(&closed) {
+                        return None;
+                    }
+                    continue;
+                }
+            };
+            if let Some(node) = node {
+                self.last = node.key;
+                return Some(node);
+            }
+        }
+    }
+
+    /// Moves on to the next band that holds open nodes: those of its lowest key go on the
+    /// stack, the others into `sorted`. False when the ring is empty.
+    fn next_band(&mut self, closed: impl Fn(u32) -> bool) -> bool {
+        while self.waiting > 0 {
+            let mut band = loop {
+                self.current += 1;
+                let slot = &mut self.ring[self.current as usize % RING];
+                if !slot.is_empty() {
+                    // The emptied buffer becomes the slot's, so no query allocates twice.
+                    break std::mem::replace(slot, std::mem::take(&mut self.sorted));
+                }
+            };
+            self.waiting -= band.len();
+            band.retain(|node| !closed(node.cell));
+            let Some(last) = band.iter().map(|node| node.key).min() else {
+                self.sorted = band;
+                continue;
+            };
+            self.last = last;
+            self.stack
+                .extend(band.iter().filter(|node| node.key == last));
+            band.retain(|node| node.key != last);
+            band.sort_unstable();
+            self.sorted = band;
+            return true;
+        }
+        false
     }
 }
 
-/// What the search knows of one cell.
-#[derive(Debug, Clone, Copy, Default)]
-struct CellState {
-    g: Cost,
-    /// `stamp << 3 | d`: `d` indexes [`Direction::ALL`], the move that reached the cell; the
-    /// stamp is `2·generation` once the cell is reached in the current query, `2·generation + 1`
-    /// once it is closed, and anything smaller means untouched in this query.
-    meta: u32,
+/// What the search knows of one cell, in one word: `g`'s `b` in bits 0–28, the move that
+/// reached the cell in bits 29–31 (an index of [`Direction::ALL`]), `g`'s `a` in bits 32–60,
+/// and [`CLOSED`]. `g`'s parts stay below `2²⁹ − 1` (a path of at most `MAX_SIDE²` moves of at
+/// most 18 each, checked below), so [`UNREACHED`], both parts all ones, is above every `g`.
+type CellState = u64;
+
+/// Bits of each part of a `g` in a [`CellState`].
+const G_BITS: u32 = 29;
+/// One part of `g`.
+const G_PART: u64 = (1 << G_BITS) - 1;
+/// The bits of `g` in a [`CellState`]: `a << 32 | b`, so a move adds with one addition.
+const G: u64 = G_PART << 32 | G_PART;
+/// Where the direction of the move that reached a cell sits in its [`CellState`].
+const DIRECTION_SHIFT: u32 = G_BITS;
+/// A [`CellState`] bit: the cell is expanded.
+const CLOSED: u64 = 1 << 61;
+/// The state of a cell not reached in this query: a `g` above every path's.
+const UNREACHED: CellState = G;
+
+const _: () = assert!(((MAX_SIDE * MAX_SIDE) as u64) * 18 < G_PART);
+
+/// The exact [`Cost`] of the `g` in `state`.
+fn g_cost(state: CellState) -> Cost {
+    Cost {
+        a: ((state >> 32) & G_PART) as u32,
+        b: (state & G_PART) as u32,
+    }
 }
+
+/// The `(d_col, d_row)` of each move, in [`Direction::ALL`] order.
+const OFFSETS: [(isize, isize); 8] = {
+    let mut offsets = [(0, 0); 8];
+    let mut d = 0;
+    while d < 8 {
+        offsets[d] = Direction::ALL[d].offset();
+        d += 1;
+    }
+    offsets
+};
 
 /// Cells per side of a state tile.
 const TILE_SIDE: usize = 16;
@@ -260,22 +307,30 @@ const TILE_SIDE: usize = 16;
 const TILE_BITS: u32 = TILE_SIDE.trailing_zeros();
 /// Cells per state tile.
 const TILE_CELLS: usize = TILE_SIDE * TILE_SIDE;
-/// The largest generation whose stamps fit `CellState::meta` beside the direction.
-const MAX_GENERATION: u32 = (1 << 28) - 1;
+
+/// Where a tile's states are and the query that last set them, in one word: the query's
+/// generation in the high half (states of an earlier one read as [`UNREACHED`]), where its
+/// states begin in `states` in the low half (0 while it has none: the first tile of `states`
+/// is never handed out). A zeroed word is a tile no query has reached.
+type Tile = u64;
+
+/// The [`Tile`] of states at `offset` set by query `generation`.
+fn tile_word(offset: usize, generation: u32) -> Tile {
+    // At most MAX_SIDE² cells plus the unused first tile: `offset` fits u32.
+    u64::from(generation) << 32 | offset as u64
+}
 
 /// A reusable A* search over one map. Setting it up costs no pass over the map: the legal
 /// moves come from the obstacle mask as cells are expanded, and the state of each cell lives in
 /// a 16×16 tile allocated when the search first reaches it, so a query pays for the cells it
-/// touches only. Tiles stay between queries, and a generation stamp resets them in O(1), so
-/// running many scenarios costs no allocation after the first.
+/// touches only. Tiles stay between queries, and a generation stamp per tile resets them when
+/// a query first reaches them, so running many scenarios costs no allocation after the first.
 pub struct AStar<'map> {
     map: &'map GridMap,
     rule: MoveRule,
     /// Tiles per row of tiles.
     tiles_wide: usize,
-    /// Per tile, where its states begin in `states`; 0 while it has none (the first tile of
-    /// `states` is never handed out).
-    tile_offsets: Vec<u32>,
+    tiles: Vec<Tile>,
     states: Vec<CellState>,
     generation: u32,
     open: OpenList,
@@ -292,26 +347,40 @@ impl<'map> AStar<'map> {
             map,
             rule,
             tiles_wide,
-            tile_offsets: vec![0; tiles_wide * tiles_high],
-            states: vec![CellState::default(); TILE_CELLS],
+            tiles: vec![0; tiles_wide * tiles_high],
+            states: vec![UNREACHED; TILE_CELLS],
             generation: 0,
             open: OpenList::new(),
             expanded: 0,
         }
     }
 
-    /// The index in `states` of the cell `(col, row)`, its tile allocated if it has none.
+    /// The index in `states` of the cell `(col, row)`, its tile allocated if it has none and
+    /// reset if an earlier query set it.
+    #[inline]
     fn state_index(&mut self, col: usize, row: usize) -> usize {
-        let tile = (row >> TILE_BITS) * self.tiles_wide + (col >> TILE_BITS);
-        let mut offset = self.tile_offsets[tile] as usize;
+        let tile = tile_of(self.tiles_wide, col, row);
+        let word = self.tiles[tile];
+        let offset = if (word >> 32) as u32 == self.generation {
+            word as u32 as usize
+        } else {
+            self.claim(tile)
+        };
+        offset + in_tile(col, row)
+    }
+
+    /// Makes `tile`'s states this query's, all unreached, and returns where they begin.
+    #[cold]
+    fn claim(&mut self, tile: usize) -> usize {
+        let mut offset = self.tiles[tile] as u32 as usize;
         if offset == 0 {
             offset = self.states.len();
-            self.states
-                .resize(offset + TILE_CELLS, CellState::default());
-            // At most MAX_SIDE² cells plus the unused first tile: fits u32.
-            self.tile_offsets[tile] = offset as u32;
+            self.states.resize(offset + TILE_CELLS, UNREACHED);
+        } else {
+            self.states[offset..offset + TILE_CELLS].fill(UNREACHED);
         }
-        offset + ((row % TILE_SIDE) << TILE_BITS) + col % TILE_SIDE
+        self.tiles[tile] = tile_word(offset, self.generation);
+        offset
     }
 
     /// The cheapest path from `start` to `goal` (the shortest on a map without costs), or
@@ -322,26 +391,24 @@ impl<'map> AStar<'map> {
         if map.is_blocked(start) || map.is_blocked(goal) {
             return None;
         }
-        if self.generation >= MAX_GENERATION {
-            self.states.iter_mut().for_each(|s| s.meta = 0);
+        if self.generation == u32::MAX {
+            self.tiles
+                .iter_mut()
+                .for_each(|tile| *tile = tile_word(*tile as u32 as usize, 0));
             self.generation = 0;
         }
         self.generation += 1;
-        let reached = 2 * self.generation;
-        let closed = reached + 1;
         self.expanded = 0;
-        let (width, height) = (map.width(), map.height());
+        let width = map.width();
         let blocked = map.obstacle_mask();
         // Without terrain every cost is 1: no cost to read.
         let costs = map.has_costs().then(|| map.costs());
         let cutting = self.rule == MoveRule::CornerCutting;
-        let free =
-            |col: usize, row: usize| col < width && row < height && !blocked[row * width + col];
+        // Whether the cell at `index` is free: an index off the mask's ends (a row above the
+        // first or below the last, wrapped round) is blocked.
+        let free = |index: usize| blocked.get(index).is_some_and(|&blocked| !blocked);
         let start_state = self.state_index(start.col, start.row);
-        self.states[start_state] = CellState {
-            g: Cost::default(),
-            meta: reached << 3,
-        };
+        self.states[start_state] = 0;
         let key = Cost::octile(start.col, start.row, goal).key();
         self.open.reset(key);
         self.open.push(OpenNode {
@@ -349,66 +416,76 @@ impl<'map> AStar<'map> {
             cell: pack(start),
         });
         let goal_cell = pack(goal);
-        while let Some(node) = self.open.pop() {
+        while let Some(node) = self
+            .open
+            .pop(|cell| is_closed(&self.tiles, self.tiles_wide, &self.states, cell))
+        {
             let (col, row) = unpack(node.cell);
             let here = self.state_index(col, row);
             let current = self.states[here];
-            if current.meta >> 3 == closed {
+            if current & CLOSED != 0 {
                 continue;
             }
-            self.states[here].meta = closed << 3 | (current.meta & 7);
+            self.states[here] = current | CLOSED;
             self.expanded += 1;
             if node.cell == goal_cell {
                 return Some(self.trace(start, goal));
             }
+            let g_here = current & G;
             // Which of the eight neighbours are free, in `Direction::ALL` order (off the map
-            // is blocked: `usize::MAX` for −1 fails the bound).
-            let (left, right) = (col.wrapping_sub(1), col + 1);
-            let (up, down) = (row.wrapping_sub(1), row + 1);
-            let n = free(col, up);
-            let e = free(right, row);
-            let s = free(col, down);
-            let w = free(left, row);
+            // is blocked: beside the first or last column by the column's bound, above or below
+            // the rows by the mask's).
+            let index = row * width + col;
+            let (above, below) = (index.wrapping_sub(width), index + width);
+            let (has_left, has_right) = (col > 0, col + 1 < width);
+            let n = free(above);
+            let e = has_right && free(index + 1);
+            let s = free(below);
+            let w = has_left && free(index - 1);
             let open = [
                 n,
-                free(right, up) && (cutting || (n && e)),
+                has_right && free(above.wrapping_add(1)) && (cutting || (n && e)),
                 e,
-                free(right, down) && (cutting || (s && e)),
+                has_right && free(below + 1) && (cutting || (s && e)),
                 s,
-                free(left, down) && (cutting || (s && w)),
+                has_left && free(below - 1) && (cutting || (s && w)),
                 w,
-                free(left, up) && (cutting || (n && w)),
+                has_left && free(above.wrapping_sub(1)) && (cutting || (n && w)),
             ];
-            let cost_here = costs.map_or(1, |costs| u32::from(costs[row * width + col]));
+            let cost_here = costs.map_or(1, |costs| u64::from(costs[index]));
             // Inside its tile, a cell's neighbours are in the same tile, a fixed offset away.
             let inner = 1..TILE_SIDE - 1;
             let in_tile = inner.contains(&(col % TILE_SIDE)) && inner.contains(&(row % TILE_SIDE));
-            for (d, direction) in Direction::ALL.into_iter().enumerate() {
+            for (d, &(dc, dr)) in OFFSETS.iter().enumerate() {
                 if !open[d] {
                     continue;
                 }
-                let (dc, dr) = direction.offset();
                 let (next_col, next_row) =
                     (col.wrapping_add_signed(dc), row.wrapping_add_signed(dr));
                 let half_units = match costs {
-                    Some(costs) => cost_here + u32::from(costs[next_row * width + next_col]),
+                    Some(costs) => cost_here + u64::from(costs[next_row * width + next_col]),
                     None => 2,
                 };
-                let g = current.g.plus_move(direction.is_diagonal(), half_units);
+                // A diagonal move adds to `b`, a straight one to `a`.
+                let g = g_here
+                    + if dc != 0 && dr != 0 {
+                        half_units
+                    } else {
+                        half_units << 32
+                    };
                 let next = if in_tile {
                     here.wrapping_add_signed(dr * TILE_SIDE as isize + dc)
                 } else {
                     self.state_index(next_col, next_row)
                 };
                 let state = &mut self.states[next];
-                let stamp = state.meta >> 3;
-                if stamp < reached || (stamp == reached && g < state.g) {
-                    *state = CellState {
-                        g,
-                        meta: reached << 3 | d as u32,
-                    };
+                // A closed cell's `g` is its least (the heuristic is consistent): no `g` found
+                // later is below it.
+                let g_cost = g_cost(g);
+                if g_cost < self::g_cost(*state) {
+                    *state = g | (d as u64) << DIRECTION_SHIFT;
                     self.open.push(OpenNode {
-                        key: g.plus(Cost::octile(next_col, next_row, goal)).key(),
+                        key: g_cost.plus(Cost::octile(next_col, next_row, goal)).key(),
                         cell: pack(Cell::new(next_col, next_row)),
                     });
                 }
@@ -423,7 +500,8 @@ impl<'map> AStar<'map> {
         let mut cell = goal;
         while cell != start {
             let index = self.state_index(cell.col, cell.row);
-            let (dc, dr) = Direction::ALL[(self.states[index].meta & 7) as usize].offset();
+            let direction = (self.states[index] >> DIRECTION_SHIFT) & 7;
+            let (dc, dr) = OFFSETS[direction as usize];
             cell = Cell::new(
                 cell.col.wrapping_add_signed(-dc),
                 cell.row.wrapping_add_signed(-dr),
@@ -436,6 +514,24 @@ impl<'map> AStar<'map> {
         let length = step_lengths(&cells).fold(0.0, |total, step| total + step);
         GridPath { length, cells }
     }
+}
+
+/// The tile of the cell `(col, row)` on a map `tiles_wide` tiles wide.
+fn tile_of(tiles_wide: usize, col: usize, row: usize) -> usize {
+    (row >> TILE_BITS) * tiles_wide + (col >> TILE_BITS)
+}
+
+/// Where the cell `(col, row)` is in its tile's states.
+fn in_tile(col: usize, row: usize) -> usize {
+    ((row % TILE_SIDE) << TILE_BITS) + col % TILE_SIDE
+}
+
+/// Whether the cell packed as `cell`, reached in this query (its tile is this query's), is
+/// expanded.
+fn is_closed(tiles: &[Tile], tiles_wide: usize, states: &[CellState], cell: u32) -> bool {
+    let (col, row) = unpack(cell);
+    let offset = tiles[tile_of(tiles_wide, col, row)] as u32 as usize;
+    states[offset + in_tile(col, row)] & CLOSED != 0
 }
 
 /// A cell as `row << 16 | col` (both below `MAX_SIDE` = 2¹²).
@@ -543,7 +639,7 @@ mod tests {
         let map = map_from_rows(&["....", ".@@.", "...."]);
         let mut search = AStar::new(&map, MoveRule::default());
         let first = search.find(Cell::new(0, 0), Cell::new(3, 2));
-        search.generation = MAX_GENERATION;
+        search.generation = u32::MAX;
         assert_eq!(search.find(Cell::new(0, 0), Cell::new(3, 2)), first);
         assert_eq!(search.generation, 1);
         assert_eq!(
@@ -641,6 +737,26 @@ mod tests {
                 let cost = map.path_cost(&path.cells);
                 proptest::prop_assert!((cost - optimum).abs() < 1e-9, "A* {cost}, Dijkstra {optimum}");
                 proptest::prop_assert!((path.length - path_length(&path.cells)).abs() < 1e-9);
+            }
+        }
+
+        /// One search reused for many queries answers each as a fresh one does: the tiles an
+        /// earlier query set read as unreached, whichever cells the next one touches first.
+        #[test]
+        fn a_reused_search_answers_as_a_fresh_one(
+            width in 1usize..70,
+            height in 1usize..70,
+            density in 0.0f64..0.35,
+            seed in 0u64..1_000_000,
+            ends in proptest::collection::vec((0usize..70, 0usize..70, 0usize..70, 0usize..70), 1..6),
+        ) {
+            let map = crate::map::generate::random_obstacles(width, height, density, seed).unwrap();
+            let mut reused = AStar::new(&map, MoveRule::default());
+            for (c0, r0, c1, r1) in ends {
+                let start = Cell::new(c0 % width, r0 % height);
+                let goal = Cell::new(c1 % width, r1 % height);
+                let fresh = astar(&map, start, goal, MoveRule::default());
+                proptest::prop_assert_eq!(reused.find(start, goal), fresh);
             }
         }
     }
