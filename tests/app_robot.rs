@@ -97,6 +97,12 @@ fn simulate_steering(harness: &mut Harness<'static, DiacoApp>, horizon_s: f64) {
     run_until(harness, "the gait check", |app| {
         app.studio.robot.current_gait().is_some()
     });
+    simulate(harness, horizon_s);
+}
+
+/// Simulates the checked gait's first `horizon_s` seconds through the Simulate button and
+/// waits for the end.
+fn simulate(harness: &mut Harness<'static, DiacoApp>, horizon_s: f64) {
     harness.state_mut().studio.robot.horizon_s = horizon_s;
     harness.get_by_label("Simulate").click();
     harness.run_steps(1);
@@ -104,6 +110,19 @@ fn simulate_steering(harness: &mut Harness<'static, DiacoApp>, horizon_s: f64) {
     run_until(harness, "the simulation", |app| {
         !app.studio.robot.simulating()
     });
+}
+
+/// The small map with A*'s path planned in the Editor and its gait checked in the Robot tab.
+fn with_a_planned_walk() -> Harness<'static, DiacoApp> {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.state_mut().studio.planner.algorithm = Algorithm::Astar;
+    harness.get_by_label("Run").click();
+    harness.run_steps(1);
+    open_robot_tab(&mut harness);
+    run_until(&mut harness, "the gait check", |app| {
+        app.studio.robot.current_gait().is_some()
+    });
+    harness
 }
 
 /// Scrolls the panel to the button labelled `label` and clicks it.
@@ -394,14 +413,7 @@ fn a_gait_out_of_reach_is_refused_before_simulating() {
 
 #[test]
 fn the_planned_path_is_walked_on_its_map() {
-    let mut harness = harness(small_map(), ScriptedDialogs::default());
-    harness.state_mut().studio.planner.algorithm = Algorithm::Astar;
-    harness.get_by_label("Run").click();
-    harness.run_steps(1);
-    open_robot_tab(&mut harness);
-    run_until(&mut harness, "the gait check", |app| {
-        app.studio.robot.current_gait().is_some()
-    });
+    let mut harness = with_a_planned_walk();
     let gait = harness.state().studio.robot.current_gait().unwrap().clone();
     assert!(gait.plan.route().len() >= 2 && gait.map.is_some());
     // Before simulating, the playback shows the plan.
@@ -411,12 +423,7 @@ fn the_planned_path_is_walked_on_its_map() {
     assert!(!end.recorded);
     let [goal_x, goal_y] = small_map().centre_m(small_map().goal());
     assert!((end.body_m[0] - goal_x).abs() < 1e-6 && (end.body_m[1] - goal_y).abs() < 1e-6);
-    harness.state_mut().studio.robot.horizon_s = 1.0;
-    harness.get_by_label("Simulate").click();
-    harness.run_steps(1);
-    run_until(&mut harness, "the simulation", |app| {
-        !app.studio.robot.simulating()
-    });
+    simulate(&mut harness, 1.0);
     let sim = harness.state().studio.robot.simulation.as_ref().unwrap();
     let [start_x, start_y] = small_map().centre_m(small_map().start());
     let com = sim.records[0].com_m;
@@ -745,20 +752,8 @@ fn a_log_opens_from_the_path_typed_in_the_file_menu() {
 
 #[test]
 fn a_new_map_clears_the_walk_of_the_old_one_and_keeps_the_steering_experiment() {
-    let mut harness = harness(small_map(), ScriptedDialogs::default());
-    harness.state_mut().studio.planner.algorithm = Algorithm::Astar;
-    harness.get_by_label("Run").click();
-    harness.run_steps(1);
-    open_robot_tab(&mut harness);
-    run_until(&mut harness, "the gait check", |app| {
-        app.studio.robot.current_gait().is_some()
-    });
-    harness.state_mut().studio.robot.horizon_s = 1.0;
-    harness.get_by_label("Simulate").click();
-    harness.run_steps(1);
-    run_until(&mut harness, "the simulation", |app| {
-        !app.studio.robot.simulating()
-    });
+    let mut harness = with_a_planned_walk();
+    simulate(&mut harness, 1.0);
     harness.state_mut().studio.robot_seek(0.6);
     harness.run_steps(1);
     assert!(playback_s(&harness) > 0.5);

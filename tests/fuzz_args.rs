@@ -16,6 +16,8 @@
 
 mod common;
 
+use common::Mix;
+
 use std::os::unix::process::ExitStatusExt as _;
 use std::path::Path;
 use std::process::{Command, ExitStatus, Stdio};
@@ -266,19 +268,6 @@ fn values() -> Vec<String> {
     values
 }
 
-/// A small deterministic generator (SplitMix64).
-struct Mix(u64);
-
-impl Mix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-}
-
 /// The key of an argument: `#N` for the N-th positional one, else the text before the last
 /// `=` (`--ants`, `--set=beta`).
 fn key(arg: &str, positional: usize) -> String {
@@ -437,7 +426,7 @@ fn argument_mutations_of_every_subcommand_end_in_time_with_a_documented_code() {
             .flat_map(|&slot| values.iter().map(move |value| (slot, value.as_str())))
             .collect();
         for i in (1..all.len()).rev() {
-            all.swap(i, (mix.next() % (i as u64 + 1)) as usize);
+            all.swap(i, (mix.next_u64() % (i as u64 + 1)) as usize);
         }
         for (slot, value) in all.into_iter().take(per_baseline) {
             runs.push((baseline.args[0], mutated(baseline, slot, value)));

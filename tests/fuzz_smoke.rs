@@ -11,6 +11,10 @@ use std::time::{Duration, Instant};
 
 use diaco::fuzz::{Reading, TARGETS, Target};
 
+mod common;
+
+use common::Mix;
+
 /// Inputs per target, at most (`DIACO_FUZZ_INPUTS` overrides it for a longer run).
 const INPUTS_PER_TARGET: usize = 20_000;
 /// Seconds per target, at most (debug builds in CI: the whole test stays near a minute;
@@ -208,23 +212,6 @@ fn seeds(target: &Target) -> Vec<Vec<u8>> {
         })
         .filter_map(|path| std::fs::read(path).ok())
         .collect()
-}
-
-/// A small deterministic generator (SplitMix64).
-struct Mix(u64);
-
-impl Mix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
 }
 
 /// Texts that break readers: extreme numbers, structure characters, huge sizes.
