@@ -191,7 +191,8 @@ click "${DIACO_RUN_X:-27}" "${DIACO_RUN_Y:-130}"
 sleep 5
 click "${DIACO_PAUSE_X:-80}" "${DIACO_PAUSE_Y:-130}"
 sleep 2
-latency=$(DISPLAY="$display" "$probe" latency 400 200 850 650 10)
+# Ten presses along the corridor above the maze's bottom row of walls (y = 683 at 1280×800).
+latency=$(DISPLAY="$display" "$probe" latency 320 683 650 683 10)
 still_running "on the 512² maze"
 echo "gui smoke: $stroke; at rest $idle_pct % of a core; on the 512² maze $latency"
 echo "gui smoke: window up, Run clicked ($colours colours in $shot); through the in-app dialog wrote $(basename "$path_file"), $(basename "$gait_file") ($(wc -l <"$gait_file") lines) and $(basename "$sim_file") ($(wc -l <"$sim_file") lines); Robot tab simulated, $robot_shot has $robot_colours colours ($plots in the plots)"
