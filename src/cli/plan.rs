@@ -32,7 +32,8 @@ pub enum Algorithm {
     Aco,
     /// DIACO as in the paper: its six improvements on.
     Diaco,
-    /// DIACO with our path straightening and dead-end backtracking as well.
+    /// DIACO with all seven of our switches as well: straighten, backtrack, geodesic, progress,
+    /// fill_dead_ends, step_budget and early_stop.
     #[value(name = "diaco+")]
     DiacoPlus,
 }
