@@ -27,11 +27,14 @@ cleanup() {
 }
 trap cleanup EXIT
 
+# A display another server holds (or one still shutting down after an earlier run) is skipped.
+while [ -e "/tmp/.X${display#:}-lock" ]; do display=":$((${display#:} + 1))"; done
 Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
 xvfb_pid=$!
 # A loaded machine can take seconds to bring the server up: wait up to 30 s, and say so if not.
 for _ in $(seq 300); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
-if ! xdpyinfo -display "$display" >/dev/null 2>&1; then
+# The server that answers must be ours (not a leftover that is about to go).
+if ! kill -0 "$xvfb_pid" 2>/dev/null || ! xdpyinfo -display "$display" >/dev/null 2>&1; then
   echo "gui smoke: Xvfb did not come up on $display within 30 s:" >&2
   cat "$work/xvfb.log" >&2
   exit 1
