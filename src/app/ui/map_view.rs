@@ -69,9 +69,14 @@ impl MapCanvas {
         )
     }
 
+    /// A screen position in cells from the map's upper-left corner.
+    fn in_cells(&self, origin: Pos2, pos: Pos2) -> Vec2 {
+        (pos - origin - self.pan) / self.cell_px
+    }
+
     /// The cell under a screen position, if it lies on the map.
     pub fn cell_at(&self, origin: Pos2, pos: Pos2, width: usize, height: usize) -> Option<Cell> {
-        let local = (pos - origin - self.pan) / self.cell_px;
+        let local = self.in_cells(origin, pos);
         if local.x < 0.0 || local.y < 0.0 {
             return None;
         }
@@ -82,7 +87,7 @@ impl MapCanvas {
     /// The map cell nearest a screen position: a stroke that overshoots the map's edge paints
     /// up to the edge.
     fn nearest_cell(&self, origin: Pos2, pos: Pos2, width: usize, height: usize) -> Cell {
-        let local = (pos - origin - self.pan) / self.cell_px;
+        let local = self.in_cells(origin, pos);
         let clamp = |v: f32, size: usize| (v.max(0.0) as usize).min(size.saturating_sub(1));
         Cell::new(clamp(local.x, width), clamp(local.y, height))
     }
