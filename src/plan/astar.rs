@@ -112,6 +112,9 @@ struct OpenNode {
     key: u64,
     /// `row << 16 | col`.
     cell: u32,
+    /// Where the cell's state is in [`AStar`]'s `states` this query (in the padding of
+    /// `key` and `cell`: the node stays 16 bytes), so a pop needs no tile lookup.
+    state: u32,
 }
 
 impl PartialOrd for OpenNode {
@@ -206,8 +209,8 @@ impl OpenList {
         }
     }
 
-    /// A node of the lowest `f`; `closed` tells the cells expanded since they were pushed,
-    /// whose nodes a band drops when it is reached.
+    /// A node of the lowest `f`; `closed` tells, from a node's state index, the cells
+    /// expanded since they were pushed, whose nodes a band drops when it is reached.
     fn pop(&mut self, closed: impl Fn(u32) -> bool) -> Option<OpenNode> {
         loop {
             if let Some(node) = self.stack.pop() {
@@ -244,7 +247,7 @@ impl OpenList {
                 }
             };
             self.waiting -= band.len();
-            band.retain(|node| !closed(node.cell));
+            band.retain(|node| !closed(node.state));
             let Some(last) = band.iter().map(|node| node.key).min() else {
                 self.sorted = band;
                 continue;
@@ -281,6 +284,8 @@ const CLOSED: u64 = 1 << 61;
 const UNREACHED: CellState = G;
 
 const _: () = assert!(((MAX_SIDE * MAX_SIDE) as u64) * 18 < G_PART);
+// A state index (at most MAX_SIDE² cells plus the unused first tile) fits an open node's u32.
+const _: () = assert!(((MAX_SIDE * MAX_SIDE + TILE_CELLS) as u64) < 1 << 32);
 
 /// The exact [`Cost`] of the `g` in `state`.
 fn g_cost(state: CellState) -> Cost {
@@ -414,14 +419,15 @@ impl<'map> AStar<'map> {
         self.open.push(OpenNode {
             key,
             cell: pack(start),
+            state: start_state as u32,
         });
         let goal_cell = pack(goal);
         while let Some(node) = self
             .open
-            .pop(|cell| is_closed(&self.tiles, self.tiles_wide, &self.states, cell))
+            .pop(|state| self.states[state as usize] & CLOSED != 0)
         {
             let (col, row) = unpack(node.cell);
-            let here = self.state_index(col, row);
+            let here = node.state as usize;
             let current = self.states[here];
             if current & CLOSED != 0 {
                 continue;
@@ -456,42 +462,85 @@ impl<'map> AStar<'map> {
             // Inside its tile, a cell's neighbours are in the same tile, a fixed offset away.
             let inner = 1..TILE_SIDE - 1;
             let in_tile = inner.contains(&(col % TILE_SIDE)) && inner.contains(&(row % TILE_SIDE));
-            for (d, &(dc, dr)) in OFFSETS.iter().enumerate() {
-                if !open[d] {
-                    continue;
-                }
-                let (next_col, next_row) =
-                    (col.wrapping_add_signed(dc), row.wrapping_add_signed(dr));
-                let half_units = match costs {
-                    Some(costs) => cost_here + u64::from(costs[next_row * width + next_col]),
-                    None => 2,
-                };
-                // A diagonal move adds to `b`, a straight one to `a`.
-                let g = g_here
-                    + if dc != 0 && dr != 0 {
-                        half_units
-                    } else {
-                        half_units << 32
-                    };
-                let next = if in_tile {
-                    here.wrapping_add_signed(dr * TILE_SIDE as isize + dc)
-                } else {
-                    self.state_index(next_col, next_row)
-                };
-                let state = &mut self.states[next];
-                // A closed cell's `g` is its least (the heuristic is consistent): no `g` found
-                // later is below it.
-                let g_cost = g_cost(g);
-                if g_cost < self::g_cost(*state) {
-                    *state = g | (d as u64) << DIRECTION_SHIFT;
-                    self.open.push(OpenNode {
-                        key: g_cost.plus(Cost::octile(next_col, next_row, goal)).key(),
-                        cell: pack(Cell::new(next_col, next_row)),
-                    });
-                }
+            let from = Expansion {
+                here,
+                col,
+                row,
+                g: g_here,
+                cost: cost_here,
+                in_tile,
+            };
+            // One call per direction, so each move's offset and kind are constants.
+            if open[0] {
+                self.relax::<0>(&from, costs, goal);
+            }
+            if open[1] {
+                self.relax::<1>(&from, costs, goal);
+            }
+            if open[2] {
+                self.relax::<2>(&from, costs, goal);
+            }
+            if open[3] {
+                self.relax::<3>(&from, costs, goal);
+            }
+            if open[4] {
+                self.relax::<4>(&from, costs, goal);
+            }
+            if open[5] {
+                self.relax::<5>(&from, costs, goal);
+            }
+            if open[6] {
+                self.relax::<6>(&from, costs, goal);
+            }
+            if open[7] {
+                self.relax::<7>(&from, costs, goal);
             }
         }
         None
+    }
+
+    /// Reaches the neighbour of `from` in direction `D` (an index of [`Direction::ALL`], a
+    /// legal move): a cheaper `g` than it had is kept, with the move, and the cell pushed.
+    #[inline(always)]
+    fn relax<const D: usize>(&mut self, from: &Expansion, costs: Option<&[u8]>, goal: Cell) {
+        let (dc, dr) = OFFSETS[D];
+        let width = self.map.width();
+        let (next_col, next_row) = (
+            from.col.wrapping_add_signed(dc),
+            from.row.wrapping_add_signed(dr),
+        );
+        let half_units = match costs {
+            Some(costs) => from.cost + u64::from(costs[next_row * width + next_col]),
+            None => 2,
+        };
+        // A diagonal move adds to `b`, a straight one to `a`.
+        let g = from.g
+            + if dc != 0 && dr != 0 {
+                half_units
+            } else {
+                half_units << 32
+            };
+        let next = if from.in_tile {
+            from.here.wrapping_add_signed(dr * TILE_SIDE as isize + dc)
+        } else {
+            self.state_index(next_col, next_row)
+        };
+        let state = &mut self.states[next];
+        // A closed cell's `g` is its least (the heuristic is consistent): no `g` found later
+        // is below it, so it is not compared.
+        if *state & CLOSED != 0 {
+            return;
+        }
+        let g_cost = g_cost(g);
+        if g_cost < self::g_cost(*state) {
+            *state = g | (D as u64) << DIRECTION_SHIFT;
+            self.open.push(OpenNode {
+                key: g_cost.plus(Cost::octile(next_col, next_row, goal)).key(),
+                cell: pack(Cell::new(next_col, next_row)),
+                // At most MAX_SIDE² cells plus the unused first tile: fits u32.
+                state: next as u32,
+            });
+        }
     }
 
     /// The path to `goal`, back along the moves that reached each cell.
@@ -516,6 +565,20 @@ impl<'map> AStar<'map> {
     }
 }
 
+/// The cell being expanded, as [`AStar::relax`] reads it.
+struct Expansion {
+    /// Its index in `states`.
+    here: usize,
+    col: usize,
+    row: usize,
+    /// Its `g`, as the bits of a [`CellState`].
+    g: u64,
+    /// Its terrain cost (1 on a map without costs).
+    cost: u64,
+    /// Whether all eight neighbours are in its tile.
+    in_tile: bool,
+}
+
 /// The tile of the cell `(col, row)` on a map `tiles_wide` tiles wide.
 fn tile_of(tiles_wide: usize, col: usize, row: usize) -> usize {
     (row >> TILE_BITS) * tiles_wide + (col >> TILE_BITS)
@@ -524,14 +587,6 @@ fn tile_of(tiles_wide: usize, col: usize, row: usize) -> usize {
 /// Where the cell `(col, row)` is in its tile's states.
 fn in_tile(col: usize, row: usize) -> usize {
     ((row % TILE_SIDE) << TILE_BITS) + col % TILE_SIDE
-}
-
-/// Whether the cell packed as `cell`, reached in this query (its tile is this query's), is
-/// expanded.
-fn is_closed(tiles: &[Tile], tiles_wide: usize, states: &[CellState], cell: u32) -> bool {
-    let (col, row) = unpack(cell);
-    let offset = tiles[tile_of(tiles_wide, col, row)] as u32 as usize;
-    states[offset + in_tile(col, row)] & CLOSED != 0
 }
 
 /// A cell as `row << 16 | col` (both below `MAX_SIDE` = 2¹²).
