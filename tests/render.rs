@@ -216,6 +216,107 @@ fn the_cli_renders_frames_of_the_requested_size() {
     assert!(map_image.width() <= 400 && map_image.height() <= 400);
 }
 
+/// The frames of a GIF as RGBA pictures, with each frame's delay in hundredths of a second.
+fn gif_frames(path: &std::path::Path) -> Vec<(u16, Vec<u8>)> {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options
+        .read_info(std::fs::File::open(path).unwrap())
+        .unwrap();
+    let mut frames = Vec::new();
+    while let Some(frame) = decoder.read_next_frame().unwrap() {
+        frames.push((frame.delay, frame.buffer.to_vec()));
+    }
+    frames
+}
+
+#[test]
+fn a_run_animates_as_numbered_pngs_and_a_gif_with_one_frame_per_kept_iteration() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |name: &str| dir.path().join(name).to_str().unwrap().to_owned();
+    let map = "maps/liu2017-20x20.json";
+    let run = path("run.json");
+    diaco_ok(&[
+        "plan",
+        "--algo",
+        "diaco",
+        map,
+        "--iters",
+        "12",
+        "--save-run",
+        &run,
+    ]);
+    let (gif, frames) = (path("run.gif"), path("frames"));
+    let animate = [
+        "render-map",
+        map,
+        "--run",
+        &run,
+        "--size",
+        "200x200",
+        "--every",
+        "3",
+        "--fps",
+        "5",
+    ];
+    diaco_ok(&[&animate[..], &["--gif", &gif, "--frames", &frames]].concat());
+    // τ(0) and iterations 1..=12 kept; every third of those 13, and the last.
+    let index = std::fs::read_to_string(dir.path().join("frames/frames.csv")).unwrap();
+    let iterations: Vec<&str> = index
+        .lines()
+        .skip(1)
+        .map(|line| line.split(',').nth(1).unwrap())
+        .collect();
+    assert_eq!(iterations, ["0", "3", "6", "9", "12"]);
+    let pngs: Vec<RgbaImage> = (0..iterations.len())
+        .map(|k| {
+            image::open(dir.path().join(format!("frames/frame_{k:05}.png")))
+                .unwrap()
+                .to_rgba8()
+        })
+        .collect();
+    assert!(!dir.path().join("frames/frame_00005.png").exists());
+    assert_ne!(
+        pngs[0], pngs[4],
+        "the pheromone and paths change over the run"
+    );
+    let decoded = gif_frames(std::path::Path::new(&gif));
+    assert_eq!(decoded.len(), pngs.len());
+    let delays: Vec<u16> = decoded.iter().map(|(delay, _)| *delay).collect();
+    assert_eq!(
+        delays,
+        [20, 20, 20, 20, diaco::render::animation::FINAL_HOLD_CS]
+    );
+    // One palette for the whole GIF: each frame is its PNG to within a quantisation step.
+    for ((_, rgba), png) in decoded.iter().zip(&pngs) {
+        assert_eq!(rgba.len(), png.as_raw().len());
+        let error: u64 = rgba
+            .iter()
+            .zip(png.as_raw())
+            .map(|(&a, &b)| u64::from(a.abs_diff(b)))
+            .sum();
+        assert!(
+            error as f64 / (rgba.len() as f64) < 4.0,
+            "mean error {error}"
+        );
+    }
+    // The same run gives the same GIF, bit for bit.
+    let again = path("again.gif");
+    diaco_ok(&[&animate[..], &["--gif", &again]].concat());
+    assert_eq!(std::fs::read(&gif).unwrap(), std::fs::read(&again).unwrap());
+
+    // The 3D walk as a GIF in real time: 0.5 s a frame.
+    let walk = path("walk.gif");
+    diaco_ok(&[
+        "render", "--map", map, "--algo", "astar", "--frames", "0:1:0.5", "--size", "64x48",
+        "--gif", &walk,
+    ]);
+    let walk_frames = gif_frames(std::path::Path::new(&walk));
+    assert_eq!(walk_frames.len(), 3);
+    assert_eq!(walk_frames[0].0, 50);
+    assert_eq!(walk_frames[0].1.len(), 64 * 48 * 4);
+}
+
 #[test]
 fn render_map_draws_the_markers_of_a_256_map_at_their_floor() {
     use diaco::render::layers::{GOAL, MIN_MARKER_RADIUS_PX, START};
@@ -283,6 +384,9 @@ fn the_cli_refuses_bad_input_with_exit_code_2() {
             out,
         ],
         vec!["render-map", map, "--layers", "eta,tau0", "--out", out],
+        // An animation needs a run to animate.
+        vec!["render-map", map, "--gif", out],
+        vec!["render-map", map, "--frames", out],
     ] {
         let output = common::diaco(&args);
         assert_eq!(output.status.code(), Some(2), "{args:?}");

@@ -6,10 +6,13 @@ use std::str::FromStr;
 use std::time::Instant;
 
 use clap::{ArgGroup, Args, ValueEnum};
+use image::RgbaImage;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::export::gait::read_gait_csv;
 use crate::export::sim::read_sim_csv;
 use crate::file_error::FileError;
+use crate::fsutil::write_atomic;
 use crate::gait::{GaitParams, plan_along_path};
 use crate::map::clearance::ClearanceField;
 use crate::map::{Cell, GridMap};
@@ -17,10 +20,13 @@ use crate::plan::astar::astar;
 use crate::plan::colony::{CellField, Colony, ColonyError, cell_field};
 use crate::plan::params::Parameters;
 use crate::plan::run_file::RunFile;
+use crate::render::animation::{
+    Gif, Palette, delay_cs, palette_samples, with_progress_bar, write_frame,
+};
 use crate::render::camera::Camera;
-use crate::render::colormap::Scale;
+use crate::render::colormap::{Scale, ValueRange};
 use crate::render::gpu::{RenderError, write_png};
-use crate::render::layers::{FieldLayer, LayerSet, SceneData, compose};
+use crate::render::layers::{FieldLayer, LayerSet, MapScene, SceneData, compose_in_range};
 use crate::render::map_shapes::{LEGEND_WIDTH_PX, fit_scale};
 use crate::render::offscreen::Offscreen;
 use crate::render::scene3d::Scene3d;
@@ -111,6 +117,7 @@ impl FromStr for Frames {
 /// Arguments of `diaco render`.
 #[derive(Debug, Args)]
 #[command(group(ArgGroup::new("ground").arg("map").required(true)))]
+#[command(group(ArgGroup::new("sequence").multiple(true)))]
 pub struct RenderArgs {
     /// The map to show (its ground, grid and obstacle boxes), its endpoints, and the planner
     /// of the drawn path (use the one the log was made with).
@@ -147,8 +154,9 @@ pub struct RenderArgs {
     /// (over the whole of one the robot is a speck), orbit on smaller ones.
     #[arg(long, value_name = "CAMERA")]
     pub camera: Option<String>,
-    /// Render a sequence at START:END:STEP seconds into --out-dir (frame_00000.png, …).
-    #[arg(long, value_name = "START:END:STEP", requires = "out_dir")]
+    /// Render a sequence at START:END:STEP seconds into --out-dir (frame_00000.png, …)
+    /// and/or --gif.
+    #[arg(long, value_name = "START:END:STEP", requires = "sequence")]
     pub frames: Option<Frames>,
     /// The PNG of one frame.
     #[arg(
@@ -159,8 +167,12 @@ pub struct RenderArgs {
     )]
     pub out: Option<PathBuf>,
     /// The directory of a --frames sequence (created if missing).
-    #[arg(long, value_name = "DIR", requires = "frames")]
+    #[arg(long, value_name = "DIR", requires = "frames", group = "sequence")]
     pub out_dir: Option<PathBuf>,
+    /// The --frames sequence as an animated GIF, in real time (each frame shown STEP
+    /// seconds; one palette for all frames).
+    #[arg(long, value_name = "FILE", requires = "frames", group = "sequence")]
+    pub gif: Option<PathBuf>,
 }
 
 /// A render failure is the machine's (no adapter, a GPU error), except a bad size.
@@ -219,14 +231,42 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
     let size = args.size.0;
     let started = Instant::now();
     let frames = match (&args.frames, &args.out_dir, &args.out) {
-        (Some(frames), Some(dir), _) => {
-            std::fs::create_dir_all(dir).map_err(|e| FileError::io(dir, &e))?;
-            for k in 0..frames.count() {
+        (Some(frames), _, _) if args.out_dir.is_some() || args.gif.is_some() => {
+            let mut frame = |k: usize| {
                 scene.show(&robot, &trajectory, frames.time_s(k));
-                let image = offscreen.render_scene(&scene, &camera, size)?;
-                write_png(&dir.join(format!("frame_{k:05}.png")), &image)?;
+                offscreen.render_scene(&scene, &camera, size)
+            };
+            let mut gif = match &args.gif {
+                Some(_) => {
+                    let samples = palette_samples(frames.count())
+                        .into_iter()
+                        .map(&mut frame)
+                        .collect::<Result<Vec<_>, _>>()?;
+                    let palette = Palette::from_samples(&samples);
+                    let delay = delay_cs(1.0 / frames.step_s);
+                    Some(Gif::new(size[0], size[1], delay, palette).map_err(CliError::BadInput)?)
+                }
+                None => None,
+            };
+            if let Some(dir) = &args.out_dir {
+                std::fs::create_dir_all(dir).map_err(|e| FileError::io(dir, &e))?;
             }
-            eprintln!("wrote {} frames to {}", frames.count(), dir.display());
+            for k in 0..frames.count() {
+                let image = frame(k)?;
+                if let Some(dir) = &args.out_dir {
+                    write_frame(dir, k, &image)?;
+                }
+                if let Some(gif) = &mut gif {
+                    gif.push(&image).map_err(CliError::Failed)?;
+                }
+            }
+            if let Some(dir) = &args.out_dir {
+                eprintln!("wrote {} frames to {}", frames.count(), dir.display());
+            }
+            if let (Some(gif), Some(path)) = (gif, &args.gif) {
+                gif.finish(path)?;
+                eprintln!("wrote {} ({} frames)", path.display(), frames.count());
+            }
             frames.count()
         }
         (_, _, Some(out)) => {
@@ -238,7 +278,8 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
         }
         _ => {
             return Err(CliError::BadInput(
-                "give --out FILE, or --frames START:END:STEP with --out-dir DIR".to_owned(),
+                "give --out FILE, or --frames START:END:STEP with --out-dir DIR or --gif FILE"
+                    .to_owned(),
             ));
         }
     };
@@ -320,9 +361,24 @@ pub struct RenderMapArgs {
     /// The largest picture, map and legend, in pixels (cells stay square).
     #[arg(long, value_name = "WxH", default_value = "1024x1024")]
     pub size: Size,
-    /// The PNG to write.
-    #[arg(long, value_name = "FILE")]
-    pub out: PathBuf,
+    /// The PNG to write (the iteration of --iter).
+    #[arg(long, value_name = "FILE", required_unless_present_any = ["frames", "gif"])]
+    pub out: Option<PathBuf>,
+    /// Write the run's iterations into DIR as numbered PNGs (frame_00000.png, …), for
+    /// `ffmpeg -framerate 10 -i DIR/frame_%05d.png run.mp4`; with frames.csv, which iteration
+    /// each frame shows.
+    #[arg(long, value_name = "DIR", requires = "run", conflicts_with = "iter")]
+    pub frames: Option<PathBuf>,
+    /// Write the run's iterations as an animated GIF (one palette for all frames; the last
+    /// frame held 2 s before it loops).
+    #[arg(long, value_name = "FILE", requires = "run", conflicts_with = "iter")]
+    pub gif: Option<PathBuf>,
+    /// Animate every n-th iteration the run file keeps (the last one always).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub every: u64,
+    /// Frames per second of --gif.
+    #[arg(long, value_name = "FPS", default_value_t = 10.0)]
+    pub fps: f64,
 }
 
 /// The layer switches of `--layers` and `--scale`.
@@ -380,6 +436,13 @@ fn run_view(run: &RunFile, file: &Path, iter: Option<usize>) -> Result<RunView, 
             file.display()
         )));
     }
+    view_after(run, file, k)
+}
+
+/// The pheromone and paths of `run` after iteration `k` (0: τ(0), before the first iteration,
+/// with no paths yet).
+fn view_after(run: &RunFile, file: &Path, k: usize) -> Result<RunView, CliError> {
+    let history = &run.result.history;
     let snapshot = history
         .snapshots
         .iter()
@@ -394,7 +457,14 @@ fn run_view(run: &RunFile, file: &Path, iter: Option<usize>) -> Result<RunView, 
         );
     }
     let shown = &history.iterations[..k];
-    let record = &shown[k - 1];
+    let Some(record) = shown.last() else {
+        return Ok(RunView {
+            pheromone: snapshot.values.iter().map(|&v| f64::from(v)).collect(),
+            best: Vec::new(),
+            worst: Vec::new(),
+            best_so_far: Vec::new(),
+        });
+    };
     // The best so far is the first iteration's best path among the shortest.
     let best_so_far = shown
         .iter()
@@ -458,10 +528,6 @@ pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
             map.name()
         )));
     }
-    let mut view = match (&run, &args.run) {
-        (Some(run), Some(file)) => Some(run_view(run, file, args.iter)?),
-        _ => None,
-    };
     // The optimum first: its search tables are gone before the per-cell field is made.
     let optimal = layers
         .optimal
@@ -477,10 +543,10 @@ pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
     } else {
         None
     };
-    let field = match (layers.field, view.as_mut()) {
-        (FieldLayer::None, _) => None,
-        (FieldLayer::Pheromone, Some(view)) => Some(std::mem::take(&mut view.pheromone)),
-        (FieldLayer::Pheromone | FieldLayer::InitialPheromone, _) => {
+    // The heat map of every frame but a run's pheromone, which each iteration has its own of.
+    let fixed_field = match (layers.field, &run) {
+        (FieldLayer::None, _) | (FieldLayer::Pheromone, Some(_)) => None,
+        (FieldLayer::Pheromone, None) | (FieldLayer::InitialPheromone, _) => {
             Some(cell_field(&map, &params, CellField::InitialPheromone).map_err(colony_error)?)
         }
         (FieldLayer::Heuristic, _) => {
@@ -495,38 +561,176 @@ pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
     } else {
         None
     };
-    let mut data = SceneData {
-        footprint_band: band.as_deref(),
-        forces: forces.as_deref(),
-        iteration_best: view.as_ref().map(|v| v.best.as_slice()),
-        iteration_worst: view.as_ref().map(|v| v.worst.as_slice()),
-        best_so_far: view.as_ref().map(|v| v.best_so_far.as_slice()),
-        optimal: optimal.as_deref(),
-        ..SceneData::default()
+    let scene_of = |view: Option<&RunView>, range: Option<ValueRange>| {
+        let mut data = SceneData {
+            footprint_band: band.as_deref(),
+            forces: forces.as_deref(),
+            iteration_best: view.map(|v| v.best.as_slice()),
+            iteration_worst: view.map(|v| v.worst.as_slice()),
+            best_so_far: view.map(|v| v.best_so_far.as_slice()),
+            optimal: optimal.as_deref(),
+            ..SceneData::default()
+        };
+        let shown = match view {
+            Some(view) if layers.field == FieldLayer::Pheromone => Some(view.pheromone.as_slice()),
+            _ => fixed_field.as_deref(),
+        };
+        match layers.field {
+            FieldLayer::None => {}
+            FieldLayer::Pheromone => data.pheromone = shown,
+            FieldLayer::InitialPheromone => data.initial_pheromone = shown,
+            FieldLayer::Heuristic => data.heuristic = shown,
+        }
+        compose_in_range(&map, &data, &layers, range)
     };
-    let shown = field.as_deref();
-    match layers.field {
-        FieldLayer::None => {}
-        FieldLayer::Pheromone => data.pheromone = shown,
-        FieldLayer::InitialPheromone => data.initial_pheromone = shown,
-        FieldLayer::Heuristic => data.heuristic = shown,
-    }
-    let scene = compose(&map, &data, &layers);
-    drop(field);
     let (offscreen, device_s) = open_device()?;
     let started = Instant::now();
-    let image = offscreen.render_map(&scene, fit_scale(&scene, width, height))?;
-    write_png(&args.out, &image)?;
-    eprintln!("wrote {}", args.out.display());
-    print_stdout(&format!(
-        "render-map: {}x{} on {}; device {:.2} s, {:.1} ms (with PNG)\n",
-        image.width(),
-        image.height(),
-        offscreen.gpu().describe(),
-        device_s,
-        1000.0 * started.elapsed().as_secs_f64()
-    ))?;
+    if let (Some(run), Some(file)) = (&run, &args.run)
+        && (args.frames.is_some() || args.gif.is_some())
+    {
+        let frames = animate_run(args, run, file, &offscreen, &scene_of)?;
+        print_stdout(&format!(
+            "render-map: {frames} frames on {}; device {:.2} s, {:.1} ms per frame (with files)\n",
+            offscreen.gpu().describe(),
+            device_s,
+            1000.0 * started.elapsed().as_secs_f64() / frames.max(1) as f64
+        ))?;
+    }
+    if let Some(out) = &args.out {
+        let started = Instant::now();
+        let view = match (&run, &args.run) {
+            (Some(run), Some(file)) => Some(run_view(run, file, args.iter)?),
+            _ => None,
+        };
+        let scene = scene_of(view.as_ref(), None);
+        drop(view);
+        let image = offscreen.render_map(&scene, fit_scale(&scene, width, height))?;
+        write_png(out, &image)?;
+        eprintln!("wrote {}", out.display());
+        print_stdout(&format!(
+            "render-map: {}x{} on {}; device {:.2} s, {:.1} ms (with PNG)\n",
+            image.width(),
+            image.height(),
+            offscreen.gpu().describe(),
+            device_s,
+            1000.0 * started.elapsed().as_secs_f64()
+        ))?;
+    }
     Ok(())
+}
+
+/// The height of the bar under each animation frame that shows how far the run is.
+const PROGRESS_BAR_PX: u32 = 6;
+
+/// Writes `--frames` and `--gif` of `run`: one frame per iteration whose pheromone the file
+/// keeps (every `--every`-th, and the last), all on one colour range so the heat map's colours
+/// mean the same in every frame. Returns the number of frames.
+fn animate_run(
+    args: &RenderMapArgs,
+    run: &RunFile,
+    file: &Path,
+    offscreen: &Offscreen,
+    scene_of: &dyn Fn(Option<&RunView>, Option<ValueRange>) -> MapScene,
+) -> Result<usize, CliError> {
+    if !(args.fps.is_finite() && args.fps > 0.0) {
+        return Err(CliError::BadInput(format!(
+            "--fps {}: not a positive number of frames per second",
+            args.fps
+        )));
+    }
+    let snapshots = &run.result.history.snapshots;
+    let every = usize::try_from(args.every).unwrap_or(usize::MAX);
+    let shown: Vec<usize> = snapshots
+        .iter()
+        .enumerate()
+        .filter(|&(i, _)| i % every == 0 || i + 1 == snapshots.len())
+        .map(|(_, snapshot)| snapshot.iteration)
+        .collect();
+    if shown.is_empty() {
+        return Err(CliError::BadInput(format!(
+            "{}: no pheromone snapshot to animate",
+            file.display()
+        )));
+    }
+    let scale = match args.scale {
+        ScaleName::Linear => Scale::Linear,
+        ScaleName::Log => Scale::Log,
+    };
+    let range = snapshots
+        .iter()
+        .filter(|s| shown.contains(&s.iteration))
+        .filter_map(|s| ValueRange::of(s.values.iter().map(|&v| f64::from(v)), scale))
+        .reduce(|a, b| a.union(&b));
+    let [width, height] = args.size.0;
+    let picture_height = height.saturating_sub(PROGRESS_BAR_PX).max(1);
+    let frame = |k: usize| -> Result<RgbaImage, CliError> {
+        let view = view_after(run, file, shown[k])?;
+        let scene = scene_of(Some(&view), range);
+        let image = offscreen.render_map(&scene, fit_scale(&scene, width, picture_height))?;
+        Ok(with_progress_bar(
+            &image,
+            k + 1,
+            shown.len(),
+            PROGRESS_BAR_PX,
+        ))
+    };
+    let mut gif = match &args.gif {
+        Some(_) => {
+            let samples = palette_samples(shown.len())
+                .into_iter()
+                .map(frame)
+                .collect::<Result<Vec<_>, _>>()?;
+            let (w, h) = samples[0].dimensions();
+            let palette = Palette::from_samples(&samples);
+            Some(Gif::new(w, h, delay_cs(args.fps), palette).map_err(CliError::BadInput)?)
+        }
+        None => None,
+    };
+    if let Some(dir) = &args.frames {
+        std::fs::create_dir_all(dir).map_err(|e| FileError::io(dir, &e))?;
+    }
+    let progress =
+        ProgressBar::with_draw_target(Some(shown.len() as u64), ProgressDrawTarget::stderr());
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} frames, {elapsed} ({eta} left)")
+    {
+        progress.set_style(style);
+    }
+    let mut index = String::from("frame,iteration,iteration_best_length,best_so_far_length\n");
+    let records = &run.result.history.iterations;
+    for (k, &iteration) in shown.iter().enumerate() {
+        let image = frame(k)?;
+        if let Some(dir) = &args.frames {
+            write_frame(dir, k, &image)?;
+            let record = iteration.checked_sub(1).map(|i| &records[i]);
+            let length = |l: Option<f64>| l.map(|l| l.to_string()).unwrap_or_default();
+            index.push_str(&format!(
+                "{k},{iteration},{},{}\n",
+                length(record.and_then(|r| r.best)),
+                length(record.and_then(|r| r.best_so_far))
+            ));
+        }
+        if let Some(gif) = &mut gif {
+            gif.push(&image).map_err(CliError::Failed)?;
+        }
+        progress.inc(1);
+    }
+    progress.finish_and_clear();
+    if let Some(dir) = &args.frames {
+        let path = dir.join("frames.csv");
+        write_atomic(&path, index.as_bytes()).map_err(|e| FileError::io(&path, &e))?;
+        eprintln!(
+            "wrote {} frames and frames.csv to {}",
+            shown.len(),
+            dir.display()
+        );
+    }
+    if let (Some(gif), Some(path)) = (gif, &args.gif) {
+        let frames = gif.frames();
+        gif.finish(path)?;
+        eprintln!("wrote {} ({frames} frames)", path.display());
+    }
+    Ok(shown.len())
 }
 
 #[cfg(test)]

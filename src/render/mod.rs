@@ -7,6 +7,7 @@
 //! [`scene_renderer`] (wgpu) → [`offscreen`] (PNG) or [`egui_view`] (the app). Shaders live in
 //! `shaders/`.
 
+pub mod animation;
 pub mod camera;
 pub mod colormap;
 pub mod egui_view;
