@@ -935,9 +935,20 @@ fn a_saved_lesson_reopens_with_its_map_settings_panes_and_the_same_runs() {
     }
     compare_both(&mut harness, 5, 8);
     harness.state_mut().studio.timeline.shown = Some(3);
+    run_statistics(&mut harness, 2);
+    let table = harness
+        .state()
+        .studio
+        .compare
+        .stats
+        .as_ref()
+        .and_then(|job| job.result.clone())
+        .unwrap()
+        .unwrap();
     trace_ant(&mut harness, 1, 2);
     harness.state_mut().studio.compare.ant_view.moves_shown = 2;
     let saved = harness.state().studio.lesson();
+    assert_eq!(saved.statistics.as_ref(), Some(&table));
     let records = |harness: &Harness<'static, DiacoApp>| -> Vec<Vec<_>> {
         harness
             .state()
@@ -967,6 +978,11 @@ fn a_saved_lesson_reopens_with_its_map_settings_panes_and_the_same_runs() {
     harness.run_steps(2);
     harness.get_by_label("Open lesson…").click();
     harness.run_steps(2);
+    // The statistics came with the lesson: shown at once, not run again.
+    let job = harness.state().studio.compare.stats.as_ref().unwrap();
+    assert!(job.job.is_none(), "no statistics worker");
+    assert_eq!(job.result.clone().unwrap().unwrap(), table);
+    assert!(!harness.state().studio.stats_running());
     for index in 0..2 {
         let sessions = harness.state_mut().studio.compare.sessions_mut().unwrap();
         assert!(sessions[index].wait_for_snapshots(5, Duration::from_secs(20)));
@@ -1092,13 +1108,13 @@ fn presentation_mode_enlarges_the_fonts_hides_the_side_panel_and_refits_the_maps
 
 #[test]
 fn snapshot_of_the_ablation_chart_and_the_cell_probe() {
-    // Tall enough for the chart's fourteen bars in the statistics panel.
+    // Tall enough for the chart's fourteen rows in the statistics panel.
     let studio = headless_studio(
         diaco::map::default_map().unwrap(),
         Box::new(ScriptedDialogs::default()),
     );
     let mut harness = Harness::builder()
-        .with_size(egui::vec2(1100.0, 1300.0))
+        .with_size(egui::vec2(1300.0, 1300.0))
         .wgpu()
         .build_eframe(|_cc| DiacoApp::new(studio, None));
     harness.set_render_cursor(false);
@@ -1108,11 +1124,18 @@ fn snapshot_of_the_ablation_chart_and_the_cell_probe() {
     harness.get_by_label("Chart").click();
     harness.run_steps(2);
     assert!(harness.state().studio.compare.stats_as_chart);
-    // A cell next to the start, where both colonies walk.
-    harness.state_mut().studio.compare.probe = Some(Cell::new(1, 1));
+    harness.get_by_label_contains("diaco: gap");
+    harness.snapshot("ablation_chart");
+    // A cell next to the start, where both colonies walk, on the log axis.
+    {
+        let compare = &mut harness.state_mut().studio.compare;
+        compare.probe = Some(Cell::new(1, 1));
+        compare.probe_log_scale = true;
+    }
+    harness.get_by_label("Cell probe (1, 1)").click();
     harness.run_steps(4);
-    harness.get_by_label_contains("Cell probe (1, 1)");
-    harness.snapshot("ablation_chart_and_probe");
+    harness.get_by_label_contains("falls to (1 − ρ)·τ, i.e. by ρ = 30 %");
+    harness.snapshot("cell_probe");
 }
 
 #[test]
@@ -1358,4 +1381,288 @@ fn a_blocking_native_dialog_leaves_the_window_drawing_and_its_answer_opens_the_m
         harness.run_steps(1);
     }
     assert_eq!(harness.state().studio.doc.map().width(), 20);
+}
+
+/// A 1600 × 1000 window (the lecture's projector) on the default map with a finished
+/// comparison of `iterations` iterations of 10 ants.
+fn projector_harness(iterations: usize) -> Harness<'static, DiacoApp> {
+    let studio = headless_studio(
+        diaco::map::default_map().unwrap(),
+        Box::new(ScriptedDialogs::default()),
+    );
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1600.0, 1000.0))
+        .build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.run_steps(3);
+    compare_both(&mut harness, iterations, 10);
+    harness
+}
+
+/// The rects of the labelled parts of the compare view that must never overlap.
+fn compare_parts(harness: &Harness<'static, DiacoApp>, lower: &[&str]) -> Vec<(String, egui::Rect)> {
+    let mut parts: Vec<(String, egui::Rect)> = ["Left map", "Right map"]
+        .iter()
+        .map(|label| (label.to_string(), harness.get_by_label(label).rect()))
+        .collect();
+    parts.push((
+        "readout".to_owned(),
+        harness
+            .query_all_by_label_contains("Hover a cell for its τ")
+            .next()
+            .unwrap()
+            .rect(),
+    ));
+    parts.push((
+        "legend".to_owned(),
+        harness.get_by_label_contains("legend").rect(),
+    ));
+    parts.push((
+        "path key".to_owned(),
+        harness.get_by_label_contains("path key").rect(),
+    ));
+    for label in lower {
+        parts.push((label.to_string(), harness.get_by_label_contains(label).rect()));
+    }
+    parts
+}
+
+fn assert_apart(parts: &[(String, egui::Rect)]) {
+    for (i, (a, ra)) in parts.iter().enumerate() {
+        for (b, rb) in &parts[i + 1..] {
+            let overlap = ra.intersect(*rb);
+            assert!(
+                !overlap.is_positive() || overlap.area() < 1.0,
+                "{a} {ra:?} overlaps {b} {rb:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn in_presentation_mode_at_1600_by_1000_nothing_overlaps() {
+    let mut harness = projector_harness(10);
+    run_statistics(&mut harness, 1);
+    harness.key_press(egui::Key::F5);
+    harness.run_steps(4);
+    assert!(harness.state().studio.compare.presentation);
+    let style = harness.ctx.global_style();
+    assert_eq!(
+        style.visuals.override_text_color,
+        Some(diaco::app::window::PRESENTATION_TEXT),
+        "near-white text for a projector"
+    );
+    let screen = harness.ctx.content_rect();
+    // With the statistics table shown: the maps, readouts, legend and key beside the table.
+    let parts = compare_parts(&harness, &["diaco-no-diffusion", "aco+best-worst"]);
+    assert_apart(&parts);
+    for side in ["Left map", "Right map"] {
+        let map = harness.get_by_label(side).rect();
+        assert!(map.height() >= 180.0, "{side} {} points high", map.height());
+        assert!(screen.contains_rect(map), "{side} {map:?} outside {screen:?}");
+    }
+    // The chart too.
+    harness.get_by_label("Chart").click();
+    harness.run_steps(2);
+    assert_apart(&compare_parts(&harness, &["diaco: gap", "aco+init: gap"]));
+    // The plots: both at a useful height.
+    harness.get_by_label("Convergence").click();
+    harness.run_steps(2);
+    let parts = compare_parts(&harness, &["convergence plot", "ants arrived plot"]);
+    assert_apart(&parts);
+    assert!(harness.get_by_label("convergence plot").rect().height() >= 150.0);
+    // The ant by ant: docked in the panel, over nothing, and its buttons stay put.
+    trace_ant(&mut harness, 0, 2);
+    let parts = compare_parts(&harness, &["Move on", "Auto-play", "Σ τ^α·η^β = "]);
+    assert_apart(&parts);
+    let before = harness.get_by_label("Move on").rect();
+    for _ in 0..3 {
+        harness.get_by_label("Move on").click();
+        harness.run_steps(2);
+        assert_eq!(harness.get_by_label("Move on").rect(), before, "the button moved");
+    }
+    // The probe as well.
+    harness.state_mut().studio.compare.probe = Some(Cell::new(1, 1));
+    harness.get_by_label("Cell probe (1, 1)").click();
+    harness.run_steps(3);
+    assert_apart(&compare_parts(&harness, &["cell probe plot"]));
+}
+
+#[test]
+fn the_wheel_uses_tau_before_the_update_and_the_readout_shows_both() {
+    use diaco::app::ui::status::{cell_readout, tau_before_and_after};
+    use diaco::render::raster::significant;
+    let mut harness = projector_harness(3);
+    trace_ant(&mut harness, 1, 1);
+    let studio = &harness.state().studio;
+    let trace = studio.compare.ant_view.shown_trace().unwrap().clone();
+    assert_eq!(trace.iteration, 3);
+    let session = &studio.compare.sessions().unwrap()[1];
+    let map = studio.doc.map();
+    let alpha = studio.planner.params.alpha;
+    let mut differ = 0;
+    for candidate in &trace.moves[0].candidates {
+        let index = map.index(candidate.cell);
+        let (before, after) = tau_before_and_after(session, index, 3).unwrap();
+        // The wheel's τ^α is τ before the iteration's update (the frames keep f32).
+        let expected = before.powf(alpha);
+        assert!(
+            (candidate.tau_part - expected).abs() <= 1e-5 * expected,
+            "{}: wheel {} vs τ before^α {expected}",
+            candidate.cell,
+            candidate.tau_part
+        );
+        differ += usize::from((before - after).abs() > 1e-6 * before);
+        let readout = cell_readout(map, candidate.cell, Some(session), Some(3));
+        let both = format!("τ before {} → after {}", significant(before), significant(after));
+        assert!(readout.contains(&both), "{readout} lacks {both}");
+    }
+    assert!(differ > 0, "the update changed τ around S");
+    // The maps say which τ they show, and "τ before" switches them.
+    harness.get_by_label_contains("τ after iteration 3's update");
+    harness.get_by_label("τ before").click();
+    harness.run_steps(2);
+    assert!(harness.state().studio.compare.tau_before_update);
+    assert_eq!(
+        harness
+            .query_all_by_label_contains("τ before iteration 3's update")
+            .count(),
+        2
+    );
+    // The sum under the wheel, to check p by hand.
+    harness.get_by_label_contains("Σ τ^α·η^β = ");
+}
+
+#[test]
+fn the_ant_by_ant_steps_with_the_keys_plays_itself_and_plays_a_whole_iteration() {
+    let mut harness = projector_harness(3);
+    trace_ant(&mut harness, 0, 3);
+    let moves = harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_trace()
+        .unwrap()
+        .moves
+        .len();
+    assert!(moves >= 3, "{moves} moves");
+    let shown = |harness: &Harness<'static, DiacoApp>| {
+        harness.state().studio.compare.ant_view.moves_shown
+    };
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run_steps(1);
+    assert_eq!(shown(&harness), 1, "→ steps on");
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(1);
+    assert_eq!(shown(&harness), 2, "Return steps on");
+    harness.key_press(egui::Key::ArrowLeft);
+    harness.run_steps(1);
+    assert_eq!(shown(&harness), 1, "← steps back");
+    assert_eq!(
+        harness.state().studio.timeline.current(3),
+        Some(3),
+        "the timeline kept its iteration"
+    );
+    // Space plays: at 4 steps per second, one second of frames (kittest steps 1/4 s).
+    harness.state_mut().studio.compare.ant_view.steps_per_second = 4.0;
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(4);
+    assert!(shown(&harness) > 1, "auto-play stepped on");
+    harness.run_steps(4 * moves);
+    assert_eq!(shown(&harness), moves, "auto-play stops at the end");
+    assert!(!harness.state().studio.compare.ant_view.playing);
+    // The whole iteration: the ants, then the update step by step with its counts.
+    harness.get_by_label("Whole iteration").click();
+    let deadline = std::time::Instant::now() + Duration::from_secs(20);
+    while harness.state().studio.compare.ant_view.shown_play().is_none()
+        && std::time::Instant::now() < deadline
+    {
+        std::thread::sleep(Duration::from_millis(10));
+        harness.run_steps(1);
+    }
+    let play = harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_play()
+        .expect("the played iteration")
+        .clone();
+    assert_eq!(play.iteration, 3);
+    assert_eq!(play.ants.len(), 10);
+    harness.run_steps(2);
+    harness.get_by_label_contains(&format!(
+        "Iteration 3, the ants: move 0 of {}",
+        play.longest_walk()
+    ));
+    harness.state_mut().studio.compare.ant_view.moves_shown = play.longest_walk() + 1;
+    harness.run_steps(2);
+    harness.get_by_label_contains("Evaporation: τ × (1 − ρ) = τ × 0.700");
+    harness.get_by_label_contains("τ after evaporation (iteration 3)");
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run_steps(2);
+    harness.get_by_label_contains(&format!(
+        "Deposits: the {} ant(s) that reached G",
+        play.arrived()
+    ));
+    // The played iteration ends on the run's own τ.
+    let session = &harness.state().studio.compare.sessions().unwrap()[0];
+    let kept = session.pheromone_at(3).unwrap();
+    for (a, b) in play.after.iter().zip(kept) {
+        assert!((*a as f32 - b).abs() <= 1e-6 * b.abs().max(1e-30), "{a} vs {b}");
+    }
+}
+
+#[test]
+fn the_paper_example_opens_aco_against_diaco_with_its_card() {
+    use diaco::app::planning::paper;
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label("Examples").click();
+    harness.run_steps(2);
+    harness.get_by_label(paper::PAPER_EXAMPLE_LABEL).click();
+    harness.run_steps(3);
+    assert_eq!(harness.state().tab, Tab::Compare);
+    let studio = &harness.state().studio;
+    assert_eq!(studio.planner.params.iterations, paper::PAPER_ITERATIONS);
+    assert!(studio.planner.params.iterations >= 500);
+    let map = studio.doc.map();
+    assert_eq!(map.name(), "liu2017-20x20");
+    assert_eq!(map.start(), Cell::new(0, 0), "start top-left");
+    assert_eq!(map.goal(), Cell::new(19, 19), "goal bottom-right");
+    let comparison = studio.compare.current.as_ref().unwrap();
+    assert_eq!(comparison.names, ["aco".to_owned(), "diaco".to_owned()]);
+    assert!(studio.compare.paper_card);
+    harness.get_by_label("The paper's §5.1, beside ours");
+    for figure in ["211", "428", "40", "22.5°", "83.8° of 90° (Adams)"] {
+        assert!(
+            harness.query_all_by_label(figure).count() >= 1,
+            "the paper's {figure} on the card"
+        );
+    }
+    harness.get_by_label_contains("The paper's own map is not in our copy of it");
+    // Ours, once the runs are done: the first-best iterations of this seed.
+    for index in 0..2 {
+        let sessions = harness.state_mut().studio.compare.sessions_mut().unwrap();
+        assert!(sessions[index].wait_for_snapshots(500, Duration::from_secs(120)));
+    }
+    harness.run_steps(4);
+    let sessions = harness.state().studio.compare.sessions().unwrap();
+    let optimum = None;
+    let first_best: Vec<String> = sessions
+        .iter()
+        .map(|s| {
+            let result = s.result.as_ref().expect("finished");
+            diaco::plan::metrics::RunMetrics::of(&result.history, optimum)
+                .first_best_iter
+                .map_or_else(|| "none in 500".to_owned(), |k| k.to_string())
+        })
+        .collect();
+    for value in &first_best {
+        assert!(
+            harness.query_all_by_label(value).count() >= 1,
+            "ours {value} on the card"
+        );
+    }
 }

@@ -127,6 +127,17 @@ fn usage_errors_exit_2() {
 }
 
 #[test]
+fn plan_help_lists_every_switch_from_the_switch_table() {
+    let output = diaco(&["plan", "--help"]);
+    assert!(output.status.success());
+    let help = String::from_utf8_lossy(&output.stdout);
+    for switch in diaco::plan::params::Switch::ALL {
+        assert!(help.contains(switch.name()), "{} missing in\n{help}", switch.name());
+    }
+    assert!(help.contains(&diaco::plan::params::diaco_plus_help()), "{help}");
+}
+
+#[test]
 fn plan_exports_csv_and_json() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("p.csv");

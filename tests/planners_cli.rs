@@ -161,7 +161,7 @@ fn compare_json_has_every_statistic() {
             assert!(stats[field].as_f64().is_some(), "{name} {field}");
         }
         for field in ["first_best_iter", "stable_iter"] {
-            for part in ["median", "mean", "p90"] {
+            for part in ["median", "mean", "p90", "ci95"] {
                 assert!(
                     stats[field][part].as_f64().is_some(),
                     "{name} {field}.{part}"

@@ -16,7 +16,9 @@ use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::colony::Colony;
 use crate::plan::metrics::RunMetrics;
-use crate::plan::params::{ANTS, ITERATIONS, Parameters, Switches, configuration_name};
+use crate::plan::params::{
+    ANTS, ITERATIONS, Parameters, Switches, configuration_name, diaco_plus_help, switch_list_help,
+};
 use crate::plan::run_file::RunFile;
 use crate::walk::route::RobotMap;
 
@@ -32,9 +34,8 @@ pub enum Algorithm {
     Aco,
     /// DIACO as in the paper: its six improvements on.
     Diaco,
-    /// DIACO with all seven of our switches as well: straighten, backtrack, geodesic, progress,
-    /// fill_dead_ends, step_budget and early_stop.
-    #[value(name = "diaco+")]
+    /// DIACO with our switches as well (the help lists them from the switch table).
+    #[value(name = "diaco+", help = diaco_plus_help())]
     DiacoPlus,
 }
 
@@ -140,10 +141,8 @@ pub struct PlanArgs {
     /// The random seed of the ant colony (default 1).
     #[arg(long, value_name = "S")]
     pub seed: Option<u64>,
-    /// Which DIACO switches are on: a comma-separated list of init, heuristic, beta_decay,
-    /// deposit, best_worst, diffusion, straighten, backtrack — or all, or none
-    /// (default: the algorithm's preset).
-    #[arg(long, value_name = "LIST|all|none")]
+    /// Which switches are on (the help lists every switch of the switch table).
+    #[arg(long, value_name = "LIST|all|none", help = switch_list_help())]
     pub switches: Option<String>,
     /// Print one JSON object instead of a summary.
     #[arg(long)]

@@ -81,8 +81,9 @@ impl RunMetrics {
     }
 }
 
-/// Median, mean and 90th percentile of a sample.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// Median, mean and 90th percentile of a sample, and the 95 % confidence interval of the mean.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Spread {
     /// The median (the 50th percentile).
     pub median: f64,
@@ -90,10 +91,14 @@ pub struct Spread {
     pub mean: f64,
     /// The 90th percentile.
     pub p90: f64,
+    /// The half width of the 95 % confidence interval of the mean (see [`ci95_half_width`]);
+    /// `None` for fewer than two values.
+    pub ci95: Option<f64>,
 }
 
 /// Mean, sample standard deviation and minimum of a sample.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct LengthSummary {
     /// The arithmetic mean.
     pub mean: f64,
@@ -135,6 +140,7 @@ impl Spread {
             median: quantile(&values, 0.5),
             mean: mean(&values),
             p90: quantile(&values, 0.9),
+            ci95: ci95_half_width(&values),
         })
     }
 }
@@ -174,7 +180,8 @@ pub struct RunOutcome {
 /// A run that never reached the goal has no `first_best_iter`, and a run whose last iteration
 /// missed its best has no `stable_iter`; both count as K + 1 in the spreads (ours), so an
 /// algorithm is never flattered by leaving out the runs where it failed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Statistics {
     /// How many runs.
     pub runs: usize,

@@ -419,6 +419,20 @@ pub fn short_number(value: f64) -> String {
     }
 }
 
+/// `value` to three significant digits (`0.626`, `0.0412`, `60.0`), in scientific notation
+/// (`1.50e-7`) below 0.001 and from 10⁴ on: enough to check a probability by hand.
+pub fn significant(value: f64) -> String {
+    if value == 0.0 || !value.is_finite() {
+        return format!("{value}");
+    }
+    let magnitude = value.abs().log10().floor();
+    if !(-3.0..4.0).contains(&magnitude) {
+        return format!("{value:.2e}");
+    }
+    let decimals = (2.0 - magnitude).max(0.0) as usize;
+    format!("{value:.decimals$}")
+}
+
 /// The 3×5 bitmap of a character (one row a byte, bit 2 the leftmost column).
 fn glyph(ch: char) -> Option<[u8; 5]> {
     Some(match ch {
@@ -443,6 +457,17 @@ fn glyph(ch: char) -> Option<[u8; 5]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn three_significant_digits_or_scientific() {
+        assert_eq!(significant(0.626), "0.626");
+        assert_eq!(significant(0.04123), "0.0412");
+        assert_eq!(significant(60.0), "60.0");
+        assert_eq!(significant(1.0), "1.00");
+        assert_eq!(significant(1.5e-7), "1.50e-7");
+        assert_eq!(significant(25000.0), "2.50e4");
+        assert_eq!(significant(0.0), "0");
+    }
     use crate::map::GridMap;
     use crate::render::layers::{LayerSet, SceneData, compose};
 

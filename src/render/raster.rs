@@ -8,7 +8,7 @@ use super::colormap::Rgba;
 use super::layers::MapScene;
 use super::map_shapes::{CellScale, MapLayout, Shape, shapes};
 
-pub use super::map_shapes::{MAX_IMAGE_SIDE_PX, fit_cell_px, fit_scale, short_number};
+pub use super::map_shapes::{MAX_IMAGE_SIDE_PX, fit_cell_px, fit_scale, short_number, significant};
 
 /// Rasterises the scene at `scale`: pixels per cell (clamped so the picture stays within
 /// [`MAX_IMAGE_SIDE_PX`]) or cells per pixel; the legend to the right of the map.

@@ -1,21 +1,23 @@
 //! Lesson files: everything a lecture set up in the compare view, as one JSON file — the map,
 //! the panel's parameters and seed, the layers, the shown iteration, the two panes'
-//! configurations, the colour scale, the statistics' seeds, the traced ant and the probed
-//! cell. The runs themselves are not stored: they are deterministic, so opening a lesson runs
-//! the comparison again and gets the same frames.
+//! configurations, the colour scale, the statistics' seeds, the traced ant, the probed cell,
+//! the panel shown under the maps and the statistics table (40 s to compute on 20 seeds, so it
+//! is stored, not run again). The runs themselves are not stored: they are deterministic, so
+//! opening a lesson runs the comparison again and gets the same frames.
 //!
 //! ```json
 //! {"format": "diaco-lesson", "version": 1, "map": {"format": "diaco-map", …},
 //!  "parameters": {…}, "seed": 1, "layers": {…}, "shown_iteration": 12,
 //!  "panes": [{"switches": {…}, "aco_heuristic": "step"}, …], "shared_scale": true,
-//!  "stats_seeds": 20, "ant": {"pane": 0, "ant": 4, "moves_shown": 3}, "probe": [5, 7]}
+//!  "stats_seeds": 20, "ant": {"pane": 0, "ant": 4, "moves_shown": 3}, "probe": [5, 7],
+//!  "shown_below": "statistics", "statistics": [["aco", {"runs": 20, …}], …]}
 //! ```
 
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::app::planning::PaneConfig;
+use crate::app::planning::{LowerView, PaneConfig, StatsRow};
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::map::formats::diaco_json;
@@ -64,6 +66,11 @@ pub struct Lesson {
     pub ant: Option<LessonAnt>,
     /// The probed cell, if any.
     pub probe: Option<Cell>,
+    /// What the panel under the maps shows.
+    pub shown_below: LowerView,
+    /// The statistics table, if it was computed: one row per configuration, run with the
+    /// lesson's parameters on seeds 1..=`stats_seeds`.
+    pub statistics: Option<Vec<StatsRow>>,
 }
 
 /// The file's fields; `M` is the map: a JSON value when writing, its raw text when reading
@@ -83,6 +90,10 @@ struct Stored<M> {
     stats_seeds: u64,
     ant: Option<LessonAnt>,
     probe: Option<Cell>,
+    #[serde(default)]
+    shown_below: LowerView,
+    #[serde(default)]
+    statistics: Option<Vec<StatsRow>>,
 }
 
 impl Lesson {
@@ -102,6 +113,8 @@ impl Lesson {
             stats_seeds: self.stats_seeds,
             ant: self.ant,
             probe: self.probe,
+            shown_below: self.shown_below,
+            statistics: self.statistics.clone(),
         };
         diaco_json::pretty_text(&stored)
     }
@@ -153,6 +166,8 @@ impl Lesson {
             stats_seeds: stored.stats_seeds,
             ant: stored.ant,
             probe: stored.probe,
+            shown_below: stored.shown_below,
+            statistics: stored.statistics,
         })
     }
 
@@ -190,6 +205,11 @@ mod tests {
                 moves_shown: 3,
             }),
             probe: Some(Cell::new(5, 7)),
+            shown_below: LowerView::Statistics,
+            statistics: Some(vec![(
+                "aco".to_owned(),
+                crate::plan::metrics::Statistics::of(&[], 200),
+            )]),
         }
     }
 

@@ -3,6 +3,7 @@
 
 pub mod ant_view;
 pub mod lesson;
+pub mod paper;
 pub mod run_report;
 pub mod session;
 pub mod teaching;
@@ -176,6 +177,41 @@ impl PaneConfig {
     }
 }
 
+/// What the panel under the compare view's maps shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LowerView {
+    /// The convergence plots (and the paper's card).
+    #[default]
+    Convergence,
+    /// The statistics table or the ablation chart.
+    Statistics,
+    /// One ant move by move, or the whole iteration played.
+    AntByAnt,
+    /// The probed cell's τ over the iterations.
+    CellProbe,
+}
+
+impl LowerView {
+    /// Every view, in the panel's tab order.
+    pub const ALL: [LowerView; 4] = [
+        LowerView::Convergence,
+        LowerView::Statistics,
+        LowerView::AntByAnt,
+        LowerView::CellProbe,
+    ];
+
+    /// The tab's label.
+    pub fn label(self) -> &'static str {
+        match self {
+            LowerView::Convergence => "Convergence",
+            LowerView::Statistics => "Statistics",
+            LowerView::AntByAnt => "Ant by ant",
+            LowerView::CellProbe => "Cell probe",
+        }
+    }
+}
+
 /// One comparison: two configurations on the same map and seed, run side by side.
 #[derive(Debug)]
 pub struct Comparison {
@@ -219,10 +255,17 @@ pub struct CompareState {
     pub stats: Option<StatsJob>,
     /// Whether the statistics show as the ablation chart rather than the table.
     pub stats_as_chart: bool,
-    /// Whether the panel under the maps shows the statistics rather than the convergence
-    /// plots (each gets the whole panel: at 1600 × 1000 the two did not fit one above the
-    /// other). Compare shows the plots, Run statistics the statistics.
-    pub statistics_shown: bool,
+    /// What the panel under the maps (beside them while presenting) shows: one view in the
+    /// whole panel, so nothing floats over the maps. Compare shows the plots, Run statistics
+    /// the statistics.
+    pub lower: LowerView,
+    /// Whether the maps show τ before the shown iteration's update (what its ants walked on)
+    /// rather than after it.
+    pub tau_before_update: bool,
+    /// Whether the card of the paper's §5.1 figures shows beside the convergence plot.
+    pub paper_card: bool,
+    /// Whether the cell probe plots τ on a log axis.
+    pub probe_log_scale: bool,
     /// One ant of the shown iteration, move by move.
     pub ant_view: AntView,
     /// The cell whose τ over the iterations the cell probe plots.
@@ -247,7 +290,10 @@ impl Default for CompareState {
             stats_seeds: 20,
             stats: None,
             stats_as_chart: false,
-            statistics_shown: false,
+            lower: LowerView::Convergence,
+            tau_before_update: false,
+            paper_card: false,
+            probe_log_scale: false,
             ant_view: AntView::default(),
             probe: None,
             presentation: false,
@@ -256,6 +302,15 @@ impl Default for CompareState {
 }
 
 impl CompareState {
+    /// Shows `view` in the panel under the maps (the ant-by-ant view traces while shown).
+    pub fn show_below(&mut self, view: LowerView) {
+        self.lower = view;
+        self.ant_view.open = view == LowerView::AntByAnt;
+        if view != LowerView::AntByAnt {
+            self.ant_view.playing = false;
+        }
+    }
+
     /// The shown comparison's two runs.
     pub fn sessions(&self) -> Option<&[PlannerSession; 2]> {
         self.current.as_ref().map(|c| &c.sessions)
@@ -302,22 +357,35 @@ pub struct StatsJob {
     /// Runs done, runs in all, and the cancel flag (the job's own: dropping the job skips the
     /// runs not yet started).
     pub progress: Arc<BatchProgress>,
-    /// The worker; it sends the table once, or nothing when cancelled.
-    pub job: Job<Result<Vec<StatsRow>, String>>,
+    /// The worker; it sends the table once, or nothing when cancelled (`None`: a table read
+    /// from a lesson).
+    pub job: Option<Job<Result<Vec<StatsRow>, String>>>,
     /// The finished table, or why it failed.
     pub result: Option<Result<Vec<StatsRow>, String>>,
 }
 
 impl StatsJob {
+    /// A finished table (a lesson's), with no worker.
+    pub fn finished(rows: Vec<StatsRow>) -> Self {
+        Self {
+            progress: Arc::new(BatchProgress::default()),
+            job: None,
+            result: Some(Ok(rows)),
+        }
+    }
+
     /// Takes in the result if it came, or says the worker stopped without one (it panicked):
     /// a table never stays "running" for ever. Returns whether anything changed.
     pub fn poll(&mut self) -> bool {
-        match self.job.drain().pop() {
+        let Some(job) = &mut self.job else {
+            return false;
+        };
+        match job.drain().pop() {
             Some(result) => {
                 self.result = Some(result);
                 true
             }
-            None if self.job.has_ended() && self.result.is_none() => {
+            None if job.has_ended() && self.result.is_none() => {
                 self.result = Some(Err("the statistics thread stopped".to_owned()));
                 true
             }

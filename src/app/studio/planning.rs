@@ -3,7 +3,8 @@
 
 use std::sync::Arc;
 
-use crate::app::planning::ant_view::TraceRequest;
+use crate::app::planning::LowerView;
+use crate::app::planning::ant_view::{AntMode, TraceRequest};
 use crate::app::planning::session::{PlannerSession, Snapshot};
 use crate::plan::GridPath;
 use crate::plan::astar::astar;
@@ -184,7 +185,9 @@ impl Studio {
     /// Starts the two panes' configurations side by side with the same seed, ants and
     /// iterations; the comparison shown so far goes to the list of earlier ones.
     pub fn start_compare(&mut self) {
-        self.compare.statistics_shown = false;
+        if self.compare.lower == LowerView::Statistics {
+            self.compare.show_below(LowerView::Convergence);
+        }
         let [left, right] = [0, 1].map(|pane| self.pane_params(pane));
         let names = [&left, &right].map(configuration_name);
         let mut sessions = [
@@ -229,10 +232,11 @@ impl Studio {
         let Some(iteration) = self.timeline.current(available) else {
             return;
         };
+        let whole = view.mode == AntMode::WholeIteration;
         let request = TraceRequest {
             session: comparison.sessions[pane].id,
             iteration,
-            ant: view.ant.max(1),
+            ant: if whole { 0 } else { view.ant.max(1) },
         };
         if view.request == Some(request) {
             return;
@@ -244,15 +248,25 @@ impl Studio {
             comparison.right_params.clone()
         };
         let seed = comparison.basis.seed;
-        let job = Job::spawn("ant-trace", self.wake.clone(), move |reporter| {
-            let trace = Colony::new(&map, params)
-                .map(|colony| colony.trace_ant(seed, request.iteration, request.ant))
-                .map_err(|e| e.to_string());
-            reporter.send(trace);
-        });
-        match job {
-            Ok(job) => self.compare.ant_view.begin(request, job),
-            Err(error) => self.fail(error),
+        let started = if whole {
+            Job::spawn("iteration-play", self.wake.clone(), move |reporter| {
+                let play = Colony::new(&map, params)
+                    .map(|colony| colony.play_iteration(seed, request.iteration))
+                    .map_err(|e| e.to_string());
+                reporter.send(play);
+            })
+            .map(|job| self.compare.ant_view.begin_play(request, job))
+        } else {
+            Job::spawn("ant-trace", self.wake.clone(), move |reporter| {
+                let trace = Colony::new(&map, params)
+                    .map(|colony| colony.trace_ant(seed, request.iteration, request.ant))
+                    .map_err(|e| e.to_string());
+                reporter.send(trace);
+            })
+            .map(|job| self.compare.ant_view.begin(request, job))
+        };
+        if let Err(error) = started {
+            self.fail(error);
         }
     }
 
@@ -269,7 +283,7 @@ impl Studio {
     /// paper's switches, on seeds 1..=N with the panel's parameters, on every core, in the
     /// background.
     pub fn start_stats(&mut self) {
-        self.compare.statistics_shown = true;
+        self.compare.show_below(LowerView::Statistics);
         let map = self.doc.map().clone();
         let seeds = self.compare.stats_seeds.max(1);
         let mut names = Vec::new();
@@ -326,7 +340,7 @@ impl Studio {
             Ok(job) => {
                 self.compare.stats = Some(StatsJob {
                     progress,
-                    job,
+                    job: Some(job),
                     result: None,
                 });
             }

@@ -1,8 +1,10 @@
-//! What each switch buys, as a chart: the mean gap to the A* optimum over the seeds with its
-//! 95 % confidence interval, for "DIACO minus one" (`diaco` and each ablation) and "ACO plus
-//! one" (`aco` and classic ACO with one of the paper's switches on).
+//! What each switch buys, as a chart: for "DIACO minus one" (`diaco` and each ablation) and
+//! "ACO plus one" (`aco` and classic ACO with one of the paper's switches on), side by side
+//! the mean gap to the A* optimum (quality) and the mean first-best and stable iterations
+//! (speed: the paper's claim), each with its 95 % confidence interval over the seeds.
 
 use crate::app::planning::StatsRow;
+use crate::plan::metrics::Statistics;
 use crate::plan::params::{Switch, Switches, algorithm_switches, switches_name};
 
 /// The two groups of the chart: their heading and the names of their rows, in order.
@@ -25,37 +27,134 @@ pub fn chart_groups() -> [(&'static str, Vec<String>); 2] {
     [("DIACO minus one", minus_one), ("ACO plus one", plus_one)]
 }
 
+/// One column of the chart: a mean over the seeds with its confidence interval.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ChartMetric {
+    /// The gap of the final best to the A* optimum, in percent (over the seeds that reached G).
+    Gap,
+    /// The first iteration whose best equals the run's final best (K + 1 for a failed run).
+    FirstBest,
+    /// The iteration from which the best never changed again (K + 1: never settled).
+    Stable,
+}
+
+impl ChartMetric {
+    /// The three columns, left to right.
+    pub const ALL: [ChartMetric; 3] = [
+        ChartMetric::Gap,
+        ChartMetric::FirstBest,
+        ChartMetric::Stable,
+    ];
+
+    /// The column's title.
+    pub fn title(self) -> &'static str {
+        match self {
+            ChartMetric::Gap => "gap to A* (%)",
+            ChartMetric::FirstBest => "first best (iteration)",
+            ChartMetric::Stable => "stable (iteration)",
+        }
+    }
+
+    /// The short name in a bar's accessible label.
+    fn short(self) -> &'static str {
+        match self {
+            ChartMetric::Gap => "gap",
+            ChartMetric::FirstBest => "first best",
+            ChartMetric::Stable => "stable",
+        }
+    }
+
+    /// The mean and the half width of its 95 % confidence interval, if any run gave a value.
+    pub fn of(self, stats: &Statistics) -> Option<(f64, Option<f64>)> {
+        match self {
+            ChartMetric::Gap => stats.gap_pct_mean.map(|mean| (mean, stats.gap_pct_ci95)),
+            ChartMetric::FirstBest => stats.first_best_iter.map(|s| (s.mean, s.ci95)),
+            ChartMetric::Stable => stats.stable_iter.map(|s| (s.mean, s.ci95)),
+        }
+    }
+
+    /// The bars' colour.
+    fn color(self) -> egui::Color32 {
+        match self {
+            ChartMetric::Gap => egui::Color32::from_rgb(31, 119, 180),
+            ChartMetric::FirstBest => egui::Color32::from_rgb(230, 159, 0),
+            ChartMetric::Stable => egui::Color32::from_rgb(0, 158, 115),
+        }
+    }
+
+    /// The value as the chart writes it: `mean ± ci`.
+    pub fn text(self, stats: &Statistics) -> String {
+        match self.of(stats) {
+            None => "—".to_owned(),
+            Some((mean, ci)) => {
+                let ci = ci.map_or_else(String::new, |ci| format!(" ± {ci:.1}"));
+                format!("{mean:.1}{ci}")
+            }
+        }
+    }
+}
+
 /// Height of one bar's row, in points.
 const ROW: f32 = 18.0;
 /// Width of the names' column, in points.
 const NAME_WIDTH: f32 = 170.0;
-/// Width of the numbers after the bars, in points.
-const VALUE_WIDTH: f32 = 190.0;
-const BAR: egui::Color32 = egui::Color32::from_rgb(31, 119, 180);
+/// Width of the numbers after each bar, in points.
+const VALUE_WIDTH: f32 = 96.0;
+/// Width of the success rate at the end of a row, in points.
+const SUCCESS_WIDTH: f32 = 56.0;
 
-/// Draws the chart of `rows` (the statistics table's): one horizontal bar per configuration,
-/// its length the mean gap in percent, a whisker over the 95 % confidence interval, and the
-/// numbers and the success rate after it. Every bar shares one axis.
-pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow]) {
+/// Draws the chart of `rows` (the statistics table's) for runs of `iterations` iterations:
+/// one row per configuration with three bars — the mean gap in percent, the mean first-best
+/// iteration and the mean stable iteration — each with a whisker over its 95 % confidence
+/// interval and its numbers, and the success rate at the end. Each column has one axis for
+/// all its bars.
+pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow], iterations: usize) {
     let groups = chart_groups();
     let find = |name: &str| rows.iter().find(|(n, _)| n == name).map(|(_, s)| s);
-    let top = groups
+    let shown: Vec<&Statistics> = groups
         .iter()
         .flat_map(|(_, names)| names.iter())
         .filter_map(|name| find(name))
-        .filter_map(|s| Some(s.gap_pct_mean? + s.gap_pct_ci95.unwrap_or(0.0)))
-        .fold(0.0_f64, f64::max)
-        .max(1e-9);
+        .collect();
+    let tops = ChartMetric::ALL.map(|metric| {
+        shown
+            .iter()
+            .filter_map(|s| metric.of(s))
+            .map(|(mean, ci)| mean + ci.unwrap_or(0.0))
+            .fold(0.0_f64, f64::max)
+            .max(1e-9)
+    });
     let text_color = ui.visuals().text_color();
     let font = egui::TextStyle::Body.resolve(ui.style());
-    ui.label("Mean gap to the A* optimum in % over the seeds (shorter is better); the whisker is the 95 % confidence interval of the mean (Student's t over the seeds that reached G).");
+    ui.label(format!(
+        "Means over the seeds with their 95 % confidence intervals (Student's t). Gap: over the seeds that reached G, shorter is better. First best and stable: the speed the paper claims (its ACO 211 and 428, DIACO 40); a run that never reached G or never settled counts as K + 1 = {}.",
+        iterations + 1
+    ));
+    let width = ui.available_width().max(NAME_WIDTH + SUCCESS_WIDTH + 3.0 * (VALUE_WIDTH + 60.0));
+    let column = (width - NAME_WIDTH - SUCCESS_WIDTH) / 3.0;
+    let (header, _) = ui.allocate_exact_size(egui::vec2(width, ROW), egui::Sense::hover());
+    for (index, metric) in ChartMetric::ALL.into_iter().enumerate() {
+        ui.painter_at(header).text(
+            egui::pos2(header.left() + NAME_WIDTH + column * index as f32, header.center().y),
+            egui::Align2::LEFT_CENTER,
+            metric.title(),
+            font.clone(),
+            text_color,
+        );
+    }
+    ui.painter_at(header).text(
+        egui::pos2(header.right() - SUCCESS_WIDTH + 4.0, header.center().y),
+        egui::Align2::LEFT_CENTER,
+        "success",
+        font.clone(),
+        text_color,
+    );
     for (heading, names) in &groups {
         ui.strong(*heading);
         for name in names {
             let Some(stats) = find(name) else {
                 continue;
             };
-            let width = ui.available_width().max(NAME_WIDTH + VALUE_WIDTH + 80.0);
             let (rect, response) =
                 ui.allocate_exact_size(egui::vec2(width, ROW), egui::Sense::hover());
             let painter = ui.painter_at(rect);
@@ -66,19 +165,18 @@ pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow]) {
                 font.clone(),
                 text_color,
             );
-            let bar_left = rect.left() + NAME_WIDTH;
-            let bar_width = (rect.width() - NAME_WIDTH - VALUE_WIDTH).max(40.0);
-            let x_of = |gap: f64| bar_left + bar_width * (gap.max(0.0) / top) as f32;
-            let success = format!("success {:.0} %", 100.0 * stats.success_rate);
-            let text = match (stats.gap_pct_mean, stats.gap_pct_ci95) {
-                (Some(gap), ci) => {
+            for (index, metric) in ChartMetric::ALL.into_iter().enumerate() {
+                let left = rect.left() + NAME_WIDTH + column * index as f32;
+                let bar_width = (column - VALUE_WIDTH - 8.0).max(20.0);
+                let x_of = |value: f64| left + bar_width * (value.max(0.0) / tops[index]) as f32;
+                if let Some((mean, ci)) = metric.of(stats) {
                     let bar = egui::Rect::from_min_max(
-                        egui::pos2(bar_left, rect.top() + 3.0),
-                        egui::pos2(x_of(gap).max(bar_left + 1.0), rect.bottom() - 3.0),
+                        egui::pos2(left, rect.top() + 3.0),
+                        egui::pos2(x_of(mean).max(left + 1.0), rect.bottom() - 3.0),
                     );
-                    painter.rect_filled(bar, 0.0, BAR);
+                    painter.rect_filled(bar, 0.0, metric.color());
                     if let Some(ci) = ci {
-                        let (lo, hi) = (x_of(gap - ci), x_of(gap + ci));
+                        let (lo, hi) = (x_of(mean - ci), x_of(mean + ci));
                         let y = rect.center().y;
                         let stroke = egui::Stroke::new(1.5, text_color);
                         painter.line_segment([egui::pos2(lo, y), egui::pos2(hi, y)], stroke);
@@ -89,20 +187,32 @@ pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow]) {
                             );
                         }
                     }
-                    let ci = ci.map_or_else(String::new, |ci| format!(" ± {ci:.1}"));
-                    format!("{gap:.1} %{ci} · {success}")
                 }
-                (None, _) => format!("no run reached G · {success}"),
-            };
+                painter.text(
+                    egui::pos2(left + bar_width + 6.0, rect.center().y),
+                    egui::Align2::LEFT_CENTER,
+                    metric.text(stats),
+                    font.clone(),
+                    text_color,
+                );
+            }
+            let success = format!("{:.0} %", 100.0 * stats.success_rate);
             painter.text(
-                egui::pos2(rect.right() - VALUE_WIDTH + 8.0, rect.center().y),
+                egui::pos2(rect.right() - SUCCESS_WIDTH + 4.0, rect.center().y),
                 egui::Align2::LEFT_CENTER,
-                &text,
+                &success,
                 font.clone(),
                 text_color,
             );
+            let label = ChartMetric::ALL
+                .map(|metric| format!("{} {}", metric.short(), metric.text(stats)))
+                .join(" · ");
             response.widget_info(|| {
-                egui::WidgetInfo::labeled(egui::Role::Image, true, format!("{name}: gap {text}"))
+                egui::WidgetInfo::labeled(
+                    egui::Role::Image,
+                    true,
+                    format!("{name}: {label} · success {success}"),
+                )
             });
         }
     }

@@ -6,10 +6,13 @@
 use egui::{Color32, Stroke};
 
 use super::map_view::MapCanvas;
+use crate::app::planning::ant_view::{
+    AntMode, AntView, PLAY_SPEEDS, UpdateStage, update_stage_at,
+};
 use crate::app::studio::Studio;
 use crate::map::Cell;
-use crate::plan::colony::{AntFate, AntTrace, Choice, TracedMove};
-use crate::render::raster::short_number;
+use crate::plan::colony::{AntFate, AntTrace, Choice, IterationPlay, TracedMove};
+use crate::render::raster::significant;
 
 /// The pheromone part of a wheel bar.
 const TAU_COLOR: Color32 = Color32::from_rgb(230, 159, 0);
@@ -21,29 +24,62 @@ const WALK_COLOR: Color32 = Color32::from_rgb(255, 120, 0);
 const DEATH_COLOR: Color32 = Color32::from_rgb(220, 30, 30);
 /// Height of one neighbour's row of the wheel, in points.
 const ROW: f32 = 20.0;
+/// Width of the numbers after each neighbour's bar, in points.
+const NUMBERS_WIDTH: f32 = 330.0;
 
-/// The ant-by-ant window of the compare view, while it is open.
-pub fn ant_view_ui(ctx: &egui::Context, studio: &mut Studio) {
-    let mut open = studio.compare.ant_view.open;
-    // First placed low on the left, over the teaching panel and the plots, not over the maps.
-    let screen = ctx.content_rect();
-    egui::Window::new("Ant by ant")
-        .open(&mut open)
-        .pivot(egui::Align2::LEFT_BOTTOM)
-        .default_pos(egui::pos2(screen.left() + 8.0, screen.bottom() - 60.0))
-        .default_width(460.0)
-        .show(ctx, |ui| ant_view_contents(ui, studio));
-    studio.compare.ant_view.open = open;
-}
+/// Width of the column of the view's controls, in points (fixed, so nothing moves).
+const CONTROLS_WIDTH: f32 = 430.0;
 
-fn ant_view_contents(ui: &mut egui::Ui, studio: &mut Studio) {
+/// The ant-by-ant view in the panel under the compare view's maps: one ant move by move or
+/// the whole iteration, with the controls in a column of fixed width and rows of fixed height
+/// (the buttons never move between clicks), and the wheel or the update beside them.
+pub fn ant_view_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let Some(comparison) = &studio.compare.current else {
         ui.label("Press Compare first: the view traces one ant of a pane's run.");
         return;
     };
     let names = comparison.names.clone();
     let ants = comparison.basis.params.ants;
+    let shown_iteration = studio.timeline.current(studio.snapshots_available());
     let view = &mut studio.compare.ant_view;
+    let wide = ui.available_width() >= CONTROLS_WIDTH * 2.0;
+    let controls = |ui: &mut egui::Ui, view: &mut AntView| {
+        ui.set_width(CONTROLS_WIDTH.min(ui.available_width()));
+        ant_controls_ui(ui, view, &names, ants, shown_iteration);
+    };
+    if wide {
+        ui.horizontal_top(|ui| {
+            ui.vertical(|ui| controls(ui, view));
+            ui.separator();
+            ui.vertical(|ui| {
+                egui::ScrollArea::vertical()
+                    .id_salt("ant-view-detail")
+                    .show(ui, |ui| ant_detail_ui(ui, view));
+            });
+        });
+    } else {
+        controls(ui, view);
+        egui::ScrollArea::vertical()
+            .id_salt("ant-view-detail")
+            .show(ui, |ui| ant_detail_ui(ui, view));
+    }
+}
+
+/// The controls: what is followed, the steps (buttons of fixed size in a fixed row), the
+/// auto-play and its speed, and where the walk or the iteration is.
+fn ant_controls_ui(
+    ui: &mut egui::Ui,
+    view: &mut AntView,
+    names: &[String; 2],
+    ants: usize,
+    shown_iteration: Option<usize>,
+) {
+    ui.horizontal(|ui| {
+        ui.selectable_value(&mut view.mode, AntMode::OneAnt, "One ant")
+            .on_hover_text("One ant of the shown iteration, move by move, with the roulette wheel of each move");
+        ui.selectable_value(&mut view.mode, AntMode::WholeIteration, "Whole iteration")
+            .on_hover_text("Every ant of the shown iteration move by move, then the evaporation, the deposits and the diffusion as separate steps");
+    });
     ui.horizontal(|ui| {
         for (pane, name) in names.iter().enumerate() {
             ui.radio_value(
@@ -54,19 +90,76 @@ fn ant_view_contents(ui: &mut egui::Ui, studio: &mut Studio) {
         }
     });
     ui.horizontal(|ui| {
-        let label = ui.label("Ant");
-        ui.add(egui::DragValue::new(&mut view.ant).range(1..=ants.max(1)))
-            .labelled_by(label.id)
-            .on_hover_text(
-                "Which of the iteration's ants to follow (the timeline picks the iteration)",
-            );
-        if let Some(trace) = view.shown_trace() {
-            ui.label(format!("of {ants}, iteration {}", trace.iteration));
+        if view.mode == AntMode::OneAnt {
+            let label = ui.label("Ant");
+            ui.add(egui::DragValue::new(&mut view.ant).range(1..=ants.max(1)))
+                .labelled_by(label.id)
+                .on_hover_text(
+                    "Which of the iteration's ants to follow (the timeline picks the iteration)",
+                );
+            ui.label(format!("of {ants}"));
+        } else {
+            ui.label(format!("all {ants} ants"));
+        }
+        if let Some(k) = shown_iteration {
+            ui.label(format!("· iteration {k}"));
         }
         if view.tracing() {
             ui.spinner();
         }
     });
+    let total = view.steps();
+    let button = |text: &str| egui::Button::new(text).min_size(egui::vec2(80.0, 0.0));
+    ui.horizontal(|ui| {
+        if ui.add(button("Back to S")).clicked() {
+            view.moves_shown = 0;
+        }
+        if ui.add(button("Move back")).clicked() {
+            view.step_by(-1);
+        }
+        if ui.add(button("Move on")).on_hover_text("One step on (→ or Return)").clicked() {
+            view.step_by(1);
+        }
+        if ui
+            .add(button("To the end"))
+            .on_hover_text("The end of the walk (at G, or where the ant died), or of the iteration's update")
+            .clicked()
+        {
+            view.moves_shown = total;
+        }
+    });
+    ui.horizontal(|ui| {
+        if ui
+            .add(button("Auto-play").selected(view.playing))
+            .on_hover_text("Step on by itself at the speed beside (Space)")
+            .clicked()
+        {
+            view.toggle_play();
+        }
+        let label = ui.label("steps/s");
+        ui.add(
+            egui::Slider::new(&mut view.steps_per_second, PLAY_SPEEDS)
+                .logarithmic(true)
+                .max_decimals(1),
+        )
+        .labelled_by(label.id);
+    });
+    let word = match view.mode {
+        AntMode::OneAnt => "move",
+        AntMode::WholeIteration => "step",
+    };
+    ui.label(format!("{word} {} / {total}", view.moves_shown.min(total)));
+}
+
+/// The wheel of the followed ant's next move, or the played iteration's stage.
+fn ant_detail_ui(ui: &mut egui::Ui, view: &AntView) {
+    match view.mode {
+        AntMode::OneAnt => one_ant_ui(ui, view),
+        AntMode::WholeIteration => iteration_ui(ui, view),
+    }
+}
+
+fn one_ant_ui(ui: &mut egui::Ui, view: &AntView) {
     let trace = match &view.trace {
         None => return,
         Some(Err(error)) => {
@@ -80,26 +173,6 @@ fn ant_view_contents(ui: &mut egui::Ui, studio: &mut Studio) {
         Some(Ok(Some(trace))) => trace,
     };
     let total = trace.moves.len();
-    ui.horizontal(|ui| {
-        let shown = &mut view.moves_shown;
-        if ui.button("Back to S").clicked() {
-            *shown = 0;
-        }
-        if ui.button("Move back").clicked() {
-            *shown = shown.saturating_sub(1);
-        }
-        if ui.button("Move on").clicked() {
-            *shown = (*shown + 1).min(total);
-        }
-        if ui
-            .button("To the end")
-            .on_hover_text("The end of the walk: at G, or where the ant died")
-            .clicked()
-        {
-            *shown = total;
-        }
-        ui.label(format!("move {} / {total}", (*shown).min(total)));
-    });
     let shown = view.moves_shown.min(total);
     if shown == total {
         ui.strong(format!(
@@ -110,13 +183,109 @@ fn ant_view_contents(ui: &mut egui::Ui, studio: &mut Studio) {
         ));
     }
     if let Some(next) = trace.moves.get(shown) {
-        wheel_ui(ui, next);
+        wheel_ui(ui, next, trace.iteration);
     }
+}
+
+/// The played iteration at its stage: the ants' moves with how many walk, arrived and died,
+/// or one stage of the update with what it touched.
+fn iteration_ui(ui: &mut egui::Ui, view: &AntView) {
+    let play = match &view.play {
+        None => return,
+        Some(Err(error)) => {
+            ui.colored_label(ui.visuals().error_fg_color, error);
+            return;
+        }
+        Some(Ok(None)) => {
+            ui.label("The run has no such iteration.");
+            return;
+        }
+        Some(Ok(Some(play))) => play,
+    };
+    let stage = view.moves_shown.min(view.steps());
+    let walking = play.longest_walk();
+    let k = play.iteration;
+    let sum = |tau: &[f64]| significant(tau.iter().sum::<f64>());
+    for text in iteration_texts(play, stage) {
+        ui.label(text);
+    }
+    match update_stage_at(play, stage) {
+        None => {
+            let step = stage.min(walking);
+            let walking_now = play.ants.iter().filter(|t| t.moves.len() > step).count();
+            let arrived = play
+                .ants
+                .iter()
+                .filter(|t| t.moves.len() <= step && t.fate == AntFate::Arrived)
+                .count();
+            let died = play.ants.len() - walking_now - arrived;
+            ui.strong(format!(
+                "Iteration {k}, the ants: move {step} of {walking} — walking {walking_now} · arrived {arrived} · died {died}"
+            ));
+            ui.label(format!(
+                "Every ant walks on τ before the update (Σ τ {}); nothing changes τ until all have walked (our reading of eq. 2, SPEC §2).",
+                sum(&play.before)
+            ));
+        }
+        Some(update) => {
+            let (cells, total) = match update {
+                UpdateStage::Evaporation => (play.evaporated_cells, play.evaporated.iter().sum::<f64>()),
+                UpdateStage::Deposits => play.deposit,
+                UpdateStage::Diffusion => play.diffusion,
+                UpdateStage::GlobalUpdate => (play.global_cells, play.after.iter().sum::<f64>()),
+            };
+            let text = match update {
+                UpdateStage::Evaporation => format!(
+                    "Evaporation: τ × (1 − ρ) = τ × {} on all {cells} free cells: Σ τ {} → {}",
+                    significant(1.0 - play.rho),
+                    sum(&play.before),
+                    significant(total)
+                ),
+                UpdateStage::Deposits => format!(
+                    "Deposits: the {} ant(s) that reached G leave Q/L_k on the {cells} cells of their paths: + {} (Σ τ {})",
+                    play.arrived(),
+                    significant(total),
+                    sum(&play.deposited)
+                ),
+                UpdateStage::Diffusion => format!(
+                    "Diffusion: each deposit spreads to its neighbours along the potential field (eqs. 9–18): {cells} cells get + {} in all (Σ τ {})",
+                    significant(total),
+                    sum(&play.diffused)
+                ),
+                UpdateStage::GlobalUpdate => format!(
+                    "Global update: the best/worst update, the τ_min floor and the MAX–MIN bounds change {cells} cells (Σ τ {})",
+                    significant(total)
+                ),
+            };
+            ui.strong(text);
+        }
+    }
+}
+
+/// The stages of the played iteration as a list, the one at `stage` marked.
+fn iteration_texts(play: &IterationPlay, stage: usize) -> Vec<String> {
+    let walking = play.longest_walk();
+    let current = update_stage_at(play, stage);
+    let mark = |on: bool| if on { "▶" } else { "  " };
+    let mut lines = vec![format!(
+        "{} 1. the ants walk ({} moves at most)",
+        mark(current.is_none()),
+        walking
+    )];
+    for (index, update) in UpdateStage::of(play).into_iter().enumerate() {
+        lines.push(format!(
+            "{} {}. {}",
+            mark(current == Some(update)),
+            index + 2,
+            super::compare_view::stage_name(update)
+        ));
+    }
+    lines
 }
 
 /// The roulette wheel of one move: the wheel as one strip (each neighbour's slice as wide
 /// as `p_ij`, the draw marked), then one row per neighbour with its bar and numbers.
-fn wheel_ui(ui: &mut egui::Ui, step: &TracedMove) {
+fn wheel_ui(ui: &mut egui::Ui, step: &TracedMove, iteration: usize) {
     ui.label(format!(
         "At {}: {} open neighbour(s). {}",
         step.from,
@@ -187,8 +356,8 @@ fn wheel_ui(ui: &mut egui::Ui, step: &TracedMove) {
             font.clone(),
             text_color,
         );
-        let bar_left = row.left() + 90.0;
-        let bar_width = (row.width() - 90.0 - 230.0).max(40.0);
+        let bar_left = row.left() + 80.0;
+        let bar_width = (row.width() - 80.0 - NUMBERS_WIDTH).max(40.0);
         let length = bar_width * candidate.probability as f32;
         let tau_share = share(candidate.tau_part, tau_sum);
         let eta_share = share(candidate.eta_part, eta_sum);
@@ -213,13 +382,14 @@ fn wheel_ui(ui: &mut egui::Ui, step: &TracedMove) {
             ETA_COLOR,
         );
         let numbers = format!(
-            "p {:.3} · τ^α {} · η^β {}",
-            candidate.probability,
-            short_number(candidate.tau_part),
-            short_number(candidate.eta_part)
+            "p {} · τ^α {} · η^β {} · τ^α·η^β {}",
+            significant(candidate.probability),
+            significant(candidate.tau_part),
+            significant(candidate.eta_part),
+            significant(candidate.weight)
         );
         painter.text(
-            egui::pos2(row.right() - 226.0, row.center().y),
+            egui::pos2(row.right() - NUMBERS_WIDTH + 4.0, row.center().y),
             egui::Align2::LEFT_CENTER,
             &numbers,
             font.clone(),
@@ -237,6 +407,15 @@ fn wheel_ui(ui: &mut egui::Ui, step: &TracedMove) {
             )
         });
     }
+    let sum = format!(
+        "Σ τ^α·η^β = {}: p_ij = τ^α·η^β / Σ (eq. 1); Σ p = {}",
+        significant(total_weight),
+        significant(step.candidates.iter().map(|c| c.probability).sum())
+    );
+    ui.label(&sum);
+    ui.small(format!(
+        "τ^α uses τ before iteration {iteration}'s update: every ant of an iteration walks on it (the map's \"τ before\")."
+    ));
     ui.horizontal(|ui| {
         ui.colored_label(TAU_COLOR, "■ pheromone τ^α");
         ui.colored_label(ETA_COLOR, "■ heuristic η^β");
@@ -296,5 +475,26 @@ pub fn ant_overlay(painter: &egui::Painter, canvas: &MapCanvas, trace: &AntTrace
         let stroke = Stroke::new(3.0, DEATH_COLOR);
         painter.line_segment([here - egui::vec2(r, r), here + egui::vec2(r, r)], stroke);
         painter.line_segment([here + egui::vec2(-r, r), here + egui::vec2(r, -r)], stroke);
+    }
+}
+
+/// Draws every ant of a played iteration on its pane's map after `stage` moves: each walk so
+/// far (orange while walking, grey once arrived, red where it died).
+pub fn colony_overlay(painter: &egui::Painter, canvas: &MapCanvas, play: &IterationPlay, stage: usize) {
+    let width = (canvas.cell_px * 0.08).clamp(1.0, 3.0);
+    for trace in &play.ants {
+        let shown = stage.min(trace.moves.len());
+        let cells = walk_so_far(trace, shown);
+        let points: Vec<egui::Pos2> = cells.iter().map(|&c| canvas.screen_centre(c)).collect();
+        let done = shown == trace.moves.len();
+        let color = match (done, trace.fate) {
+            (false, _) => WALK_COLOR,
+            (true, AntFate::Arrived) => Color32::from_gray(200),
+            (true, _) => DEATH_COLOR,
+        };
+        painter.add(egui::Shape::line(points.clone(), Stroke::new(width, color)));
+        if let Some(&here) = points.last() {
+            painter.circle_filled(here, (canvas.cell_px * 0.18).max(2.0), color);
+        }
     }
 }

@@ -1,5 +1,5 @@
 //! The cell probe: click a cell of a compare pane to see its τ over the iterations in both
-//! runs — evaporation (the fall by the factor 1 − ρ each iteration) against reinforcement
+//! runs, on a linear or a log axis — evaporation (the fall to (1 − ρ)·τ each iteration) against reinforcement
 //! (the jumps where ants deposited).
 
 use egui_plot::{Line, Plot, PlotPoints, VLine};
@@ -8,6 +8,7 @@ use super::plot::{LegendEntry, RUN_COLORS, SHOWN, legend_row, with_readable_tick
 use crate::app::planning::session::PlannerSession;
 use crate::app::studio::Studio;
 use crate::map::Cell;
+use crate::render::raster::significant;
 
 /// τ of the cell at `index` in `session`: τ(0), then after each iteration whose frame kept
 /// its pheromone (every iteration on small maps).
@@ -24,23 +25,23 @@ pub fn tau_over_iterations(session: &PlannerSession, index: usize) -> Vec<[f64; 
     initial.into_iter().chain(later).collect()
 }
 
-/// The probe's window, while a cell is probed.
-pub fn cell_probe_ui(ctx: &egui::Context, studio: &mut Studio) {
+/// The cell probe in the panel under the compare view's maps: τ of the probed cell over the
+/// iterations in both runs, on a linear or a log axis.
+pub fn cell_probe_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let Some(cell) = studio.compare.probe else {
+        ui.label("Click a cell of either map to plot its τ over the iterations here.");
         return;
     };
-    let mut open = true;
-    let screen = ctx.content_rect();
-    egui::Window::new(format!("Cell probe {cell}"))
-        .id(egui::Id::unique("cell-probe"))
-        .open(&mut open)
-        .pivot(egui::Align2::RIGHT_BOTTOM)
-        .default_pos(egui::pos2(screen.right() - 8.0, screen.bottom() - 60.0))
-        .default_size([380.0, 240.0])
-        .show(ctx, |ui| probe_contents(ui, studio, cell));
-    if !open {
-        studio.compare.probe = None;
-    }
+    ui.horizontal(|ui| {
+        let log = &mut studio.compare.probe_log_scale;
+        ui.selectable_value(log, false, "Linear τ");
+        ui.selectable_value(log, true, "Log τ")
+            .on_hover_text("A log axis shows classic ACO's small τ beside DIACO's large one");
+        if ui.button("Clear probe").clicked() {
+            studio.compare.probe = None;
+        }
+    });
+    probe_contents(ui, studio, cell);
 }
 
 fn probe_contents(ui: &mut egui::Ui, studio: &Studio, cell: Cell) {
@@ -53,8 +54,9 @@ fn probe_contents(ui: &mut egui::Ui, studio: &Studio, cell: Cell) {
     }
     let index = map.index(cell);
     ui.label(format!(
-        "τ of n = {} over the iterations: it falls by (1 − ρ) each iteration and jumps where ants deposit on it",
-        map.grid_number(cell)
+        "τ of n = {} {cell} over the iterations: each iteration it falls to (1 − ρ)·τ, i.e. by ρ = {:.0} %, and jumps where ants deposit on it",
+        map.grid_number(cell),
+        100.0 * studio.planner.params.rho
     ));
     let entries: Vec<LegendEntry> = comparison
         .names
@@ -68,23 +70,34 @@ fn probe_contents(ui: &mut egui::Ui, studio: &Studio, cell: Cell) {
         .collect();
     legend_row(ui, &entries);
     let shown = studio.timeline.current(studio.snapshots_available());
-    with_readable_ticks(Plot::new("cell-probe-plot"))
+    let log = studio.compare.probe_log_scale;
+    let mut plot = with_readable_ticks(Plot::new("cell-probe-plot"))
         .x_axis_label("iteration")
-        .y_axis_label("τ")
-        .allow_scroll(false)
-        .include_y(0.0)
-        .show(ui, |plot| {
-            for ((session, name), color) in comparison
-                .sessions
-                .iter()
-                .zip(&comparison.names)
-                .zip(RUN_COLORS)
-            {
-                let points = tau_over_iterations(session, index);
-                plot.line(Line::new(name.clone(), PlotPoints::from(points)).color(color));
+        .y_axis_label(if log { "τ (log axis)" } else { "τ" })
+        .allow_scroll(false);
+    if log {
+        plot = plot.y_axis_formatter(|mark, _| significant(10f64.powf(mark.value)));
+    } else {
+        plot = plot.include_y(0.0);
+    }
+    plot.show(ui, |plot| {
+        for ((session, name), color) in comparison
+            .sessions
+            .iter()
+            .zip(&comparison.names)
+            .zip(RUN_COLORS)
+        {
+            let mut points = tau_over_iterations(session, index);
+            if log {
+                points.retain(|p| p[1] > 0.0);
+                points.iter_mut().for_each(|p| p[1] = p[1].log10());
             }
-            if let Some(k) = shown {
-                plot.vline(VLine::new("shown iteration", k as f64).color(SHOWN));
-            }
-        });
+            plot.line(Line::new(name.clone(), PlotPoints::from(points)).color(color));
+        }
+        if let Some(k) = shown {
+            plot.vline(VLine::new("shown iteration", k as f64).color(SHOWN));
+        }
+    })
+    .response
+    .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "cell probe plot"));
 }

@@ -5,17 +5,22 @@
 //! improvement does.
 
 use super::ablation_chart::ablation_chart_ui;
-use super::ant_view::ant_overlay;
-use super::legend::colour_legend_ui;
+use super::ant_view::{ant_overlay, ant_view_ui, colony_overlay};
+use super::cell_probe::cell_probe_ui;
+use super::legend::{colour_legend_ui, path_key_ui};
+use super::paper_card::paper_card_ui;
 use super::map_view::MapCanvas;
 use super::plot::{
     CONVERGENCE_MIN_HEIGHT, Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui,
 };
-use super::scene::{Overlays, SceneCache, SceneKey, session_scene, session_scene_in_range};
+use super::scene::{
+    Overlays, PheromoneShown, SceneCache, SceneKey, session_scene, session_scene_in_range,
+};
 use super::slides::{SlidePart, SlideRegions};
 use super::status::cell_readout;
 use crate::app::planning::teaching::{switch_label, switch_text};
-use crate::app::planning::{Comparison, PaneConfig};
+use crate::app::planning::ant_view::{AntMode, UpdateStage, update_stage_at};
+use crate::app::planning::{Comparison, LowerView, PaneConfig};
 use crate::app::studio::Studio;
 use crate::map::Cell;
 use crate::plan::batch::SEEDS;
@@ -164,8 +169,6 @@ fn compare_controls_ui(
         {
             studio.start_compare();
         }
-        ui.toggle_value(&mut studio.compare.ant_view.open, "Ant by ant")
-            .on_hover_text("Follow one ant of the shown iteration move by move: the roulette wheel of each move, and where it dies");
         ui.checkbox(&mut studio.compare.shared_scale, "One colour scale")
             .on_hover_text(
                 "Draw both heat maps on one value range, so equal colours mean equal τ (off: each pane is stretched over its own range, which makes a weak colony look as strong as a strong one)",
@@ -173,6 +176,10 @@ fn compare_controls_ui(
         ui.selectable_value(&mut studio.layers.scale, Scale::Linear, "Linear");
         ui.selectable_value(&mut studio.layers.scale, Scale::Log, "Log")
             .on_hover_text("A log scale shows the faint trails next to the strong ones");
+        ui.selectable_value(&mut studio.compare.tau_before_update, false, "τ after")
+            .on_hover_text("The maps show τ after the shown iteration's update (evaporation and deposits)");
+        ui.selectable_value(&mut studio.compare.tau_before_update, true, "τ before")
+            .on_hover_text("The maps show τ before the shown iteration's update: what its ants walked on, the τ the ant-by-ant wheel uses");
         if !studio.compare.earlier.is_empty() {
             let shown = studio
                 .compare
@@ -213,37 +220,116 @@ fn compare_controls_ui(
     });
 }
 
-/// The compare view: the controls, then the statistics table (bottom) and the shared
-/// convergence plot (above it) in resizable panels, and the two maps in the rest.
+/// The least height of a map in the compare view, in points: below it a class cannot read
+/// the cells.
+pub const MAP_MIN_HEIGHT: f32 = 180.0;
+/// The rows around each map: its header, its readout, the shared legend and the path key.
+const MAP_CHROME_HEIGHT: f32 = 4.0 * 24.0;
+
+/// The compare view: the controls, then one panel for the plots, the statistics, the ant by
+/// ant or the cell probe (under the maps; beside them while presenting, where the enlarged
+/// text leaves too little height for both), and the two maps in the rest. Nothing floats
+/// over the maps or the plots.
 pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut CompareCanvases) {
     compare_controls_ui(ui, studio, &mut canvases.wanted_slide);
-    let full_height = ui.available_height();
-    // Presentation mode has a panel of its own: the size dragged at the normal zoom would take
-    // half of the enlarged view and squeeze the maps.
     let presenting = studio.compare.presentation;
-    let panel_id = if presenting {
-        "compare-lower-presenting"
+    let lower = if presenting {
+        // Presentation mode has a panel of its own: the size chosen at the normal zoom would
+        // not fit the enlarged view.
+        let width = (ui.available_width() * 0.5).max(360.0);
+        egui::Panel::right("compare-lower-presenting")
+            .exact_size(width)
+            .resizable(false)
+            .show(ui, |ui| lower_panel_ui(ui, studio))
+            .response
+            .rect
     } else {
-        "compare-lower"
+        let full_height = ui.available_height();
+        // A fixed share of the height, so the plots and the maps keep their room as the
+        // window resizes, but never so much that the maps fall under their least height.
+        let height = (full_height * 0.52)
+            .max(LOWER_PANEL_MIN_HEIGHT)
+            .min((full_height - MAP_MIN_HEIGHT - MAP_CHROME_HEIGHT).max(LOWER_PANEL_MIN_HEIGHT));
+        egui::Panel::bottom("compare-lower")
+            .exact_size(height)
+            .resizable(false)
+            .show(ui, |ui| lower_panel_ui(ui, studio))
+            .response
+            .rect
     };
-    let share = if presenting { 0.38 } else { 0.52 };
-    // The panel under the maps shows the convergence plots or the statistics, each in the
-    // whole panel, a fixed share of the height so both keep their room as the window resizes.
-    let lower = egui::Panel::bottom(panel_id)
-        .exact_size((full_height * share).max(LOWER_PANEL_MIN_HEIGHT))
-        .show(ui, |ui| lower_panel_ui(ui, studio))
-        .response
-        .rect;
     canvases.regions = SlideRegions {
-        plots: (!studio.compare.statistics_shown).then_some(lower),
-        statistics: studio.compare.statistics_shown.then_some(lower),
+        plots: (studio.compare.lower == LowerView::Convergence).then_some(lower),
+        statistics: (studio.compare.lower == LowerView::Statistics).then_some(lower),
         window: Some(ui.ctx().content_rect()),
         ..SlideRegions::default()
     };
+    let maps_rect = maps_ui(ui, studio, canvases, true);
+    canvases.regions.maps = maps_rect;
+}
+
+/// The pheromone pane `side` shows and its words: the frame's after its iteration's update,
+/// before it, or a stage of the played iteration of the ant-by-ant view.
+fn pheromone_shown(studio: &Studio, side: usize) -> (PheromoneShown, Option<&[f64]>, String) {
+    let view = &studio.compare.ant_view;
+    if view.open
+        && view.mode == AntMode::WholeIteration
+        && view.pane == side
+        && let Some(play) = view.shown_play()
+    {
+        let stage = view.moves_shown.min(view.steps());
+        return match update_stage_at(play, stage) {
+            Some(update) => (
+                PheromoneShown::PlayedStage(stage),
+                Some(update.pheromone(play)),
+                format!("τ after {} (iteration {})", stage_name(update), play.iteration),
+            ),
+            None => (
+                PheromoneShown::PlayedStage(stage),
+                Some(play.before.as_slice()),
+                format!("τ before iteration {}'s update: what its ants walk on", play.iteration),
+            ),
+        };
+    }
+    let shown = studio.timeline.current(studio.snapshots_available());
+    let k = shown.unwrap_or(0);
+    if studio.compare.tau_before_update {
+        (
+            PheromoneShown::BeforeUpdate,
+            None,
+            format!("τ before iteration {k}'s update"),
+        )
+    } else {
+        (
+            PheromoneShown::AfterUpdate,
+            None,
+            format!("τ after iteration {k}'s update"),
+        )
+    }
+}
+
+/// What a stage of the update is called on the map.
+pub fn stage_name(stage: UpdateStage) -> &'static str {
+    match stage {
+        UpdateStage::Evaporation => "evaporation",
+        UpdateStage::Deposits => "the deposits",
+        UpdateStage::Diffusion => "the diffusion",
+        UpdateStage::GlobalUpdate => "the global update",
+    }
+}
+
+/// The two maps side by side with their headers, readouts, the colour legend and the key of
+/// the path colours; returns where they were drawn. `interactive`: hovering reads a cell out
+/// and a click probes it (off for a slide, which shows neither hint nor hover).
+pub fn maps_ui(
+    ui: &mut egui::Ui,
+    studio: &mut Studio,
+    canvases: &mut CompareCanvases,
+    interactive: bool,
+) -> Option<egui::Rect> {
     let optimal = studio.optimal_path().cloned();
     let Some(comparison) = &studio.compare.current else {
         ui.label("Press Compare (or Space) to run both panes' configurations side by side.");
-        return;
+        return None;
     };
     let sessions = &comparison.sessions;
     let shown = studio.timeline.current(studio.snapshots_available());
@@ -252,12 +338,20 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         .as_ref()
         .filter(|_| studio.layers.optimal)
         .map(|p| p.cells.as_slice());
-    let hovered = canvases.hovered;
+    let hovered = canvases.hovered.filter(|_| interactive);
     let frames = sessions
         .each_ref()
         .map(|session| shown.and_then(|k| session.snapshots.get(k - 1)));
+    let shown_pheromone = [0, 1].map(|side| pheromone_shown(studio, side));
+    let overlays = |side: usize| Overlays {
+        optimal: optimal_cells,
+        pheromone: shown_pheromone[side].1,
+        before_update: shown_pheromone[side].0 == PheromoneShown::BeforeUpdate,
+        ..Overlays::default()
+    };
     let mut scenes = [0, 1].map(|i| {
-        let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], hovered, None);
+        let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], hovered, None)
+            .showing(shown_pheromone[i].0);
         canvases.own_scale[i].get(key, || {
             session_scene(
                 map,
@@ -265,10 +359,7 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                 frames[i],
                 &studio.layers,
                 hovered,
-                Overlays {
-                    optimal: optimal_cells,
-                    ..Overlays::default()
-                },
+                overlays(i),
             )
         })
     });
@@ -279,24 +370,26 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         .flatten();
     if let Some(shared) = shared {
         scenes = [0, 1].map(|i| {
-            let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], hovered, Some(shared));
+            let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], hovered, Some(shared))
+                .showing(shown_pheromone[i].0);
             canvases.shared_scale[i].get(key, || {
                 session_scene_in_range(
                     map,
                     &sessions[i],
                     frames[i],
                     &studio.layers,
-                    (hovered, optimal_cells),
+                    (hovered, overlays(i)),
                     shared,
                 )
             })
         });
     }
     let ants = comparison.basis.params.ants;
-    // Room under the maps for the readout and, on the shared scale, the one legend.
-    let legend_height = 32.0;
-    let height = (ui.available_height() - 48.0 - legend_height).max(80.0);
+    let row = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
+    // Room under the maps for the readout, the one legend and the path key.
+    let chrome = if interactive { 4.0 } else { 3.0 } * row + 40.0;
     let width = (ui.available_width() / 2.0 - 8.0).max(120.0);
+    let height = (ui.available_height() - chrome).max(80.0).min(width);
     let mut hovered_now = None;
     let mut probe_clicked = None;
     let maps = ui.horizontal(|ui| {
@@ -310,9 +403,16 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                 let arrived = frame.map_or_else(String::new, |f| {
                     format!(" · arrived {}/{ants}", f.record.successes)
                 });
-                ui.label(format!("{name}: best so far {best}{arrived}"));
-                let (response, painter) =
-                    ui.allocate_painter(egui::vec2(width, height), egui::Sense::click());
+                ui.add(
+                    egui::Label::new(format!("{name}: best so far {best}{arrived}")).truncate(),
+                );
+                ui.add(egui::Label::new(egui::RichText::new(&shown_pheromone[side].2).small()).truncate());
+                let sense = if interactive {
+                    egui::Sense::click()
+                } else {
+                    egui::Sense::hover()
+                };
+                let (response, painter) = ui.allocate_painter(egui::vec2(width, height), sense);
                 response.widget_info(|| {
                     egui::WidgetInfo::labeled(
                         egui::Role::Canvas,
@@ -323,33 +423,32 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                 if canvas.cell_px <= 0.0 || canvas.last_rect.size() != response.rect.size() {
                     canvas.fit(response.rect.size(), map.width(), map.height());
                 }
-                canvas.paint(
-                    ui,
-                    &painter.with_clip_rect(response.rect),
-                    response.rect,
-                    scene,
-                );
+                let clipped = painter.with_clip_rect(response.rect);
+                canvas.paint(ui, &clipped, response.rect, scene);
                 let view = &studio.compare.ant_view;
-                if view.open
-                    && view.pane == side
-                    && let Some(trace) = view.shown_trace()
-                {
-                    ant_overlay(
-                        &painter.with_clip_rect(response.rect),
-                        canvas,
-                        trace,
-                        view.moves_shown,
-                    );
+                if view.open && view.pane == side {
+                    match view.mode {
+                        AntMode::OneAnt => {
+                            if let Some(trace) = view.shown_trace() {
+                                ant_overlay(&clipped, canvas, trace, view.moves_shown);
+                            }
+                        }
+                        AntMode::WholeIteration => {
+                            if let Some(play) = view.shown_play() {
+                                colony_overlay(&clipped, canvas, play, view.moves_shown);
+                            }
+                        }
+                    }
                 }
-                if let Some(pos) = response.hover_pos() {
+                if interactive && let Some(pos) = response.hover_pos() {
                     hovered_now = canvas.cell_at(response.rect.min, pos, map.width(), map.height());
                 }
-                if response.clicked() && hovered_now.is_some() {
+                if interactive && response.clicked() && hovered_now.is_some() {
                     probe_clicked = hovered_now;
                 }
                 if let Some(cell) = studio.compare.probe {
                     let half = canvas.cell_px * 0.5;
-                    painter.with_clip_rect(response.rect).rect_stroke(
+                    clipped.rect_stroke(
                         egui::Rect::from_center_size(
                             canvas.screen_centre(cell),
                             egui::vec2(2.0 * half, 2.0 * half),
@@ -359,21 +458,23 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
                         egui::StrokeKind::Outside,
                     );
                 }
-                let readout = hovered.map_or_else(
-                    || {
-                        "Hover a cell for its τ in both panes; click it for τ over the iterations"
-                            .to_owned()
-                    },
-                    |cell| {
-                        cell_readout(
-                            map,
-                            cell,
-                            Some(&sessions[side]),
-                            frame.map(|f| f.record.iteration),
-                        )
-                    },
-                );
-                ui.add(egui::Label::new(egui::RichText::new(readout).monospace()).truncate());
+                if interactive {
+                    let readout = hovered.map_or_else(
+                        || {
+                            "Hover a cell for its τ in both panes; click it for τ over the iterations"
+                                .to_owned()
+                        },
+                        |cell| {
+                            cell_readout(
+                                map,
+                                cell,
+                                Some(&sessions[side]),
+                                frame.map(|f| f.record.iteration),
+                            )
+                        },
+                    );
+                    ui.add(egui::Label::new(egui::RichText::new(readout).monospace()).truncate());
+                }
                 if shared.is_none()
                     && let Some(legend) = &scene.legend
                 {
@@ -392,11 +493,23 @@ pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut Co
         });
         maps_rect = maps_rect.union(legend.response.rect);
     }
-    canvases.regions.maps = Some(maps_rect);
-    canvases.hovered = hovered_now;
-    if probe_clicked.is_some() {
-        studio.compare.probe = probe_clicked;
+    let key = ui.scope(|ui| {
+        ui.set_width(2.0 * width + 8.0);
+        path_key_ui(ui, &studio.layers);
+    });
+    maps_rect = maps_rect.union(key.response.rect);
+    if interactive {
+        canvases.hovered = hovered_now;
+        if let Some(cell) = probe_clicked {
+            studio.compare.probe = Some(cell);
+            // The probe shows in the panel under the maps; it takes the panel only from the
+            // plots, never from the ant by ant or the statistics the lecture is on.
+            if studio.compare.lower == LowerView::Convergence {
+                studio.compare.show_below(LowerView::CellProbe);
+            }
+        }
     }
+    Some(maps_rect)
 }
 
 /// The bottom of the shared log colour scale, as a fraction of its top (four decades).
@@ -424,27 +537,59 @@ fn shared_colour_scale(
 const LOWER_PANEL_MIN_HEIGHT: f32 =
     24.0 + 20.0 + CONVERGENCE_MIN_HEIGHT + ARRIVALS_PLOT_MIN_HEIGHT + 16.0;
 
-/// The panel under the maps: a choice of the convergence plots or the statistics, and the
-/// one chosen in the rest of the panel.
+/// The panel under the maps: its tabs (the convergence plots, the statistics, the ant by ant,
+/// the cell probe) and the one chosen in the rest of the panel.
 fn lower_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.horizontal(|ui| {
         let compare = &mut studio.compare;
-        ui.selectable_value(&mut compare.statistics_shown, false, "Convergence")
-            .on_hover_text("The two runs' best-so-far and mean lengths per iteration, and the ants that arrived");
-        ui.selectable_value(&mut compare.statistics_shown, true, "Statistics")
-            .on_hover_text("Every preset and ablation over many seeds, as a table or as the ablation chart");
+        for view in LowerView::ALL {
+            let help = match view {
+                LowerView::Convergence => "The two runs' best-so-far and mean lengths per iteration, and the ants that arrived",
+                LowerView::Statistics => "Every preset and ablation over many seeds, as a table or as the ablation chart",
+                LowerView::AntByAnt => "Follow one ant of the shown iteration move by move (its roulette wheel, where it dies), or play the whole iteration (→ or Return steps, Space plays)",
+                LowerView::CellProbe => "τ of the clicked cell over the iterations, in both runs",
+            };
+            let label = match (view, compare.probe) {
+                (LowerView::CellProbe, Some(cell)) => format!("Cell probe {cell}"),
+                _ => view.label().to_owned(),
+            };
+            if ui
+                .selectable_label(compare.lower == view, label)
+                .on_hover_text(help)
+                .clicked()
+            {
+                compare.show_below(view);
+            }
+        }
     });
-    if studio.compare.statistics_shown {
-        stats_ui(ui, studio);
-    } else {
-        convergence_ui(ui, studio);
+    match studio.compare.lower {
+        LowerView::Convergence => convergence_ui(ui, studio),
+        LowerView::Statistics => stats_ui(ui, studio, false),
+        LowerView::AntByAnt => ant_view_ui(ui, studio),
+        LowerView::CellProbe => cell_probe_ui(ui, studio),
     }
 }
 
 /// The convergence plot of the two runs (two thirds of the height) over the plot of the
-/// ants that arrived.
-fn convergence_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+/// ants that arrived, and the card of the paper's §5.1 figures beside them when it is on.
+pub fn convergence_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let optimum = studio.optimal_cost();
+    if studio.compare.paper_card && studio.compare.current.is_some() {
+        let card_width = (ui.available_width() * 0.4).clamp(260.0, 420.0);
+        egui::Panel::right("paper-card")
+            .exact_size(card_width)
+            .resizable(false)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical()
+                    .id_salt("paper-card-scroll")
+                    .show(ui, |ui| paper_card_ui(ui, studio, optimum));
+            });
+    }
+    plots_ui(ui, studio, optimum);
+}
+
+/// The two plots of [`convergence_ui`].
+fn plots_ui(ui: &mut egui::Ui, studio: &Studio, optimum: Option<f64>) {
     let Some(comparison) = &studio.compare.current else {
         ui.label("Compare (Space) runs both panes and plots their convergence here.");
         return;
@@ -476,8 +621,17 @@ fn convergence_ui(ui: &mut egui::Ui, studio: &mut Studio) {
 }
 
 /// The multi-seed statistics of every preset and ablation, as a table or as the ablation
-/// chart, with progress and cancel.
-pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+/// chart, with progress and cancel; `complete` (a slide) draws every row without scrolling
+/// and without the controls.
+pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio, complete: bool) {
+    if !complete {
+        stats_controls_ui(ui, studio);
+    }
+    stats_body_ui(ui, studio, complete);
+}
+
+/// The seeds, Run / Cancel and Table / Chart of the statistics.
+fn stats_controls_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.horizontal(|ui| {
         let label = ui.label(SEEDS.label);
         let range = SEEDS.drag_range().unwrap_or(1.0..=1.0);
@@ -497,8 +651,13 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         }
         ui.selectable_value(&mut studio.compare.stats_as_chart, false, "Table");
         ui.selectable_value(&mut studio.compare.stats_as_chart, true, "Chart")
-            .on_hover_text("What each switch buys: the gap to A* with its confidence interval, DIACO minus one and ACO plus one");
+            .on_hover_text("What each switch buys: the gap to A* and the first-best and stable iterations, with their confidence intervals, DIACO minus one and ACO plus one");
     });
+}
+
+/// The table, the chart, the progress or the error of the statistics.
+fn stats_body_ui(ui: &mut egui::Ui, studio: &Studio, complete: bool) {
+    let iterations = studio.planner.params.iterations;
     let Some(job) = &studio.compare.stats else {
         return;
     };
@@ -518,9 +677,13 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             ui.colored_label(ui.visuals().error_fg_color, error);
         }
         Some(Ok(rows)) if studio.compare.stats_as_chart => {
-            egui::ScrollArea::vertical()
-                .id_salt("ablation-chart")
-                .show(ui, |ui| ablation_chart_ui(ui, rows));
+            if complete {
+                ablation_chart_ui(ui, rows, iterations);
+            } else {
+                egui::ScrollArea::vertical()
+                    .id_salt("ablation-chart")
+                    .show(ui, |ui| ablation_chart_ui(ui, rows, iterations));
+            }
         }
         Some(Ok(rows)) => {
             let spread = |s: Option<crate::plan::metrics::Spread>| {
@@ -529,7 +692,6 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                     |s| format!("{:.0} / {:.1} / {:.0}", s.median, s.mean, s.p90),
                 )
             };
-            let iterations = studio.planner.params.iterations;
             let never = iterations + 1;
             let headers: [(&str, String); 8] = [
                 ("algorithm", "The preset or ablation; every row runs the panel's ants, iterations and constants on seeds 1..=N".to_owned()),
@@ -546,7 +708,11 @@ pub fn stats_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 // The header stays put while the rows scroll under it.
                 // The rows scroll within the panel's height rather than growing it over the
                 // maps.
-                let height = (ui.available_height() - row_height).max(row_height);
+                let height = if complete {
+                    f32::INFINITY
+                } else {
+                    (ui.available_height() - row_height).max(row_height)
+                };
                 let mut table = TableBuilder::new(ui)
                     .id_salt("stats-table")
                     .striped(true)

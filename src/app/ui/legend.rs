@@ -2,7 +2,7 @@
 //! colour means in τ, η or whatever the field is), the field's name and the scale.
 
 use crate::render::colormap::{Scale, viridis};
-use crate::render::layers::Legend;
+use crate::render::layers::{LayerSet, Legend, PathStyle};
 
 /// How many values the legend writes under its bar.
 const TICKS: usize = 5;
@@ -126,4 +126,54 @@ mod tests {
         );
         assert_eq!(with_significant_digits(0.0, 3), "0");
     }
+}
+
+/// The key of the path colours on the maps: one sample line per path layer that is on, in
+/// the colour and width the layer draws with (`PathStyle::stroke`).
+pub fn path_key_ui(ui: &mut egui::Ui, layers: &LayerSet) {
+    let entries = [
+        (layers.best_so_far, PathStyle::BestSoFar, "best so far"),
+        (layers.iteration_best, PathStyle::IterationBest, "iteration best"),
+        (layers.iteration_worst, PathStyle::IterationWorst, "iteration worst"),
+        (layers.optimal, PathStyle::Optimal, "A* optimum"),
+        (layers.ant_paths, PathStyle::Ant, "ants that arrived"),
+        (layers.ant_paths, PathStyle::DeadAnt, "ants that died"),
+    ];
+    let shown: Vec<(PathStyle, &str)> = entries
+        .into_iter()
+        .filter(|(on, _, _)| *on)
+        .map(|(_, style, name)| (style, name))
+        .collect();
+    if shown.is_empty() {
+        return;
+    }
+    let response = ui
+        .horizontal_wrapped(|ui| {
+            ui.spacing_mut().item_spacing.x = 4.0;
+            ui.small("Paths:");
+            for (style, name) in &shown {
+                let ([r, g, b, a], width_cells) = style.stroke();
+                let size = egui::vec2(22.0, ui.text_style_height(&egui::TextStyle::Small));
+                let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
+                // A thin layer's translucent stroke would vanish in a key: at least 2 points,
+                // at least half opaque.
+                let stroke = egui::Stroke::new(
+                    (width_cells as f32 * 16.0).max(2.0),
+                    egui::Color32::from_rgba_unmultiplied(r, g, b, a.max(160)),
+                );
+                ui.painter()
+                    .line_segment([rect.left_center(), rect.right_center()], stroke);
+                ui.small(*name);
+                ui.add_space(6.0);
+            }
+        })
+        .response;
+    let names: Vec<&str> = shown.iter().map(|(_, name)| *name).collect();
+    response.widget_info(|| {
+        egui::WidgetInfo::labeled(
+            egui::Role::Image,
+            true,
+            format!("path key: {}", names.join(", ")),
+        )
+    });
 }

@@ -47,6 +47,8 @@ pub enum MenuRequest {
     ShowRobot,
     /// Open the message log.
     ShowMessages,
+    /// Show the Compare & teach tab (the paper's example opened).
+    ShowCompare,
 }
 
 fn shape_ui(ui: &mut egui::Ui, shape: &mut MapShape, with_random: bool) {
@@ -151,6 +153,17 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
                             }
                             ui.close();
                         }
+                    }
+                    ui.separator();
+                    if ui
+                        .button(crate::app::planning::paper::PAPER_EXAMPLE_LABEL)
+                        .on_hover_text("The paper's experiment in one click: Compare & teach with ACO vs DIACO, start top-left, goal bottom-right, K = 500, and a card with the paper's figures beside ours")
+                        .clicked()
+                    {
+                        if studio.open_paper_example() {
+                            request = MenuRequest::ShowCompare;
+                        }
+                        ui.close();
                     }
                 });
                 ui.menu_button("Open recent", |ui| {

@@ -32,22 +32,35 @@ pub struct Overlays<'a> {
     pub footprint_band: Option<&'a [u8]>,
     /// The place too narrow for the robot.
     pub too_narrow: Option<Cell>,
+    /// Pheromone to show instead of the frame's (a stage of a played iteration).
+    pub pheromone: Option<&'a [f64]>,
+    /// Show the pheromone before the frame's iteration updated it (what its ants walked on)
+    /// rather than after.
+    pub before_update: bool,
+}
+
+/// Which pheromone a compare pane shows, for the scene cache's key.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PheromoneShown {
+    /// The frame's: after its iteration's update.
+    #[default]
+    AfterUpdate,
+    /// Before the frame's iteration's update: what its ants walked on.
+    BeforeUpdate,
+    /// A stage of a played iteration (see `AntView::moves_shown`).
+    PlayedStage(usize),
 }
 
 /// [`session_scene`] with the heat map coloured over `range` (a scale shared by two views),
-/// with the `hovered` cell and the `optimal` path as given.
+/// with the `hovered` cell and the `overlays` as given.
 pub fn session_scene_in_range(
     map: &GridMap,
     session: &PlannerSession,
     frame: Option<&Snapshot>,
     layers: &LayerSet,
-    (hovered, optimal): (Option<Cell>, Option<&[Cell]>),
+    (hovered, overlays): (Option<Cell>, Overlays<'_>),
     range: ValueRange,
 ) -> MapScene {
-    let overlays = Overlays {
-        optimal,
-        ..Overlays::default()
-    };
     scene_of(
         map,
         session,
@@ -66,8 +79,14 @@ fn scene_of(
     (hovered, overlays): (Option<Cell>, Overlays<'_>),
     range: Option<ValueRange>,
 ) -> MapScene {
+    // Before the update of iteration k is after the update of k − 1 (τ(0) for k = 1).
+    let shown_iteration = |f: &Snapshot| {
+        f.record
+            .iteration
+            .saturating_sub(usize::from(overlays.before_update))
+    };
     let pheromone: Option<Vec<f64>> = frame
-        .and_then(|f| session.pheromone_at(f.record.iteration))
+        .and_then(|f| session.pheromone_at(shown_iteration(f)))
         .map(|values| values.iter().map(|&v| f64::from(v)).collect());
     let view = session.view.as_ref();
     let kernel = view
@@ -75,8 +94,9 @@ fn scene_of(
         .zip(hovered)
         .and_then(|(kernels, cell)| kernels.get(map.index(cell)).map(|k| (cell, k.as_slice())));
     let data = SceneData {
-        pheromone: pheromone
-            .as_deref()
+        pheromone: overlays
+            .pheromone
+            .or(pheromone.as_deref())
             .or(view.map(|v| v.initial_pheromone.as_slice())),
         initial_pheromone: view.map(|v| v.initial_pheromone.as_slice()),
         heuristic: view.map(|v| v.heuristic.as_slice()),
@@ -113,6 +133,8 @@ pub struct SceneKey {
     footprint_lethal: Option<u64>,
     /// The place the Robot tab found too narrow for the robot.
     too_narrow: Option<Cell>,
+    /// Which pheromone is shown.
+    pheromone: PheromoneShown,
 }
 
 impl SceneKey {
@@ -143,7 +165,14 @@ impl SceneKey {
                 .filter(|_| studio.layers.footprint_band)
                 .map(f64::to_bits),
             too_narrow: studio.robot.too_narrow(),
+            pheromone: PheromoneShown::AfterUpdate,
         }
+    }
+
+    /// The key with `pheromone` shown instead of the frame's after its update.
+    pub fn showing(mut self, pheromone: PheromoneShown) -> Self {
+        self.pheromone = pheromone;
+        self
     }
 }
 
@@ -257,6 +286,7 @@ fn compose_editor_scene(studio: &mut Studio) -> MapScene {
                     optimal: optimal.as_deref(),
                     footprint_band: band,
                     too_narrow: studio.robot.too_narrow(),
+                    ..Overlays::default()
                 },
             )
         }
@@ -345,6 +375,7 @@ mod tests {
             range: None,
             footprint_lethal: None,
             too_narrow: None,
+            pheromone: PheromoneShown::AfterUpdate,
         }
     }
 

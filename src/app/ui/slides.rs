@@ -1,12 +1,16 @@
-//! Slides: a part of the compare view (the two maps with their legend, the plots, the
-//! statistics, or the whole window with the ant-by-ant and cell-probe windows) saved as a PNG
-//! exactly as it is drawn, from a screenshot of the window.
+//! Slides: a part of the compare view (the two maps with their legend and path key, the
+//! plots, the statistics) drawn again for the picture alone — by the view's own code, in a
+//! context of its own rendered off screen with egui's wgpu renderer, complete (every row of the
+//! statistics, unscrolled) and without the hover readouts, hints, tooltips or pointer — and
+//! saved as a PNG; or the whole window as it is on screen, from a screenshot.
 
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, Sender};
 
+use super::compare_view::{CompareCanvases, convergence_ui, maps_ui, stats_ui};
 use crate::app::studio::Studio;
+use eframe::egui_wgpu;
 
 /// The parts of the compare view a slide can show.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -17,7 +21,7 @@ pub enum SlidePart {
     Plots,
     /// The statistics table or the ablation chart.
     Statistics,
-    /// The whole window, with the ant-by-ant and cell-probe windows where they are open.
+    /// The whole window as it is on screen.
     Window,
 }
 
@@ -75,6 +79,133 @@ impl SlideRegions {
     }
 }
 
+/// The least and the most height of a slide drawn for itself, in points.
+const SLIDE_HEIGHT: std::ops::RangeInclusive<f32> = 120.0..=4000.0;
+
+/// Draws `part` of the compare view into a picture of its own, `size` points large (the
+/// statistics as tall as all their rows need), at `pixels_per_point`, with the style of
+/// `style`; `render_state` is the app's wgpu device.
+pub fn render_part(
+    render_state: &egui_wgpu::RenderState,
+    style: Arc<egui::Style>,
+    pixels_per_point: f32,
+    size: egui::Vec2,
+    studio: &mut Studio,
+    part: SlidePart,
+) -> Result<image::RgbaImage, String> {
+    let ctx = egui::Context::default();
+    ctx.set_global_style(style);
+    let mut canvases = CompareCanvases::default();
+    let mut draw = |ui: &mut egui::Ui, studio: &mut Studio| match part {
+        SlidePart::Maps => {
+            maps_ui(ui, studio, &mut canvases, false);
+        }
+        SlidePart::Plots => convergence_ui(ui, studio),
+        SlidePart::Statistics | SlidePart::Window => stats_ui(ui, studio, true),
+    };
+    let input = |size: egui::Vec2| {
+        let mut input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
+            ..egui::RawInput::default()
+        };
+        input
+            .viewports
+            .entry(egui::ViewportId::ROOT)
+            .or_default()
+            .native_pixels_per_point = Some(pixels_per_point);
+        input
+    };
+    // The statistics take the height all their rows need: measured in a first, tall pass.
+    let size = if part == SlidePart::Statistics {
+        let mut used = 0.0_f32;
+        let _ = ctx.run_ui(input(egui::vec2(size.x, *SLIDE_HEIGHT.end())), |ui| {
+            egui::CentralPanel::default().show(ui, |ui| {
+                draw(ui, studio);
+                used = ui.min_rect().height();
+            });
+        });
+        egui::vec2(size.x, (used + 24.0).clamp(*SLIDE_HEIGHT.start(), *SLIDE_HEIGHT.end()))
+    } else {
+        size
+    };
+    // A few passes: the first lays out and loads the fonts, the plots fit their bounds on
+    // the next.
+    let mut output = None;
+    let mut textures = Vec::new();
+    for _ in 0..3 {
+        let pass = ctx.run_ui(input(size), |ui| {
+            egui::CentralPanel::default().show(ui, |ui| draw(ui, studio));
+        });
+        textures.extend(pass.textures_delta.set.clone());
+        output = Some(pass);
+    }
+    let output = output.ok_or("nothing was drawn")?;
+    let jobs = ctx.tessellate(output.shapes, output.pixels_per_point);
+    let width = (size.x * pixels_per_point).round() as u32;
+    let height = (size.y * pixels_per_point).round() as u32;
+    crate::render::gpu::check_size(width, height).map_err(|e| e.to_string())?;
+    let (device, queue) = (&render_state.device, &render_state.queue);
+    let format = egui_wgpu::wgpu::TextureFormat::Rgba8Unorm;
+    let mut renderer =
+        egui_wgpu::Renderer::new(device, format, egui_wgpu::RendererOptions::default());
+    for (id, images) in textures {
+        for image in &images {
+            renderer.update_texture(device, queue, id, image);
+        }
+    }
+    let screen = egui_wgpu::ScreenDescriptor {
+        size_in_pixels: [width, height],
+        pixels_per_point,
+    };
+    let mut encoder = device.create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor {
+        label: Some("slide"),
+    });
+    let buffers = renderer.update_buffers(device, queue, &mut encoder, &jobs, &screen);
+    let texture = device.create_texture(&egui_wgpu::wgpu::TextureDescriptor {
+        label: Some("slide"),
+        size: egui_wgpu::wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: egui_wgpu::wgpu::TextureDimension::D2,
+        format,
+        usage: egui_wgpu::wgpu::TextureUsages::RENDER_ATTACHMENT
+            | egui_wgpu::wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = texture.create_view(&egui_wgpu::wgpu::TextureViewDescriptor::default());
+    {
+        let background = ctx.global_style().visuals.panel_fill;
+        let [r, g, b, a] = background.to_normalized_gamma_f32();
+        let mut pass = encoder
+            .begin_render_pass(&egui_wgpu::wgpu::RenderPassDescriptor {
+                label: Some("slide"),
+                color_attachments: &[Some(egui_wgpu::wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    resolve_target: None,
+                    ops: egui_wgpu::wgpu::Operations {
+                        load: egui_wgpu::wgpu::LoadOp::Clear(egui_wgpu::wgpu::Color {
+                            r: f64::from(r),
+                            g: f64::from(g),
+                            b: f64::from(b),
+                            a: f64::from(a),
+                        }),
+                        store: egui_wgpu::wgpu::StoreOp::Store,
+                    },
+                    depth_slice: None,
+                })],
+                ..Default::default()
+            })
+            .forget_lifetime();
+        renderer.render(&mut pass, &jobs, &screen);
+    }
+    queue.submit(buffers.into_iter().chain(std::iter::once(encoder.finish())));
+    crate::render::gpu::read_texture(device, queue, &texture).map_err(|e| e.to_string())
+}
+
 /// A screenshot on its way: the window's pixels, where to cut and where to write.
 struct Shot {
     image: Arc<egui::ColorImage>,
@@ -123,9 +254,16 @@ impl SlideShots {
         ctx.request_repaint();
     }
 
-    /// Asks the integration for a screenshot of this frame, to cut out the part chosen on an
-    /// earlier frame.
-    pub fn shoot(&mut self, ctx: &egui::Context, studio: &mut Studio, regions: &SlideRegions) {
+    /// Writes the part chosen on an earlier frame: drawn for itself at the size it has on
+    /// screen ([`render_part`], with `render_state`), or for the whole window, a screenshot
+    /// of this frame.
+    pub fn shoot(
+        &mut self,
+        ctx: &egui::Context,
+        render_state: Option<&egui_wgpu::RenderState>,
+        studio: &mut Studio,
+        regions: &SlideRegions,
+    ) {
         let Some((part, out)) = self.chosen.take() else {
             return;
         };
@@ -133,6 +271,25 @@ impl SlideShots {
             studio.fail("That part of the compare view is not shown: nothing to export");
             return;
         };
+        if part != SlidePart::Window {
+            let Some(render_state) = render_state else {
+                studio.fail("Slides are drawn with the GPU renderer, which this window does not use");
+                return;
+            };
+            let picture = render_part(
+                render_state,
+                ctx.global_style(),
+                ctx.pixels_per_point(),
+                region.size(),
+                studio,
+                part,
+            );
+            match picture {
+                Ok(picture) => studio.write_png(&out, &picture),
+                Err(error) => studio.fail(format!("Could not draw the slide: {error}")),
+            }
+            return;
+        }
         let sender = self.sender.clone();
         let pixels_per_point = ctx.pixels_per_point();
         ctx.request_screenshot(move |image| {

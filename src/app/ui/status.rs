@@ -4,7 +4,7 @@
 use crate::app::planning::session::PlannerSession;
 use crate::app::studio::{Message, Studio};
 use crate::map::{Cell, GridMap};
-use crate::render::raster::short_number;
+use crate::render::raster::{short_number, significant};
 
 /// What the status bar says about the hovered cell, or a hint when none is.
 fn hover_text(studio: &Studio, map_shown: bool) -> Option<String> {
@@ -42,11 +42,15 @@ pub fn cell_readout(
         let cost = map.cost(cell);
         parts.push(format!("{} · cost {cost}", map.terrain().name_of(cost)));
     }
-    let shown_tau = frame
+    if let Some((before, after)) = frame
         .zip(session)
-        .and_then(|(k, session)| session.pheromone_at(k)?.get(index).copied());
-    if let Some(tau) = shown_tau {
-        parts.push(format!("τ {}", short_number(f64::from(tau))));
+        .and_then(|(k, session)| tau_before_and_after(session, index, k))
+    {
+        parts.push(format!(
+            "τ before {} → after {}",
+            significant(before),
+            significant(after)
+        ));
     }
     if let Some(view) = session.and_then(|s| s.view.as_ref()) {
         if let Some(&eta) = view.heuristic.get(index) {
@@ -65,6 +69,17 @@ fn message_color(ui: &egui::Ui, message: &Message) -> egui::Color32 {
     } else {
         ui.visuals().text_color()
     }
+}
+
+/// τ of the cell at `index` before iteration `k`'s update (after `k − 1`'s, τ(0) for the
+/// first: what its ants walked on) and after it, as the session kept them.
+pub fn tau_before_and_after(session: &PlannerSession, index: usize, k: usize) -> Option<(f64, f64)> {
+    let after = f64::from(*session.pheromone_at(k)?.get(index)?);
+    let before = match session.pheromone_at(k.saturating_sub(1)) {
+        Some(tau) => f64::from(*tau.get(index)?),
+        None => *session.view.as_ref()?.initial_pheromone.get(index)?,
+    };
+    Some((before, after))
 }
 
 /// The status bar; `frame_ms` is shown when the frame-time overlay is on; `map_shown` says

@@ -9,8 +9,6 @@ use crate::app::dialogs::DialogPurpose;
 use crate::app::editor::{Pending, Tool};
 use crate::app::planning::Algorithm;
 use crate::app::studio::{INFO_SHOWN, Studio};
-use crate::app::ui::ant_view::ant_view_ui;
-use crate::app::ui::cell_probe::cell_probe_ui;
 use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
 use crate::app::ui::file_dialog::InAppDialog;
 use crate::app::ui::legend::colour_legend_ui;
@@ -35,6 +33,8 @@ const SETTINGS_KEY: &str = "diaco-studio-settings";
 
 /// How much presentation mode enlarges everything.
 const PRESENTATION_ZOOM: f32 = 1.5;
+/// The text colour of presentation mode: near white on the dark theme, for a projector.
+pub const PRESENTATION_TEXT: egui::Color32 = egui::Color32::from_gray(240);
 /// How often unsaved changes are written to the autosave file.
 const AUTOSAVE_EVERY: Duration = Duration::from_secs(20);
 
@@ -362,10 +362,14 @@ impl DiacoApp {
             (true, None) => {
                 let zoom = ctx.zoom_factor();
                 ctx.set_zoom_factor(zoom * PRESENTATION_ZOOM);
+                ctx.global_style_mut(|style| {
+                    style.visuals.override_text_color = Some(PRESENTATION_TEXT);
+                });
                 Some(zoom)
             }
             (false, Some(zoom)) => {
                 ctx.set_zoom_factor(zoom);
+                ctx.global_style_mut(|style| style.visuals.override_text_color = None);
                 None
             }
             (_, unchanged) => return self.zoom_before_presentation = unchanged,
@@ -409,7 +413,7 @@ fn caption_ui(ui: &egui::Ui, rect: egui::Rect, text: &str) {
 }
 
 impl eframe::App for DiacoApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let began = Instant::now();
         let ctx = ui.ctx().clone();
         // A click or a key is the user's next action: the message shown has been seen.
@@ -428,6 +432,9 @@ impl eframe::App for DiacoApp {
         self.studio.compare_on_screen = self.tab == Tab::Compare;
         let dt = ctx.input(|i| f64::from(i.stable_dt).min(0.1));
         self.studio.advance_playback(dt);
+        if self.tab == Tab::Compare {
+            self.studio.compare.ant_view.advance(dt);
+        }
         self.studio.advance_robot_playback();
         self.shortcuts(&ctx);
         let dropped: Vec<std::path::PathBuf> = ctx.input(|i| {
@@ -466,6 +473,7 @@ impl eframe::App for DiacoApp {
                 MenuRequest::ShowMessages => self.show_messages = true,
                 MenuRequest::FitView => self.canvas.cell_px = 0.0,
                 MenuRequest::ShowRobot => self.tab = Tab::Robot,
+                MenuRequest::ShowCompare => self.tab = Tab::Compare,
                 MenuRequest::None => {}
             }
             ui.horizontal(|ui| {
@@ -520,8 +528,12 @@ impl eframe::App for DiacoApp {
                 egui::CentralPanel::default().show(ui, |ui| {
                     compare_view_ui(ui, &mut self.studio, &mut self.compare_canvases);
                 });
-                self.slides
-                    .shoot(&ctx, &mut self.studio, &self.compare_canvases.regions);
+                self.slides.shoot(
+                    &ctx,
+                    frame.wgpu_render_state(),
+                    &mut self.studio,
+                    &self.compare_canvases.regions,
+                );
                 if let Some(part) = self.compare_canvases.wanted_slide.take() {
                     self.slides.wanted = Some(part);
                     self.slides.request(&ctx, &mut self.studio);
@@ -533,10 +545,6 @@ impl eframe::App for DiacoApp {
         self.catch_menu_clicks(&ctx);
         self.slides.write_arrived(&mut self.studio);
         messages_window_ui(&ctx, &self.studio, &mut self.show_messages);
-        if self.tab == Tab::Compare {
-            ant_view_ui(&ctx, &mut self.studio);
-            cell_probe_ui(&ctx, &mut self.studio);
-        }
         self.prompts_ui(&ctx);
 
         if self.last_autosave.elapsed() >= AUTOSAVE_EVERY {
@@ -546,6 +554,7 @@ impl eframe::App for DiacoApp {
         if self.studio.is_busy()
             || self.studio.timeline.playing
             || self.studio.robot.playback.playing
+            || (self.tab == Tab::Compare && self.studio.compare.ant_view.playing)
         {
             ctx.request_repaint();
         }

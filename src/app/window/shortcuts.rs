@@ -65,6 +65,29 @@ impl DiacoApp {
         if ctx.egui_wants_keyboard_input() {
             return;
         }
+        if *tab == Tab::Compare && studio.compare.lower == crate::app::planning::LowerView::AntByAnt
+        {
+            // The ant by ant takes the stepping keys from the timeline while it is shown: →
+            // and Return step on, ← steps back, Space plays (Enter still presses a focused
+            // button, and then does not step as well).
+            let focused_button = ctx.memory(|m| m.focused().is_some());
+            ctx.input_mut(|i| {
+                let view = &mut studio.compare.ant_view;
+                let on = i.count_and_consume_key(Modifiers::NONE, Key::ArrowRight) as isize
+                    + if focused_button {
+                        0
+                    } else {
+                        i.count_and_consume_key(Modifiers::NONE, Key::Enter) as isize
+                    };
+                let back = i.count_and_consume_key(Modifiers::NONE, Key::ArrowLeft) as isize;
+                if on != back {
+                    view.step_by(on - back);
+                }
+                if i.consume_key(Modifiers::NONE, Key::Space) {
+                    view.toggle_play();
+                }
+            });
+        }
         ctx.input_mut(|i| {
             let mut pressed = |key| i.consume_key(Modifiers::NONE, key);
             if pressed(Key::Space) {

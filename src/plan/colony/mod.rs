@@ -11,11 +11,13 @@
 
 mod ant;
 pub mod formulas;
+mod play;
 mod run;
 mod setup;
 mod trace;
 
 pub use ant::Choice;
+pub use play::IterationPlay;
 pub use run::{ColonyRun, NO_ANT_ARRIVED_HINT, PARALLEL_ANTS_MIN_CELLS, RunResult, no_ant_arrived};
 pub use setup::{CellField, Colony, ColonyError, cell_field};
 pub use trace::{AntFate, AntTrace, Candidate, TracedMove};

@@ -8,6 +8,7 @@ use crate::rng::Pcg32;
 
 use super::ant::{AntPath, AntScratch, Weights, cells_cost};
 use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at};
+use super::play::UpdatePhases;
 use super::setup::Colony;
 use super::trace::{AntFate, AntTrace, Tracer};
 use crate::map::Cell;
@@ -184,8 +185,21 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         self.next_iteration
     }
 
+    /// The colony this run belongs to.
+    pub(super) fn colony(&self) -> &'colony Colony<'map> {
+        self.colony
+    }
+
     /// Runs the next iteration and returns its record, or `None` once all K have run.
     pub fn step(&mut self) -> Option<&IterationRecord> {
+        self.step_recording(None)
+    }
+
+    /// [`ColonyRun::step`], recording the deposits of its update in `phases` when given.
+    pub(super) fn step_recording(
+        &mut self,
+        phases: Option<&mut UpdatePhases>,
+    ) -> Option<&IterationRecord> {
         let params = &self.colony.params;
         let k = self.next_iteration;
         if k >= params.iterations || self.stopped {
@@ -216,7 +230,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
                 }
             }
         }
-        self.update_pheromone(k);
+        self.update_pheromone(k, phases);
         if params.switches.max_min {
             self.apply_max_min(k);
         }
@@ -422,7 +436,8 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
     }
 
     /// Deposit (with diffusion), evaporation (eq. 3) and the best/worst update.
-    fn update_pheromone(&mut self, k: usize) {
+    /// With `phases`, each cell's own deposits and diffused shares are also kept apart there.
+    fn update_pheromone(&mut self, k: usize, mut phases: Option<&mut UpdatePhases>) {
         let colony = self.colony;
         let params = &colony.params;
         self.deposit.fill(0.0);
@@ -432,9 +447,16 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
                 let cell = cell as usize;
                 let amount = share * colony.deposit_factor[cell];
                 self.deposit[cell] += amount;
+                if let Some(phases) = phases.as_deref_mut() {
+                    phases.own[cell] += amount;
+                }
                 if let Some(kernel) = &colony.kernel {
                     for entry in kernel.of_index(cell) {
-                        self.deposit[entry.target as usize] += amount * entry.weight;
+                        let target = entry.target as usize;
+                        self.deposit[target] += amount * entry.weight;
+                        if let Some(phases) = phases.as_deref_mut() {
+                            phases.diffused[target] += amount * entry.weight;
+                        }
                     }
                 }
             }

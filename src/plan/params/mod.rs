@@ -13,7 +13,10 @@ mod table;
 pub use error::ParamError;
 pub use naming::{configuration_name, switches_name};
 pub use parameters::{HeuristicKind, MAX_ANT_WALKS, MAX_ANTS, MAX_ITERATIONS, Parameters};
-pub use switches::{ALGORITHM_NAMES, Switch, Switches, algorithm_switches, plus_switches};
+pub use switches::{
+    ALGORITHM_NAMES, Switch, Switches, algorithm_switches, diaco_plus_help, names_in_words,
+    plus_switches, switch_list_help,
+};
 pub use table::{
     ACO_HEURISTIC, ALLOW_CORNER_CUTTING, ANTS, CLASSIC_PARAMETERS, COLONY_CONSTANTS, ITERATIONS,
     PLANNER_PARAMETERS,

@@ -115,6 +115,33 @@ impl Switch {
     }
 }
 
+/// The names of `switches` as an English list: `a, b and c`.
+pub fn names_in_words(switches: &[Switch]) -> String {
+    let names: Vec<&str> = switches.iter().map(|s| s.name()).collect();
+    match names.split_last() {
+        None => String::new(),
+        Some((last, [])) => (*last).to_owned(),
+        Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
+    }
+}
+
+/// The help of `--switches`, from [`Switch::ALL`]: every switch name, `all` and `none`.
+pub fn switch_list_help() -> String {
+    format!(
+        "Which switches are on: a comma-separated list of {} — or all, or none (default: the algorithm's preset)",
+        Switch::ALL.map(Switch::name).join(", ")
+    )
+}
+
+/// What `diaco+` is, from [`Switch::PLUS`].
+pub fn diaco_plus_help() -> String {
+    format!(
+        "DIACO with all {} of our switches as well: {}",
+        Switch::PLUS.len(),
+        names_in_words(&Switch::PLUS)
+    )
+}
+
 /// Which improvements are on. All off is classic ACO (SPEC §2); the paper's six on is DIACO.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -329,6 +356,21 @@ mod tests {
         );
         assert!(algorithm_switches("diaco-no-straighten").is_err());
         assert!(algorithm_switches("ant").is_err());
+    }
+
+    #[test]
+    fn the_help_texts_name_every_switch_of_the_table() {
+        let list = switch_list_help();
+        for switch in Switch::ALL {
+            assert!(list.contains(switch.name()), "{list}");
+        }
+        let plus = diaco_plus_help();
+        assert!(plus.contains("all 7 of our switches"), "{plus}");
+        assert!(plus.ends_with("step_budget and early_stop"), "{plus}");
+        for switch in Switch::PLUS {
+            assert!(plus.contains(switch.name()), "{plus}");
+        }
+        assert!(!plus.contains("max_min"), "{plus}");
     }
 
     #[test]
