@@ -860,7 +860,17 @@ fn ant_by_ant_shows_each_move_s_roulette_wheel_and_how_the_walk_ended() {
 
 #[test]
 fn snapshot_of_an_aco_ant_dying() {
-    let mut harness = snapshot_harness(diaco::map::default_map().unwrap());
+    // Wide enough for the ant by ant's controls beside its wheel.
+    let studio = headless_studio(
+        diaco::map::default_map().unwrap(),
+        Box::new(ScriptedDialogs::default()),
+    );
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(1280.0, 860.0))
+        .wgpu()
+        .build_eframe(|_cc| DiacoApp::new(studio, None));
+    harness.set_render_cursor(false);
+    harness.run_steps(3);
     // With the ant-path layer: the walks of the ants that died (red) and those that arrived.
     harness.state_mut().studio.layers.ant_paths = true;
     compare_both(&mut harness, 2, 10);
@@ -1026,9 +1036,10 @@ fn the_statistics_export_as_csv_and_each_part_of_the_view_as_a_png() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("table.csv");
     let png = dir.path().join("maps.png");
+    let statistics = dir.path().join("statistics.png");
     let window = dir.path().join("window.png");
     let dialogs = ScriptedDialogs::default();
-    for path in [&csv, &png, &window] {
+    for path in [&csv, &png, &statistics, &window] {
         dialogs.saves.lock().unwrap().push_back(path.clone());
     }
     let studio = headless_studio(diaco::map::default_map().unwrap(), Box::new(dialogs));
@@ -1068,7 +1079,21 @@ fn the_statistics_export_as_csv_and_each_part_of_the_view_as_a_png() {
         picture.height()
     );
     assert!(picture.width() < 1200 && picture.height() < 800);
-    // The whole window, for a slide with the ant-by-ant or cell-probe window on it.
+    // The statistics drawn for the slide: every row, not the part the panel scrolls to.
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Statistics as PNG…").click();
+    harness.run_steps(4);
+    let picture = image::open(&statistics).unwrap();
+    let rows = diaco::plan::params::ALGORITHM_NAMES.len() + 6;
+    assert!(
+        picture.height() as usize >= 16 * (rows + 1),
+        "{} pixels for {rows} rows",
+        picture.height()
+    );
+    let panel = harness.get_by_label("Statistics").rect();
+    assert!(picture.height() as f32 > harness.ctx.content_rect().bottom() - panel.top());
+    // The whole window as it is on screen.
     harness.get_by_label("Lesson").click();
     harness.run_steps(2);
     harness.get_by_label("Whole window as PNG…").click();
@@ -1132,6 +1157,7 @@ fn snapshot_of_the_ablation_chart_and_the_cell_probe() {
         compare.probe = Some(Cell::new(1, 1));
         compare.probe_log_scale = true;
     }
+    harness.run_steps(1);
     harness.get_by_label("Cell probe (1, 1)").click();
     harness.run_steps(4);
     harness.get_by_label_contains("falls to (1 − ρ)·τ, i.e. by ρ = 30 %");
@@ -1399,7 +1425,10 @@ fn projector_harness(iterations: usize) -> Harness<'static, DiacoApp> {
 }
 
 /// The rects of the labelled parts of the compare view that must never overlap.
-fn compare_parts(harness: &Harness<'static, DiacoApp>, lower: &[&str]) -> Vec<(String, egui::Rect)> {
+fn compare_parts(
+    harness: &Harness<'static, DiacoApp>,
+    lower: &[&str],
+) -> Vec<(String, egui::Rect)> {
     let mut parts: Vec<(String, egui::Rect)> = ["Left map", "Right map"]
         .iter()
         .map(|label| (label.to_string(), harness.get_by_label(label).rect()))
@@ -1421,7 +1450,10 @@ fn compare_parts(harness: &Harness<'static, DiacoApp>, lower: &[&str]) -> Vec<(S
         harness.get_by_label_contains("path key").rect(),
     ));
     for label in lower {
-        parts.push((label.to_string(), harness.get_by_label_contains(label).rect()));
+        parts.push((
+            label.to_string(),
+            harness.get_by_label_contains(label).rect(),
+        ));
     }
     parts
 }
@@ -1458,7 +1490,10 @@ fn in_presentation_mode_at_1600_by_1000_nothing_overlaps() {
     for side in ["Left map", "Right map"] {
         let map = harness.get_by_label(side).rect();
         assert!(map.height() >= 180.0, "{side} {} points high", map.height());
-        assert!(screen.contains_rect(map), "{side} {map:?} outside {screen:?}");
+        assert!(
+            screen.contains_rect(map),
+            "{side} {map:?} outside {screen:?}"
+        );
     }
     // The chart too.
     harness.get_by_label("Chart").click();
@@ -1478,10 +1513,15 @@ fn in_presentation_mode_at_1600_by_1000_nothing_overlaps() {
     for _ in 0..3 {
         harness.get_by_label("Move on").click();
         harness.run_steps(2);
-        assert_eq!(harness.get_by_label("Move on").rect(), before, "the button moved");
+        assert_eq!(
+            harness.get_by_label("Move on").rect(),
+            before,
+            "the button moved"
+        );
     }
     // The probe as well.
     harness.state_mut().studio.compare.probe = Some(Cell::new(1, 1));
+    harness.run_steps(1);
     harness.get_by_label("Cell probe (1, 1)").click();
     harness.run_steps(3);
     assert_apart(&compare_parts(&harness, &["cell probe plot"]));
@@ -1513,18 +1553,27 @@ fn the_wheel_uses_tau_before_the_update_and_the_readout_shows_both() {
         );
         differ += usize::from((before - after).abs() > 1e-6 * before);
         let readout = cell_readout(map, candidate.cell, Some(session), Some(3));
-        let both = format!("τ before {} → after {}", significant(before), significant(after));
+        let both = format!(
+            "τ before {}, after {}",
+            significant(before),
+            significant(after)
+        );
         assert!(readout.contains(&both), "{readout} lacks {both}");
     }
     assert!(differ > 0, "the update changed τ around S");
     // The maps say which τ they show, and "τ before" switches them.
-    harness.get_by_label_contains("τ after iteration 3's update");
+    assert_eq!(
+        harness
+            .query_all_by_label_contains("τ after iteration 3's update")
+            .count(),
+        2
+    );
     harness.get_by_label("τ before").click();
     harness.run_steps(2);
     assert!(harness.state().studio.compare.tau_before_update);
     assert_eq!(
         harness
-            .query_all_by_label_contains("τ before iteration 3's update")
+            .query_all_by_label("τ before iteration 3's update")
             .count(),
         2
     );
@@ -1546,9 +1595,8 @@ fn the_ant_by_ant_steps_with_the_keys_plays_itself_and_plays_a_whole_iteration()
         .moves
         .len();
     assert!(moves >= 3, "{moves} moves");
-    let shown = |harness: &Harness<'static, DiacoApp>| {
-        harness.state().studio.compare.ant_view.moves_shown
-    };
+    let shown =
+        |harness: &Harness<'static, DiacoApp>| harness.state().studio.compare.ant_view.moves_shown;
     harness.key_press(egui::Key::ArrowRight);
     harness.run_steps(1);
     assert_eq!(shown(&harness), 1, "→ steps on");
@@ -1574,7 +1622,13 @@ fn the_ant_by_ant_steps_with_the_keys_plays_itself_and_plays_a_whole_iteration()
     // The whole iteration: the ants, then the update step by step with its counts.
     harness.get_by_label("Whole iteration").click();
     let deadline = std::time::Instant::now() + Duration::from_secs(20);
-    while harness.state().studio.compare.ant_view.shown_play().is_none()
+    while harness
+        .state()
+        .studio
+        .compare
+        .ant_view
+        .shown_play()
+        .is_none()
         && std::time::Instant::now() < deadline
     {
         std::thread::sleep(Duration::from_millis(10));
@@ -1609,7 +1663,10 @@ fn the_ant_by_ant_steps_with_the_keys_plays_itself_and_plays_a_whole_iteration()
     let session = &harness.state().studio.compare.sessions().unwrap()[0];
     let kept = session.pheromone_at(3).unwrap();
     for (a, b) in play.after.iter().zip(kept) {
-        assert!((*a as f32 - b).abs() <= 1e-6 * b.abs().max(1e-30), "{a} vs {b}");
+        assert!(
+            (*a as f32 - b).abs() <= 1e-6 * b.abs().max(1e-30),
+            "{a} vs {b}"
+        );
     }
 }
 

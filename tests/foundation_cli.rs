@@ -132,9 +132,16 @@ fn plan_help_lists_every_switch_from_the_switch_table() {
     assert!(output.status.success());
     let help = String::from_utf8_lossy(&output.stdout);
     for switch in diaco::plan::params::Switch::ALL {
-        assert!(help.contains(switch.name()), "{} missing in\n{help}", switch.name());
+        assert!(
+            help.contains(switch.name()),
+            "{} missing in\n{help}",
+            switch.name()
+        );
     }
-    assert!(help.contains(&diaco::plan::params::diaco_plus_help()), "{help}");
+    assert!(
+        help.contains(&diaco::plan::params::diaco_plus_help()),
+        "{help}"
+    );
 }
 
 #[test]

@@ -222,7 +222,9 @@ impl Comparison<'_> {
             wall_ms,
         } = *self;
         let spread = |spread: Option<crate::plan::metrics::Spread>| {
-            spread.map(|s| json!({ "median": s.median, "mean": s.mean, "p90": s.p90, "ci95": s.ci95 }))
+            spread.map(
+                |s| json!({ "median": s.median, "mean": s.mean, "p90": s.p90, "ci95": s.ci95 }),
+            )
         };
         let algorithms: serde_json::Map<String, serde_json::Value> = entries
         .iter()

@@ -219,7 +219,11 @@ impl AntView {
     /// auto-play only at the end.
     pub fn step_by(&mut self, steps: isize) {
         let total = self.steps();
-        self.moves_shown = self.moves_shown.min(total).saturating_add_signed(steps).min(total);
+        self.moves_shown = self
+            .moves_shown
+            .min(total)
+            .saturating_add_signed(steps)
+            .min(total);
     }
 
     /// Starts or stops the auto-play; from the end it starts again at the beginning.
@@ -243,7 +247,10 @@ impl AntView {
             return false;
         }
         self.accumulated_s += dt_s;
-        let period = 1.0 / self.steps_per_second.clamp(*PLAY_SPEEDS.start(), *PLAY_SPEEDS.end());
+        let period = 1.0
+            / self
+                .steps_per_second
+                .clamp(*PLAY_SPEEDS.start(), *PLAY_SPEEDS.end());
         let before = self.moves_shown;
         while self.accumulated_s >= period && self.moves_shown < total {
             self.accumulated_s -= period;

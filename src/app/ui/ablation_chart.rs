@@ -130,12 +130,18 @@ pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow], iterations: usize
         "Means over the seeds with their 95 % confidence intervals (Student's t). Gap: over the seeds that reached G, shorter is better. First best and stable: the speed the paper claims (its ACO 211 and 428, DIACO 40); a run that never reached G or never settled counts as K + 1 = {}.",
         iterations + 1
     ));
-    let width = ui.available_width().max(NAME_WIDTH + SUCCESS_WIDTH + 3.0 * (VALUE_WIDTH + 60.0));
+    // The least width that shows every number; narrower panels scroll sideways.
+    let width = ui
+        .available_width()
+        .max(NAME_WIDTH + SUCCESS_WIDTH + 3.0 * (VALUE_WIDTH + 40.0));
     let column = (width - NAME_WIDTH - SUCCESS_WIDTH) / 3.0;
     let (header, _) = ui.allocate_exact_size(egui::vec2(width, ROW), egui::Sense::hover());
     for (index, metric) in ChartMetric::ALL.into_iter().enumerate() {
         ui.painter_at(header).text(
-            egui::pos2(header.left() + NAME_WIDTH + column * index as f32, header.center().y),
+            egui::pos2(
+                header.left() + NAME_WIDTH + column * index as f32,
+                header.center().y,
+            ),
             egui::Align2::LEFT_CENTER,
             metric.title(),
             font.clone(),

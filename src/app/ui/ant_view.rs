@@ -6,9 +6,7 @@
 use egui::{Color32, Stroke};
 
 use super::map_view::MapCanvas;
-use crate::app::planning::ant_view::{
-    AntMode, AntView, PLAY_SPEEDS, UpdateStage, update_stage_at,
-};
+use crate::app::planning::ant_view::{AntMode, AntView, PLAY_SPEEDS, UpdateStage, update_stage_at};
 use crate::app::studio::Studio;
 use crate::map::Cell;
 use crate::plan::colony::{AntFate, AntTrace, Choice, IterationPlay, TracedMove};
@@ -117,12 +115,18 @@ fn ant_controls_ui(
         if ui.add(button("Move back")).clicked() {
             view.step_by(-1);
         }
-        if ui.add(button("Move on")).on_hover_text("One step on (→ or Return)").clicked() {
+        if ui
+            .add(button("Move on"))
+            .on_hover_text("One step on (the right arrow or Return)")
+            .clicked()
+        {
             view.step_by(1);
         }
         if ui
             .add(button("To the end"))
-            .on_hover_text("The end of the walk (at G, or where the ant died), or of the iteration's update")
+            .on_hover_text(
+                "The end of the walk (at G, or where the ant died), or of the iteration's update",
+            )
             .clicked()
         {
             view.moves_shown = total;
@@ -229,14 +233,16 @@ fn iteration_ui(ui: &mut egui::Ui, view: &AntView) {
         }
         Some(update) => {
             let (cells, total) = match update {
-                UpdateStage::Evaporation => (play.evaporated_cells, play.evaporated.iter().sum::<f64>()),
+                UpdateStage::Evaporation => {
+                    (play.evaporated_cells, play.evaporated.iter().sum::<f64>())
+                }
                 UpdateStage::Deposits => play.deposit,
                 UpdateStage::Diffusion => play.diffusion,
                 UpdateStage::GlobalUpdate => (play.global_cells, play.after.iter().sum::<f64>()),
             };
             let text = match update {
                 UpdateStage::Evaporation => format!(
-                    "Evaporation: τ × (1 − ρ) = τ × {} on all {cells} free cells: Σ τ {} → {}",
+                    "Evaporation: τ × (1 − ρ) = τ × {} on all {cells} free cells: Σ τ {} becomes {}",
                     significant(1.0 - play.rho),
                     sum(&play.before),
                     significant(total)
@@ -480,7 +486,12 @@ pub fn ant_overlay(painter: &egui::Painter, canvas: &MapCanvas, trace: &AntTrace
 
 /// Draws every ant of a played iteration on its pane's map after `stage` moves: each walk so
 /// far (orange while walking, grey once arrived, red where it died).
-pub fn colony_overlay(painter: &egui::Painter, canvas: &MapCanvas, play: &IterationPlay, stage: usize) {
+pub fn colony_overlay(
+    painter: &egui::Painter,
+    canvas: &MapCanvas,
+    play: &IterationPlay,
+    stage: usize,
+) {
     let width = (canvas.cell_px * 0.08).clamp(1.0, 3.0);
     for trace in &play.ants {
         let shown = stage.min(trace.moves.len());

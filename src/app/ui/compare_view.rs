@@ -8,8 +8,8 @@ use super::ablation_chart::ablation_chart_ui;
 use super::ant_view::{ant_overlay, ant_view_ui, colony_overlay};
 use super::cell_probe::cell_probe_ui;
 use super::legend::{colour_legend_ui, path_key_ui};
-use super::paper_card::paper_card_ui;
 use super::map_view::MapCanvas;
+use super::paper_card::paper_card_ui;
 use super::plot::{
     CONVERGENCE_MIN_HEIGHT, Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui,
 };
@@ -18,8 +18,8 @@ use super::scene::{
 };
 use super::slides::{SlidePart, SlideRegions};
 use super::status::cell_readout;
-use crate::app::planning::teaching::{switch_label, switch_text};
 use crate::app::planning::ant_view::{AntMode, UpdateStage, update_stage_at};
+use crate::app::planning::teaching::{switch_label, switch_text};
 use crate::app::planning::{Comparison, LowerView, PaneConfig};
 use crate::app::studio::Studio;
 use crate::map::Cell;
@@ -231,40 +231,54 @@ const MAP_CHROME_HEIGHT: f32 = 4.0 * 24.0;
 /// text leaves too little height for both), and the two maps in the rest. Nothing floats
 /// over the maps or the plots.
 pub fn compare_view_ui(ui: &mut egui::Ui, studio: &mut Studio, canvases: &mut CompareCanvases) {
-    compare_controls_ui(ui, studio, &mut canvases.wanted_slide);
-    let presenting = studio.compare.presentation;
-    let lower = if presenting {
-        // Presentation mode has a panel of its own: the size chosen at the normal zoom would
-        // not fit the enlarged view.
+    if studio.compare.presentation {
+        // Presentation mode has a panel of its own, beside everything else over the whole
+        // height (under the maps, the enlarged text left the maps ~100 points), and the
+        // controls and maps keep to the room left of it.
         let width = (ui.available_width() * 0.5).max(360.0);
-        egui::Panel::right("compare-lower-presenting")
+        let lower = egui::Panel::right("compare-lower-presenting")
             .exact_size(width)
             .resizable(false)
             .show(ui, |ui| lower_panel_ui(ui, studio))
             .response
-            .rect
-    } else {
-        let full_height = ui.available_height();
-        // A fixed share of the height, so the plots and the maps keep their room as the
-        // window resizes, but never so much that the maps fall under their least height.
-        let height = (full_height * 0.52)
-            .max(LOWER_PANEL_MIN_HEIGHT)
-            .min((full_height - MAP_MIN_HEIGHT - MAP_CHROME_HEIGHT).max(LOWER_PANEL_MIN_HEIGHT));
-        egui::Panel::bottom("compare-lower")
-            .exact_size(height)
-            .resizable(false)
-            .show(ui, |ui| lower_panel_ui(ui, studio))
-            .response
-            .rect
-    };
+            .rect;
+        let left = egui::Rect::from_min_max(
+            ui.cursor().min,
+            egui::pos2(lower.left() - 8.0, ui.max_rect().bottom()),
+        );
+        ui.scope_builder(egui::UiBuilder::new().max_rect(left), |ui| {
+            compare_controls_ui(ui, studio, &mut canvases.wanted_slide);
+            set_regions(ui, studio, canvases, lower);
+            // A control wider than the room grows the Ui's width: the maps keep to the room.
+            canvases.regions.maps = maps_ui(ui, studio, canvases, true, Some(left.width()));
+        });
+        return;
+    }
+    compare_controls_ui(ui, studio, &mut canvases.wanted_slide);
+    let full_height = ui.available_height();
+    // A fixed share of the height, so the plots and the maps keep their room as the window
+    // resizes, but never so much that the maps fall under their least height.
+    let height = (full_height * 0.52)
+        .max(LOWER_PANEL_MIN_HEIGHT)
+        .min((full_height - MAP_MIN_HEIGHT - MAP_CHROME_HEIGHT).max(LOWER_PANEL_MIN_HEIGHT));
+    let lower = egui::Panel::bottom("compare-lower")
+        .exact_size(height)
+        .resizable(false)
+        .show(ui, |ui| lower_panel_ui(ui, studio))
+        .response
+        .rect;
+    set_regions(ui, studio, canvases, lower);
+    canvases.regions.maps = maps_ui(ui, studio, canvases, true, None);
+}
+
+/// Where the slides' parts are: the panel `lower` holds the plots or the statistics.
+fn set_regions(ui: &egui::Ui, studio: &Studio, canvases: &mut CompareCanvases, lower: egui::Rect) {
     canvases.regions = SlideRegions {
         plots: (studio.compare.lower == LowerView::Convergence).then_some(lower),
         statistics: (studio.compare.lower == LowerView::Statistics).then_some(lower),
         window: Some(ui.ctx().content_rect()),
         ..SlideRegions::default()
     };
-    let maps_rect = maps_ui(ui, studio, canvases, true);
-    canvases.regions.maps = maps_rect;
 }
 
 /// The pheromone pane `side` shows and its words: the frame's after its iteration's update,
@@ -281,12 +295,19 @@ fn pheromone_shown(studio: &Studio, side: usize) -> (PheromoneShown, Option<&[f6
             Some(update) => (
                 PheromoneShown::PlayedStage(stage),
                 Some(update.pheromone(play)),
-                format!("τ after {} (iteration {})", stage_name(update), play.iteration),
+                format!(
+                    "τ after {} (iteration {})",
+                    stage_name(update),
+                    play.iteration
+                ),
             ),
             None => (
                 PheromoneShown::PlayedStage(stage),
                 Some(play.before.as_slice()),
-                format!("τ before iteration {}'s update: what its ants walk on", play.iteration),
+                format!(
+                    "τ before iteration {}'s update: what its ants walk on",
+                    play.iteration
+                ),
             ),
         };
     }
@@ -319,12 +340,14 @@ pub fn stage_name(stage: UpdateStage) -> &'static str {
 
 /// The two maps side by side with their headers, readouts, the colour legend and the key of
 /// the path colours; returns where they were drawn. `interactive`: hovering reads a cell out
-/// and a click probes it (off for a slide, which shows neither hint nor hover).
+/// and a click probes it (off for a slide, which shows neither hint nor hover). The maps take
+/// the available width, at most `max_width` when given.
 pub fn maps_ui(
     ui: &mut egui::Ui,
     studio: &mut Studio,
     canvases: &mut CompareCanvases,
     interactive: bool,
+    max_width: Option<f32>,
 ) -> Option<egui::Rect> {
     let optimal = studio.optimal_path().cloned();
     let Some(comparison) = &studio.compare.current else {
@@ -388,7 +411,8 @@ pub fn maps_ui(
     let row = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
     // Room under the maps for the readout, the one legend and the path key.
     let chrome = if interactive { 4.0 } else { 3.0 } * row + 40.0;
-    let width = (ui.available_width() / 2.0 - 8.0).max(120.0);
+    let room = max_width.map_or(ui.available_width(), |w| w.min(ui.available_width()));
+    let width = (room / 2.0 - 8.0).max(120.0);
     let height = (ui.available_height() - chrome).max(80.0).min(width);
     let mut hovered_now = None;
     let mut probe_clicked = None;
@@ -546,7 +570,7 @@ fn lower_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             let help = match view {
                 LowerView::Convergence => "The two runs' best-so-far and mean lengths per iteration, and the ants that arrived",
                 LowerView::Statistics => "Every preset and ablation over many seeds, as a table or as the ablation chart",
-                LowerView::AntByAnt => "Follow one ant of the shown iteration move by move (its roulette wheel, where it dies), or play the whole iteration (→ or Return steps, Space plays)",
+                LowerView::AntByAnt => "Follow one ant of the shown iteration move by move (its roulette wheel, where it dies), or play the whole iteration (the right arrow or Return steps, Space plays)",
                 LowerView::CellProbe => "τ of the clicked cell over the iterations, in both runs",
             };
             let label = match (view, compare.probe) {
@@ -680,7 +704,7 @@ fn stats_body_ui(ui: &mut egui::Ui, studio: &Studio, complete: bool) {
             if complete {
                 ablation_chart_ui(ui, rows, iterations);
             } else {
-                egui::ScrollArea::vertical()
+                egui::ScrollArea::both()
                     .id_salt("ablation-chart")
                     .show(ui, |ui| ablation_chart_ui(ui, rows, iterations));
             }

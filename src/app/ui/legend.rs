@@ -133,8 +133,16 @@ mod tests {
 pub fn path_key_ui(ui: &mut egui::Ui, layers: &LayerSet) {
     let entries = [
         (layers.best_so_far, PathStyle::BestSoFar, "best so far"),
-        (layers.iteration_best, PathStyle::IterationBest, "iteration best"),
-        (layers.iteration_worst, PathStyle::IterationWorst, "iteration worst"),
+        (
+            layers.iteration_best,
+            PathStyle::IterationBest,
+            "iteration best",
+        ),
+        (
+            layers.iteration_worst,
+            PathStyle::IterationWorst,
+            "iteration worst",
+        ),
         (layers.optimal, PathStyle::Optimal, "A* optimum"),
         (layers.ant_paths, PathStyle::Ant, "ants that arrived"),
         (layers.ant_paths, PathStyle::DeadAnt, "ants that died"),

@@ -64,7 +64,11 @@ pub fn paper_card_ui(ui: &mut egui::Ui, studio: &Studio, optimum: Option<f64>) {
                 ui.end_row();
                 ui.label(format!("{name} converged"));
                 ui.label(stable.to_string());
-                ui.label(iteration_text(metrics.and_then(|m| m.stable_iter), k, finished));
+                ui.label(iteration_text(
+                    metrics.and_then(|m| m.stable_iter),
+                    k,
+                    finished,
+                ));
                 ui.end_row();
             }
             let per_cycle = GaitParams::default().max_turn_deg;
@@ -74,12 +78,12 @@ pub fn paper_card_ui(ui: &mut egui::Ui, studio: &Studio, optimum: Option<f64>) {
             ui.end_row();
             ui.label("four cycles");
             ui.label(format!("{}° of 90° (Adams)", paper::ADAMS_TURN_DEG));
-            ui.label("Robot tab ▸ Steering ▸ Simulate");
+            ui.label("Robot tab, Steering, Simulate");
             ui.end_row();
         });
     ui.add_space(4.0);
     ui.label(format!(
-        "The paper's own map is not in our copy of it (its size is missing), nor its ants: we use {} ({}×{}), the map of its reference [25], start top-left {} and goal bottom-right {}, m = {} ants, K = {k} iterations (K ≥ {PAPER_ITERATIONS}, so ACO's 428 can be reached).",
+        "The paper's own map is not in our copy of it (its size is missing), nor its ants: we use {} ({}×{}), the map of its reference [25], start top-left {} and goal bottom-right {}, m = {} ants, K = {k} iterations (at least {PAPER_ITERATIONS}, so ACO's 428 can be reached).",
         comparison.basis.map.name(),
         comparison.basis.map.width(),
         comparison.basis.map.height(),

@@ -5,14 +5,21 @@
 use egui::Color32;
 use egui_plot::{GridInput, HLine, Line, LineStyle, Plot, PlotPoints, VLine, uniform_grid_spacer};
 
-/// How many labelled ticks an axis aims at, whatever its length in points.
+/// How many labelled ticks the x axis aims at, whatever its length in points.
 const AXIS_TICKS: f64 = 4.0;
+/// How many the y axis aims at: lengths are read off it, so it gets more.
+const Y_AXIS_TICKS: f64 = 6.0;
 
 /// Grid steps of 1, 2 or 5 × 10ᵏ with about [`AXIS_TICKS`] labelled lines across the visible
 /// range, and finer lines at a half (a fifth of a 5) and a tenth of the step. egui_plot's own spacing goes by
 /// points per step, which left a narrow 51-iteration plot with the one label "0".
-fn readable_steps((low, high): (f64, f64)) -> [f64; 3] {
-    let wanted = ((high - low) / AXIS_TICKS).abs().max(f64::MIN_POSITIVE);
+fn readable_steps(bounds: (f64, f64)) -> [f64; 3] {
+    readable_steps_for(bounds, AXIS_TICKS)
+}
+
+/// [`readable_steps`] aiming at `ticks` labelled lines.
+fn readable_steps_for((low, high): (f64, f64), ticks: f64) -> [f64; 3] {
+    let wanted = ((high - low) / ticks).abs().max(f64::MIN_POSITIVE);
     let decade = 10f64.powf(wanted.log10().floor());
     let (leading, step) = [1.0, 2.0, 5.0, 10.0]
         .into_iter()
@@ -28,11 +35,12 @@ fn readable_steps((low, high): (f64, f64)) -> [f64; 3] {
     [step / 10.0, medium, step]
 }
 
-/// `plot` with readable ticks on both axes (see [`readable_steps`]).
+/// `plot` with readable ticks on both axes (see [`readable_steps`]), more of them on y.
 pub fn with_readable_ticks(plot: Plot<'_>) -> Plot<'_> {
-    let steps = |input: GridInput| readable_steps(input.bounds);
-    plot.x_grid_spacer(uniform_grid_spacer(steps))
-        .y_grid_spacer(uniform_grid_spacer(steps))
+    let x_steps = |input: GridInput| readable_steps(input.bounds);
+    let y_steps = |input: GridInput| readable_steps_for(input.bounds, Y_AXIS_TICKS);
+    plot.x_grid_spacer(uniform_grid_spacer(x_steps))
+        .y_grid_spacer(uniform_grid_spacer(y_steps))
 }
 
 /// One entry of a legend row: a line's name, colour and style.
@@ -242,5 +250,11 @@ mod tests {
         };
         assert!(close(steps(30.38, 30.44), [0.002, 0.01, 0.02]));
         assert!(close(steps(0.0, 1.0), [0.05, 0.1, 0.5]));
+    }
+
+    #[test]
+    fn the_y_axis_of_a_convergence_plot_gets_a_label_every_ten_cells() {
+        // Lengths from 30 to 70: 40, 50, 60, 70 rather than 40 and 60.
+        assert_eq!(readable_steps_for((30.0, 70.0), Y_AXIS_TICKS)[2], 10.0);
     }
 }

@@ -98,7 +98,7 @@ pub fn render_part(
     let mut canvases = CompareCanvases::default();
     let mut draw = |ui: &mut egui::Ui, studio: &mut Studio| match part {
         SlidePart::Maps => {
-            maps_ui(ui, studio, &mut canvases, false);
+            maps_ui(ui, studio, &mut canvases, false, None);
         }
         SlidePart::Plots => convergence_ui(ui, studio),
         SlidePart::Statistics | SlidePart::Window => stats_ui(ui, studio, true),
@@ -115,29 +115,35 @@ pub fn render_part(
             .native_pixels_per_point = Some(pixels_per_point);
         input
     };
-    // The statistics take the height all their rows need: measured in a first, tall pass.
-    let size = if part == SlidePart::Statistics {
-        let mut used = 0.0_f32;
-        let _ = ctx.run_ui(input(egui::vec2(size.x, *SLIDE_HEIGHT.end())), |ui| {
+    // Every pass's textures (the font atlas first) are kept to upload in order.
+    let mut textures = Vec::new();
+    let mut run = |size: egui::Vec2, studio: &mut Studio, used: &mut f32| {
+        let mut pass = ctx.run_ui(input(size), |ui| {
             egui::CentralPanel::default().show(ui, |ui| {
                 draw(ui, studio);
-                used = ui.min_rect().height();
+                *used = ui.min_rect().height();
             });
         });
-        egui::vec2(size.x, (used + 24.0).clamp(*SLIDE_HEIGHT.start(), *SLIDE_HEIGHT.end()))
+        textures.extend(std::mem::take(&mut pass.textures_delta.set));
+        pass.textures_delta.clear();
+        pass
+    };
+    let mut used = 0.0_f32;
+    // The statistics take the height all their rows need: measured in a first, tall pass.
+    let size = if part == SlidePart::Statistics {
+        run(egui::vec2(size.x, *SLIDE_HEIGHT.end()), studio, &mut used);
+        egui::vec2(
+            size.x,
+            (used + 24.0).clamp(*SLIDE_HEIGHT.start(), *SLIDE_HEIGHT.end()),
+        )
     } else {
         size
     };
     // A few passes: the first lays out and loads the fonts, the plots fit their bounds on
     // the next.
     let mut output = None;
-    let mut textures = Vec::new();
     for _ in 0..3 {
-        let pass = ctx.run_ui(input(size), |ui| {
-            egui::CentralPanel::default().show(ui, |ui| draw(ui, studio));
-        });
-        textures.extend(pass.textures_delta.set.clone());
-        output = Some(pass);
+        output = Some(run(size, studio, &mut used));
     }
     let output = output.ok_or("nothing was drawn")?;
     let jobs = ctx.tessellate(output.shapes, output.pixels_per_point);
@@ -273,7 +279,8 @@ impl SlideShots {
         };
         if part != SlidePart::Window {
             let Some(render_state) = render_state else {
-                studio.fail("Slides are drawn with the GPU renderer, which this window does not use");
+                studio
+                    .fail("Slides are drawn with the GPU renderer, which this window does not use");
                 return;
             };
             let picture = render_part(

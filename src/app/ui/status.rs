@@ -47,7 +47,7 @@ pub fn cell_readout(
         .and_then(|(k, session)| tau_before_and_after(session, index, k))
     {
         parts.push(format!(
-            "τ before {} → after {}",
+            "τ before {}, after {}",
             significant(before),
             significant(after)
         ));
@@ -73,7 +73,11 @@ fn message_color(ui: &egui::Ui, message: &Message) -> egui::Color32 {
 
 /// τ of the cell at `index` before iteration `k`'s update (after `k − 1`'s, τ(0) for the
 /// first: what its ants walked on) and after it, as the session kept them.
-pub fn tau_before_and_after(session: &PlannerSession, index: usize, k: usize) -> Option<(f64, f64)> {
+pub fn tau_before_and_after(
+    session: &PlannerSession,
+    index: usize,
+    k: usize,
+) -> Option<(f64, f64)> {
     let after = f64::from(*session.pheromone_at(k)?.get(index)?);
     let before = match session.pheromone_at(k.saturating_sub(1)) {
         Some(tau) => f64::from(*tau.get(index)?),

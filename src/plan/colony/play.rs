@@ -190,7 +190,10 @@ mod tests {
                 }
             } else {
                 assert!(play.diffusion.0 > 0, "DIACO diffuses its deposits");
-                assert!(play.global_cells > 0, "best/worst changes the best and worst paths");
+                assert!(
+                    play.global_cells > 0,
+                    "best/worst changes the best and worst paths"
+                );
             }
             if play.arrived() > 0 {
                 assert!(play.deposit.0 > 0 && play.deposit.1 > 0.0, "{name}");
