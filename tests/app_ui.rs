@@ -770,6 +770,18 @@ fn compare_panes_take_any_configuration_on_one_colour_scale_and_keep_earlier_com
 }
 
 /// Opens the ant-by-ant view on `pane`'s ant `ant` and waits for its trace.
+/// Runs frames until `done` holds, at most 20 seconds (the caller asserts what it waited for).
+fn run_until(
+    harness: &mut Harness<'static, DiacoApp>,
+    done: impl Fn(&Harness<'static, DiacoApp>) -> bool,
+) {
+    let deadline = std::time::Instant::now() + Duration::from_secs(20);
+    while !done(harness) && std::time::Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(10));
+        harness.run_steps(1);
+    }
+}
+
 fn trace_ant(harness: &mut Harness<'static, DiacoApp>, pane: usize, ant: usize) {
     harness.get_by_label("Ant by ant").click();
     harness.run_steps(1);
@@ -999,19 +1011,9 @@ fn a_saved_lesson_reopens_with_its_map_settings_panes_and_the_same_runs() {
     }
     harness.run_steps(3);
     // The followed ant is traced again, and shown at the saved move.
-    let deadline = std::time::Instant::now() + Duration::from_secs(20);
-    while harness
-        .state()
-        .studio
-        .compare
-        .ant_view
-        .shown_trace()
-        .is_none()
-        && std::time::Instant::now() < deadline
-    {
-        std::thread::sleep(Duration::from_millis(10));
-        harness.run_steps(1);
-    }
+    run_until(&mut harness, |h| {
+        h.state().studio.compare.ant_view.shown_trace().is_some()
+    });
     assert!(
         harness
             .state()
@@ -1621,19 +1623,9 @@ fn the_ant_by_ant_steps_with_the_keys_plays_itself_and_plays_a_whole_iteration()
     assert!(!harness.state().studio.compare.ant_view.playing);
     // The whole iteration: the ants, then the update step by step with its counts.
     harness.get_by_label("Whole iteration").click();
-    let deadline = std::time::Instant::now() + Duration::from_secs(20);
-    while harness
-        .state()
-        .studio
-        .compare
-        .ant_view
-        .shown_play()
-        .is_none()
-        && std::time::Instant::now() < deadline
-    {
-        std::thread::sleep(Duration::from_millis(10));
-        harness.run_steps(1);
-    }
+    run_until(&mut harness, |h| {
+        h.state().studio.compare.ant_view.shown_play().is_some()
+    });
     let play = harness
         .state()
         .studio

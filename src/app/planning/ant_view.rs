@@ -54,6 +54,16 @@ impl UpdateStage {
         stages
     }
 
+    /// What the stage is called on the map and in the list of stages.
+    pub fn name(self) -> &'static str {
+        match self {
+            UpdateStage::Evaporation => "evaporation",
+            UpdateStage::Deposits => "the deposits",
+            UpdateStage::Diffusion => "the diffusion",
+            UpdateStage::GlobalUpdate => "the global update",
+        }
+    }
+
     /// τ after this stage.
     pub fn pheromone(self, play: &IterationPlay) -> &[f64] {
         match self {
@@ -81,6 +91,26 @@ pub const PLAY_SPEEDS: std::ops::RangeInclusive<f64> = 0.5..=20.0;
 pub type TraceResult = Result<Option<AntTrace>, String>;
 /// A played iteration as the worker sends it.
 pub type PlayResult = Result<Option<IterationPlay>, String>;
+
+/// Moves what `job` sent into `slot` (or, when the job stopped without sending, that `what`
+/// stopped) and ends the job; returns whether the slot changed.
+fn take_news<T>(
+    job: &mut Option<Job<Result<T, String>>>,
+    slot: &mut Option<Result<T, String>>,
+    what: &str,
+) -> bool {
+    let Some(running) = job else {
+        return false;
+    };
+    let news = match running.drain().pop() {
+        Some(news) => news,
+        None if running.has_ended() => Err(format!("{what} stopped without a result")),
+        None => return false,
+    };
+    *slot = Some(news);
+    *job = None;
+    true
+}
 
 /// The ant-by-ant view.
 #[derive(Debug)]
@@ -153,40 +183,12 @@ impl AntView {
 
     /// Takes in the trace or the played iteration if it came; returns whether one did.
     pub fn poll(&mut self) -> bool {
-        let mut changed = false;
-        if let Some(job) = &mut self.job {
-            match job.drain().pop() {
-                Some(trace) => {
-                    self.trace = Some(trace);
-                    self.job = None;
-                    self.moves_shown = self.resume_at.take().unwrap_or(0);
-                    changed = true;
-                }
-                None if job.has_ended() => {
-                    self.trace = Some(Err("the trace stopped without a result".to_owned()));
-                    self.job = None;
-                    changed = true;
-                }
-                None => {}
-            }
+        let traced = take_news(&mut self.job, &mut self.trace, "the trace");
+        let played = take_news(&mut self.play_job, &mut self.play, "the iteration");
+        if traced || played {
+            self.moves_shown = self.resume_at.take().unwrap_or(0);
         }
-        if let Some(job) = &mut self.play_job {
-            match job.drain().pop() {
-                Some(play) => {
-                    self.play = Some(play);
-                    self.play_job = None;
-                    self.moves_shown = self.resume_at.take().unwrap_or(0);
-                    changed = true;
-                }
-                None if job.has_ended() => {
-                    self.play = Some(Err("the iteration stopped without a result".to_owned()));
-                    self.play_job = None;
-                    changed = true;
-                }
-                None => {}
-            }
-        }
-        changed
+        traced || played
     }
 
     /// Whether a trace or a played iteration is being computed.

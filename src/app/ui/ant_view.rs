@@ -283,7 +283,7 @@ fn iteration_texts(play: &IterationPlay, stage: usize) -> Vec<String> {
             "{} {}. {}",
             mark(current == Some(update)),
             index + 2,
-            super::compare_view::stage_name(update)
+            update.name()
         ));
     }
     lines

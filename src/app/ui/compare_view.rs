@@ -16,9 +16,9 @@ use super::plot::{
 use super::scene::{
     Overlays, PheromoneShown, SceneCache, SceneKey, session_scene, session_scene_in_range,
 };
-use super::slides::{SlidePart, SlideRegions};
+use super::slide_parts::{SlidePart, SlideRegions};
 use super::status::cell_readout;
-use crate::app::planning::ant_view::{AntMode, UpdateStage, update_stage_at};
+use crate::app::planning::ant_view::{AntMode, update_stage_at};
 use crate::app::planning::teaching::{switch_label, switch_text};
 use crate::app::planning::{Comparison, LowerView, PaneConfig};
 use crate::app::studio::Studio;
@@ -295,11 +295,7 @@ fn pheromone_shown(studio: &Studio, side: usize) -> (PheromoneShown, Option<&[f6
             Some(update) => (
                 PheromoneShown::PlayedStage(stage),
                 Some(update.pheromone(play)),
-                format!(
-                    "τ after {} (iteration {})",
-                    stage_name(update),
-                    play.iteration
-                ),
+                format!("τ after {} (iteration {})", update.name(), play.iteration),
             ),
             None => (
                 PheromoneShown::PlayedStage(stage),
@@ -325,16 +321,6 @@ fn pheromone_shown(studio: &Studio, side: usize) -> (PheromoneShown, Option<&[f6
             None,
             format!("τ after iteration {k}'s update"),
         )
-    }
-}
-
-/// What a stage of the update is called on the map.
-pub fn stage_name(stage: UpdateStage) -> &'static str {
-    match stage {
-        UpdateStage::Evaporation => "evaporation",
-        UpdateStage::Deposits => "the deposits",
-        UpdateStage::Diffusion => "the diffusion",
-        UpdateStage::GlobalUpdate => "the global update",
     }
 }
 

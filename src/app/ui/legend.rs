@@ -103,31 +103,6 @@ fn with_significant_digits(value: f64, digits: usize) -> String {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn ticks_of_a_narrow_range_differ_and_a_wide_one_stays_short() {
-        let narrow = [0.0100, 0.0101, 0.0102, 0.0103, 0.0104];
-        assert_eq!(
-            tick_labels(&narrow),
-            ["0.0100", "0.0101", "0.0102", "0.0103", "0.0104"]
-        );
-        assert_eq!(
-            tick_labels(&[0.006, 0.06, 0.6, 6.0, 59.98]),
-            ["6.0e-3", "0.060", "0.60", "6.0", "60"]
-        );
-        assert_eq!(tick_labels(&[1.0, 1.5, 2.0]), ["1.0", "1.5", "2.0"]);
-        assert_eq!(
-            tick_labels(&[0.01; 3]),
-            ["0.010"; 3],
-            "a flat field stays short"
-        );
-        assert_eq!(with_significant_digits(0.0, 3), "0");
-    }
-}
-
 /// The key of the path colours on the maps: one sample line per path layer that is on, in
 /// the colour and width the layer draws with (`PathStyle::stroke`).
 pub fn path_key_ui(ui: &mut egui::Ui, layers: &LayerSet) {
@@ -184,4 +159,29 @@ pub fn path_key_ui(ui: &mut egui::Ui, layers: &LayerSet) {
             format!("path key: {}", names.join(", ")),
         )
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_of_a_narrow_range_differ_and_a_wide_one_stays_short() {
+        let narrow = [0.0100, 0.0101, 0.0102, 0.0103, 0.0104];
+        assert_eq!(
+            tick_labels(&narrow),
+            ["0.0100", "0.0101", "0.0102", "0.0103", "0.0104"]
+        );
+        assert_eq!(
+            tick_labels(&[0.006, 0.06, 0.6, 6.0, 59.98]),
+            ["6.0e-3", "0.060", "0.60", "6.0", "60"]
+        );
+        assert_eq!(tick_labels(&[1.0, 1.5, 2.0]), ["1.0", "1.5", "2.0"]);
+        assert_eq!(
+            tick_labels(&[0.01; 3]),
+            ["0.010"; 3],
+            "a flat field stays short"
+        );
+        assert_eq!(with_significant_digits(0.0, 3), "0");
+    }
 }

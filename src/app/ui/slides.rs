@@ -9,75 +9,9 @@ use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, Sender};
 
 use super::compare_view::{CompareCanvases, convergence_ui, maps_ui, stats_ui};
+use super::slide_parts::{SlidePart, SlideRegions};
 use crate::app::studio::Studio;
 use eframe::egui_wgpu;
-
-/// The parts of the compare view a slide can show.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SlidePart {
-    /// Both maps, their headers, readouts and the colour legend.
-    Maps,
-    /// The convergence plot and the ants-arrived plot.
-    Plots,
-    /// The statistics table or the ablation chart.
-    Statistics,
-    /// The whole window as it is on screen.
-    Window,
-}
-
-impl SlidePart {
-    /// Every part, for the export menu.
-    pub const ALL: [SlidePart; 4] = [
-        SlidePart::Maps,
-        SlidePart::Plots,
-        SlidePart::Statistics,
-        SlidePart::Window,
-    ];
-
-    /// The menu entry.
-    pub fn label(self) -> &'static str {
-        match self {
-            SlidePart::Maps => "Maps as PNG…",
-            SlidePart::Plots => "Plots as PNG…",
-            SlidePart::Statistics => "Statistics as PNG…",
-            SlidePart::Window => "Whole window as PNG…",
-        }
-    }
-
-    /// The file name offered.
-    fn file_stem(self) -> &'static str {
-        match self {
-            SlidePart::Maps => "compare-maps",
-            SlidePart::Plots => "compare-plots",
-            SlidePart::Statistics => "compare-statistics",
-            SlidePart::Window => "compare-window",
-        }
-    }
-}
-
-/// Where each part of the compare view was drawn last, in points.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct SlideRegions {
-    /// The maps.
-    pub maps: Option<egui::Rect>,
-    /// The plots.
-    pub plots: Option<egui::Rect>,
-    /// The statistics.
-    pub statistics: Option<egui::Rect>,
-    /// The whole window.
-    pub window: Option<egui::Rect>,
-}
-
-impl SlideRegions {
-    fn of(&self, part: SlidePart) -> Option<egui::Rect> {
-        match part {
-            SlidePart::Maps => self.maps,
-            SlidePart::Plots => self.plots,
-            SlidePart::Statistics => self.statistics,
-            SlidePart::Window => self.window,
-        }
-    }
-}
 
 /// The least and the most height of a slide drawn for itself, in points.
 const SLIDE_HEIGHT: std::ops::RangeInclusive<f32> = 120.0..=4000.0;

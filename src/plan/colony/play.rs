@@ -4,18 +4,9 @@
 //! after it and how much it touched. The iteration is the run's own: the ants are traced
 //! through the same walk and random streams, and the update is the run's step, recorded.
 
-use super::run::ColonyRun;
+use super::run::{ColonyRun, UpdatePhases};
 use super::setup::Colony;
 use super::trace::AntTrace;
-
-/// What the deposit loop of one iteration's update left, split by where it came from.
-#[derive(Debug, Clone, Default)]
-pub(super) struct UpdatePhases {
-    /// What each cell got from the ants whose path crossed it (eq. 2, with `deposit`).
-    pub(super) own: Vec<f64>,
-    /// What each cell got from the diffusion of its neighbours' deposits (eqs. 9–18).
-    pub(super) diffused: Vec<f64>,
-}
 
 /// One iteration of a run, played step by step.
 #[derive(Debug, Clone, PartialEq)]

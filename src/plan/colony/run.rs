@@ -8,7 +8,6 @@ use crate::rng::Pcg32;
 
 use super::ant::{AntPath, AntScratch, Weights, cells_cost};
 use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at};
-use super::play::UpdatePhases;
 use super::setup::Colony;
 use super::trace::{AntFate, AntTrace, Tracer};
 use crate::map::Cell;
@@ -79,6 +78,15 @@ fn tau_power(tau: f64, alpha: f64, free: bool) -> f64 {
         (true, true) => tau,
         (true, false) => tau.powf(alpha),
     }
+}
+
+/// What the deposit loop of one iteration's update left, split by where it came from.
+#[derive(Debug, Clone)]
+pub(super) struct UpdatePhases {
+    /// What each cell got from the ants whose path crossed it (eq. 2, with `deposit`).
+    pub(super) own: Vec<f64>,
+    /// What each cell got from the diffusion of its neighbours' deposits (eqs. 9–18).
+    pub(super) diffused: Vec<f64>,
 }
 
 /// What a finished run returns.
