@@ -584,19 +584,37 @@ fn lower_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
 /// ants that arrived, and the card of the paper's §5.1 figures beside them when it is on.
 pub fn convergence_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let optimum = studio.optimal_cost();
-    if studio.compare.paper_card && studio.compare.current.is_some() {
-        let card_width = (ui.available_width() * 0.4).clamp(260.0, 420.0);
-        egui::Panel::right("paper-card")
-            .exact_size(card_width)
-            .resizable(false)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical()
-                    .id_salt("paper-card-scroll")
-                    .show(ui, |ui| paper_card_ui(ui, studio, optimum));
-            });
+    if !studio.compare.paper_card || studio.compare.current.is_none() {
+        plots_ui(ui, studio, optimum);
+        return;
     }
-    plots_ui(ui, studio, optimum);
+    let (width, height) = (ui.available_width(), ui.available_height());
+    let card = |ui: &mut egui::Ui| {
+        egui::ScrollArea::vertical()
+            .id_salt("paper-card-scroll")
+            .show(ui, |ui| paper_card_ui(ui, studio, optimum));
+    };
+    if width >= PAPER_CARD_WIDTH + 400.0 {
+        // Wide: the card beside the plots, each in its own column.
+        let column = egui::Layout::top_down(egui::Align::Min);
+        ui.horizontal_top(|ui| {
+            let plots = egui::vec2(width - PAPER_CARD_WIDTH - 24.0, height);
+            ui.allocate_ui_with_layout(plots, column, |ui| {
+                ui.set_min_size(plots);
+                plots_ui(ui, studio, optimum);
+            });
+            ui.allocate_ui_with_layout(egui::vec2(PAPER_CARD_WIDTH, height), column, card);
+        });
+    } else {
+        // Narrow (presenting): the card above the plots, a third of the height.
+        ui.allocate_ui(egui::vec2(width, (height * 0.36).max(80.0)), card);
+        ui.separator();
+        plots_ui(ui, studio, optimum);
+    }
 }
+
+/// The width of the paper's card beside the plots, in points.
+const PAPER_CARD_WIDTH: f32 = 380.0;
 
 /// The two plots of [`convergence_ui`].
 fn plots_ui(ui: &mut egui::Ui, studio: &Studio, optimum: Option<f64>) {

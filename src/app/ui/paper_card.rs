@@ -74,11 +74,11 @@ pub fn paper_card_ui(ui: &mut egui::Ui, studio: &Studio, optimum: Option<f64>) {
             let per_cycle = GaitParams::default().max_turn_deg;
             ui.label("steering per cycle");
             ui.label(format!("{}°", paper::STEERING_PER_CYCLE_DEG));
-            ui.label(format!("{per_cycle}° (our gait's θ_max)"));
+            ui.label(format!("{per_cycle}° (θ_max)"));
             ui.end_row();
             ui.label("four cycles");
             ui.label(format!("{}° of 90° (Adams)", paper::ADAMS_TURN_DEG));
-            ui.label("Robot tab, Steering, Simulate");
+            ui.label("Robot tab: Simulate");
             ui.end_row();
         });
     ui.add_space(4.0);
