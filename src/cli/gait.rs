@@ -13,7 +13,7 @@ use crate::map::frame::Frame;
 use crate::walk::{PlannedWalk, WalkSpec};
 
 use super::args::{WalkArgs, parse_preset, split_setting, steering_turn_deg};
-use super::robot::load_robot;
+use super::robot::load_robot_with;
 use super::{CliError, print_stdout};
 
 /// Arguments of `diaco gait`.
@@ -41,9 +41,14 @@ pub struct GaitArgs {
     /// turn_deg (default 90).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub settings: Vec<String>,
-    /// A robot model file (`format: "diaco-robot"`) instead of the built-in one.
-    #[arg(long, value_name = "FILE")]
+    /// The robot instead of the built-in one: a model file (`format: "diaco-robot"`), a URDF
+    /// (with --robot-config, or its .toml beside it) or a shipped robot (go1, a1, anymal_c);
+    /// the stride and step height scale with its legs (docs/gait.md#robots-from-a-urdf).
+    #[arg(long, value_name = "FILE|NAME")]
     pub robot: Option<PathBuf>,
+    /// The robot config of a URDF given with --robot: which chains are the legs.
+    #[arg(long, value_name = "FILE", requires = "robot")]
+    pub robot_config: Option<PathBuf>,
     /// Write the timeline as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub out: PathBuf,
@@ -61,8 +66,11 @@ impl From<GaitError> for CliError {
 
 /// Runs `diaco gait`.
 pub fn run(args: &GaitArgs) -> Result<(), CliError> {
-    let robot = load_robot(args.robot.as_deref())?;
-    let mut params = args.preset.map_or_else(GaitParams::default, Preset::params);
+    let robot = load_robot_with(args.robot.as_deref(), args.robot_config.as_deref())?;
+    let mut params = args
+        .preset
+        .map_or_else(GaitParams::default, Preset::params)
+        .scaled_for(&robot);
     let mut turn_deg = STEERING_TURN_DEG;
     for setting in &args.settings {
         let (name, value) = split_setting(setting)?;

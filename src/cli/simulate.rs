@@ -18,7 +18,7 @@ use crate::sim::{SimConfig, SimError, Summary, simulate};
 use crate::walk::{PlannedWalk, WalkProvenance, WalkSpec};
 
 use super::args::{WalkArgs, parse_preset, split_setting, steering_turn_deg};
-use super::robot::load_robot;
+use super::robot::load_robot_with;
 use super::{CliError, print_json, print_stdout};
 
 /// Simulated seconds above which a progress bar is shown.
@@ -54,9 +54,14 @@ pub struct SimulateArgs {
     /// iterations was the default: substeps=8, solver_iterations=1, contact_recycling=on.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub settings: Vec<String>,
-    /// A robot model file (`format: "diaco-robot"`) instead of the built-in one.
-    #[arg(long, value_name = "FILE")]
+    /// The robot instead of the built-in one: a model file (`format: "diaco-robot"`), a URDF
+    /// (with --robot-config, or its .toml beside it) or a shipped robot (go1, a1, anymal_c);
+    /// the stride and step height scale with its legs (docs/gait.md#robots-from-a-urdf).
+    #[arg(long, value_name = "FILE|NAME")]
     pub robot: Option<PathBuf>,
+    /// The robot config of a URDF given with --robot: which chains are the legs.
+    #[arg(long, value_name = "FILE", requires = "robot")]
+    pub robot_config: Option<PathBuf>,
     /// Write the recorded channels as CSV to this file.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
@@ -85,13 +90,16 @@ impl From<SimError> for CliError {
 
 /// Runs `diaco simulate`.
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
-    let robot = load_robot(args.robot.as_deref())?;
+    let robot = load_robot_with(args.robot.as_deref(), args.robot_config.as_deref())?;
     let steering = args.preset == Some(Preset::Steering);
     let gait_file = match &args.gait {
         Some(path) => Some((path, read_gait_json(path, &robot)?)),
         None => None,
     };
-    let mut params = args.preset.map_or_else(GaitParams::default, Preset::params);
+    let mut params = args
+        .preset
+        .map_or_else(GaitParams::default, Preset::params)
+        .scaled_for(&robot);
     let mut config = SimConfig {
         // Feedback follows a route: the avoidance walk, a map's path, a gait file with one.
         feedback: gait_file

@@ -216,7 +216,27 @@ pub const GAIT_PARAMETERS: [Param<GaitParams>; 12] = [
 /// The longest swing or support time we accept, seconds.
 const MAX_PHASE_S: f64 = 3600.0;
 
+/// The leg length the defaults were chosen for: our own robot's thigh and shank, 0.30 + 0.30 m.
+pub const REFERENCE_LEG_M: f64 = 0.60;
+
 impl GaitParams {
+    /// These parameters for `robot`: for a robot read from a URDF the stride and the step
+    /// height are scaled by its leg length (thigh plus shank in the sagittal plane) over
+    /// [`REFERENCE_LEG_M`], so a Go1 (0.426 m) steps 0.71 times as far and as high as our own
+    /// robot in the same time and turns the same angles; our own robot's are returned as they
+    /// are (docs/gait.md#robots-from-a-urdf).
+    pub fn scaled_for(self, robot: &crate::robot::Robot) -> Self {
+        if robot.imported.is_none() {
+            return self;
+        }
+        let scale = (robot.thigh.length_m + robot.shank.length_m) / REFERENCE_LEG_M;
+        Self {
+            stride_m: self.stride_m * scale,
+            step_height_m: self.step_height_m * scale,
+            ..self
+        }
+    }
+
     /// The names `--set` accepts, those of [`GAIT_PARAMETERS`].
     pub const NAMES: [&'static str; GAIT_PARAMETERS.len()] = settings::names_of(&GAIT_PARAMETERS);
 

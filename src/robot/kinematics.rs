@@ -83,6 +83,9 @@ impl Robot {
     /// Inverse kinematics: the joint angles that put the foot centre of `leg` at `foot_m` (body
     /// frame), on the branch of the leg's knee direction, within the joint limits.
     pub fn leg_ik(&self, leg: Leg, foot_m: Vec3) -> Result<JointAngles, IkError> {
+        if let Some(imported) = &self.imported {
+            return imported.leg(leg).chain.ik(leg, foot_m);
+        }
         if !foot_m.is_finite() {
             return Err(IkError::NotFinite { leg });
         }
@@ -143,8 +146,12 @@ impl Robot {
     }
 
     /// Forward kinematics of the whole leg: the hip, the knee and the foot centre of `leg` in
-    /// the body frame for joint angles `q` (what a renderer draws the links between).
+    /// the body frame for joint angles `q` (what a renderer draws the links between); for a
+    /// robot from a URDF the hip is its flexion joint.
     pub fn leg_chain_fk(&self, leg: Leg, q: JointAngles) -> [Vec3; 3] {
+        if let Some(imported) = &self.imported {
+            return imported.leg(leg).chain.chain_fk(q);
+        }
         let (thigh, shank) = (self.thigh.length_m, self.shank.length_m);
         let pitch = q.hip_pitch_rad;
         let shank_pitch = q.hip_pitch_rad + q.knee_rad;

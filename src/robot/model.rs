@@ -3,6 +3,7 @@
 //! link. The default model is `assets/robot.json`, built into the binary.
 
 use std::path::Path;
+use std::sync::Arc;
 
 use serde::Deserialize;
 
@@ -11,6 +12,8 @@ use super::vec3::Vec3;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil::read_text;
 use crate::map::formats::diaco_json::parse_tagged;
+
+use super::urdf_import::ImportedRobot;
 
 /// The value of the `format` field of a robot file.
 pub const FORMAT_TAG: &str = "diaco-robot";
@@ -97,10 +100,10 @@ pub const SPEED_RAD_PER_S: ValueRange = ValueRange::new(0.01, 100.0, "rad/s");
 pub struct Robot {
     /// Checked by [`parse_tagged`] before the rest is read.
     #[serde(rename = "format")]
-    _format: serde::de::IgnoredAny,
+    pub(super) _format: serde::de::IgnoredAny,
     /// Checked by [`parse_tagged`] before the rest is read.
     #[serde(rename = "version")]
-    _version: serde::de::IgnoredAny,
+    pub(super) _version: serde::de::IgnoredAny,
     /// The model's name (the URDF robot name).
     pub name: String,
     /// The trunk.
@@ -121,6 +124,10 @@ pub struct Robot {
     pub foot_spring: FootSpring,
     /// Limits of the three joints, the same on every leg.
     pub joints: Joints,
+    /// The URDF this robot was read from, if any: then its kinematics, joint limits, link
+    /// names and shapes come from there, and the fields above summarise it.
+    #[serde(skip)]
+    pub imported: Option<Arc<ImportedRobot>>,
 }
 
 /// The trunk, a box.
@@ -394,6 +401,9 @@ impl Robot {
 
     /// The signed angle range `[min, max]` of a joint on a leg, in radians.
     pub fn joint_range_rad(&self, leg: Leg, joint: Joint) -> [f64; 2] {
+        if let Some(imported) = &self.imported {
+            return imported.leg(leg).chain.limits_rad[joint_index(joint)];
+        }
         let spec = self.joint_spec(joint);
         match (joint, self.mount(leg).knee_points) {
             (Joint::Knee, KneeDirection::Backward) => [-spec.max_rad, -spec.min_rad],
@@ -404,6 +414,15 @@ impl Robot {
     /// The nominal foot centre of a leg in the body frame: under its hip, one foot radius above
     /// the ground.
     pub fn nominal_foot_m(&self, leg: Leg) -> Vec3 {
+        if let Some(imported) = &self.imported {
+            let chain = &imported.leg(leg).chain;
+            let flexion = chain.abduction_m + chain.to_flexion_m;
+            return Vec3::new(
+                flexion.x,
+                chain.abduction_m.y + chain.lateral_offset_m(),
+                self.foot.radius_m - self.nominal_height_m,
+            );
+        }
         let hip = self.mount(leg).hip_m;
         Vec3::new(hip.x, hip.y, self.foot.radius_m - self.nominal_height_m)
     }
@@ -441,9 +460,21 @@ impl Robot {
 
     /// The whole robot's mass in kilograms.
     pub fn total_mass_kg(&self) -> f64 {
+        if let Some(imported) = &self.imported {
+            return imported.total_mass_kg();
+        }
         let leg =
             self.hip_link.mass_kg + self.thigh.mass_kg + self.shank.mass_kg + self.foot.mass_kg;
         self.body.mass_kg + 4.0 * leg
+    }
+}
+
+/// The position of `joint` in [`Joint::ALL`].
+pub(super) fn joint_index(joint: Joint) -> usize {
+    match joint {
+        Joint::HipSwing => 0,
+        Joint::HipPitch => 1,
+        Joint::Knee => 2,
     }
 }
 

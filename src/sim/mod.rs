@@ -16,6 +16,7 @@
 mod controller;
 mod quadruped;
 mod record;
+mod urdf_quadruped;
 pub mod world;
 
 use std::ops::ControlFlow;

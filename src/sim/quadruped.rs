@@ -72,7 +72,8 @@ fn link_collider(length_m: f64, radius_m: f64, mass_kg: f64, friction: f64) -> C
 }
 
 impl Quadruped {
-    /// Builds the robot standing at `pose` with the joint angles `q0`.
+    /// Builds the robot standing at `pose` with the joint angles `q0` (a robot from a URDF
+    /// through [`Quadruped::build_from_urdf`]).
     pub(super) fn build(
         world: &mut PhysicsWorld,
         robot: &Robot,
@@ -80,6 +81,9 @@ impl Quadruped {
         q0: &[JointAngles; 4],
         config: &SimConfig,
     ) -> Option<Quadruped> {
+        if let Some(imported) = &robot.imported {
+            return Self::build_from_urdf(world, imported, pose, q0, config);
+        }
         let friction = config.friction;
         let [bx, by, bz] = robot.body.size_m;
         let (body, body_collider) = world.insert(
@@ -197,7 +201,7 @@ impl Quadruped {
 
     /// Puts every joint at `q0` (multibody links start at zero angles whatever the builders
     /// said), switches self-contacts off and updates the link bodies.
-    fn pose_joints(&self, world: &mut PhysicsWorld, q0: &[JointAngles; 4]) {
+    pub(super) fn pose_joints(&self, world: &mut PhysicsWorld, q0: &[JointAngles; 4]) {
         for leg in Leg::ALL {
             for (j, joint) in Joint::ALL.into_iter().enumerate() {
                 if let Some((mb, link)) =
