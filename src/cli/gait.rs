@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{ArgGroup, Args};
 
-use crate::export::gait::{write_gait_csv, write_gait_json};
+use crate::export::gait::{write_gait_csv_for, write_gait_json};
 use crate::gait::preset::{Preset, STEERING_TURN_DEG};
 use crate::gait::{GaitError, GaitParams};
 use crate::map::GridMap;
@@ -103,7 +103,7 @@ pub fn run(args: &GaitArgs) -> Result<(), CliError> {
     let plan = &walk.plan;
     let timeline = plan.timeline()?;
     let frame = walk.map.as_ref().map_or(Frame::IDENTITY, GridMap::frame);
-    write_gait_csv(&args.out, &timeline, &frame)?;
+    write_gait_csv_for(&args.out, &timeline, &frame, &robot)?;
     eprintln!("wrote {}", args.out.display());
     if let Some(json_out) = &args.json_out {
         write_gait_json(json_out, plan, &walk.provenance, &frame)?;

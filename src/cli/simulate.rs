@@ -9,7 +9,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::export::gait::read_gait_json;
 use crate::export::recording::{WalkRecording, write_walk_mcap};
-use crate::export::sim::{summary_json, write_sim_csv, write_sim_json};
+use crate::export::sim::{summary_json, write_sim_csv_for, write_sim_json};
 use crate::gait::GaitParams;
 use crate::gait::preset::{Preset, STEERING_TURN_DEG};
 use crate::map::GridMap;
@@ -197,7 +197,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     })?;
     bar.finish_and_clear();
     if let Some(out) = &args.out {
-        write_sim_csv(out, &run.records, &frame)?;
+        write_sim_csv_for(out, &run.records, &frame, plan.robot())?;
         eprintln!("wrote {}", out.display());
     }
     if let Some(out) = &args.json_out {

@@ -33,6 +33,17 @@ pub const CSV_DECIMALS: usize = 6;
 
 /// The CSV header line (without the newline).
 pub fn csv_header() -> String {
+    csv_header_with(|leg, joint| format!("{leg}_{joint}"))
+}
+
+/// The CSV header line with the joint columns named after `robot`'s joints
+/// ([`Robot::joint_name`]); our own robot's is [`csv_header`].
+pub fn csv_header_for(robot: &Robot) -> String {
+    csv_header_with(|leg, joint| robot.joint_name(leg, joint))
+}
+
+/// The header with each joint column called `joint_name(leg, joint)`.
+fn csv_header_with(joint_name: impl Fn(Leg, Joint) -> String) -> String {
     let mut columns: Vec<String> = ["t", "body_x", "body_y", "body_z", "body_yaw"]
         .map(str::to_owned)
         .to_vec();
@@ -40,7 +51,7 @@ pub fn csv_header() -> String {
         columns.extend(["x", "y", "z"].map(|axis| format!("{leg}_foot_{axis}")));
     }
     for leg in Leg::ALL {
-        columns.extend(Joint::ALL.map(|joint| format!("{leg}_{joint}")));
+        columns.extend(Joint::ALL.map(|joint| joint_name(leg, joint)));
     }
     columns.extend(Leg::ALL.map(|leg| format!("{leg}_contact")));
     columns.join(",")
@@ -195,6 +206,22 @@ fn gait_text(plan: &GaitPlan, source: &WalkProvenance, frame: &Frame) -> String 
 pub fn write_gait_csv(out: &Path, timeline: &[GaitSample], frame: &Frame) -> Result<(), FileError> {
     fsutil::write_atomic(out, gait_csv(timeline, frame).as_bytes())
         .map_err(|e| FileError::io(out, &e))
+}
+
+/// Writes the timeline of `robot` like [`write_gait_csv`], the joint columns named after the
+/// robot's joints ([`csv_header_for`]; the same file for our own robot).
+pub fn write_gait_csv_for(
+    out: &Path,
+    timeline: &[GaitSample],
+    frame: &Frame,
+    robot: &Robot,
+) -> Result<(), FileError> {
+    let text = super::table::renamed_header(
+        gait_csv(timeline, frame),
+        &csv_header(),
+        &csv_header_for(robot),
+    );
+    fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
 }
 
 /// Writes the plan as JSON to `out`, atomically.

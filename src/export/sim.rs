@@ -17,12 +17,24 @@ use super::table;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::map::frame::Frame;
-use crate::robot::{Joint, JointAngles, Leg};
+use crate::robot::{Joint, JointAngles, Leg, Robot};
 use crate::sim::{Record, SimConfig, Summary};
 use crate::walk::WalkProvenance;
 
 /// The CSV header line (without the newline).
 pub fn csv_header() -> String {
+    csv_header_with(|leg, joint| format!("{leg}_{joint}"))
+}
+
+/// The CSV header line with the joint columns named after `robot`'s joints
+/// ([`Robot::joint_name`]: a URDF's own names, `FL_calf_joint_target_rad`); our own robot's is
+/// [`csv_header`].
+pub fn csv_header_for(robot: &Robot) -> String {
+    csv_header_with(|leg, joint| robot.joint_name(leg, joint))
+}
+
+/// The header with the joint columns called `<joint_name>_<kind>`.
+fn csv_header_with(joint_name: impl Fn(Leg, Joint) -> String) -> String {
     let mut columns: Vec<String> = [
         "t_s",
         "body_x_m",
@@ -46,7 +58,7 @@ pub fn csv_header() -> String {
         "effort_n_m",
     ] {
         for leg in Leg::ALL {
-            columns.extend(Joint::ALL.map(|joint| format!("{leg}_{joint}_{kind}")));
+            columns.extend(Joint::ALL.map(|joint| format!("{}_{kind}", joint_name(leg, joint))));
         }
     }
     columns.extend(["obstacle_contacts", "path_deviation_m"].map(str::to_owned));
@@ -111,6 +123,22 @@ pub fn sim_csv(records: &[Record], frame: &Frame) -> String {
 pub fn write_sim_csv(out: &Path, records: &[Record], frame: &Frame) -> Result<(), FileError> {
     fsutil::write_atomic(out, sim_csv(records, frame).as_bytes())
         .map_err(|e| FileError::io(out, &e))
+}
+
+/// Writes the records of a run of `robot` like [`write_sim_csv`], the joint columns named
+/// after the robot's joints ([`csv_header_for`]; the same file for our own robot).
+pub fn write_sim_csv_for(
+    out: &Path,
+    records: &[Record],
+    frame: &Frame,
+    robot: &Robot,
+) -> Result<(), FileError> {
+    let text = table::renamed_header(
+        sim_csv(records, frame),
+        &csv_header(),
+        &csv_header_for(robot),
+    );
+    fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
 }
 
 /// The summary as JSON (`format: "diaco-sim"`, version 1) with the settings and where the plan

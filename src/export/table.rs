@@ -196,6 +196,15 @@ pub(crate) fn flag(name: &str, value: f64) -> Result<bool, String> {
     }
 }
 
+/// `text` (a CSV whose first line is `header`) with that line replaced by `renamed`; the
+/// text as it is when it does not start with `header`.
+pub fn renamed_header(text: String, header: &str, renamed: &str) -> String {
+    match text.strip_prefix(header) {
+        Some(rest) if header != renamed => format!("{renamed}{rest}"),
+        _ => text,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

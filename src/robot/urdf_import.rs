@@ -614,7 +614,14 @@ impl super::Robot {
             Body, Foot, FootSpring, HipLink, JointSpec, Joints, LegMount, Legs, Link,
         };
         let config = RobotConfig::from_toml(config_text).map_err(UrdfImportError::Config)?;
-        let imported = ImportedRobot::new(urdf_text, &config).map_err(UrdfImportError::Urdf)?;
+        // A leg's problem (`legs.LF: …`) is the config's: it names what the URDF lacks.
+        let imported = ImportedRobot::new(urdf_text, &config).map_err(|e| {
+            if e.reason.starts_with("legs.") {
+                UrdfImportError::Config(e)
+            } else {
+                UrdfImportError::Urdf(e)
+            }
+        })?;
         let config_error = |reason: String| UrdfImportError::Config(ParseError::whole(reason));
         super::model::LENGTH_M
             .check("nominal_height_m", config.nominal_height_m)

@@ -265,6 +265,13 @@ impl Quadruped {
             }
         }
         quadruped.pose_joints(world, q0);
+        // The URDF's masses are the bodies' own (the colliders have no density): apply them
+        // now, not at the first step, so the first record's centre of mass is known.
+        for &handle in &quadruped.bodies {
+            if let Some(body) = world.bodies.get_mut(handle) {
+                body.recompute_mass_properties_from_colliders(&world.colliders);
+            }
+        }
         Some(quadruped)
     }
 }

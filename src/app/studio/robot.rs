@@ -13,9 +13,9 @@ use crate::app::robot::simulation::Simulation;
 use crate::app::robot::walk::{GaitRequest, PlannedGait, WalkPath, WalkSource, plan_gait};
 use crate::app::robot::{GaitCheck, NO_PATH, RunningCheck};
 use crate::app::studio::Studio;
-use crate::export::gait::{write_gait_csv, write_gait_json};
+use crate::export::gait::{write_gait_csv_for, write_gait_json};
 use crate::export::recording::{WalkRecording, write_walk_mcap};
-use crate::export::sim::{read_sim_csv, write_sim_csv, write_sim_json};
+use crate::export::sim::{read_sim_csv, write_sim_csv, write_sim_csv_for, write_sim_json};
 use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
 use crate::gait::preset::Preset;
@@ -322,7 +322,7 @@ impl Studio {
         let result = if json {
             write_gait_json(&out, &gait.plan, &gait.provenance, &frame)
         } else {
-            write_gait_csv(&out, &gait.timeline, &frame)
+            write_gait_csv_for(&out, &gait.timeline, &frame, gait.plan.robot())
         };
         self.report_write(&out, result);
     }
@@ -377,7 +377,10 @@ impl Studio {
         let result = match (json, sim.summary()) {
             (true, Some(summary)) => write_sim_json(&out, summary, &sim.config, &source, &frame),
             (true, None) => Err(FileError::whole(&out, "a loaded log has no summary")),
-            (false, _) => write_sim_csv(&out, &sim.records, &frame),
+            (false, _) => match &sim.gait {
+                Some(gait) => write_sim_csv_for(&out, &sim.records, &frame, gait.plan.robot()),
+                None => write_sim_csv(&out, &sim.records, &frame),
+            },
         };
         self.report_write(&out, result);
     }
