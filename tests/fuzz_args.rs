@@ -183,6 +183,10 @@ const BASELINES: &[Baseline] = &[
         slots: &["--robot={}", "--urdf={}"],
     },
     Baseline {
+        args: &["robot", "--robot=go1", "--urdf=go1.urdf"],
+        slots: &["--robot={}", "--robot-config={}"],
+    },
+    Baseline {
         // A coarse step, so that even the whole 20 s plan (`duration_s=0`) is quick.
         args: &[
             "simulate",
