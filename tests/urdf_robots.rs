@@ -7,13 +7,10 @@ mod common;
 
 use common::{diaco, repo};
 
-#[test]
-fn a_go1_from_its_urdf_walks_the_steering_preset_for_a_while() {
-    let dir = tempfile::tempdir().unwrap();
-    let csv = dir.path().join("sim.csv");
+/// `diaco simulate --preset steering` of the shipped Go1 URDF with `config` and `extra`.
+fn steer_go1(config: &std::path::Path, extra: &[&str]) -> std::process::Output {
     let urdf = repo("assets/robots/go1.urdf");
-    let config = repo("assets/robots/go1.toml");
-    let output = diaco(&[
+    let mut args = vec![
         "simulate",
         "--preset",
         "steering",
@@ -21,17 +18,36 @@ fn a_go1_from_its_urdf_walks_the_steering_preset_for_a_while() {
         urdf.to_str().unwrap(),
         "--robot-config",
         config.to_str().unwrap(),
-        "--set",
-        "duration_s=3",
-        "--json",
-        "--out",
-        csv.to_str().unwrap(),
-    ]);
+    ];
+    args.extend_from_slice(extra);
+    diaco(&args)
+}
+
+/// Fails with the run's error output unless it succeeded.
+fn assert_ran(output: &std::process::Output) {
     assert!(
         output.status.success(),
         "{}",
         String::from_utf8_lossy(&output.stderr)
     );
+}
+
+#[test]
+fn a_go1_from_its_urdf_walks_the_steering_preset_for_a_while() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("sim.csv");
+    let config = repo("assets/robots/go1.toml");
+    let output = steer_go1(
+        &config,
+        &[
+            "--set",
+            "duration_s=3",
+            "--json",
+            "--out",
+            csv.to_str().unwrap(),
+        ],
+    );
+    assert_ran(&output);
     let summary: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
     assert_eq!(summary["fell"], false);
     let height = summary["min_body_height_m"].as_f64().unwrap();
@@ -78,11 +94,7 @@ fn a_gait_of_a_urdf_robot_names_its_joints_as_the_urdf_does() {
         "--out",
         csv.to_str().unwrap(),
     ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    assert_ran(&output);
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(
         text.lines()
@@ -98,16 +110,7 @@ fn a_bad_robot_config_names_the_file_and_the_reason() {
     let config = dir.path().join("go1.toml");
     let text = std::fs::read_to_string(repo("assets/robots/go1.toml")).unwrap();
     std::fs::write(&config, text.replace("FL_calf_joint", "FL_elbow")).unwrap();
-    let urdf = repo("assets/robots/go1.urdf");
-    let output = diaco(&[
-        "simulate",
-        "--preset",
-        "steering",
-        "--robot",
-        urdf.to_str().unwrap(),
-        "--robot-config",
-        config.to_str().unwrap(),
-    ]);
+    let output = steer_go1(&config, &[]);
     assert_eq!(output.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(

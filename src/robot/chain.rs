@@ -8,9 +8,8 @@
 
 use std::f64::consts::{PI, TAU};
 
-use super::kinematics::{IkError, JointAngles};
-use super::leg::{Joint, Leg};
-use super::model::KneeDirection;
+use super::joint_angles::{IkError, JointAngles};
+use super::leg::{Joint, KneeDirection, Leg};
 use super::vec3::Vec3;
 
 /// How far beyond the workspace or a limit a target may lie and still count as on it.

@@ -7,8 +7,7 @@ use std::collections::BTreeMap;
 
 use serde::Deserialize;
 
-use super::leg::Leg;
-use super::model::KneeDirection;
+use super::leg::{KneeDirection, Leg};
 use crate::file_error::ParseError;
 
 /// The value of the `format` field of a robot config.

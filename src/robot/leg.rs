@@ -1,6 +1,6 @@
 //! The four legs and the three joints of each, with the names used in every file.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A leg, named as in the paper: right front, right hind, left hind, left front (clockwise
 /// seen from above, starting at the right front).
@@ -58,6 +58,11 @@ impl Joint {
     /// The three joints from the body outward.
     pub const ALL: [Joint; 3] = [Joint::HipSwing, Joint::HipPitch, Joint::Knee];
 
+    /// The joint's position in [`Joint::ALL`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
     /// The joint's name in files (`hip_swing`, `hip_pitch`, `knee`); a column or URDF joint is
     /// called `<LEG>_<joint>`.
     pub const fn name(self) -> &'static str {
@@ -72,5 +77,25 @@ impl Joint {
 impl std::fmt::Display for Joint {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())
+    }
+}
+
+/// Which way a knee points: the paper's "front elbow, back knee".
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum KneeDirection {
+    /// Knee behind the hip–foot line, bending like an elbow (front legs); negative knee angles.
+    Backward,
+    /// Knee ahead of the hip–foot line, bending like a knee (hind legs); positive knee angles.
+    Forward,
+}
+
+impl KneeDirection {
+    /// The sign of the knee angle for this direction.
+    pub const fn sign(self) -> f64 {
+        match self {
+            KneeDirection::Backward => -1.0,
+            KneeDirection::Forward => 1.0,
+        }
     }
 }

@@ -3,16 +3,19 @@
 
 mod chain;
 pub mod config;
+mod from_urdf;
+mod joint_angles;
 mod kinematics;
 mod leg;
 mod model;
+mod ranges;
 mod shipped;
 pub mod urdf;
 pub mod urdf_import;
 mod vec3;
 
 pub use chain::LegChain;
-pub use kinematics::{IkError, JointAngles};
+pub use joint_angles::{IkError, JointAngles};
 pub use leg::{Joint, Leg};
 pub use model::{
     BUILTIN_JSON, Body, Foot, FootSpring, HipLink, JointSpec, Joints, KneeDirection, LegMount,

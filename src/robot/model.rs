@@ -7,12 +7,17 @@ use std::sync::Arc;
 
 use serde::Deserialize;
 
+pub use super::leg::KneeDirection;
 use super::leg::{Joint, Leg};
 use super::vec3::Vec3;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil::read_text;
 use crate::map::formats::diaco_json::parse_tagged;
 
+use super::ranges::{
+    BODY_MASS_KG, DAMPING_N_S_PER_M, JOINT_ANGLE_RAD, KNEE_BEND_RAD, LENGTH_M, PART_MASS_KG,
+    RADIUS_M, SPEED_RAD_PER_S, STIFFNESS_N_PER_M, TORQUE_N_M, TRAVEL_M, shown,
+};
 use super::urdf_import::ImportedRobot;
 
 /// The value of the `format` field of a robot file.
@@ -21,74 +26,6 @@ pub const FORMAT_TAG: &str = "diaco-robot";
 pub const VERSION: u32 = 1;
 /// The text of the built-in model, `assets/robot.json`.
 pub const BUILTIN_JSON: &str = include_str!("../../assets/robot.json");
-
-/// The range a robot file's number must lie in: wide enough for any legged robot from a toy
-/// to a large quadruped, narrow enough that the simulation's masses, inertias and motor
-/// limits stay far from floating-point trouble.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ValueRange {
-    /// The smallest value allowed (inclusive).
-    pub min: f64,
-    /// The largest value allowed (inclusive).
-    pub max: f64,
-    /// The unit, for messages.
-    pub unit: &'static str,
-}
-
-impl ValueRange {
-    const fn new(min: f64, max: f64, unit: &'static str) -> Self {
-        Self { min, max, unit }
-    }
-
-    /// Refuses `value` for `name` unless it is finite and within the range.
-    pub fn check(&self, name: &str, value: f64) -> Result<(), String> {
-        if value.is_finite() && (self.min..=self.max).contains(&value) {
-            Ok(())
-        } else {
-            Err(format!(
-                "{name} must lie in [{}, {}] {}, found {}",
-                self.min,
-                self.max,
-                self.unit,
-                shown(value)
-            ))
-        }
-    }
-}
-
-/// A number for a message: plain when it is of a sensible size, in exponent form otherwise
-/// (`1e308`, not three hundred digits).
-fn shown(value: f64) -> String {
-    if value != 0.0 && !(1e-4..1e6).contains(&value.abs()) {
-        format!("{value:e}")
-    } else {
-        value.to_string()
-    }
-}
-
-/// Body sides, link lengths and the standing height.
-pub const LENGTH_M: ValueRange = ValueRange::new(0.01, 10.0, "m");
-/// Radii of the hip link, the links and the foot.
-pub const RADIUS_M: ValueRange = ValueRange::new(0.001, 1.0, "m");
-/// The body's mass.
-pub const BODY_MASS_KG: ValueRange = ValueRange::new(0.1, 1000.0, "kg");
-/// The mass of the hip link, a link or the foot.
-pub const PART_MASS_KG: ValueRange = ValueRange::new(0.001, 100.0, "kg");
-/// The foot spring's stiffness.
-pub const STIFFNESS_N_PER_M: ValueRange = ValueRange::new(0.0, 1e7, "N/m");
-/// The foot spring's damping.
-pub const DAMPING_N_S_PER_M: ValueRange = ValueRange::new(0.0, 1e5, "N·s/m");
-/// The foot spring's travel.
-pub const TRAVEL_M: ValueRange = ValueRange::new(0.0, 1.0, "m");
-/// Hip swing and hip pitch limits.
-pub const JOINT_ANGLE_RAD: ValueRange =
-    ValueRange::new(-std::f64::consts::PI, std::f64::consts::PI, "rad");
-/// The knee's bend limits (magnitudes).
-pub const KNEE_BEND_RAD: ValueRange = ValueRange::new(0.0, std::f64::consts::PI, "rad");
-/// A joint motor's torque limit.
-pub const TORQUE_N_M: ValueRange = ValueRange::new(0.01, 10_000.0, "N·m");
-/// A joint motor's speed limit.
-pub const SPEED_RAD_PER_S: ValueRange = ValueRange::new(0.01, 100.0, "rad/s");
 
 /// The quadruped: one rigid body and four three-joint legs (SPEC §6.1).
 ///
@@ -166,26 +103,6 @@ pub struct LegMount {
     pub hip_m: Vec3,
     /// Which way the knee points.
     pub knee_points: KneeDirection,
-}
-
-/// Which way a knee points: the paper's "front elbow, back knee".
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum KneeDirection {
-    /// Knee behind the hip–foot line, bending like an elbow (front legs); negative knee angles.
-    Backward,
-    /// Knee ahead of the hip–foot line, bending like a knee (hind legs); positive knee angles.
-    Forward,
-}
-
-impl KneeDirection {
-    /// The sign of the knee angle for this direction.
-    pub const fn sign(self) -> f64 {
-        match self {
-            KneeDirection::Backward => -1.0,
-            KneeDirection::Forward => 1.0,
-        }
-    }
 }
 
 /// The hip link, a small sphere at the hip.
@@ -402,7 +319,7 @@ impl Robot {
     /// The signed angle range `[min, max]` of a joint on a leg, in radians.
     pub fn joint_range_rad(&self, leg: Leg, joint: Joint) -> [f64; 2] {
         if let Some(imported) = &self.imported {
-            return imported.leg(leg).chain.limits_rad[joint_index(joint)];
+            return imported.leg(leg).chain.limits_rad[joint.index()];
         }
         let spec = self.joint_spec(joint);
         match (joint, self.mount(leg).knee_points) {
@@ -466,15 +383,6 @@ impl Robot {
         let leg =
             self.hip_link.mass_kg + self.thigh.mass_kg + self.shank.mass_kg + self.foot.mass_kg;
         self.body.mass_kg + 4.0 * leg
-    }
-}
-
-/// The position of `joint` in [`Joint::ALL`].
-pub(super) fn joint_index(joint: Joint) -> usize {
-    match joint {
-        Joint::HipSwing => 0,
-        Joint::HipPitch => 1,
-        Joint::Knee => 2,
     }
 }
 

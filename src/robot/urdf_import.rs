@@ -11,7 +11,7 @@ use rapier3d_urdf::urdf_rs;
 
 use super::chain::LegChain;
 use super::config::RobotConfig;
-use super::kinematics::JointAngles;
+use super::joint_angles::JointAngles;
 use super::leg::{Joint, Leg};
 use super::vec3::Vec3;
 use crate::file_error::ParseError;
@@ -342,8 +342,8 @@ impl ImportedRobot {
                     )));
                 }
                 limits_rad[j] = [lower, upper];
-                effort_n_m[j] = limit.effort.min(super::model::TORQUE_N_M.max);
-                velocity_rad_per_s[j] = limit.velocity.min(super::model::SPEED_RAD_PER_S.max);
+                effort_n_m[j] = limit.effort.min(super::ranges::TORQUE_N_M.max);
+                velocity_rad_per_s[j] = limit.velocity.min(super::ranges::SPEED_RAD_PER_S.max);
             }
             let chain = LegChain {
                 abduction_m: vec3(joint_point(children[0])),
@@ -352,7 +352,7 @@ impl ImportedRobot {
                 shank_m: vec3(foot_point - joint_point(children[2])),
                 axis_sign,
                 limits_rad,
-                knee_points: leg_config.unwrap_or(super::model::KneeDirection::Backward),
+                knee_points: leg_config.unwrap_or(super::leg::KneeDirection::Backward),
             };
             let [thigh, shank] = chain.planar_lengths_m();
             if !(thigh > 1e-3 && shank > 1e-3) {
@@ -517,11 +517,11 @@ fn link_tree(urdf: &urdf_rs::Robot) -> Result<Vec<LinkNode>, ParseError> {
             });
         }
         let mass_kg = link.inertial.mass.value;
-        if !(mass_kg.is_finite() && (0.0..=super::model::BODY_MASS_KG.max).contains(&mass_kg)) {
+        if !(mass_kg.is_finite() && (0.0..=super::ranges::BODY_MASS_KG.max).contains(&mass_kg)) {
             return Err(ParseError::whole(format!(
                 "link {:?}: mass {mass_kg} kg is outside [0, {}] kg",
                 link.name,
-                super::model::BODY_MASS_KG.max
+                super::ranges::BODY_MASS_KG.max
             )));
         }
         let (parent_from_joint, axis) = match joint {
@@ -579,196 +579,4 @@ pub enum UrdfImportError {
     /// The robot config.
     #[error("{0}")]
     Config(ParseError),
-}
-
-/// The largest box among the primitives of the body's links, in the body frame: its sides.
-fn body_box_m(imported: &ImportedRobot) -> Option<[f64; 3]> {
-    let poses = imported.link_poses(&[JointAngles::default(); 4]);
-    imported
-        .body_links()
-        .into_iter()
-        .flat_map(|i| {
-            let pose = poses[i];
-            imported.links[i]
-                .primitives
-                .iter()
-                .filter_map(move |p| match p.shape {
-                    // An axis-aligned box of the body frame (a rotated one is skipped).
-                    Shape::Box { size_m } => {
-                        let m = (pose * p.link_from_shape).matrix3;
-                        let aligned = m.abs_diff_eq(glam::DMat3::IDENTITY, 1e-9);
-                        aligned.then_some(size_m)
-                    }
-                    _ => None,
-                })
-        })
-        .max_by(|a, b| (a[0] * a[1] * a[2]).total_cmp(&(b[0] * b[1] * b[2])))
-}
-
-impl super::Robot {
-    /// A robot from its URDF text and its config's text (TOML): the kinematics, limits,
-    /// masses, shapes and names come from the URDF; the model's summary fields (body box,
-    /// link lengths, masses) are filled from them, and the nominal stance must be reachable.
-    pub fn from_urdf(urdf_text: &str, config_text: &str) -> Result<Self, UrdfImportError> {
-        use super::model::{
-            Body, Foot, FootSpring, HipLink, JointSpec, Joints, LegMount, Legs, Link,
-        };
-        let config = RobotConfig::from_toml(config_text).map_err(UrdfImportError::Config)?;
-        // A leg's problem (`legs.LF: …`) is the config's: it names what the URDF lacks.
-        let imported = ImportedRobot::new(urdf_text, &config).map_err(|e| {
-            if e.reason.starts_with("legs.") {
-                UrdfImportError::Config(e)
-            } else {
-                UrdfImportError::Urdf(e)
-            }
-        })?;
-        let config_error = |reason: String| UrdfImportError::Config(ParseError::whole(reason));
-        super::model::LENGTH_M
-            .check("nominal_height_m", config.nominal_height_m)
-            .map_err(config_error)?;
-        if let Some(radius) = config.foot_radius_m {
-            super::model::RADIUS_M
-                .check("foot_radius_m", radius)
-                .map_err(config_error)?;
-        }
-        let lf = imported.leg(Leg::LF);
-        let [thigh_m, shank_m] = lf.chain.planar_lengths_m();
-        // The mass of the link a joint of the left front leg moves.
-        let mass_of = |joint: usize| {
-            imported
-                .links
-                .iter()
-                .filter(|link| link.moved_by == Some((Leg::LF, Joint::ALL[joint])))
-                .map(|link| link.mass_kg)
-                .sum::<f64>()
-                .max(super::model::PART_MASS_KG.min)
-        };
-        let spec = |joint: usize| {
-            let [min_rad, max_rad] = lf.chain.limits_rad[joint];
-            let torque = imported
-                .legs
-                .iter()
-                .map(|leg| leg.effort_n_m[joint])
-                .fold(0.0, f64::max);
-            JointSpec {
-                min_rad,
-                max_rad,
-                torque_n_m: torque,
-                speed_rad_per_s: lf.velocity_rad_per_s[joint],
-            }
-        };
-        let mount = |leg: Leg| LegMount {
-            hip_m: imported.leg(leg).chain.abduction_m,
-            knee_points: imported.leg(leg).chain.knee_points,
-        };
-        let body_mass_kg: f64 = imported
-            .body_links()
-            .iter()
-            .map(|&i| imported.links[i].mass_kg)
-            .sum();
-        let half_span = imported.legs.iter().fold([0.0f64; 2], |[x, y], leg| {
-            [
-                x.max(leg.chain.abduction_m.x.abs()),
-                y.max(leg.chain.abduction_m.y.abs()),
-            ]
-        });
-        let size_m = body_box_m(&imported)
-            .unwrap_or([2.0 * half_span[0], 2.0 * half_span[1], 0.1].map(|s| s.max(0.05)));
-        let foot_mass_kg = imported
-            .links
-            .iter()
-            .find(|link| link.name == lf.foot_link)
-            .map_or(0.0, |link| link.mass_kg);
-        let robot = Self {
-            _format: serde::de::IgnoredAny,
-            _version: serde::de::IgnoredAny,
-            name: imported.urdf_name(),
-            body: Body {
-                size_m,
-                mass_kg: body_mass_kg.max(super::model::BODY_MASS_KG.min),
-            },
-            nominal_height_m: config.nominal_height_m,
-            legs: Legs {
-                rf: mount(Leg::RF),
-                rh: mount(Leg::RH),
-                lh: mount(Leg::LH),
-                lf: mount(Leg::LF),
-            },
-            hip_link: HipLink {
-                radius_m: 0.03,
-                mass_kg: mass_of(0),
-            },
-            thigh: Link {
-                length_m: thigh_m,
-                radius_m: 0.02,
-                mass_kg: mass_of(1),
-            },
-            shank: Link {
-                length_m: shank_m,
-                radius_m: 0.015,
-                mass_kg: mass_of(2),
-            },
-            foot: Foot {
-                radius_m: imported.foot_radius_m,
-                mass_kg: foot_mass_kg.max(super::model::PART_MASS_KG.min),
-            },
-            foot_spring: FootSpring {
-                enabled: false,
-                stiffness_n_per_m: 0.0,
-                damping_n_s_per_m: 0.0,
-                travel_m: 0.0,
-            },
-            joints: Joints {
-                hip_swing: spec(0),
-                hip_pitch: spec(1),
-                knee: spec(2),
-            },
-            imported: Some(std::sync::Arc::new(imported)),
-        };
-        if robot.nominal_height_m <= robot.foot.radius_m {
-            return Err(config_error(
-                "nominal_height_m must exceed the foot radius".to_owned(),
-            ));
-        }
-        for leg in Leg::ALL {
-            robot.leg_ik(leg, robot.nominal_foot_m(leg)).map_err(|e| {
-                config_error(format!(
-                    "nominal_height_m {}: the nominal stance is not reachable: {e}",
-                    robot.nominal_height_m
-                ))
-            })?;
-        }
-        Ok(robot)
-    }
-
-    /// Reads a robot from its URDF file and config file; an error names the file at fault.
-    pub fn load_urdf(
-        urdf_path: &std::path::Path,
-        config_path: &std::path::Path,
-    ) -> Result<Self, crate::file_error::FileError> {
-        let urdf = crate::fsutil::read_text(urdf_path)?;
-        let config = crate::fsutil::read_text(config_path)?;
-        Self::from_urdf(&urdf, &config).map_err(|e| match e {
-            UrdfImportError::Urdf(e) => crate::file_error::FileError::parse(urdf_path, e),
-            UrdfImportError::Config(e) => crate::file_error::FileError::parse(config_path, e),
-        })
-    }
-
-    /// The robot's name for people: a URDF robot's config title, else the model name.
-    pub fn title(&self) -> &str {
-        self.imported
-            .as_ref()
-            .map_or(self.name.as_str(), |imported| imported.title.as_str())
-    }
-
-    /// The name of a leg joint in files: the URDF's (`FL_calf_joint`), or `<LEG>_<joint>`
-    /// (`LF_knee`) for our own model.
-    pub fn joint_name(&self, leg: Leg, joint: Joint) -> String {
-        match &self.imported {
-            Some(imported) => {
-                imported.leg(leg).joint_names[super::model::joint_index(joint)].clone()
-            }
-            None => format!("{leg}_{joint}"),
-        }
-    }
 }
