@@ -3,6 +3,11 @@
 //! foot centre from `Robot::leg_chain_fk` lie within 1e-9 m of those composed here directly
 //! from the XML (roxmltree, plain 4×4 matrices), and IK of that foot gives the angles back.
 
+#![expect(
+    clippy::unwrap_used,
+    reason = "the helpers of a test fail it loudly on a broken fixture"
+)]
+
 use std::collections::HashMap;
 
 use diaco::robot::{JointAngles, Leg, SHIPPED_ROBOTS};
@@ -84,13 +89,11 @@ fn child<'a, 'input>(
     node.children().find(|c| c.has_tag_name(name))
 }
 
+/// Each child link's joint, by the link's name: the joint's name and the joint.
+type JointsByChild = HashMap<String, (String, UrdfJoint)>;
+
 /// The child link → its joint, and each link's first sphere collision centre.
-fn read(
-    xml: &str,
-) -> (
-    HashMap<String, (String, UrdfJoint)>,
-    HashMap<String, [f64; 3]>,
-) {
+fn read(xml: &str) -> (JointsByChild, HashMap<String, [f64; 3]>) {
     let document = roxmltree::Document::parse(xml).unwrap();
     let robot = document.root_element();
     let mut joints = HashMap::new();
@@ -129,11 +132,7 @@ fn read(
 }
 
 /// The frame of `link` in the root frame with the joint angles `angles` (by joint name).
-fn link_frame(
-    joints: &HashMap<String, (String, UrdfJoint)>,
-    link: &str,
-    angles: &HashMap<String, f64>,
-) -> Mat {
+fn link_frame(joints: &JointsByChild, link: &str, angles: &HashMap<String, f64>) -> Mat {
     let mut frame = translation(0.0, 0.0, 0.0);
     let mut at = link.to_owned();
     while let Some((name, joint)) = joints.get(&at) {

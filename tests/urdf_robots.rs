@@ -9,15 +9,18 @@ use common::{diaco, repo};
 
 /// `diaco simulate --preset steering` of the shipped Go1 URDF with `config` and `extra`.
 fn steer_go1(config: &std::path::Path, extra: &[&str]) -> std::process::Output {
-    let urdf = repo("assets/robots/go1.urdf");
+    let urdf = repo("assets/robots/go1.urdf")
+        .to_string_lossy()
+        .into_owned();
+    let config = config.to_string_lossy().into_owned();
     let mut args = vec![
         "simulate",
         "--preset",
         "steering",
         "--robot",
-        urdf.to_str().unwrap(),
+        &urdf,
         "--robot-config",
-        config.to_str().unwrap(),
+        &config,
     ];
     args.extend_from_slice(extra);
     diaco(&args)
