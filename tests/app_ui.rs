@@ -1034,14 +1034,15 @@ fn a_saved_lesson_reopens_with_its_map_settings_panes_and_the_same_runs() {
 }
 
 #[test]
-fn the_statistics_export_as_csv_and_each_part_of_the_view_as_a_png() {
+fn the_statistics_export_as_csv_each_part_of_the_view_as_a_png_and_the_maps_as_a_gif() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("table.csv");
     let png = dir.path().join("maps.png");
     let statistics = dir.path().join("statistics.png");
     let window = dir.path().join("window.png");
+    let gif = dir.path().join("maps.gif");
     let dialogs = ScriptedDialogs::default();
-    for path in [&csv, &png, &statistics, &window] {
+    for path in [&csv, &png, &statistics, &window, &gif] {
         dialogs.saves.lock().unwrap().push_back(path.clone());
     }
     let studio = headless_studio(diaco::map::default_map().unwrap(), Box::new(dialogs));
@@ -1102,6 +1103,31 @@ fn the_statistics_export_as_csv_and_each_part_of_the_view_as_a_png() {
     harness.run_steps(4);
     let picture = image::open(&window).unwrap();
     assert_eq!((picture.width(), picture.height()), (1200, 800));
+    // Both maps over the three iterations as a GIF, the size of the maps' PNG, drawn one frame
+    // of the app at a time (the three palette samples, then the three frames); the shown
+    // iteration comes back.
+    let maps = image::open(&png).unwrap();
+    harness.state_mut().studio.timeline.shown = Some(2);
+    harness.get_by_label("Lesson").click();
+    harness.run_steps(2);
+    harness.get_by_label("Maps as animated GIF…").click();
+    harness.run_steps(12);
+    assert_eq!(harness.state().studio.timeline.shown, Some(2));
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options
+        .read_info(std::fs::File::open(&gif).unwrap())
+        .unwrap();
+    assert_eq!(
+        (u32::from(decoder.width()), u32::from(decoder.height())),
+        (maps.width(), maps.height())
+    );
+    let mut frames = Vec::new();
+    while let Some(frame) = decoder.read_next_frame().unwrap() {
+        frames.push(frame.buffer.to_vec());
+    }
+    assert_eq!(frames.len(), 3);
+    assert_ne!(frames[0], frames[2], "the maps change over the iterations");
 }
 
 #[test]

@@ -45,6 +45,8 @@ pub enum DialogPurpose {
     ExportStatsCsv,
     /// Save a part of the compare view as seen (PNG), for a slide.
     ExportSlide,
+    /// Save the compare view's maps over the iterations (animated GIF).
+    ExportAnimation,
 }
 
 impl DialogPurpose {
@@ -70,6 +72,7 @@ impl DialogPurpose {
             DialogPurpose::OpenLesson => "Open lesson",
             DialogPurpose::ExportStatsCsv => "Export statistics table",
             DialogPurpose::ExportSlide => "Export view for a slide",
+            DialogPurpose::ExportAnimation => "Export the maps as an animated GIF",
         }
     }
 
@@ -132,6 +135,7 @@ impl DialogPurpose {
             | DialogPurpose::ExportFrame
             | DialogPurpose::ExportFrameSequence
             | DialogPurpose::ExportSlide => &[("PNG image", &["png"])],
+            DialogPurpose::ExportAnimation => &[("GIF animation", &["gif"])],
             DialogPurpose::SaveLesson | DialogPurpose::OpenLesson => &[("DIACO lesson", &["json"])],
             DialogPurpose::ExportStatsCsv => &[("CSV", &["csv"])],
             DialogPurpose::ExportGaitCsv | DialogPurpose::ExportSimCsv => &[("CSV", &["csv"])],

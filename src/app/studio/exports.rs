@@ -113,9 +113,21 @@ impl Studio {
         self.pick_save(DialogPurpose::ExportSlide, suggested)
     }
 
+    /// Asks where to save an animated GIF of the compare view's maps (`None`: cancelled, or
+    /// the in-app dialog will answer later).
+    pub fn pick_animation_file(&mut self, suggested: &Path) -> Option<PathBuf> {
+        self.pick_save(DialogPurpose::ExportAnimation, suggested)
+    }
+
     /// Writes `image` to `out` as PNG, atomically, and says how it went.
     pub fn write_png(&mut self, out: &Path, image: &image::RgbaImage) {
         let result = crate::render::gpu::write_png(out, image);
+        self.report_write(out, result);
+    }
+
+    /// Ends `gif` and writes it to `out`, atomically, and says how it went.
+    pub fn write_gif(&mut self, out: &Path, gif: crate::render::animation::Gif) {
+        let result = gif.finish(out);
         self.report_write(out, result);
     }
 

@@ -188,7 +188,9 @@ impl Studio {
             DialogPurpose::ExportPath => self.export_path(),
             DialogPurpose::ExportRun => self.export_run(),
             DialogPurpose::ExportConvergence => self.export_convergence(),
-            DialogPurpose::ExportImage | DialogPurpose::ExportSlide => return false,
+            DialogPurpose::ExportImage
+            | DialogPurpose::ExportSlide
+            | DialogPurpose::ExportAnimation => return false,
             DialogPurpose::SaveLesson => self.save_lesson(),
             DialogPurpose::OpenLesson => self.open_lesson_dialog(),
             DialogPurpose::ExportStatsCsv => self.export_stats_csv(),

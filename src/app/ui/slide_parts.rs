@@ -11,15 +11,18 @@ pub enum SlidePart {
     Statistics,
     /// The whole window as it is on screen.
     Window,
+    /// Both maps over every iteration of the runs, as an animated GIF.
+    MapsAnimation,
 }
 
 impl SlidePart {
     /// Every part, for the export menu.
-    pub const ALL: [SlidePart; 4] = [
+    pub const ALL: [SlidePart; 5] = [
         SlidePart::Maps,
         SlidePart::Plots,
         SlidePart::Statistics,
         SlidePart::Window,
+        SlidePart::MapsAnimation,
     ];
 
     /// The menu entry.
@@ -29,6 +32,7 @@ impl SlidePart {
             SlidePart::Plots => "Plots as PNG…",
             SlidePart::Statistics => "Statistics as PNG…",
             SlidePart::Window => "Whole window as PNG…",
+            SlidePart::MapsAnimation => "Maps as animated GIF…",
         }
     }
 
@@ -39,6 +43,15 @@ impl SlidePart {
             SlidePart::Plots => "compare-plots",
             SlidePart::Statistics => "compare-statistics",
             SlidePart::Window => "compare-window",
+            SlidePart::MapsAnimation => "compare-maps",
+        }
+    }
+
+    /// The file's extension.
+    pub fn extension(self) -> &'static str {
+        match self {
+            SlidePart::MapsAnimation => "gif",
+            _ => "png",
         }
     }
 }
@@ -60,7 +73,7 @@ impl SlideRegions {
     /// Where `part` was drawn, if it was.
     pub fn of(&self, part: SlidePart) -> Option<egui::Rect> {
         match part {
-            SlidePart::Maps => self.maps,
+            SlidePart::Maps | SlidePart::MapsAnimation => self.maps,
             SlidePart::Plots => self.plots,
             SlidePart::Statistics => self.statistics,
             SlidePart::Window => self.window,

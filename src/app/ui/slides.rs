@@ -11,7 +11,12 @@ use std::sync::mpsc::{self, Receiver, Sender};
 use super::compare_view::{CompareCanvases, convergence_ui, maps_ui, stats_ui};
 use super::slide_parts::{SlidePart, SlideRegions};
 use crate::app::studio::Studio;
+use crate::render::animation::{Gif, Palette, delay_cs, palette_samples};
 use eframe::egui_wgpu;
+
+/// Frames per second of the maps' animation: ten iterations a second, the timeline's
+/// default playback speed.
+const ANIMATION_FPS: f64 = 10.0;
 
 /// The least and the most height of a slide drawn for itself, in points.
 const SLIDE_HEIGHT: std::ops::RangeInclusive<f32> = 120.0..=4000.0;
@@ -31,7 +36,7 @@ pub fn render_part(
     ctx.set_global_style(style);
     let mut canvases = CompareCanvases::default();
     let mut draw = |ui: &mut egui::Ui, studio: &mut Studio| match part {
-        SlidePart::Maps => {
+        SlidePart::Maps | SlidePart::MapsAnimation => {
             maps_ui(ui, studio, &mut canvases, false, None);
         }
         SlidePart::Plots => convergence_ui(ui, studio),
@@ -146,12 +151,76 @@ pub fn render_part(
     crate::render::gpu::read_texture(device, queue, &texture).map_err(|e| e.to_string())
 }
 
+impl MapsAnimation {
+    /// Draws one frame: a palette sample while the palette is being made, else the next
+    /// iteration into the GIF. True when every iteration is in.
+    fn step(
+        &mut self,
+        ctx: &egui::Context,
+        render_state: &egui_wgpu::RenderState,
+        studio: &mut Studio,
+    ) -> Result<bool, String> {
+        let draw = |studio: &mut Studio, iteration: usize| {
+            studio.timeline.shown = Some(iteration);
+            render_part(
+                render_state,
+                ctx.global_style(),
+                ctx.pixels_per_point(),
+                self.size,
+                studio,
+                SlidePart::MapsAnimation,
+            )
+        };
+        match &mut self.gif {
+            None => {
+                let index = self.samples[self.sampled.len()];
+                let picture = draw(studio, self.iterations[index])?;
+                self.sampled.push(picture);
+                if self.sampled.len() == self.samples.len() {
+                    let (width, height) = self.sampled[0].dimensions();
+                    let palette = Palette::from_samples(&self.sampled);
+                    self.gif = Some(Gif::new(width, height, delay_cs(ANIMATION_FPS), palette)?);
+                    self.sampled = Vec::new();
+                }
+                Ok(false)
+            }
+            Some(_) => {
+                let picture = draw(studio, self.iterations[self.next])?;
+                if let Some(gif) = &mut self.gif {
+                    gif.push(&picture)?;
+                }
+                self.next += 1;
+                Ok(self.next == self.iterations.len())
+            }
+        }
+    }
+}
+
 /// A screenshot on its way: the window's pixels, where to cut and where to write.
 struct Shot {
     image: Arc<egui::ColorImage>,
     region: egui::Rect,
     pixels_per_point: f32,
     out: PathBuf,
+}
+
+/// The maps' animation being made, one frame of the app at a time (so the window stays live
+/// and Esc cancels): first the sample frames the GIF's palette is made from, then every
+/// iteration in turn.
+struct MapsAnimation {
+    out: PathBuf,
+    /// The size of the maps on screen, points.
+    size: egui::Vec2,
+    /// The iterations shown, 1-based.
+    iterations: Vec<usize>,
+    /// The indices in `iterations` of the palette's sample frames.
+    samples: Vec<usize>,
+    sampled: Vec<image::RgbaImage>,
+    gif: Option<Gif>,
+    /// The next index in `iterations` to draw into the GIF.
+    next: usize,
+    /// The timeline's shown iteration before the export, given back after it.
+    shown_before: Option<usize>,
 }
 
 /// The slide exports of the app: the part asked for (until its file is chosen), the part
@@ -164,6 +233,7 @@ pub struct SlideShots {
     chosen: Option<(SlidePart, PathBuf)>,
     sender: Sender<Shot>,
     shots: Receiver<Shot>,
+    animation: Option<MapsAnimation>,
 }
 
 impl Default for SlideShots {
@@ -174,6 +244,7 @@ impl Default for SlideShots {
             chosen: None,
             sender,
             shots,
+            animation: None,
         }
     }
 }
@@ -185,8 +256,13 @@ impl SlideShots {
         let Some(part) = self.wanted else {
             return;
         };
-        let suggested = PathBuf::from(format!("{}.png", part.file_stem()));
-        let Some(out) = studio.pick_slide_file(&suggested) else {
+        let suggested = PathBuf::from(format!("{}.{}", part.file_stem(), part.extension()));
+        let picked = if part == SlidePart::MapsAnimation {
+            studio.pick_animation_file(&suggested)
+        } else {
+            studio.pick_slide_file(&suggested)
+        };
+        let Some(out) = picked else {
             return;
         };
         self.wanted = None;
@@ -204,6 +280,9 @@ impl SlideShots {
         studio: &mut Studio,
         regions: &SlideRegions,
     ) {
+        if let (Some(render_state), Some(_)) = (render_state, &self.animation) {
+            self.animate(ctx, render_state, studio);
+        }
         let Some((part, out)) = self.chosen.take() else {
             return;
         };
@@ -217,6 +296,10 @@ impl SlideShots {
                     .fail("Slides are drawn with the GPU renderer, which this window does not use");
                 return;
             };
+            if part == SlidePart::MapsAnimation {
+                self.start_animation(ctx, studio, out, region.size());
+                return;
+            }
             let picture = render_part(
                 render_state,
                 ctx.global_style(),
@@ -242,6 +325,93 @@ impl SlideShots {
                 out,
             });
         });
+    }
+
+    /// Starts the maps' animation into `out`: every iteration both runs have, at `size`.
+    fn start_animation(
+        &mut self,
+        ctx: &egui::Context,
+        studio: &mut Studio,
+        out: PathBuf,
+        size: egui::Vec2,
+    ) {
+        let available = studio.snapshots_available();
+        if available == 0 {
+            studio.fail("Run the comparison first: there are no iterations to animate");
+            return;
+        }
+        let iterations: Vec<usize> = (1..=available).collect();
+        self.animation = Some(MapsAnimation {
+            out,
+            size,
+            samples: palette_samples(iterations.len()),
+            iterations,
+            sampled: Vec::new(),
+            gif: None,
+            next: 0,
+            shown_before: studio.timeline.shown,
+        });
+        studio.timeline.playing = false;
+        ctx.request_repaint();
+    }
+
+    /// Draws the next frame of the maps' animation (or ends it: done, cancelled with Esc, or
+    /// failed), and shows how far it is.
+    fn animate(
+        &mut self,
+        ctx: &egui::Context,
+        render_state: &egui_wgpu::RenderState,
+        studio: &mut Studio,
+    ) {
+        let Some(animation) = &mut self.animation else {
+            return;
+        };
+        let cancelled = ctx.input(|i| i.key_pressed(egui::Key::Escape));
+        let step = if cancelled {
+            Err("cancelled".to_owned())
+        } else {
+            animation.step(ctx, render_state, studio)
+        };
+        // The palette's samples are drawn first, then every frame.
+        let total = animation.samples.len() + animation.iterations.len();
+        let done = if animation.gif.is_some() {
+            animation.samples.len() + animation.next
+        } else {
+            animation.sampled.len()
+        };
+        match step {
+            Ok(false) => {
+                egui::Area::new(egui::Id::unique("animation-progress"))
+                    .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 48.0))
+                    .show(ctx, |ui| {
+                        egui::Frame::popup(ui.style()).show(ui, |ui| {
+                            ui.label(format!(
+                                "Exporting the maps as a GIF of {} iterations (Esc cancels)",
+                                animation.iterations.len()
+                            ));
+                            ui.add(
+                                egui::ProgressBar::new(done as f32 / total as f32)
+                                    .show_percentage(),
+                            );
+                        });
+                    });
+                ctx.request_repaint();
+                return;
+            }
+            Ok(true) => {}
+            Err(ref reason) => studio.fail(format!("The animation was not written: {reason}")),
+        }
+        let complete = step == Ok(true);
+        studio.timeline.shown = animation.shown_before;
+        let finished = self.animation.take();
+        if let Some(MapsAnimation {
+            out,
+            gif: Some(gif),
+            ..
+        }) = finished.filter(|_| complete)
+        {
+            studio.write_gif(&out, gif);
+        }
     }
 
     /// Writes the screenshots that came back, each cut to its part.

@@ -337,7 +337,10 @@ impl DiacoApp {
             return;
         };
         if !self.studio.resume_file_action(purpose) {
-            if purpose == DialogPurpose::ExportSlide {
+            if matches!(
+                purpose,
+                DialogPurpose::ExportSlide | DialogPurpose::ExportAnimation
+            ) {
                 self.slides.request(ctx, &mut self.studio);
             } else {
                 self.export_image();
