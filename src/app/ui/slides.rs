@@ -366,12 +366,13 @@ impl SlideShots {
         let Some(animation) = &mut self.animation else {
             return;
         };
-        let cancelled = ctx.input(|i| i.key_pressed(egui::Key::Escape));
-        let step = if cancelled {
-            Err("cancelled".to_owned())
-        } else {
-            animation.step(ctx, render_state, studio)
-        };
+        if ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
+            studio.timeline.shown = animation.shown_before;
+            self.animation = None;
+            studio.inform("Animation cancelled: nothing was written");
+            return;
+        }
+        let step = animation.step(ctx, render_state, studio);
         // The palette's samples are drawn first, then every frame.
         let total = animation.samples.len() + animation.iterations.len();
         let done = if animation.gif.is_some() {
