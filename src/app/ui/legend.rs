@@ -45,7 +45,16 @@ fn colour_bar_ui(ui: &mut egui::Ui, legend: &Legend) {
         egui::WidgetInfo::labeled(
             egui::Role::Image,
             true,
-            format!("{} legend {}", legend.label, values.join(" … ")),
+            format!(
+                "{} legend {}",
+                legend.label,
+                values
+                    .iter()
+                    .filter(|label| !label.is_empty())
+                    .cloned()
+                    .collect::<Vec<_>>()
+                    .join(" … ")
+            ),
         )
     });
     let font = egui::TextStyle::Small.resolve(ui.style());
@@ -71,8 +80,16 @@ fn colour_bar_ui(ui: &mut egui::Ui, legend: &Legend) {
 }
 
 /// The fewest significant digits (2 to 6) that tell each tick from its neighbours: a narrow
-/// range such as 0.0100 … 0.0104 read "1.0e-2" five times at two.
+/// range such as 0.0100 … 0.0104 read "1.0e-2" five times at two. A field of one value (τ(0)
+/// before any deposit) gets one label, at the left, saying so.
 fn tick_labels(values: &[f64]) -> Vec<String> {
+    if let Some(&first) = values.first()
+        && values.iter().all(|&v| v == first)
+    {
+        let mut labels = vec![String::new(); values.len()];
+        labels[0] = format!("{} in every cell", with_significant_digits(first, 2));
+        return labels;
+    }
     let at = |digits| -> Vec<String> {
         values
             .iter()
@@ -179,8 +196,8 @@ mod tests {
         assert_eq!(tick_labels(&[1.0, 1.5, 2.0]), ["1.0", "1.5", "2.0"]);
         assert_eq!(
             tick_labels(&[0.01; 3]),
-            ["0.010"; 3],
-            "a flat field stays short"
+            ["0.010 in every cell", "", ""],
+            "a flat field reads once, short"
         );
         assert_eq!(with_significant_digits(0.0, 3), "0");
     }
