@@ -130,6 +130,29 @@ const BASELINES: &[Baseline] = &[
     },
     Baseline {
         args: &[
+            "bench",
+            "maps/movingai/arena.map.scen",
+            "--out=results.jsonl",
+            "--algos=aco,astar",
+            "--seeds=1",
+            "--per-bucket=1",
+            "--buckets=0-1",
+            "--ants=2",
+            "--iters=2",
+        ],
+        slots: &[
+            "#1:{}",
+            "--seeds={}",
+            "--per-bucket={}",
+            "--buckets={}",
+            "--shard={}/2",
+            "--out={}",
+            "--ants={}",
+            "--moves={}",
+        ],
+    },
+    Baseline {
+        args: &[
             "compare",
             LIU,
             "--seeds=2",

@@ -198,15 +198,20 @@ impl FootprintArgs {
     /// The robot's planning map of `map`, or `None` for a point (the default). Refused when
     /// the start or the goal has no room for the robot (exit 3).
     pub fn robot_map(&self, map: &GridMap) -> Result<Option<RobotMap>, CliError> {
+        self.inflation()?
+            .map(|inflation| RobotMap::new(map, inflation))
+            .transpose()
+            .map_err(CliError::from)
+    }
+
+    /// The room the robot needs (its inscribed radius plus the default clearance and
+    /// inflation), or `None` for a point (the default).
+    pub fn inflation(&self) -> Result<Option<Inflation>, CliError> {
         if self.footprint.unwrap_or(Footprint::Point) == Footprint::Point {
             return Ok(None);
         }
         let robot = super::robot::load_robot(self.robot.as_deref())?;
-        Footprint::Robot
-            .inflation(&robot, &GaitParams::default())
-            .map(|inflation| RobotMap::new(map, inflation))
-            .transpose()
-            .map_err(CliError::from)
+        Ok(Footprint::Robot.inflation(&robot, &GaitParams::default()))
     }
 }
 

@@ -15,7 +15,7 @@ use crate::map::GridMap;
 use crate::plan::astar::astar;
 use crate::plan::batch::{BatchProgress, JOBS, SEEDS, run_batch, worker_threads};
 use crate::plan::metrics::{RunOutcome, Statistics};
-use crate::plan::params::{ALGORITHM_NAMES, Parameters, algorithm_switches, configuration_name};
+use crate::plan::params::{ALGORITHM_NAMES, Parameters, configuration_name};
 
 use super::args::FootprintArgs;
 use super::plan::ColonyArgs;
@@ -38,7 +38,8 @@ pub struct CompareArgs {
     /// diaco-no-heuristic, diaco-no-beta-decay, diaco-no-deposit, diaco-no-best-worst,
     /// diaco-no-diffusion, and ours diaco+-no-straighten, diaco+-no-backtrack,
     /// diaco+-no-geodesic, diaco+-no-progress, diaco+-no-fill-dead-ends, diaco+-no-step-budget,
-    /// diaco+-no-early-stop — or all.
+    /// diaco+-no-early-stop — or all; or any preset with -no-SWITCH and +SWITCH
+    /// (aco+edge-pheromone, diaco+-no-geodesic+loop-erase).
     #[arg(long, default_value = "aco,diaco,diaco+", value_name = "LIST|all")]
     pub algos: String,
     /// Worker threads (default: every core; more than the machine's cores are cut to them).
@@ -103,7 +104,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     // Every parameter set is checked (ants × iterations too) before the map is read.
     let mut entries = Vec::with_capacity(names.len());
     for name in names {
-        algorithm_switches(&name).map_err(|e| CliError::BadInput(format!("--algos: {e}")))?;
+        Parameters::for_algorithm(&name).map_err(|e| CliError::BadInput(format!("--algos: {e}")))?;
         let params = args.colony.parameters(&name, None, args.corner_cutting)?;
         // Named by what runs (`--set` may change the switches); where two become the same
         // configuration, the requested name tells them apart.
@@ -126,7 +127,8 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         Some(robot_map) => robot_map.planning,
         None => loaded,
     };
-    let rule = crate::map::MoveRule::from_corner_cutting(args.corner_cutting);
+    // Every configuration has the same move rule (`--corner-cutting`, `--moves`).
+    let rule = entries[0].params.move_rule();
     let Some(optimum) = astar(&map, map.start(), map.goal(), rule) else {
         return Err(CliError::NoPath(format!(
             "{}: no path from start {} to goal {}",

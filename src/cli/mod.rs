@@ -5,6 +5,7 @@
 //! exists, 4 a path exists but no ant found it, 5 the simulated walk failed, 1 anything else.
 
 mod args;
+mod bench;
 mod compare;
 mod convert;
 mod gait;
@@ -47,6 +48,8 @@ pub enum Command {
     Generate(generate::GenerateArgs),
     /// Run ACO, DIACO and its ablations on many seeds and compare their convergence.
     Compare(compare::CompareArgs),
+    /// Benchmark configurations over a set of MovingAI maps and their .scen files.
+    Bench(bench::BenchArgs),
     /// Plan the trot and steering gait along a path (or a preset) and export its timeline.
     Gait(gait::GaitArgs),
     /// Print the robot model and export it as URDF.
@@ -110,6 +113,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Convert(args)) => convert::run(&args),
         Some(Command::Generate(args)) => generate::run(&args),
         Some(Command::Compare(args)) => compare::run(&args),
+        Some(Command::Bench(args)) => bench::run(&args),
         Some(Command::Gait(args)) => gait::run(&args),
         Some(Command::Robot(args)) => robot::run(&args),
         Some(Command::Simulate(args)) => simulate::run(&args),

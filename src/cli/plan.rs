@@ -1,52 +1,38 @@
-//! `diaco plan MAP`: plans one path and prints or exports it. With `--algo aco|diaco|diaco+`
-//! it runs the ant colony and reports its convergence; given a run file instead of a map it
-//! re-runs the saved run and checks that it reproduces.
+//! `diaco plan MAP`: plans one path and prints or exports it. With `--algo NAME` (any
+//! configuration `compare` knows: a preset or an ablation) it runs the ant colony and reports
+//! its convergence; given a run file instead of a map it re-runs the saved run and checks that
+//! it reproduces. It plans through the planning API ([`crate::plan::plan`]).
 
 use std::path::PathBuf;
-use std::time::Instant;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use serde_json::json;
 
 use crate::export::path::write_path;
 use crate::fsutil::read_text;
 use crate::map::{GridMap, MoveRule};
-use crate::path::PathProvenance;
-use crate::plan::GridPath;
-use crate::plan::astar::astar;
-use crate::plan::colony::Colony;
-use crate::plan::metrics::RunMetrics;
-use crate::plan::params::{ANTS, ITERATIONS, Parameters, Switches, configuration_name};
+use crate::plan::params::{ANTS, ITERATIONS, MOVES, Parameters, Switches};
+use crate::plan::request::planner_names;
 use crate::plan::run_file::RunFile;
-use crate::walk::route::RobotMap;
+use crate::plan::{GridPath, PathProvenance, PlanError, PlanOutcome, PlanRequest, Planner, plan};
 
 use super::args::FootprintArgs;
 use super::{CliError, MapArgs, print_json, print_stdout};
 
-/// The planners the command line offers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Algorithm {
-    /// A* with the octile heuristic: the optimal path, the reference for every other planner.
-    Astar,
-    /// Classic ant colony optimisation (every DIACO switch off).
-    Aco,
-    /// DIACO as in the paper: its six improvements on.
-    Diaco,
-    /// DIACO with all seven of our switches as well: straighten, backtrack, geodesic, progress,
-    /// fill_dead_ends, step_budget and early_stop.
-    #[value(name = "diaco+")]
-    DiacoPlus,
+/// The value of `--algo`: `astar` or any configuration name of `compare` (a preset or an
+/// ablation).
+pub fn algorithm_value(text: &str) -> Result<String, String> {
+    Planner::named(text)
+        .map(|_| text.to_owned())
+        .map_err(|e| e.to_string())
 }
 
-impl Algorithm {
-    /// The name used in files and JSON output.
-    pub fn name(self) -> &'static str {
-        match self {
-            Algorithm::Astar => "astar",
-            Algorithm::Aco => "aco",
-            Algorithm::Diaco => "diaco",
-            Algorithm::DiacoPlus => "diaco+",
-        }
+/// The value of `--moves`: 4 or 8 neighbours.
+fn moves_value(text: &str) -> Result<u8, String> {
+    match text.trim() {
+        "4" => Ok(4),
+        "8" => Ok(8),
+        other => Err(format!("{other:?} is not 4 or 8")),
     }
 }
 
@@ -65,6 +51,9 @@ pub struct ColonyArgs {
     /// (repeatable; applied last).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// The moves an ant (and A*) may make: 8 neighbours (the default) or 4 (no diagonals).
+    #[arg(long, value_name = "4|8", value_parser = moves_value, help = MOVES.help)]
+    pub moves: Option<u8>,
 }
 
 /// The value of `--ants`, within [`ANTS`]' range.
@@ -80,11 +69,12 @@ fn iterations_value(text: &str) -> Result<usize, String> {
 impl ColonyArgs {
     /// Whether any flag was given.
     pub fn is_given(&self) -> bool {
-        self.ants.is_some() || self.iters.is_some() || !self.set.is_empty()
+        self.ants.is_some() || self.iters.is_some() || !self.set.is_empty() || self.moves.is_some()
     }
 
     /// The parameters of the algorithm `name` with these flags applied in order: the preset,
-    /// `switches` (if given), `--ants`, `--iters`, corner cutting, then every `--set`.
+    /// `switches` (if given), `--ants`, `--iters`, corner cutting, `--moves`, then every
+    /// `--set`.
     pub fn parameters(
         &self,
         name: &str,
@@ -105,6 +95,9 @@ impl ColonyArgs {
             params.iterations = iterations;
         }
         params.allow_corner_cutting |= corner_cutting;
+        if let Some(moves) = self.moves {
+            params.moves = moves;
+        }
         params.validate().map_err(|e| {
             let flag = if self.ants.is_some() || self.iters.is_some() {
                 "--ants/--iters"
@@ -128,9 +121,10 @@ pub struct PlanArgs {
     /// The map and its start/goal flags. A run file (`diaco-run` JSON) instead re-runs it.
     #[command(flatten)]
     pub map: MapArgs,
-    /// The planner (default astar).
-    #[arg(long, value_enum)]
-    pub algo: Option<Algorithm>,
+    /// The planner (default astar): astar, aco, diaco, diaco+, or any ablation `compare`
+    /// knows (diaco-no-init, …, diaco+-no-geodesic, …).
+    #[arg(long, value_name = "NAME", value_parser = algorithm_value)]
+    pub algo: Option<String>,
     /// Allow diagonal moves past obstacle corners (the classic MATLAB rule; off by default).
     #[arg(long)]
     pub corner_cutting: bool,
@@ -201,17 +195,21 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     if let Some(saved) = args.run_file()? {
         return replay(args, &saved);
     }
-    let algorithm = args.algo.unwrap_or(Algorithm::Astar);
+    let name = args.algo.as_deref().unwrap_or("astar");
     // The flags and parameters are checked (ants × iterations too) before the map is read.
-    let params = if algorithm == Algorithm::Astar {
+    let planner = if name == "astar" {
         let refused = args.colony_flags_given();
         if !refused.is_empty() {
             return Err(CliError::BadInput(format!(
-                "{} apply only to --algo aco, diaco or diaco+",
-                refused.join(", ")
+                "{} apply only to the ant colonies (--algo {}, …), not astar",
+                refused.join(", "),
+                planner_names()[1..4].join(", ")
             )));
         }
-        None
+        Planner::Astar(match args.colony.moves {
+            Some(4) => MoveRule::FourNeighbour,
+            _ => MoveRule::from_corner_cutting(args.corner_cutting),
+        })
     } else {
         let switches = args
             .switches
@@ -219,46 +217,32 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
             .map(Switches::parse_list)
             .transpose()
             .map_err(|e| CliError::BadInput(format!("--switches: {e}")))?;
-        Some(
-            args.colony
-                .parameters(algorithm.name(), switches, args.corner_cutting)?,
-        )
+        let params = args.colony.parameters(name, switches, args.corner_cutting)?;
+        Planner::Colony(Box::new(params))
     };
     let map = args.map.load()?;
-    let robot_map = args.footprint.robot_map(&map)?;
-    let on = Planning {
+    let request = PlanRequest {
         map: &map,
-        robot_map: robot_map.as_ref(),
+        planner,
+        seed: args.seed.unwrap_or(1),
+        footprint: args.footprint.inflation()?,
     };
-    let Some(params) = params else {
-        return plan_astar(args, on);
-    };
-    // Named by what runs: `--algo aco --set switches.best_worst=true` is `aco+best-worst`.
-    let name = configuration_name(&params);
-    plan_colony(args, on, &name, &params, args.seed.unwrap_or(1), None)
+    let outcome = plan(&request).map_err(|e| cli_error(args, &map, e))?;
+    report(args, &map, &request, &outcome, None)
 }
 
-/// The map a plan is reported on, and the robot's planning map when it is planned for the
-/// robot's footprint (`None`: for a point, on the map itself).
-#[derive(Clone, Copy)]
-struct Planning<'a> {
-    map: &'a GridMap,
-    robot_map: Option<&'a RobotMap>,
-}
-
-impl Planning<'_> {
-    /// The map the planner searches.
-    fn searched(&self) -> &GridMap {
-        self.robot_map
-            .map_or(self.map, |robot_map| &robot_map.planning)
-    }
-
-    /// The error for "no path": on a robot's map, whether a point could have gone.
-    fn no_path(&self, rule: MoveRule, message: String) -> CliError {
-        match self.robot_map {
-            Some(robot_map) => robot_map.no_path(self.map, rule, message).into(),
-            None => CliError::NoPath(message),
-        }
+/// The command line's error for `error`, its message led by the map file rather than the
+/// map's name.
+fn cli_error(args: &PlanArgs, map: &GridMap, error: PlanError) -> CliError {
+    let file = args.map.map.display().to_string();
+    let relabel = |message: String| match message.strip_prefix(&format!("{}: ", map.name())) {
+        Some(rest) => format!("{file}: {rest}"),
+        None => message,
+    };
+    match error {
+        PlanError::NoPath(message) => CliError::NoPath(relabel(message)),
+        PlanError::NoAntArrived(message) => CliError::NoAntArrived(relabel(message)),
+        other => other.into(),
     }
 }
 
@@ -281,76 +265,133 @@ fn replay(args: &PlanArgs, saved: &RunFile) -> Result<(), CliError> {
             refused.join(", ")
         )));
     }
-    let on = Planning {
+    let request = PlanRequest {
         map: &saved.map,
-        robot_map: None,
+        planner: Planner::Colony(Box::new(saved.parameters.clone())),
+        seed: saved.seed,
+        footprint: None,
     };
-    plan_colony(
-        args,
-        on,
-        &saved.algorithm,
-        &saved.parameters,
-        saved.seed,
-        Some(saved),
-    )
+    let outcome = plan(&request).map_err(|e| cli_error(args, &saved.map, e))?;
+    report(args, &saved.map, &request, &outcome, Some(saved))
 }
 
-fn plan_astar(args: &PlanArgs, on: Planning) -> Result<(), CliError> {
-    let rule = MoveRule::from_corner_cutting(args.corner_cutting);
-    let searched = on.searched();
-    let began = Instant::now();
-    let path = astar(searched, searched.start(), searched.goal(), rule);
-    let elapsed_ms = began.elapsed().as_secs_f64() * 1e3;
-    let provenance = PathProvenance {
-        algorithm: Algorithm::Astar.name().to_owned(),
-        parameters: json!({ "allow_corner_cutting": args.corner_cutting }),
-        seed: None,
-    };
-    report(
-        args,
-        on,
-        path.as_ref(),
-        &provenance,
-        elapsed_ms,
-        serde_json::Map::new(),
-        "",
-    )
-}
-
-fn plan_colony(
+/// Prints the result (JSON or one line), saves the run and exports the path; "no path" is
+/// exit 3, "no ant arrived" exit 4, a run file that does not reproduce exit 1. Lengths and
+/// costs are those of the map itself (a robot's path is planned on its inflated map, but
+/// walks, and is measured, on the real one).
+fn report(
     args: &PlanArgs,
-    on: Planning,
-    name: &str,
-    params: &Parameters,
-    seed: u64,
+    map: &GridMap,
+    request: &PlanRequest,
+    outcome: &PlanOutcome,
     saved: Option<&RunFile>,
 ) -> Result<(), CliError> {
-    let map = on.searched();
-    let colony = Colony::new(map, params.clone()).map_err(|e| CliError::BadInput(e.to_string()))?;
-    let Some(optimum) = astar(map, map.start(), map.goal(), params.move_rule()) else {
-        // A* proves there is no path: the ants would only exhaust their step limits.
-        return Err(on.no_path(
-            params.move_rule(),
-            format!(
-                "{}: no path from start {} to goal {} (A* finds none, so the colony does not run)",
-                args.map.map.display(),
-                map.start(),
-                map.goal()
-            ),
-        ));
+    let provenance = &outcome.provenance;
+    let path = outcome.path.as_ref();
+    let reproduced = saved.zip(outcome.run.as_ref()).map(|(s, r)| s.reproduced_by(r));
+    let (extra, summary) = match (&request.planner, &outcome.run) {
+        (Planner::Colony(params), Some(_)) => colony_report(outcome, params, reproduced),
+        _ => (serde_json::Map::new(), String::new()),
     };
-    // The optimum the colony is measured against is a cost (the length without costs).
-    let optimal_length = optimum.cost(map);
-    let began = Instant::now();
-    let result = colony.run(seed);
-    let elapsed_ms = began.elapsed().as_secs_f64() * 1e3;
-    let metrics = RunMetrics::of(&result.history, Some(optimal_length));
-    let provenance = PathProvenance {
-        algorithm: name.to_owned(),
-        parameters: serde_json::to_value(params).map_err(|e| CliError::Failed(e.to_string()))?,
-        seed: Some(seed),
+    if let (Some(out), Some(run), Planner::Colony(params)) =
+        (&args.save_run, &outcome.run, &request.planner)
+    {
+        let file = RunFile {
+            algorithm: provenance.algorithm.clone(),
+            seed: request.seed,
+            parameters: params.as_ref().clone(),
+            map: outcome.searched(map).clone(),
+            optimal_length: outcome.optimal_cost,
+            result: run.clone(),
+        };
+        file.save(out)?;
+        eprintln!("wrote {}", out.display());
+    }
+    if outcome.run.is_none() && !matches!(request.planner, Planner::Astar(_)) {
+        // A* proved there is no path: the colony did not run, and nothing is printed.
+        return Err(cli_error(args, map, outcome.path_or_error().err().unwrap_or_else(|| {
+            PlanError::NoPath(format!("{}: no path", map.name()))
+        })));
+    }
+    if args.json {
+        let mut value = json!({
+            "algorithm": provenance.algorithm,
+            "map": map.name(),
+            "start": map.start(),
+            "goal": map.goal(),
+            "found": path.is_some(),
+            "length": path.map(|p| p.length),
+            "length_m": path.map(|p| p.length * map.cell_size_m()),
+            "cost": path.map(|p| p.cost(map)),
+            "path": path.map(|p| p.cells.clone()).unwrap_or_default(),
+            "grid_numbers": path.map(|p| p.grid_numbers(map)).unwrap_or_default(),
+            "elapsed_ms": outcome.elapsed_ms,
+        });
+        if let Some(fields) = value.as_object_mut() {
+            fields.extend(extra);
+        }
+        print_json(&value)?;
+    }
+    let path = match outcome.path_or_error() {
+        Ok(path) => path,
+        Err(error) => {
+            if matches!(error, PlanError::NoAntArrived(_)) {
+                eprintln!("hint: {}", crate::plan::colony::NO_ANT_ARRIVED_HINT);
+            }
+            return Err(cli_error(args, map, error));
+        }
     };
-    let history: Vec<serde_json::Value> = result
+    if !args.json {
+        print_summary(map, path, provenance, outcome.elapsed_ms, &summary)?;
+    }
+    if let Some(out) = &args.out {
+        write_path(out, map, path, provenance)?;
+        eprintln!("wrote {}", out.display());
+    }
+    match reproduced {
+        Some(false) => Err(CliError::Failed(format!(
+            "{}: the re-run differs from the saved run",
+            args.map.map.display()
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// The one-line summary of a path.
+fn print_summary(
+    map: &GridMap,
+    path: &GridPath,
+    provenance: &PathProvenance,
+    elapsed_ms: f64,
+    summary: &str,
+) -> Result<(), CliError> {
+    let cost = if map.has_costs() {
+        format!(" and cost {:.6}", path.cost(map))
+    } else {
+        String::new()
+    };
+    print_stdout(&format!(
+        "{}: {} path of length {:.6}{cost} ({} cells) from {} to {} in {elapsed_ms:.3} ms{summary}\n",
+        map.name(),
+        provenance.algorithm,
+        path.length,
+        path.cells.len(),
+        map.start(),
+        map.goal()
+    ))
+}
+
+/// The JSON fields and the summary's tail of a colony's run.
+fn colony_report(
+    outcome: &PlanOutcome,
+    params: &Parameters,
+    reproduced: Option<bool>,
+) -> (serde_json::Map<String, serde_json::Value>, String) {
+    let (Some(run), Some(metrics)) = (&outcome.run, &outcome.metrics) else {
+        return (serde_json::Map::new(), String::new());
+    };
+    let optimal_length = outcome.optimal_cost;
+    let history: Vec<serde_json::Value> = run
         .history
         .iterations
         .iter()
@@ -365,19 +406,18 @@ fn plan_colony(
             })
         })
         .collect();
-    let reproduced = saved.map(|saved| saved.reproduced_by(&result));
     let mut extra = json!({
-        "seed": seed,
+        "seed": run.seed,
         "ants": params.ants,
         "iterations": params.iterations,
         "switches": params.switches.names(),
-        "parameters": provenance.parameters,
+        "parameters": outcome.provenance.parameters,
         "first_best_iter": metrics.first_best_iter,
         "stable_iter": metrics.stable_iter,
         "optimal": metrics.optimal,
         "optimal_length": optimal_length,
         "gap_pct": metrics.gap_pct,
-        "ant_steps": result.ant_steps,
+        "ant_steps": run.ant_steps,
         "history": history,
     });
     if let (Some(reproduced), Some(fields)) = (reproduced, extra.as_object_mut()) {
@@ -385,7 +425,8 @@ fn plan_colony(
     }
     let show = |value: Option<usize>| value.map_or_else(|| "never".to_owned(), |v| v.to_string());
     let mut summary = format!(
-        "; seed {seed}, {} ants × {} iterations; first best at iteration {}, stable from {}; {}",
+        "; seed {}, {} ants × {} iterations; first best at iteration {}, stable from {}; {}",
+        run.seed,
         params.ants,
         params.iterations,
         show(metrics.first_best_iter),
@@ -393,7 +434,7 @@ fn plan_colony(
         if metrics.optimal == Some(true) {
             "optimal".to_owned()
         } else {
-            format!("A* optimum {optimal_length:.6}")
+            format!("A* optimum {:.6}", optimal_length.unwrap_or(f64::NAN))
         }
     );
     if let Some(reproduced) = reproduced {
@@ -403,115 +444,9 @@ fn plan_colony(
             "; DOES NOT reproduce the run file"
         });
     }
-    if let Some(path) = &args.save_run {
-        let file = RunFile {
-            algorithm: name.to_owned(),
-            seed,
-            parameters: params.clone(),
-            map: map.clone(),
-            optimal_length: Some(optimal_length),
-            result: result.clone(),
-        };
-        file.save(path)?;
-        eprintln!("wrote {}", path.display());
-    }
     let fields = match extra {
         serde_json::Value::Object(fields) => fields,
         _ => serde_json::Map::new(),
     };
-    let reported = report(
-        args,
-        on,
-        result.best.as_ref(),
-        &provenance,
-        elapsed_ms,
-        fields,
-        &summary,
-    );
-    if result.best.is_none() {
-        eprintln!("hint: {}", crate::plan::colony::NO_ANT_ARRIVED_HINT);
-        return Err(CliError::NoAntArrived(format!(
-            "{}: {}",
-            args.map.map.display(),
-            crate::plan::colony::no_ant_arrived(
-                result.history.iterations.len(),
-                optimal_length,
-                map.has_costs(),
-            )
-        )));
-    }
-    reported?;
-    match (reproduced, saved) {
-        (Some(false), Some(_)) => Err(CliError::Failed(format!(
-            "{}: the re-run differs from the saved run",
-            args.map.map.display()
-        ))),
-        _ => Ok(()),
-    }
-}
-
-/// Prints the result (JSON or one line), exports the path, and maps "no path" to exit 3.
-/// Lengths and costs are those of the map itself (a robot's path is planned on its inflated
-/// map, but walks, and is measured, on the real one).
-fn report(
-    args: &PlanArgs,
-    on: Planning,
-    path: Option<&GridPath>,
-    provenance: &PathProvenance,
-    elapsed_ms: f64,
-    extra: serde_json::Map<String, serde_json::Value>,
-    summary: &str,
-) -> Result<(), CliError> {
-    let map = on.map;
-    if args.json {
-        let mut value = json!({
-            "algorithm": provenance.algorithm,
-            "map": map.name(),
-            "start": map.start(),
-            "goal": map.goal(),
-            "found": path.is_some(),
-            "length": path.map(|p| p.length),
-            "length_m": path.map(|p| p.length * map.cell_size_m()),
-            "cost": path.map(|p| p.cost(map)),
-            "path": path.map(|p| p.cells.clone()).unwrap_or_default(),
-            "grid_numbers": path.map(|p| p.grid_numbers(map)).unwrap_or_default(),
-            "elapsed_ms": elapsed_ms,
-        });
-        if let Some(fields) = value.as_object_mut() {
-            fields.extend(extra);
-        }
-        print_json(&value)?;
-    }
-    let Some(path) = path else {
-        return Err(on.no_path(
-            MoveRule::from_corner_cutting(args.corner_cutting),
-            format!(
-                "{}: no path from start {} to goal {}",
-                args.map.map.display(),
-                map.start(),
-                map.goal()
-            ),
-        ));
-    };
-    if !args.json {
-        let cost = if map.has_costs() {
-            format!(" and cost {:.6}", path.cost(map))
-        } else {
-            String::new()
-        };
-        print_stdout(&format!(
-            "{}: {} path of length {:.6}{cost} ({} cells) from {} to {} in {elapsed_ms:.3} ms{summary}\n",
-            map.name(),
-            provenance.algorithm,
-            path.length,
-            path.cells.len(),
-            map.start(),
-            map.goal()
-        ))?;
-    }
-    if let Some(out) = &args.out {
-        write_path(out, map, path, provenance)?;
-        eprintln!("wrote {}", out.display());
-    }
-    Ok(())
+    (fields, summary)
 }

@@ -1,4 +1,5 @@
-//! `diaco scen MAP SCEN`: runs every scenario of a MovingAI `.scen` file.
+//! `diaco scen MAP SCEN`: runs every scenario of a MovingAI `.scen` file, with A* (the
+//! oracle check) or any colony configuration through the planning API.
 
 use std::path::PathBuf;
 
@@ -8,9 +9,10 @@ use serde_json::json;
 use crate::file_error::FileError;
 use crate::fsutil::read_text;
 use crate::map::formats::scen::parse;
-use crate::plan::scenarios::run_scenarios;
+use crate::plan::Planner;
+use crate::plan::scenarios::{ScenarioReport, plan_scenario, run_scenarios};
 
-use super::plan::Algorithm;
+use super::plan::{ColonyArgs, algorithm_value};
 use super::{CliError, MapArgs, print_json, print_stdout};
 
 /// Arguments of `diaco scen`.
@@ -21,9 +23,16 @@ pub struct ScenArgs {
     pub map: MapArgs,
     /// The MovingAI .scen file.
     pub scen: PathBuf,
-    /// The planner to check against the optimal lengths.
-    #[arg(long, value_enum, default_value_t = Algorithm::Astar)]
-    pub algo: Algorithm,
+    /// The planner to check against the optimal lengths: astar (default), or any
+    /// configuration `plan --algo` takes (aco, diaco, diaco+, the ablations).
+    #[arg(long, value_name = "NAME", default_value = "astar", value_parser = algorithm_value)]
+    pub algo: String,
+    /// The colony's random seed (default 1).
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
+    /// The ant colony's flags (colonies only).
+    #[command(flatten)]
+    pub colony: ColonyArgs,
     /// Run only the first N scenarios.
     #[arg(long, value_name = "N")]
     pub limit: Option<usize>,
@@ -40,19 +49,20 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
     if let Some(limit) = args.limit {
         scenarios.truncate(limit);
     }
-    let report = match args.algo {
-        Algorithm::Astar => run_scenarios(&map, &scenarios),
-        other => {
-            return Err(CliError::BadInput(format!(
-                "scen checks optimal lengths, so it runs astar only, not {}",
-                other.name()
-            )));
+    let report = if args.algo == "astar" {
+        if args.colony.is_given() {
+            return Err(CliError::BadInput(
+                "--ants, --iters, --set and --moves apply only to the ant colonies".to_owned(),
+            ));
         }
-    }
-    .map_err(|e| FileError::parse(&args.scen, e))?;
+        run_scenarios(&map, &scenarios).map_err(|e| FileError::parse(&args.scen, e))?
+    } else {
+        let params = args.colony.parameters(&args.algo, None, false)?;
+        colony_report(&map, &scenarios, &Planner::Colony(Box::new(params)), args.seed)?
+    };
     if args.json {
         print_json(&json!({
-            "algorithm": args.algo.name(),
+            "algorithm": args.algo,
             "map": map.name(),
             "scenarios": report.scenarios,
             "mismatched": report.mismatched.len(),
@@ -80,4 +90,32 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
             report.mismatched
         )))
     }
+}
+
+/// The report of a colony configuration over `scenarios`: a scenario mismatches when its run
+/// does not find the optimum.
+fn colony_report(
+    map: &crate::map::GridMap,
+    scenarios: &[crate::map::formats::scen::Scenario],
+    planner: &Planner,
+    seed: u64,
+) -> Result<ScenarioReport, CliError> {
+    let mut report = ScenarioReport {
+        scenarios: scenarios.len(),
+        mismatched: Vec::new(),
+        max_abs_error: 0.0,
+        elapsed_ms: 0.0,
+    };
+    for scenario in scenarios {
+        for run in plan_scenario(map, scenario, planner, &[seed])? {
+            report.elapsed_ms += run.elapsed_ms;
+            if let Some(length) = run.length {
+                report.max_abs_error = report.max_abs_error.max((length - run.optimal_length).abs());
+            }
+            if !run.optimal {
+                report.mismatched.push(run.line);
+            }
+        }
+    }
+    Ok(report)
 }

@@ -1,7 +1,8 @@
 //! Writers for what users take out of DIACO Studio: paths, convergence curves, gaits,
-//! simulation logs and the walk as an MCAP recording of ROS 2 messages. Every writer goes through [`crate::fsutil::write_atomic`]; the gait and
+//! simulation logs, the benchmark plot and the walk as an MCAP recording of ROS 2 messages. Every writer goes through [`crate::fsutil::write_atomic`]; the gait and
 //! simulation CSVs can be read back (for `diaco render`).
 
+pub mod bench_plot;
 pub mod convergence;
 pub mod gait;
 pub mod path;

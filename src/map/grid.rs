@@ -13,7 +13,8 @@ pub const MAX_SIDE: usize = 4096;
 /// larger cells only turn a small map into hours of gait and simulation.
 pub const MAX_CELL_SIZE_M: f64 = 100.0;
 
-/// Which diagonal moves are legal (SPEC §1).
+/// Which moves are legal (SPEC §1): the eight neighbours with or without cutting obstacle
+/// corners, or only the four straight ones.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MoveRule {
@@ -23,6 +24,9 @@ pub enum MoveRule {
     NoCornerCutting,
     /// A diagonal move needs only its target free (the classic MATLAB grid ACO).
     CornerCutting,
+    /// No diagonal moves at all: north, east, south and west only (vss2sn's grid ACO,
+    /// PathFinding.js with "allow diagonal" off; `--moves 4`).
+    FourNeighbour,
 }
 
 impl MoveRule {
@@ -389,8 +393,12 @@ impl GridMap {
     }
 
     /// Whether the single move `from → direction` is legal under `rule`: the target is free
-    /// and, without corner cutting, a diagonal also needs both orthogonal neighbours free.
+    /// and, without corner cutting, a diagonal also needs both orthogonal neighbours free;
+    /// with four neighbours no diagonal is legal.
     pub fn can_move(&self, from: Cell, direction: Direction, rule: MoveRule) -> Option<Cell> {
+        if direction.is_diagonal() && rule == MoveRule::FourNeighbour {
+            return None;
+        }
         let to = self.step(from, direction)?;
         if self.is_blocked(to) {
             return None;

@@ -17,16 +17,8 @@ use crate::map::{Cell, GridMap};
 use crate::path::{Waypoint, waypoints};
 use crate::plan::GridPath;
 
-/// What produced a path: the planner's name, its parameters and seed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PathProvenance {
-    /// Planner name (`astar`, `aco`, `diaco`, …).
-    pub algorithm: String,
-    /// Every planner parameter, as saved with a run.
-    pub parameters: serde_json::Value,
-    /// The random seed, for stochastic planners.
-    pub seed: Option<u64>,
-}
+/// What produced a path (defined beside the planning API, which makes it).
+pub use crate::plan::PathProvenance;
 
 /// The value of the `format` field of a path file.
 pub const FORMAT_TAG: &str = "diaco-path";

@@ -404,6 +404,8 @@ impl<'map> AStar<'map> {
         // Without terrain every cost is 1: no cost to read.
         let costs = map.has_costs().then(|| map.costs());
         let cutting = self.rule == MoveRule::CornerCutting;
+        // With four neighbours the octile heuristic still never overestimates.
+        let diagonals = self.rule != MoveRule::FourNeighbour;
         // Whether the cell at `index` is free: an index off the mask's ends (a row above the
         // first or below the last, wrapped round) is blocked.
         let free = |index: usize| blocked.get(index).is_some_and(|&blocked| !blocked);
@@ -444,13 +446,13 @@ impl<'map> AStar<'map> {
             let w = has_left && free(index - 1);
             let open = [
                 n,
-                has_right && free(above.wrapping_add(1)) && (cutting || (n && e)),
+                diagonals && has_right && free(above.wrapping_add(1)) && (cutting || (n && e)),
                 e,
-                has_right && free(below + 1) && (cutting || (s && e)),
+                diagonals && has_right && free(below + 1) && (cutting || (s && e)),
                 s,
-                has_left && free(below - 1) && (cutting || (s && w)),
+                diagonals && has_left && free(below - 1) && (cutting || (s && w)),
                 w,
-                has_left && free(above.wrapping_sub(1)) && (cutting || (n && w)),
+                diagonals && has_left && free(above.wrapping_sub(1)) && (cutting || (n && w)),
             ];
             let cost_here = costs.map_or(1, |costs| u64::from(costs[index]));
             // Inside its tile, a cell's neighbours are in the same tile, a fixed offset away.

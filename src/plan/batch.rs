@@ -5,13 +5,12 @@
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::time::Instant;
-
 use rayon::prelude::*;
 
-use super::colony::{Colony, ColonyError};
+use super::history::History;
 use super::metrics::{RunMetrics, RunOutcome};
 use super::params::Parameters;
+use super::request::{PlanError, Planner, Planning};
 use crate::map::GridMap;
 use crate::settings::{Kind, Param};
 
@@ -79,9 +78,10 @@ impl BatchProgress {
     }
 }
 
-/// Runs every parameter set on seeds `1..=seeds`, on the current rayon pool, calling
-/// `on_run` after each run (from worker threads). Returns the outcomes of each parameter set
-/// in seed order, or `None` if the batch was cancelled.
+/// Runs every parameter set on seeds `1..=seeds` through the planning API ([`Planning`]: one
+/// set-up per parameter set, one run per seed), on the current rayon pool, calling `on_run`
+/// after each run (from worker threads). Returns the outcomes of each parameter set in seed
+/// order, or `None` if the batch was cancelled. The metrics are measured against `optimum`.
 pub fn run_batch(
     map: &GridMap,
     params: &[Parameters],
@@ -89,12 +89,12 @@ pub fn run_batch(
     optimum: Option<f64>,
     progress: &BatchProgress,
     on_run: &(dyn Fn() + Sync),
-) -> Result<Option<Vec<Vec<RunOutcome>>>, ColonyError> {
-    let colonies = params
+) -> Result<Option<Vec<Vec<RunOutcome>>>, PlanError> {
+    let plannings = params
         .iter()
-        .map(|p| Colony::new(map, p.clone()))
+        .map(|p| Planning::new(map, &Planner::Colony(Box::new(p.clone()))))
         .collect::<Result<Vec<_>, _>>()?;
-    let tasks: Vec<(usize, u64)> = (0..colonies.len())
+    let tasks: Vec<(usize, u64)> = (0..plannings.len())
         .flat_map(|algo| (1..=seeds).map(move |seed| (algo, seed)))
         .collect();
     progress.total.store(tasks.len(), Ordering::Relaxed);
@@ -104,17 +104,20 @@ pub fn run_batch(
             if progress.cancel.load(Ordering::Relaxed) {
                 return None;
             }
-            let started = Instant::now();
-            let result = colonies[algo].run(seed);
-            let elapsed_ms = started.elapsed().as_secs_f64() * 1e3;
+            let outcome = plannings[algo].run(seed);
+            // Where A* finds no path the colony does not run: an empty history.
+            let metrics = match &outcome.run {
+                Some(run) => RunMetrics::of(&run.history, optimum),
+                None => RunMetrics::of(&History::new(map.len(), 0), optimum),
+            };
             progress.done.fetch_add(1, Ordering::Relaxed);
             on_run();
             Some((
                 algo,
                 RunOutcome {
                     seed,
-                    metrics: RunMetrics::of(&result.history, optimum),
-                    elapsed_ms,
+                    metrics,
+                    elapsed_ms: outcome.elapsed_ms,
                 },
             ))
         })
@@ -122,7 +125,7 @@ pub fn run_batch(
     if progress.cancel.load(Ordering::Relaxed) {
         return Ok(None);
     }
-    let mut grouped = vec![Vec::with_capacity(seeds as usize); colonies.len()];
+    let mut grouped = vec![Vec::with_capacity(seeds as usize); plannings.len()];
     for (algo, outcome) in outcomes.into_iter().flatten() {
         grouped[algo].push(outcome);
     }

@@ -75,6 +75,21 @@ impl MoveGraph {
             })
     }
 
+    /// The direction number of the legal move from `from` to `to`, if there is one.
+    pub fn direction_to(&self, from: usize, to: usize) -> Option<usize> {
+        let mask = self.masks[from];
+        (0..8).find(|&direction| mask & (1 << direction) != 0 && self.neighbour(from, direction) == to)
+    }
+
+    /// The moves into cell `index`, as edge numbers `8·source + direction` (the move rules
+    /// are symmetric: `i → j` is legal exactly when `j → i` is, between free cells).
+    pub fn in_edges(&self, index: usize) -> impl Iterator<Item = usize> + '_ {
+        let mask = self.masks[index];
+        (0..8)
+            .filter(move |&back| mask & (1 << back) != 0)
+            .map(move |back| 8 * self.neighbour(index, back) + (back + 4) % 8)
+    }
+
     /// Whether a single legal move leads from cell `from` to cell `to`.
     pub fn is_move(&self, from: usize, to: usize) -> bool {
         self.moves(from).any(|(target, _)| target == to)
@@ -98,6 +113,33 @@ mod tests {
         );
         assert_eq!(cutting.mask(2), 0);
         assert!(cutting.is_move(3, 0) && !strict.is_move(3, 0));
+    }
+
+    #[test]
+    fn in_edges_are_the_moves_that_arrive() {
+        let map = crate::map::generate::random_obstacles(9, 7, 0.3, 5).unwrap();
+        for rule in [MoveRule::NoCornerCutting, MoveRule::CornerCutting, MoveRule::FourNeighbour] {
+            let graph = MoveGraph::new(&map, rule);
+            for index in 0..map.len() {
+                let mut arriving: Vec<usize> = (0..map.len())
+                    .flat_map(|from| (0..8).map(move |d| (from, d)))
+                    .filter(|&(from, d)| {
+                        graph.mask(from) & (1 << d) != 0 && graph.neighbour(from, d) == index
+                    })
+                    .map(|(from, d)| 8 * from + d)
+                    .collect();
+                let mut found: Vec<usize> = graph.in_edges(index).collect();
+                arriving.sort_unstable();
+                found.sort_unstable();
+                assert_eq!(found, arriving, "{rule:?} cell {index}");
+                for edge in found {
+                    assert_eq!(graph.direction_to(edge / 8, index), Some(edge % 8));
+                }
+            }
+            if rule == MoveRule::FourNeighbour {
+                assert!((0..map.len()).all(|i| graph.mask(i) & 0b1010_1010 == 0));
+            }
+        }
     }
 
     #[test]

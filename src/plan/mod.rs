@@ -4,6 +4,7 @@
 pub mod apf;
 pub mod astar;
 pub mod batch;
+pub mod bench;
 pub mod colony;
 pub mod diffusion;
 pub mod graph;
@@ -11,8 +12,11 @@ pub mod guidance;
 pub mod history;
 pub mod metrics;
 pub mod params;
+pub mod request;
 pub mod run_file;
 pub mod scenarios;
+
+pub use request::{PathProvenance, PlanError, PlanOutcome, PlanRequest, Planner, Planning, plan};
 
 use serde::{Deserialize, Serialize};
 

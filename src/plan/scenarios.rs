@@ -1,4 +1,6 @@
-//! Running MovingAI scenarios against a planner and comparing with their optima.
+//! Running MovingAI scenarios against a planner and comparing with their optima: A* over a
+//! whole file at once (the oracle check of `diaco scen`), or any configuration on one scenario
+//! through the planning API ([`plan_scenario`], for `scen --algo` and `bench`).
 
 use std::time::Instant;
 
@@ -7,6 +9,7 @@ use crate::map::formats::scen::{Scenario, check_against};
 use crate::map::{GridMap, MoveRule};
 
 use super::astar::AStar;
+use super::request::{PlanError, Planner, Planning};
 
 /// The outcome of a scenario run.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,4 +61,82 @@ pub fn run_scenarios(map: &GridMap, scenarios: &[Scenario]) -> Result<ScenarioRe
         max_abs_error,
         elapsed_ms: began.elapsed().as_secs_f64() * 1e3,
     })
+}
+
+/// One scenario planned by one configuration with one seed, measured against the optimum the
+/// scenario file gives.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct ScenarioRun {
+    /// The scenario's 1-based line in its file.
+    pub line: usize,
+    /// Its difficulty bucket.
+    pub bucket: u32,
+    /// The seed (0 for A*, which takes none).
+    pub seed: u64,
+    /// The optimum the file gives.
+    pub optimal_length: f64,
+    /// The length found, if any.
+    pub length: Option<f64>,
+    /// `100·(length − optimum)/optimum`, if a path was found.
+    pub gap_pct: Option<f64>,
+    /// Whether the length found is the optimum (within the file's printed precision).
+    pub optimal: bool,
+    /// The first iteration that found the run's best path (colonies only).
+    pub first_best_iter: Option<usize>,
+    /// The iterations the colony ran (0 for A*).
+    pub iterations: usize,
+    /// The ant steps the colony took (0 for A*).
+    pub ant_steps: u64,
+    /// The planner's time, in milliseconds (measured: the one field that differs between
+    /// two runs).
+    pub elapsed_ms: f64,
+}
+
+/// Plans `scenario` on `map` (the scenario's start and goal set on a copy; terrain costs
+/// ignored, as the `.scen` optima are lengths) with `planner`, once per seed of `seeds` (one
+/// seed for A*, which takes none), set up once through the planning API ([`Planning`]).
+pub fn plan_scenario(
+    map: &GridMap,
+    scenario: &Scenario,
+    planner: &Planner,
+    seeds: &[u64],
+) -> Result<Vec<ScenarioRun>, PlanError> {
+    check_against(scenario, map).map_err(|e| PlanError::Refused(e.to_string()))?;
+    let mut posed = if map.has_costs() {
+        map.without_costs()
+    } else {
+        map.clone()
+    };
+    posed
+        .set_start(scenario.start)
+        .and_then(|()| posed.set_goal(scenario.goal))
+        .map_err(|e| PlanError::Refused(format!("line {}: {e}", scenario.line)))?;
+    let planning = Planning::new(&posed, planner)?;
+    let seeds = match planner {
+        Planner::Astar(_) => &[0][..],
+        Planner::Colony(_) => seeds,
+    };
+    Ok(seeds
+        .iter()
+        .map(|&seed| {
+            let outcome = planning.run(seed);
+            let length = outcome.path.as_ref().map(|path| path.length);
+            let optimum = scenario.optimal_length;
+            ScenarioRun {
+                line: scenario.line,
+                bucket: scenario.bucket,
+                seed,
+                optimal_length: optimum,
+                length,
+                gap_pct: length.map(|length| 100.0 * (length - optimum) / optimum.max(f64::MIN_POSITIVE)),
+                optimal: length.is_some_and(|length| {
+                    (length - optimum).abs() <= scenario.length_tolerance
+                }),
+                first_best_iter: outcome.metrics.as_ref().and_then(|m| m.first_best_iter),
+                iterations: outcome.run.as_ref().map_or(0, |run| run.history.iterations.len()),
+                ant_steps: outcome.run.as_ref().map_or(0, |run| run.ant_steps),
+                elapsed_ms: outcome.elapsed_ms,
+            }
+        })
+        .collect())
 }

@@ -4,10 +4,15 @@
 
 use crate::plan::params::Switch;
 
-/// The switch's name as the panels show it: our switches (not in the paper) marked "(ours)".
+/// The switch's name as the panels show it: our switches (not in the paper) marked "(ours)",
+/// the variants other colonies have "(peers)", the literal eq. 2 "(eq. 2)".
 pub fn switch_label(switch: Switch) -> String {
     if Switch::PAPER.contains(&switch) {
         switch.name().to_owned()
+    } else if switch == Switch::LocalUpdate {
+        format!("{} (eq. 2)", switch.name())
+    } else if Switch::VARIANTS.contains(&switch) {
+        format!("{} (peers)", switch.name())
     } else {
         format!("{} (ours)", switch.name())
     }
@@ -57,6 +62,15 @@ pub fn switch_text(switch: Switch) -> &'static str {
         }
         Switch::EarlyStop => {
             "Early stop (ours). The run ends once the best path has not become shorter for `patience` iterations."
+        }
+        Switch::LoopErase => {
+            "Loop erasing (a peer's: vss2sn's grid ACO). No taboo list: an ant may step onto any legal neighbour, and when it steps back onto its own path the loop since that cell is cut out. Its ants never die in a dead end (they walk back out), but a lost one wanders until its step limit."
+        }
+        Switch::LocalUpdate => {
+            "Local update (the paper's eq. 2 read literally). Each ant lays Δτ_j = Q/L_k as soon as it arrives, so the later ants of the same iteration already smell it; evaporation (eq. 3) still acts once per iteration on the pheromone it began with. What it costs: the ants of an iteration walk one after another, so large maps lose their parallel ants."
+        }
+        Switch::EdgePheromone => {
+            "Edge pheromone (a peer's: ros_motion_planning's ACO). Pheromone lies on the moves i → j (eight per cell) instead of on the cells: eq. 1 reads τ_ij, the deposit goes on the moves of the path, and a cell's τ on the heat map is the most any move into it carries. Diffusion spreads onto every move into a cell it reaches."
         }
     }
 }

@@ -7,40 +7,27 @@ use crate::export::convergence::write_convergence_csv;
 use crate::export::path::write_path;
 use crate::file_error::FileError;
 use crate::path::PathProvenance;
-use crate::plan::GridPath;
+use crate::plan::{GridPath, Planner};
 use crate::plan::params::configuration_name;
 use crate::plan::run_file::RunFile;
 
 use super::*;
 
 impl Studio {
-    /// The best path of the current run (or the A* path), with its provenance.
+    /// The best path of the current run (or the A* path), with its provenance: named by the
+    /// planning API as `plan --out` names it (the configuration's name).
     pub fn result_path(&self) -> Option<(GridPath, PathProvenance)> {
         if self.planner.algorithm == Algorithm::Astar {
             let (_, path) = self.planner.astar_result.as_ref()?;
-            return Some((
-                path.clone()?,
-                PathProvenance {
-                    algorithm: "astar".to_owned(),
-                    parameters: serde_json::json!({ "allow_corner_cutting": self.planner.params.allow_corner_cutting }),
-                    seed: None,
-                },
-            ));
+            let planner = Planner::Astar(self.planner.params.move_rule());
+            return Some((path.clone()?, planner.provenance(self.planner.seed)));
         }
         let frame = self.planner.session.as_ref()?.snapshots.last()?;
-        let params = self.effective_params();
+        let planner = Planner::Colony(Box::new(self.effective_params()));
         Some((
             Some(GridPath::from_cells(frame.best_so_far.clone()))
                 .filter(|p| !p.cells.is_empty())?,
-            PathProvenance {
-                algorithm: match self.planner.algorithm {
-                    Algorithm::Aco => "aco",
-                    _ => "diaco",
-                }
-                .to_owned(),
-                parameters: serde_json::to_value(&params).unwrap_or_default(),
-                seed: Some(self.planner.seed),
-            },
+            planner.provenance(self.planner.seed),
         ))
     }
 

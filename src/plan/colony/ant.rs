@@ -1,5 +1,6 @@
-//! One ant's walk: the roulette wheel over at most eight precomputed weights, the taboo list
-//! and backtracking, and our path straightening, all on per-ant buffers allocated once per run.
+//! One ant's walk: the roulette wheel over at most eight precomputed weights (of the cells
+//! entered, or with edge pheromone of the moves), the taboo list and backtracking or loop
+//! erasing, and our path straightening, all on per-ant buffers allocated once per run.
 
 use crate::map::terrain::move_cost;
 use crate::rng::Pcg32;
@@ -26,14 +27,29 @@ impl Colony<'_> {
         rng: &mut Pcg32,
         observer: &mut O,
     ) -> (bool, usize) {
-        match &self.bands {
-            Some(bands) => self.walk_with::<true, O>(weights, bands, scratch, rng, observer),
-            None => self.walk_with::<false, O>(weights, &[], scratch, rng, observer),
+        let switches = &self.params.switches;
+        let bands = self.bands.as_deref();
+        // One monomorphic walk per combination, so a switch that is off costs the loop
+        // nothing.
+        match (bands, switches.edge_pheromone, switches.loop_erase) {
+            (Some(b), false, false) => self.walk_with::<true, false, false, O>(weights, b, scratch, rng, observer),
+            (Some(b), false, true) => self.walk_with::<true, false, true, O>(weights, b, scratch, rng, observer),
+            (Some(b), true, false) => self.walk_with::<true, true, false, O>(weights, b, scratch, rng, observer),
+            (Some(b), true, true) => self.walk_with::<true, true, true, O>(weights, b, scratch, rng, observer),
+            (None, false, false) => self.walk_with::<false, false, false, O>(weights, &[], scratch, rng, observer),
+            (None, false, true) => self.walk_with::<false, false, true, O>(weights, &[], scratch, rng, observer),
+            (None, true, false) => self.walk_with::<false, true, false, O>(weights, &[], scratch, rng, observer),
+            (None, true, true) => self.walk_with::<false, true, true, O>(weights, &[], scratch, rng, observer),
         }
     }
 
-    /// [`Colony::walk`], with or without band factors.
-    fn walk_with<const BANDED: bool, O: MoveObserver>(
+    /// [`Colony::walk`], with or without band factors (`BANDED`), with the weights of the
+    /// moves (`EDGES`: edge pheromone) or of the cells they enter, and with loop erasing
+    /// (`LOOP`) or the taboo list.
+    ///
+    /// With loop erasing every legal move is open, and `taboo[j] == stamp` marks the cells on
+    /// the ant's path (at `position[j]`): stepping onto one cuts the loop back to it.
+    fn walk_with<const BANDED: bool, const EDGES: bool, const LOOP: bool, O: MoveObserver>(
         &self,
         weights: &Weights,
         bands: &[u32],
@@ -42,16 +58,24 @@ impl Colony<'_> {
         observer: &mut O,
     ) -> (bool, usize) {
         let colony = self;
-        let (factors, weights) = (weights.band_factors, weights.per_cell.as_slice());
+        let (factors, weights, edge_weights) = (
+            weights.band_factors,
+            weights.per_cell.as_slice(),
+            weights.per_edge.as_slice(),
+        );
         let graph = &colony.graph;
         let backtrack = colony.params.switches.backtrack;
         scratch.next_ant();
         let stamp = scratch.stamp;
         let taboo = &mut scratch.taboo;
         let path = &mut scratch.path;
+        let position = &mut scratch.position;
         let mut current = colony.start;
         path.push(current as u32);
         taboo[current] = stamp;
+        if LOOP {
+            position[current] = 0;
+        }
         let mut steps = 0usize;
         let reached = loop {
             if current == colony.goal {
@@ -68,13 +92,22 @@ impl Colony<'_> {
             let mut total = 0.0;
             let mut open = 0u8;
             for (direction, running) in cumulative.iter_mut().enumerate() {
-                let target = if moves & (1 << direction) != 0 {
+                let legal = moves & (1 << direction) != 0;
+                let target = if legal {
                     graph.neighbour(current, direction)
                 } else {
                     current
                 };
-                let allowed = taboo[target] != stamp;
-                let mut weight = weights[target][direction & 1];
+                let allowed = if LOOP {
+                    legal
+                } else {
+                    taboo[target] != stamp
+                };
+                let mut weight = if EDGES {
+                    edge_weights[current * 8 + direction]
+                } else {
+                    weights[target][direction & 1]
+                };
                 if BANDED {
                     let delta = bands[target].wrapping_add(1).wrapping_sub(bands[current]);
                     weight *= factors[(delta as usize).min(2)];
@@ -139,7 +172,20 @@ impl Colony<'_> {
                 observer.observe(current, &cumulative, open, next, Choice::Uniform);
                 next
             };
+            if LOOP && taboo[next] == stamp {
+                // Back onto its own path: the loop since that cell is cut out.
+                let keep = position[next] as usize + 1;
+                for &cell in &path[keep..] {
+                    taboo[cell as usize] = stamp.wrapping_sub(1);
+                }
+                path.truncate(keep);
+                current = next;
+                continue;
+            }
             taboo[next] = stamp;
+            if LOOP {
+                position[next] = path.len() as u32;
+            }
             path.push(next as u32);
             current = next;
         };
@@ -209,6 +255,9 @@ impl MoveObserver for () {
 #[derive(Debug, Clone)]
 pub(super) struct Weights {
     pub(super) per_cell: Vec<[f64; 2]>,
+    /// With edge pheromone: `τ_ij^α · η_ij^β(k)` of each move, eight per cell (0 for an
+    /// illegal one); empty otherwise.
+    pub(super) per_edge: Vec<f64>,
     pub(super) band_factors: [f64; 3],
 }
 

@@ -12,6 +12,7 @@ use super::setup::Colony;
 use super::trace::{AntFate, AntTrace, Tracer};
 use crate::map::Cell;
 use crate::plan::GridPath;
+use crate::plan::graph::MoveGraph;
 use crate::plan::guidance::band_factors;
 use crate::plan::history::{History, IterationRecord};
 
@@ -80,6 +81,73 @@ fn tau_power(tau: f64, alpha: f64, free: bool) -> f64 {
     }
 }
 
+/// `τ_ij^α · η_ij^β(k)` of edge `edge` (move direction `edge % 8`) into a cell whose
+/// `η^β` of a straight and a diagonal step is `eta_pow`; 0 for an edge that cannot carry
+/// pheromone.
+fn edge_weight(tau: f64, alpha: f64, live: bool, eta_pow: &[f64; 2], edge: usize) -> f64 {
+    if live {
+        tau_power(tau, alpha, true) * eta_pow[(edge % 8) & 1]
+    } else {
+        0.0
+    }
+}
+
+/// The edges `8·i + d` of the moves along a path of cells.
+fn path_edges<'a>(graph: &'a MoveGraph, cells: &'a [u32]) -> impl Iterator<Item = usize> + 'a {
+    cells.windows(2).filter_map(move |pair| {
+        let from = pair[0] as usize;
+        graph
+            .direction_to(from, pair[1] as usize)
+            .map(|direction| 8 * from + direction)
+    })
+}
+
+impl EdgeState {
+    /// τ(0) of every move: that of the cell it enters.
+    fn new(colony: &Colony) -> Self {
+        let edges = 8 * colony.map.len();
+        let graph = &colony.graph;
+        let live: Vec<bool> = (0..edges)
+            .map(|edge| {
+                let (from, direction) = (edge / 8, edge % 8);
+                graph.mask(from) & (1 << direction) != 0
+                    && colony.free[graph.neighbour(from, direction)]
+            })
+            .collect();
+        let tau = (0..edges)
+            .map(|edge| {
+                if live[edge] {
+                    colony.initial_tau[graph.neighbour(edge / 8, edge % 8)]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        Self {
+            tau,
+            deposit: vec![0.0; edges],
+            best_marks: vec![0; edges],
+            live,
+        }
+    }
+
+    /// The per-cell picture of the moves' pheromone that the history and the heat map show:
+    /// a cell's τ is the most any move into it carries (a cell no move enters keeps its τ(0)).
+    fn project(&self, colony: &Colony, cells: &mut [f64]) {
+        for (cell, tau) in cells.iter_mut().enumerate() {
+            if let Some(most) = colony
+                .graph
+                .in_edges(cell)
+                .filter(|&edge| self.live[edge])
+                .map(|edge| self.tau[edge])
+                .reduce(f64::max)
+            {
+                *tau = most;
+            }
+        }
+    }
+}
+
 /// What a finished run returns.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunResult {
@@ -122,9 +190,23 @@ pub struct ColonyRun<'colony, 'map> {
     dead_cells: Vec<u32>,
     dead_paths: Vec<std::ops::Range<usize>>,
     best_marks: Vec<u32>,
+    /// With edge pheromone: τ of every move, its deposit and its best-path marks.
+    edges: Option<EdgeState>,
     best: Option<(f64, Vec<u32>)>,
     history: History,
     ant_steps: u64,
+}
+
+/// The pheromone on the moves (edge pheromone), eight per cell: edge `8·i + d` is the move
+/// from cell i in direction d. An illegal move, or one into a cell the ants may not enter,
+/// keeps 0.
+#[derive(Debug, Clone)]
+struct EdgeState {
+    tau: Vec<f64>,
+    deposit: Vec<f64>,
+    best_marks: Vec<u32>,
+    /// Whether each edge can carry pheromone.
+    live: Vec<bool>,
 }
 
 impl<'colony, 'map> ColonyRun<'colony, 'map> {
@@ -145,6 +227,11 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             eta_beta: f64::NAN,
             weights: Weights {
                 per_cell: vec![[0.0; 2]; cells],
+                per_edge: if colony.params.switches.edge_pheromone {
+                    vec![0.0; 8 * cells]
+                } else {
+                    Vec::new()
+                },
                 band_factors: [1.0; 3],
             },
             last_improvement: 0,
@@ -157,6 +244,11 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             dead_cells: Vec::new(),
             dead_paths: Vec::new(),
             best_marks: vec![0; cells],
+            edges: colony
+                .params
+                .switches
+                .edge_pheromone
+                .then(|| EdgeState::new(colony)),
             best: None,
             history,
             ant_steps: 0,
@@ -197,28 +289,24 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         self.dead_cells.clear();
         self.dead_paths.clear();
         let colony = self.colony;
-        if colony.map.len() >= PARALLEL_ANTS_MIN_CELLS {
+        let local = params.switches.local_update;
+        if local {
+            // Eq. 2 while walking: the deposits of this iteration gather as the ants arrive.
+            self.clear_deposits();
+        }
+        if colony.map.len() >= PARALLEL_ANTS_MIN_CELLS && !local {
             self.walk_ants_in_parallel(k);
         } else {
             for ant in 0..params.ants {
-                let mut rng = Pcg32::new(self.seed, ant_stream(k, ant));
-                let (reached, steps) =
-                    colony.walk(&self.weights, &mut self.scratch, &mut rng, &mut ());
-                self.ant_steps += steps as u64;
-                if reached {
-                    let begin = self.ant_cells.len();
-                    colony.append_final_path(&mut self.scratch, &mut self.ant_cells);
-                    self.close_ant_path(begin);
-                } else if self.keep_dead {
-                    let begin = self.dead_cells.len();
-                    self.dead_cells.extend_from_slice(&self.scratch.path);
-                    self.dead_paths.push(begin..self.dead_cells.len());
-                }
+                self.walk_one(k, ant);
             }
         }
         self.update_pheromone(k);
         if params.switches.max_min {
             self.apply_max_min(k);
+        }
+        if let Some(edges) = &self.edges {
+            edges.project(colony, &mut self.tau);
         }
         self.next_iteration += 1;
         let record = self.record(k + 1);
@@ -230,6 +318,110 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             self.history.push_snapshot(k + 1, &self.tau);
         }
         self.history.iterations.last()
+    }
+
+    /// Walks ant `ant` of iteration `k` on this thread and keeps its path; with the local
+    /// update (eq. 2 while walking), an ant that arrives deposits at once, and the weights of
+    /// what it touched are brought up to date for the ants after it.
+    fn walk_one(&mut self, k: usize, ant: usize) {
+        let colony = self.colony;
+        let mut rng = Pcg32::new(self.seed, ant_stream(k, ant));
+        let (reached, steps) = colony.walk(&self.weights, &mut self.scratch, &mut rng, &mut ());
+        self.ant_steps += steps as u64;
+        if reached {
+            let begin = self.ant_cells.len();
+            colony.append_final_path(&mut self.scratch, &mut self.ant_cells);
+            self.close_ant_path(begin);
+            if colony.params.switches.local_update
+                && let Some(&arrived) = self.ant_paths.last()
+            {
+                self.deposit_ant(arrived);
+                self.refresh_weights(arrived);
+            }
+        } else if self.keep_dead {
+            let begin = self.dead_cells.len();
+            self.dead_cells.extend_from_slice(&self.scratch.path);
+            self.dead_paths.push(begin..self.dead_cells.len());
+        }
+    }
+
+    /// Sets every deposit of the iteration to zero.
+    fn clear_deposits(&mut self) {
+        self.deposit.fill(0.0);
+        if let Some(edges) = &mut self.edges {
+            edges.deposit.fill(0.0);
+        }
+    }
+
+    /// Adds the deposit of `ant` (eq. 2, with the obstacle-aware factor and the diffusion
+    /// kernel): on the cells of its path, or with edge pheromone on the moves of its path
+    /// (a cell's share on the move into it) and, for diffusion, on every move into a cell the
+    /// kernel reaches.
+    fn deposit_ant(&mut self, ant: AntPath) {
+        let colony = self.colony;
+        let params = &colony.params;
+        let share = deposit_amount(params.q, ant.length, 0, 0.0, false);
+        let cells = &self.ant_cells[ant.begin..ant.end];
+        let Some(edges) = &mut self.edges else {
+            for &cell in cells {
+                let cell = cell as usize;
+                let amount = share * colony.deposit_factor[cell];
+                self.deposit[cell] += amount;
+                if let Some(kernel) = &colony.kernel {
+                    for entry in kernel.of_index(cell) {
+                        self.deposit[entry.target as usize] += amount * entry.weight;
+                    }
+                }
+            }
+            return;
+        };
+        for pair in cells.windows(2) {
+            let (from, to) = (pair[0] as usize, pair[1] as usize);
+            let amount = share * colony.deposit_factor[to];
+            if let Some(direction) = colony.graph.direction_to(from, to) {
+                edges.deposit[8 * from + direction] += amount;
+            }
+            if let Some(kernel) = &colony.kernel {
+                for entry in kernel.of_index(to) {
+                    for edge in colony.graph.in_edges(entry.target as usize) {
+                        edges.deposit[edge] += amount * entry.weight;
+                    }
+                }
+            }
+        }
+    }
+
+    /// With the local update: the transition weights of everything `ant`'s deposit reached,
+    /// from the pheromone plus this iteration's deposits so far.
+    fn refresh_weights(&mut self, ant: AntPath) {
+        let colony = self.colony;
+        let alpha = colony.params.alpha;
+        let mut touched: Vec<usize> = Vec::new();
+        for &cell in &self.ant_cells[ant.begin..ant.end] {
+            touched.push(cell as usize);
+            if let Some(kernel) = &colony.kernel {
+                touched.extend(kernel.of_index(cell as usize).iter().map(|e| e.target as usize));
+            }
+        }
+        for cell in touched {
+            match &self.edges {
+                None => {
+                    let tau_pow = tau_power(
+                        self.tau[cell] + self.deposit[cell],
+                        alpha,
+                        colony.free[cell],
+                    );
+                    self.weights.per_cell[cell] = self.eta_pow[cell].map(|eta| tau_pow * eta);
+                }
+                Some(edges) => {
+                    for edge in colony.graph.in_edges(cell) {
+                        let tau = edges.tau[edge] + edges.deposit[edge];
+                        self.weights.per_edge[edge] =
+                            edge_weight(tau, alpha, edges.live[edge], &self.eta_pow[cell], edge);
+                    }
+                }
+            }
+        }
     }
 
     /// Whether the early stop ended the run before its K iterations.
@@ -293,6 +485,17 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             let tau_pow = tau_power(tau, alpha, free);
             *weight = eta_pow.map(|eta| tau_pow * eta);
         }
+        if let Some(edges) = &self.edges {
+            for (edge, weight) in self.weights.per_edge.iter_mut().enumerate() {
+                let target = if edges.live[edge] {
+                    colony.graph.neighbour(edge / 8, edge % 8)
+                } else {
+                    0
+                };
+                *weight =
+                    edge_weight(edges.tau[edge], alpha, edges.live[edge], &self.eta_pow[target], edge);
+            }
+        }
     }
 
     /// Traces ant `ant` (from 1) of the next iteration move by move, without running the
@@ -307,20 +510,46 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             return None;
         }
         self.prepare_weights(k);
-        let tau_pow: Vec<f64> = self
-            .tau
-            .iter()
-            .zip(&colony.free)
-            .map(|(&tau, &free)| tau_power(tau, params.alpha, free))
-            .collect();
+        let local = params.switches.local_update;
+        // With the local update the ants before it deposit first, as in the iteration itself:
+        // on a copy of the run, which the trace leaves as it was.
+        let mut replay;
+        let state: &ColonyRun = if local {
+            replay = self.clone();
+            replay.ant_cells.clear();
+            replay.ant_paths.clear();
+            replay.keep_dead = false;
+            replay.clear_deposits();
+            for earlier in 0..ant - 1 {
+                replay.walk_one(k, earlier);
+            }
+            &replay
+        } else {
+            &*self
+        };
+        let tau_pow: Vec<f64> = match &state.edges {
+            None => (0..state.tau.len())
+                .map(|cell| {
+                    let deposited = if local { state.deposit[cell] } else { 0.0 };
+                    tau_power(state.tau[cell] + deposited, params.alpha, colony.free[cell])
+                })
+                .collect(),
+            Some(edges) => (0..edges.tau.len())
+                .map(|edge| {
+                    let deposited = if local { edges.deposit[edge] } else { 0.0 };
+                    tau_power(edges.tau[edge] + deposited, params.alpha, edges.live[edge])
+                })
+                .collect(),
+        };
         let mut scratch = AntScratch::new(colony.map.len());
         let mut rng = Pcg32::new(self.seed, ant_stream(k, ant - 1));
         let mut tracer = Tracer {
             colony,
             tau_pow: &tau_pow,
+            edges: state.edges.is_some(),
             moves: Vec::new(),
         };
-        let (reached, _) = colony.walk(&self.weights, &mut scratch, &mut rng, &mut tracer);
+        let (reached, _) = colony.walk(&state.weights, &mut scratch, &mut rng, &mut tracer);
         let map = colony.map;
         let cells = |indices: &[u32]| -> Vec<Cell> {
             indices.iter().map(|&i| map.cell_at(i as usize)).collect()
@@ -421,27 +650,29 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         }
     }
 
-    /// Deposit (with diffusion), evaporation (eq. 3) and the best/worst update.
+    /// Deposit (with diffusion), evaporation (eq. 3) and the best/worst update; with edge
+    /// pheromone all three on the moves.
     fn update_pheromone(&mut self, k: usize) {
         let colony = self.colony;
         let params = &colony.params;
-        self.deposit.fill(0.0);
-        for ant in &self.ant_paths {
-            let share = deposit_amount(params.q, ant.length, 0, 0.0, false);
-            for &cell in &self.ant_cells[ant.begin..ant.end] {
-                let cell = cell as usize;
-                let amount = share * colony.deposit_factor[cell];
-                self.deposit[cell] += amount;
-                if let Some(kernel) = &colony.kernel {
-                    for entry in kernel.of_index(cell) {
-                        self.deposit[entry.target as usize] += amount * entry.weight;
-                    }
-                }
+        if !params.switches.local_update {
+            self.clear_deposits();
+            for index in 0..self.ant_paths.len() {
+                let ant = self.ant_paths[index];
+                self.deposit_ant(ant);
             }
         }
-        for ((tau, &deposit), &free) in self.tau.iter_mut().zip(&self.deposit).zip(&colony.free) {
-            if free {
-                *tau = evaporate(*tau, params.rho, deposit);
+        if let Some(edges) = &mut self.edges {
+            for ((tau, &deposit), &live) in edges.tau.iter_mut().zip(&edges.deposit).zip(&edges.live) {
+                if live {
+                    *tau = evaporate(*tau, params.rho, deposit);
+                }
+            }
+        } else {
+            for ((tau, &deposit), &free) in self.tau.iter_mut().zip(&self.deposit).zip(&colony.free) {
+                if free {
+                    *tau = evaporate(*tau, params.rho, deposit);
+                }
             }
         }
         if !params.switches.best_worst {
@@ -451,21 +682,49 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             let gain = gain_at(params.lambda0, params.lambda1, k, params.iterations);
             let stamp = k as u32 + 1;
             let bonus = best_worst_amount(gain, params.ants, params.q, best.length);
-            for &cell in &self.ant_cells[best.begin..best.end] {
-                self.tau[cell as usize] += bonus;
-                self.best_marks[cell as usize] = stamp;
-            }
             let penalty = best_worst_amount(gain, params.ants, params.q, worst.length);
-            for &cell in &self.ant_cells[worst.begin..worst.end] {
-                if self.best_marks[cell as usize] != stamp {
-                    self.tau[cell as usize] -= penalty;
+            match &mut self.edges {
+                None => {
+                    for &cell in &self.ant_cells[best.begin..best.end] {
+                        self.tau[cell as usize] += bonus;
+                        self.best_marks[cell as usize] = stamp;
+                    }
+                    for &cell in &self.ant_cells[worst.begin..worst.end] {
+                        if self.best_marks[cell as usize] != stamp {
+                            self.tau[cell as usize] -= penalty;
+                        }
+                    }
+                }
+                Some(edges) => {
+                    let graph = &colony.graph;
+                    let ant_cells = &self.ant_cells;
+                    for edge in path_edges(graph, &ant_cells[best.begin..best.end]) {
+                        edges.tau[edge] += bonus;
+                        edges.best_marks[edge] = stamp;
+                    }
+                    for edge in path_edges(graph, &ant_cells[worst.begin..worst.end]) {
+                        if edges.best_marks[edge] != stamp {
+                            edges.tau[edge] -= penalty;
+                        }
+                    }
                 }
             }
         }
         let floor = params.tau_min();
-        for (tau, &free) in self.tau.iter_mut().zip(&colony.free) {
-            if free {
-                *tau = tau.max(floor);
+        match &mut self.edges {
+            None => {
+                for (tau, &free) in self.tau.iter_mut().zip(&colony.free) {
+                    if free {
+                        *tau = tau.max(floor);
+                    }
+                }
+            }
+            Some(edges) => {
+                for (tau, &live) in edges.tau.iter_mut().zip(&edges.live) {
+                    if live {
+                        *tau = tau.max(floor);
+                    }
+                }
             }
         }
     }
@@ -495,9 +754,20 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         };
         let ceiling = (1.0 + gain) * params.ants as f64 * params.q / (params.rho * length);
         let floor = params.mmas_ratio * ceiling;
-        for (tau, &free) in self.tau.iter_mut().zip(&colony.free) {
-            if free {
-                *tau = tau.clamp(floor, ceiling);
+        match &mut self.edges {
+            None => {
+                for (tau, &free) in self.tau.iter_mut().zip(&colony.free) {
+                    if free {
+                        *tau = tau.clamp(floor, ceiling);
+                    }
+                }
+            }
+            Some(edges) => {
+                for (tau, &live) in edges.tau.iter_mut().zip(&edges.live) {
+                    if live {
+                        *tau = tau.clamp(floor, ceiling);
+                    }
+                }
             }
         }
     }
@@ -905,8 +1175,9 @@ mod tests {
         fn pheromone_stays_sane_and_paths_stay_legal(
             map_seed in 0u64..1000,
             density in 0.0f64..0.35,
-            switch_bits in 0u16..(1 << 14),
+            switch_bits in 0u32..(1 << 17),
             corner_cutting: bool,
+            four_neighbours: bool,
             run_seed in 0u64..1000,
             max_cost in 1u8..=9,
         ) {
@@ -924,6 +1195,7 @@ mod tests {
                 ants: 6,
                 iterations: 6,
                 allow_corner_cutting: corner_cutting,
+                moves: if four_neighbours { 4 } else { 8 },
                 switches,
                 ..Parameters::default()
             };

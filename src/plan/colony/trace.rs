@@ -14,7 +14,7 @@ use super::setup::Colony;
 pub struct Candidate {
     /// The neighbour.
     pub cell: Cell,
-    /// `τ_j^α`: what the pheromone on it contributes.
+    /// `τ_j^α` (with edge pheromone `τ_ij^α`): what the pheromone contributes.
     pub tau_part: f64,
     /// `η_ij^β(k)` (with the progress heuristic's band factor): what the heuristic contributes.
     pub eta_part: f64,
@@ -81,8 +81,11 @@ pub struct AntTrace {
 /// The observer of a traced walk: records each move with its candidates.
 pub(super) struct Tracer<'a> {
     pub(super) colony: &'a Colony<'a>,
-    /// `τ_j^α` per cell, as this iteration's weights used it.
+    /// `τ_j^α` per cell, as this iteration's weights used it (with edge pheromone `τ_ij^α`
+    /// per move, eight per cell).
     pub(super) tau_pow: &'a [f64],
+    /// Whether `tau_pow` is per move (edge pheromone).
+    pub(super) edges: bool,
     pub(super) moves: Vec<TracedMove>,
 }
 
@@ -106,7 +109,11 @@ impl MoveObserver for Tracer<'_> {
                 continue;
             }
             let target = self.colony.graph.neighbour(current, direction);
-            let tau_part = self.tau_pow[target];
+            let tau_part = if self.edges {
+                self.tau_pow[current * 8 + direction]
+            } else {
+                self.tau_pow[target]
+            };
             candidates.push(Candidate {
                 cell: map.cell_at(target),
                 tau_part,

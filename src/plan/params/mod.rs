@@ -16,5 +16,5 @@ pub use parameters::{HeuristicKind, MAX_ANT_WALKS, MAX_ANTS, MAX_ITERATIONS, Par
 pub use switches::{ALGORITHM_NAMES, Switch, Switches, algorithm_switches, plus_switches};
 pub use table::{
     ACO_HEURISTIC, ALLOW_CORNER_CUTTING, ANTS, CLASSIC_PARAMETERS, COLONY_CONSTANTS, ITERATIONS,
-    PLANNER_PARAMETERS,
+    MOVES, PLANNER_PARAMETERS,
 };

@@ -83,6 +83,10 @@ pub struct Parameters {
     pub mmas_ratio: f64,
     /// Allow diagonal moves past obstacle corners (the classic MATLAB rule).
     pub allow_corner_cutting: bool,
+    /// The moves an ant may make: 8 (the eight neighbours) or 4 (north, east, south and west
+    /// only: `--moves 4`). Left out of files at 8, so they stay as they were.
+    #[serde(skip_serializing_if = "is_eight")]
+    pub moves: u8,
     /// Which improvements are on.
     pub switches: Switches,
 }
@@ -120,9 +124,15 @@ impl Default for Parameters {
             patience: 50,
             mmas_ratio: 0.01,
             allow_corner_cutting: false,
+            moves: 8,
             switches: Switches::only(&Switch::PAPER),
         }
     }
+}
+
+/// Whether `moves` is the default 8, which files leave out.
+fn is_eight(moves: &u8) -> bool {
+    *moves == 8
 }
 
 /// The largest number of ants per iteration we accept.
@@ -134,17 +144,41 @@ pub const MAX_ITERATIONS: usize = 100_000;
 pub const MAX_ANT_WALKS: usize = 2_000_000;
 
 impl Parameters {
-    /// The defaults with the switches of the algorithm called `name` (see [`ALGORITHM_NAMES`]).
+    /// The defaults with the switches of the algorithm called `name` (see [`ALGORITHM_NAMES`]
+    /// and [`algorithm_switches`]); a name as [`super::configuration_name`] writes it with
+    /// classic ACO's heuristic, `aco (aco_heuristic=goal)`, sets that heuristic too.
     pub fn for_algorithm(name: &str) -> Result<Self, ParamError> {
-        Ok(Self {
-            switches: algorithm_switches(name)?,
+        let (switches_part, setting) = match name.trim().split_once(" (") {
+            Some((base, rest)) => match rest.strip_suffix(')') {
+                Some(setting) if setting.starts_with("aco_heuristic=") => (base, Some(setting)),
+                _ => {
+                    return Err(ParamError::UnknownAlgorithm {
+                        name: name.to_owned(),
+                        known: "a configuration name, then (aco_heuristic=goal|weighted)"
+                            .to_owned(),
+                    });
+                }
+            },
+            None => (name, None),
+        };
+        let mut params = Self {
+            switches: algorithm_switches(switches_part)?,
             ..Self::default()
-        })
+        };
+        if let Some(setting) = setting {
+            params.set_text(setting)?;
+        }
+        Ok(params)
     }
 
-    /// The move rule these parameters plan under.
+    /// The move rule these parameters plan under: four neighbours with `moves = 4`, else the
+    /// eight with or without corner cutting.
     pub fn move_rule(&self) -> crate::map::MoveRule {
-        crate::map::MoveRule::from_corner_cutting(self.allow_corner_cutting)
+        if self.moves == 4 {
+            crate::map::MoveRule::FourNeighbour
+        } else {
+            crate::map::MoveRule::from_corner_cutting(self.allow_corner_cutting)
+        }
     }
 
     /// τ_min, the pheromone floor of the best/worst update.
@@ -172,5 +206,14 @@ mod tests {
         assert!(params.validate().is_ok());
         assert_eq!(params.switches, algorithm_switches("diaco").unwrap());
         assert_eq!(params.tau_min(), 0.01);
+    }
+
+    #[test]
+    fn configuration_names_with_a_heuristic_parse_back() {
+        let mut params = Parameters::for_algorithm("aco").unwrap();
+        params.aco_heuristic = HeuristicKind::Goal;
+        let name = super::super::configuration_name(&params);
+        assert_eq!(Parameters::for_algorithm(&name), Ok(params));
+        assert!(Parameters::for_algorithm("aco (beta=2)").is_err());
     }
 }

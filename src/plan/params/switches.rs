@@ -39,11 +39,20 @@ pub enum Switch {
     StepBudget,
     /// (ours) stop once the best path has not improved for `patience` iterations.
     EarlyStop,
+    /// (a peer's) loop erasing instead of the taboo list: an ant may step onto any legal
+    /// neighbour, and stepping back onto its own path cuts the loop out (vss2sn's grid ACO).
+    LoopErase,
+    /// (the paper's eq. 2 read literally) each ant's deposit is laid as soon as it arrives,
+    /// so the later ants of the same iteration smell it; the ants then walk one after another.
+    LocalUpdate,
+    /// (a peer's) pheromone on the directed moves `i → j` instead of on the cells
+    /// (ros_motion_planning's ACO): τ_ij, eight per cell.
+    EdgePheromone,
 }
 
 impl Switch {
-    /// Every switch, the paper's six first.
-    pub const ALL: [Switch; 14] = [
+    /// Every switch, the paper's six first, then ours, then the peers' variants.
+    pub const ALL: [Switch; 17] = [
         Switch::Init,
         Switch::Heuristic,
         Switch::BetaDecay,
@@ -58,6 +67,17 @@ impl Switch {
         Switch::MaxMin,
         Switch::StepBudget,
         Switch::EarlyStop,
+        Switch::LoopErase,
+        Switch::LocalUpdate,
+        Switch::EdgePheromone,
+    ];
+
+    /// The variants other colonies have (none of them in a preset): loop erasing, the local
+    /// update while walking, and edge pheromone.
+    pub const VARIANTS: [Switch; 3] = [
+        Switch::LoopErase,
+        Switch::LocalUpdate,
+        Switch::EdgePheromone,
     ];
 
     /// Our switches that `diaco+` adds to the paper's six (see "Large maps" in docs/planners.md for
@@ -99,6 +119,9 @@ impl Switch {
             Switch::MaxMin => "max_min",
             Switch::StepBudget => "step_budget",
             Switch::EarlyStop => "early_stop",
+            Switch::LoopErase => "loop_erase",
+            Switch::LocalUpdate => "local_update",
+            Switch::EdgePheromone => "edge_pheromone",
         }
     }
 
@@ -147,6 +170,21 @@ pub struct Switches {
     pub step_budget: bool,
     /// (ours) stop once the best path has not improved for `patience` iterations.
     pub early_stop: bool,
+    /// (vss2sn) loop erasing instead of the taboo list. Left out of files when off, as the
+    /// two below, so files stay as they were.
+    #[serde(skip_serializing_if = "is_off")]
+    pub loop_erase: bool,
+    /// (eq. 2) the deposit laid while the ants walk, one after another.
+    #[serde(skip_serializing_if = "is_off")]
+    pub local_update: bool,
+    /// (ros_motion_planning) pheromone on directed moves instead of cells.
+    #[serde(skip_serializing_if = "is_off")]
+    pub edge_pheromone: bool,
+}
+
+/// Whether a switch is off, which files leave out for the peers' variants.
+fn is_off(on: &bool) -> bool {
+    !*on
 }
 
 impl Switches {
@@ -166,6 +204,9 @@ impl Switches {
         max_min: false,
         step_budget: false,
         early_stop: false,
+        loop_erase: false,
+        local_update: false,
+        edge_pheromone: false,
     };
 
     /// Exactly the listed switches on.
@@ -194,6 +235,9 @@ impl Switches {
             Switch::MaxMin => self.max_min,
             Switch::StepBudget => self.step_budget,
             Switch::EarlyStop => self.early_stop,
+            Switch::LoopErase => self.loop_erase,
+            Switch::LocalUpdate => self.local_update,
+            Switch::EdgePheromone => self.edge_pheromone,
         }
     }
 
@@ -214,6 +258,9 @@ impl Switches {
             Switch::MaxMin => &mut self.max_min,
             Switch::StepBudget => &mut self.step_budget,
             Switch::EarlyStop => &mut self.early_stop,
+            Switch::LoopErase => &mut self.loop_erase,
+            Switch::LocalUpdate => &mut self.local_update,
+            Switch::EdgePheromone => &mut self.edge_pheromone,
         };
         *slot = on;
     }
@@ -276,29 +323,47 @@ pub fn plus_switches() -> Switches {
 
 /// The switches of a named algorithm: `aco` (none), `diaco` (the paper's six), `diaco+` (those
 /// and [`Switch::PLUS`]), an ablation `diaco-no-SWITCH` (the paper's six less one) or
-/// `diaco+-no-SWITCH` (`diaco+` less one of its switches).
+/// `diaco+-no-SWITCH` (`diaco+` less one of its switches) — or any name
+/// [`super::switches_name`] gives: a preset followed by `-no-NAME` for each switch it lacks and
+/// `+NAME` for each it adds (`aco+edge-pheromone`, `diaco-no-init-no-deposit+max-min`). A
+/// switch removed that the preset lacks, or added that it has, is refused.
 pub fn algorithm_switches(name: &str) -> Result<Switches, ParamError> {
     let unknown = || ParamError::UnknownAlgorithm {
         name: name.to_owned(),
-        known: ALGORITHM_NAMES.join(", "),
+        known: format!(
+            "{}, or a preset with -no-SWITCH and +SWITCH, e.g. aco+edge-pheromone",
+            ALGORITHM_NAMES.join(", ")
+        ),
     };
-    let less_one = |prefix: &str, base: Switches| {
-        let removed = name.strip_prefix(prefix).ok_or_else(unknown)?;
-        let removed = Switch::from_name(removed).map_err(|_| unknown())?;
-        if !base.get(removed) {
+    // `diaco+` is the base when what follows it is a change (or nothing), else `diaco` is.
+    let is_change = |rest: &str| rest.is_empty() || rest.starts_with('+') || rest.starts_with("-no-");
+    let (mut switches, mut rest) = match name.trim() {
+        n if n.strip_prefix("diaco+").is_some_and(is_change) => (plus_switches(), &n[6..]),
+        n if n.strip_prefix("diaco").is_some_and(is_change) => {
+            (Switches::only(&Switch::PAPER), &n[5..])
+        }
+        n if n.strip_prefix("aco").is_some_and(is_change) => (Switches::NONE, &n[3..]),
+        _ => return Err(unknown()),
+    };
+    while !rest.is_empty() {
+        let (on, tail) = match rest.strip_prefix('+') {
+            Some(tail) => (true, tail),
+            None => (false, rest.strip_prefix("-no-").ok_or_else(unknown)?),
+        };
+        // The switch's name runs to the next change.
+        let end = [tail.find('+'), tail.find("-no-")]
+            .into_iter()
+            .flatten()
+            .min()
+            .unwrap_or(tail.len());
+        let switch = Switch::from_name(&tail[..end]).map_err(|_| unknown())?;
+        if switches.get(switch) == on {
             return Err(unknown());
         }
-        let mut switches = base;
-        switches.set(removed, false);
-        Ok(switches)
-    };
-    match name {
-        "aco" => Ok(Switches::NONE),
-        "diaco" => Ok(Switches::only(&Switch::PAPER)),
-        "diaco+" => Ok(plus_switches()),
-        _ if name.starts_with("diaco+-no-") => less_one("diaco+-no-", plus_switches()),
-        _ => less_one("diaco-no-", Switches::only(&Switch::PAPER)),
+        switches.set(switch, on);
+        rest = &tail[end..];
     }
+    Ok(switches)
 }
 
 #[cfg(test)]
@@ -329,6 +394,44 @@ mod tests {
         );
         assert!(algorithm_switches("diaco-no-straighten").is_err());
         assert!(algorithm_switches("ant").is_err());
+        assert!(algorithm_switches("acorn").is_err());
+    }
+
+    #[test]
+    fn every_configuration_name_parses_back() {
+        let edges = algorithm_switches("aco+edge-pheromone").unwrap();
+        assert_eq!(edges, Switches::only(&[Switch::EdgePheromone]));
+        let mut two = Switches::only(&Switch::PAPER);
+        two.init = false;
+        two.deposit = false;
+        two.max_min = true;
+        assert_eq!(
+            algorithm_switches("diaco-no-init-no-deposit+max-min").unwrap(),
+            two
+        );
+        let mut plus = plus_switches();
+        plus.max_min = true;
+        assert_eq!(algorithm_switches("diaco++max-min").unwrap(), plus);
+        for bad in ["aco+init+init", "aco-no-init", "diaco+warp", "aco+", "diaco-no-"] {
+            assert!(algorithm_switches(bad).is_err(), "{bad}");
+        }
+        // Whatever the naming gives, the parsing takes back (2000 switch sets of a
+        // fixed-seed linear congruential stream).
+        let mut state = 12345u64;
+        for _ in 0..2000 {
+            state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            let bits = state >> 40;
+            let switches = Switches::only(
+                &Switch::ALL
+                    .into_iter()
+                    .enumerate()
+                    .filter(|&(bit, _)| bits & (1 << bit) != 0)
+                    .map(|(_, switch)| switch)
+                    .collect::<Vec<_>>(),
+            );
+            let name = super::super::switches_name(&switches);
+            assert_eq!(algorithm_switches(&name), Ok(switches), "{name}");
+        }
     }
 
     #[test]

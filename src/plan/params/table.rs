@@ -48,6 +48,19 @@ pub const ALLOW_CORNER_CUTTING: Param<Parameters> = switch_param!(
     help: "Diagonal moves past obstacle corners (the classic MATLAB rule). Off: a diagonal needs both orthogonal neighbours free.",
 );
 
+/// The moves an ant may make (`--moves 4|8`).
+pub const MOVES: Param<Parameters> = Param {
+    name: "moves",
+    label: "Moves",
+    unit: "neighbours",
+    help: "The moves an ant (and A*) may make: 8 neighbours, or 4 (north, east, south and west only, as vss2sn's grid ACO and PathFinding.js without diagonals).",
+    kind: Kind::Choice {
+        names: &["8", "4"],
+        get: |p| p.moves.to_string(),
+        set: |p, index| p.moves = [8, 4][index],
+    },
+};
+
 /// Ants per iteration, m (`--ants`).
 pub const ANTS: Param<Parameters> = count_param!(
     ants,
@@ -71,7 +84,7 @@ pub const ITERATIONS: Param<Parameters> = count_param!(
 /// Every planner parameter but the switches, in the order the planner panel shows them: classic
 /// ACO's, the constants of the improvements, then the ACO heuristic and the move rule. The one
 /// place their names, ranges, help texts and drag steps are written down.
-pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
+pub const PLANNER_PARAMETERS: [Param<Parameters>; 29] = [
     ANTS,
     ITERATIONS,
     real_param!(
@@ -286,6 +299,7 @@ pub const PLANNER_PARAMETERS: [Param<Parameters>; 28] = [
     ),
     ACO_HEURISTIC,
     ALLOW_CORNER_CUTTING,
+    MOVES,
 ];
 
 /// What a refused value of `param` should have been, for [`ParamError::OutOfRange`].
