@@ -47,7 +47,7 @@ fn plan_takes_every_configuration_name_and_names_the_run_the_same_way() {
         "aco (aco_heuristic=goal)",
     ] {
         let run = json_of(&diaco(&[
-            "plan", LIU, "--algo", name, "--ants", "5", "--iters", "4", "--json",
+            "plan", LIU, "--algo", name, "--ants", "20", "--iters", "10", "--json",
         ]));
         assert_eq!(run["algorithm"], name);
         assert_eq!(run["found"], true, "{name}");
@@ -77,7 +77,7 @@ fn four_neighbour_moves_reach_the_four_neighbour_optimum_on_liu_2017() {
     assert_eq!(aco["parameters"]["moves"], 4);
     // The default move rule leaves the field out, so files stay as they were.
     let eight = json_of(&diaco(&[
-        "plan", LIU, "--algo", "aco", "--ants", "3", "--iters", "2", "--json",
+        "plan", LIU, "--algo", "aco", "--ants", "20", "--iters", "10", "--json",
     ]));
     assert!(eight["parameters"].get("moves").is_none());
     assert!(eight["parameters"]["switches"].get("loop_erase").is_none());

@@ -56,8 +56,8 @@ pub struct BenchArgs {
     #[arg(long)]
     pub all: bool,
     /// Only these buckets, e.g. `0-9,20` (default: every bucket).
-    #[arg(long, value_name = "LIST", value_parser = parse_buckets)]
-    pub buckets: Option<Vec<u32>>,
+    #[arg(long, value_name = "LIST", value_parser = buckets_value)]
+    pub buckets: Option<Buckets>,
     /// Run only shard K of N (units dealt round-robin), e.g. `--shard $SLURM_ARRAY_TASK_ID/8`.
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
     pub shard: Option<(usize, usize)>,
@@ -94,6 +94,15 @@ pub struct BenchArgs {
 /// The value of `--seeds`, within [`SEEDS`]' range.
 fn seeds_value(text: &str) -> Result<u64, String> {
     SEEDS.count_value(text).map(|seeds| seeds as u64)
+}
+
+/// The buckets of `--buckets` (one value on the command line, a list in it).
+#[derive(Debug, Clone)]
+pub struct Buckets(Vec<u32>);
+
+/// The value of `--buckets`.
+fn buckets_value(text: &str) -> Result<Buckets, String> {
+    parse_buckets(text).map(Buckets)
 }
 
 /// The value of `--per-bucket`, within [`PER_BUCKET`]'s range.
@@ -141,7 +150,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     };
     let configurations = configurations(args)?;
     let selection = Selection {
-        buckets: args.buckets.clone(),
+        buckets: args.buckets.as_ref().map(|buckets| buckets.0.clone()),
         per_bucket: if args.all {
             None
         } else {

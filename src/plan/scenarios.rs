@@ -77,7 +77,7 @@ pub struct ScenarioRun {
     pub optimal_length: f64,
     /// The length found, if any.
     pub length: Option<f64>,
-    /// `100·(length − optimum)/optimum`, if a path was found.
+    /// `100·(length − optimum)/optimum` against A*'s exact optimum, if a path was found.
     pub gap_pct: Option<f64>,
     /// Whether the length found is the optimum (within the file's printed precision).
     pub optimal: bool,
@@ -121,16 +121,19 @@ pub fn plan_scenario(
         .map(|&seed| {
             let outcome = planning.run(seed);
             let length = outcome.path.as_ref().map(|path| path.length);
-            let optimum = scenario.optimal_length;
+            // The gap is measured against A*'s exact optimum (the file's is rounded to the
+            // decimals it prints), whether the optimum was found against the file's.
+            let optimum = outcome.optimal_cost.unwrap_or(scenario.optimal_length);
             ScenarioRun {
                 line: scenario.line,
                 bucket: scenario.bucket,
                 seed,
-                optimal_length: optimum,
+                optimal_length: scenario.optimal_length,
                 length,
-                gap_pct: length.map(|length| 100.0 * (length - optimum) / optimum.max(f64::MIN_POSITIVE)),
+                gap_pct: length
+                    .map(|length| 100.0 * (length - optimum) / optimum.max(f64::MIN_POSITIVE)),
                 optimal: length.is_some_and(|length| {
-                    (length - optimum).abs() <= scenario.length_tolerance
+                    (length - scenario.optimal_length).abs() <= scenario.length_tolerance
                 }),
                 first_best_iter: outcome.metrics.as_ref().and_then(|m| m.first_best_iter),
                 iterations: outcome.run.as_ref().map_or(0, |run| run.history.iterations.len()),
