@@ -63,8 +63,10 @@ fn four_neighbour_moves_reach_the_four_neighbour_optimum_on_liu_2017() {
     assert_eq!(astar["length"], 38.0);
     let cells = astar["path"].as_array().expect("a path");
     for pair in cells.windows(2) {
-        let step = |i: usize| pair[i].as_array().expect("a cell")[0].as_i64().unwrap_or(0)
-            + 1000 * pair[i].as_array().expect("a cell")[1].as_i64().unwrap_or(0);
+        let step = |i: usize| {
+            pair[i].as_array().expect("a cell")[0].as_i64().unwrap_or(0)
+                + 1000 * pair[i].as_array().expect("a cell")[1].as_i64().unwrap_or(0)
+        };
         let difference = (step(0) - step(1)).abs();
         assert!(difference == 1 || difference == 1000, "a diagonal step");
     }
@@ -150,12 +152,20 @@ fn bench_resumes_shards_and_merges_to_the_same_table() {
     // 4 scenarios × (A* once + 2 colonies × 2 seeds).
     let lines = std::fs::read_to_string(dir.path().join("all.jsonl")).expect("the results");
     assert_eq!(lines.lines().count(), 4 * 5);
-    assert!(whole.contains("| arena.map | all | astar | 4 | 100.0 | 100.0 | 0.000 ± 0.000 |"), "{whole}");
+    assert!(
+        whole.contains("| arena.map | all | astar | 4 | 100.0 | 100.0 | 0.000 ± 0.000 |"),
+        "{whole}"
+    );
     assert!(whole.contains("| diaco+ |") && whole.contains("| aco |"));
     let picture = image::open(&plot).expect("a PNG plot");
     assert!(picture.width() > 100 && picture.height() > 100);
     let per_bucket = std::fs::read_to_string(&csv).expect("the CSV");
-    assert!(per_bucket.lines().any(|l| l.starts_with("arena.map,1,diaco+,4,")), "{per_bucket}");
+    assert!(
+        per_bucket
+            .lines()
+            .any(|l| l.starts_with("arena.map,1,diaco+,4,")),
+        "{per_bucket}"
+    );
     // A rerun finds every run done and gives the same table.
     assert_eq!(bench(dir.path(), "all.jsonl", &[]), whole);
     assert_eq!(
@@ -190,10 +200,26 @@ fn bench_refuses_what_it_cannot_run() {
     let out = dir.path().join("r.jsonl");
     let out = out.to_str().expect("a UTF-8 path");
     for (args, words) in [
-        (vec!["bench", "maps/movingai", "--out", out, "--algos", "dijkstra"], "dijkstra"),
-        (vec!["bench", "maps/movingai", "--out", out, "--shard", "3/2"], "K/N"),
+        (
+            vec![
+                "bench",
+                "maps/movingai",
+                "--out",
+                out,
+                "--algos",
+                "dijkstra",
+            ],
+            "dijkstra",
+        ),
+        (
+            vec!["bench", "maps/movingai", "--out", out, "--shard", "3/2"],
+            "K/N",
+        ),
         (vec!["bench", "maps/movingai"], "--out"),
-        (vec!["bench", "maps/liu2017-20x20.json", "--out", out], "not a folder or a .scen"),
+        (
+            vec!["bench", "maps/liu2017-20x20.json", "--out", out],
+            "not a folder or a .scen",
+        ),
     ] {
         let output = diaco(&args);
         assert_eq!(output.status.code(), Some(2), "{args:?}");

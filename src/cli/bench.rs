@@ -214,9 +214,9 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         .build()
         .map_err(|e| CliError::Failed(format!("cannot start worker threads: {e}")))?;
     let progress = ProgressBar::with_draw_target(Some(runs as u64), ProgressDrawTarget::stderr());
-    if let Ok(style) = ProgressStyle::with_template(
-        "{bar:40} {pos}/{len} runs, {elapsed} ({eta} left) {msg}",
-    ) {
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} ({eta} left) {msg}")
+    {
         progress.set_style(style);
     }
     let writer = Mutex::new(file);
@@ -263,7 +263,12 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
 /// is read.
 fn configurations(args: &BenchArgs) -> Result<Vec<Configuration>, CliError> {
     let mut configurations: Vec<Configuration> = Vec::new();
-    for name in args.algos.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+    for name in args
+        .algos
+        .split(',')
+        .map(str::trim)
+        .filter(|n| !n.is_empty())
+    {
         let planner = if name == "astar" {
             Planner::named(name).map_err(|e| CliError::BadInput(format!("--algos: {e}")))?
         } else {
@@ -305,11 +310,17 @@ fn studies(paths: &[PathBuf], selection: &Selection) -> Result<Vec<Study>, CliEr
             let mut found: Vec<PathBuf> = entries
                 .filter_map(Result::ok)
                 .map(|entry| entry.path())
-                .filter(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("scen")))
+                .filter(|p| {
+                    p.extension()
+                        .is_some_and(|e| e.eq_ignore_ascii_case("scen"))
+                })
                 .collect();
             found.sort();
             scen_files.extend(found);
-        } else if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("scen")) {
+        } else if path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("scen"))
+        {
             scen_files.push(path.clone());
         } else {
             return Err(CliError::BadInput(format!(
@@ -331,9 +342,10 @@ fn studies(paths: &[PathBuf], selection: &Selection) -> Result<Vec<Study>, CliEr
             return Err(FileError::whole(&scen, "the scenario file has no scenario").into());
         };
         // The map a scenario names may carry the folders of the benchmark's own layout.
-        let map_name = Path::new(&first.map_name)
-            .file_name()
-            .map_or_else(|| first.map_name.clone(), |n| n.to_string_lossy().into_owned());
+        let map_name = Path::new(&first.map_name).file_name().map_or_else(
+            || first.map_name.clone(),
+            |n| n.to_string_lossy().into_owned(),
+        );
         let map_path = scen.with_file_name(&map_name);
         let map = load_map(&map_path, &LoadOptions::default())
             .map_err(|e| {

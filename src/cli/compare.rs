@@ -104,7 +104,8 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     // Every parameter set is checked (ants × iterations too) before the map is read.
     let mut entries = Vec::with_capacity(names.len());
     for name in names {
-        Parameters::for_algorithm(&name).map_err(|e| CliError::BadInput(format!("--algos: {e}")))?;
+        Parameters::for_algorithm(&name)
+            .map_err(|e| CliError::BadInput(format!("--algos: {e}")))?;
         let params = args.colony.parameters(&name, None, args.corner_cutting)?;
         // Named by what runs (`--set` may change the switches); where two become the same
         // configuration, the requested name tells them apart.

@@ -217,7 +217,9 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
             .map(Switches::parse_list)
             .transpose()
             .map_err(|e| CliError::BadInput(format!("--switches: {e}")))?;
-        let params = args.colony.parameters(name, switches, args.corner_cutting)?;
+        let params = args
+            .colony
+            .parameters(name, switches, args.corner_cutting)?;
         Planner::Colony(Box::new(params))
     };
     let map = args.map.load()?;
@@ -288,7 +290,9 @@ fn report(
 ) -> Result<(), CliError> {
     let provenance = &outcome.provenance;
     let path = outcome.path.as_ref();
-    let reproduced = saved.zip(outcome.run.as_ref()).map(|(s, r)| s.reproduced_by(r));
+    let reproduced = saved
+        .zip(outcome.run.as_ref())
+        .map(|(s, r)| s.reproduced_by(r));
     let (extra, summary) = match (&request.planner, &outcome.run) {
         (Planner::Colony(params), Some(_)) => colony_report(outcome, params, reproduced),
         _ => (serde_json::Map::new(), String::new()),
@@ -309,9 +313,14 @@ fn report(
     }
     if outcome.run.is_none() && !matches!(request.planner, Planner::Astar(_)) {
         // A* proved there is no path: the colony did not run, and nothing is printed.
-        return Err(cli_error(args, map, outcome.path_or_error().err().unwrap_or_else(|| {
-            PlanError::NoPath(format!("{}: no path", map.name()))
-        })));
+        return Err(cli_error(
+            args,
+            map,
+            outcome
+                .path_or_error()
+                .err()
+                .unwrap_or_else(|| PlanError::NoPath(format!("{}: no path", map.name()))),
+        ));
     }
     if args.json {
         let mut value = json!({

@@ -58,7 +58,12 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
         run_scenarios(&map, &scenarios).map_err(|e| FileError::parse(&args.scen, e))?
     } else {
         let params = args.colony.parameters(&args.algo, None, false)?;
-        colony_report(&map, &scenarios, &Planner::Colony(Box::new(params)), args.seed)?
+        colony_report(
+            &map,
+            &scenarios,
+            &Planner::Colony(Box::new(params)),
+            args.seed,
+        )?
     };
     if args.json {
         print_json(&json!({
@@ -110,7 +115,9 @@ fn colony_report(
         for run in plan_scenario(map, scenario, planner, &[seed])? {
             report.elapsed_ms += run.elapsed_ms;
             if let Some(length) = run.length {
-                report.max_abs_error = report.max_abs_error.max((length - run.optimal_length).abs());
+                report.max_abs_error = report
+                    .max_abs_error
+                    .max((length - run.optimal_length).abs());
             }
             if !run.optimal {
                 report.mismatched.push(run.line);

@@ -34,13 +34,20 @@ const COLOURS: [[u8; 3]; 8] = [
 const INK: [u8; 3] = [30, 30, 30];
 const GRID: [u8; 3] = [225, 225, 225];
 
+/// One bucket of one configuration: the bucket, its mean gap (if any run found a path) and its
+/// mean time.
+type BucketPoint = (f64, Option<f64>, f64);
+
 /// Writes the plot of the per-bucket rows of `rows` (the whole-map rows are left out) to
 /// `path` as PNG.
 pub fn write_bench_plot(path: &Path, rows: &[SummaryRow]) -> Result<(), FileError> {
     let image = bench_plot(rows);
     let mut bytes = Vec::new();
     image
-        .write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
+        .write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )
         .map_err(|e| FileError::whole(path, format!("cannot encode the PNG: {e}")))?;
     fsutil::write_atomic(path, &bytes).map_err(|e| FileError::io(path, &e))
 }
@@ -48,8 +55,7 @@ pub fn write_bench_plot(path: &Path, rows: &[SummaryRow]) -> Result<(), FileErro
 /// The plot as an image: one row of two panels (gap, time) per map, the legend on top.
 pub fn bench_plot(rows: &[SummaryRow]) -> RgbImage {
     let mut algorithms: Vec<&str> = Vec::new();
-    // map → algorithm → (bucket, gap, ms)
-    let mut maps: BTreeMap<&str, BTreeMap<usize, Vec<(f64, Option<f64>, f64)>>> = BTreeMap::new();
+    let mut maps: BTreeMap<&str, BTreeMap<usize, Vec<BucketPoint>>> = BTreeMap::new();
     for row in rows {
         let Some(bucket) = row.bucket else { continue };
         let index = match algorithms.iter().position(|&a| a == row.algorithm) {
@@ -59,11 +65,11 @@ pub fn bench_plot(rows: &[SummaryRow]) -> RgbImage {
                 algorithms.len() - 1
             }
         };
-        maps.entry(&row.map).or_default().entry(index).or_default().push((
-            f64::from(bucket),
-            row.gap_pct_mean,
-            row.elapsed_ms_mean,
-        ));
+        maps.entry(&row.map)
+            .or_default()
+            .entry(index)
+            .or_default()
+            .push((f64::from(bucket), row.gap_pct_mean, row.elapsed_ms_mean));
     }
     let height = LEGEND_H + PANEL_H * maps.len().max(1) as u32;
     let mut image = RgbImage::from_pixel(2 * PANEL_W, height, Rgb([255, 255, 255]));
@@ -79,7 +85,13 @@ pub fn bench_plot(rows: &[SummaryRow]) -> RgbImage {
         let gap: Vec<(usize, Vec<(f64, f64)>)> = lines
             .iter()
             .map(|(&a, points)| {
-                (a, points.iter().filter_map(|&(b, g, _)| g.map(|g| (b, g))).collect())
+                (
+                    a,
+                    points
+                        .iter()
+                        .filter_map(|&(b, g, _)| g.map(|g| (b, g)))
+                        .collect(),
+                )
             })
             .collect();
         let time: Vec<(usize, Vec<(f64, f64)>)> = lines
@@ -94,7 +106,13 @@ pub fn bench_plot(rows: &[SummaryRow]) -> RgbImage {
 
 /// One panel at `(left, top)`: the title, the axes with their extremes, and a polyline per
 /// configuration.
-fn panel(image: &mut RgbImage, left: u32, top: u32, title: &str, lines: &[(usize, Vec<(f64, f64)>)]) {
+fn panel(
+    image: &mut RgbImage,
+    left: u32,
+    top: u32,
+    title: &str,
+    lines: &[(usize, Vec<(f64, f64)>)],
+) {
     text(image, left + MARGIN[0], top + 6, title, INK);
     let (x0, y0) = (left + MARGIN[0], top + MARGIN[1]);
     let (x1, y1) = (left + PANEL_W - MARGIN[2], top + PANEL_H - MARGIN[3]);
@@ -133,11 +151,29 @@ fn panel(image: &mut RgbImage, left: u32, top: u32, title: &str, lines: &[(usize
     };
     let label = number(v_max);
     let width = text_width(&label);
-    text(image, x0.saturating_sub(width + 4), y0.saturating_sub(3), &label, INK);
-    text(image, x0.saturating_sub(text_width("0") + 4), y1 - 3, "0", INK);
+    text(
+        image,
+        x0.saturating_sub(width + 4),
+        y0.saturating_sub(3),
+        &label,
+        INK,
+    );
+    text(
+        image,
+        x0.saturating_sub(text_width("0") + 4),
+        y1 - 3,
+        "0",
+        INK,
+    );
     text(image, x0, y1 + 6, &format!("bucket {b_min:.0}"), INK);
     let last = format!("{b_max:.0}");
-    text(image, x1.saturating_sub(text_width(&last)), y1 + 6, &last, INK);
+    text(
+        image,
+        x1.saturating_sub(text_width(&last)),
+        y1 + 6,
+        &last,
+        INK,
+    );
     for (algorithm, points) in lines {
         let colour = COLOURS[algorithm % COLOURS.len()];
         for pair in points.windows(2) {
@@ -147,7 +183,14 @@ fn panel(image: &mut RgbImage, left: u32, top: u32, title: &str, lines: &[(usize
         for &(b, v) in points {
             let (x, y) = to_px(b, v);
             let (px, py) = (x as u32, y as u32);
-            fill_rect(image, px.saturating_sub(1), py.saturating_sub(1), px + 2, py + 2, colour);
+            fill_rect(
+                image,
+                px.saturating_sub(1),
+                py.saturating_sub(1),
+                px + 2,
+                py + 2,
+                colour,
+            );
         }
     }
 }
@@ -168,7 +211,14 @@ fn line(image: &mut RgbImage, a: (f64, f64), b: (f64, f64), colour: [u8; 3]) {
         let t = step as f64 / steps as f64;
         let (x, y) = (a.0 + (b.0 - a.0) * t, a.1 + (b.1 - a.1) * t);
         if x >= 0.0 && y >= 0.0 {
-            fill_rect(image, x as u32, y as u32, x as u32 + 2, y as u32 + 2, colour);
+            fill_rect(
+                image,
+                x as u32,
+                y as u32,
+                x as u32 + 2,
+                y as u32 + 2,
+                colour,
+            );
         }
     }
 }

@@ -3,9 +3,9 @@
 //! outcomes come back in (algorithm, seed) order whatever the thread count, so statistics are
 //! deterministic.
 
+use rayon::prelude::*;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use rayon::prelude::*;
 
 use super::history::History;
 use super::metrics::{RunMetrics, RunOutcome};

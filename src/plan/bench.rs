@@ -190,9 +190,7 @@ pub fn read_records(text: &str) -> Result<(Vec<BenchRecord>, bool), ParseError> 
 
 /// The records of several files as one set, each run once, in key order; a run found twice
 /// with different results is refused.
-pub fn merge(
-    records: impl IntoIterator<Item = BenchRecord>,
-) -> Result<Vec<BenchRecord>, String> {
+pub fn merge(records: impl IntoIterator<Item = BenchRecord>) -> Result<Vec<BenchRecord>, String> {
     let mut merged: BTreeMap<RecordKey, BenchRecord> = BTreeMap::new();
     for record in records {
         match merged.get(&record.key()) {
@@ -244,7 +242,12 @@ fn mean(values: &[f64]) -> Option<f64> {
     (!values.is_empty()).then(|| values.iter().sum::<f64>() / values.len() as f64)
 }
 
-fn summary_of(map: &str, bucket: Option<u32>, algorithm: &str, runs: &[&BenchRecord]) -> SummaryRow {
+fn summary_of(
+    map: &str,
+    bucket: Option<u32>,
+    algorithm: &str,
+    runs: &[&BenchRecord],
+) -> SummaryRow {
     let count = runs.len().max(1) as f64;
     let share = |n: usize| 100.0 * n as f64 / count;
     let gaps: Vec<f64> = runs.iter().filter_map(|r| r.run.gap_pct).collect();
@@ -284,14 +287,23 @@ pub fn summarise(records: &[BenchRecord], order: &[String], per_bucket: bool) ->
     let mut groups: BTreeMap<(String, usize, String, Option<u32>), Vec<&BenchRecord>> =
         BTreeMap::new();
     for record in records {
-        let algorithm = (record.map.clone(), rank(&record.algorithm), record.algorithm.clone());
+        let algorithm = (
+            record.map.clone(),
+            rank(&record.algorithm),
+            record.algorithm.clone(),
+        );
         groups
             .entry((algorithm.0.clone(), algorithm.1, algorithm.2.clone(), None))
             .or_default()
             .push(record);
         if per_bucket {
             groups
-                .entry((algorithm.0, algorithm.1, algorithm.2, Some(record.run.bucket)))
+                .entry((
+                    algorithm.0,
+                    algorithm.1,
+                    algorithm.2,
+                    Some(record.run.bucket),
+                ))
                 .or_default()
                 .push(record);
         }
@@ -325,7 +337,8 @@ pub fn markdown(rows: &[SummaryRow], times: bool) -> String {
             text,
             "| {} | {} | {} | {} | {:.1} | {:.1} | {gap} | {} | {:.1} | {:.0} |",
             row.map,
-            row.bucket.map_or_else(|| "all".to_owned(), |b| b.to_string()),
+            row.bucket
+                .map_or_else(|| "all".to_owned(), |b| b.to_string()),
             row.algorithm,
             row.runs,
             row.success_pct,
@@ -446,7 +459,11 @@ mod tests {
 
     #[test]
     fn records_round_trip_resume_after_a_cut_and_merge() {
-        let records = [record(2, 1, Some(4.0)), record(2, 2, Some(5.0)), record(3, 1, None)];
+        let records = [
+            record(2, 1, Some(4.0)),
+            record(2, 2, Some(5.0)),
+            record(3, 1, None),
+        ];
         let mut text: String = records
             .iter()
             .map(|r| serde_json::to_string(r).unwrap() + "\n")
@@ -468,8 +485,12 @@ mod tests {
 
     #[test]
     fn the_summary_counts_failures_and_gives_the_gap_with_its_interval() {
-        let records = merge([record(2, 1, Some(4.0)), record(2, 2, Some(5.0)), record(3, 1, None)])
-            .unwrap();
+        let records = merge([
+            record(2, 1, Some(4.0)),
+            record(2, 2, Some(5.0)),
+            record(3, 1, None),
+        ])
+        .unwrap();
         let rows = summarise(&records, &["diaco".to_owned()], true);
         assert_eq!(rows.len(), 2);
         let all = &rows[0];
@@ -480,7 +501,10 @@ mod tests {
         // Two gaps, 0 and 25: s = 17.68, t(1) = 12.706, half width 12.706·s/√2 = 158.8.
         assert!((all.gap_pct_ci95.unwrap() - 12.706 * 12.5).abs() < 1e-6);
         let table = markdown(&rows, false);
-        assert!(table.contains("| m.map | all | diaco | 3 | 66.7 | 33.3 | 12.500 ± 158.825 |"), "{table}");
+        assert!(
+            table.contains("| m.map | all | diaco | 3 | 66.7 | 33.3 | 12.500 ± 158.825 |"),
+            "{table}"
+        );
         assert!(!table.contains("ms (mean)"));
         assert_eq!(csv(&rows, true).lines().count(), 3);
     }

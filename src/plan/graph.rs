@@ -78,7 +78,9 @@ impl MoveGraph {
     /// The direction number of the legal move from `from` to `to`, if there is one.
     pub fn direction_to(&self, from: usize, to: usize) -> Option<usize> {
         let mask = self.masks[from];
-        (0..8).find(|&direction| mask & (1 << direction) != 0 && self.neighbour(from, direction) == to)
+        (0..8).find(|&direction| {
+            mask & (1 << direction) != 0 && self.neighbour(from, direction) == to
+        })
     }
 
     /// The moves into cell `index`, as edge numbers `8·source + direction` (the move rules
@@ -118,7 +120,11 @@ mod tests {
     #[test]
     fn in_edges_are_the_moves_that_arrive() {
         let map = crate::map::generate::random_obstacles(9, 7, 0.3, 5).unwrap();
-        for rule in [MoveRule::NoCornerCutting, MoveRule::CornerCutting, MoveRule::FourNeighbour] {
+        for rule in [
+            MoveRule::NoCornerCutting,
+            MoveRule::CornerCutting,
+            MoveRule::FourNeighbour,
+        ] {
             let graph = MoveGraph::new(&map, rule);
             for index in 0..map.len() {
                 let mut arriving: Vec<usize> = (0..map.len())

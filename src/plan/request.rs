@@ -393,10 +393,16 @@ mod tests {
             };
             let outcome = plan(&request).unwrap();
             assert_eq!(outcome.provenance.algorithm, name);
-            assert_eq!(outcome.provenance.algorithm, request.planner.configuration());
+            assert_eq!(
+                outcome.provenance.algorithm,
+                request.planner.configuration()
+            );
             assert_eq!(outcome.run.is_some(), name != "astar", "{name}");
             if name == "astar" {
-                assert_eq!(outcome.path.as_ref().map(|p| p.length), outcome.optimal_cost);
+                assert_eq!(
+                    outcome.path.as_ref().map(|p| p.length),
+                    outcome.optimal_cost
+                );
             }
         }
         assert!(Planner::named("dijkstra").is_err());

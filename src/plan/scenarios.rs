@@ -136,7 +136,10 @@ pub fn plan_scenario(
                     (length - scenario.optimal_length).abs() <= scenario.length_tolerance
                 }),
                 first_best_iter: outcome.metrics.as_ref().and_then(|m| m.first_best_iter),
-                iterations: outcome.run.as_ref().map_or(0, |run| run.history.iterations.len()),
+                iterations: outcome
+                    .run
+                    .as_ref()
+                    .map_or(0, |run| run.history.iterations.len()),
                 ant_steps: outcome.run.as_ref().map_or(0, |run| run.ant_steps),
                 elapsed_ms: outcome.elapsed_ms,
             }

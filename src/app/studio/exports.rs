@@ -7,9 +7,9 @@ use crate::export::convergence::write_convergence_csv;
 use crate::export::path::write_path;
 use crate::file_error::FileError;
 use crate::path::PathProvenance;
-use crate::plan::{GridPath, Planner};
 use crate::plan::params::configuration_name;
 use crate::plan::run_file::RunFile;
+use crate::plan::{GridPath, Planner};
 
 use super::*;
 

@@ -32,14 +32,30 @@ impl Colony<'_> {
         // One monomorphic walk per combination, so a switch that is off costs the loop
         // nothing.
         match (bands, switches.edge_pheromone, switches.loop_erase) {
-            (Some(b), false, false) => self.walk_with::<true, false, false, O>(weights, b, scratch, rng, observer),
-            (Some(b), false, true) => self.walk_with::<true, false, true, O>(weights, b, scratch, rng, observer),
-            (Some(b), true, false) => self.walk_with::<true, true, false, O>(weights, b, scratch, rng, observer),
-            (Some(b), true, true) => self.walk_with::<true, true, true, O>(weights, b, scratch, rng, observer),
-            (None, false, false) => self.walk_with::<false, false, false, O>(weights, &[], scratch, rng, observer),
-            (None, false, true) => self.walk_with::<false, false, true, O>(weights, &[], scratch, rng, observer),
-            (None, true, false) => self.walk_with::<false, true, false, O>(weights, &[], scratch, rng, observer),
-            (None, true, true) => self.walk_with::<false, true, true, O>(weights, &[], scratch, rng, observer),
+            (Some(b), false, false) => {
+                self.walk_with::<true, false, false, O>(weights, b, scratch, rng, observer)
+            }
+            (Some(b), false, true) => {
+                self.walk_with::<true, false, true, O>(weights, b, scratch, rng, observer)
+            }
+            (Some(b), true, false) => {
+                self.walk_with::<true, true, false, O>(weights, b, scratch, rng, observer)
+            }
+            (Some(b), true, true) => {
+                self.walk_with::<true, true, true, O>(weights, b, scratch, rng, observer)
+            }
+            (None, false, false) => {
+                self.walk_with::<false, false, false, O>(weights, &[], scratch, rng, observer)
+            }
+            (None, false, true) => {
+                self.walk_with::<false, false, true, O>(weights, &[], scratch, rng, observer)
+            }
+            (None, true, false) => {
+                self.walk_with::<false, true, false, O>(weights, &[], scratch, rng, observer)
+            }
+            (None, true, true) => {
+                self.walk_with::<false, true, true, O>(weights, &[], scratch, rng, observer)
+            }
         }
     }
 
@@ -98,11 +114,7 @@ impl Colony<'_> {
                 } else {
                     current
                 };
-                let allowed = if LOOP {
-                    legal
-                } else {
-                    taboo[target] != stamp
-                };
+                let allowed = if LOOP { legal } else { taboo[target] != stamp };
                 let mut weight = if EDGES {
                     edge_weights[current * 8 + direction]
                 } else {

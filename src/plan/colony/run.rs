@@ -400,7 +400,12 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         for &cell in &self.ant_cells[ant.begin..ant.end] {
             touched.push(cell as usize);
             if let Some(kernel) = &colony.kernel {
-                touched.extend(kernel.of_index(cell as usize).iter().map(|e| e.target as usize));
+                touched.extend(
+                    kernel
+                        .of_index(cell as usize)
+                        .iter()
+                        .map(|e| e.target as usize),
+                );
             }
         }
         for cell in touched {
@@ -492,8 +497,13 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
                 } else {
                     0
                 };
-                *weight =
-                    edge_weight(edges.tau[edge], alpha, edges.live[edge], &self.eta_pow[target], edge);
+                *weight = edge_weight(
+                    edges.tau[edge],
+                    alpha,
+                    edges.live[edge],
+                    &self.eta_pow[target],
+                    edge,
+                );
             }
         }
     }
@@ -663,13 +673,16 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             }
         }
         if let Some(edges) = &mut self.edges {
-            for ((tau, &deposit), &live) in edges.tau.iter_mut().zip(&edges.deposit).zip(&edges.live) {
+            for ((tau, &deposit), &live) in
+                edges.tau.iter_mut().zip(&edges.deposit).zip(&edges.live)
+            {
                 if live {
                     *tau = evaporate(*tau, params.rho, deposit);
                 }
             }
         } else {
-            for ((tau, &deposit), &free) in self.tau.iter_mut().zip(&self.deposit).zip(&colony.free) {
+            for ((tau, &deposit), &free) in self.tau.iter_mut().zip(&self.deposit).zip(&colony.free)
+            {
                 if free {
                     *tau = evaporate(*tau, params.rho, deposit);
                 }

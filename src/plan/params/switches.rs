@@ -336,7 +336,8 @@ pub fn algorithm_switches(name: &str) -> Result<Switches, ParamError> {
         ),
     };
     // `diaco+` is the base when what follows it is a change (or nothing), else `diaco` is.
-    let is_change = |rest: &str| rest.is_empty() || rest.starts_with('+') || rest.starts_with("-no-");
+    let is_change =
+        |rest: &str| rest.is_empty() || rest.starts_with('+') || rest.starts_with("-no-");
     let (mut switches, mut rest) = match name.trim() {
         n if n.strip_prefix("diaco+").is_some_and(is_change) => (plus_switches(), &n[6..]),
         n if n.strip_prefix("diaco").is_some_and(is_change) => {
@@ -412,14 +413,22 @@ mod tests {
         let mut plus = plus_switches();
         plus.max_min = true;
         assert_eq!(algorithm_switches("diaco++max-min").unwrap(), plus);
-        for bad in ["aco+init+init", "aco-no-init", "diaco+warp", "aco+", "diaco-no-"] {
+        for bad in [
+            "aco+init+init",
+            "aco-no-init",
+            "diaco+warp",
+            "aco+",
+            "diaco-no-",
+        ] {
             assert!(algorithm_switches(bad).is_err(), "{bad}");
         }
         // Whatever the naming gives, the parsing takes back (2000 switch sets of a
         // fixed-seed linear congruential stream).
         let mut state = 12345u64;
         for _ in 0..2000 {
-            state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1);
             let bits = state >> 40;
             let switches = Switches::only(
                 &Switch::ALL
