@@ -9,19 +9,9 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 
 mod common;
-use common::diaco;
+use common::{diaco, json_of};
 
 use serde_json::Value;
-
-fn json_of(output: &Output) -> Value {
-    assert!(
-        output.status.success(),
-        "exit {:?}: {}",
-        output.status.code(),
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).expect("stdout is one JSON object")
-}
 
 fn stderr_of(output: &Output) -> String {
     String::from_utf8_lossy(&output.stderr).into_owned()

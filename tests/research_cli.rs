@@ -10,30 +10,13 @@ use std::path::Path;
 use std::process::Output;
 
 mod common;
-use common::diaco;
-
-use serde_json::Value;
+use common::{diaco, json_of, success_stdout};
 
 const LIU: &str = "maps/liu2017-20x20.json";
 
-fn json_of(output: &Output) -> Value {
-    assert!(
-        output.status.success(),
-        "exit {:?}: {}",
-        output.status.code(),
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).expect("stdout is one JSON object")
-}
-
+/// The text a run that succeeded printed.
 fn stdout_of(output: &Output) -> String {
-    assert!(
-        output.status.success(),
-        "exit {:?}: {}",
-        output.status.code(),
-        String::from_utf8_lossy(&output.stderr)
-    );
-    String::from_utf8_lossy(&output.stdout).into_owned()
+    String::from_utf8_lossy(success_stdout(output)).into_owned()
 }
 
 #[test]
@@ -153,7 +136,7 @@ fn bench_resumes_shards_and_merges_to_the_same_table() {
     let lines = std::fs::read_to_string(dir.path().join("all.jsonl")).expect("the results");
     assert_eq!(lines.lines().count(), 4 * 5);
     assert!(
-        whole.contains("| arena.map | all | astar | 4 | 100.0 | 100.0 | 0.000 ± 0.000 |"),
+        whole.contains("| arena.map | all | astar | 4 | 100.0 | 100.0 | 0.000 | 0.000 |"),
         "{whole}"
     );
     assert!(whole.contains("| diaco+ |") && whole.contains("| aco |"));

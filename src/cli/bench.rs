@@ -152,9 +152,9 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     let selection = Selection {
         buckets: args.buckets.as_ref().map(|buckets| buckets.0.clone()),
         per_bucket: if args.all {
-            None
+            usize::MAX
         } else {
-            Some(args.per_bucket.unwrap_or(10))
+            args.per_bucket.unwrap_or(10)
         },
     };
     let studies = studies(&args.paths, &selection)?;

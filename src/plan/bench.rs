@@ -14,29 +14,25 @@ use crate::map::formats::scen::Scenario;
 
 use super::metrics::ci95_half_width;
 use super::scenarios::ScenarioRun;
-use crate::settings::{Kind, Param};
+use crate::settings::{Param, count_param};
 
 /// How many scenarios per bucket a benchmark runs (`diaco bench --per-bucket`).
-pub const PER_BUCKET: Param<usize> = Param {
-    name: "per_bucket",
+pub const PER_BUCKET: Param<Selection> = count_param!(
+    per_bucket,
     label: "Scenarios per bucket",
     unit: "",
+    min: 1,
+    max: 100_000,
     help: "At most this many scenarios of each bucket, spread evenly over it",
-    kind: Kind::Count {
-        get: |count| *count,
-        set: |count, value| *count = value,
-        min: 1,
-        max: 100_000,
-    },
-};
+);
 
 /// Which scenarios of a file run.
-#[derive(Debug, Clone, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Selection {
     /// Only these buckets (`None`: every bucket).
     pub buckets: Option<Vec<u32>>,
-    /// At most this many scenarios per bucket, spread evenly over it (`None`: all).
-    pub per_bucket: Option<usize>,
+    /// At most this many scenarios per bucket, spread evenly over it (`usize::MAX`: all).
+    pub per_bucket: usize,
 }
 
 impl Selection {
@@ -55,11 +51,11 @@ impl Selection {
         }
         let mut picked: Vec<&Scenario> = Vec::new();
         for bucket in by_bucket.values() {
-            match self.per_bucket {
-                Some(wanted) if wanted < bucket.len() => {
-                    picked.extend((0..wanted).map(|i| bucket[i * bucket.len() / wanted]));
-                }
-                _ => picked.extend(bucket.iter().copied()),
+            let wanted = self.per_bucket;
+            if wanted < bucket.len() {
+                picked.extend((0..wanted).map(|i| bucket[i * bucket.len() / wanted]));
+            } else {
+                picked.extend(bucket.iter().copied());
             }
         }
         picked.sort_by_key(|scenario| scenario.line);
@@ -314,74 +310,81 @@ pub fn summarise(records: &[BenchRecord], order: &[String], per_bucket: bool) ->
         .collect()
 }
 
-/// A number with `decimals` decimals, or `–` for none.
-fn shown(value: Option<f64>, decimals: usize) -> String {
-    value.map_or_else(|| "–".to_owned(), |v| format!("{v:.decimals$}"))
+/// The columns of the summary: their Markdown headers and their CSV names.
+const COLUMNS: [(&str, &str); 12] = [
+    ("map", "map"),
+    ("bucket", "bucket"),
+    ("configuration", "configuration"),
+    ("runs", "runs"),
+    ("success %", "success_pct"),
+    ("optimal %", "optimal_pct"),
+    ("mean gap %", "gap_pct_mean"),
+    ("± 95 % CI", "gap_pct_ci95"),
+    ("first best (mean)", "first_best_iter_mean"),
+    ("iterations (mean)", "iterations_mean"),
+    ("ant steps (mean)", "ant_steps_mean"),
+    ("ms (mean)", "elapsed_ms_mean"),
+];
+
+/// The cells of `row`: rounded for a reader (`–` for none, `all` for the whole map), or in
+/// full for a program (empty for none); the time only with `times`.
+fn cells(row: &SummaryRow, rounded: bool, times: bool) -> Vec<String> {
+    let number = |value: Option<f64>, decimals: usize| match (value, rounded) {
+        (Some(value), true) => format!("{value:.decimals$}"),
+        (Some(value), false) => value.to_string(),
+        (None, true) => "–".to_owned(),
+        (None, false) => String::new(),
+    };
+    let whole = if rounded { "all" } else { "" };
+    let mut cells = vec![
+        row.map.clone(),
+        row.bucket
+            .map_or_else(|| whole.to_owned(), |b| b.to_string()),
+        row.algorithm.clone(),
+        row.runs.to_string(),
+        number(Some(row.success_pct), 1),
+        number(Some(row.optimal_pct), 1),
+        number(row.gap_pct_mean, 3),
+        number(row.gap_pct_ci95, 3),
+        number(row.first_best_iter_mean, 1),
+        number(Some(row.iterations_mean), 1),
+        number(Some(row.ant_steps_mean), 0),
+    ];
+    if times {
+        cells.push(number(Some(row.elapsed_ms_mean), 2));
+    }
+    cells
+}
+
+/// The columns shown: all, or all but the time.
+fn shown_columns(times: bool) -> &'static [(&'static str, &'static str)] {
+    if times {
+        &COLUMNS
+    } else {
+        &COLUMNS[..COLUMNS.len() - 1]
+    }
 }
 
 /// The summary as a Markdown table (with the time column unless `times` is false, so two
 /// studies of the same runs give the same table).
 pub fn markdown(rows: &[SummaryRow], times: bool) -> String {
-    let mut text = String::from(
-        "| map | bucket | configuration | runs | success % | optimal % | mean gap % (± 95 % CI) | first best (mean) | iterations (mean) | ant steps (mean) |",
-    );
-    text.push_str(if times { " ms (mean) |\n" } else { "\n" });
-    text.push_str("|---|---|---|---:|---:|---:|---:|---:|---:|---:|");
-    text.push_str(if times { "---:|\n" } else { "\n" });
+    let columns = shown_columns(times);
+    let headers: Vec<&str> = columns.iter().map(|(header, _)| *header).collect();
+    let mut text = format!("| {} |\n|---|---|---|", headers.join(" | "));
+    text.push_str(&"---:|".repeat(columns.len() - 3));
+    text.push('\n');
     for row in rows {
-        let gap = match (row.gap_pct_mean, row.gap_pct_ci95) {
-            (Some(mean), Some(ci)) => format!("{mean:.3} ± {ci:.3}"),
-            (mean, _) => shown(mean, 3),
-        };
-        let _ = write!(
-            text,
-            "| {} | {} | {} | {} | {:.1} | {:.1} | {gap} | {} | {:.1} | {:.0} |",
-            row.map,
-            row.bucket
-                .map_or_else(|| "all".to_owned(), |b| b.to_string()),
-            row.algorithm,
-            row.runs,
-            row.success_pct,
-            row.optimal_pct,
-            shown(row.first_best_iter_mean, 1),
-            row.iterations_mean,
-            row.ant_steps_mean,
-        );
-        if times {
-            let _ = write!(text, " {:.2} |", row.elapsed_ms_mean);
-        }
-        text.push('\n');
+        let _ = writeln!(text, "| {} |", cells(row, true, times).join(" | "));
     }
     text
 }
 
 /// The summary as CSV, one line per row (the bucket empty for a whole map's row).
 pub fn csv(rows: &[SummaryRow], times: bool) -> String {
-    let mut text = String::from(
-        "map,bucket,configuration,runs,success_pct,optimal_pct,gap_pct_mean,gap_pct_ci95,first_best_iter_mean,iterations_mean,ant_steps_mean",
-    );
-    text.push_str(if times { ",elapsed_ms_mean\n" } else { "\n" });
-    let optional = |value: Option<f64>| value.map_or_else(String::new, |v| v.to_string());
+    let names: Vec<&str> = shown_columns(times).iter().map(|(_, name)| *name).collect();
+    let mut text = names.join(",") + "\n";
     for row in rows {
-        let _ = write!(
-            text,
-            "{},{},{},{},{},{},{},{},{},{},{}",
-            row.map,
-            row.bucket.map_or_else(String::new, |b| b.to_string()),
-            row.algorithm,
-            row.runs,
-            row.success_pct,
-            row.optimal_pct,
-            optional(row.gap_pct_mean),
-            optional(row.gap_pct_ci95),
-            optional(row.first_best_iter_mean),
-            row.iterations_mean,
-            row.ant_steps_mean,
-        );
-        if times {
-            let _ = write!(text, ",{}", row.elapsed_ms_mean);
-        }
-        text.push('\n');
+        let _ = writeln!(text, "{}", cells(row, false, times).join(","));
     }
     text
 }
@@ -432,7 +435,7 @@ mod tests {
         let scenarios: Vec<Scenario> = (0..25).map(|i| scenario(i + 2, (i / 10) as u32)).collect();
         let picked = Selection {
             buckets: None,
-            per_bucket: Some(3),
+            per_bucket: 3,
         }
         .pick(&scenarios);
         let lines: Vec<usize> = picked.iter().map(|s| s.line).collect();
@@ -440,7 +443,7 @@ mod tests {
         assert_eq!(lines, [2, 5, 8, 12, 15, 18, 22, 23, 25]);
         let only = Selection {
             buckets: Some(vec![2]),
-            per_bucket: None,
+            per_bucket: usize::MAX,
         };
         assert_eq!(only.pick(&scenarios).len(), 5);
         assert_eq!(parse_buckets("0-2, 7").unwrap(), [0, 1, 2, 7]);
@@ -502,7 +505,7 @@ mod tests {
         assert!((all.gap_pct_ci95.unwrap() - 12.706 * 12.5).abs() < 1e-6);
         let table = markdown(&rows, false);
         assert!(
-            table.contains("| m.map | all | diaco | 3 | 66.7 | 33.3 | 12.500 ± 158.825 |"),
+            table.contains("| m.map | all | diaco | 3 | 66.7 | 33.3 | 12.500 | 158.825 | 3.0 |"),
             "{table}"
         );
         assert!(!table.contains("ms (mean)"));

@@ -20,6 +20,24 @@ pub fn diaco(args: &[&str]) -> Output {
         .unwrap_or_else(|e| panic!("the diaco binary does not run: {e}"))
 }
 
+/// The standard output of a run that succeeded (the test fails with its exit code and
+/// standard error otherwise).
+pub fn success_stdout(output: &Output) -> &[u8] {
+    assert!(
+        output.status.success(),
+        "exit {:?}: {}",
+        output.status.code(),
+        String::from_utf8_lossy(&output.stderr)
+    );
+    &output.stdout
+}
+
+/// The one JSON object a run that succeeded printed.
+pub fn json_of(output: &Output) -> serde_json::Value {
+    serde_json::from_slice(success_stdout(output))
+        .unwrap_or_else(|e| panic!("stdout is not one JSON object: {e}"))
+}
+
 /// A path inside the repository.
 pub fn repo(path: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)

@@ -132,7 +132,8 @@ impl EdgeState {
     }
 
     /// The per-cell picture of the moves' pheromone that the history and the heat map show:
-    /// a cell's τ is the most any move into it carries (a cell no move enters keeps its τ(0)).
+    /// a cell's τ is the most any move into it carries (a cell no move enters keeps its τ(0),
+    /// within the same floor and bounds).
     fn project(&self, colony: &Colony, cells: &mut [f64]) {
         for (cell, tau) in cells.iter_mut().enumerate() {
             if let Some(most) = colony
@@ -724,19 +725,22 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             }
         }
         let floor = params.tau_min();
-        match &mut self.edges {
-            None => {
-                for (tau, &free) in self.tau.iter_mut().zip(&colony.free) {
-                    if free {
-                        *tau = tau.max(floor);
-                    }
-                }
+        self.update_live_pheromone(|tau| tau.max(floor));
+    }
+
+    /// Sets the pheromone of every cell the ants may enter to `update` of it, and with edge
+    /// pheromone that of every move into one too (the cells' own values then matter only
+    /// where no move enters: the projection overwrites the others).
+    fn update_live_pheromone(&mut self, update: impl Fn(f64) -> f64) {
+        for (tau, &free) in self.tau.iter_mut().zip(&self.colony.free) {
+            if free {
+                *tau = update(*tau);
             }
-            Some(edges) => {
-                for (tau, &live) in edges.tau.iter_mut().zip(&edges.live) {
-                    if live {
-                        *tau = tau.max(floor);
-                    }
+        }
+        if let Some(edges) = &mut self.edges {
+            for (tau, &live) in edges.tau.iter_mut().zip(&edges.live) {
+                if live {
+                    *tau = update(*tau);
                 }
             }
         }
@@ -767,22 +771,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         };
         let ceiling = (1.0 + gain) * params.ants as f64 * params.q / (params.rho * length);
         let floor = params.mmas_ratio * ceiling;
-        match &mut self.edges {
-            None => {
-                for (tau, &free) in self.tau.iter_mut().zip(&colony.free) {
-                    if free {
-                        *tau = tau.clamp(floor, ceiling);
-                    }
-                }
-            }
-            Some(edges) => {
-                for (tau, &live) in edges.tau.iter_mut().zip(&edges.live) {
-                    if live {
-                        *tau = tau.clamp(floor, ceiling);
-                    }
-                }
-            }
-        }
+        self.update_live_pheromone(|tau| tau.clamp(floor, ceiling));
     }
 
     /// The first ant with the shortest path this iteration.
