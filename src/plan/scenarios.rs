@@ -92,6 +92,17 @@ pub struct ScenarioRun {
     pub elapsed_ms: f64,
 }
 
+/// `100·(length − optimum)/optimum`, 0 where the two agree to 1e-9 of the optimum (a colony's
+/// length and A*'s cost are summed in other orders, and differ in the last bits).
+fn gap_pct(length: f64, optimum: f64) -> f64 {
+    let difference = length - optimum;
+    if difference.abs() <= 1e-9 * optimum.max(1.0) {
+        0.0
+    } else {
+        100.0 * difference / optimum.max(f64::MIN_POSITIVE)
+    }
+}
+
 /// Plans `scenario` on `map` (the scenario's start and goal set on a copy; terrain costs
 /// ignored, as the `.scen` optima are lengths) with `planner`, once per seed of `seeds` (one
 /// seed for A*, which takes none), set up once through the planning API ([`Planning`]).
@@ -130,8 +141,7 @@ pub fn plan_scenario(
                 seed,
                 optimal_length: scenario.optimal_length,
                 length,
-                gap_pct: length
-                    .map(|length| 100.0 * (length - optimum) / optimum.max(f64::MIN_POSITIVE)),
+                gap_pct: length.map(|length| gap_pct(length, optimum)),
                 optimal: length.is_some_and(|length| {
                     (length - scenario.optimal_length).abs() <= scenario.length_tolerance
                 }),
