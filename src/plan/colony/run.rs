@@ -931,9 +931,66 @@ mod tests {
     }
 
     #[test]
+    fn the_local_update_with_one_ant_an_iteration_changes_nothing() {
+        // Eq. 2 while walking reaches only the ants after the one that deposits: with one ant
+        // an iteration there is none, so the run is the run without it, bit for bit.
+        let map = map_from_rows(&["........", ".@@@@@..", "......@.", ".@@@..@.", "...@...."]);
+        for name in ["aco", "diaco", "aco+edge-pheromone"] {
+            let mut params = small(algorithm_switches(name).unwrap());
+            params.ants = 1;
+            params.iterations = 30;
+            let without = Colony::new(&map, params.clone()).unwrap().run(3);
+            params.switches.local_update = true;
+            let with = Colony::new(&map, params.clone()).unwrap().run(3);
+            assert_eq!(with, without, "{name}");
+        }
+        // With more ants the later ones smell the deposits: classic ACO's runs part (on this
+        // map DIACO's do not within 30 iterations: its larger τ and steeper η leave every
+        // draw on the same side of the wheel).
+        let mut params = small(Switches::NONE);
+        params.ants = 10;
+        params.iterations = 30;
+        let global = Colony::new(&map, params.clone()).unwrap().run(3);
+        params.switches.local_update = true;
+        let local = Colony::new(&map, params).unwrap().run(3);
+        assert_ne!(local.history, global.history);
+    }
+
+    #[test]
+    fn erased_loops_leave_paths_without_repeats_and_no_ant_dies_in_a_dead_end() {
+        // The cul-de-sac of `dead_ends_discard_or_backtrack`: a loop-erasing ant walks out.
+        let mut map = map_from_rows(&["..@@@", ".@...", ".@.@.", "...@."]);
+        map.set_goal(Cell::new(4, 3)).unwrap();
+        let params = small(Switches::only(&[Switch::LoopErase]));
+        let colony = Colony::new(&map, params.clone()).unwrap();
+        let mut run = colony.start(4);
+        for _ in 0..params.iterations {
+            for ant in 1..=params.ants {
+                let trace = run.trace_next_ant(ant).unwrap();
+                assert_ne!(trace.fate, AntFate::DeadEnd);
+                let mut seen = trace.walked.clone();
+                seen.sort_by_key(|cell| (cell.row, cell.col));
+                seen.dedup();
+                assert_eq!(seen.len(), trace.walked.len(), "a cell twice on the path");
+            }
+            run.step();
+        }
+        assert!(run.finish().best.is_some());
+    }
+
+    #[test]
     fn a_traced_ant_walks_the_path_the_untraced_walk_gives() {
         let map = map_from_rows(&["........", ".@@@@@..", "......@.", ".@@@..@.", "...@...."]);
-        for name in ["aco", "diaco", "diaco+"] {
+        // The peers' variants too: with the local update the trace replays the ants before.
+        for name in [
+            "aco",
+            "diaco",
+            "diaco+",
+            "aco+local-update",
+            "aco+edge-pheromone",
+            "aco+loop-erase",
+            "diaco+local-update+edge-pheromone",
+        ] {
             let mut params = small(algorithm_switches(name).unwrap());
             params.alpha = 1.3;
             let colony = Colony::new(&map, params.clone()).unwrap();
