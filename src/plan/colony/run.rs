@@ -12,6 +12,7 @@ use super::setup::Colony;
 use super::trace::{AntFate, AntTrace, Tracer};
 use crate::map::Cell;
 use crate::plan::GridPath;
+use crate::plan::graph::MoveGraph;
 use crate::plan::guidance::band_factors;
 use crate::plan::history::{History, IterationRecord};
 
@@ -80,6 +81,74 @@ fn tau_power(tau: f64, alpha: f64, free: bool) -> f64 {
     }
 }
 
+/// `τ_ij^α · η_ij^β(k)` of edge `edge` (move direction `edge % 8`) into a cell whose
+/// `η^β` of a straight and a diagonal step is `eta_pow`; 0 for an edge that cannot carry
+/// pheromone.
+fn edge_weight(tau: f64, alpha: f64, live: bool, eta_pow: &[f64; 2], edge: usize) -> f64 {
+    if live {
+        tau_power(tau, alpha, true) * eta_pow[(edge % 8) & 1]
+    } else {
+        0.0
+    }
+}
+
+/// The edges `8·i + d` of the moves along a path of cells.
+fn path_edges<'a>(graph: &'a MoveGraph, cells: &'a [u32]) -> impl Iterator<Item = usize> + 'a {
+    cells.windows(2).filter_map(move |pair| {
+        let from = pair[0] as usize;
+        graph
+            .direction_to(from, pair[1] as usize)
+            .map(|direction| 8 * from + direction)
+    })
+}
+
+impl EdgeState {
+    /// τ(0) of every move: that of the cell it enters.
+    fn new(colony: &Colony) -> Self {
+        let edges = 8 * colony.map.len();
+        let graph = &colony.graph;
+        let live: Vec<bool> = (0..edges)
+            .map(|edge| {
+                let (from, direction) = (edge / 8, edge % 8);
+                graph.mask(from) & (1 << direction) != 0
+                    && colony.free[graph.neighbour(from, direction)]
+            })
+            .collect();
+        let tau = (0..edges)
+            .map(|edge| {
+                if live[edge] {
+                    colony.initial_tau[graph.neighbour(edge / 8, edge % 8)]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        Self {
+            tau,
+            deposit: vec![0.0; edges],
+            best_marks: vec![0; edges],
+            live,
+        }
+    }
+
+    /// The per-cell picture of the moves' pheromone that the history and the heat map show:
+    /// a cell's τ is the most any move into it carries (a cell no move enters keeps its τ(0),
+    /// within the same floor and bounds).
+    fn project(&self, colony: &Colony, cells: &mut [f64]) {
+        for (cell, tau) in cells.iter_mut().enumerate() {
+            if let Some(most) = colony
+                .graph
+                .in_edges(cell)
+                .filter(|&edge| self.live[edge])
+                .map(|edge| self.tau[edge])
+                .reduce(f64::max)
+            {
+                *tau = most;
+            }
+        }
+    }
+}
+
 /// What the deposit loop of one iteration's update left, split by where it came from.
 #[derive(Debug, Clone)]
 pub(super) struct UpdatePhases {
@@ -131,9 +200,23 @@ pub struct ColonyRun<'colony, 'map> {
     dead_cells: Vec<u32>,
     dead_paths: Vec<std::ops::Range<usize>>,
     best_marks: Vec<u32>,
+    /// With edge pheromone: τ of every move, its deposit and its best-path marks.
+    edges: Option<EdgeState>,
     best: Option<(f64, Vec<u32>)>,
     history: History,
     ant_steps: u64,
+}
+
+/// The pheromone on the moves (edge pheromone), eight per cell: edge `8·i + d` is the move
+/// from cell i in direction d. An illegal move, or one into a cell the ants may not enter,
+/// keeps 0.
+#[derive(Debug, Clone)]
+struct EdgeState {
+    tau: Vec<f64>,
+    deposit: Vec<f64>,
+    best_marks: Vec<u32>,
+    /// Whether each edge can carry pheromone.
+    live: Vec<bool>,
 }
 
 impl<'colony, 'map> ColonyRun<'colony, 'map> {
@@ -154,6 +237,11 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             eta_beta: f64::NAN,
             weights: Weights {
                 per_cell: vec![[0.0; 2]; cells],
+                per_edge: if colony.params.switches.edge_pheromone {
+                    vec![0.0; 8 * cells]
+                } else {
+                    Vec::new()
+                },
                 band_factors: [1.0; 3],
             },
             last_improvement: 0,
@@ -166,6 +254,11 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             dead_cells: Vec::new(),
             dead_paths: Vec::new(),
             best_marks: vec![0; cells],
+            edges: colony
+                .params
+                .switches
+                .edge_pheromone
+                .then(|| EdgeState::new(colony)),
             best: None,
             history,
             ant_steps: 0,
@@ -203,7 +296,8 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         self.step_recording(None)
     }
 
-    /// [`ColonyRun::step`], recording the deposits of its update in `phases` when given.
+    /// [`ColonyRun::step`], recording the deposits of its update in `phases` when given (not
+    /// with the local update, whose ants deposit while they walk).
     pub(super) fn step_recording(
         &mut self,
         phases: Option<&mut UpdatePhases>,
@@ -219,28 +313,24 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         self.dead_cells.clear();
         self.dead_paths.clear();
         let colony = self.colony;
-        if colony.map.len() >= PARALLEL_ANTS_MIN_CELLS {
+        let local = params.switches.local_update;
+        if local {
+            // Eq. 2 while walking: the deposits of this iteration gather as the ants arrive.
+            self.clear_deposits();
+        }
+        if colony.map.len() >= PARALLEL_ANTS_MIN_CELLS && !local {
             self.walk_ants_in_parallel(k);
         } else {
             for ant in 0..params.ants {
-                let mut rng = Pcg32::new(self.seed, ant_stream(k, ant));
-                let (reached, steps) =
-                    colony.walk(&self.weights, &mut self.scratch, &mut rng, &mut ());
-                self.ant_steps += steps as u64;
-                if reached {
-                    let begin = self.ant_cells.len();
-                    colony.append_final_path(&mut self.scratch, &mut self.ant_cells);
-                    self.close_ant_path(begin);
-                } else if self.keep_dead {
-                    let begin = self.dead_cells.len();
-                    self.dead_cells.extend_from_slice(&self.scratch.path);
-                    self.dead_paths.push(begin..self.dead_cells.len());
-                }
+                self.walk_one(k, ant);
             }
         }
         self.update_pheromone(k, phases);
         if params.switches.max_min {
             self.apply_max_min(k);
+        }
+        if let Some(edges) = &self.edges {
+            edges.project(colony, &mut self.tau);
         }
         self.next_iteration += 1;
         let record = self.record(k + 1);
@@ -252,6 +342,128 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             self.history.push_snapshot(k + 1, &self.tau);
         }
         self.history.iterations.last()
+    }
+
+    /// Walks ant `ant` of iteration `k` on this thread and keeps its path; with the local
+    /// update (eq. 2 while walking), an ant that arrives deposits at once, and the weights of
+    /// what it touched are brought up to date for the ants after it.
+    fn walk_one(&mut self, k: usize, ant: usize) {
+        let colony = self.colony;
+        let mut rng = Pcg32::new(self.seed, ant_stream(k, ant));
+        let (reached, steps) = colony.walk(&self.weights, &mut self.scratch, &mut rng, &mut ());
+        self.ant_steps += steps as u64;
+        if reached {
+            let begin = self.ant_cells.len();
+            colony.append_final_path(&mut self.scratch, &mut self.ant_cells);
+            self.close_ant_path(begin);
+            if colony.params.switches.local_update
+                && let Some(&arrived) = self.ant_paths.last()
+            {
+                self.deposit_ant(arrived, None);
+                self.refresh_weights(arrived);
+            }
+        } else if self.keep_dead {
+            let begin = self.dead_cells.len();
+            self.dead_cells.extend_from_slice(&self.scratch.path);
+            self.dead_paths.push(begin..self.dead_cells.len());
+        }
+    }
+
+    /// Sets every deposit of the iteration to zero.
+    fn clear_deposits(&mut self) {
+        self.deposit.fill(0.0);
+        if let Some(edges) = &mut self.edges {
+            edges.deposit.fill(0.0);
+        }
+    }
+
+    /// Adds the deposit of `ant` (eq. 2, with the obstacle-aware factor and the diffusion
+    /// kernel): on the cells of its path, or with edge pheromone on the moves of its path
+    /// (a cell's share on the move into it) and, for diffusion, on every move into a cell the
+    /// kernel reaches.
+    fn deposit_ant(&mut self, ant: AntPath, mut phases: Option<&mut UpdatePhases>) {
+        let colony = self.colony;
+        let params = &colony.params;
+        let share = deposit_amount(params.q, ant.length, 0, 0.0, false);
+        let cells = &self.ant_cells[ant.begin..ant.end];
+        let Some(edges) = &mut self.edges else {
+            for &cell in cells {
+                let cell = cell as usize;
+                let amount = share * colony.deposit_factor[cell];
+                self.deposit[cell] += amount;
+                if let Some(phases) = phases.as_deref_mut() {
+                    phases.own[cell] += amount;
+                }
+                if let Some(kernel) = &colony.kernel {
+                    for entry in kernel.of_index(cell) {
+                        let target = entry.target as usize;
+                        self.deposit[target] += amount * entry.weight;
+                        if let Some(phases) = phases.as_deref_mut() {
+                            phases.diffused[target] += amount * entry.weight;
+                        }
+                    }
+                }
+            }
+            return;
+        };
+        for pair in cells.windows(2) {
+            let (from, to) = (pair[0] as usize, pair[1] as usize);
+            let amount = share * colony.deposit_factor[to];
+            if let Some(direction) = colony.graph.direction_to(from, to) {
+                edges.deposit[8 * from + direction] += amount;
+            }
+            if let Some(phases) = phases.as_deref_mut() {
+                phases.own[to] += amount;
+            }
+            if let Some(kernel) = &colony.kernel {
+                for entry in kernel.of_index(to) {
+                    for edge in colony.graph.in_edges(entry.target as usize) {
+                        edges.deposit[edge] += amount * entry.weight;
+                    }
+                    if let Some(phases) = phases.as_deref_mut() {
+                        phases.diffused[entry.target as usize] += amount * entry.weight;
+                    }
+                }
+            }
+        }
+    }
+
+    /// With the local update: the transition weights of everything `ant`'s deposit reached,
+    /// from the pheromone plus this iteration's deposits so far.
+    fn refresh_weights(&mut self, ant: AntPath) {
+        let colony = self.colony;
+        let alpha = colony.params.alpha;
+        let mut touched: Vec<usize> = Vec::new();
+        for &cell in &self.ant_cells[ant.begin..ant.end] {
+            touched.push(cell as usize);
+            if let Some(kernel) = &colony.kernel {
+                touched.extend(
+                    kernel
+                        .of_index(cell as usize)
+                        .iter()
+                        .map(|e| e.target as usize),
+                );
+            }
+        }
+        for cell in touched {
+            match &self.edges {
+                None => {
+                    let tau_pow = tau_power(
+                        self.tau[cell] + self.deposit[cell],
+                        alpha,
+                        colony.free[cell],
+                    );
+                    self.weights.per_cell[cell] = self.eta_pow[cell].map(|eta| tau_pow * eta);
+                }
+                Some(edges) => {
+                    for edge in colony.graph.in_edges(cell) {
+                        let tau = edges.tau[edge] + edges.deposit[edge];
+                        self.weights.per_edge[edge] =
+                            edge_weight(tau, alpha, edges.live[edge], &self.eta_pow[cell], edge);
+                    }
+                }
+            }
+        }
     }
 
     /// Whether the early stop ended the run before its K iterations.
@@ -315,6 +527,22 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             let tau_pow = tau_power(tau, alpha, free);
             *weight = eta_pow.map(|eta| tau_pow * eta);
         }
+        if let Some(edges) = &self.edges {
+            for (edge, weight) in self.weights.per_edge.iter_mut().enumerate() {
+                let target = if edges.live[edge] {
+                    colony.graph.neighbour(edge / 8, edge % 8)
+                } else {
+                    0
+                };
+                *weight = edge_weight(
+                    edges.tau[edge],
+                    alpha,
+                    edges.live[edge],
+                    &self.eta_pow[target],
+                    edge,
+                );
+            }
+        }
     }
 
     /// Traces ant `ant` (from 1) of the next iteration move by move, without running the
@@ -329,20 +557,46 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             return None;
         }
         self.prepare_weights(k);
-        let tau_pow: Vec<f64> = self
-            .tau
-            .iter()
-            .zip(&colony.free)
-            .map(|(&tau, &free)| tau_power(tau, params.alpha, free))
-            .collect();
+        let local = params.switches.local_update;
+        // With the local update the ants before it deposit first, as in the iteration itself:
+        // on a copy of the run, which the trace leaves as it was.
+        let mut replay;
+        let state: &ColonyRun = if local {
+            replay = self.clone();
+            replay.ant_cells.clear();
+            replay.ant_paths.clear();
+            replay.keep_dead = false;
+            replay.clear_deposits();
+            for earlier in 0..ant - 1 {
+                replay.walk_one(k, earlier);
+            }
+            &replay
+        } else {
+            &*self
+        };
+        let tau_pow: Vec<f64> = match &state.edges {
+            None => (0..state.tau.len())
+                .map(|cell| {
+                    let deposited = if local { state.deposit[cell] } else { 0.0 };
+                    tau_power(state.tau[cell] + deposited, params.alpha, colony.free[cell])
+                })
+                .collect(),
+            Some(edges) => (0..edges.tau.len())
+                .map(|edge| {
+                    let deposited = if local { edges.deposit[edge] } else { 0.0 };
+                    tau_power(edges.tau[edge] + deposited, params.alpha, edges.live[edge])
+                })
+                .collect(),
+        };
         let mut scratch = AntScratch::new(colony.map.len());
         let mut rng = Pcg32::new(self.seed, ant_stream(k, ant - 1));
         let mut tracer = Tracer {
             colony,
             tau_pow: &tau_pow,
+            edges: state.edges.is_some(),
             moves: Vec::new(),
         };
-        let (reached, _) = colony.walk(&self.weights, &mut scratch, &mut rng, &mut tracer);
+        let (reached, _) = colony.walk(&state.weights, &mut scratch, &mut rng, &mut tracer);
         let map = colony.map;
         let cells = |indices: &[u32]| -> Vec<Cell> {
             indices.iter().map(|&i| map.cell_at(i as usize)).collect()
@@ -443,35 +697,33 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         }
     }
 
-    /// Deposit (with diffusion), evaporation (eq. 3) and the best/worst update.
-    /// With `phases`, each cell's own deposits and diffused shares are also kept apart there.
+    /// Deposit (with diffusion), evaporation (eq. 3) and the best/worst update; with edge
+    /// pheromone all three on the moves. With `phases`, each cell's own deposits and
+    /// diffused shares are also kept apart there.
     fn update_pheromone(&mut self, k: usize, mut phases: Option<&mut UpdatePhases>) {
         let colony = self.colony;
         let params = &colony.params;
-        self.deposit.fill(0.0);
-        for ant in &self.ant_paths {
-            let share = deposit_amount(params.q, ant.length, 0, 0.0, false);
-            for &cell in &self.ant_cells[ant.begin..ant.end] {
-                let cell = cell as usize;
-                let amount = share * colony.deposit_factor[cell];
-                self.deposit[cell] += amount;
-                if let Some(phases) = phases.as_deref_mut() {
-                    phases.own[cell] += amount;
-                }
-                if let Some(kernel) = &colony.kernel {
-                    for entry in kernel.of_index(cell) {
-                        let target = entry.target as usize;
-                        self.deposit[target] += amount * entry.weight;
-                        if let Some(phases) = phases.as_deref_mut() {
-                            phases.diffused[target] += amount * entry.weight;
-                        }
-                    }
-                }
+        if !params.switches.local_update {
+            self.clear_deposits();
+            for index in 0..self.ant_paths.len() {
+                let ant = self.ant_paths[index];
+                self.deposit_ant(ant, phases.as_deref_mut());
             }
         }
-        for ((tau, &deposit), &free) in self.tau.iter_mut().zip(&self.deposit).zip(&colony.free) {
-            if free {
-                *tau = evaporate(*tau, params.rho, deposit);
+        if let Some(edges) = &mut self.edges {
+            for ((tau, &deposit), &live) in
+                edges.tau.iter_mut().zip(&edges.deposit).zip(&edges.live)
+            {
+                if live {
+                    *tau = evaporate(*tau, params.rho, deposit);
+                }
+            }
+        } else {
+            for ((tau, &deposit), &free) in self.tau.iter_mut().zip(&self.deposit).zip(&colony.free)
+            {
+                if free {
+                    *tau = evaporate(*tau, params.rho, deposit);
+                }
             }
         }
         if !params.switches.best_worst {
@@ -481,21 +733,52 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             let gain = gain_at(params.lambda0, params.lambda1, k, params.iterations);
             let stamp = k as u32 + 1;
             let bonus = best_worst_amount(gain, params.ants, params.q, best.length);
-            for &cell in &self.ant_cells[best.begin..best.end] {
-                self.tau[cell as usize] += bonus;
-                self.best_marks[cell as usize] = stamp;
-            }
             let penalty = best_worst_amount(gain, params.ants, params.q, worst.length);
-            for &cell in &self.ant_cells[worst.begin..worst.end] {
-                if self.best_marks[cell as usize] != stamp {
-                    self.tau[cell as usize] -= penalty;
+            match &mut self.edges {
+                None => {
+                    for &cell in &self.ant_cells[best.begin..best.end] {
+                        self.tau[cell as usize] += bonus;
+                        self.best_marks[cell as usize] = stamp;
+                    }
+                    for &cell in &self.ant_cells[worst.begin..worst.end] {
+                        if self.best_marks[cell as usize] != stamp {
+                            self.tau[cell as usize] -= penalty;
+                        }
+                    }
+                }
+                Some(edges) => {
+                    let graph = &colony.graph;
+                    let ant_cells = &self.ant_cells;
+                    for edge in path_edges(graph, &ant_cells[best.begin..best.end]) {
+                        edges.tau[edge] += bonus;
+                        edges.best_marks[edge] = stamp;
+                    }
+                    for edge in path_edges(graph, &ant_cells[worst.begin..worst.end]) {
+                        if edges.best_marks[edge] != stamp {
+                            edges.tau[edge] -= penalty;
+                        }
+                    }
                 }
             }
         }
         let floor = params.tau_min();
-        for (tau, &free) in self.tau.iter_mut().zip(&colony.free) {
+        self.update_live_pheromone(|tau| tau.max(floor));
+    }
+
+    /// Sets the pheromone of every cell the ants may enter to `update` of it, and with edge
+    /// pheromone that of every move into one too (the cells' own values then matter only
+    /// where no move enters: the projection overwrites the others).
+    fn update_live_pheromone(&mut self, update: impl Fn(f64) -> f64) {
+        for (tau, &free) in self.tau.iter_mut().zip(&self.colony.free) {
             if free {
-                *tau = tau.max(floor);
+                *tau = update(*tau);
+            }
+        }
+        if let Some(edges) = &mut self.edges {
+            for (tau, &live) in edges.tau.iter_mut().zip(&edges.live) {
+                if live {
+                    *tau = update(*tau);
+                }
             }
         }
     }
@@ -525,11 +808,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         };
         let ceiling = (1.0 + gain) * params.ants as f64 * params.q / (params.rho * length);
         let floor = params.mmas_ratio * ceiling;
-        for (tau, &free) in self.tau.iter_mut().zip(&colony.free) {
-            if free {
-                *tau = tau.clamp(floor, ceiling);
-            }
-        }
+        self.update_live_pheromone(|tau| tau.clamp(floor, ceiling));
     }
 
     /// The first ant with the shortest path this iteration.
@@ -689,9 +968,66 @@ mod tests {
     }
 
     #[test]
+    fn the_local_update_with_one_ant_an_iteration_changes_nothing() {
+        // Eq. 2 while walking reaches only the ants after the one that deposits: with one ant
+        // an iteration there is none, so the run is the run without it, bit for bit.
+        let map = map_from_rows(&["........", ".@@@@@..", "......@.", ".@@@..@.", "...@...."]);
+        for name in ["aco", "diaco", "aco+edge-pheromone"] {
+            let mut params = small(algorithm_switches(name).unwrap());
+            params.ants = 1;
+            params.iterations = 30;
+            let without = Colony::new(&map, params.clone()).unwrap().run(3);
+            params.switches.local_update = true;
+            let with = Colony::new(&map, params.clone()).unwrap().run(3);
+            assert_eq!(with, without, "{name}");
+        }
+        // With more ants the later ones smell the deposits: classic ACO's runs part (on this
+        // map DIACO's do not within 30 iterations: its larger τ and steeper η leave every
+        // draw on the same side of the wheel).
+        let mut params = small(Switches::NONE);
+        params.ants = 10;
+        params.iterations = 30;
+        let global = Colony::new(&map, params.clone()).unwrap().run(3);
+        params.switches.local_update = true;
+        let local = Colony::new(&map, params).unwrap().run(3);
+        assert_ne!(local.history, global.history);
+    }
+
+    #[test]
+    fn erased_loops_leave_paths_without_repeats_and_no_ant_dies_in_a_dead_end() {
+        // The cul-de-sac of `dead_ends_discard_or_backtrack`: a loop-erasing ant walks out.
+        let mut map = map_from_rows(&["..@@@", ".@...", ".@.@.", "...@."]);
+        map.set_goal(Cell::new(4, 3)).unwrap();
+        let params = small(Switches::only(&[Switch::LoopErase]));
+        let colony = Colony::new(&map, params.clone()).unwrap();
+        let mut run = colony.start(4);
+        for _ in 0..params.iterations {
+            for ant in 1..=params.ants {
+                let trace = run.trace_next_ant(ant).unwrap();
+                assert_ne!(trace.fate, AntFate::DeadEnd);
+                let mut seen = trace.walked.clone();
+                seen.sort_by_key(|cell| (cell.row, cell.col));
+                seen.dedup();
+                assert_eq!(seen.len(), trace.walked.len(), "a cell twice on the path");
+            }
+            run.step();
+        }
+        assert!(run.finish().best.is_some());
+    }
+
+    #[test]
     fn a_traced_ant_walks_the_path_the_untraced_walk_gives() {
         let map = map_from_rows(&["........", ".@@@@@..", "......@.", ".@@@..@.", "...@...."]);
-        for name in ["aco", "diaco", "diaco+"] {
+        // The peers' variants too: with the local update the trace replays the ants before.
+        for name in [
+            "aco",
+            "diaco",
+            "diaco+",
+            "aco+local-update",
+            "aco+edge-pheromone",
+            "aco+loop-erase",
+            "diaco+local-update+edge-pheromone",
+        ] {
             let mut params = small(algorithm_switches(name).unwrap());
             params.alpha = 1.3;
             let colony = Colony::new(&map, params.clone()).unwrap();
@@ -935,8 +1271,9 @@ mod tests {
         fn pheromone_stays_sane_and_paths_stay_legal(
             map_seed in 0u64..1000,
             density in 0.0f64..0.35,
-            switch_bits in 0u16..(1 << 14),
+            switch_bits in 0u32..(1 << 17),
             corner_cutting: bool,
+            four_neighbours: bool,
             run_seed in 0u64..1000,
             max_cost in 1u8..=9,
         ) {
@@ -954,6 +1291,7 @@ mod tests {
                 ants: 6,
                 iterations: 6,
                 allow_corner_cutting: corner_cutting,
+                moves: if four_neighbours { 4 } else { 8 },
                 switches,
                 ..Parameters::default()
             };
