@@ -1128,6 +1128,15 @@ fn the_statistics_export_as_csv_each_part_of_the_view_as_a_png_and_the_maps_as_a
     }
     assert_eq!(frames.len(), 3);
     assert_ne!(frames[0], frames[2], "the maps change over the iterations");
+    // Every frame on one colour range: that of all iterations of both runs.
+    let studio = &harness.state().studio;
+    let range = diaco::app::ui::compare_view::all_iterations_scale(studio).unwrap();
+    for session in studio.compare.sessions().unwrap() {
+        for frame in &session.snapshots {
+            let most = frame.pheromone.iter().copied().fold(0.0_f32, f32::max);
+            assert!(f64::from(most) <= range.max, "{most} above {range:?}");
+        }
+    }
 }
 
 #[test]

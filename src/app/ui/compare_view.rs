@@ -26,6 +26,7 @@ use crate::map::Cell;
 use crate::plan::batch::SEEDS;
 use crate::plan::params::{ALGORITHM_NAMES, HeuristicKind, Switch};
 use crate::render::colormap::{Scale, ValueRange};
+use crate::render::layers::FieldLayer;
 use crate::render::raster::short_number;
 use egui_extras::{Column, TableBuilder};
 
@@ -44,6 +45,10 @@ pub struct CompareCanvases {
     pub regions: SlideRegions,
     /// The part of the view the user asked to export as a slide.
     pub wanted_slide: Option<SlidePart>,
+    /// A colour range both panes use instead of the shared scale of the shown iteration: the
+    /// range of all iterations, while an animation is drawn, so a colour means the same τ in
+    /// every frame.
+    pub fixed_scale: Option<ValueRange>,
 }
 
 /// The least height of the plot of the ants that arrived, in points (axes included).
@@ -372,11 +377,13 @@ pub fn maps_ui(
             )
         })
     });
-    let shared = studio
-        .compare
-        .shared_scale
-        .then(|| shared_colour_scale(&scenes))
-        .flatten();
+    let shared = canvases.fixed_scale.or_else(|| {
+        studio
+            .compare
+            .shared_scale
+            .then(|| shared_colour_scale(&scenes))
+            .flatten()
+    });
     if let Some(shared) = shared {
         scenes = [0, 1].map(|i| {
             let key = SceneKey::new(studio, Some(&sessions[i]), frames[i], hovered, Some(shared))
@@ -533,13 +540,35 @@ fn shared_colour_scale(
     let ranges = scenes
         .each_ref()
         .map(|s| s.legend.as_ref().map(|l| l.range));
-    let mut shared = ranges[0].zip(ranges[1]).map(|(a, b)| a.union(&b))?;
+    let shared = ranges[0].zip(ranges[1]).map(|(a, b)| a.union(&b))?;
+    Some(log_floored(shared))
+}
+
+/// The one colour range of every iteration both runs kept the pheromone of (`None` when the
+/// shared scale is off or no frame has pheromone): what an animation of the maps is drawn on.
+pub fn all_iterations_scale(studio: &Studio) -> Option<ValueRange> {
+    if !studio.compare.shared_scale || studio.layers.field != FieldLayer::Pheromone {
+        return None;
+    }
+    let scale = studio.layers.scale;
+    let union = studio
+        .compare
+        .sessions()?
+        .iter()
+        .flat_map(|session| &session.snapshots)
+        .filter_map(|frame| ValueRange::of(frame.pheromone.iter().map(|&v| f64::from(v)), scale))
+        .reduce(|a, b| a.union(&b))?;
+    Some(log_floored(union))
+}
+
+/// `shared` with a log scale cut to the decades below its top.
+fn log_floored(mut shared: ValueRange) -> ValueRange {
     if shared.scale == Scale::Log {
         // Evaporation leaves values dozens of decades small; over such a range every cell
         // that matters looks the same. The shared log scale spans the decades below the top.
         shared.min = shared.min.max(shared.max * SHARED_LOG_FLOOR);
     }
-    Some(shared)
+    shared
 }
 
 /// The least height of the panel under the maps: its choice row, the plots' legend and both

@@ -8,10 +8,13 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, Sender};
 
-use super::compare_view::{CompareCanvases, convergence_ui, maps_ui, stats_ui};
+use super::compare_view::{
+    CompareCanvases, all_iterations_scale, convergence_ui, maps_ui, stats_ui,
+};
 use super::slide_parts::{SlidePart, SlideRegions};
 use crate::app::studio::Studio;
 use crate::render::animation::{Gif, Palette, delay_cs, palette_samples};
+use crate::render::colormap::ValueRange;
 use eframe::egui_wgpu;
 
 /// Frames per second of the maps' animation: ten iterations a second, the timeline's
@@ -23,7 +26,7 @@ const SLIDE_HEIGHT: std::ops::RangeInclusive<f32> = 120.0..=4000.0;
 
 /// Draws `part` of the compare view into a picture of its own, `size` points large (the
 /// statistics as tall as all their rows need), at `pixels_per_point`, with the style of
-/// `style`; `render_state` is the app's wgpu device.
+/// `style`, the maps on `fixed_scale` when given; `render_state` is the app's wgpu device.
 pub fn render_part(
     render_state: &egui_wgpu::RenderState,
     style: Arc<egui::Style>,
@@ -31,10 +34,12 @@ pub fn render_part(
     size: egui::Vec2,
     studio: &mut Studio,
     part: SlidePart,
+    fixed_scale: Option<ValueRange>,
 ) -> Result<image::RgbaImage, String> {
     let ctx = egui::Context::default();
     ctx.set_global_style(style);
     let mut canvases = CompareCanvases::default();
+    canvases.fixed_scale = fixed_scale;
     let mut draw = |ui: &mut egui::Ui, studio: &mut Studio| match part {
         SlidePart::Maps | SlidePart::MapsAnimation => {
             maps_ui(ui, studio, &mut canvases, false, None);
@@ -169,6 +174,7 @@ impl MapsAnimation {
                 self.size,
                 studio,
                 SlidePart::MapsAnimation,
+                self.scale,
             )
         };
         match &mut self.gif {
@@ -221,6 +227,8 @@ struct MapsAnimation {
     next: usize,
     /// The timeline's shown iteration before the export, given back after it.
     shown_before: Option<usize>,
+    /// The colour range of all iterations, which every frame is drawn on.
+    scale: Option<ValueRange>,
 }
 
 /// The slide exports of the app: the part asked for (until its file is chosen), the part
@@ -307,6 +315,7 @@ impl SlideShots {
                 region.size(),
                 studio,
                 part,
+                None,
             );
             match picture {
                 Ok(picture) => studio.write_png(&out, &picture),
@@ -350,6 +359,7 @@ impl SlideShots {
             gif: None,
             next: 0,
             shown_before: studio.timeline.shown,
+            scale: all_iterations_scale(studio),
         });
         studio.timeline.playing = false;
         ctx.request_repaint();
