@@ -1536,6 +1536,16 @@ fn in_presentation_mode_at_1600_by_1000_nothing_overlaps() {
     harness.get_by_label("Chart").click();
     harness.run_steps(2);
     assert_apart(&compare_parts(&harness, &["diaco: gap", "aco+init: gap"]));
+    // Whole rows, the stable column included: the chart fits the panel (means alone).
+    let row = harness
+        .query_all_by_label_contains("aco+init: gap")
+        .next()
+        .unwrap()
+        .rect();
+    assert!(
+        row.right() <= screen.right(),
+        "the chart row {row:?} runs past {screen:?}"
+    );
     // The plots: both at a useful height.
     harness.get_by_label("Convergence").click();
     harness.run_steps(2);

@@ -100,6 +100,9 @@ const ROW: f32 = 18.0;
 const NAME_WIDTH: f32 = 170.0;
 /// Width of the numbers after each bar, in points.
 const VALUE_WIDTH: f32 = 96.0;
+/// Width of the numbers after each bar where the panel is too narrow for their intervals
+/// (presentation mode): the mean alone, the interval in the row's tooltip.
+const COMPACT_VALUE_WIDTH: f32 = 56.0;
 /// Width of the success rate at the end of a row, in points.
 const SUCCESS_WIDTH: f32 = 56.0;
 
@@ -130,10 +133,16 @@ pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow], iterations: usize
         "Means over the seeds with their 95 % confidence intervals (Student's t). Gap: over the seeds that reached G, shorter is better. First best and stable: the speed the paper claims (its ACO 211 and 428, DIACO 40); a run that never reached G or never settled counts as K + 1 = {}.",
         iterations + 1
     ));
-    // The least width that shows every number; narrower panels scroll sideways.
-    let width = ui
-        .available_width()
-        .max(NAME_WIDTH + SUCCESS_WIDTH + 3.0 * (VALUE_WIDTH + 40.0));
+    // The least width that shows every number; a narrower panel shows the means alone (the
+    // intervals in each row's tooltip), and one narrower still scrolls sideways.
+    let least = |value_width: f32| NAME_WIDTH + SUCCESS_WIDTH + 3.0 * (value_width + 40.0);
+    let compact = ui.available_width() < least(VALUE_WIDTH);
+    let value_width = if compact {
+        COMPACT_VALUE_WIDTH
+    } else {
+        VALUE_WIDTH
+    };
+    let width = ui.available_width().max(least(value_width));
     let column = (width - NAME_WIDTH - SUCCESS_WIDTH) / 3.0;
     let (header, _) = ui.allocate_exact_size(egui::vec2(width, ROW), egui::Sense::hover());
     for (index, metric) in ChartMetric::ALL.into_iter().enumerate() {
@@ -173,7 +182,7 @@ pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow], iterations: usize
             );
             for (index, metric) in ChartMetric::ALL.into_iter().enumerate() {
                 let left = rect.left() + NAME_WIDTH + column * index as f32;
-                let bar_width = (column - VALUE_WIDTH - 8.0).max(20.0);
+                let bar_width = (column - value_width - 8.0).max(20.0);
                 let x_of = |value: f64| left + bar_width * (value.max(0.0) / tops[index]) as f32;
                 if let Some((mean, ci)) = metric.of(stats) {
                     let bar = egui::Rect::from_min_max(
@@ -194,10 +203,16 @@ pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow], iterations: usize
                         }
                     }
                 }
+                let text = metric.text(stats);
+                let shown = if compact {
+                    text.split(" ±").next().unwrap_or(&text)
+                } else {
+                    &text
+                };
                 painter.text(
                     egui::pos2(left + bar_width + 6.0, rect.center().y),
                     egui::Align2::LEFT_CENTER,
-                    metric.text(stats),
+                    shown,
                     font.clone(),
                     text_color,
                 );
@@ -213,13 +228,11 @@ pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow], iterations: usize
             let label = ChartMetric::ALL
                 .map(|metric| format!("{} {}", metric.short(), metric.text(stats)))
                 .join(" · ");
-            response.widget_info(|| {
-                egui::WidgetInfo::labeled(
-                    egui::Role::Image,
-                    true,
-                    format!("{name}: {label} · success {success}"),
-                )
-            });
+            let full = format!("{name}: {label} · success {success}");
+            response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &full));
+            if compact {
+                response.on_hover_text(full);
+            }
         }
     }
 }
