@@ -4,6 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::map::formats::MapFormat;
+
 /// What a file dialog is for, which decides its title and filters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DialogPurpose {
@@ -48,6 +50,41 @@ pub enum DialogPurpose {
     /// Save the compare view's maps over the iterations (animated GIF).
     ExportAnimation,
 }
+
+/// A file dialog's filter: its name and the extensions it lists.
+type Filter = (&'static str, &'static [&'static str]);
+
+/// Every map a file dialog can open: all of them, then each format of
+/// [`MapFormat::FILES`].
+static OPEN_MAP_FILTERS: [Filter; MapFormat::FILES.len() + 1] = {
+    let mut filters: [Filter; MapFormat::FILES.len() + 1] =
+        [("All maps", &MapFormat::ALL_EXTENSIONS); MapFormat::FILES.len() + 1];
+    let mut i = 0;
+    while i < MapFormat::FILES.len() {
+        filters[i + 1] = (MapFormat::FILES[i].filter, MapFormat::FILES[i].extensions);
+        i += 1;
+    }
+    filters
+};
+
+/// How many formats of [`MapFormat::FILES`] maps can be saved in.
+const WRITABLE_FORMATS: usize = 3;
+
+/// The formats a map can be saved in, each with the extension a saved file gets.
+static SAVE_MAP_FILTERS: [Filter; WRITABLE_FORMATS] = {
+    let mut filters: [Filter; WRITABLE_FORMATS] = [("", &[]); WRITABLE_FORMATS];
+    let (mut n, mut i) = (0, 0);
+    while i < MapFormat::FILES.len() {
+        let files = MapFormat::FILES[i];
+        if files.format.is_writable() {
+            filters[n] = (files.filter, files.extensions.split_at(1).0);
+            n += 1;
+        }
+        i += 1;
+    }
+    assert!(n == WRITABLE_FORMATS, "WRITABLE_FORMATS is the table's");
+    filters
+};
 
 impl DialogPurpose {
     /// The dialog's title.
@@ -112,18 +149,8 @@ impl DialogPurpose {
     /// `(filter name, extensions)` pairs offered by the dialog.
     pub fn filters(self) -> &'static [(&'static str, &'static [&'static str])] {
         match self {
-            DialogPurpose::OpenMap => &[
-                ("All maps", &["json", "map", "yaml", "yml", "png"]),
-                ("DIACO map", &["json"]),
-                ("MovingAI map", &["map"]),
-                ("ROS map", &["yaml", "yml"]),
-                ("Image", &["png"]),
-            ],
-            DialogPurpose::SaveMap => &[
-                ("DIACO map", &["json"]),
-                ("MovingAI map", &["map"]),
-                ("ROS map", &["yaml"]),
-            ],
+            DialogPurpose::OpenMap => &OPEN_MAP_FILTERS,
+            DialogPurpose::SaveMap => &SAVE_MAP_FILTERS,
             DialogPurpose::ExportPath => &[
                 ("Path JSON", &["json"]),
                 ("Path CSV", &["csv"]),
@@ -225,5 +252,35 @@ mod tests {
         assert!(DialogPurpose::OpenMap.accepts(Path::new("a/b.map")));
         assert!(!DialogPurpose::OpenMap.accepts(Path::new("a/b.csv")));
         assert!(DialogPurpose::ExportGaitCsv.is_save() && !DialogPurpose::OpenSimLog.is_save());
+    }
+
+    #[test]
+    fn the_map_filters_come_from_the_format_table() {
+        let open: &[Filter] = &[
+            ("All maps", &["json", "map", "yaml", "yml", "png"]),
+            ("DIACO map", &["json"]),
+            ("MovingAI map", &["map"]),
+            ("ROS map", &["yaml", "yml"]),
+            ("Image", &["png"]),
+        ];
+        assert_eq!(DialogPurpose::OpenMap.filters(), open);
+        let save: &[Filter] = &[
+            ("DIACO map", &["json"]),
+            ("MovingAI map", &["map"]),
+            ("ROS map", &["yaml"]),
+        ];
+        assert_eq!(DialogPurpose::SaveMap.filters(), save);
+        // Every extension a dialog offers names its format, in any case.
+        for (_, extensions) in open {
+            for extension in *extensions {
+                let path = PathBuf::from(format!("m.{}", extension.to_uppercase()));
+                assert!(MapFormat::from_extension(&path).is_some(), "{path:?}");
+            }
+        }
+        assert_eq!(
+            MapFormat::from_extension(Path::new("a/b.YML")),
+            Some(MapFormat::Ros)
+        );
+        assert_eq!(MapFormat::from_extension(Path::new("a/b.pgm")), None);
     }
 }

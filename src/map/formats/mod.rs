@@ -42,18 +42,73 @@ pub enum MapFormat {
     Literature,
 }
 
+/// A format a file's extension names: the name of its file-dialog filter and its extensions,
+/// the first the one a saved file gets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FormatFiles {
+    /// The format.
+    pub format: MapFormat,
+    /// The file dialogs' name for it.
+    pub filter: &'static str,
+    /// Its extensions, lower case, the written one first.
+    pub extensions: &'static [&'static str],
+}
+
+/// How many extensions [`MapFormat::FILES`] names in all.
+const EXTENSION_COUNT: usize = 5;
+
 impl MapFormat {
-    /// The format a path's extension names, if any. `.json` files are told apart by content
-    /// when loading.
+    /// Every format a file's extension names, in the order the dialogs list them: the one
+    /// table the extensions and the dialogs' filters come from. (The literature JSON shares
+    /// `.json` and is told apart by content when loading.)
+    pub const FILES: [FormatFiles; 4] = [
+        FormatFiles {
+            format: MapFormat::DiacoJson,
+            filter: "DIACO map",
+            extensions: &["json"],
+        },
+        FormatFiles {
+            format: MapFormat::MovingAi,
+            filter: "MovingAI map",
+            extensions: &["map"],
+        },
+        FormatFiles {
+            format: MapFormat::Ros,
+            filter: "ROS map",
+            extensions: &["yaml", "yml"],
+        },
+        FormatFiles {
+            format: MapFormat::Png,
+            filter: "Image",
+            extensions: &["png"],
+        },
+    ];
+
+    /// Every extension of [`MapFormat::FILES`], in its order.
+    pub const ALL_EXTENSIONS: [&'static str; EXTENSION_COUNT] = {
+        let mut all = [""; EXTENSION_COUNT];
+        let (mut n, mut i) = (0, 0);
+        while i < Self::FILES.len() {
+            let mut j = 0;
+            while j < Self::FILES[i].extensions.len() {
+                all[n] = Self::FILES[i].extensions[j];
+                n += 1;
+                j += 1;
+            }
+            i += 1;
+        }
+        assert!(n == EXTENSION_COUNT, "EXTENSION_COUNT is the table's");
+        all
+    };
+
+    /// The format a path's extension names, if any (in any case). `.json` files are told
+    /// apart by content when loading.
     pub fn from_extension(path: &Path) -> Option<Self> {
         let ext = path.extension()?.to_str()?.to_ascii_lowercase();
-        match ext.as_str() {
-            "json" => Some(MapFormat::DiacoJson),
-            "map" => Some(MapFormat::MovingAi),
-            "yaml" | "yml" => Some(MapFormat::Ros),
-            "png" => Some(MapFormat::Png),
-            _ => None,
-        }
+        Self::FILES
+            .iter()
+            .find(|files| files.extensions.contains(&ext.as_str()))
+            .map(|files| files.format)
     }
 
     /// A short human name.
@@ -68,7 +123,7 @@ impl MapFormat {
     }
 
     /// Whether maps can be saved in this format.
-    pub fn is_writable(self) -> bool {
+    pub const fn is_writable(self) -> bool {
         matches!(
             self,
             MapFormat::DiacoJson | MapFormat::MovingAi | MapFormat::Ros
