@@ -105,7 +105,7 @@ impl From<FileError> for CliError {
     }
 }
 
-/// Runs a parsed command line. With no subcommand it prints the help.
+/// Runs a parsed command line. With no subcommand it opens the app, as `diaco gui` does.
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Some(Command::Plan(args)) => plan::run(&args),
