@@ -1113,19 +1113,17 @@ fn the_statistics_export_as_csv_each_part_of_the_view_as_a_png_and_the_maps_as_a
     harness.get_by_label("Maps as animated GIF…").click();
     harness.run_steps(12);
     assert_eq!(harness.state().studio.timeline.shown, Some(2));
-    let mut options = gif::DecodeOptions::new();
-    options.set_color_output(gif::ColorOutput::RGBA);
-    let mut decoder = options
-        .read_info(std::fs::File::open(&gif).unwrap())
-        .unwrap();
-    assert_eq!(
-        (u32::from(decoder.width()), u32::from(decoder.height())),
-        (maps.width(), maps.height())
-    );
-    let mut frames = Vec::new();
-    while let Some(frame) = decoder.read_next_frame().unwrap() {
-        frames.push(frame.buffer.to_vec());
-    }
+    let (width, height) = {
+        let decoder = gif::DecodeOptions::new()
+            .read_info(std::fs::File::open(&gif).unwrap())
+            .unwrap();
+        (u32::from(decoder.width()), u32::from(decoder.height()))
+    };
+    assert_eq!((width, height), (maps.width(), maps.height()));
+    let frames: Vec<Vec<u8>> = common::gif_frames(&gif)
+        .into_iter()
+        .map(|(_, rgba)| rgba)
+        .collect();
     assert_eq!(frames.len(), 3);
     assert_ne!(frames[0], frames[2], "the maps change over the iterations");
     // Every frame on one colour range: that of all iterations of both runs.

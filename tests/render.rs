@@ -216,20 +216,6 @@ fn the_cli_renders_frames_of_the_requested_size() {
     assert!(map_image.width() <= 400 && map_image.height() <= 400);
 }
 
-/// The frames of a GIF as RGBA pictures, with each frame's delay in hundredths of a second.
-fn gif_frames(path: &std::path::Path) -> Vec<(u16, Vec<u8>)> {
-    let mut options = gif::DecodeOptions::new();
-    options.set_color_output(gif::ColorOutput::RGBA);
-    let mut decoder = options
-        .read_info(std::fs::File::open(path).unwrap())
-        .unwrap();
-    let mut frames = Vec::new();
-    while let Some(frame) = decoder.read_next_frame().unwrap() {
-        frames.push((frame.delay, frame.buffer.to_vec()));
-    }
-    frames
-}
-
 #[test]
 fn a_run_animates_as_numbered_pngs_and_a_gif_with_one_frame_per_kept_iteration() {
     let dir = tempfile::tempdir().unwrap();
@@ -280,7 +266,7 @@ fn a_run_animates_as_numbered_pngs_and_a_gif_with_one_frame_per_kept_iteration()
         pngs[0], pngs[4],
         "the pheromone and paths change over the run"
     );
-    let decoded = gif_frames(std::path::Path::new(&gif));
+    let decoded = common::gif_frames(std::path::Path::new(&gif));
     assert_eq!(decoded.len(), pngs.len());
     let delays: Vec<u16> = decoded.iter().map(|(delay, _)| *delay).collect();
     assert_eq!(
@@ -305,13 +291,50 @@ fn a_run_animates_as_numbered_pngs_and_a_gif_with_one_frame_per_kept_iteration()
     diaco_ok(&[&animate[..], &["--gif", &again]].concat());
     assert_eq!(std::fs::read(&gif).unwrap(), std::fs::read(&again).unwrap());
 
+    // Another heat map than the pheromone keeps its own colours in an animation: the first
+    // frame (τ(0), no paths yet) is the map's η picture above the progress bar.
+    let eta_frames = path("eta-frames");
+    diaco_ok(&[
+        "render-map",
+        map,
+        "--run",
+        &run,
+        "--size",
+        "200x200",
+        "--layers",
+        "eta,grid",
+        "--frames",
+        &eta_frames,
+    ]);
+    let eta_png = path("eta.png");
+    diaco_ok(&[
+        "render-map",
+        map,
+        "--size",
+        "200x200",
+        "--layers",
+        "eta,grid",
+        "--out",
+        &eta_png,
+    ]);
+    let still = image::open(&eta_png).unwrap().to_rgba8();
+    let first = image::open(dir.path().join("eta-frames/frame_00000.png"))
+        .unwrap()
+        .to_rgba8();
+    let (w, h) = still.dimensions();
+    assert_eq!(first.width(), w);
+    assert_eq!(
+        image::imageops::crop_imm(&first, 0, 0, w, h).to_image(),
+        still
+    );
+
     // The 3D walk as a GIF in real time: 0.5 s a frame.
     let walk = path("walk.gif");
     diaco_ok(&[
         "render", "--map", map, "--algo", "astar", "--frames", "0:1:0.5", "--size", "64x48",
         "--gif", &walk,
     ]);
-    let walk_frames = gif_frames(std::path::Path::new(&walk));
+    let walk_frames = common::gif_frames(std::path::Path::new(&walk));
     assert_eq!(walk_frames.len(), 3);
     assert_eq!(walk_frames[0].0, 50);
     assert_eq!(walk_frames[0].1.len(), 64 * 48 * 4);

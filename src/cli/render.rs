@@ -11,6 +11,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::export::gait::read_gait_csv;
 use crate::export::sim::read_sim_csv;
+use crate::export::table::{OrBlank, csv_text};
 use crate::file_error::FileError;
 use crate::fsutil::write_atomic;
 use crate::gait::{GaitParams, plan_along_path};
@@ -18,6 +19,7 @@ use crate::map::clearance::ClearanceField;
 use crate::map::{Cell, GridMap};
 use crate::plan::astar::astar;
 use crate::plan::colony::{CellField, Colony, ColonyError, cell_field};
+use crate::plan::history::PheromoneSnapshot;
 use crate::plan::params::Parameters;
 use crate::plan::run_file::RunFile;
 use crate::render::animation::{
@@ -588,7 +590,7 @@ pub fn run_map(args: &RenderMapArgs) -> Result<(), CliError> {
     if let (Some(run), Some(file)) = (&run, &args.run)
         && (args.frames.is_some() || args.gif.is_some())
     {
-        let frames = animate_run(args, run, file, &offscreen, &scene_of)?;
+        let frames = animate_run(args, &layers, run, file, &offscreen, &scene_of)?;
         print_stdout(&format!(
             "render-map: {frames} frames on {}; device {:.2} s, {:.1} ms per frame (with files)\n",
             offscreen.gpu().describe(),
@@ -627,6 +629,7 @@ const PROGRESS_BAR_PX: u32 = 6;
 /// mean the same in every frame. Returns the number of frames.
 fn animate_run(
     args: &RenderMapArgs,
+    layers: &LayerSet,
     run: &RunFile,
     file: &Path,
     offscreen: &Offscreen,
@@ -640,27 +643,30 @@ fn animate_run(
     }
     let snapshots = &run.result.history.snapshots;
     let every = usize::try_from(args.every).unwrap_or(usize::MAX);
-    let shown: Vec<usize> = snapshots
+    let kept: Vec<&PheromoneSnapshot> = snapshots
         .iter()
         .enumerate()
         .filter(|&(i, _)| i % every == 0 || i + 1 == snapshots.len())
-        .map(|(_, snapshot)| snapshot.iteration)
+        .map(|(_, snapshot)| snapshot)
         .collect();
-    if shown.is_empty() {
+    if kept.is_empty() {
         return Err(CliError::BadInput(format!(
             "{}: no pheromone snapshot to animate",
             file.display()
         )));
     }
-    let scale = match args.scale {
-        ScaleName::Linear => Scale::Linear,
-        ScaleName::Log => Scale::Log,
-    };
-    let range = snapshots
-        .iter()
-        .filter(|s| shown.contains(&s.iteration))
-        .filter_map(|s| ValueRange::of(s.values.iter().map(|&v| f64::from(v)), scale))
-        .reduce(|a, b| a.union(&b));
+    let shown: Vec<usize> = kept.iter().map(|snapshot| snapshot.iteration).collect();
+    // The pheromone's colours over the range of every frame; another heat map (τ(0), η) is
+    // the same in every frame and keeps its own.
+    let range = (layers.field == FieldLayer::Pheromone)
+        .then(|| {
+            kept.iter()
+                .filter_map(|s| {
+                    ValueRange::of(s.values.iter().map(|&v| f64::from(v)), layers.scale)
+                })
+                .reduce(|a, b| a.union(&b))
+        })
+        .flatten();
     let [width, height] = args.size.0;
     let picture_height = height.saturating_sub(PROGRESS_BAR_PX).max(1);
     let frame = |k: usize| -> Result<RgbaImage, CliError> {
@@ -696,19 +702,10 @@ fn animate_run(
     {
         progress.set_style(style);
     }
-    let mut index = String::from("frame,iteration,iteration_best_length,best_so_far_length\n");
-    let records = &run.result.history.iterations;
-    for (k, &iteration) in shown.iter().enumerate() {
+    for k in 0..shown.len() {
         let image = frame(k)?;
         if let Some(dir) = &args.frames {
             write_frame(dir, k, &image)?;
-            let record = iteration.checked_sub(1).map(|i| &records[i]);
-            let length = |l: Option<f64>| l.map(|l| l.to_string()).unwrap_or_default();
-            index.push_str(&format!(
-                "{k},{iteration},{},{}\n",
-                length(record.and_then(|r| r.best)),
-                length(record.and_then(|r| r.best_so_far))
-            ));
         }
         if let Some(gif) = &mut gif {
             gif.push(&image).map_err(CliError::Failed)?;
@@ -717,6 +714,22 @@ fn animate_run(
     }
     progress.finish_and_clear();
     if let Some(dir) = &args.frames {
+        let records = &run.result.history.iterations;
+        let index = csv_text(
+            "frame,iteration,iteration_best_length,best_so_far_length",
+            |rows| {
+                for (k, &iteration) in shown.iter().enumerate() {
+                    // Iteration 0 is τ(0), before any ant: no lengths yet.
+                    let record = iteration.checked_sub(1).and_then(|i| records.get(i));
+                    rows.field(k)?;
+                    rows.field(iteration)?;
+                    rows.field(OrBlank(record.and_then(|r| r.best)))?;
+                    rows.field(OrBlank(record.and_then(|r| r.best_so_far)))?;
+                    rows.end_row()?;
+                }
+                Ok(())
+            },
+        );
         let path = dir.join("frames.csv");
         write_atomic(&path, index.as_bytes()).map_err(|e| FileError::io(&path, &e))?;
         eprintln!(

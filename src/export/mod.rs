@@ -10,4 +10,4 @@ pub mod recording;
 pub mod ros2;
 pub mod sim;
 pub mod statistics;
-mod table;
+pub(crate) mod table;

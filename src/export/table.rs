@@ -40,7 +40,6 @@ impl CsvRows {
     }
 }
 
-/// A CSV table as text, written with the `csv` crate: the comma-separated names of `header`
 /// A number in its shortest exact form, or an empty field where there is none (no ant
 /// arrived, no seed succeeded).
 pub(crate) struct OrBlank(pub(crate) Option<f64>);
@@ -54,6 +53,7 @@ impl Display for OrBlank {
     }
 }
 
+/// A CSV table as text, written with the `csv` crate: the comma-separated names of `header`
 /// on the first line, then what `rows` appends; every line ends in `\n`.
 pub(crate) fn csv_text(header: &str, rows: impl FnOnce(&mut CsvRows) -> csv::Result<()>) -> String {
     let mut table = CsvRows {

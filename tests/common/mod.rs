@@ -61,3 +61,23 @@ impl Mix {
         (self.next_u64() % n.max(1) as u64) as usize
     }
 }
+
+/// The frames of the GIF at `path` as RGBA bytes, each with its delay in hundredths of a
+/// second.
+pub fn gif_frames(path: &Path) -> Vec<(u16, Vec<u8>)> {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let file = std::fs::File::open(path)
+        .unwrap_or_else(|e| panic!("{}: cannot open: {e}", path.display()));
+    let mut decoder = options
+        .read_info(file)
+        .unwrap_or_else(|e| panic!("{}: not a GIF: {e}", path.display()));
+    let mut frames = Vec::new();
+    while let Some(frame) = decoder
+        .read_next_frame()
+        .unwrap_or_else(|e| panic!("{}: a bad frame: {e}", path.display()))
+    {
+        frames.push((frame.delay, frame.buffer.to_vec()));
+    }
+    frames
+}

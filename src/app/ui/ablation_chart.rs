@@ -84,10 +84,18 @@ impl ChartMetric {
 
     /// The value as the chart writes it: `mean ± ci`.
     pub fn text(self, stats: &Statistics) -> String {
+        self.text_with(stats, true)
+    }
+
+    /// The mean, with its interval (`mean ± half width`) when `with_interval`; "—" where no
+    /// run gave a value.
+    fn text_with(self, stats: &Statistics, with_interval: bool) -> String {
         match self.of(stats) {
             None => "—".to_owned(),
             Some((mean, ci)) => {
-                let ci = ci.map_or_else(String::new, |ci| format!(" ± {ci:.1}"));
+                let ci = ci
+                    .filter(|_| with_interval)
+                    .map_or_else(String::new, |ci| format!(" ± {ci:.1}"));
                 format!("{mean:.1}{ci}")
             }
         }
@@ -203,16 +211,10 @@ pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow], iterations: usize
                         }
                     }
                 }
-                let text = metric.text(stats);
-                let shown = if compact {
-                    text.split(" ±").next().unwrap_or(&text)
-                } else {
-                    &text
-                };
                 painter.text(
                     egui::pos2(left + bar_width + 6.0, rect.center().y),
                     egui::Align2::LEFT_CENTER,
-                    shown,
+                    metric.text_with(stats, !compact),
                     font.clone(),
                     text_color,
                 );
