@@ -377,8 +377,7 @@ impl SlideShots {
             return;
         };
         if ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
-            studio.timeline.shown = animation.shown_before;
-            self.animation = None;
+            self.end_animation(studio);
             studio.inform("Animation cancelled: nothing was written");
             return;
         }
@@ -410,19 +409,27 @@ impl SlideShots {
                 return;
             }
             Ok(true) => {}
-            Err(ref reason) => studio.fail(format!("The animation was not written: {reason}")),
+            Err(reason) => {
+                self.end_animation(studio);
+                studio.fail(format!("The animation was not written: {reason}"));
+                return;
+            }
         }
-        let complete = step == Ok(true);
-        studio.timeline.shown = animation.shown_before;
-        let finished = self.animation.take();
         if let Some(MapsAnimation {
             out,
             gif: Some(gif),
             ..
-        }) = finished.filter(|_| complete)
+        }) = self.end_animation(studio)
         {
             studio.write_gif(&out, gif);
         }
+    }
+
+    /// Ends the maps' animation, giving the timeline back the iteration it showed before.
+    fn end_animation(&mut self, studio: &mut Studio) -> Option<MapsAnimation> {
+        let animation = self.animation.take()?;
+        studio.timeline.shown = animation.shown_before;
+        Some(animation)
     }
 
     /// Writes the screenshots that came back, each cut to its part.
