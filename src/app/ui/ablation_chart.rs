@@ -46,12 +46,15 @@ impl ChartMetric {
         ChartMetric::Stable,
     ];
 
-    /// The column's title.
-    pub fn title(self) -> &'static str {
-        match self {
-            ChartMetric::Gap => "gap to A* (%)",
-            ChartMetric::FirstBest => "first best (iteration)",
-            ChartMetric::Stable => "stable (iteration)",
+    /// The column's title; `compact`, one that fits the narrow columns of presentation mode.
+    pub fn title(self, compact: bool) -> &'static str {
+        match (self, compact) {
+            (ChartMetric::Gap, false) => "gap to A* (%)",
+            (ChartMetric::Gap, true) => "gap (%)",
+            (ChartMetric::FirstBest, false) => "first best (iteration)",
+            (ChartMetric::FirstBest, true) => "first best",
+            (ChartMetric::Stable, false) => "stable (iteration)",
+            (ChartMetric::Stable, true) => "stable",
         }
     }
 
@@ -160,7 +163,7 @@ pub fn ablation_chart_ui(ui: &mut egui::Ui, rows: &[StatsRow], iterations: usize
                 header.center().y,
             ),
             egui::Align2::LEFT_CENTER,
-            metric.title(),
+            metric.title(compact),
             font.clone(),
             text_color,
         );
