@@ -92,7 +92,10 @@ pub fn run_batch(
 ) -> Result<Option<Vec<Vec<RunOutcome>>>, PlanError> {
     let plannings = params
         .iter()
-        .map(|p| Planning::new(map, &Planner::Colony(Box::new(p.clone()))))
+        .map(|p| {
+            Planning::new(map, &Planner::Colony(Box::new(p.clone())))
+                .map(Planning::without_snapshots)
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let tasks: Vec<(usize, u64)> = (0..plannings.len())
         .flat_map(|algo| (1..=seeds).map(move |seed| (algo, seed)))

@@ -219,6 +219,8 @@ pub struct Planning<'m> {
     optimum: Option<GridPath>,
     /// A*'s time for the optimum, in milliseconds.
     astar_ms: f64,
+    /// Whether a colony's history keeps pheromone snapshots.
+    snapshots: bool,
 }
 
 impl<'m> Planning<'m> {
@@ -241,7 +243,15 @@ impl<'m> Planning<'m> {
             colony,
             optimum,
             astar_ms,
+            snapshots: true,
         })
+    }
+
+    /// The same planning, its colony runs without pheromone snapshots (for statistics: the
+    /// same runs, without a copy of the map's pheromone per iteration).
+    pub fn without_snapshots(mut self) -> Self {
+        self.snapshots = false;
+        self
     }
 
     /// The A* optimum's cost, if there is a path.
@@ -286,7 +296,11 @@ impl<'m> Planning<'m> {
             };
         };
         let began = Instant::now();
-        let run = colony.run(seed);
+        let run = if self.snapshots {
+            colony.run(seed)
+        } else {
+            colony.run_without_snapshots(seed)
+        };
         let elapsed_ms = began.elapsed().as_secs_f64() * 1e3;
         let metrics = RunMetrics::of(&run.history, Some(optimum));
         let failure = run.best.is_none().then(|| {

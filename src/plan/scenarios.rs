@@ -122,7 +122,7 @@ pub fn plan_scenario(
         .set_start(scenario.start)
         .and_then(|()| posed.set_goal(scenario.goal))
         .map_err(|e| PlanError::Refused(format!("line {}: {e}", scenario.line)))?;
-    let planning = Planning::new(&posed, planner)?;
+    let planning = Planning::new(&posed, planner)?.without_snapshots();
     let seeds = match planner {
         Planner::Astar(_) => &[0][..],
         Planner::Colony(_) => seeds,

@@ -2,206 +2,351 @@
 //! entered, or with edge pheromone of the moves), the taboo list and backtracking or loop
 //! erasing, and our path straightening, all on per-ant buffers allocated once per run.
 
-use crate::map::terrain::move_cost;
+use crate::map::terrain::{FLOOR_COST, move_cost};
 use crate::rng::Pcg32;
 
+use super::lazy_weights::{CellWeights, LazyTiles};
 use super::setup::Colony;
 use crate::plan::graph::MoveGraph;
 
+/// How many ants one thread walks at once. An ant's next move waits on its last (the weights
+/// of the cells around it, summed in order, then the draw), so one ant leaves most of a core
+/// idle; two ants, interleaved move by move, fill it. Each keeps its own random stream and
+/// buffers, so an ant walks the same path however many walk beside it.
+pub(super) const LANES: usize = 2;
+
+/// Calls `$method::<BANDED, EDGES, LOOP>` of `$colony` for its switches: one monomorphic walk
+/// per combination, so a switch that is off costs the loop nothing.
+macro_rules! for_switches {
+    ($colony:expr, $method:ident($($argument:expr),*)) => {{
+        let colony = $colony;
+        let switches = &colony.params.switches;
+        match (colony.bands.is_some(), switches.edge_pheromone, switches.loop_erase) {
+            (true, false, false) => colony.$method::<true, false, false>($($argument),*),
+            (true, false, true) => colony.$method::<true, false, true>($($argument),*),
+            (true, true, false) => colony.$method::<true, true, false>($($argument),*),
+            (true, true, true) => colony.$method::<true, true, true>($($argument),*),
+            (false, false, false) => colony.$method::<false, false, false>($($argument),*),
+            (false, false, true) => colony.$method::<false, false, true>($($argument),*),
+            (false, true, false) => colony.$method::<false, true, false>($($argument),*),
+            (false, true, true) => colony.$method::<false, true, true>($($argument),*),
+        }
+    }};
+}
+
+/// An ant on its way, in one lane of [`Colony::walk_ants`].
+struct Lane<'scratch> {
+    scratch: &'scratch mut AntScratch,
+    /// Its number, `None` once the lane has no ant left to walk.
+    ant: Option<usize>,
+    rng: Pcg32,
+    position: Stride,
+}
+
+/// Where an ant stands and how many steps it took.
+#[derive(Debug, Clone, Copy)]
+struct Stride {
+    current: usize,
+    steps: usize,
+}
+
 impl Colony<'_> {
     /// One ant's walk from start with this iteration's `weights`: returns whether it reached
-    /// the goal (its cells in `scratch.path`) and how many steps it took. The roulette wheel runs in two passes over the (at most eight) moves,
-    /// clockwise from north: one sums the weights of the moves not in the taboo list, the
-    /// other stops where the running sum first exceeds the random draw.
-    ///
-    /// With the progress heuristic each weight is also multiplied by the factor of the band
-    /// difference between the target and the current cell (see [`progress_ln_eta`]).
+    /// the goal (its cells in `scratch.path`) and how many steps it took (see
+    /// [`Colony::step`] for one move).
     ///
     /// `observer` sees every move (see [`MoveObserver`]); the untraced walk passes `&mut ()`,
     /// whose calls compile to nothing, so tracing one ant costs the others no time and a
     /// traced ant walks exactly as it would untraced.
-    pub(super) fn walk<O: MoveObserver>(
+    pub(super) fn walk(
         &self,
         weights: &Weights,
+        tau: &[f64],
         scratch: &mut AntScratch,
         rng: &mut Pcg32,
-        observer: &mut O,
+        observer: &mut impl MoveObserver,
     ) -> (bool, usize) {
-        let switches = &self.params.switches;
-        let bands = self.bands.as_deref();
-        // One monomorphic walk per combination, so a switch that is off costs the loop
-        // nothing.
-        match (bands, switches.edge_pheromone, switches.loop_erase) {
-            (Some(b), false, false) => {
-                self.walk_with::<true, false, false, O>(weights, b, scratch, rng, observer)
+        match &weights.tiles {
+            None => {
+                let cells = weights.per_cell.as_slice();
+                for_switches!(self, walk_with(weights, cells, scratch, rng, observer))
             }
-            (Some(b), false, true) => {
-                self.walk_with::<true, false, true, O>(weights, b, scratch, rng, observer)
-            }
-            (Some(b), true, false) => {
-                self.walk_with::<true, true, false, O>(weights, b, scratch, rng, observer)
-            }
-            (Some(b), true, true) => {
-                self.walk_with::<true, true, true, O>(weights, b, scratch, rng, observer)
-            }
-            (None, false, false) => {
-                self.walk_with::<false, false, false, O>(weights, &[], scratch, rng, observer)
-            }
-            (None, false, true) => {
-                self.walk_with::<false, false, true, O>(weights, &[], scratch, rng, observer)
-            }
-            (None, true, false) => {
-                self.walk_with::<false, true, false, O>(weights, &[], scratch, rng, observer)
-            }
-            (None, true, true) => {
-                self.walk_with::<false, true, true, O>(weights, &[], scratch, rng, observer)
+            Some(tiles) => {
+                let cells = &tiles.view(self, tau);
+                for_switches!(self, walk_with(weights, cells, scratch, rng, observer))
             }
         }
     }
 
-    /// [`Colony::walk`], with or without band factors (`BANDED`), with the weights of the
-    /// moves (`EDGES`: edge pheromone) or of the cells they enter, and with loop erasing
-    /// (`LOOP`) or the taboo list.
-    ///
-    /// With loop erasing every legal move is open, and `taboo[j] == stamp` marks the cells on
-    /// the ant's path (at `position[j]`): stepping onto one cuts the loop back to it.
-    fn walk_with<const BANDED: bool, const EDGES: bool, const LOOP: bool, O: MoveObserver>(
+    /// [`Colony::walk`] for one combination of the switches.
+    fn walk_with<const BANDED: bool, const EDGES: bool, const LOOP: bool>(
         &self,
         weights: &Weights,
-        bands: &[u32],
+        cells: &(impl CellWeights + ?Sized),
         scratch: &mut AntScratch,
         rng: &mut Pcg32,
-        observer: &mut O,
+        observer: &mut impl MoveObserver,
     ) -> (bool, usize) {
-        let colony = self;
-        let (factors, weights, edge_weights) = (
-            weights.band_factors,
-            weights.per_cell.as_slice(),
-            weights.per_edge.as_slice(),
-        );
-        let graph = &colony.graph;
-        let backtrack = colony.params.switches.backtrack;
+        let mut stride = self.begin_walk::<LOOP>(scratch);
+        loop {
+            let stop = self.step::<BANDED, EDGES, LOOP>(
+                weights,
+                cells,
+                scratch,
+                rng,
+                &mut stride,
+                observer,
+            );
+            if let Some(reached) = stop {
+                return (reached, stride.steps);
+            }
+        }
+    }
+
+    /// Walks the ants `ants` with this iteration's `weights` (on the run's pheromone `tau`),
+    /// [`LANES`] at a time, each with
+    /// the random stream `rng_of(ant)`; `finished(ant, reached, steps, scratch)` sees each ant
+    /// as it stops (in the order they stop, not by number), its cells in `scratch.path`.
+    pub(super) fn walk_ants(
+        &self,
+        (weights, tau): (&Weights, &[f64]),
+        scratches: &mut [AntScratch; LANES],
+        ants: std::ops::Range<usize>,
+        rng_of: impl Fn(usize) -> Pcg32,
+        finished: impl FnMut(usize, bool, usize, &mut AntScratch),
+    ) {
+        let on = (weights, ants, rng_of, finished);
+        match &weights.tiles {
+            None => {
+                let cells = weights.per_cell.as_slice();
+                for_switches!(self, walk_ants_with(cells, scratches, on));
+            }
+            Some(tiles) => {
+                let cells = &tiles.view(self, tau);
+                for_switches!(self, walk_ants_with(cells, scratches, on));
+            }
+        }
+    }
+
+    /// [`Colony::walk_ants`] for one combination of the switches.
+    fn walk_ants_with<const BANDED: bool, const EDGES: bool, const LOOP: bool>(
+        &self,
+        cells: &(impl CellWeights + ?Sized),
+        scratches: &mut [AntScratch; LANES],
+        (weights, ants, rng_of, mut finished): (
+            &Weights,
+            std::ops::Range<usize>,
+            impl Fn(usize) -> Pcg32,
+            impl FnMut(usize, bool, usize, &mut AntScratch),
+        ),
+    ) {
+        let mut waiting = ants;
+        let mut lanes = scratches.each_mut().map(|scratch| Lane {
+            scratch,
+            ant: None,
+            rng: Pcg32::new(0, 0),
+            position: Stride {
+                current: 0,
+                steps: 0,
+            },
+        });
+        let mut walking = 0;
+        for lane in &mut lanes {
+            if let Some(ant) = waiting.next() {
+                lane.ant = Some(ant);
+                lane.rng = rng_of(ant);
+                lane.position = self.begin_walk::<LOOP>(lane.scratch);
+                walking += 1;
+            }
+        }
+        while walking > 0 {
+            for lane in &mut lanes {
+                let Some(ant) = lane.ant else {
+                    continue;
+                };
+                let stop = self.step::<BANDED, EDGES, LOOP>(
+                    weights,
+                    cells,
+                    lane.scratch,
+                    &mut lane.rng,
+                    &mut lane.position,
+                    &mut (),
+                );
+                let Some(reached) = stop else {
+                    continue;
+                };
+                finished(ant, reached, lane.position.steps, lane.scratch);
+                lane.ant = waiting.next();
+                match lane.ant {
+                    Some(next) => {
+                        lane.rng = rng_of(next);
+                        lane.position = self.begin_walk::<LOOP>(lane.scratch);
+                    }
+                    None => walking -= 1,
+                }
+            }
+        }
+    }
+
+    /// Puts a new ant on the start: a fresh taboo list holding only the start.
+    fn begin_walk<const LOOP: bool>(&self, scratch: &mut AntScratch) -> Stride {
         scratch.next_ant();
+        let start = self.start;
+        scratch.path.push(start as u32);
+        scratch.taboo[start] = scratch.stamp;
+        if LOOP {
+            scratch.position[start] = 0;
+        }
+        Stride {
+            current: start,
+            steps: 0,
+        }
+    }
+
+    /// One move of the ant at `stride`: `None` while it walks on, `Some(reached)` when it
+    /// stops (at the goal, out of steps, or stuck). The roulette wheel runs in two passes over
+    /// the (at most eight) moves, clockwise from north: one sums the weights of the moves not
+    /// in the taboo list, the other stops where the running sum first exceeds the random draw.
+    ///
+    /// With the progress heuristic (`BANDED`) each weight is also multiplied by the factor of
+    /// the band difference between the target and the current cell (see
+    /// [`progress_ln_eta`]); with edge pheromone (`EDGES`) the weights are those of the moves,
+    /// otherwise of the cells they enter; with loop erasing (`LOOP`) every legal move is open,
+    /// and `taboo[j] == stamp` marks the cells on the ant's path (at `position[j]`): stepping
+    /// onto one cuts the loop back to it.
+    ///
+    /// [`progress_ln_eta`]: crate::plan::guidance::progress_ln_eta
+    #[inline(always)]
+    fn step<const BANDED: bool, const EDGES: bool, const LOOP: bool>(
+        &self,
+        weights: &Weights,
+        cells: &(impl CellWeights + ?Sized),
+        scratch: &mut AntScratch,
+        rng: &mut Pcg32,
+        stride: &mut Stride,
+        observer: &mut impl MoveObserver,
+    ) -> Option<bool> {
+        let colony = self;
+        let (factors, edge_weights) = (weights.band_factors, weights.per_edge.as_slice());
+        let bands = colony.bands.as_deref().unwrap_or(&[]);
+        let graph = &colony.graph;
         let stamp = scratch.stamp;
         let taboo = &mut scratch.taboo;
         let path = &mut scratch.path;
         let position = &mut scratch.position;
-        let mut current = colony.start;
-        path.push(current as u32);
-        taboo[current] = stamp;
-        if LOOP {
-            position[current] = 0;
+        let current = stride.current;
+        if current == colony.goal {
+            return Some(true);
         }
-        let mut steps = 0usize;
-        let reached = loop {
-            if current == colony.goal {
-                break true;
-            }
-            if steps >= colony.step_limit {
-                break false;
-            }
-            steps += 1;
-            // Pass one, without branches: an illegal move looks at the current cell instead,
-            // which is always in the taboo list, so it adds nothing.
-            let moves = graph.mask(current);
-            let mut cumulative = [0.0f64; 8];
-            let mut total = 0.0;
-            let mut open = 0u8;
-            for (direction, running) in cumulative.iter_mut().enumerate() {
-                let legal = moves & (1 << direction) != 0;
-                let target = if legal {
-                    graph.neighbour(current, direction)
-                } else {
-                    current
-                };
-                let allowed = if LOOP { legal } else { taboo[target] != stamp };
-                let mut weight = if EDGES {
-                    edge_weights[current * 8 + direction]
-                } else {
-                    weights[target][direction & 1]
-                };
-                if BANDED {
-                    let delta = bands[target].wrapping_add(1).wrapping_sub(bands[current]);
-                    weight *= factors[(delta as usize).min(2)];
-                }
-                total += if allowed { weight } else { 0.0 };
-                *running = total;
-                open |= u8::from(allowed) << direction;
-            }
-            let is_open = |direction: usize| open & (1 << direction) != 0;
-            let next = if open == 0 {
-                if !backtrack {
-                    break false;
-                }
-                // The popped cell stays in the taboo list: it is dead for this ant.
-                path.pop();
-                match path.last() {
-                    Some(&previous) => {
-                        observer.observe(
-                            current,
-                            &cumulative,
-                            open,
-                            previous as usize,
-                            Choice::Backtrack,
-                        );
-                        current = previous as usize;
-                        continue;
-                    }
-                    None => break false,
-                }
-            } else if colony.goal_absorbs
-                && (0..8).any(|d| is_open(d) && graph.neighbour(current, d) == colony.goal)
-            {
-                observer.observe(current, &cumulative, open, colony.goal, Choice::GoalAbsorbs);
-                colony.goal
-            } else if total > 0.0 && total.is_finite() {
-                // Pass two: the first direction whose running sum exceeds the draw, which is
-                // an open one with a positive weight; rounding can leave none, then the last
-                // open direction is taken.
-                let r = rng.next_f64() * total;
-                let below = cumulative.iter().filter(|&&running| running <= r).count();
-                let direction = if below < 8 {
-                    below
-                } else {
-                    7 - open.leading_zeros() as usize
-                };
-                let next = graph.neighbour(current, direction);
-                observer.observe(
-                    current,
-                    &cumulative,
-                    open,
-                    next,
-                    Choice::Roulette { draw: r },
-                );
-                next
+        if stride.steps >= colony.step_limit {
+            return Some(false);
+        }
+        stride.steps += 1;
+        // Pass one, without branches: an illegal move looks at the current cell instead,
+        // which is always in the taboo list, so it adds nothing.
+        cells.ready(current);
+        let moves = graph.mask(current);
+        let mut cumulative = [0.0f64; 8];
+        let mut total = 0.0;
+        let mut open = 0u8;
+        for (direction, running) in cumulative.iter_mut().enumerate() {
+            let legal = moves & (1 << direction) != 0;
+            let target = if legal {
+                graph.neighbour(current, direction)
             } else {
-                // Every weight underflowed to zero (or overflowed): choose uniformly.
-                let pick = rng.below(open.count_ones()) as usize;
-                let next = (0..8)
-                    .filter(|&d| is_open(d))
-                    .nth(pick)
-                    .map_or(current, |d| graph.neighbour(current, d));
-                observer.observe(current, &cumulative, open, next, Choice::Uniform);
-                next
+                current
             };
-            if LOOP && taboo[next] == stamp {
-                // Back onto its own path: the loop since that cell is cut out.
-                let keep = position[next] as usize + 1;
-                for &cell in &path[keep..] {
-                    taboo[cell as usize] = stamp.wrapping_sub(1);
-                }
-                path.truncate(keep);
-                current = next;
-                continue;
+            let allowed = if LOOP { legal } else { taboo[target] != stamp };
+            let mut weight = if EDGES {
+                edge_weights[current * 8 + direction]
+            } else {
+                cells.weight(target, direction & 1)
+            };
+            if BANDED {
+                let delta = bands[target].wrapping_add(1).wrapping_sub(bands[current]);
+                weight *= factors[(delta as usize).min(2)];
             }
-            taboo[next] = stamp;
-            if LOOP {
-                position[next] = path.len() as u32;
+            total += if allowed { weight } else { 0.0 };
+            *running = total;
+            open |= u8::from(allowed) << direction;
+        }
+        let is_open = |direction: usize| open & (1 << direction) != 0;
+        let next = if open == 0 {
+            if !colony.params.switches.backtrack {
+                return Some(false);
             }
-            path.push(next as u32);
-            current = next;
+            // The popped cell stays in the taboo list: it is dead for this ant.
+            path.pop();
+            let Some(&previous) = path.last() else {
+                return Some(false);
+            };
+            observer.observe(
+                current,
+                &cumulative,
+                open,
+                previous as usize,
+                Choice::Backtrack,
+            );
+            stride.current = previous as usize;
+            return None;
+        } else if colony.goal_absorbs
+            && current.abs_diff(colony.goal) <= colony.map.width() + 1
+            && (0..8).any(|d| is_open(d) && graph.neighbour(current, d) == colony.goal)
+        {
+            observer.observe(current, &cumulative, open, colony.goal, Choice::GoalAbsorbs);
+            colony.goal
+        } else if total > 0.0 && total < f64::INFINITY {
+            // Pass two: the first direction whose running sum exceeds the draw, which is
+            // an open one with a positive weight; rounding can leave none, then the last
+            // open direction is taken.
+            let r = rng.next_f64() * total;
+            let below = cumulative.iter().filter(|&&running| running <= r).count();
+            let direction = if below < 8 {
+                below
+            } else {
+                7 - open.leading_zeros() as usize
+            };
+            let next = graph.neighbour(current, direction);
+            observer.observe(
+                current,
+                &cumulative,
+                open,
+                next,
+                Choice::Roulette { draw: r },
+            );
+            next
+        } else {
+            // Every weight underflowed to zero (or overflowed): choose uniformly.
+            let pick = rng.below(open.count_ones()) as usize;
+            let next = (0..8)
+                .filter(|&d| is_open(d))
+                .nth(pick)
+                .map_or(current, |d| graph.neighbour(current, d));
+            observer.observe(current, &cumulative, open, next, Choice::Uniform);
+            next
         };
-        (reached, steps)
+        stride.current = next;
+        if LOOP && taboo[next] == stamp {
+            // Back onto its own path: the loop since that cell is cut out.
+            let keep = position[next] as usize + 1;
+            for &cell in &path[keep..] {
+                taboo[cell as usize] = stamp.wrapping_sub(1);
+            }
+            path.truncate(keep);
+            return None;
+        }
+        taboo[next] = stamp;
+        if LOOP {
+            position[next] = path.len() as u32;
+        }
+        path.push(next as u32);
+        None
+    }
+
+    /// The cost of a path of this map's cells (see [`cells_cost`]).
+    pub(super) fn path_cost(&self, cells: &[u32]) -> f64 {
+        let map = self.map;
+        cells_cost(map.width(), map.has_costs().then(|| map.costs()), cells)
     }
 
     /// Appends the path of the ant in `scratch` to `out`, straightened if the switch is on.
@@ -266,7 +411,10 @@ impl MoveObserver for () {
 /// below, the same band and the band above.
 #[derive(Debug, Clone)]
 pub(super) struct Weights {
+    /// Empty when the weights are computed a tile at a time (`tiles`).
     pub(super) per_cell: Vec<[f64; 2]>,
+    /// On a large map with `beta_decay`: the weights computed where the ants walk.
+    pub(super) tiles: Option<LazyTiles>,
     /// With edge pheromone: `τ_ij^α · η_ij^β(k)` of each move, eight per cell (0 for an
     /// illegal one); empty otherwise.
     pub(super) per_edge: Vec<f64>,
@@ -317,12 +465,13 @@ pub(super) struct AntPath {
     pub(super) length: f64,
 }
 
-/// The cost of a legal path of row-major cell indices on cells of row-major `costs`: a
+/// The cost of a legal path of row-major cell indices on cells of row-major `costs` (`None`:
+/// every cell [`FLOOR_COST`], a map without terrain): a
 /// straight step costs `(c_i + c_j)/2`, a diagonal one `√2·(c_i + c_j)/2`, summed as
 /// `S/2 + (D/2)·√2` with the integer sums S and D of `c_i + c_j` over the straight and the
 /// diagonal steps, so equal paths have bit-equal costs; with every cost 1 it is the length
 /// `straight + diagonal·√2`, bit for bit.
-pub(super) fn cells_cost(width: usize, costs: &[u8], cells: &[u32]) -> f64 {
+pub(super) fn cells_cost(width: usize, costs: Option<&[u8]>, cells: &[u32]) -> f64 {
     let mut straight = 0u64;
     let mut diagonal = 0u64;
     for pair in cells.windows(2) {
@@ -335,7 +484,10 @@ pub(super) fn cells_cost(width: usize, costs: &[u8], cells: &[u32]) -> f64 {
         } else {
             a % width != b % width && a / width != b / width
         };
-        let both = u64::from(costs[a]) + u64::from(costs[b]);
+        let both = match costs {
+            Some(costs) => u64::from(costs[a]) + u64::from(costs[b]),
+            None => 2 * u64::from(FLOOR_COST),
+        };
         if is_diagonal {
             diagonal += both;
         } else {
@@ -450,8 +602,8 @@ mod tests {
             short,
             vec![Cell::new(0, 0), Cell::new(0, 1), Cell::new(1, 2)]
         );
-        assert_eq!(cells_cost(4, map.costs(), &out), SQRT_2 + 1.0);
-        assert_eq!(cells_cost(4, map.costs(), &out), path_length(&short));
+        assert_eq!(cells_cost(4, Some(map.costs()), &out), SQRT_2 + 1.0);
+        assert_eq!(cells_cost(4, Some(map.costs()), &out), path_length(&short));
     }
 
     #[test]
@@ -477,9 +629,9 @@ mod tests {
         );
         // Round the corner costs 10, the diagonal 9·√2 ≈ 12.7: the corner stays.
         assert_eq!(out, path);
-        assert_eq!(cells_cost(3, map.costs(), &out), 10.0);
+        assert_eq!(cells_cost(3, Some(map.costs()), &out), 10.0);
         let diagonal = [path[0], path[2]];
-        assert_eq!(cells_cost(3, map.costs(), &diagonal), 9.0 * SQRT_2);
+        assert_eq!(cells_cost(3, Some(map.costs()), &diagonal), 9.0 * SQRT_2);
         let mut out = Vec::new();
         straighten(
             &graph,

@@ -3,14 +3,19 @@
 //! ACO, bit for bit.
 //!
 //! Pheromone lives on cells. Within an iteration it does not change (every deposit is collected
-//! and applied once, after all ants), so the transition weights `τ_j^α · η_ij^β` are computed
-//! once per iteration for a straight and a diagonal step onto every cell; an ant step then reads
-//! its cell's legal moves from the [`MoveGraph`](crate::plan::graph::MoveGraph), sums at most eight precomputed numbers and
-//! allocates nothing. Every ant of every iteration draws from its
-//! own random stream, so a run depends only on the map, the parameters and the seed.
+//! and applied once, after all ants), so the transition weights `τ_j^α · η_ij^β` are fixed for
+//! the iteration: computed once for a straight and a diagonal step onto every cell, or on a
+//! large map with `beta_decay` a tile at a time where the ants walk (`lazy_weights.rs`, the
+//! same numbers); an ant step then reads its cell's legal moves from the
+//! [`MoveGraph`](crate::plan::graph::MoveGraph), sums at most eight precomputed numbers and
+//! allocates nothing. Only the local update (eq. 2 while walking) changes weights within an
+//! iteration, so with it the ants walk one after another. Every ant of every iteration draws
+//! from its own random stream, so a run depends only on the map, the parameters and the seed,
+//! and the ants may walk in any order, on any number of threads, two at a time per thread.
 
 mod ant;
 pub mod formulas;
+mod lazy_weights;
 mod play;
 mod run;
 mod setup;

@@ -6,8 +6,9 @@ use rayon::prelude::*;
 
 use crate::rng::Pcg32;
 
-use super::ant::{AntPath, AntScratch, Weights, cells_cost};
+use super::ant::{AntPath, AntScratch, LANES, Weights};
 use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at};
+use super::lazy_weights::LazyTiles;
 use super::setup::Colony;
 use super::trace::{AntFate, AntTrace, Tracer};
 use crate::map::Cell;
@@ -47,8 +48,14 @@ impl<'map> Colony<'map> {
 
     /// A whole run with `seed`.
     pub fn run(&self, seed: u64) -> RunResult {
+        self.start(seed).finish()
+    }
+
+    /// [`Colony::run`] without pheromone snapshots in its history: the same run, for
+    /// statistics, without copying the map's pheromone at every iteration.
+    pub fn run_without_snapshots(&self, seed: u64) -> RunResult {
         let mut run = self.start(seed);
-        while run.step().is_some() {}
+        run.keep_snapshots(false);
         run.finish()
     }
 
@@ -64,16 +71,83 @@ impl<'map> Colony<'map> {
     }
 }
 
-/// One ant's walk on a worker thread: whether it arrived, the path it deposits on (or, when
-/// kept, the cells a dead ant walked), and its steps.
-struct Walk {
-    reached: bool,
-    cells: Option<Vec<u32>>,
-    steps: usize,
+/// One share of an iteration's ants, walked on one thread: the buffers of its lanes, and what
+/// its ants left, by ant number (the lanes finish them in another order).
+#[derive(Debug, Clone)]
+struct Share {
+    scratches: [AntScratch; LANES],
+    /// The cells of the ants that arrived, one range each in `arrived`.
+    cells: Vec<u32>,
+    arrived: Vec<(usize, AntPath)>,
+    /// When kept, the cells the ants that died walked, one range each in `died`.
+    dead_cells: Vec<u32>,
+    died: Vec<(usize, std::ops::Range<usize>)>,
+    steps: u64,
+}
+
+impl Share {
+    fn new(cells: usize) -> Self {
+        Self {
+            scratches: std::array::from_fn(|_| AntScratch::new(cells)),
+            cells: Vec::new(),
+            arrived: Vec::new(),
+            dead_cells: Vec::new(),
+            died: Vec::new(),
+            steps: 0,
+        }
+    }
+
+    /// Walks `ants` of iteration `k` of the run with `seed` and keeps what they left.
+    fn walk(
+        &mut self,
+        colony: &Colony,
+        (weights, tau): (&Weights, &[f64]),
+        (seed, k): (u64, usize),
+        ants: std::ops::Range<usize>,
+        keep_dead: bool,
+    ) {
+        let Self {
+            scratches,
+            cells,
+            arrived,
+            dead_cells,
+            died,
+            steps,
+        } = self;
+        cells.clear();
+        arrived.clear();
+        dead_cells.clear();
+        died.clear();
+        *steps = 0;
+        let rng_of = |ant| Pcg32::new(seed, ant_stream(k, ant));
+        let on = (weights, tau);
+        colony.walk_ants(
+            on,
+            scratches,
+            ants,
+            rng_of,
+            |ant, reached, walked, scratch| {
+                *steps += walked as u64;
+                if reached {
+                    let begin = cells.len();
+                    colony.append_final_path(scratch, cells);
+                    let length = colony.path_cost(&cells[begin..]);
+                    let end = cells.len();
+                    arrived.push((ant, AntPath { begin, end, length }));
+                } else if keep_dead {
+                    let begin = dead_cells.len();
+                    dead_cells.extend_from_slice(&scratch.path);
+                    died.push((ant, begin..dead_cells.len()));
+                }
+            },
+        );
+        arrived.sort_unstable_by_key(|&(ant, _)| ant);
+        died.sort_unstable_by_key(|(ant, _)| *ant);
+    }
 }
 
 /// `τ^α` of a cell as the transition weights use it (0 on obstacles).
-fn tau_power(tau: f64, alpha: f64, free: bool) -> f64 {
+pub(super) fn tau_power(tau: f64, alpha: f64, free: bool) -> f64 {
     match (free, alpha == 1.0) {
         (false, _) => 0.0,
         (true, true) => tau,
@@ -189,13 +263,17 @@ pub struct ColonyRun<'colony, 'map> {
     last_improvement: usize,
     /// Set when the early stop ended the run before K iterations.
     stopped: bool,
+    /// The buffers of the one ant walking at a time with the local update.
     scratch: AntScratch,
-    /// One scratch per share of the ants walked in parallel on large maps.
-    parallel_scratch: Vec<AntScratch>,
+    /// One per share of the ants: one on small maps, one per thread on large ones.
+    shares: Vec<Share>,
     ant_cells: Vec<u32>,
     ant_paths: Vec<AntPath>,
     /// Whether the walks of the ants that died are kept (for the app's ant-path layer).
     keep_dead: bool,
+    /// Whether the history keeps pheromone snapshots (the app's scrubbing and run files do;
+    /// statistics need only the iteration records).
+    keep_snapshots: bool,
     /// The cells the ants that died this iteration walked, one range of `dead_cells` each.
     dead_cells: Vec<u32>,
     dead_paths: Vec<std::ops::Range<usize>>,
@@ -224,6 +302,14 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         let cells = colony.map.len();
         let iterations = colony.params.iterations;
         let mut history = History::new(cells, iterations);
+        let switches = &colony.params.switches;
+        // A tile at a time where β changes every iteration, on a map large enough that its
+        // ants leave most of it unvisited; never with the weights that change while the ants
+        // walk (the local update) or live on the moves (edge pheromone).
+        let tiled = cells >= PARALLEL_ANTS_MIN_CELLS
+            && switches.beta_decay
+            && !switches.local_update
+            && !switches.edge_pheromone;
         if history.wants_snapshot(0, iterations) {
             history.push_snapshot(0, &colony.initial_tau);
         }
@@ -236,7 +322,12 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             eta_pow: vec![[0.0; 2]; cells],
             eta_beta: f64::NAN,
             weights: Weights {
-                per_cell: vec![[0.0; 2]; cells],
+                per_cell: if tiled {
+                    Vec::new()
+                } else {
+                    vec![[0.0; 2]; cells]
+                },
+                tiles: tiled.then(|| LazyTiles::new(colony.map.width(), colony.map.height())),
                 per_edge: if colony.params.switches.edge_pheromone {
                     vec![0.0; 8 * cells]
                 } else {
@@ -247,10 +338,11 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             last_improvement: 0,
             stopped: false,
             scratch: AntScratch::new(cells),
-            parallel_scratch: Vec::new(),
+            shares: Vec::new(),
             ant_cells: Vec::new(),
             ant_paths: Vec::with_capacity(colony.params.ants),
             keep_dead: false,
+            keep_snapshots: true,
             dead_cells: Vec::new(),
             dead_paths: Vec::new(),
             best_marks: vec![0; cells],
@@ -318,12 +410,12 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             // Eq. 2 while walking: the deposits of this iteration gather as the ants arrive.
             self.clear_deposits();
         }
-        if colony.map.len() >= PARALLEL_ANTS_MIN_CELLS && !local {
-            self.walk_ants_in_parallel(k);
-        } else {
+        if local {
             for ant in 0..params.ants {
                 self.walk_one(k, ant);
             }
+        } else {
+            self.walk_ants(k);
         }
         self.update_pheromone(k, phases);
         if params.switches.max_min {
@@ -338,7 +430,9 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         self.stopped = params.switches.early_stop
             && k + 1 < params.iterations
             && k + 1 - self.last_improvement >= params.patience;
-        if self.stopped || self.history.wants_snapshot(k + 1, params.iterations) {
+        if self.keep_snapshots
+            && (self.stopped || self.history.wants_snapshot(k + 1, params.iterations))
+        {
             self.history.push_snapshot(k + 1, &self.tau);
         }
         self.history.iterations.last()
@@ -350,7 +444,8 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
     fn walk_one(&mut self, k: usize, ant: usize) {
         let colony = self.colony;
         let mut rng = Pcg32::new(self.seed, ant_stream(k, ant));
-        let (reached, steps) = colony.walk(&self.weights, &mut self.scratch, &mut rng, &mut ());
+        let (weights, tau) = (&self.weights, &self.tau);
+        let (reached, steps) = colony.walk(weights, tau, &mut self.scratch, &mut rng, &mut ());
         self.ant_steps += steps as u64;
         if reached {
             let begin = self.ant_cells.len();
@@ -466,6 +561,15 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         }
     }
 
+    /// Whether the history keeps pheromone snapshots (by default it does); turning them off
+    /// drops those already kept.
+    pub fn keep_snapshots(&mut self, keep: bool) {
+        self.keep_snapshots = keep;
+        if !keep {
+            self.history.snapshots.clear();
+        }
+    }
+
     /// Whether the early stop ended the run before its K iterations.
     pub fn stopped_early(&self) -> bool {
         self.stopped
@@ -499,10 +603,16 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             params.iterations,
             params.switches.beta_decay,
         );
-        if beta.to_bits() != self.eta_beta.to_bits() {
-            if colony.bands.is_some() {
-                self.weights.band_factors = band_factors(beta, params.kappa, colony.band_width);
-            }
+        let changed = beta.to_bits() != self.eta_beta.to_bits();
+        if changed && colony.bands.is_some() {
+            self.weights.band_factors = band_factors(beta, params.kappa, colony.band_width);
+        }
+        if let Some(tiles) = &mut self.weights.tiles {
+            tiles.next_iteration(beta);
+            self.eta_beta = beta;
+            return;
+        }
+        if changed {
             for ((power, logs), &free) in self
                 .eta_pow
                 .iter_mut()
@@ -596,7 +706,8 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             edges: state.edges.is_some(),
             moves: Vec::new(),
         };
-        let (reached, _) = colony.walk(&state.weights, &mut scratch, &mut rng, &mut tracer);
+        let (weights, tau) = (&state.weights, &state.tau);
+        let (reached, _) = colony.walk(weights, tau, &mut scratch, &mut rng, &mut tracer);
         let map = colony.map;
         let cells = |indices: &[u32]| -> Vec<Cell> {
             indices.iter().map(|&i| map.cell_at(i as usize)).collect()
@@ -629,8 +740,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
 
     /// Records the ant path stored in `ant_cells[begin..]` for the deposit.
     fn close_ant_path(&mut self, begin: usize) {
-        let map = self.colony.map;
-        let length = cells_cost(map.width(), map.costs(), &self.ant_cells[begin..]);
+        let length = self.colony.path_cost(&self.ant_cells[begin..]);
         self.ant_paths.push(AntPath {
             begin,
             end: self.ant_cells.len(),
@@ -638,62 +748,57 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         });
     }
 
-    /// Walks the ants of iteration `k` on every core. Each ant depends only on its own random
-    /// stream and the iteration's weights, and the paths are kept in ant order, so the result
-    /// is the same as walking them one by one.
-    fn walk_ants_in_parallel(&mut self, k: usize) {
+    /// Walks the ants of iteration `k`, on every core on a large map. Each ant depends only on
+    /// its own random stream and the iteration's weights, and the paths are kept in ant order,
+    /// so the result is the same as walking them one by one.
+    fn walk_ants(&mut self, k: usize) {
         let colony = self.colony;
-        let (seed, ants, cells) = (self.seed, colony.params.ants, colony.map.len());
-        // One share of the ants per thread, each with a scratch kept for the whole run, so no
+        let (ants, cells) = (colony.params.ants, colony.map.len());
+        // One share of the ants per thread, each with buffers kept for the whole run, so no
         // iteration allocates and clears taboo lists the size of the map.
-        let shares = rayon::current_num_threads().clamp(1, ants);
-        if self.parallel_scratch.len() < shares {
-            self.parallel_scratch
-                .resize_with(shares, || AntScratch::new(cells));
+        let threads = if cells >= PARALLEL_ANTS_MIN_CELLS {
+            rayon::current_num_threads()
+        } else {
+            1
+        };
+        let shares = threads.clamp(1, ants);
+        if self.shares.len() < shares {
+            self.shares.resize_with(shares, || Share::new(cells));
         }
         let per_share = ants.div_ceil(shares);
-        let weights = &self.weights;
+        let (weights, run) = ((&self.weights, self.tau.as_slice()), (self.seed, k));
         let keep_dead = self.keep_dead;
-        let walks: Vec<Vec<Walk>> = self.parallel_scratch[..shares]
-            .par_iter_mut()
-            .enumerate()
-            .map(|(share, scratch)| {
-                let first = share * per_share;
-                (first..(first + per_share).min(ants))
-                    .map(|ant| {
-                        let mut rng = Pcg32::new(seed, ant_stream(k, ant));
-                        let (reached, steps) = colony.walk(weights, scratch, &mut rng, &mut ());
-                        let cells = if reached {
-                            let mut path = Vec::new();
-                            colony.append_final_path(scratch, &mut path);
-                            Some(path)
-                        } else {
-                            keep_dead.then(|| scratch.path.clone())
-                        };
-                        Walk {
-                            reached,
-                            cells,
-                            steps,
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        for walk in walks.into_iter().flatten() {
-            self.ant_steps += walk.steps as u64;
-            match (walk.reached, walk.cells) {
-                (true, Some(path)) => {
-                    let begin = self.ant_cells.len();
-                    self.ant_cells.extend_from_slice(&path);
-                    self.close_ant_path(begin);
-                }
-                (false, Some(walked)) => {
-                    let begin = self.dead_cells.len();
-                    self.dead_cells.extend_from_slice(&walked);
-                    self.dead_paths.push(begin..self.dead_cells.len());
-                }
-                (_, None) => {}
-            }
+        let walk = |(index, share): (usize, &mut Share)| {
+            let first = index * per_share;
+            let ants = first..(first + per_share).min(ants);
+            share.walk(colony, weights, run, ants, keep_dead);
+        };
+        if shares == 1 {
+            walk((0, &mut self.shares[0]));
+        } else {
+            self.shares[..shares]
+                .par_iter_mut()
+                .enumerate()
+                .for_each(walk);
+        }
+        for share in &self.shares[..shares] {
+            self.ant_steps += share.steps;
+            let offset = self.ant_cells.len();
+            self.ant_cells.extend_from_slice(&share.cells);
+            self.ant_paths
+                .extend(share.arrived.iter().map(|&(_, path)| AntPath {
+                    begin: path.begin + offset,
+                    end: path.end + offset,
+                    ..path
+                }));
+            let offset = self.dead_cells.len();
+            self.dead_cells.extend_from_slice(&share.dead_cells);
+            self.dead_paths.extend(
+                share
+                    .died
+                    .iter()
+                    .map(|(_, range)| range.start + offset..range.end + offset),
+            );
         }
     }
 
@@ -1186,6 +1291,35 @@ mod tests {
         assert!(first.best.is_some());
         assert_eq!(first.history.iterations.len(), 12);
         assert_eq!(first.history.snapshots.len(), 13);
+    }
+
+    #[test]
+    fn weights_computed_a_tile_at_a_time_give_the_run_the_whole_map_gives() {
+        let map = crate::map::generate::random_obstacles(80, 70, 0.15, 9).unwrap();
+        for name in ["diaco", "diaco+"] {
+            let params = Parameters {
+                ants: 12,
+                iterations: 12,
+                ..Parameters::for_algorithm(name).unwrap()
+            };
+            let colony = Colony::new(&map, params).unwrap();
+            let tiled = colony.run(5);
+            let mut whole = colony.start(5);
+            assert!(
+                whole.weights.tiles.is_some(),
+                "{name}: a large map with beta_decay"
+            );
+            whole.weights.tiles = None;
+            whole.weights.per_cell = vec![[0.0; 2]; map.len()];
+            let whole = whole.finish();
+            assert!(tiled.ant_steps > 0, "{name}");
+            assert_eq!(tiled, whole, "{name}");
+            let pheromone = |run: &RunResult| -> Vec<u32> {
+                let last = run.history.snapshots.last().unwrap();
+                last.values.iter().map(|v| v.to_bits()).collect()
+            };
+            assert_eq!(pheromone(&tiled), pheromone(&whole), "{name}");
+        }
     }
 
     #[test]
