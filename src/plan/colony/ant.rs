@@ -10,10 +10,10 @@ use super::setup::Colony;
 use crate::plan::graph::MoveGraph;
 
 /// How many ants one thread walks at once. An ant's next move waits on its last (the weights
-/// of the cells around it, summed in order, then the draw), so one ant leaves most of a core
-/// idle; two ants, interleaved move by move, fill it. Each keeps its own random stream and
-/// buffers, so an ant walks the same path however many walk beside it.
-pub(super) const LANES: usize = 2;
+/// of the cells around it, summed in order, then the draw), so one ant leaves much of a core
+/// idle; two ants, interleaved move by move, fill more of it. Each keeps its own random stream
+/// and buffers, so an ant walks the same path whether another walks beside it or not.
+pub(super) const ANTS_AT_ONCE: usize = 2;
 
 /// Calls `$method::<BANDED, EDGES, LOOP>` of `$colony` for its switches: one monomorphic walk
 /// per combination, so a switch that is off costs the loop nothing.
@@ -32,15 +32,6 @@ macro_rules! for_switches {
             (false, true, true) => colony.$method::<false, true, true>($($argument),*),
         }
     }};
-}
-
-/// An ant on its way, in one lane of [`Colony::walk_ants`].
-struct Lane<'scratch> {
-    scratch: &'scratch mut AntScratch,
-    /// Its number, `None` once the lane has no ant left to walk.
-    ant: Option<usize>,
-    rng: Pcg32,
-    position: Stride,
 }
 
 /// Where an ant stands and how many steps it took.
@@ -88,32 +79,57 @@ impl Colony<'_> {
         observer: &mut impl MoveObserver,
     ) -> (bool, usize) {
         let mut stride = self.begin_walk::<LOOP>(scratch);
-        loop {
+        let reached = self.walk_from::<BANDED, EDGES, LOOP>(
+            weights,
+            cells,
+            scratch,
+            rng,
+            &mut stride,
+            observer,
+        );
+        (reached, stride.steps)
+    }
+
+    /// Walks the ant at `stride` on until it stops: whether it reached the goal.
+    #[inline(never)]
+    fn walk_from<const BANDED: bool, const EDGES: bool, const LOOP: bool>(
+        &self,
+        weights: &Weights,
+        cells: &(impl CellWeights + ?Sized),
+        scratch: &mut AntScratch,
+        rng: &mut Pcg32,
+        stride: &mut Stride,
+        observer: &mut impl MoveObserver,
+    ) -> bool {
+        let (mut local_rng, mut at) = (rng.clone(), *stride);
+        let reached = loop {
             let stop = self.step::<BANDED, EDGES, LOOP>(
                 weights,
                 cells,
                 scratch,
-                rng,
-                &mut stride,
+                &mut local_rng,
+                &mut at,
                 observer,
             );
             if let Some(reached) = stop {
-                return (reached, stride.steps);
+                break reached;
             }
-        }
+        };
+        (*rng, *stride) = (local_rng, at);
+        reached
     }
 
     /// Walks the ants `ants` with this iteration's `weights` (on the run's pheromone `tau`),
-    /// [`LANES`] at a time, each with
-    /// the random stream `rng_of(ant)`; `finished(ant, reached, steps, scratch)` sees each ant
-    /// as it stops (in the order they stop, not by number), its cells in `scratch.path`.
+    /// [`ANTS_AT_ONCE`] at a time, each with
+    /// the random stream `rng_of(ant)`; `finished(reached, steps, scratch)` sees each ant
+    /// in ant order, its cells in `scratch.path`.
     pub(super) fn walk_ants(
         &self,
         (weights, tau): (&Weights, &[f64]),
-        scratches: &mut [AntScratch; LANES],
+        scratches: &mut [AntScratch; ANTS_AT_ONCE],
         ants: std::ops::Range<usize>,
         rng_of: impl Fn(usize) -> Pcg32,
-        finished: impl FnMut(usize, bool, usize, &mut AntScratch),
+        finished: impl FnMut(bool, usize, &mut AntScratch),
     ) {
         let on = (weights, ants, rng_of, finished);
         match &weights.tiles {
@@ -132,59 +148,67 @@ impl Colony<'_> {
     fn walk_ants_with<const BANDED: bool, const EDGES: bool, const LOOP: bool>(
         &self,
         cells: &(impl CellWeights + ?Sized),
-        scratches: &mut [AntScratch; LANES],
+        scratches: &mut [AntScratch; ANTS_AT_ONCE],
         (weights, ants, rng_of, mut finished): (
             &Weights,
             std::ops::Range<usize>,
             impl Fn(usize) -> Pcg32,
-            impl FnMut(usize, bool, usize, &mut AntScratch),
+            impl FnMut(bool, usize, &mut AntScratch),
         ),
     ) {
+        let [first_scratch, second_scratch] = scratches;
         let mut waiting = ants;
-        let mut lanes = scratches.each_mut().map(|scratch| Lane {
-            scratch,
-            ant: None,
-            rng: Pcg32::new(0, 0),
-            position: Stride {
-                current: 0,
-                steps: 0,
-            },
-        });
-        let mut walking = 0;
-        for lane in &mut lanes {
-            if let Some(ant) = waiting.next() {
-                lane.ant = Some(ant);
-                lane.rng = rng_of(ant);
-                lane.position = self.begin_walk::<LOOP>(lane.scratch);
-                walking += 1;
-            }
-        }
-        while walking > 0 {
-            for lane in &mut lanes {
-                let Some(ant) = lane.ant else {
-                    continue;
-                };
-                let stop = self.step::<BANDED, EDGES, LOOP>(
+        while let Some(first) = waiting.next() {
+            let mut first_rng = rng_of(first);
+            let Some(second) = waiting.next() else {
+                let (reached, steps) = self.walk_with::<BANDED, EDGES, LOOP>(
                     weights,
                     cells,
-                    lane.scratch,
-                    &mut lane.rng,
-                    &mut lane.position,
+                    first_scratch,
+                    &mut first_rng,
                     &mut (),
                 );
-                let Some(reached) = stop else {
-                    continue;
-                };
-                finished(ant, reached, lane.position.steps, lane.scratch);
-                lane.ant = waiting.next();
-                match lane.ant {
-                    Some(next) => {
-                        lane.rng = rng_of(next);
-                        lane.position = self.begin_walk::<LOOP>(lane.scratch);
-                    }
-                    None => walking -= 1,
+                finished(reached, steps, first_scratch);
+                break;
+            };
+            let mut second_rng = rng_of(second);
+            let mut first_at = self.begin_walk::<LOOP>(first_scratch);
+            let mut second_at = self.begin_walk::<LOOP>(second_scratch);
+            // Both ants a move at a time until one stops; the other walks on alone (its
+            // `step` returns `None` until it stops).
+            let (first_stop, second_stop) = loop {
+                let one = self.step::<BANDED, EDGES, LOOP>(
+                    weights,
+                    cells,
+                    first_scratch,
+                    &mut first_rng,
+                    &mut first_at,
+                    &mut (),
+                );
+                let two = self.step::<BANDED, EDGES, LOOP>(
+                    weights,
+                    cells,
+                    second_scratch,
+                    &mut second_rng,
+                    &mut second_at,
+                    &mut (),
+                );
+                if one.is_some() || two.is_some() {
+                    break (one, two);
                 }
-            }
+            };
+            let walk_on = |stop: Option<bool>,
+                           scratch: &mut AntScratch,
+                           rng: &mut Pcg32,
+                           at: &mut Stride| {
+                stop.unwrap_or_else(|| {
+                    self.walk_from::<BANDED, EDGES, LOOP>(weights, cells, scratch, rng, at, &mut ())
+                })
+            };
+            let reached = walk_on(first_stop, first_scratch, &mut first_rng, &mut first_at);
+            finished(reached, first_at.steps, first_scratch);
+            let reached = walk_on(second_stop, second_scratch, &mut second_rng, &mut second_at);
+            finished(reached, second_at.steps, second_scratch);
         }
     }
 
@@ -266,7 +290,10 @@ impl Colony<'_> {
                 let delta = bands[target].wrapping_add(1).wrapping_sub(bands[current]);
                 weight *= factors[(delta as usize).min(2)];
             }
-            total += if allowed { weight } else { 0.0 };
+            // A closed move's weight masked to +0.0, without a branch: adding it leaves the
+            // sum as it is, bit for bit.
+            let keep = 0u64.wrapping_sub(u64::from(allowed));
+            total += f64::from_bits(weight.to_bits() & keep);
             *running = total;
             open |= u8::from(allowed) << direction;
         }

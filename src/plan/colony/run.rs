@@ -6,7 +6,7 @@ use rayon::prelude::*;
 
 use crate::rng::Pcg32;
 
-use super::ant::{AntPath, AntScratch, LANES, Weights};
+use super::ant::{ANTS_AT_ONCE, AntPath, AntScratch, Weights};
 use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at};
 use super::lazy_weights::LazyTiles;
 use super::setup::Colony;
@@ -71,17 +71,17 @@ impl<'map> Colony<'map> {
     }
 }
 
-/// One share of an iteration's ants, walked on one thread: the buffers of its lanes, and what
-/// its ants left, by ant number (the lanes finish them in another order).
+/// One share of an iteration's ants, walked on one thread: the buffers of the ants it walks at
+/// once, and what its ants left, in ant order.
 #[derive(Debug, Clone)]
 struct Share {
-    scratches: [AntScratch; LANES],
+    scratches: [AntScratch; ANTS_AT_ONCE],
     /// The cells of the ants that arrived, one range each in `arrived`.
     cells: Vec<u32>,
-    arrived: Vec<(usize, AntPath)>,
+    arrived: Vec<AntPath>,
     /// When kept, the cells the ants that died walked, one range each in `died`.
     dead_cells: Vec<u32>,
-    died: Vec<(usize, std::ops::Range<usize>)>,
+    died: Vec<std::ops::Range<usize>>,
     steps: u64,
 }
 
@@ -121,28 +121,20 @@ impl Share {
         *steps = 0;
         let rng_of = |ant| Pcg32::new(seed, ant_stream(k, ant));
         let on = (weights, tau);
-        colony.walk_ants(
-            on,
-            scratches,
-            ants,
-            rng_of,
-            |ant, reached, walked, scratch| {
-                *steps += walked as u64;
-                if reached {
-                    let begin = cells.len();
-                    colony.append_final_path(scratch, cells);
-                    let length = colony.path_cost(&cells[begin..]);
-                    let end = cells.len();
-                    arrived.push((ant, AntPath { begin, end, length }));
-                } else if keep_dead {
-                    let begin = dead_cells.len();
-                    dead_cells.extend_from_slice(&scratch.path);
-                    died.push((ant, begin..dead_cells.len()));
-                }
-            },
-        );
-        arrived.sort_unstable_by_key(|&(ant, _)| ant);
-        died.sort_unstable_by_key(|(ant, _)| *ant);
+        colony.walk_ants(on, scratches, ants, rng_of, |reached, walked, scratch| {
+            *steps += walked as u64;
+            if reached {
+                let begin = cells.len();
+                colony.append_final_path(scratch, cells);
+                let length = colony.path_cost(&cells[begin..]);
+                let end = cells.len();
+                arrived.push(AntPath { begin, end, length });
+            } else if keep_dead {
+                let begin = dead_cells.len();
+                dead_cells.extend_from_slice(&scratch.path);
+                died.push(begin..dead_cells.len());
+            }
+        });
     }
 }
 
@@ -786,7 +778,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             let offset = self.ant_cells.len();
             self.ant_cells.extend_from_slice(&share.cells);
             self.ant_paths
-                .extend(share.arrived.iter().map(|&(_, path)| AntPath {
+                .extend(share.arrived.iter().map(|&path| AntPath {
                     begin: path.begin + offset,
                     end: path.end + offset,
                     ..path
@@ -797,7 +789,7 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
                 share
                     .died
                     .iter()
-                    .map(|(_, range)| range.start + offset..range.end + offset),
+                    .map(|range| range.start + offset..range.end + offset),
             );
         }
     }
