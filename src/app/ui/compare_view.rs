@@ -19,7 +19,7 @@ use super::scene::{
 use super::slide_parts::{SlidePart, SlideRegions};
 use super::status::cell_readout;
 use crate::app::planning::ant_view::{AntMode, update_stage_at};
-use crate::app::planning::teaching::{switch_label, switch_text};
+use crate::app::planning::teaching::switch_label;
 use crate::app::planning::{Comparison, LowerView, PaneConfig};
 use crate::app::studio::Studio;
 use crate::map::Cell;
@@ -66,7 +66,7 @@ pub fn teaching_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         let pane = &mut studio.compare.panes[1];
         let mut on = pane.switches.get(switch);
         ui.collapsing(switch_label(switch), |ui| {
-            ui.label(switch_text(switch));
+            ui.label(switch.teaching());
         });
         if ui
             .checkbox(&mut on, format!("use {}", switch.name()))

@@ -4,7 +4,7 @@
 use super::widgets::param_row;
 use crate::app::planning::Algorithm;
 use crate::app::planning::run_report::NoticeKind;
-use crate::app::planning::teaching::{switch_label, switch_text};
+use crate::app::planning::teaching::switch_label;
 use crate::app::studio::Studio;
 use crate::plan::params::{
     ALLOW_CORNER_CUTTING, CLASSIC_PARAMETERS, COLONY_CONSTANTS, PLANNER_PARAMETERS, Parameters,
@@ -66,7 +66,7 @@ pub fn switches_ui(ui: &mut egui::Ui, params: &mut Parameters, enabled: bool) {
             let mut on = params.switches.get(switch);
             if ui
                 .checkbox(&mut on, switch_label(switch))
-                .on_hover_text(switch_text(switch))
+                .on_hover_text(switch.teaching())
                 .changed()
             {
                 params.switches.set(switch, on);

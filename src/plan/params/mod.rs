@@ -14,7 +14,7 @@ pub use error::ParamError;
 pub use naming::{configuration_name, switches_name};
 pub use parameters::{HeuristicKind, MAX_ANT_WALKS, MAX_ANTS, MAX_ITERATIONS, Parameters};
 pub use switches::{
-    ALGORITHM_NAMES, Switch, Switches, algorithm_switches, diaco_plus_help, names_in_words,
+    ALGORITHM_NAMES, Origin, Switch, Switches, algorithm_switches, diaco_plus_help, names_in_words,
     plus_switches, switch_list_help,
 };
 pub use table::{

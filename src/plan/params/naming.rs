@@ -5,12 +5,6 @@
 use super::parameters::{HeuristicKind, Parameters};
 use super::switches::{ALGORITHM_NAMES, Switch, Switches, algorithm_switches, plus_switches};
 
-/// The name of a switch in configuration names: `best_worst` is `best-worst`, as in the
-/// ablation names.
-fn dashed(switch: Switch) -> String {
-    switch.name().replace('_', "-")
-}
-
 /// The name of the switch set `switches`: a preset or ablation of [`ALGORITHM_NAMES`] by its
 /// name; anything else as the preset (`aco`, `diaco`, `diaco+`) it differs least from, then
 /// `-no-NAME` for each switch it lacks and `+NAME` for each it adds, in [`Switch::ALL`] order.
@@ -41,12 +35,12 @@ pub fn switches_name(switches: &Switches) -> String {
     let mut name = base_name.to_owned();
     for switch in Switch::ALL {
         if base.get(switch) && !switches.get(switch) {
-            name.push_str(&format!("-no-{}", dashed(switch)));
+            name.push_str(&format!("-no-{}", switch.dashed()));
         }
     }
     for switch in Switch::ALL {
         if !base.get(switch) && switches.get(switch) {
-            name.push_str(&format!("+{}", dashed(switch)));
+            name.push_str(&format!("+{}", switch.dashed()));
         }
     }
     name

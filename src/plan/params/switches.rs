@@ -1,128 +1,195 @@
 //! The switches that turn DIACO into classic ACO one improvement at a time, and the named
 //! algorithms (the presets and their ablations) built from them.
+//!
+//! Every switch is one row of the table at the end of this file: its enum variant, field,
+//! name, where it comes from (which decides the presets it is in, its ablation and its label)
+//! and its teaching text. The enum, [`Switches`], the preset lists, [`ALGORITHM_NAMES`], the
+//! help texts and the app's teaching panel all come from that table.
 
-use serde::{Deserialize, Serialize};
+use serde::ser::SerializeStruct;
+use serde::{Deserialize, Serialize, Serializer};
 
 use super::error::ParamError;
 
-/// One on/off improvement of DIACO over classic ACO: the paper's six and our two (SPEC §3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Switch {
-    /// §3.1 non-uniform initial pheromone.
-    Init,
-    /// §3.2 goal-aware heuristic.
-    Heuristic,
-    /// §3.3 decreasing heuristic factor β(k).
-    BetaDecay,
-    /// §3.4 obstacle-aware deposit.
-    Deposit,
-    /// §3.5 best/worst global update with a growing gain and the τ_min floor.
-    BestWorst,
-    /// §3.6 pheromone diffusion guided by the potential field.
-    Diffusion,
-    /// §3.7 (ours) path straightening before the deposit.
-    Straighten,
-    /// §2 / §3.7 (ours) `dead_end = backtrack`: a stuck ant steps back instead of dying.
-    Backtrack,
-    /// (ours) obstacle-aware distances: `d_jG`, `d_Sj` and `d_SG` are shortest legal path
-    /// lengths (one Dijkstra from the goal and one from the start) instead of straight lines.
-    Geodesic,
-    /// (ours) the progress heuristic `η_ij = exp(−κ·(d_ij + h_j − h_i))`, whose contrast
-    /// between neighbours does not fade with the distance to the goal.
-    Progress,
-    /// (ours) dead-end filling before the ants start: cells no shortest path uses are walls.
-    FillDeadEnds,
-    /// (ours) MAX–MIN bounds on the pheromone (Stützle and Hoos 2000).
-    MaxMin,
-    /// (ours) a step limit of `s·L_SG` per ant (`L_SG` the obstacle-aware S–G distance)
-    /// instead of `W·H`.
-    StepBudget,
-    /// (ours) stop once the best path has not improved for `patience` iterations.
-    EarlyStop,
-    /// (a peer's) loop erasing instead of the taboo list: an ant may step onto any legal
-    /// neighbour, and stepping back onto its own path cuts the loop out (vss2sn's grid ACO).
-    LoopErase,
-    /// (the paper's eq. 2 read literally) each ant's deposit is laid as soon as it arrives,
-    /// so the later ants of the same iteration smell it; the ants then walk one after another.
-    LocalUpdate,
-    /// (a peer's) pheromone on the directed moves `i → j` instead of on the cells
-    /// (ros_motion_planning's ACO): τ_ij, eight per cell.
-    EdgePheromone,
+/// Where a switch comes from, which decides the presets it is in and its ablation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Origin {
+    /// One of the paper's six improvements: in `diaco` and `diaco+`, with the ablation
+    /// `diaco-no-NAME`.
+    Paper,
+    /// Ours, for large maps: in `diaco+`, with the ablation `diaco+-no-NAME`.
+    Ours,
+    /// Ours, in no preset.
+    OursAlone,
+    /// The paper's eq. 2 read literally, in no preset.
+    EqTwo,
+    /// A variant another colony has, in no preset.
+    Peers,
+}
+
+/// Declares every switch from one table (see the end of this file): `Switch` with its names,
+/// origins and teaching texts, the `Switches` struct with one field per switch, and
+/// [`ALGORITHM_NAMES`].
+macro_rules! switch_table {
+    ($(
+        $(#[doc = $doc:literal])*
+        $variant:ident, $field:ident, $dashed:literal, $origin:ident,
+        $teaching:literal;
+    )*) => {
+        /// One on/off improvement of DIACO over classic ACO: the paper's six, ours, and the
+        /// variants other colonies have (SPEC §3, docs/planners.md).
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum Switch {
+            $($(#[doc = $doc])* $variant,)*
+        }
+
+        impl Switch {
+            /// Every switch, the paper's six first, then ours, then the peers' variants.
+            pub const ALL: [Switch; count_rows!($($variant)*)] = [$(Switch::$variant),*];
+
+            /// The name used on the command line, in files and in ablation names.
+            pub const fn name(self) -> &'static str {
+                match self {
+                    $(Switch::$variant => stringify!($field),)*
+                }
+            }
+
+            /// The name in configuration and ablation names: `best_worst` is `best-worst`.
+            pub const fn dashed(self) -> &'static str {
+                match self {
+                    $(Switch::$variant => $dashed,)*
+                }
+            }
+
+            /// Where it comes from.
+            pub const fn origin(self) -> Origin {
+                match self {
+                    $(Switch::$variant => Origin::$origin,)*
+                }
+            }
+
+            /// A few sentences on what it changes, with its formula: the app's tooltip and
+            /// teaching panel.
+            pub const fn teaching(self) -> &'static str {
+                match self {
+                    $(Switch::$variant => $teaching,)*
+                }
+            }
+        }
+
+        /// Which improvements are on. All off is classic ACO (SPEC §2); the paper's six on is
+        /// DIACO. In files, a variant (a peer's, or the literal eq. 2) is left out when off, so
+        /// files written before it existed stay as they were.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+        #[serde(deny_unknown_fields, default)]
+        pub struct Switches {
+            $(
+                $(#[doc = $doc])*
+                pub $field: bool,
+            )*
+        }
+
+        impl Switches {
+            /// Every switch off: classic ACO.
+            pub const NONE: Switches = Switches { $($field: false,)* };
+
+            /// Whether `switch` is on.
+            pub const fn get(&self, switch: Switch) -> bool {
+                match switch {
+                    $(Switch::$variant => self.$field,)*
+                }
+            }
+
+            /// Turns `switch` on or off.
+            pub fn set(&mut self, switch: Switch, on: bool) {
+                match switch {
+                    $(Switch::$variant => self.$field = on,)*
+                }
+            }
+        }
+
+        /// The algorithms `plan` and `compare` know by name: the three presets, one ablation
+        /// per paper switch (`diaco` with that switch off), then one per switch `diaco+` adds
+        /// (`diaco+` with that switch off).
+        pub const ALGORITHM_NAMES: [&str; 3 + Switch::PAPER.len() + Switch::PLUS.len()] =
+            ablation_names!([] [] $($origin $dashed,)*);
+    };
+}
+
+/// The number of rows given.
+macro_rules! count_rows {
+    () => { 0 };
+    ($first:ident $($rest:ident)*) => { 1 + count_rows!($($rest)*) };
+}
+
+/// `["aco", "diaco", "diaco+", diaco-no-… of the paper's rows, diaco+-no-… of ours]`, walking
+/// the rows' origins and dashed names in table order.
+macro_rules! ablation_names {
+    ([$($paper:expr,)*] [$($ours:expr,)*]) => {
+        ["aco", "diaco", "diaco+", $($paper,)* $($ours,)*]
+    };
+    ([$($paper:expr,)*] [$($ours:expr,)*] Paper $dashed:literal, $($rest:tt)*) => {
+        ablation_names!([$($paper,)* concat!("diaco-no-", $dashed),] [$($ours,)*] $($rest)*)
+    };
+    ([$($paper:expr,)*] [$($ours:expr,)*] Ours $dashed:literal, $($rest:tt)*) => {
+        ablation_names!([$($paper,)*] [$($ours,)* concat!("diaco+-no-", $dashed),] $($rest)*)
+    };
+    ([$($paper:expr,)*] [$($ours:expr,)*] $other:ident $dashed:literal, $($rest:tt)*) => {
+        ablation_names!([$($paper,)*] [$($ours,)*] $($rest)*)
+    };
 }
 
 impl Switch {
-    /// Every switch, the paper's six first, then ours, then the peers' variants.
-    pub const ALL: [Switch; 17] = [
-        Switch::Init,
-        Switch::Heuristic,
-        Switch::BetaDecay,
-        Switch::Deposit,
-        Switch::BestWorst,
-        Switch::Diffusion,
-        Switch::Straighten,
-        Switch::Backtrack,
-        Switch::Geodesic,
-        Switch::Progress,
-        Switch::FillDeadEnds,
-        Switch::MaxMin,
-        Switch::StepBudget,
-        Switch::EarlyStop,
-        Switch::LoopErase,
-        Switch::LocalUpdate,
-        Switch::EdgePheromone,
-    ];
-
-    /// The variants other colonies have (none of them in a preset): loop erasing, the local
-    /// update while walking, and edge pheromone.
-    pub const VARIANTS: [Switch; 3] = [
-        Switch::LoopErase,
-        Switch::LocalUpdate,
-        Switch::EdgePheromone,
-    ];
-
-    /// Our switches that `diaco+` adds to the paper's six (see "Large maps" in docs/planners.md for
-    /// what each buys on which maps); each has its ablation `diaco+-no-NAME`.
-    pub const PLUS: [Switch; 7] = [
-        Switch::Straighten,
-        Switch::Backtrack,
-        Switch::Geodesic,
-        Switch::Progress,
-        Switch::FillDeadEnds,
-        Switch::StepBudget,
-        Switch::EarlyStop,
-    ];
-
     /// The paper's six switches (the faithful `diaco` preset).
-    pub const PAPER: [Switch; 6] = [
-        Switch::Init,
-        Switch::Heuristic,
-        Switch::BetaDecay,
-        Switch::Deposit,
-        Switch::BestWorst,
-        Switch::Diffusion,
-    ];
+    pub const PAPER: [Switch; Self::count(&[Origin::Paper])] = Self::with_origin(&[Origin::Paper]);
 
-    /// The name used on the command line, in files and in ablation names.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Switch::Init => "init",
-            Switch::Heuristic => "heuristic",
-            Switch::BetaDecay => "beta_decay",
-            Switch::Deposit => "deposit",
-            Switch::BestWorst => "best_worst",
-            Switch::Diffusion => "diffusion",
-            Switch::Straighten => "straighten",
-            Switch::Backtrack => "backtrack",
-            Switch::Geodesic => "geodesic",
-            Switch::Progress => "progress",
-            Switch::FillDeadEnds => "fill_dead_ends",
-            Switch::MaxMin => "max_min",
-            Switch::StepBudget => "step_budget",
-            Switch::EarlyStop => "early_stop",
-            Switch::LoopErase => "loop_erase",
-            Switch::LocalUpdate => "local_update",
-            Switch::EdgePheromone => "edge_pheromone",
+    /// Our switches that `diaco+` adds to the paper's six (see "Large maps" in
+    /// docs/planners.md for what each buys on which maps); each has its ablation
+    /// `diaco+-no-NAME`.
+    pub const PLUS: [Switch; Self::count(&[Origin::Ours])] = Self::with_origin(&[Origin::Ours]);
+
+    /// The variants other colonies have and the literal eq. 2 (none of them in a preset).
+    pub const VARIANTS: [Switch; Self::count(&[Origin::EqTwo, Origin::Peers])] =
+        Self::with_origin(&[Origin::EqTwo, Origin::Peers]);
+
+    /// How many switches come from one of `origins`.
+    const fn count(origins: &[Origin]) -> usize {
+        let mut count = 0;
+        let mut i = 0;
+        while i < Self::ALL.len() {
+            if Self::ALL[i].comes_from_one_of(origins) {
+                count += 1;
+            }
+            i += 1;
         }
+        count
+    }
+
+    /// The switches that come from one of `origins`, in [`Switch::ALL`] order.
+    const fn with_origin<const N: usize>(origins: &[Origin]) -> [Switch; N] {
+        let mut out = [Switch::Init; N];
+        let (mut i, mut j) = (0, 0);
+        while i < Self::ALL.len() {
+            if Self::ALL[i].comes_from_one_of(origins) {
+                out[j] = Self::ALL[i];
+                j += 1;
+            }
+            i += 1;
+        }
+        assert!(j == N, "the length is the count");
+        out
+    }
+
+    /// Whether it comes from one of `origins`.
+    const fn comes_from_one_of(self, origins: &[Origin]) -> bool {
+        let mut i = 0;
+        while i < origins.len() {
+            if origins[i] as u8 == self.origin() as u8 {
+                return true;
+            }
+            i += 1;
+        }
+        false
     }
 
     /// The switch called `name` (`-` and `_` are interchangeable).
@@ -165,77 +232,22 @@ pub fn diaco_plus_help() -> String {
     )
 }
 
-/// Which improvements are on. All off is classic ACO (SPEC §2); the paper's six on is DIACO.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Switches {
-    /// §3.1 non-uniform initial pheromone.
-    pub init: bool,
-    /// §3.2 goal-aware heuristic.
-    pub heuristic: bool,
-    /// §3.3 decreasing heuristic factor.
-    pub beta_decay: bool,
-    /// §3.4 obstacle-aware deposit.
-    pub deposit: bool,
-    /// §3.5 best/worst global update and the τ_min floor.
-    pub best_worst: bool,
-    /// §3.6 potential-field-guided diffusion.
-    pub diffusion: bool,
-    /// §3.7 (ours) path straightening.
-    pub straighten: bool,
-    /// §3.7 (ours) backtracking out of dead ends instead of discarding the ant.
-    pub backtrack: bool,
-    /// (ours) obstacle-aware distances in the heuristic and the initial pheromone.
-    pub geodesic: bool,
-    /// (ours) the progress heuristic.
-    pub progress: bool,
-    /// (ours) dead-end filling before the ants start.
-    pub fill_dead_ends: bool,
-    /// (ours) MAX–MIN pheromone bounds.
-    pub max_min: bool,
-    /// (ours) a step limit that scales with the S–G distance.
-    pub step_budget: bool,
-    /// (ours) stop once the best path has not improved for `patience` iterations.
-    pub early_stop: bool,
-    /// (vss2sn) loop erasing instead of the taboo list. Left out of files when off, as the
-    /// two below, so files stay as they were.
-    #[serde(skip_serializing_if = "is_off")]
-    pub loop_erase: bool,
-    /// (eq. 2) the deposit laid while the ants walk, one after another.
-    #[serde(skip_serializing_if = "is_off")]
-    pub local_update: bool,
-    /// (ros_motion_planning) pheromone on directed moves instead of cells.
-    #[serde(skip_serializing_if = "is_off")]
-    pub edge_pheromone: bool,
-}
-
-/// Whether a switch is off, which files leave out for the peers' variants.
-fn is_off(on: &bool) -> bool {
-    !*on
+/// Every switch by name in [`Switch::ALL`] order, a variant only when it is on.
+impl Serialize for Switches {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut fields = serializer.serialize_struct("Switches", Switch::ALL.len())?;
+        for switch in Switch::ALL {
+            if self.get(switch) || !Switch::VARIANTS.contains(&switch) {
+                fields.serialize_field(switch.name(), &self.get(switch))?;
+            } else {
+                fields.skip_field(switch.name())?;
+            }
+        }
+        fields.end()
+    }
 }
 
 impl Switches {
-    /// Every switch off: classic ACO.
-    pub const NONE: Switches = Switches {
-        init: false,
-        heuristic: false,
-        beta_decay: false,
-        deposit: false,
-        best_worst: false,
-        diffusion: false,
-        straighten: false,
-        backtrack: false,
-        geodesic: false,
-        progress: false,
-        fill_dead_ends: false,
-        max_min: false,
-        step_budget: false,
-        early_stop: false,
-        loop_erase: false,
-        local_update: false,
-        edge_pheromone: false,
-    };
-
     /// Exactly the listed switches on.
     pub fn only(list: &[Switch]) -> Self {
         let mut switches = Self::NONE;
@@ -243,53 +255,6 @@ impl Switches {
             switches.set(switch, true);
         }
         switches
-    }
-
-    /// Whether `switch` is on.
-    pub const fn get(&self, switch: Switch) -> bool {
-        match switch {
-            Switch::Init => self.init,
-            Switch::Heuristic => self.heuristic,
-            Switch::BetaDecay => self.beta_decay,
-            Switch::Deposit => self.deposit,
-            Switch::BestWorst => self.best_worst,
-            Switch::Diffusion => self.diffusion,
-            Switch::Straighten => self.straighten,
-            Switch::Backtrack => self.backtrack,
-            Switch::Geodesic => self.geodesic,
-            Switch::Progress => self.progress,
-            Switch::FillDeadEnds => self.fill_dead_ends,
-            Switch::MaxMin => self.max_min,
-            Switch::StepBudget => self.step_budget,
-            Switch::EarlyStop => self.early_stop,
-            Switch::LoopErase => self.loop_erase,
-            Switch::LocalUpdate => self.local_update,
-            Switch::EdgePheromone => self.edge_pheromone,
-        }
-    }
-
-    /// Turns `switch` on or off.
-    pub fn set(&mut self, switch: Switch, on: bool) {
-        let slot = match switch {
-            Switch::Init => &mut self.init,
-            Switch::Heuristic => &mut self.heuristic,
-            Switch::BetaDecay => &mut self.beta_decay,
-            Switch::Deposit => &mut self.deposit,
-            Switch::BestWorst => &mut self.best_worst,
-            Switch::Diffusion => &mut self.diffusion,
-            Switch::Straighten => &mut self.straighten,
-            Switch::Backtrack => &mut self.backtrack,
-            Switch::Geodesic => &mut self.geodesic,
-            Switch::Progress => &mut self.progress,
-            Switch::FillDeadEnds => &mut self.fill_dead_ends,
-            Switch::MaxMin => &mut self.max_min,
-            Switch::StepBudget => &mut self.step_budget,
-            Switch::EarlyStop => &mut self.early_stop,
-            Switch::LoopErase => &mut self.loop_erase,
-            Switch::LocalUpdate => &mut self.local_update,
-            Switch::EdgePheromone => &mut self.edge_pheromone,
-        };
-        *slot = on;
     }
 
     /// The names of the switches that are on, in [`Switch::ALL`] order.
@@ -316,28 +281,6 @@ impl Switches {
         }
     }
 }
-
-/// The algorithms `plan` and `compare` know by name: the three presets, one ablation per paper
-/// switch (`diaco` with that switch off), then one per switch `diaco+` adds (`diaco+` with that
-/// switch off).
-pub const ALGORITHM_NAMES: [&str; 16] = [
-    "aco",
-    "diaco",
-    "diaco+",
-    "diaco-no-init",
-    "diaco-no-heuristic",
-    "diaco-no-beta-decay",
-    "diaco-no-deposit",
-    "diaco-no-best-worst",
-    "diaco-no-diffusion",
-    "diaco+-no-straighten",
-    "diaco+-no-backtrack",
-    "diaco+-no-geodesic",
-    "diaco+-no-progress",
-    "diaco+-no-fill-dead-ends",
-    "diaco+-no-step-budget",
-    "diaco+-no-early-stop",
-];
 
 /// The switches of `diaco+`: the paper's six and [`Switch::PLUS`].
 pub fn plus_switches() -> Switches {
@@ -392,6 +335,66 @@ pub fn algorithm_switches(name: &str) -> Result<Switches, ParamError> {
         rest = &tail[end..];
     }
     Ok(switches)
+}
+
+switch_table! {
+    /// §3.1 non-uniform initial pheromone.
+    Init, init, "init", Paper,
+        "Non-uniform initial pheromone (paper §3.1, eq. 4):\nτ_j(0) = τ0 · (N_exit(j)/8) · d_SG / (d_Sj + d_jG).\nOn Liu 2017 the distance factor d_SG/(d_Sj + d_jG) spans only 0.71–1 and the obstacle factor N_exit/8 0.125–1, so the τ(0) picture mostly shows the obstacles. On its own it does little for classic ACO (gap to A* 29.3 % against 30.0 %, 20 seeds): ACO does not wander for want of a start, it wanders because η = 1/d_ij ignores the goal — see `heuristic`.";
+    /// §3.2 goal-aware heuristic.
+    Heuristic, heuristic, "heuristic", Paper,
+        "Goal-aware heuristic (paper §3.1, eq. 5). The classic η = 1/d_ij only prefers short steps, and with β = 7 a diagonal step is (1/√2)^7 ≈ 0.088 times, about 11× less, likely than a straight one: classic ACO's best paths are staircases (on Liu 2017 over seeds 1–20 its best is 38.00 = 19 + 19 straight steps at the shortest, 39.49 on average; the run on screen shows its own). DIACO's η also looks at the goal:\nη_ij = 1 / (ω1·d_ij + ω2·d_jG).\nOn its own it cuts classic ACO's gap to A* from 30.0 % to 7.9 % (Liu 2017, 20 seeds).";
+    /// §3.3 decreasing heuristic factor β(k).
+    BetaDecay, beta_decay, "beta-decay", Paper,
+        "Decreasing heuristic factor (paper §3.1, eq. 6). Early on the heuristic leads; later the pheromone the colony has learnt does:\nβ(k) = β0 · (1 − ξ·k/K).";
+    /// §3.4 obstacle-aware deposit.
+    Deposit, deposit, "deposit", Paper,
+        "Obstacle-aware deposit (paper §3.1, eq. 7). Cells with many obstacle neighbours get less pheromone, pulling paths off walls and corners:\nΔτ_j = (Q/L_k) · (1 − μ·n_obs(j)/8).\nThe paper's deposit (eq. 2) is a local update made while walking, so later ants of the same iteration already smell it; ours collects every deposit and applies it once per iteration, with eq. 3 (SPEC §2).";
+    /// §3.5 best/worst global update with a growing gain and the τ_min floor.
+    BestWorst, best_worst, "best-worst", Paper,
+        "Best/worst update with a growing gain (paper §3.1, eq. 8). After evaporation the iteration's best path is rewarded and its worst path punished, more and more as the run goes on:\nλ(k) = λ0 + (λ1 − λ0)·k/(K−1), then τ ≥ τ_min.\nOur tuned DIACO uses λ0 = 0.5 → λ1 = 10 (the SPEC's 0.1 → 1.0): close to elitist, τ on the best path reaches about 60. Of the paper's six it is the one that lets classic ACO settle: compare the stable column of aco+best-worst with aco's in the statistics table.";
+    /// §3.6 pheromone diffusion guided by the potential field.
+    Diffusion, diffusion, "diffusion", Paper,
+        "Pheromone diffusion guided by a potential field (paper §3.2, eqs. 9–18). What an ant leaves at a cell also spreads into a fan of cells toward the goal (eqs. 9–11), split along the attractive/repulsive force (eqs. 12–15; the combined rule is eq. 16, the trigger threshold eq. 18), so neighbouring good cells learn too. View ▸ Diffusion fan of the hovered cell draws it. In our reading deposits, and so diffusion, act once per iteration after every ant has walked: the paper's reason (“the next ant can quickly get the pheromone”) cannot act within an iteration. On its own it makes classic ACO worse (gap 38.7 % against 30.0 %): it spreads the deposits of bad paths too.";
+    /// §3.7 (ours) path straightening before the deposit.
+    Straighten, straighten, "straighten", Ours,
+        "Path straightening (ours, after Liu 2017; not in the paper). Before depositing, each ant's path is shortened by jumping to the furthest later cell that is a legal neighbour.";
+    /// §2 / §3.7 (ours) `dead_end = backtrack`: a stuck ant steps back instead of dying.
+    Backtrack, backtrack, "backtrack", Ours,
+        "Backtracking (ours; not in the paper). An ant in a dead end steps back and marks the cell dead instead of dying, so fewer ants are lost in traps.";
+    /// (ours) obstacle-aware distances: `d_jG`, `d_Sj` and `d_SG` are shortest legal path
+    /// lengths (one Dijkstra from the goal and one from the start) instead of straight lines.
+    Geodesic, geodesic, "geodesic", Ours,
+        "Obstacle-aware distances (ours, as in A*-guided ant colonies). d_jG, d_Sj and d_SG in the heuristic and in τ(0) are the lengths of the shortest legal paths (one Dijkstra from G, one from S), not straight lines, so walls no longer hide the way round them. Cells that cannot reach G are never entered.";
+    /// (ours) the progress heuristic `η_ij = exp(−κ·(d_ij + h_j − h_i))`, whose contrast
+    /// between neighbours does not fade with the distance to the goal.
+    Progress, progress, "progress", Ours,
+        "Progress heuristic (ours). η_ij = exp(−κ·(d_ij + h_j − h_i)) scores a step by what it costs beyond the progress it makes toward G (h: distance to G). DIACO's 1/(ω1·d_ij + ω2·d_jG) differs by well under 1 % between neighbours 200 cells from G; this one keeps the same contrast everywhere.";
+    /// (ours) dead-end filling before the ants start: cells no shortest path uses are walls.
+    FillDeadEnds, fill_dead_ends, "fill-dead-ends", Ours,
+        "Dead-end filling (ours, after the maze-solving method). Before the ants start, every cell whose neighbours stay one move apart without it is made a wall, again and again: pockets and dead-end corridors fill up, and no shortest path gets longer.";
+    /// (ours) MAX–MIN bounds on the pheromone (Stützle and Hoos 2000).
+    MaxMin, max_min, "max-min", OursAlone,
+        "MAX–MIN bounds (ours, after Stützle & Hoos 2000). τ stays between τ_min = ratio·τ_max and τ_max = (1 + λ)·m·Q/(ρ·L_best), so no cell is ruled out and none runs away.";
+    /// (ours) a step limit of `s·L_SG` per ant (`L_SG` the obstacle-aware S–G distance)
+    /// instead of `W·H`.
+    StepBudget, step_budget, "step-budget", Ours,
+        "Step budget (ours). An ant may take s·L_SG steps (L_SG the obstacle-aware S–G distance) instead of W·H, so lost ants stop early on large maps.";
+    /// (ours) stop once the best path has not improved for `patience` iterations.
+    EarlyStop, early_stop, "early-stop", Ours,
+        "Early stop (ours). The run ends once the best path has not become shorter for `patience` iterations.";
+    /// (a peer's) loop erasing instead of the taboo list: an ant may step onto any legal
+    /// neighbour, and stepping back onto its own path cuts the loop out (vss2sn's grid ACO).
+    LoopErase, loop_erase, "loop-erase", Peers,
+        "Loop erasing (a peer's: vss2sn's grid ACO). No taboo list: an ant may step onto any legal neighbour, and when it steps back onto its own path the loop since that cell is cut out. Its ants never die in a dead end (they walk back out), but a lost one wanders until its step limit.";
+    /// (the paper's eq. 2 read literally) each ant's deposit is laid as soon as it arrives,
+    /// so the later ants of the same iteration smell it; the ants then walk one after another.
+    LocalUpdate, local_update, "local-update", EqTwo,
+        "Local update (the paper's eq. 2 read literally). Each ant lays Δτ_j = Q/L_k as soon as it arrives, so the later ants of the same iteration already smell it; evaporation (eq. 3) still acts once per iteration on the pheromone it began with. What it costs: the ants of an iteration walk one after another, so large maps lose their parallel ants.";
+    /// (a peer's) pheromone on the directed moves `i → j` instead of on the cells
+    /// (ros_motion_planning's ACO): τ_ij, eight per cell.
+    EdgePheromone, edge_pheromone, "edge-pheromone", Peers,
+        "Edge pheromone (a peer's: ros_motion_planning's ACO). Pheromone lies on the moves i → j (eight per cell) instead of on the cells: eq. 1 reads τ_ij, the deposit goes on the moves of the path, and a cell's τ on the heat map is the most any move into it carries. Diffusion spreads onto every move into a cell it reaches.";
 }
 
 #[cfg(test)]
