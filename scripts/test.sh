@@ -26,5 +26,7 @@ export WGPU_BACKEND=vulkan
 cargo fmt --all -- --check
 cargo clippy --all-targets --locked -- -D warnings
 cargo test --locked
+# The headless command-line tool builds on its own, without egui, winit or wgpu.
+cargo build --locked --no-default-features --features cli --bin diaco
 cargo build --locked --bins --example pointer_probe
 ./scripts/gui-smoke.sh target/debug/diaco target/gui-smoke.png

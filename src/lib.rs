@@ -6,7 +6,7 @@
 
 #[cfg(feature = "gui")]
 pub mod app;
-#[cfg(feature = "gui")]
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod derived;
 pub mod export;
@@ -17,7 +17,7 @@ pub mod gait;
 pub mod map;
 pub mod path;
 pub mod plan;
-#[cfg(feature = "gui")]
+#[cfg(feature = "render")]
 pub mod render;
 pub mod rng;
 pub mod robot;

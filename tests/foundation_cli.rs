@@ -329,3 +329,65 @@ fn every_malformed_file_is_refused_cleanly() {
         "every file in tests/data/bad must be in MANIFEST.tsv"
     );
 }
+
+/// Every `.rs` file under `src/`, as a path relative to `src/`.
+fn source_files(dir: &std::path::Path, root: &std::path::Path, out: &mut Vec<String>) {
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            source_files(&path, root, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            let relative = path.strip_prefix(root).unwrap();
+            out.push(relative.to_string_lossy().replace('\\', "/"));
+        }
+    }
+}
+
+/// Whether `doc` names `name` as a word of its own: not the tail of a longer name
+/// (`plant.rs` does not name `ant.rs`).
+fn mentions(doc: &str, name: &str) -> bool {
+    doc.match_indices(name).any(|(at, _)| {
+        doc[..at]
+            .chars()
+            .next_back()
+            .is_none_or(|before| !(before.is_alphanumeric() || before == '_'))
+    })
+}
+
+#[test]
+fn architecture_names_every_source_file_and_no_file_that_is_gone() {
+    let doc = std::fs::read_to_string(repo("ARCHITECTURE.md")).unwrap();
+    let src = repo("src");
+    let mut files = Vec::new();
+    source_files(&src, &src, &mut files);
+    assert!(files.len() > 100, "{}", files.len());
+    let named = |file: &str| {
+        let (folder, name) = file.rsplit_once('/').unwrap_or(("", file));
+        let folder_name = folder.rsplit('/').next().unwrap_or(folder);
+        // A folder's `mod.rs` is named with the folder (`colony/`, `ros2/`); any other file by
+        // its name, as `ant.rs` in its folder's row or `plan/colony/ant.rs` in the text.
+        if name == "mod.rs" {
+            mentions(&doc, &format!("{folder_name}/"))
+        } else {
+            mentions(&doc, name)
+        }
+    };
+    let missing: Vec<&String> = files.iter().filter(|file| !named(file)).collect();
+    assert!(missing.is_empty(), "ARCHITECTURE.md does not name {missing:?}");
+    // Every file name the page gives in backticks is a file of src/ (or of the repository).
+    let names: std::collections::BTreeSet<String> = files
+        .iter()
+        .map(|file| file.rsplit('/').next().unwrap().to_owned())
+        .collect();
+    let stale: Vec<&str> = doc
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .filter(|quoted| quoted.ends_with(".rs") && !quoted.contains(' '))
+        .filter(|quoted| {
+            let name = quoted.rsplit('/').next().unwrap_or(quoted);
+            !names.contains(name) && !repo(quoted).exists()
+        })
+        .collect();
+    assert!(stale.is_empty(), "ARCHITECTURE.md names files that are gone: {stale:?}");
+}

@@ -10,8 +10,10 @@ mod compare;
 mod convert;
 mod gait;
 mod generate;
+#[cfg(feature = "gui")]
 mod gui;
 mod plan;
+#[cfg(feature = "render")]
 mod render;
 mod robot;
 mod scen;
@@ -57,10 +59,13 @@ pub enum Command {
     /// Walk a gait plan (a preset or a map's planned path) in the Rapier3D simulation.
     Simulate(simulate::SimulateArgs),
     /// Render the 3D scene (map, path, robot) to PNG without a window: one frame or a sequence.
+    #[cfg(feature = "render")]
     Render(render::RenderArgs),
     /// Render the map with its layers (pheromone, paths, ...) to PNG without a window.
+    #[cfg(feature = "render")]
     RenderMap(render::RenderMapArgs),
     /// Open DIACO Studio, the desktop app (also what `diaco` alone does).
+    #[cfg(feature = "gui")]
     Gui(gui::GuiArgs),
 }
 
@@ -105,7 +110,8 @@ impl From<FileError> for CliError {
     }
 }
 
-/// Runs a parsed command line. With no subcommand it opens the app, as `diaco gui` does.
+/// Runs a parsed command line. With no subcommand it opens the app, as `diaco gui` does (a
+/// build without the app says so).
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Some(Command::Plan(args)) => plan::run(&args),
@@ -117,10 +123,20 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Some(Command::Gait(args)) => gait::run(&args),
         Some(Command::Robot(args)) => robot::run(&args),
         Some(Command::Simulate(args)) => simulate::run(&args),
+        #[cfg(feature = "render")]
         Some(Command::Render(args)) => render::run(&args),
+        #[cfg(feature = "render")]
         Some(Command::RenderMap(args)) => render::run_map(&args),
+        #[cfg(feature = "gui")]
         Some(Command::Gui(args)) => gui::run(&args),
+        #[cfg(feature = "gui")]
         None => gui::run(&gui::GuiArgs { map: None }),
+        #[cfg(not(feature = "gui"))]
+        None => Err(CliError::BadInput(
+            "this diaco was built without the app (`--features cli`): give a subcommand, \
+             e.g. `diaco plan MAP`, or `diaco --help` for the list"
+                .to_owned(),
+        )),
     }
 }
 

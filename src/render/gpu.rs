@@ -10,7 +10,6 @@ use std::sync::Arc;
 use std::task::{Context, Poll, Wake, Waker};
 use std::time::Duration;
 
-use eframe::egui_wgpu::wgpu;
 use image::RgbaImage;
 
 /// The largest picture side in pixels (wgpu's default texture limit).

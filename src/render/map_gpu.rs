@@ -3,7 +3,6 @@
 //! applies the CPU rasteriser's coverage rule, blended in the same 8-bit non-sRGB space. So
 //! `diaco render-map` draws the very picture of [`super::raster::rasterise`].
 
-use eframe::egui_wgpu::wgpu;
 use image::RgbaImage;
 
 use super::gpu::{check_size, color_texture, f32_bytes, read_texture};

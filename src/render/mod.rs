@@ -10,6 +10,7 @@
 pub mod animation;
 pub mod camera;
 pub mod colormap;
+#[cfg(feature = "gui")]
 pub mod egui_view;
 pub mod gpu;
 pub mod layers;

@@ -2,7 +2,6 @@
 //! the 3D targets, and renders any number of frames with them (a sequence resizes nothing and
 //! recreates nothing between frames).
 
-use eframe::egui_wgpu::wgpu;
 use image::RgbaImage;
 
 use super::camera::Camera;

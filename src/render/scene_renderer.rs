@@ -3,7 +3,6 @@
 //! The same [`SceneRenderer`] serves the command line (see [`super::offscreen`]) and the app
 //! (see [`super::egui_view`]); it only records into the encoder it is given.
 
-use eframe::egui_wgpu::wgpu;
 use glam::{DVec3, Mat4};
 
 use super::camera::Camera;

@@ -95,7 +95,7 @@ pub fn render_part(
     let height = (size.y * pixels_per_point).round() as u32;
     crate::render::gpu::check_size(width, height).map_err(|e| e.to_string())?;
     let (device, queue) = (&render_state.device, &render_state.queue);
-    let format = egui_wgpu::wgpu::TextureFormat::Rgba8Unorm;
+    let format = wgpu::TextureFormat::Rgba8Unorm;
     let mut renderer =
         egui_wgpu::Renderer::new(device, format, egui_wgpu::RendererOptions::default());
     for (id, images) in textures {
@@ -107,43 +107,43 @@ pub fn render_part(
         size_in_pixels: [width, height],
         pixels_per_point,
     };
-    let mut encoder = device.create_command_encoder(&egui_wgpu::wgpu::CommandEncoderDescriptor {
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
         label: Some("slide"),
     });
     let buffers = renderer.update_buffers(device, queue, &mut encoder, &jobs, &screen);
-    let texture = device.create_texture(&egui_wgpu::wgpu::TextureDescriptor {
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("slide"),
-        size: egui_wgpu::wgpu::Extent3d {
+        size: wgpu::Extent3d {
             width,
             height,
             depth_or_array_layers: 1,
         },
         mip_level_count: 1,
         sample_count: 1,
-        dimension: egui_wgpu::wgpu::TextureDimension::D2,
+        dimension: wgpu::TextureDimension::D2,
         format,
-        usage: egui_wgpu::wgpu::TextureUsages::RENDER_ATTACHMENT
-            | egui_wgpu::wgpu::TextureUsages::COPY_SRC,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     });
-    let view = texture.create_view(&egui_wgpu::wgpu::TextureViewDescriptor::default());
+    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
     {
         let background = ctx.global_style().visuals.panel_fill;
         let [r, g, b, a] = background.to_normalized_gamma_f32();
         let mut pass = encoder
-            .begin_render_pass(&egui_wgpu::wgpu::RenderPassDescriptor {
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("slide"),
-                color_attachments: &[Some(egui_wgpu::wgpu::RenderPassColorAttachment {
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                     view: &view,
                     resolve_target: None,
-                    ops: egui_wgpu::wgpu::Operations {
-                        load: egui_wgpu::wgpu::LoadOp::Clear(egui_wgpu::wgpu::Color {
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
                             r: f64::from(r),
                             g: f64::from(g),
                             b: f64::from(b),
                             a: f64::from(a),
                         }),
-                        store: egui_wgpu::wgpu::StoreOp::Store,
+                        store: wgpu::StoreOp::Store,
                     },
                     depth_slice: None,
                 })],

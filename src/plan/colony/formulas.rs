@@ -88,6 +88,16 @@ pub fn evaporate(tau: f64, rho: f64, deposit: f64) -> f64 {
     (1.0 - rho) * tau + deposit
 }
 
+/// `τ^α` of a cell as the transition weights use it: 0 on a cell the ants may not enter
+/// (`free` false), `τ` itself at α = 1 (no `powf`, the same bits).
+pub fn tau_power(tau: f64, alpha: f64, free: bool) -> f64 {
+    match (free, alpha == 1.0) {
+        (false, _) => 0.0,
+        (true, true) => tau,
+        (true, false) => tau.powf(alpha),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -15,6 +15,7 @@
 
 use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 
+use super::formulas::tau_power;
 use super::setup::Colony;
 
 /// The side of a tile, in cells.
@@ -135,7 +136,7 @@ impl TileWeights<'_> {
         for row in rows {
             for cell in row * tiles.width + cols.start..row * tiles.width + cols.end {
                 let free = colony.free[cell];
-                let tau_pow = super::run::tau_power(self.tau[cell], alpha, free);
+                let tau_pow = tau_power(self.tau[cell], alpha, free);
                 // As the whole-map computation: `τ^α · exp(β · ln η)`, and on a cell the ants
                 // may not enter 0 · 0.
                 let weights = if free {

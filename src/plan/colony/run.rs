@@ -7,7 +7,7 @@ use rayon::prelude::*;
 use crate::rng::Pcg32;
 
 use super::ant::{ANTS_AT_ONCE, AntPath, AntScratch, Weights};
-use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at};
+use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at, tau_power};
 use super::lazy_weights::LazyTiles;
 use super::setup::Colony;
 use super::trace::{AntFate, AntTrace, Tracer};
@@ -135,15 +135,6 @@ impl Share {
                 died.push(begin..dead_cells.len());
             }
         });
-    }
-}
-
-/// `τ^α` of a cell as the transition weights use it (0 on obstacles).
-pub(super) fn tau_power(tau: f64, alpha: f64, free: bool) -> f64 {
-    match (free, alpha == 1.0) {
-        (false, _) => 0.0,
-        (true, true) => tau,
-        (true, false) => tau.powf(alpha),
     }
 }
 
