@@ -772,3 +772,64 @@ fn a_new_map_clears_the_walk_of_the_old_one_and_keeps_the_steering_experiment() 
     harness.run_steps(2);
     assert!(harness.state().studio.robot.simulation.is_some());
 }
+
+/// Picks `title` in the Robot tab's robot picker.
+fn pick_robot(harness: &mut Harness<'static, DiacoApp>, title: &str) {
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::ComboBox, "Robot")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_label(title).click();
+    harness.run_steps(2);
+}
+
+#[test]
+fn the_robot_picker_walks_a_go1_and_exports_its_own_joint_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness(diaco::map::default_map().unwrap(), dialogs.clone());
+    open_robot_tab(&mut harness);
+    pick_robot(&mut harness, "Unitree Go1");
+    let robot = harness.state().studio.robot.robot.as_ref().unwrap();
+    assert_eq!(robot.title(), "Unitree Go1");
+    simulate_steering(&mut harness, 2.5);
+    let studio = &harness.state().studio;
+    let gait = studio.robot.current_gait().unwrap();
+    assert_eq!(gait.plan.robot().title(), "Unitree Go1");
+    // Planned as `diaco gait --robot go1` plans it: the stride and step scaled to its legs.
+    let scaled = diaco::gait::GaitParams::default().scaled_for(gait.plan.robot());
+    assert_eq!(gait.plan.params(), &scaled);
+    assert!(gait.plan.params().step_height_m < 0.06);
+    let sim = studio.robot.simulation.as_ref().unwrap();
+    let summary = sim.summary().expect("the run finished");
+    assert_eq!(summary.status, Status::Completed);
+    // The Go1 stands at its own height, not ours (0.45 m).
+    let first = sim.records.first().unwrap();
+    assert!((first.body_m[2] - 0.327).abs() < 0.02, "{:?}", first.body_m);
+
+    for (button, name) in [("Gait CSV", "gait.csv"), ("Simulation CSV", "sim.csv")] {
+        dialogs
+            .saves
+            .lock()
+            .unwrap()
+            .push_back(dir.path().join(name));
+        click_in_panel(&mut harness, button);
+    }
+    let header = |name: &str| {
+        std::fs::read_to_string(dir.path().join(name))
+            .unwrap()
+            .lines()
+            .next()
+            .unwrap()
+            .to_owned()
+    };
+    assert!(header("gait.csv").contains(",FL_calf_joint,"));
+    assert!(!header("gait.csv").contains("LF_knee"));
+    assert!(header("sim.csv").contains(",FL_calf_joint_target_rad,"));
+
+    // Back to ours: its own model and names again, and the Go1's walk is gone.
+    pick_robot(&mut harness, "Our robot (default)");
+    let robot = &harness.state().studio.robot;
+    assert!(robot.robot.as_ref().unwrap().imported.is_none());
+    assert!(robot.simulation.is_none());
+}

@@ -113,12 +113,9 @@ pub fn run(args: &RobotArgs) -> Result<(), CliError> {
         }
     ))?;
     if let Some(out) = &args.urdf {
-        let urdf = match &robot.imported {
-            // A robot read from a URDF is written back as it was read.
-            Some(imported) => imported.urdf_text.clone(),
-            None => to_urdf(&robot),
-        };
-        fsutil::write_atomic(out, urdf.as_bytes()).map_err(|e| FileError::io(out, &e))?;
+        // A robot read from a URDF is written back as it was read.
+        fsutil::write_atomic(out, to_urdf(&robot).as_bytes())
+            .map_err(|e| FileError::io(out, &e))?;
         eprintln!("wrote {}", out.display());
     }
     Ok(())

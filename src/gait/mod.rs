@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::robot::{IkError, Leg};
 
-pub use params::{GAIT_PARAMETERS, GaitParams, TurnMode};
+pub use params::{GAIT_PARAMETERS, GaitParams, REFERENCE_LEG_M, TurnMode};
 pub use plan::{GaitPlan, MAX_PHASES, Motion, Phase, ScheduleEntry};
 pub use pose::{BodyPose, PlanarTransform};
 pub use profile::SwingProfile;

@@ -9,6 +9,8 @@ use super::urdf_import::UrdfImportError;
 pub struct ShippedRobot {
     /// The short name the command line takes (`--robot go1`) and the file stem.
     pub key: &'static str,
+    /// The name people know it by, as its config's `title` (the Robot tab's picker).
+    pub title: &'static str,
     /// The URDF text.
     pub urdf: &'static str,
     /// The robot config text (TOML).
@@ -19,16 +21,19 @@ pub struct ShippedRobot {
 pub const SHIPPED_ROBOTS: [ShippedRobot; 3] = [
     ShippedRobot {
         key: "go1",
+        title: "Unitree Go1",
         urdf: include_str!("../../assets/robots/go1.urdf"),
         config: include_str!("../../assets/robots/go1.toml"),
     },
     ShippedRobot {
         key: "a1",
+        title: "Unitree A1",
         urdf: include_str!("../../assets/robots/a1.urdf"),
         config: include_str!("../../assets/robots/a1.toml"),
     },
     ShippedRobot {
         key: "anymal_c",
+        title: "ANYbotics ANYmal C",
         urdf: include_str!("../../assets/robots/anymal_c.urdf"),
         config: include_str!("../../assets/robots/anymal_c.toml"),
     },
@@ -64,6 +69,7 @@ mod tests {
                 assert!((foot - robot.nominal_foot_m(leg)).length() < 1e-9);
             }
             assert!(robot.total_mass_kg() > 5.0, "{}", shipped.key);
+            assert_eq!(robot.title(), shipped.title);
         }
     }
 

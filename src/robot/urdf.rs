@@ -178,8 +178,11 @@ fn joint(xml: &mut Xml, tag: &JointTag<'_>) -> io::Result<()> {
 /// `<LEG>_thigh`, `<LEG>_shank` and `<LEG>_foot` links joined by the revolute joints
 /// `<LEG>_hip_swing`, `<LEG>_hip_pitch`, `<LEG>_knee` and a fixed foot joint, or a prismatic
 /// `<LEG>_foot_spring` when the foot spring is enabled (URDF has no spring stiffness; a
-/// comment gives it).
+/// comment gives it). A robot read from a URDF is its own file, as it was read.
 pub fn to_urdf(robot: &Robot) -> String {
+    if let Some(imported) = &robot.imported {
+        return imported.urdf_text.clone();
+    }
     let mut xml = Writer::new_with_indent(Vec::new(), b' ', 2);
     // Writing into memory cannot fail; a failure would leave the document unfinished.
     if write_robot(&mut xml, robot).is_err() {

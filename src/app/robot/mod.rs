@@ -24,7 +24,7 @@ use crate::gait::preset::{Preset, STEERING_TURN_DEG};
 use crate::map::Cell;
 use crate::render::camera::Camera;
 use crate::render::scene3d::Scene3d;
-use crate::robot::{Joint, Leg, Robot};
+use crate::robot::{Joint, Leg, Robot, SHIPPED_ROBOTS, ShippedRobot};
 use crate::sim::SimConfig;
 
 /// The slowest and fastest playback, times real time.
@@ -189,10 +189,49 @@ struct ParamHistory {
     redo: Vec<GaitParams>,
 }
 
+/// Which robot the Robot tab walks: ours, or one of the shipped real quadrupeds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum RobotChoice {
+    /// Our own robot, the built-in model.
+    #[default]
+    Ours,
+    /// A shipped robot read from its URDF and config (`SHIPPED_ROBOTS`).
+    Shipped(ShippedRobot),
+}
+
+impl RobotChoice {
+    /// Every robot the picker offers, ours first.
+    pub fn all() -> impl Iterator<Item = RobotChoice> {
+        std::iter::once(RobotChoice::Ours).chain(SHIPPED_ROBOTS.map(RobotChoice::Shipped))
+    }
+
+    /// The picker's name of the robot.
+    pub fn label(self) -> &'static str {
+        match self {
+            RobotChoice::Ours => "Our robot (default)",
+            RobotChoice::Shipped(shipped) => shipped.title,
+        }
+    }
+
+    /// The robot, or why it cannot be used.
+    pub fn load(self) -> Result<Robot, String> {
+        match self {
+            RobotChoice::Ours => {
+                Robot::builtin().map_err(|e| format!("the built-in robot model is invalid: {e}"))
+            }
+            RobotChoice::Shipped(shipped) => shipped
+                .load()
+                .map_err(|e| format!("{}: {e}", shipped.title)),
+        }
+    }
+}
+
 /// Everything the Robot tab holds.
 #[derive(Debug)]
 pub struct RobotState {
-    /// The robot model (the built-in one), or why it is unusable.
+    /// Which robot is walked (the picker).
+    pub choice: RobotChoice,
+    /// The chosen robot's model, or why it is unusable.
     pub robot: Result<Robot, String>,
     /// What is walked.
     pub source: WalkSource,
@@ -244,10 +283,10 @@ pub struct RobotState {
 
 impl Default for RobotState {
     fn default() -> Self {
-        let robot =
-            Robot::builtin().map_err(|e| format!("the built-in robot model is invalid: {e}"));
+        let robot = RobotChoice::Ours.load();
         let foot_spring = robot.as_ref().is_ok_and(|r| r.foot_spring.enabled);
         Self {
+            choice: RobotChoice::Ours,
             robot,
             source: WalkSource::Path,
             footprint: None,
@@ -485,6 +524,24 @@ impl RobotState {
     /// Whether an undone change of the gait parameters can be redone.
     pub fn can_redo_params(&self) -> bool {
         !self.history.redo.is_empty()
+    }
+
+    /// Walks `choice` from now on: its model is loaded, and the walk of the robot before
+    /// (its gait, simulation, 3D scene and camera) goes; the gait is planned again for it.
+    pub fn choose_robot(&mut self, choice: RobotChoice) {
+        if choice == self.choice {
+            return;
+        }
+        self.choice = choice;
+        self.robot = choice.load();
+        self.foot_spring = self.robot.as_ref().is_ok_and(|r| r.foot_spring.enabled);
+        self.gait = None;
+        self.simulation = None;
+        self.scene = None;
+        self.camera = None;
+        self.playback.t_s = 0.0;
+        self.playback.playing = false;
+        self.walk_revision += 1;
     }
 
     /// Puts one of the paper's experiments into the panel.

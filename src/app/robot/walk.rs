@@ -3,6 +3,7 @@
 //! [`crate::walk`] as the command line plans it. A leaf module that the robot state, the
 //! simulation worker and the studio's actions all read.
 
+use crate::app::robot::RobotChoice;
 use crate::app::robot::channels::Channels;
 use crate::gait::preset::Preset;
 use crate::gait::{GaitParams, GaitPlan, GaitSample};
@@ -39,9 +40,12 @@ pub struct WalkPath {
 /// Everything a gait depends on; a gait is planned again whenever this changes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GaitRequest {
+    /// The robot that walks.
+    pub robot: RobotChoice,
     /// What is walked.
     pub source: WalkSource,
-    /// The gait parameters.
+    /// The gait parameters, as the panel shows them (for a robot from a URDF the gait is
+    /// planned with them scaled to its legs, [`GaitParams::scaled_for`]).
     pub params: GaitParams,
     /// The total turn of the steering experiment, degrees.
     pub turn_deg: f64,
@@ -152,12 +156,14 @@ pub fn plan_gait(
         }
         (WalkSource::Path, _, _) => return Err("no path to walk".to_owned().into()),
     };
-    let mut walk = PlannedWalk::plan(robot, &request.params, spec)?;
+    // As `diaco gait --robot` plans: the stride and step height scaled to the robot's legs.
+    let params = request.params.scaled_for(robot);
+    let mut walk = PlannedWalk::plan(robot, &params, spec)?;
     walk.provenance.app = Some(APP_NAME.to_owned());
     let timeline = walk.plan.timeline().map_err(|e| e.to_string())?;
     Ok(PlannedGait {
         channels: Channels::from_plan(&timeline),
-        clearance_problem: walk.clearance_problem(request.params.clearance_m),
+        clearance_problem: walk.clearance_problem(params.clearance_m),
         request,
         plan: walk.plan,
         timeline,

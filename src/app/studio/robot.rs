@@ -133,6 +133,7 @@ impl Studio {
             }
         };
         Ok(GaitRequest {
+            robot: self.robot.choice,
             source: self.robot.source,
             params: self.robot.params,
             turn_deg: self.robot.turn_deg,

@@ -3,6 +3,7 @@
 //! progress, the run's summary and the exports.
 
 use super::widgets::{drag_row, param_row};
+use crate::app::robot::RobotChoice;
 use crate::app::robot::simulation::SimState;
 use crate::app::robot::walk::WalkSource;
 use crate::app::studio::Studio;
@@ -340,6 +341,7 @@ fn exports_ui(ui: &mut egui::Ui, studio: &mut Studio) {
 /// The whole Robot panel.
 pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.heading("Walk the robot");
+    robot_picker_ui(ui, studio);
     ui.horizontal_wrapped(|ui| {
         ui.label("Presets:");
         if ui
@@ -422,6 +424,38 @@ pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         ui.separator();
         exports_ui(ui, studio);
     });
+}
+
+/// Which robot walks: ours or a shipped real quadruped read from its URDF.
+fn robot_picker_ui(ui: &mut egui::Ui, studio: &mut Studio) {
+    let mut choice = studio.robot.choice;
+    ui.horizontal(|ui| {
+        let label = ui.label("Robot");
+        egui::ComboBox::from_id_salt("robot-choice")
+            .selected_text(choice.label())
+            .show_ui(ui, |ui| {
+                for option in RobotChoice::all() {
+                    ui.selectable_value(&mut choice, option, option.label());
+                }
+            })
+            .response
+            .labelled_by(label.id)
+            .on_hover_text("The robot that walks: ours, or a real quadruped read from its URDF (the stride and step height are scaled to its legs; docs/gait.md#robots-from-a-urdf)");
+    });
+    studio.robot.choose_robot(choice);
+    match &studio.robot.robot {
+        Err(message) => {
+            ui.colored_label(ui.visuals().error_fg_color, message);
+        }
+        Ok(robot) if robot.imported.is_some() => {
+            let leg_m = robot.thigh.length_m + robot.shank.length_m;
+            ui.label(format!(
+                "S and H below x {:.2} for its {leg_m:.3} m legs",
+                leg_m / crate::gait::REFERENCE_LEG_M
+            ));
+        }
+        Ok(_) => {}
+    }
 }
 
 /// Whether the gait passed its check, and the plan's figures.
