@@ -527,3 +527,57 @@ fn a_headless_render_prints_no_error_lines() {
     );
     assert!(out.exists());
 }
+
+/// A Go1 in the middle of its first swing of the steering experiment, seen close up.
+fn go1_scene() -> Scene3d {
+    let robot = diaco::robot::ShippedRobot::find("go1")
+        .unwrap()
+        .load()
+        .unwrap();
+    let params = GaitParams::default().scaled_for(&robot);
+    let plan = diaco::gait::preset::steering(&robot, &params, 90f64.to_radians()).unwrap();
+    let timeline = plan.timeline().unwrap();
+    let mut scene = Scene3d::flat([0.0, 0.0], 2, 1.0);
+    scene.show(&robot, &Trajectory::planned(&timeline), 1.0);
+    scene
+}
+
+#[test]
+fn a_urdf_robot_is_rendered_as_its_links() {
+    let scene = go1_scene();
+    let pose = scene.robot.as_ref().unwrap();
+    assert!(
+        pose.parts.len() >= 13,
+        "the Go1's trunk, hips, thighs, calves and feet"
+    );
+    let camera = Camera::parse("orbit:-60,25,1.2", &scene).unwrap();
+    let mut gpu = offscreen();
+    let links = gpu.render_scene(&scene, &camera, [320, 240]).unwrap();
+    // Without its links the Go1 would be drawn as our robot is: a box and tubes.
+    let mut ours = scene.clone();
+    ours.robot.as_mut().unwrap().parts.clear();
+    let as_ours = gpu.render_scene(&ours, &camera, [320, 240]).unwrap();
+    // And with no robot at all.
+    let mut empty = scene.clone();
+    empty.robot = None;
+    let ground = gpu.render_scene(&empty, &camera, [320, 240]).unwrap();
+    drop(gpu);
+    let differing = |a: &RgbaImage, b: &RgbaImage| {
+        a.pixels()
+            .zip(b.pixels())
+            .filter(|(p, q)| p.0.iter().zip(q.0).any(|(x, y)| x.abs_diff(y) > 8))
+            .count()
+    };
+    let total = 320 * 240;
+    let robot_pixels = differing(&links, &ground);
+    assert!(
+        robot_pixels * 20 > total,
+        "the Go1 covers {robot_pixels} pixels"
+    );
+    let changed = differing(&links, &as_ours);
+    assert!(
+        changed * 4 > robot_pixels,
+        "the links change {changed} of the robot's {robot_pixels} pixels"
+    );
+    egui_kittest::image_snapshot(&links, "render_scene_go1");
+}

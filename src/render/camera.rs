@@ -337,7 +337,7 @@ mod tests {
         assert_eq!(Camera::close_up(&scene), Camera::overview(&scene));
         scene.show(&robot, &crate::walk::Trajectory::planned(&timeline), 0.0);
         let close = Camera::close_up(&scene);
-        let body = scene.robot.unwrap().body_m;
+        let body = scene.robot.as_ref().unwrap().body_m;
         assert!((close.target_m[0] - body[0]).abs() < 1e-9);
         assert!((close.target_m[1] - body[1]).abs() < 1e-9);
         // The 0.8 m robot fills most of the view's height: about 1.5 m away.

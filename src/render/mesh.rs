@@ -4,12 +4,13 @@
 //! trail are built for one view ([`PixelScale`]): far from the camera they widen so they never
 //! drop below a few pixels.
 
-use glam::{DVec3, Quat, Vec3};
+use glam::{DQuat, DVec3, Quat, Vec3};
 
 use super::camera::PixelScale;
 use super::colormap::Rgba;
 use super::layers::{GOAL, MIN_MARKER_RADIUS_PX, PathStyle, START};
-use super::scene3d::{RobotPose, Scene3d};
+use super::scene3d::{PartKind, PosedPart, RobotPose, Scene3d};
+use crate::robot::urdf_import::Shape;
 
 /// Floats per vertex: position (3), normal (3), colour (4, linear RGBA).
 pub const FLOATS_PER_VERTEX: usize = 10;
@@ -237,9 +238,90 @@ impl Mesh {
         }
     }
 
+    /// A flat disc of `radius` about `centre` facing `normal` (a cylinder's end).
+    fn cap(&mut self, centre: Vec3, normal: Vec3, radius: f32, color: Rgba) {
+        const SIDES: usize = 16;
+        let (u, v) = normal.any_orthonormal_pair();
+        let color = linear(color);
+        let at = |k: usize| {
+            let angle = k as f32 / SIDES as f32 * std::f32::consts::TAU;
+            centre + (u * angle.cos() + v * angle.sin()) * radius
+        };
+        for k in 0..SIDES {
+            // Counter-clockwise seen from the side `normal` points to.
+            for p in [centre, at(k), at(k + 1)] {
+                self.vertex(p, normal, color);
+            }
+        }
+    }
+
+    /// One URDF collision primitive placed in the world.
+    fn part(&mut self, part: &PosedPart, color: Rgba) {
+        let frame = part.world_from_shape;
+        let centre = frame.translation.as_vec3();
+        let along_z = |half_length: f64| {
+            let a = frame.transform_point3(DVec3::new(0.0, 0.0, -half_length));
+            let b = frame.transform_point3(DVec3::new(0.0, 0.0, half_length));
+            (a.as_vec3(), b.as_vec3())
+        };
+        match part.shape {
+            Shape::Box { size_m } => {
+                let rotation = DQuat::from_mat3(&frame.matrix3).as_quat();
+                let half = DVec3::from_array(size_m).as_vec3() / 2.0;
+                self.cuboid(centre, half, rotation, color);
+            }
+            Shape::Cylinder { radius_m, length_m } => {
+                let (a, b) = along_z(length_m / 2.0);
+                self.tube(a, b, radius_m as f32, 16, color);
+                let axis = (b - a).normalize_or_zero();
+                self.cap(b, axis, radius_m as f32, color);
+                self.cap(a, -axis, radius_m as f32, color);
+            }
+            Shape::Capsule { radius_m, length_m } => {
+                let (a, b) = along_z(length_m / 2.0);
+                self.tube(a, b, radius_m as f32, 16, color);
+                self.sphere(a, radius_m as f32, color);
+                self.sphere(b, radius_m as f32, color);
+            }
+            Shape::Sphere { radius_m } => self.sphere(centre, radius_m as f32, color),
+        }
+    }
+
+    /// A robot read from a URDF: its links' collision primitives, the feet coloured by
+    /// contact (a sphere at the foot centre where the foot link has none).
+    fn urdf_robot(&mut self, pose: &RobotPose) {
+        let foot_color = |leg: usize| {
+            if pose.contact[leg] {
+                FOOT_IN_CONTACT
+            } else {
+                FOOT_IN_SWING
+            }
+        };
+        for part in &pose.parts {
+            let color = match part.kind {
+                PartKind::Body => BODY,
+                PartKind::Leg => THIGH,
+                PartKind::Foot(leg) => foot_color(leg),
+            };
+            self.part(part, color);
+        }
+        for (leg, &[_, _, foot]) in pose.legs_m.iter().enumerate() {
+            let has_foot = pose.parts.iter().any(|p| p.kind == PartKind::Foot(leg));
+            if !has_foot {
+                self.sphere(v3(foot), pose.foot_radius_m as f32, foot_color(leg));
+            }
+        }
+    }
+
     /// The robot: body box with a marker at its front, hip spheres, thigh and shank links,
-    /// feet coloured by contact, and a marker on the ground under each foot in contact.
+    /// feet coloured by contact, and a marker on the ground under each foot in contact; a
+    /// robot read from a URDF as its links' primitives ([`Self::urdf_robot`]).
     fn robot(&mut self, pose: &RobotPose) {
+        if !pose.parts.is_empty() {
+            self.urdf_robot(pose);
+            self.contact_markers(pose);
+            return;
+        }
         let rotation = pose.rotation().as_quat();
         let body = v3(pose.body_m);
         let half = DVec3::from_array(pose.body_size_m).as_vec3() / 2.0;
@@ -264,8 +346,15 @@ impl Mesh {
                 FOOT_IN_SWING
             };
             self.sphere(foot, pose.foot_radius_m as f32, foot_color);
-            if in_contact {
-                let marker = Vec3::new(foot.x, foot.y, CONTACT_Z_M as f32);
+        }
+        self.contact_markers(pose);
+    }
+
+    /// A marker on the ground under each foot in contact.
+    fn contact_markers(&mut self, pose: &RobotPose) {
+        for (leg, &[_, _, foot]) in pose.legs_m.iter().enumerate() {
+            if pose.contact[leg] {
+                let marker = Vec3::new(foot[0] as f32, foot[1] as f32, CONTACT_Z_M as f32);
                 self.disc(marker, (pose.foot_radius_m * 3.0) as f32, CONTACT_MARKER);
             }
         }
@@ -360,6 +449,46 @@ mod tests {
             .filter(|v| v[6..10] == color)
             .map(|v| Vec3::new(v[0], v[1], v[2]).as_dvec3())
             .collect()
+    }
+
+    #[test]
+    fn a_urdf_robot_is_drawn_as_its_links_and_not_as_our_body_and_legs() {
+        let robot = crate::robot::ShippedRobot::find("go1")
+            .unwrap()
+            .load()
+            .unwrap();
+        let nominal =
+            crate::robot::Leg::ALL.map(|leg| robot.leg_ik(leg, robot.nominal_foot_m(leg)).unwrap());
+        let pose = RobotPose::new(&robot, [1.0, 2.0, 0.327], [0.0; 3], &nominal, [true; 4]);
+        let mut scene = Scene3d::flat([1.0, 2.0], 4, 1.0);
+        scene.robot = Some(pose.clone());
+        let (_, pixels) = overview_pixels(&scene);
+        let mesh = build(&scene, &pixels);
+        // Our robot's hip spheres and shanks are not drawn; the Go1's trunk box is, where its
+        // URDF puts it (0.3762 × 0.0935 × 0.114 m about the body frame).
+        assert!(vertices_in(&mesh, HIP).is_empty());
+        assert!(vertices_in(&mesh, SHANK).is_empty());
+        let body = vertices_in(&mesh, BODY);
+        assert!(!body.is_empty());
+        let centre = DVec3::new(1.0, 2.0, 0.327);
+        for corner in 0..8 {
+            let sign = |bit: usize| if corner >> bit & 1 == 1 { 1.0 } else { -1.0 };
+            let at = centre + DVec3::new(0.1881 * sign(0), 0.04675 * sign(1), 0.057 * sign(2));
+            assert!(
+                body.iter().any(|v| (*v - at).length() < 1e-4),
+                "the trunk's corner {at}"
+            );
+        }
+        // Each foot sphere in contact lies on its leg's foot centre.
+        let feet = vertices_in(&mesh, FOOT_IN_CONTACT);
+        for [_, _, foot] in pose.legs_m {
+            let foot = DVec3::from_array(foot);
+            let near = feet
+                .iter()
+                .filter(|v| (**v - foot).length() < 0.021)
+                .count();
+            assert!(near >= 96 * 6, "a sphere's triangles about {foot}: {near}");
+        }
     }
 
     /// The start marker's centre and radius in `mesh` (its first vertex is the centre).

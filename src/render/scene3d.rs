@@ -7,11 +7,12 @@
 //! grid path; [`Scene3d::show`] poses the robot at any time of a [`Trajectory`] (a gait
 //! timeline or a simulation log) through the leg forward kinematics.
 
-use glam::{DQuat, DVec3, EulerRot};
+use glam::{DAffine3, DQuat, DVec3, EulerRot};
 
 use crate::map::rects::merge_obstacles;
 use crate::map::{Cell, GridMap};
-use crate::robot::{JointAngles, Leg, Robot, Vec3};
+use crate::robot::urdf_import::Shape;
+use crate::robot::{ImportedRobot, JointAngles, Leg, Robot, Vec3};
 use crate::sim::world::OBSTACLE_HEIGHT_M;
 use crate::walk::Trajectory;
 use crate::walk::trajectory::WalkState;
@@ -25,8 +26,30 @@ pub struct Obstacle {
     pub max_m: [f64; 3],
 }
 
-/// The robot at one instant, in world metres.
+/// What a URDF link's primitive is part of, for its colour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PartKind {
+    /// A link fixed to the body (the trunk and what is bolted to it).
+    Body,
+    /// A moving link of a leg.
+    Leg,
+    /// The foot of the leg with this index in [`Leg::ALL`] order.
+    Foot(usize),
+}
+
+/// One collision primitive of a robot read from a URDF, placed in the world.
 #[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PosedPart {
+    /// The primitive's frame in the world (a cylinder or capsule lies along its z axis).
+    pub world_from_shape: DAffine3,
+    /// Its shape.
+    pub shape: Shape,
+    /// What it is part of.
+    pub kind: PartKind,
+}
+
+/// The robot at one instant, in world metres.
+#[derive(Debug, Clone, PartialEq)]
 pub struct RobotPose {
     /// Body centre.
     pub body_m: [f64; 3],
@@ -47,6 +70,9 @@ pub struct RobotPose {
     pub shank_radius_m: f64,
     /// Radius of the feet.
     pub foot_radius_m: f64,
+    /// For a robot read from a URDF, its links' collision primitives posed by the joint
+    /// angles (drawn instead of our own robot's body box and legs); empty for ours.
+    pub parts: Vec<PosedPart>,
 }
 
 impl RobotPose {
@@ -64,6 +90,13 @@ impl RobotPose {
         let origin = DVec3::from_array(body_m);
         let world = |p: Vec3| (origin + rotation * DVec3::new(p.x, p.y, p.z)).to_array();
         let legs_m = Leg::ALL.map(|leg| robot.leg_chain_fk(leg, joints[leg.index()]).map(&world));
+        let parts = robot.imported.as_ref().map_or_else(Vec::new, |imported| {
+            posed_parts(
+                imported,
+                DAffine3::from_rotation_translation(rotation, origin),
+                joints,
+            )
+        });
         Self {
             body_m,
             roll_pitch_yaw_rad,
@@ -74,6 +107,7 @@ impl RobotPose {
             thigh_radius_m: robot.thigh.radius_m,
             shank_radius_m: robot.shank.radius_m,
             foot_radius_m: robot.foot.radius_m,
+            parts,
         }
     }
 
@@ -93,6 +127,36 @@ impl RobotPose {
         let [roll, pitch, yaw] = self.roll_pitch_yaw_rad;
         DQuat::from_euler(EulerRot::ZYX, yaw, pitch, roll)
     }
+}
+
+/// Every collision primitive of `imported`'s links in the world, for the body at
+/// `world_from_body` and the leg joints at `joints` ([`ImportedRobot::link_poses`]).
+fn posed_parts(
+    imported: &ImportedRobot,
+    world_from_body: DAffine3,
+    joints: &[JointAngles; 4],
+) -> Vec<PosedPart> {
+    let body_links = imported.body_links();
+    let poses = imported.link_poses(joints);
+    let mut parts = Vec::new();
+    for (i, (link, pose)) in imported.links.iter().zip(&poses).enumerate() {
+        let foot = Leg::ALL
+            .into_iter()
+            .position(|leg| imported.leg(leg).foot_link == link.name);
+        for primitive in &link.primitives {
+            let kind = match (foot, primitive.shape) {
+                (Some(leg), Shape::Sphere { .. }) => PartKind::Foot(leg),
+                _ if body_links.contains(&i) => PartKind::Body,
+                _ => PartKind::Leg,
+            };
+            parts.push(PosedPart {
+                world_from_shape: world_from_body * *pose * primitive.link_from_shape,
+                shape: primitive.shape,
+                kind,
+            });
+        }
+    }
+    parts
 }
 
 /// Everything the 3D view draws.
