@@ -506,6 +506,7 @@ fn exports_write_files_through_the_dialog() {
     let records = diaco::export::sim::read_sim_csv(
         &dir.path().join("sim.csv"),
         &diaco::map::frame::Frame::IDENTITY,
+        &diaco::robot::Robot::builtin().unwrap(),
     )
     .unwrap();
     let simulated = harness
@@ -826,6 +827,30 @@ fn the_robot_picker_walks_a_go1_and_exports_its_own_joint_names() {
     assert!(header("gait.csv").contains(",FL_calf_joint,"));
     assert!(!header("gait.csv").contains("LF_knee"));
     assert!(header("sim.csv").contains(",FL_calf_joint_target_rad,"));
+    // The Go1's log, read by its joint names, holds every record and opens for playback.
+    let simulated = harness
+        .state()
+        .studio
+        .robot
+        .simulation
+        .as_ref()
+        .unwrap()
+        .records
+        .clone();
+    dialogs
+        .opens
+        .lock()
+        .unwrap()
+        .push_back(dir.path().join("sim.csv"));
+    harness.state_mut().studio.open_simulation_log();
+    harness.run_steps(1);
+    let sim = harness.state().studio.robot.simulation.as_ref().unwrap();
+    assert!(
+        matches!(sim.state, SimState::Loaded(_)),
+        "{:?}",
+        harness.state().studio.message
+    );
+    assert_eq!(sim.records, simulated);
 
     // Back to ours: its own model and names again, and the Go1's walk is gone.
     pick_robot(&mut harness, "Our robot (default)");

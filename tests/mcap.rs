@@ -416,3 +416,75 @@ fn simulate_writes_the_recording_and_plan_writes_a_nav2_path() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains(".yaml"));
 }
+
+#[test]
+fn a_urdf_robots_recording_uses_its_own_links_and_joints() {
+    let go1 = diaco::robot::ShippedRobot::find("go1")
+        .unwrap()
+        .load()
+        .unwrap();
+    let params = Preset::Steering.params().scaled_for(&go1);
+    let plan = diaco::gait::preset::steering(&go1, &params, 90f64.to_radians()).unwrap();
+    let config = SimConfig {
+        duration_s: 3.0,
+        ..SimConfig::default()
+    };
+    let records = simulate(&plan, None, &config, &mut |_| {}).unwrap().records;
+    let recording = WalkRecording {
+        robot: &go1,
+        map: None,
+        route: &[],
+        records: &records,
+    };
+    let (bytes, _) = walk_mcap(&recording).unwrap();
+    let topics = messages_by_topic(&bytes);
+    let imported = go1.imported.as_ref().unwrap();
+
+    // The Go1's own URDF, and its joint names on /joint_states.
+    let urdf = decode::<StringMessage>(&topics["/robot_description"][0].1).unwrap();
+    assert_eq!(urdf.data, imported.urdf_text);
+    let joints = decode::<JointState>(&topics["/joint_states"][0].1).unwrap();
+    assert_eq!(
+        &joints.name[..3],
+        ["FR_hip_joint", "FR_thigh_joint", "FR_calf_joint"]
+    );
+
+    // Every link of the URDF has a frame, under its own name, and composing the tf tree from
+    // the root to each link gives the link's pose by the URDF's chain at the measured angles.
+    let tf_static = decode::<TfMessage>(&topics["/tf_static"][0].1).unwrap();
+    let k = records.len() / 2;
+    let moving = decode::<TfMessage>(&topics["/tf"][k].1).unwrap();
+    let parent_of: BTreeMap<&str, (&str, glam::DAffine3)> = tf_static
+        .transforms
+        .iter()
+        .chain(&moving.transforms)
+        .map(|edge| {
+            let (t, q) = (edge.transform.translation, edge.transform.rotation);
+            let pose = glam::DAffine3::from_rotation_translation(
+                DQuat::from_xyzw(q.x, q.y, q.z, q.w),
+                glam::DVec3::new(t.x, t.y, t.z),
+            );
+            (
+                edge.child_frame_id.as_str(),
+                (edge.header.frame_id.as_str(), pose),
+            )
+        })
+        .collect();
+    let root = &imported.links[0].name;
+    assert_eq!(parent_of[root.as_str()].0, "base_link");
+    let poses = imported.link_poses(&records[k].measured);
+    for (link, expected) in imported.links.iter().zip(&poses) {
+        let mut at = link.name.as_str();
+        let mut pose = glam::DAffine3::IDENTITY;
+        while at != root {
+            let (parent, edge) = parent_of
+                .get(at)
+                .unwrap_or_else(|| panic!("link {at} has no frame"));
+            pose = *edge * pose;
+            at = parent;
+        }
+        let error = (pose.translation - expected.translation).length();
+        assert!(error < 1e-9, "{}: {error} m off", link.name);
+    }
+    assert!(parent_of.contains_key("FL_calf") && parent_of.contains_key("FL_foot"));
+}

@@ -214,8 +214,10 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
         .route(&map, args.path.as_deref(), false, footprint)?
         .cells(&map)?;
     let trajectory = match (&args.sim, &args.gait) {
-        (Some(sim), _) => Trajectory::Recorded(read_sim_csv(sim, &map.frame())?.into()),
-        (None, Some(gait)) => Trajectory::Planned(read_gait_csv(gait, &map.frame())?.into()),
+        (Some(sim), _) => Trajectory::Recorded(read_sim_csv(sim, &map.frame(), &robot)?.into()),
+        (None, Some(gait)) => {
+            Trajectory::Planned(read_gait_csv(gait, &map.frame(), &robot)?.into())
+        }
         (None, None) => Trajectory::Planned(
             plan_along_path(&robot, &params, &map, &cells)?
                 .timeline()?

@@ -11,7 +11,7 @@ use serde::Deserialize;
 use serde::de::IgnoredAny;
 use serde_json::json;
 
-use super::table::{csv_text, flag, for_each_row};
+use super::table::{csv_text, flag, for_each_named_row};
 use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
@@ -20,7 +20,7 @@ use crate::gait::{BodyPose, GaitParams, GaitPlan, GaitSample, MAX_SAMPLES, Motio
 use crate::map::formats::diaco_json::{json_error, parse_tagged, pretty_text};
 use crate::map::frame::Frame;
 use crate::path::{PathMetrics, Waypoint};
-use crate::robot::{Joint, JointAngles, Leg, Robot, Vec3};
+use crate::robot::{Joint, Leg, Robot};
 use crate::walk::WalkProvenance;
 
 /// The `format` tag of a gait file.
@@ -31,30 +31,101 @@ pub const VERSION: u32 = 1;
 /// Decimal places of every number in the CSV: micrometres and microradians.
 pub const CSV_DECIMALS: usize = 6;
 
+/// One column of the CSV: what it holds. [`COLUMNS`] lists them in the file's order; the
+/// writer writes through it and the reader finds each by its name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Column {
+    /// The time, seconds (`t`).
+    Time,
+    /// The body's x, y, z (metres) or yaw (radians): index 0–3.
+    Body(usize),
+    /// A foot centre's x, y or z in the body frame, metres.
+    Foot(Leg, usize),
+    /// A joint angle, radians.
+    Joint(Leg, Joint),
+    /// Whether a foot is on the ground (0/1).
+    Contact(Leg),
+}
+
+/// How many columns the CSV has.
+const COLUMN_COUNT: usize = 5 + 12 + 12 + 4;
+
+/// The body's columns after the time.
+const BODY: [&str; 4] = ["body_x", "body_y", "body_z", "body_yaw"];
+
+/// Every column in the file's order: time, body, each leg's foot (legs RF, RH, LH, LF), each
+/// leg's three joints, each leg's contact.
+const COLUMNS: [Column; COLUMN_COUNT] = {
+    let mut columns = [Column::Time; COLUMN_COUNT];
+    let mut at = 1;
+    while at < 5 {
+        columns[at] = Column::Body(at - 1);
+        at += 1;
+    }
+    let mut leg = 0;
+    while leg < 4 {
+        let mut axis = 0;
+        while axis < 3 {
+            columns[at] = Column::Foot(Leg::ALL[leg], axis);
+            at += 1;
+            axis += 1;
+        }
+        leg += 1;
+    }
+    let mut leg = 0;
+    while leg < 4 {
+        let mut joint = 0;
+        while joint < 3 {
+            columns[at] = Column::Joint(Leg::ALL[leg], Joint::ALL[joint]);
+            at += 1;
+            joint += 1;
+        }
+        leg += 1;
+    }
+    let mut leg = 0;
+    while leg < 4 {
+        columns[at] = Column::Contact(Leg::ALL[leg]);
+        at += 1;
+        leg += 1;
+    }
+    columns
+};
+
+impl Column {
+    /// The column's name, a joint's `joint_name(leg, joint)`.
+    fn name(self, joint_name: &dyn Fn(Leg, Joint) -> String) -> String {
+        match self {
+            Column::Time => "t".to_owned(),
+            Column::Body(i) => BODY[i].to_owned(),
+            Column::Foot(leg, axis) => format!("{leg}_foot_{}", ["x", "y", "z"][axis]),
+            Column::Joint(leg, joint) => joint_name(leg, joint),
+            Column::Contact(leg) => format!("{leg}_contact"),
+        }
+    }
+}
+
+/// Our own robot's name of a joint column, `<LEG>_<joint>`.
+fn our_joint_name(leg: Leg, joint: Joint) -> String {
+    format!("{leg}_{joint}")
+}
+
+/// The column names with the joints called `joint_name(leg, joint)`.
+fn column_names(joint_name: &dyn Fn(Leg, Joint) -> String) -> Vec<String> {
+    COLUMNS
+        .iter()
+        .map(|column| column.name(joint_name))
+        .collect()
+}
+
 /// The CSV header line (without the newline).
 pub fn csv_header() -> String {
-    csv_header_with(|leg, joint| format!("{leg}_{joint}"))
+    column_names(&our_joint_name).join(",")
 }
 
 /// The CSV header line with the joint columns named after `robot`'s joints
 /// ([`Robot::joint_name`]); our own robot's is [`csv_header`].
 pub fn csv_header_for(robot: &Robot) -> String {
-    csv_header_with(|leg, joint| robot.joint_name(leg, joint))
-}
-
-/// The header with each joint column called `joint_name(leg, joint)`.
-fn csv_header_with(joint_name: impl Fn(Leg, Joint) -> String) -> String {
-    let mut columns: Vec<String> = ["t", "body_x", "body_y", "body_z", "body_yaw"]
-        .map(str::to_owned)
-        .to_vec();
-    for leg in Leg::ALL {
-        columns.extend(["x", "y", "z"].map(|axis| format!("{leg}_foot_{axis}")));
-    }
-    for leg in Leg::ALL {
-        columns.extend(Joint::ALL.map(|joint| joint_name(leg, joint)));
-    }
-    columns.extend(Leg::ALL.map(|leg| format!("{leg}_contact")));
-    columns.join(",")
+    column_names(&|leg, joint| robot.joint_name(leg, joint)).join(",")
 }
 
 /// A sample moved into `frame`: the body's position and heading (the feet in the body frame,
@@ -82,23 +153,29 @@ fn sample_in(frame: &Frame, sample: &GaitSample) -> GaitSample {
 /// yaw`), one line per sample after the header, every number with [`CSV_DECIMALS`] places (a
 /// rounded negative zero written as zero).
 pub fn gait_csv(timeline: &[GaitSample], frame: &Frame) -> String {
-    csv_text(&csv_header(), |rows| {
+    gait_csv_with(timeline, frame, &csv_header())
+}
+
+/// [`gait_csv`] under the header `header` (its joint columns named for a robot).
+fn gait_csv_with(timeline: &[GaitSample], frame: &Frame, header: &str) -> String {
+    csv_text(header, |rows| {
         for sample in timeline {
             let body = sample_in(frame, sample).body;
-            let head = [sample.t_s, body.x_m, body.y_m, body.z_m, body.yaw_rad];
-            let feet = sample
-                .feet_body_m
-                .iter()
-                .flat_map(|foot| [foot.x, foot.y, foot.z]);
-            let joints = sample
-                .joints
-                .iter()
-                .flat_map(|q| Joint::ALL.map(|joint| q.get(joint)));
-            for value in head.into_iter().chain(feet).chain(joints) {
+            for column in COLUMNS {
+                let value = match column {
+                    Column::Time => sample.t_s,
+                    Column::Body(i) => [body.x_m, body.y_m, body.z_m, body.yaw_rad][i],
+                    Column::Foot(leg, axis) => {
+                        let foot = sample.feet_body_m[leg.index()];
+                        [foot.x, foot.y, foot.z][axis]
+                    }
+                    Column::Joint(leg, joint) => sample.joints[leg.index()].get(joint),
+                    Column::Contact(leg) => {
+                        rows.field(u8::from(sample.contact[leg.index()]))?;
+                        continue;
+                    }
+                };
                 rows.fixed(value, CSV_DECIMALS)?;
-            }
-            for contact in sample.contact {
-                rows.field(u8::from(contact))?;
             }
             rows.end_row()?;
         }
@@ -111,39 +188,51 @@ const WHAT: &str = "a gait timeline of `diaco gait --out`";
 
 /// Reads the samples back from the CSV text of [`gait_csv`] written in `frame` (the map's
 /// frame the file is in), into the grid frame; the world feet follow from the body pose and
-/// the body-frame feet.
+/// the body-frame feet. The columns are found by name, the joints' as our own robot names them.
 pub fn parse_gait_csv(text: &str, frame: &Frame) -> Result<Vec<GaitSample>, ParseError> {
+    parse_samples(text, frame, &our_joint_name)
+}
+
+/// [`parse_gait_csv`] of a timeline of `robot`, its joint columns named as the robot names
+/// them ([`csv_header_for`]).
+pub fn parse_gait_csv_for(
+    text: &str,
+    frame: &Frame,
+    robot: &Robot,
+) -> Result<Vec<GaitSample>, ParseError> {
+    parse_samples(text, frame, &|leg, joint| robot.joint_name(leg, joint))
+}
+
+/// The samples of `text`, its joint columns named by `joint_name`.
+fn parse_samples(
+    text: &str,
+    frame: &Frame,
+    joint_name: &dyn Fn(Leg, Joint) -> String,
+) -> Result<Vec<GaitSample>, ParseError> {
     let back = frame.inverse();
-    let header = csv_header();
+    let names = column_names(joint_name);
     let mut samples = Vec::new();
-    for_each_row(text, &header, WHAT, |_, v| {
-        let body = BodyPose {
-            x_m: v[1],
-            y_m: v[2],
-            z_m: v[3],
-            yaw_rad: v[4],
-        };
-        let world_from_body = body.world_from_body();
-        let feet_body_m: [Vec3; 4] =
-            std::array::from_fn(|i| Vec3::new(v[5 + 3 * i], v[6 + 3 * i], v[7 + 3 * i]));
-        let joints = std::array::from_fn(|i| JointAngles {
-            hip_swing_rad: v[17 + 3 * i],
-            hip_pitch_rad: v[18 + 3 * i],
-            knee_rad: v[19 + 3 * i],
-        });
-        let mut contact = [false; 4];
-        for leg in Leg::ALL {
-            let i = leg.index();
-            contact[i] = flag(&format!("{leg}_contact"), v[29 + i])?;
+    for_each_named_row(text, &names, WHAT, |_, values| {
+        let mut sample = GaitSample::default();
+        for (&column, &value) in COLUMNS.iter().zip(values) {
+            match column {
+                Column::Time => sample.t_s = value,
+                Column::Body(0) => sample.body.x_m = value,
+                Column::Body(1) => sample.body.y_m = value,
+                Column::Body(2) => sample.body.z_m = value,
+                Column::Body(_) => sample.body.yaw_rad = value,
+                Column::Foot(leg, axis) => {
+                    let foot = &mut sample.feet_body_m[leg.index()];
+                    *[&mut foot.x, &mut foot.y, &mut foot.z][axis] = value;
+                }
+                Column::Joint(leg, joint) => *sample.joints[leg.index()].get_mut(joint) = value,
+                Column::Contact(leg) => {
+                    sample.contact[leg.index()] = flag(&format!("{leg}_contact"), value)?;
+                }
+            }
         }
-        let sample = GaitSample {
-            t_s: v[0],
-            body,
-            feet_world_m: feet_body_m.map(|foot| world_from_body.apply(foot)),
-            feet_body_m,
-            joints,
-            contact,
-        };
+        let world_from_body = sample.body.world_from_body();
+        sample.feet_world_m = sample.feet_body_m.map(|foot| world_from_body.apply(foot));
         samples.push(if frame.is_identity() {
             sample
         } else {
@@ -154,10 +243,14 @@ pub fn parse_gait_csv(text: &str, frame: &Frame) -> Result<Vec<GaitSample>, Pars
     Ok(samples)
 }
 
-/// Reads a gait timeline written by [`write_gait_csv`] in `frame` (at most
+/// Reads a gait timeline of `robot` written by [`write_gait_csv_for`] in `frame` (at most
 /// [`fsutil::MAX_INPUT_BYTES`]) into the grid frame; errors name the file and line.
-pub fn read_gait_csv(path: &Path, frame: &Frame) -> Result<Vec<GaitSample>, FileError> {
-    parse_gait_csv(&read_text(path)?, frame).map_err(|e| FileError::parse(path, e))
+pub fn read_gait_csv(
+    path: &Path,
+    frame: &Frame,
+    robot: &Robot,
+) -> Result<Vec<GaitSample>, FileError> {
+    parse_gait_csv_for(&read_text(path)?, frame, robot).map_err(|e| FileError::parse(path, e))
 }
 
 /// The plan (in the grid frame) as JSON in the map's `frame`: where it came from (`source`),
@@ -216,11 +309,7 @@ pub fn write_gait_csv_for(
     frame: &Frame,
     robot: &Robot,
 ) -> Result<(), FileError> {
-    let text = super::table::renamed_header(
-        gait_csv(timeline, frame),
-        &csv_header(),
-        &csv_header_for(robot),
-    );
+    let text = gait_csv_with(timeline, frame, &csv_header_for(robot));
     fsutil::write_atomic(out, text.as_bytes()).map_err(|e| FileError::io(out, &e))
 }
 
@@ -622,6 +711,33 @@ mod tests {
                 .to_string()
                 .starts_with("2: ")
         );
+    }
+
+    #[test]
+    fn a_urdf_robots_timeline_reads_back_by_its_joint_names() {
+        let go1 = crate::robot::ShippedRobot::find("go1")
+            .unwrap()
+            .load()
+            .unwrap();
+        let params = preset::Preset::Steering.params().scaled_for(&go1);
+        let plan = preset::steering(&go1, &params, 1.0).unwrap();
+        let timeline = plan.timeline().unwrap();
+        let text = gait_csv_with(&timeline, &Frame::IDENTITY, &csv_header_for(&go1));
+        assert!(text.contains(",FL_hip_joint,FL_thigh_joint,FL_calf_joint,"));
+        let back = parse_gait_csv_for(&text, &Frame::IDENTITY, &go1).unwrap();
+        // The same numbers as our own robot's names would read (the reader maps by name).
+        let ours = gait_csv(&timeline, &Frame::IDENTITY);
+        assert_eq!(back, parse_gait_csv(&ours, &Frame::IDENTITY).unwrap());
+        assert_eq!(back.len(), timeline.len());
+        let (read, written) = (&back[150], &timeline[150]);
+        for leg in Leg::ALL {
+            let i = leg.index();
+            assert!((read.joints[i].hip_pitch_rad - written.joints[i].hip_pitch_rad).abs() <= 5e-7);
+        }
+        let wrong = parse_gait_csv(&text, &Frame::IDENTITY)
+            .unwrap_err()
+            .to_string();
+        assert!(wrong.contains("unknown column \"FR_hip_joint\""), "{wrong}");
     }
 
     #[test]

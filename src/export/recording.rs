@@ -17,6 +17,11 @@
 //!   the order RF, RH, LH, LF);
 //! - at the end: `/com_track` (`nav_msgs/msg/Path`: the centre of mass at every record).
 //!
+//! A robot read from a URDF is described by its own file, and its tf tree is that file's: an
+//! edge per joint from parent to child link under the URDF's link names (`trunk → FL_hip →
+//! FL_thigh → FL_calf`, the fixed joints in `/tf_static`), and `/joint_states` names its joints
+//! (`FL_calf_joint`).
+//!
 //! Positions are in the map's own frame (a ROS map's origin applied), like every file we
 //! write. Nothing here depends on the clock or the machine, so a walk gives the same bytes.
 
@@ -25,7 +30,7 @@ use std::io::Cursor;
 use std::marker::PhantomData;
 use std::path::Path;
 
-use glam::{DQuat, EulerRot};
+use glam::{DQuat, DVec3, EulerRot};
 
 use super::ros2::cdr::encode_into;
 use super::ros2::msg::{
@@ -42,7 +47,8 @@ use crate::map::frame::Frame;
 use crate::map::terrain::FLOOR_COST;
 use crate::path::Waypoint;
 use crate::robot::urdf::{ROOT_LINK, leg_link, to_urdf};
-use crate::robot::{Joint, Leg, Robot};
+use crate::robot::urdf_import::LinkNode;
+use crate::robot::{ImportedRobot, Joint, Leg, Robot};
 use crate::sim::Record;
 
 /// The fixed frame: the map's own.
@@ -284,6 +290,9 @@ fn joint_links(robot: &Robot, leg: Leg, joint: Joint) -> (String, String, [f64; 
 /// The edges of the tf tree that never move: `map → odom`, `base_link → body` and each leg's
 /// `shank → foot` (a foot spring drawn at its rest length: its travel is not recorded).
 fn static_transforms(robot: &Robot, stamp: Time) -> TfMessage {
+    if let Some(imported) = &robot.imported {
+        return urdf_static_transforms(imported, stamp);
+    }
     let none = transform([0.0; 3], DQuat::IDENTITY);
     let mut transforms = vec![
         edge(stamp, MAP_FRAME, ODOM_FRAME, none),
@@ -310,6 +319,17 @@ fn moving_transforms(robot: &Robot) -> TfMessage {
         BASE_FRAME,
         Transform::default(),
     )];
+    if let Some(imported) = &robot.imported {
+        for (parent, link) in moving_links(imported) {
+            transforms.push(edge(
+                Time::default(),
+                &parent.name,
+                &link.name,
+                Transform::default(),
+            ));
+        }
+        return TfMessage { transforms };
+    }
     for leg in Leg::ALL {
         for joint in Joint::ALL {
             let (parent, child, _) = joint_links(robot, leg, joint);
@@ -332,6 +352,16 @@ fn fill_transforms(tf: &mut TfMessage, robot: &Robot, record: &Record, stamp: Ti
         base.header.stamp = stamp;
         base.transform = transform(record.body_m, body);
     }
+    if let Some(imported) = &robot.imported {
+        for ((_, link), edge) in moving_links(imported).zip(edges) {
+            let angle = link
+                .moved_by
+                .map_or(0.0, |(leg, joint)| record.measured[leg.index()].get(joint));
+            edge.header.stamp = stamp;
+            edge.transform = link_transform(link, angle);
+        }
+        return;
+    }
     for leg in Leg::ALL {
         for joint in Joint::ALL {
             if let Some(edge) = edges.next() {
@@ -342,6 +372,55 @@ fn fill_transforms(tf: &mut TfMessage, robot: &Robot, record: &Record, stamp: Ti
             }
         }
     }
+}
+
+/// A robot read from a URDF: each link below the root with its parent, those the leg joints
+/// move (their edges are in `/tf` at every record), parents before children.
+fn moving_links(imported: &ImportedRobot) -> impl Iterator<Item = (&LinkNode, &LinkNode)> {
+    links_with_parents(imported).filter(|(_, link)| link.moved_by.is_some())
+}
+
+/// Every link below the root of a robot read from a URDF, with its parent.
+fn links_with_parents(imported: &ImportedRobot) -> impl Iterator<Item = (&LinkNode, &LinkNode)> {
+    imported.links.iter().filter_map(|link| {
+        let parent = imported.links.get(link.parent?)?;
+        Some((parent, link))
+    })
+}
+
+/// A URDF link's frame in its parent's with its joint at `angle_rad`: the joint's `<origin>`,
+/// then the turn about its axis.
+fn link_transform(link: &LinkNode, angle_rad: f64) -> Transform {
+    let origin = link.parent_from_joint;
+    let mut rotation = DQuat::from_mat3(&origin.matrix3);
+    if link.axis != DVec3::ZERO {
+        rotation = rotation * DQuat::from_axis_angle(link.axis, angle_rad);
+    }
+    transform(origin.translation.to_array(), rotation)
+}
+
+/// The still edges of a robot read from a URDF: `map → odom`, `base_link →` its root link
+/// (unless the root is called `base_link`), and every joint the legs do not move (fixed
+/// joints: sensors, feet, rotor housings) as the URDF places it, under the URDF's link names.
+fn urdf_static_transforms(imported: &ImportedRobot, stamp: Time) -> TfMessage {
+    let none = transform([0.0; 3], DQuat::IDENTITY);
+    let mut transforms = vec![edge(stamp, MAP_FRAME, ODOM_FRAME, none)];
+    if let Some(root) = imported.links.first()
+        && root.name != BASE_FRAME
+    {
+        transforms.push(edge(stamp, BASE_FRAME, &root.name, none));
+    }
+    for (parent, link) in links_with_parents(imported) {
+        if link.moved_by.is_none() {
+            transforms.push(edge(
+                stamp,
+                &parent.name,
+                &link.name,
+                link_transform(link, 0.0),
+            ));
+        }
+    }
+    TfMessage { transforms }
 }
 
 /// The recording of a walk as the bytes of an MCAP file; the error says why there is none.
@@ -406,7 +485,7 @@ pub fn walk_mcap(recording: &WalkRecording<'_>) -> Result<(Vec<u8>, u64), String
         header: header(start, ""),
         name: Leg::ALL
             .iter()
-            .flat_map(|&leg| Joint::ALL.map(|joint| leg_link(leg, joint.name())))
+            .flat_map(|&leg| Joint::ALL.map(|joint| robot.joint_name(leg, joint)))
             .collect(),
         ..JointState::default()
     };

@@ -187,21 +187,69 @@ pub(crate) fn for_each_row(
     Ok(rows)
 }
 
+/// Like [`for_each_row`], but the columns are found by name: the header must hold each of
+/// `names` once and nothing else, the first (time) first, the others in any order; `row` gets
+/// every line's numbers in the order of `names`. So a reader takes a file whose joint columns
+/// carry a URDF's joint names, or whose columns another tool reordered.
+pub(crate) fn for_each_named_row(
+    text: &str,
+    names: &[String],
+    what: &str,
+    mut row: impl FnMut(usize, &[f64]) -> Result<(), String>,
+) -> Result<usize, ParseError> {
+    let header = text.lines().next().unwrap_or("").trim_end_matches('\r');
+    if header.trim().is_empty() {
+        // Empty: the plain reader says so.
+        return for_each_row(text, &names.join(","), what, row);
+    }
+    let found: Vec<&str> = header.split(',').collect();
+    if let Some(extra) = found.iter().find(|f| !names.iter().any(|n| n == *f)) {
+        return Err(ParseError::at(
+            1,
+            format!("not {what}: unknown column {extra:?}"),
+        ));
+    }
+    let mut order = Vec::with_capacity(names.len());
+    for name in names {
+        let mut at = found.iter().enumerate().filter(|(_, f)| **f == name);
+        match (at.next(), at.next()) {
+            (Some((index, _)), None) => order.push(index),
+            (None, _) => {
+                return Err(ParseError::at(1, format!("not {what}: no column {name:?}")));
+            }
+            (Some(_), Some(_)) => {
+                return Err(ParseError::at(
+                    1,
+                    format!("not {what}: column {name:?} twice"),
+                ));
+            }
+        }
+    }
+    if order.first() != Some(&0) {
+        return Err(ParseError::at(
+            1,
+            format!(
+                "not {what}: column 1 is {:?}, expected {:?}",
+                found[0],
+                names.first().map_or("", String::as_str)
+            ),
+        ));
+    }
+    let mut ordered = vec![0.0; names.len()];
+    for_each_row(text, header, what, |line, values| {
+        for (slot, &index) in ordered.iter_mut().zip(&order) {
+            *slot = values[index];
+        }
+        row(line, &ordered)
+    })
+}
+
 /// A 0/1 column as a flag.
 pub(crate) fn flag(name: &str, value: f64) -> Result<bool, String> {
     match value {
         0.0 => Ok(false),
         1.0 => Ok(true),
         _ => Err(format!("{name}: {value} is not 0 or 1")),
-    }
-}
-
-/// `text` (a CSV whose first line is `header`) with that line replaced by `renamed`; the
-/// text as it is when it does not start with `header`.
-pub fn renamed_header(text: String, header: &str, renamed: &str) -> String {
-    match text.strip_prefix(header) {
-        Some(rest) if header != renamed => format!("{renamed}{rest}"),
-        _ => text,
     }
 }
 

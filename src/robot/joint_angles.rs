@@ -22,6 +22,15 @@ impl JointAngles {
             Joint::Knee => self.knee_rad,
         }
     }
+
+    /// The angle of one joint, to set it.
+    pub const fn get_mut(&mut self, joint: Joint) -> &mut f64 {
+        match joint {
+            Joint::HipSwing => &mut self.hip_swing_rad,
+            Joint::HipPitch => &mut self.hip_pitch_rad,
+            Joint::Knee => &mut self.knee_rad,
+        }
+    }
 }
 
 /// Why a foot target has no joint solution.

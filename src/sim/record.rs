@@ -7,7 +7,7 @@ use crate::gait::{GaitPlan, Motion};
 use crate::robot::JointAngles;
 
 /// One recorded instant. Per-leg arrays are in [`crate::robot::Leg::ALL`] order.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Record {
     /// Simulated time in seconds.
     pub t_s: f64,

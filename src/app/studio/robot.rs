@@ -501,10 +501,14 @@ impl Studio {
         }
     }
 
-    /// Reads the simulation CSV at `path` and shows it; a bad file leaves everything as it was.
+    /// Reads the simulation CSV at `path` (of the robot chosen in the Robot tab: its joint
+    /// columns carry that robot's names) and shows it; a bad file leaves everything as it was.
     pub fn load_simulation_log(&mut self, path: &Path) {
+        let Some(robot) = self.robot_model() else {
+            return;
+        };
         // A log is read in the frame of the map on screen (the one it was walked on).
-        match read_sim_csv(path, &self.doc.map().frame()) {
+        match read_sim_csv(path, &self.doc.map().frame(), &robot) {
             Ok(records) => {
                 let gait = self.robot.current_gait().cloned();
                 let count = records.len();
