@@ -125,6 +125,44 @@ fn with_a_planned_walk() -> Harness<'static, DiacoApp> {
     harness
 }
 
+/// The records of the simulation on screen.
+fn simulated_records(harness: &Harness<'static, DiacoApp>) -> Vec<diaco::sim::Record> {
+    let simulation = harness.state().studio.robot.simulation.as_ref();
+    simulation.unwrap().records.clone()
+}
+
+/// Presses the export button `button`, the dialog answering `path`.
+fn export_to(
+    harness: &mut Harness<'static, DiacoApp>,
+    dialogs: &ScriptedDialogs,
+    button: &str,
+    path: std::path::PathBuf,
+) {
+    dialogs.saves.lock().unwrap().push_back(path);
+    click_in_panel(harness, button);
+}
+
+/// Opens the simulation log `path` through the File menu's dialog and checks that it plays
+/// back exactly the records `simulated`.
+fn open_log_and_compare(
+    harness: &mut Harness<'static, DiacoApp>,
+    dialogs: &ScriptedDialogs,
+    path: std::path::PathBuf,
+    simulated: &[diaco::sim::Record],
+) {
+    dialogs.opens.lock().unwrap().push_back(path);
+    harness.state_mut().studio.open_simulation_log();
+    harness.run_steps(1);
+    let studio = &harness.state().studio;
+    let sim = studio.robot.simulation.as_ref().unwrap();
+    assert!(
+        matches!(sim.state, SimState::Loaded(_)),
+        "{:?}",
+        studio.message
+    );
+    assert_eq!(sim.records, simulated);
+}
+
 /// Scrolls the panel to the button labelled `label` and clicks it.
 fn click_in_panel(harness: &mut Harness<'static, DiacoApp>, label: &str) {
     harness.get_by_label(label).scroll_to_me();
@@ -479,12 +517,7 @@ fn exports_write_files_through_the_dialog() {
         ("Robot URDF", "robot.urdf"),
     ];
     for (button, name) in files {
-        dialogs
-            .saves
-            .lock()
-            .unwrap()
-            .push_back(dir.path().join(name));
-        click_in_panel(&mut harness, button);
+        export_to(&mut harness, &dialogs, button, dir.path().join(name));
         let message = harness.state().studio.message.clone();
         assert!(
             dir.path().join(name).exists(),
@@ -509,15 +542,7 @@ fn exports_write_files_through_the_dialog() {
         &diaco::robot::Robot::builtin().unwrap(),
     )
     .unwrap();
-    let simulated = harness
-        .state()
-        .studio
-        .robot
-        .simulation
-        .as_ref()
-        .unwrap()
-        .records
-        .clone();
+    let simulated = simulated_records(&harness);
     assert_eq!(records, simulated, "the CSV holds every record exactly");
 
     // The walk as MCAP, written on a worker thread: one message per record on /joint_states.
@@ -548,16 +573,12 @@ fn exports_write_files_through_the_dialog() {
     assert!(summary.channels.values().all(|c| c.topic != "/map"));
 
     // The log opens again for playback.
-    dialogs
-        .opens
-        .lock()
-        .unwrap()
-        .push_back(dir.path().join("sim.csv"));
-    harness.state_mut().studio.open_simulation_log();
-    harness.run_steps(1);
-    let sim = harness.state().studio.robot.simulation.as_ref().unwrap();
-    assert!(matches!(sim.state, SimState::Loaded(_)));
-    assert_eq!(sim.records, simulated);
+    open_log_and_compare(
+        &mut harness,
+        &dialogs,
+        dir.path().join("sim.csv"),
+        &simulated,
+    );
     // A log has no summary to export.
     dialogs
         .saves
@@ -809,12 +830,7 @@ fn the_robot_picker_walks_a_go1_and_exports_its_own_joint_names() {
     assert!((first.body_m[2] - 0.327).abs() < 0.02, "{:?}", first.body_m);
 
     for (button, name) in [("Gait CSV", "gait.csv"), ("Simulation CSV", "sim.csv")] {
-        dialogs
-            .saves
-            .lock()
-            .unwrap()
-            .push_back(dir.path().join(name));
-        click_in_panel(&mut harness, button);
+        export_to(&mut harness, &dialogs, button, dir.path().join(name));
     }
     let header = |name: &str| {
         std::fs::read_to_string(dir.path().join(name))
@@ -828,29 +844,13 @@ fn the_robot_picker_walks_a_go1_and_exports_its_own_joint_names() {
     assert!(!header("gait.csv").contains("LF_knee"));
     assert!(header("sim.csv").contains(",FL_calf_joint_target_rad,"));
     // The Go1's log, read by its joint names, holds every record and opens for playback.
-    let simulated = harness
-        .state()
-        .studio
-        .robot
-        .simulation
-        .as_ref()
-        .unwrap()
-        .records
-        .clone();
-    dialogs
-        .opens
-        .lock()
-        .unwrap()
-        .push_back(dir.path().join("sim.csv"));
-    harness.state_mut().studio.open_simulation_log();
-    harness.run_steps(1);
-    let sim = harness.state().studio.robot.simulation.as_ref().unwrap();
-    assert!(
-        matches!(sim.state, SimState::Loaded(_)),
-        "{:?}",
-        harness.state().studio.message
+    let simulated = simulated_records(&harness);
+    open_log_and_compare(
+        &mut harness,
+        &dialogs,
+        dir.path().join("sim.csv"),
+        &simulated,
     );
-    assert_eq!(sim.records, simulated);
 
     // Back to ours: its own model and names again, and the Go1's walk is gone.
     pick_robot(&mut harness, "Our robot (default)");

@@ -11,7 +11,7 @@ use serde::Deserialize;
 use serde::de::IgnoredAny;
 use serde_json::json;
 
-use super::table::{csv_text, flag, for_each_named_row};
+use super::table::{csv_text, flag, for_each_named_row, our_joint_name};
 use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
@@ -102,11 +102,6 @@ impl Column {
             Column::Contact(leg) => format!("{leg}_contact"),
         }
     }
-}
-
-/// Our own robot's name of a joint column, `<LEG>_<joint>`.
-fn our_joint_name(leg: Leg, joint: Joint) -> String {
-    format!("{leg}_{joint}")
 }
 
 /// The column names with the joints called `joint_name(leg, joint)`.

@@ -394,7 +394,7 @@ fn link_transform(link: &LinkNode, angle_rad: f64) -> Transform {
     let origin = link.parent_from_joint;
     let mut rotation = DQuat::from_mat3(&origin.matrix3);
     if link.axis != DVec3::ZERO {
-        rotation = rotation * DQuat::from_axis_angle(link.axis, angle_rad);
+        rotation *= DQuat::from_axis_angle(link.axis, angle_rad);
     }
     transform(origin.translation.to_array(), rotation)
 }

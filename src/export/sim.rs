@@ -13,7 +13,7 @@ use std::path::Path;
 
 use serde_json::json;
 
-use super::table;
+use super::table::{self, our_joint_name};
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::map::frame::Frame;
@@ -220,11 +220,6 @@ impl Column {
         }
         Ok(())
     }
-}
-
-/// Our own robot's name of a joint in the CSV, `<LEG>_<joint>`.
-fn our_joint_name(leg: Leg, joint: Joint) -> String {
-    format!("{leg}_{joint}")
 }
 
 /// The column names with the joints called `joint_name(leg, joint)`.

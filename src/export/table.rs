@@ -6,6 +6,7 @@
 use std::fmt::{Display, Write as _};
 
 use crate::file_error::ParseError;
+use crate::robot::{Joint, Leg};
 
 /// The rows of a table that [`csv_text`] is writing: fields are appended one at a time (the
 /// `csv` crate quotes any that need it) and [`CsvRows::end_row`] ends each line.
@@ -242,6 +243,12 @@ pub(crate) fn for_each_named_row(
         }
         row(line, &ordered)
     })
+}
+
+/// Our own robot's name of a joint in the gait and simulation CSVs, `<LEG>_<joint>`
+/// (`RF_knee`); a robot read from a URDF has its own ([`crate::robot::Robot::joint_name`]).
+pub(crate) fn our_joint_name(leg: Leg, joint: Joint) -> String {
+    format!("{leg}_{joint}")
 }
 
 /// A 0/1 column as a flag.
