@@ -136,8 +136,10 @@ pub struct RenderArgs {
     /// Draw this saved path (`diaco plan --out path.json`) instead of planning one.
     #[arg(long, value_name = "FILE")]
     pub path: Option<PathBuf>,
-    /// A robot model file (`format: "diaco-robot"`) instead of the built-in one.
-    #[arg(long, value_name = "FILE")]
+    /// The robot instead of the built-in one: a model file (`format: "diaco-robot"`) or a
+    /// shipped robot (go1, a1, anymal_c), drawn as its URDF's links; a --sim or --gait file of
+    /// a URDF robot is read by that robot's joint names.
+    #[arg(long, value_name = "FILE|NAME")]
     pub robot: Option<PathBuf>,
     /// The time shown, seconds (clamped to the log).
     #[arg(
