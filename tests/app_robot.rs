@@ -125,6 +125,44 @@ fn with_a_planned_walk() -> Harness<'static, DiacoApp> {
     harness
 }
 
+/// The records of the simulation on screen.
+fn simulated_records(harness: &Harness<'static, DiacoApp>) -> Vec<diaco::sim::Record> {
+    let simulation = harness.state().studio.robot.simulation.as_ref();
+    simulation.unwrap().records.clone()
+}
+
+/// Presses the export button `button`, the dialog answering `path`.
+fn export_to(
+    harness: &mut Harness<'static, DiacoApp>,
+    dialogs: &ScriptedDialogs,
+    button: &str,
+    path: std::path::PathBuf,
+) {
+    dialogs.saves.lock().unwrap().push_back(path);
+    click_in_panel(harness, button);
+}
+
+/// Opens the simulation log `path` through the File menu's dialog and checks that it plays
+/// back exactly the records `simulated`.
+fn open_log_and_compare(
+    harness: &mut Harness<'static, DiacoApp>,
+    dialogs: &ScriptedDialogs,
+    path: std::path::PathBuf,
+    simulated: &[diaco::sim::Record],
+) {
+    dialogs.opens.lock().unwrap().push_back(path);
+    harness.state_mut().studio.open_simulation_log();
+    harness.run_steps(1);
+    let studio = &harness.state().studio;
+    let sim = studio.robot.simulation.as_ref().unwrap();
+    assert!(
+        matches!(sim.state, SimState::Loaded(_)),
+        "{:?}",
+        studio.message
+    );
+    assert_eq!(sim.records, simulated);
+}
+
 /// Scrolls the panel to the button labelled `label` and clicks it.
 fn click_in_panel(harness: &mut Harness<'static, DiacoApp>, label: &str) {
     harness.get_by_label(label).scroll_to_me();
@@ -479,12 +517,7 @@ fn exports_write_files_through_the_dialog() {
         ("Robot URDF", "robot.urdf"),
     ];
     for (button, name) in files {
-        dialogs
-            .saves
-            .lock()
-            .unwrap()
-            .push_back(dir.path().join(name));
-        click_in_panel(&mut harness, button);
+        export_to(&mut harness, &dialogs, button, dir.path().join(name));
         let message = harness.state().studio.message.clone();
         assert!(
             dir.path().join(name).exists(),
@@ -506,17 +539,10 @@ fn exports_write_files_through_the_dialog() {
     let records = diaco::export::sim::read_sim_csv(
         &dir.path().join("sim.csv"),
         &diaco::map::frame::Frame::IDENTITY,
+        &diaco::robot::Robot::builtin().unwrap(),
     )
     .unwrap();
-    let simulated = harness
-        .state()
-        .studio
-        .robot
-        .simulation
-        .as_ref()
-        .unwrap()
-        .records
-        .clone();
+    let simulated = simulated_records(&harness);
     assert_eq!(records, simulated, "the CSV holds every record exactly");
 
     // The walk as MCAP, written on a worker thread: one message per record on /joint_states.
@@ -547,16 +573,12 @@ fn exports_write_files_through_the_dialog() {
     assert!(summary.channels.values().all(|c| c.topic != "/map"));
 
     // The log opens again for playback.
-    dialogs
-        .opens
-        .lock()
-        .unwrap()
-        .push_back(dir.path().join("sim.csv"));
-    harness.state_mut().studio.open_simulation_log();
-    harness.run_steps(1);
-    let sim = harness.state().studio.robot.simulation.as_ref().unwrap();
-    assert!(matches!(sim.state, SimState::Loaded(_)));
-    assert_eq!(sim.records, simulated);
+    open_log_and_compare(
+        &mut harness,
+        &dialogs,
+        dir.path().join("sim.csv"),
+        &simulated,
+    );
     // A log has no summary to export.
     dialogs
         .saves
@@ -771,4 +793,68 @@ fn a_new_map_clears_the_walk_of_the_old_one_and_keeps_the_steering_experiment() 
     harness.state_mut().studio.replace_document(other());
     harness.run_steps(2);
     assert!(harness.state().studio.robot.simulation.is_some());
+}
+
+/// Picks `title` in the Robot tab's robot picker.
+fn pick_robot(harness: &mut Harness<'static, DiacoApp>, title: &str) {
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::ComboBox, "Robot")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_label(title).click();
+    harness.run_steps(2);
+}
+
+#[test]
+fn the_robot_picker_walks_a_go1_and_exports_its_own_joint_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let dialogs = ScriptedDialogs::default();
+    let mut harness = harness(diaco::map::default_map().unwrap(), dialogs.clone());
+    open_robot_tab(&mut harness);
+    pick_robot(&mut harness, "Unitree Go1");
+    let robot = harness.state().studio.robot.robot.as_ref().unwrap();
+    assert_eq!(robot.title(), "Unitree Go1");
+    simulate_steering(&mut harness, 2.5);
+    let studio = &harness.state().studio;
+    let gait = studio.robot.current_gait().unwrap();
+    assert_eq!(gait.plan.robot().title(), "Unitree Go1");
+    // Planned as `diaco gait --robot go1` plans it: the stride and step scaled to its legs.
+    let scaled = diaco::gait::GaitParams::default().scaled_for(gait.plan.robot());
+    assert_eq!(gait.plan.params(), &scaled);
+    assert!(gait.plan.params().step_height_m < 0.06);
+    let sim = studio.robot.simulation.as_ref().unwrap();
+    let summary = sim.summary().expect("the run finished");
+    assert_eq!(summary.status, Status::Completed);
+    // The Go1 stands at its own height, not ours (0.45 m).
+    let first = sim.records.first().unwrap();
+    assert!((first.body_m[2] - 0.327).abs() < 0.02, "{:?}", first.body_m);
+
+    for (button, name) in [("Gait CSV", "gait.csv"), ("Simulation CSV", "sim.csv")] {
+        export_to(&mut harness, &dialogs, button, dir.path().join(name));
+    }
+    let header = |name: &str| {
+        std::fs::read_to_string(dir.path().join(name))
+            .unwrap()
+            .lines()
+            .next()
+            .unwrap()
+            .to_owned()
+    };
+    assert!(header("gait.csv").contains(",FL_calf_joint,"));
+    assert!(!header("gait.csv").contains("LF_knee"));
+    assert!(header("sim.csv").contains(",FL_calf_joint_target_rad,"));
+    // The Go1's log, read by its joint names, holds every record and opens for playback.
+    let simulated = simulated_records(&harness);
+    open_log_and_compare(
+        &mut harness,
+        &dialogs,
+        dir.path().join("sim.csv"),
+        &simulated,
+    );
+
+    // Back to ours: its own model and names again, and the Go1's walk is gone.
+    pick_robot(&mut harness, "Our robot (default)");
+    let robot = &harness.state().studio.robot;
+    assert!(robot.robot.as_ref().unwrap().imported.is_none());
+    assert!(robot.simulation.is_none());
 }

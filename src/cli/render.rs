@@ -136,8 +136,10 @@ pub struct RenderArgs {
     /// Draw this saved path (`diaco plan --out path.json`) instead of planning one.
     #[arg(long, value_name = "FILE")]
     pub path: Option<PathBuf>,
-    /// A robot model file (`format: "diaco-robot"`) instead of the built-in one.
-    #[arg(long, value_name = "FILE")]
+    /// The robot instead of the built-in one: a model file (`format: "diaco-robot"`) or a
+    /// shipped robot (go1, a1, anymal_c), drawn as its URDF's links; a --sim or --gait file of
+    /// a URDF robot is read by that robot's joint names.
+    #[arg(long, value_name = "FILE|NAME")]
     pub robot: Option<PathBuf>,
     /// The time shown, seconds (clamped to the log).
     #[arg(
@@ -214,8 +216,10 @@ pub fn run(args: &RenderArgs) -> Result<(), CliError> {
         .route(&map, args.path.as_deref(), false, footprint)?
         .cells(&map)?;
     let trajectory = match (&args.sim, &args.gait) {
-        (Some(sim), _) => Trajectory::Recorded(read_sim_csv(sim, &map.frame())?.into()),
-        (None, Some(gait)) => Trajectory::Planned(read_gait_csv(gait, &map.frame())?.into()),
+        (Some(sim), _) => Trajectory::Recorded(read_sim_csv(sim, &map.frame(), &robot)?.into()),
+        (None, Some(gait)) => {
+            Trajectory::Planned(read_gait_csv(gait, &map.frame(), &robot)?.into())
+        }
         (None, None) => Trajectory::Planned(
             plan_along_path(&robot, &params, &map, &cells)?
                 .timeline()?
