@@ -373,7 +373,10 @@ fn architecture_names_every_source_file_and_no_file_that_is_gone() {
         }
     };
     let missing: Vec<&String> = files.iter().filter(|file| !named(file)).collect();
-    assert!(missing.is_empty(), "ARCHITECTURE.md does not name {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "ARCHITECTURE.md does not name {missing:?}"
+    );
     // Every file name the page gives in backticks is a file of src/ (or of the repository).
     let names: std::collections::BTreeSet<String> = files
         .iter()
@@ -389,5 +392,8 @@ fn architecture_names_every_source_file_and_no_file_that_is_gone() {
             !names.contains(name) && !repo(quoted).exists()
         })
         .collect();
-    assert!(stale.is_empty(), "ARCHITECTURE.md names files that are gone: {stale:?}");
+    assert!(
+        stale.is_empty(),
+        "ARCHITECTURE.md names files that are gone: {stale:?}"
+    );
 }

@@ -79,44 +79,19 @@ impl Colony<'_> {
         observer: &mut impl MoveObserver,
     ) -> (bool, usize) {
         let mut stride = self.begin_walk::<LOOP>(scratch);
-        let reached = self.walk_from::<BANDED, EDGES, LOOP>(
-            weights,
-            cells,
-            scratch,
-            rng,
-            &mut stride,
-            observer,
-        );
-        (reached, stride.steps)
-    }
-
-    /// Walks the ant at `stride` on until it stops: whether it reached the goal.
-    #[inline(never)]
-    fn walk_from<const BANDED: bool, const EDGES: bool, const LOOP: bool>(
-        &self,
-        weights: &Weights,
-        cells: &(impl CellWeights + ?Sized),
-        scratch: &mut AntScratch,
-        rng: &mut Pcg32,
-        stride: &mut Stride,
-        observer: &mut impl MoveObserver,
-    ) -> bool {
-        let (mut local_rng, mut at) = (rng.clone(), *stride);
-        let reached = loop {
+        loop {
             let stop = self.step::<BANDED, EDGES, LOOP>(
                 weights,
                 cells,
                 scratch,
-                &mut local_rng,
-                &mut at,
+                rng,
+                &mut stride,
                 observer,
             );
             if let Some(reached) = stop {
-                break reached;
+                return (reached, stride.steps);
             }
-        };
-        (*rng, *stride) = (local_rng, at);
-        reached
+        }
     }
 
     /// Walks the ants `ants` with this iteration's `weights` (on the run's pheromone `tau`),
@@ -197,14 +172,24 @@ impl Colony<'_> {
                     break (one, two);
                 }
             };
-            let walk_on = |stop: Option<bool>,
-                           scratch: &mut AntScratch,
-                           rng: &mut Pcg32,
-                           at: &mut Stride| {
-                stop.unwrap_or_else(|| {
-                    self.walk_from::<BANDED, EDGES, LOOP>(weights, cells, scratch, rng, at, &mut ())
-                })
-            };
+            let walk_on =
+                |stop: Option<bool>, scratch: &mut AntScratch, rng: &mut Pcg32, at: &mut Stride| {
+                    stop.unwrap_or_else(|| {
+                        loop {
+                            let stop = self.step::<BANDED, EDGES, LOOP>(
+                                weights,
+                                cells,
+                                scratch,
+                                rng,
+                                at,
+                                &mut (),
+                            );
+                            if let Some(reached) = stop {
+                                break reached;
+                            }
+                        }
+                    })
+                };
             let reached = walk_on(first_stop, first_scratch, &mut first_rng, &mut first_at);
             finished(reached, first_at.steps, first_scratch);
             let reached = walk_on(second_stop, second_scratch, &mut second_rng, &mut second_at);
