@@ -386,7 +386,7 @@ fn architecture_names_every_source_file_and_no_file_that_is_gone() {
         .split('`')
         .skip(1)
         .step_by(2)
-        .filter(|quoted| quoted.ends_with(".rs") && !quoted.contains(' '))
+        .filter(|quoted| quoted.ends_with(".rs") && !quoted.contains([' ', '<']))
         .filter(|quoted| {
             let name = quoted.rsplit('/').next().unwrap_or(quoted);
             !names.contains(name) && !repo(quoted).exists()
