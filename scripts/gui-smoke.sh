@@ -152,11 +152,11 @@ path_file=$(exported "$exports/*-path.json" "path JSON")
 grep -q '"cells"' "$path_file" || { echo "error: $path_file holds no cells" >&2; exit 1; }
 still_running "after the path export"
 
-# The Robot tab by keyboard; the steering preset button sits under the panel's heading.
+# The Robot tab by keyboard; the steering preset button sits under the robot picker.
 DISPLAY="$display" xdotool windowfocus "$window" 2>/dev/null || true
 DISPLAY="$display" xdotool key ctrl+3
 sleep 1
-click "${DIACO_STEERING_X:-127}" "${DIACO_STEERING_Y:-85}"
+click "${DIACO_STEERING_X:-127}" "${DIACO_STEERING_Y:-107}"
 # The gait is checked in the background; then File ▸ Export gait CSV… through the dialog.
 sleep 3
 click "${DIACO_FILE_X:-18}" "${DIACO_FILE_Y:-12}"
