@@ -237,7 +237,8 @@ pub struct ColonyRun<'colony, 'map> {
     next_iteration: usize,
     tau: Vec<f64>,
     deposit: Vec<f64>,
-    /// `η^β(k)` of a straight and a diagonal step onto each cell.
+    /// `η^β(k)` of a straight and a diagonal step onto each cell (empty when the weights are
+    /// computed a tile at a time).
     eta_pow: Vec<[f64; 2]>,
     eta_beta: f64,
     /// This iteration's transition weights.
@@ -302,7 +303,12 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             next_iteration: 0,
             tau: colony.initial_tau.clone(),
             deposit: vec![0.0; cells],
-            eta_pow: vec![[0.0; 2]; cells],
+            // A tiled run computes η^β inside its tiles and keeps no copy of it.
+            eta_pow: if tiled {
+                Vec::new()
+            } else {
+                vec![[0.0; 2]; cells]
+            },
             eta_beta: f64::NAN,
             weights: Weights {
                 per_cell: if tiled {
@@ -1294,6 +1300,7 @@ mod tests {
             );
             whole.weights.tiles = None;
             whole.weights.per_cell = vec![[0.0; 2]; map.len()];
+            whole.eta_pow = vec![[0.0; 2]; map.len()];
             let whole = whole.finish();
             assert!(tiled.ant_steps > 0, "{name}");
             assert_eq!(tiled, whole, "{name}");

@@ -235,9 +235,11 @@ pub fn diaco_plus_help() -> String {
 /// Every switch by name in [`Switch::ALL`] order, a variant only when it is on.
 impl Serialize for Switches {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut fields = serializer.serialize_struct("Switches", Switch::ALL.len())?;
+        let written = |switch: Switch| self.get(switch) || !Switch::VARIANTS.contains(&switch);
+        let count = Switch::ALL.into_iter().filter(|&s| written(s)).count();
+        let mut fields = serializer.serialize_struct("Switches", count)?;
         for switch in Switch::ALL {
-            if self.get(switch) || !Switch::VARIANTS.contains(&switch) {
+            if written(switch) {
                 fields.serialize_field(switch.name(), &self.get(switch))?;
             } else {
                 fields.skip_field(switch.name())?;
