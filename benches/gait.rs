@@ -14,7 +14,7 @@ use diaco::plan::astar::astar;
 use diaco::robot::{Leg, Robot, Vec3};
 
 fn avoidance_plan(c: &mut Criterion) {
-    let (Ok(robot), Ok(map)) = (Robot::builtin(), preset::avoidance_map()) else {
+    let (Ok(robot), Ok(map)) = (Robot::builtin(), diaco::map::examples::avoidance_map()) else {
         return;
     };
     let Some(path) = astar(&map, map.start(), map.goal(), MoveRule::NoCornerCutting) else {

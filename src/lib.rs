@@ -14,6 +14,7 @@ pub mod file_error;
 pub mod fsutil;
 pub mod fuzz;
 pub mod gait;
+pub mod json_file;
 pub mod map;
 pub mod path;
 pub mod plan;

@@ -468,8 +468,8 @@ struct ViewApp {
 impl eframe::App for ViewApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         egui::CentralPanel::default().show(ui, |ui| {
-            diaco::render::egui_view::follow_checkbox_ui(ui, &self.scene, &mut self.camera);
-            diaco::render::egui_view::scene_view(ui, &self.scene, &mut self.camera);
+            diaco::app::ui::scene_view::follow_checkbox_ui(ui, &self.scene, &mut self.camera);
+            diaco::app::ui::scene_view::scene_view(ui, &self.scene, &mut self.camera);
         });
     }
 }

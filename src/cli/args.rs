@@ -7,7 +7,7 @@ use clap::Args;
 
 use crate::file_error::FileError;
 use crate::gait::GaitParams;
-use crate::gait::preset::{self, Preset};
+use crate::gait::preset::Preset;
 use crate::map::clearance::Inflation;
 use crate::map::formats::{LoadOptions, load_map};
 use crate::map::{Cell, GridMap};
@@ -245,7 +245,7 @@ impl WalkArgs {
     pub fn map_or_avoidance(&self) -> Result<GridMap, CliError> {
         match self.load_map()? {
             Some(map) => Ok(map),
-            None => preset::avoidance_map().map_err(|e| {
+            None => crate::map::examples::avoidance_map().map_err(|e| {
                 CliError::Failed(format!(
                     "the avoidance preset's built-in map is invalid: {e}"
                 ))

@@ -17,7 +17,7 @@ use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::fsutil::read_text;
 use crate::gait::{BodyPose, GaitParams, GaitPlan, GaitSample, MAX_SAMPLES, Motion, Pair};
-use crate::map::formats::diaco_json::{json_error, parse_tagged, pretty_text};
+use crate::json_file::{json_error, parse_tagged, pretty_text};
 use crate::map::frame::Frame;
 use crate::path::{PathMetrics, Waypoint};
 use crate::robot::{Joint, Leg, Robot};
@@ -758,7 +758,7 @@ mod tests {
 
     /// The plan of the avoidance preset along the A* route of its map.
     fn route_plan(robot: &Robot) -> GaitPlan {
-        let map = preset::avoidance_map().unwrap();
+        let map = crate::map::examples::avoidance_map().unwrap();
         let rule = crate::map::MoveRule::default();
         let cells = crate::plan::astar::astar(&map, map.start(), map.goal(), rule)
             .unwrap()

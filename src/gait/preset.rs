@@ -4,17 +4,10 @@ use super::params::GaitParams;
 use super::plan::{Builder, GaitPlan};
 use super::pose::BodyPose;
 use super::{GaitError, Pair};
-use crate::file_error::ParseError;
-use crate::map::GridMap;
-use crate::map::formats::diaco_json;
 use crate::robot::Robot;
 
 /// The default total turn of the `steering` preset, in degrees: four cycles of 22.5°.
 pub const STEERING_TURN_DEG: f64 = 90.0;
-
-/// The map the `avoidance` preset walks by default, `maps/liu2017-20x20.json` (20 × 20, 1 m
-/// cells), built into the binary.
-pub const AVOIDANCE_MAP_JSON: &str = include_str!("../../maps/liu2017-20x20.json");
 
 /// A named experiment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -79,11 +72,6 @@ pub fn steering(robot: &Robot, params: &GaitParams, turn_rad: f64) -> Result<Gai
     Ok(builder.finish(Vec::new(), None))
 }
 
-/// The default map of the `avoidance` preset.
-pub fn avoidance_map() -> Result<GridMap, ParseError> {
-    diaco_json::parse(AVOIDANCE_MAP_JSON)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -123,7 +111,7 @@ mod tests {
     #[test]
     fn avoidance_walks_the_default_map_from_start_to_goal_within_the_joint_limits() {
         let robot = Robot::builtin().unwrap();
-        let map = avoidance_map().unwrap();
+        let map = crate::map::examples::avoidance_map().unwrap();
         assert_eq!(
             (map.width(), map.height(), map.cell_size_m()),
             (20, 20, 1.0)

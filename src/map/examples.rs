@@ -26,13 +26,22 @@ impl Example {
     }
 }
 
+/// The map the app opens on and the gait's `avoidance` preset walks: Liu et al. (2017),
+/// `maps/liu2017-20x20.json` (20 × 20, 1 m cells).
+pub const DEFAULT: Example = Example {
+    label: "Liu 2017 (20×20)",
+    about: "The map of Liu et al. (2017), reference [25] of the paper; the default map.",
+    json: include_str!("../../maps/liu2017-20x20.json"),
+};
+
+/// The map the gait's `avoidance` preset walks when no map is given: [`DEFAULT`].
+pub fn avoidance_map() -> Result<GridMap, ParseError> {
+    DEFAULT.load()
+}
+
 /// Every shipped map, small ones first.
 pub const EXAMPLES: [Example; 11] = [
-    Example {
-        label: "Liu 2017 (20×20)",
-        about: "The map of Liu et al. (2017), reference [25] of the paper; the default map.",
-        json: include_str!("../../maps/liu2017-20x20.json"),
-    },
+    DEFAULT,
     Example {
         label: "Classic MATLAB (20×20)",
         about: "The map of the widely used MATLAB grid ACO code.",

@@ -21,12 +21,9 @@ pub use grid::{
 };
 
 /// The built-in default map (Liu et al. 2017, 20×20), embedded in the binary so the app and
-/// the CLI always have a map to open.
-pub const DEFAULT_MAP_JSON: &str = include_str!("../../maps/liu2017-20x20.json");
-
-/// The built-in default map, parsed.
+/// the CLI always have a map to open: [`examples::DEFAULT`].
 pub fn default_map() -> Result<GridMap, ParseError> {
-    formats::diaco_json::parse(DEFAULT_MAP_JSON)
+    examples::DEFAULT.load()
 }
 
 /// Maps drawn as text for unit tests: `.` free, `@` obstacle, one string per row.

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
-use crate::map::formats::diaco_json::{json_error, parse_tagged, pretty_text};
+use crate::json_file::{json_error, parse_tagged, pretty_text};
 use crate::map::{Cell, GridMap};
 use crate::path::{Waypoint, waypoints};
 use crate::plan::GridPath;

@@ -17,6 +17,7 @@ use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::map::GridMap;
+use crate::json_file;
 use crate::map::formats::diaco_json;
 
 use super::GridPath;
@@ -125,13 +126,13 @@ impl RunFile {
             ant_steps: self.result.ant_steps,
             history,
         };
-        diaco_json::pretty_text(&stored)
+        json_file::pretty_text(&stored)
     }
 
     /// Reads a run file's text; other formats and other versions are refused with the reason.
     pub fn from_json(text: &str) -> Result<Self, ParseError> {
         let stored: Stored<Box<serde_json::value::RawValue>> =
-            diaco_json::parse_tagged(text, FORMAT_TAG, VERSION)?;
+            json_file::parse_tagged(text, FORMAT_TAG, VERSION)?;
         stored
             .parameters
             .validate()

@@ -17,15 +17,14 @@
 //! let mut scene = Scene3d::new(&map, &path_cells);
 //! let mut camera = Camera::overview(&scene);
 //!
-//! // Every frame, in the tab's UI:
+//! // Every frame, in the tab's UI (the app's widget around it, with the mouse on the
+//! // camera, is `app::ui::scene_view`):
 //! scene.show(&robot, motion, t_s);        // the robot and the trail at time t
-//! follow_checkbox_ui(ui, &scene, &mut camera);
-//! let response = scene_view(ui, &scene, &mut camera);
+//! let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+//! let drawn = paint_scene(ui, rect, response.id, &scene, &camera);
 //! ```
 //!
-//! Mouse: drag with the primary button to orbit, with the secondary or middle button (or
-//! shift + primary) to pan, scroll or pinch to zoom; double-click returns to the overview.
-//! Without wgpu (`install` returned `false`) the view shows a line of text instead.
+//! Without wgpu (`install` returned `false`) [`paint_scene`] draws nothing and says so.
 
 use std::collections::HashMap;
 
@@ -39,11 +38,6 @@ use super::scene3d::Scene3d;
 
 /// The composite shader source.
 pub const COMPOSITE_SHADER: &str = include_str!("../../shaders/composite.wgsl");
-
-/// Degrees of orbit per point dragged.
-const ORBIT_DEG_PER_POINT: f64 = 0.3;
-/// Zoom per point scrolled: the distance scales by `exp(-points × this)`.
-const ZOOM_PER_POINT: f64 = 0.002;
 
 /// The key under which [`install`] records that the 3D view can draw.
 fn installed_key() -> egui::Id {
@@ -142,69 +136,21 @@ pub fn install(cc: &eframe::CreationContext<'_>, egui_msaa_samples: u32) -> bool
     true
 }
 
-/// A checkbox that switches the follow camera on and off.
-pub fn follow_checkbox_ui(ui: &mut egui::Ui, scene: &Scene3d, camera: &mut Camera) {
-    let mut follow = camera.follow;
-    if ui
-        .checkbox(&mut follow, "Follow robot")
-        .on_hover_text("Keep the camera behind the body (F in the Robot tab)")
-        .changed()
-    {
-        camera.set_follow(scene, follow);
-    }
-}
-
-/// Applies the mouse to the camera: orbit, pan, zoom, double-click for the overview.
-fn camera_input(ui: &egui::Ui, response: &egui::Response, scene: &Scene3d, camera: &mut Camera) {
-    let delta = response.drag_delta();
-    let shift = ui.input(|i| i.modifiers.shift);
-    let height = f64::from(response.rect.height().max(1.0));
-    let panning = response.dragged_by(egui::PointerButton::Secondary)
-        || response.dragged_by(egui::PointerButton::Middle)
-        || (shift && response.dragged_by(egui::PointerButton::Primary));
-    if panning {
-        camera.pan_by(
-            scene,
-            -f64::from(delta.x) / height,
-            f64::from(delta.y) / height,
-        );
-    } else if response.dragged_by(egui::PointerButton::Primary) {
-        camera.orbit_by(
-            -f64::from(delta.x) * ORBIT_DEG_PER_POINT,
-            f64::from(delta.y) * ORBIT_DEG_PER_POINT,
-        );
-    }
-    if response.hovered() {
-        let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-        let factor = (-f64::from(scroll) * ZOOM_PER_POINT).exp() / f64::from(pinch);
-        if factor != 1.0 {
-            camera.zoom_by(factor);
-        }
-    }
-    if response.double_clicked() {
-        *camera = Camera::overview(scene);
-    }
-}
-
-/// Shows `scene` through `camera` in all the space the `ui` has left, handling the mouse.
-pub fn scene_view(ui: &mut egui::Ui, scene: &Scene3d, camera: &mut Camera) -> egui::Response {
-    let (rect, response) =
-        ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
-    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "3D view"));
-    camera_input(ui, &response, scene, camera);
+/// Paints `scene` through `camera` into `rect` of the `ui` as the view `id` (one set of GPU
+/// targets per id). Returns `false`, painting nothing, when [`install`] found no wgpu.
+pub fn paint_scene(
+    ui: &egui::Ui,
+    rect: egui::Rect,
+    id: egui::Id,
+    scene: &Scene3d,
+    camera: &Camera,
+) -> bool {
     let installed = ui
         .ctx()
         .data(|data| data.get_temp::<bool>(installed_key()))
         .unwrap_or(false);
     if !installed {
-        ui.painter().text(
-            rect.center(),
-            egui::Align2::CENTER_CENTER,
-            "The 3D view needs the wgpu renderer.",
-            egui::FontId::proportional(14.0),
-            ui.visuals().weak_text_color(),
-        );
-        return response;
+        return false;
     }
     let pixels_per_point = ui.ctx().pixels_per_point();
     let side = |points: f32| ((points * pixels_per_point).round() as u32).clamp(1, MAX_SIDE_PX);
@@ -212,14 +158,14 @@ pub fn scene_view(ui: &mut egui::Ui, scene: &Scene3d, camera: &mut Camera) -> eg
     // The markers' and lines' floors are in points, as the rest of the UI.
     let pixels = camera.pixel_scale(scene, side(rect.height() / pixels_per_point));
     let callback = SceneCallback {
-        id: response.id,
+        id,
         globals: frame_globals(scene, camera, size),
         mesh: mesh::build(scene, &pixels),
         size,
     };
     ui.painter()
         .add(egui_wgpu::Callback::new_paint_callback(rect, callback));
-    response
+    true
 }
 
 /// One frame of one view: its triangles and uniforms, made on the UI thread.

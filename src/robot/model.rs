@@ -12,7 +12,7 @@ use super::leg::{Joint, Leg};
 use super::vec3::Vec3;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil::read_text;
-use crate::map::formats::diaco_json::parse_tagged;
+use crate::json_file::parse_tagged;
 
 use super::ranges::{
     BODY_MASS_KG, DAMPING_N_S_PER_M, JOINT_ANGLE_RAD, KNEE_BEND_RAD, LENGTH_M, PART_MASS_KG,

@@ -20,6 +20,7 @@ use serde::{Deserialize, Serialize};
 use crate::app::planning::{LowerView, PaneConfig, StatsRow};
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
+use crate::json_file;
 use crate::map::formats::diaco_json;
 use crate::map::{Cell, GridMap};
 use crate::plan::batch::SEEDS;
@@ -116,14 +117,14 @@ impl Lesson {
             shown_below: self.shown_below,
             statistics: self.statistics.clone(),
         };
-        diaco_json::pretty_text(&stored)
+        json_file::pretty_text(&stored)
     }
 
     /// Reads a lesson's text; other formats, other versions, bad parameters and cells off the
     /// map are refused with the reason.
     pub fn from_json(text: &str) -> Result<Self, ParseError> {
         let stored: Stored<Box<serde_json::value::RawValue>> =
-            diaco_json::parse_tagged(text, FORMAT_TAG, VERSION)?;
+            json_file::parse_tagged(text, FORMAT_TAG, VERSION)?;
         let map = diaco_json::parse(stored.map.get())
             .map_err(|e| ParseError::whole(format!("\"map\": {e}")))?;
         for pane in &stored.panes {

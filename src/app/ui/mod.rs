@@ -17,6 +17,7 @@ pub mod robot_panel;
 pub mod robot_plots;
 pub mod robot_view;
 pub mod scene;
+pub mod scene_view;
 pub mod slide_parts;
 pub mod slides;
 pub mod status;

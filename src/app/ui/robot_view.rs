@@ -12,7 +12,7 @@ use crate::app::robot::channels::thin_track;
 use crate::app::studio::Studio;
 use crate::map::GridMap;
 use crate::map::frame::Frame;
-use crate::render::egui_view::{follow_checkbox_ui, scene_view};
+use super::scene_view::{follow_checkbox_ui, scene_view};
 use crate::robot::{Leg, Robot};
 use crate::walk::WalkState;
 

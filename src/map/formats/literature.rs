@@ -4,7 +4,7 @@
 use serde::Deserialize;
 use serde::de::IgnoredAny;
 
-use super::diaco_json::json_error;
+use crate::json_file::json_error;
 use crate::file_error::ParseError;
 use crate::map::{GridMap, check_size};
 
