@@ -1,13 +1,16 @@
 //! The eframe application: lays out the panels, routes keyboard shortcuts, dropped files and
 //! the close button, keeps playback and autosave ticking, and persists settings.
 
+mod settings;
 mod shortcuts;
+
+pub use settings::Settings;
+use settings::SETTINGS_KEY;
 
 use std::time::{Duration, Instant};
 
 use crate::app::dialogs::DialogPurpose;
 use crate::app::editor::{Pending, Tool};
-use crate::app::planning::Algorithm;
 use crate::app::studio::{INFO_SHOWN, Studio};
 use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
 use crate::app::ui::file_dialog::InAppDialog;
@@ -25,11 +28,7 @@ use crate::app::ui::status::{messages_window_ui, status_bar_ui};
 use crate::app::ui::timeline::{robot_timeline_ui, timeline_ui};
 use crate::app::ui::toolbar::toolbar_ui;
 use crate::plan::params::configuration_name;
-use crate::render::layers::LayerSet;
 use crate::render::raster::{fit_cell_px, rasterise};
-
-/// The key under which settings persist between launches.
-const SETTINGS_KEY: &str = "diaco-studio-settings";
 
 /// How much presentation mode enlarges everything.
 const PRESENTATION_ZOOM: f32 = 1.5;
@@ -37,40 +36,6 @@ const PRESENTATION_ZOOM: f32 = 1.5;
 pub const PRESENTATION_TEXT: egui::Color32 = egui::Color32::from_gray(240);
 /// How often unsaved changes are written to the autosave file.
 const AUTOSAVE_EVERY: Duration = Duration::from_secs(20);
-
-/// What persists between launches.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Settings {
-    /// Recently opened files, newest first.
-    pub recent: Vec<std::path::PathBuf>,
-    /// The layers switched on.
-    pub layers: LayerSet,
-    /// The chosen tool.
-    pub tool: Tool,
-    /// Brush radius.
-    pub brush: usize,
-    /// The chosen planner.
-    pub algorithm: Algorithm,
-    /// The seed.
-    pub seed: u64,
-    /// Playback speed (iterations per second).
-    pub speed: f64,
-    /// The Robot tab's playback speed, times real time (absent in older settings: 1).
-    #[serde(default = "real_time")]
-    pub robot_speed: f64,
-    /// Whether the Robot tab's playback loops.
-    #[serde(default)]
-    pub robot_loop: bool,
-    /// The zoom chosen before presentation mode, when the app was closed while presenting
-    /// (egui keeps the enlarged zoom; the next start puts this one back).
-    #[serde(default)]
-    pub zoom_before_presentation: Option<f32>,
-}
-
-/// Playback at real time, for settings saved before the Robot tab.
-fn real_time() -> f64 {
-    1.0
-}
 
 /// The main views.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -113,31 +78,16 @@ pub struct DiacoApp {
     pub show_frame_time: bool,
     /// The compare view's slide exports.
     slides: SlideShots,
-    /// The zoom before presentation mode, while it is on.
+    /// The zoom before presentation mode, while it is on (restored from the settings when the
+    /// app was closed while presenting, and put back at the first frame).
     zoom_before_presentation: Option<f32>,
-    /// The zoom to put back at the first frame: the app was closed while presenting.
-    zoom_to_restore: Option<f32>,
 }
 
 impl DiacoApp {
     /// An app around `studio`, restoring settings from `storage` when given.
     pub fn new(mut studio: Studio, storage: Option<&dyn eframe::Storage>) -> Self {
-        let mut zoom_to_restore = None;
-        if let Some(settings) = storage.and_then(|s| eframe::get_value::<Settings>(s, SETTINGS_KEY))
-        {
-            studio.recent = settings.recent;
-            studio.layers = settings.layers;
-            studio.tool = settings.tool;
-            studio.brush = settings.brush;
-            studio.planner.algorithm = settings.algorithm;
-            studio.planner.seed = settings.seed;
-            studio.timeline.speed = settings.speed;
-            studio.robot.playback.speed = settings.robot_speed;
-            studio.robot.playback.looping = settings.robot_loop;
-            zoom_to_restore = settings.zoom_before_presentation;
-        }
         studio.check_recovery();
-        Self {
+        let mut app = Self {
             studio,
             tab: Tab::default(),
             canvas: MapCanvas::default(),
@@ -156,29 +106,17 @@ impl DiacoApp {
             show_frame_time: false,
             slides: SlideShots::default(),
             zoom_before_presentation: None,
-            zoom_to_restore,
+        };
+        if let Some(settings) = storage.and_then(|s| eframe::get_value::<Settings>(s, SETTINGS_KEY))
+        {
+            settings.apply(&mut app);
         }
+        app
     }
 
     /// The editor's map canvas (where each cell is on screen).
     pub fn canvas(&self) -> &MapCanvas {
         &self.canvas
-    }
-
-    fn settings(&self) -> Settings {
-        let s = &self.studio;
-        Settings {
-            recent: s.recent.clone(),
-            layers: s.layers,
-            tool: s.tool,
-            brush: s.brush,
-            algorithm: s.planner.algorithm,
-            seed: s.planner.seed,
-            speed: s.timeline.speed,
-            robot_speed: s.robot.playback.speed,
-            robot_loop: s.robot.playback.looping,
-            zoom_before_presentation: self.zoom_before_presentation,
-        }
     }
 
     fn prompts_ui(&mut self, ctx: &egui::Context) {
@@ -357,9 +295,6 @@ impl DiacoApp {
     /// Presentation mode: on, the fonts grow by [`PRESENTATION_ZOOM`] (over the zoom chosen
     /// before) and every map view is refitted; off, the zoom chosen before comes back.
     fn apply_presentation(&mut self, ctx: &egui::Context) {
-        if let Some(zoom) = self.zoom_to_restore.take() {
-            ctx.set_zoom_factor(zoom);
-        }
         let wanted = self.studio.compare.presentation;
         let before = match (wanted, self.zoom_before_presentation) {
             (true, None) => {
@@ -574,7 +509,7 @@ impl eframe::App for DiacoApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, SETTINGS_KEY, &self.settings());
+        eframe::set_value(storage, SETTINGS_KEY, &Settings::of(self));
     }
 
     fn on_exit(&mut self) {
