@@ -1758,3 +1758,53 @@ fn the_paper_example_opens_aco_against_diaco_with_its_card() {
         );
     }
 }
+
+/// Ctrl+Shift+P opens the command palette; what is typed there filters the command table (and
+/// no letter reaches the editor's tool keys), ↓ and Enter run the command found, and the
+/// palette closes. The menus show the keys of the same table.
+#[test]
+fn the_command_palette_runs_a_command_found_by_typing_its_name() {
+    use diaco::app::ui::palette::PALETTE_LABEL;
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    let tool = harness.state().studio.tool;
+    harness.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::P,
+    );
+    harness.run_steps(2);
+    assert!(harness.state().palette.is_open());
+    harness.get_by_label(PALETTE_LABEL).type_text("show robot");
+    harness.run_steps(2);
+    assert_eq!(harness.state().studio.tool, tool, "typing chose no tool");
+    harness.get_by_label_contains("Show the Robot tab");
+    assert!(
+        harness.query_by_label_contains("Show the Editor").is_none(),
+        "only what the words find is listed"
+    );
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    assert_eq!(harness.state().tab, Tab::Robot);
+    assert!(!harness.state().palette.is_open(), "running a command closes it");
+
+    harness.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::P,
+    );
+    harness.run_steps(2);
+    harness.get_by_label(PALETTE_LABEL).type_text("iteration");
+    harness.run_steps(2);
+    assert!(
+        harness.query_by_label_contains("Next iteration").is_none(),
+        "the timeline's commands are not available in the Robot tab"
+    );
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(2);
+    assert!(!harness.state().palette.is_open(), "Esc closes it");
+
+    harness.state_mut().tab = Tab::Editor;
+    harness.run_steps(1);
+    harness.get_by_label("Edit").click();
+    harness.run_steps(2);
+    // The menu entry's name is its label and the key the table gives it.
+    harness.get_by_label("Undo Ctrl+Z");
+}

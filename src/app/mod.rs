@@ -4,9 +4,10 @@
 //!
 //! One folder per feature holds its data and imports no [`studio::Studio`]: [`editor`],
 //! [`planning`], [`robot`]. [`studio`] holds the whole state and every action on it, one child
-//! module per feature; [`ui`] draws it; [`window`] is the eframe app; [`job`] runs every
-//! background worker.
+//! module per feature; [`ui`] draws it; [`window`] is the eframe app; [`commands`] is the table of
+//! every command its menus, keys and palette offer; [`job`] runs every background worker.
 
+pub mod commands;
 pub mod dialogs;
 pub mod editor;
 pub mod job;

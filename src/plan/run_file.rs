@@ -16,8 +16,8 @@ use serde::{Deserialize, Serialize};
 use crate::derived::check_agrees;
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
-use crate::map::GridMap;
 use crate::json_file;
+use crate::map::GridMap;
 use crate::map::formats::diaco_json;
 
 use super::GridPath;

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use super::robot_panel::ROBOT_EXPORTS;
+use crate::app::commands::{Command, CommandContext, Tab, shortcut_text};
 use crate::app::studio::Studio;
 use crate::map::GridMap;
 use crate::map::generate::random_obstacles;
@@ -34,21 +35,27 @@ impl Default for MapShape {
     }
 }
 
-/// What the menu asked for that the app (not the studio) must do.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum MenuRequest {
-    /// Nothing.
-    None,
-    /// Write a PNG of the map view.
-    ExportImage,
-    /// Fit the map into the canvas.
-    FitView,
-    /// Show the Robot tab (a simulation log was opened).
-    ShowRobot,
-    /// Open the message log.
-    ShowMessages,
-    /// Show the Compare & teach tab (the paper's example opened).
-    ShowCompare,
+/// A menu entry that runs `command`: its label and first key from the command table, greyed
+/// out while the command is not available; a click chooses it and closes the menu.
+fn command_item(
+    ui: &mut egui::Ui,
+    context: CommandContext<'_>,
+    command: Command,
+    chosen: &mut Option<Command>,
+) {
+    let row = command.row();
+    let mut button = egui::Button::new(row.label);
+    if let Some(keys) = shortcut_text(ui.ctx(), command) {
+        button = button.shortcut_text(keys);
+    }
+    if ui
+        .add_enabled(command.available(context), button)
+        .on_hover_text(row.tooltip)
+        .clicked()
+    {
+        *chosen = Some(command);
+        ui.close();
+    }
 }
 
 fn shape_ui(ui: &mut egui::Ui, shape: &mut MapShape, with_random: bool) {
@@ -71,29 +78,9 @@ fn shape_ui(ui: &mut egui::Ui, shape: &mut MapShape, with_random: bool) {
 }
 
 /// The Robot tab's files: a simulation log to play back, and the walk's exports.
-fn robot_files_ui(ui: &mut egui::Ui, studio: &mut Studio, request: &mut MenuRequest) {
-    if ui
-        .button("Open simulation log...")
-        .on_hover_text("A CSV of diaco simulate --out, played back in the Robot tab")
-        .clicked()
-    {
-        studio.open_simulation_log();
-        if studio.robot.simulation.is_some() {
-            *request = MenuRequest::ShowRobot;
-        }
-        ui.close();
-    }
-    if ui
-        .button("Open simulation log at Path")
-        .on_hover_text("The simulation CSV named in the Path field above")
-        .clicked()
-    {
-        let path = PathBuf::from(studio.typed_path.trim());
-        studio.load_simulation_log(&path);
-        if studio.robot.simulation.is_some() {
-            *request = MenuRequest::ShowRobot;
-        }
-        ui.close();
+fn robot_files_ui(ui: &mut egui::Ui, studio: &mut Studio, tab: Tab, chosen: &mut Option<Command>) {
+    for command in [Command::OpenSimulationLog, Command::OpenSimulationLogAtPath] {
+        command_item(ui, CommandContext { tab, studio }, command, chosen);
     }
     for export in ROBOT_EXPORTS {
         if ui
@@ -107,9 +94,14 @@ fn robot_files_ui(ui: &mut egui::Ui, studio: &mut Studio, request: &mut MenuRequ
     }
 }
 
-/// The menu bar.
-pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape) -> MenuRequest {
-    let mut request = MenuRequest::None;
+/// The menu bar; returns the command an entry chose, for the app to run.
+pub fn menu_bar_ui(
+    ui: &mut egui::Ui,
+    studio: &mut Studio,
+    shape: &mut MapShape,
+    tab: Tab,
+) -> Option<Command> {
+    let mut chosen = None;
     egui::MenuBar::new().ui(ui, |ui| {
         // Clicks inside keep the File menu open, so its Path field can be typed in; every
         // entry closes it itself.
@@ -128,17 +120,8 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
                         ui.close();
                     }
                 });
-                if ui.button("Open… (Ctrl+O)").clicked() {
-                    studio.open_dialog();
-                    ui.close();
-                }
-                if ui
-                    .button("Import…")
-                    .on_hover_text("MovingAI .map, ROS .yaml, PNG image or literature JSON")
-                    .clicked()
-                {
-                    studio.open_dialog();
-                    ui.close();
+                for command in [Command::Open, Command::Import] {
+                    command_item(ui, CommandContext { tab, studio }, command, &mut chosen);
                 }
                 ui.menu_button("Examples", |ui| {
                     for example in crate::map::examples::EXAMPLES {
@@ -155,16 +138,8 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
                         }
                     }
                     ui.separator();
-                    if ui
-                        .button(crate::app::planning::paper::PAPER_EXAMPLE_LABEL)
-                        .on_hover_text("The paper's experiment in one click: Compare & teach with ACO vs DIACO, start top-left, goal bottom-right, K = 500, and a card with the paper's figures beside ours")
-                        .clicked()
-                    {
-                        if studio.open_paper_example() {
-                            request = MenuRequest::ShowCompare;
-                        }
-                        ui.close();
-                    }
+                    let context = CommandContext { tab, studio };
+                    command_item(ui, context, Command::PaperExample, &mut chosen);
                 });
                 ui.menu_button("Open recent", |ui| {
                     if studio.recent.is_empty() {
@@ -196,49 +171,24 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
                     }
                 });
                 ui.separator();
-                if ui.button("Save (Ctrl+S)").clicked() {
-                    studio.save();
-                    ui.close();
-                }
-                if ui.button("Save as…").clicked() {
-                    studio.save_as();
-                    ui.close();
+                for command in [Command::Save, Command::SaveAs] {
+                    command_item(ui, CommandContext { tab, studio }, command, &mut chosen);
                 }
                 ui.separator();
-                if ui.button("Export path…").clicked() {
-                    studio.export_path();
-                    ui.close();
-                }
-                if ui.button("Export run…").clicked() {
-                    studio.export_run();
-                    ui.close();
-                }
-                if ui.button("Export convergence CSV…").clicked() {
-                    studio.export_convergence();
-                    ui.close();
-                }
-                if ui.button("Export map image…").clicked() {
-                    request = MenuRequest::ExportImage;
-                    ui.close();
+                for command in [
+                    Command::ExportPath,
+                    Command::ExportRun,
+                    Command::ExportConvergence,
+                    Command::ExportImage,
+                ] {
+                    command_item(ui, CommandContext { tab, studio }, command, &mut chosen);
                 }
                 ui.separator();
-                robot_files_ui(ui, studio, &mut request);
+                robot_files_ui(ui, studio, tab, &mut chosen);
             });
         ui.menu_button("Edit", |ui| {
-            if ui
-                .add_enabled(studio.doc.can_undo(), egui::Button::new("Undo (Ctrl+Z)"))
-                .clicked()
-            {
-                studio.undo();
-            }
-            if ui
-                .add_enabled(
-                    studio.doc.can_redo(),
-                    egui::Button::new("Redo (Ctrl+Shift+Z)"),
-                )
-                .clicked()
-            {
-                studio.redo();
+            for command in [Command::Undo, Command::Redo] {
+                command_item(ui, CommandContext { tab, studio }, command, &mut chosen);
             }
             ui.separator();
             ui.menu_button("Resize…", |ui| {
@@ -258,10 +208,7 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
                     ui.close();
                 }
             });
-            if ui.button("Clear obstacles").clicked() {
-                studio.clear_obstacles();
-                ui.close();
-            }
+            command_item(ui, CommandContext { tab, studio }, Command::ClearObstacles, &mut chosen);
         });
         ui.menu_button("View", |ui| {
             let layers = &mut studio.layers;
@@ -292,19 +239,17 @@ pub fn menu_bar_ui(ui: &mut egui::Ui, studio: &mut Studio, shape: &mut MapShape)
             ui.checkbox(&mut layers.footprint_band, "Robot footprint band")
                 .on_hover_text("Orange: cells nearer an obstacle than the robot's inscribed radius + clearance, where the robot cannot go; lighter beyond: nav2's inflation cost, which keeps its paths in the middle of the free space (Robot tab: clearance, inflation radius, cost scaling)");
             ui.separator();
-            if ui.button("Fit map to view").clicked() {
-                request = MenuRequest::FitView;
-                ui.close();
-            }
-            if ui
-                .button("Messages")
-                .on_hover_text("Every message of this session, newest last")
-                .clicked()
-            {
-                request = MenuRequest::ShowMessages;
-                ui.close();
+            let context = CommandContext { tab, studio };
+            for command in [
+                Command::FitView,
+                Command::Presentation,
+                Command::FrameTime,
+                Command::Messages,
+                Command::Palette,
+            ] {
+                command_item(ui, context, command, &mut chosen);
             }
         });
     });
-    request
+    chosen
 }

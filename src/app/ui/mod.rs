@@ -9,6 +9,7 @@ pub mod file_dialog;
 pub mod legend;
 pub mod map_view;
 pub mod menu;
+pub mod palette;
 pub mod paper_card;
 pub mod planner_panel;
 pub mod plot;

@@ -8,11 +8,11 @@ use egui_plot::{Line, LineStyle, Plot, PlotPoints, Points, Polygon};
 
 use super::plot::{LegendEntry, legend_row};
 use super::robot_plots::{CURSOR, LEG_COLORS, MEASURED, PLANNED};
+use super::scene_view::{follow_checkbox_ui, scene_view};
 use crate::app::robot::channels::thin_track;
 use crate::app::studio::Studio;
 use crate::map::GridMap;
 use crate::map::frame::Frame;
-use super::scene_view::{follow_checkbox_ui, scene_view};
 use crate::robot::{Leg, Robot};
 use crate::walk::WalkState;
 

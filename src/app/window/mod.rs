@@ -1,22 +1,26 @@
 //! The eframe application: lays out the panels, routes keyboard shortcuts, dropped files and
 //! the close button, keeps playback and autosave ticking, and persists settings.
 
+mod run_command;
 mod settings;
 mod shortcuts;
 
-pub use settings::Settings;
+pub use crate::app::commands::Tab;
+use crate::app::commands::{Command, CommandContext, shortcut_text};
 use settings::SETTINGS_KEY;
+pub use settings::Settings;
 
 use std::time::{Duration, Instant};
 
 use crate::app::dialogs::DialogPurpose;
-use crate::app::editor::{Pending, Tool};
+use crate::app::editor::Pending;
 use crate::app::studio::{INFO_SHOWN, Studio};
 use crate::app::ui::compare_view::{CompareCanvases, compare_view_ui, teaching_ui};
 use crate::app::ui::file_dialog::InAppDialog;
 use crate::app::ui::legend::colour_legend_ui;
 use crate::app::ui::map_view::{MapCanvas, apply_canvas_input, map_canvas_ui};
-use crate::app::ui::menu::{MapShape, MenuRequest, menu_bar_ui};
+use crate::app::ui::menu::{MapShape, menu_bar_ui};
+use crate::app::ui::palette::{CommandPalette, palette_ui};
 use crate::app::ui::planner_panel::planner_panel_ui;
 use crate::app::ui::plot::{Curve, PlotStyle, convergence_plot_ui};
 use crate::app::ui::robot_panel::robot_panel_ui;
@@ -36,18 +40,6 @@ const PRESENTATION_ZOOM: f32 = 1.5;
 pub const PRESENTATION_TEXT: egui::Color32 = egui::Color32::from_gray(240);
 /// How often unsaved changes are written to the autosave file.
 const AUTOSAVE_EVERY: Duration = Duration::from_secs(20);
-
-/// The main views.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Tab {
-    /// Map editor and single planner run.
-    #[default]
-    Editor,
-    /// ACO and DIACO side by side.
-    Compare,
-    /// The robot walking the path: gait, simulation, playback, plots, exports.
-    Robot,
-}
 
 /// DIACO Studio as an eframe app.
 pub struct DiacoApp {
@@ -78,6 +70,8 @@ pub struct DiacoApp {
     pub show_frame_time: bool,
     /// The compare view's slide exports.
     slides: SlideShots,
+    /// The command palette (Ctrl+Shift+P).
+    pub palette: CommandPalette,
     /// The zoom before presentation mode, while it is on (restored from the settings when the
     /// app was closed while presenting, and put back at the first frame).
     zoom_before_presentation: Option<f32>,
@@ -105,6 +99,7 @@ impl DiacoApp {
             window_title: String::new(),
             show_frame_time: false,
             slides: SlideShots::default(),
+            palette: CommandPalette::default(),
             zoom_before_presentation: None,
         };
         if let Some(settings) = storage.and_then(|s| eframe::get_value::<Settings>(s, SETTINGS_KEY))
@@ -405,20 +400,20 @@ impl eframe::App for DiacoApp {
         }
 
         let menu_panel = egui::Panel::top("menu").show(ui, |ui| {
-            let request = menu_bar_ui(ui, &mut self.studio, &mut self.shape);
-            match request {
-                MenuRequest::ExportImage => self.export_image(),
-                MenuRequest::ShowMessages => self.show_messages = true,
-                MenuRequest::FitView => self.canvas.cell_px = 0.0,
-                MenuRequest::ShowRobot => self.tab = Tab::Robot,
-                MenuRequest::ShowCompare => self.tab = Tab::Compare,
-                MenuRequest::None => {}
+            if let Some(command) = menu_bar_ui(ui, &mut self.studio, &mut self.shape, self.tab) {
+                self.run_command(command);
             }
             ui.horizontal(|ui| {
-                ui.selectable_value(&mut self.tab, Tab::Editor, "Editor");
-                ui.selectable_value(&mut self.tab, Tab::Compare, "Compare & teach");
-                ui.selectable_value(&mut self.tab, Tab::Robot, "Robot")
-                    .on_hover_text("Walk the path: gait, simulation, playback, plots (Ctrl+3)");
+                for (tab, label) in [
+                    (Tab::Editor, "Editor"),
+                    (Tab::Compare, "Compare & teach"),
+                    (Tab::Robot, "Robot"),
+                ] {
+                    let command = Command::ShowTab(tab);
+                    let keys = shortcut_text(ui.ctx(), command).unwrap_or_default();
+                    ui.selectable_value(&mut self.tab, tab, label)
+                        .on_hover_text(format!("{} ({keys})", command.row().tooltip));
+                }
             });
         });
         let screen = ctx.content_rect();
@@ -484,6 +479,14 @@ impl eframe::App for DiacoApp {
         self.slides.write_arrived(&mut self.studio);
         messages_window_ui(&ctx, &self.studio, &mut self.show_messages);
         self.prompts_ui(&ctx);
+        let context = CommandContext {
+            tab: self.tab,
+            studio: &self.studio,
+        };
+        if let Some(command) = palette_ui(&ctx, &mut self.palette, context) {
+            self.run_command(command);
+            ctx.request_repaint();
+        }
 
         if self.last_autosave.elapsed() >= AUTOSAVE_EVERY {
             self.studio.autosave();

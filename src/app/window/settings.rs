@@ -70,8 +70,7 @@ impl Default for Settings {
     /// What a fresh app starts with (its studio on an empty map, nothing restored).
     fn default() -> Self {
         let map = crate::map::GridMap::new("untitled", 1, 1).expect("a 1 × 1 map is valid");
-        let studio =
-            crate::app::headless_studio(map, Box::new(crate::app::dialogs::NativeDialogs));
+        let studio = crate::app::headless_studio(map, Box::new(crate::app::dialogs::NativeDialogs));
         Self::of(&DiacoApp::new(studio, None))
     }
 }
@@ -127,7 +126,11 @@ mod tests {
             in_app_dialog: true,
             zoom_before_presentation: Some(1.25),
         };
-        assert_ne!(Settings::of(&first), changed, "the test changes every setting");
+        assert_ne!(
+            Settings::of(&first),
+            changed,
+            "the test changes every setting"
+        );
         changed.clone().apply(&mut first);
         let mut storage = MemoryStorage::default();
         eframe::App::save(&mut first, &mut storage);

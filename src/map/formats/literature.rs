@@ -4,8 +4,8 @@
 use serde::Deserialize;
 use serde::de::IgnoredAny;
 
-use crate::json_file::json_error;
 use crate::file_error::ParseError;
+use crate::json_file::json_error;
 use crate::map::{GridMap, check_size};
 
 #[derive(Deserialize)]

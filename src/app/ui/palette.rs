@@ -1,0 +1,111 @@
+//! The command palette (Ctrl+Shift+P, as in VS Code and rerun): every available command of
+//! [`COMMANDS`] whose label or tooltip holds the typed words; ↑ and ↓ choose, Enter or a
+//! click runs it, Esc or a click outside closes it.
+
+use crate::app::commands::{COMMANDS, Command, CommandContext, CommandRow, matches, shortcut_text};
+
+/// The palette's heading, also the name of its text field.
+pub const PALETTE_LABEL: &str = "Run a command";
+
+/// The most rows the list shows before it scrolls.
+const LIST_HEIGHT: f32 = 320.0;
+
+/// The palette's state: whether it is open, what is typed, which row is chosen.
+#[derive(Debug, Default)]
+pub struct CommandPalette {
+    open: bool,
+    query: String,
+    selected: usize,
+}
+
+impl CommandPalette {
+    /// Opens the palette with nothing typed, or closes it.
+    pub fn toggle(&mut self) {
+        self.open = !self.open;
+        self.query.clear();
+        self.selected = 0;
+    }
+
+    /// Whether the palette is open.
+    pub fn is_open(&self) -> bool {
+        self.open
+    }
+
+    /// The commands the typed words find, in the table's order (the palette itself left out).
+    pub fn found(&self, context: CommandContext<'_>) -> Vec<&'static CommandRow> {
+        COMMANDS
+            .iter()
+            .filter(|row| row.command != Command::Palette)
+            .filter(|row| row.command.available(context) && matches(row, &self.query))
+            .collect()
+    }
+}
+
+/// Draws the open palette over the window; returns the command chosen this frame (the
+/// palette has closed then).
+pub fn palette_ui(
+    ctx: &egui::Context,
+    palette: &mut CommandPalette,
+    context: CommandContext<'_>,
+) -> Option<Command> {
+    if !palette.open {
+        return None;
+    }
+    let found = palette.found(context);
+    let (up, down, enter, escape) = ctx.input_mut(|i| {
+        use egui::{Key, Modifiers};
+        (
+            i.count_and_consume_key(Modifiers::NONE, Key::ArrowUp),
+            i.count_and_consume_key(Modifiers::NONE, Key::ArrowDown),
+            i.consume_key(Modifiers::NONE, Key::Enter),
+            i.consume_key(Modifiers::NONE, Key::Escape),
+        )
+    });
+    let last = found.len().saturating_sub(1);
+    palette.selected = (palette.selected + down).saturating_sub(up).min(last);
+    let mut chosen = enter
+        .then(|| found.get(palette.selected).map(|row| row.command))
+        .flatten();
+    let modal = egui::Modal::new(egui::Id::unique("command-palette")).show(ctx, |ui| {
+        ui.set_width(440.0);
+        let label = ui.strong(PALETTE_LABEL);
+        let typed = ui
+            .add(
+                egui::TextEdit::singleline(&mut palette.query)
+                    .hint_text("Type part of a command's name…")
+                    .desired_width(f32::INFINITY),
+            )
+            .labelled_by(label.id);
+        typed.request_focus();
+        if typed.changed() {
+            palette.selected = 0;
+        }
+        ui.separator();
+        if found.is_empty() {
+            ui.weak("No command matches.");
+        }
+        egui::ScrollArea::vertical()
+            .max_height(LIST_HEIGHT)
+            .show(ui, |ui| {
+                for (index, row) in found.iter().enumerate() {
+                    let mut button = egui::Button::selectable(index == palette.selected, row.label);
+                    if let Some(keys) = shortcut_text(ui.ctx(), row.command) {
+                        button = button.shortcut_text(keys);
+                    }
+                    let response = ui
+                        .add_sized([ui.available_width(), 0.0], button)
+                        .on_hover_text(row.tooltip);
+                    if index == palette.selected && (up > 0 || down > 0) {
+                        response.scroll_to_me(None);
+                    }
+                    if response.clicked() {
+                        chosen = Some(row.command);
+                    }
+                }
+            });
+    });
+    if chosen.is_some() || escape || modal.should_close() {
+        palette.toggle();
+    }
+    chosen
+}
