@@ -614,12 +614,10 @@ pub const COMMANDS: &[CommandRow] = &[
 ];
 
 impl Command {
-    /// This command's row of [`COMMANDS`].
-    pub fn row(self) -> &'static CommandRow {
-        COMMANDS
-            .iter()
-            .find(|row| row.command == self)
-            .expect("every command has a row (a test checks it)")
+    /// This command's row of [`COMMANDS`]; `None` only for a command added without its row
+    /// (the menus then leave it out).
+    pub fn row(self) -> Option<&'static CommandRow> {
+        COMMANDS.iter().find(|row| row.command == self)
     }
 
     /// Whether the command can run now: the menus grey it out, the palette leaves it out and
@@ -702,7 +700,7 @@ pub fn bindings_in_reading_order() -> Vec<(Command, Binding)> {
 /// The label with its first key, as the palette and tooltips show it.
 pub fn shortcut_text(ctx: &egui::Context, command: Command) -> Option<String> {
     command
-        .row()
+        .row()?
         .keys
         .first()
         .map(|binding| ctx.format_shortcut(&binding.shortcut))
@@ -736,7 +734,7 @@ mod tests {
             assert!(!row.label.is_empty() && !row.tooltip.is_empty());
         }
         for command in [Command::ShowTab(Tab::Robot), Command::TerrainClass(8)] {
-            assert_eq!(command.row().command, command);
+            assert_eq!(command.row().map(|row| row.command), Some(command));
         }
     }
 
@@ -751,7 +749,7 @@ mod tests {
 
     #[test]
     fn the_palette_finds_a_command_by_any_words_of_its_label_or_tooltip() {
-        let save = Command::SaveAs.row();
+        let save = Command::SaveAs.row().unwrap();
         assert!(matches(save, "save AS"));
         assert!(matches(save, "dialog extension"));
         assert!(!matches(save, "save robot"));

@@ -43,7 +43,9 @@ fn command_item(
     command: Command,
     chosen: &mut Option<Command>,
 ) {
-    let row = command.row();
+    let Some(row) = command.row() else {
+        return;
+    };
     let mut button = egui::Button::new(row.label);
     if let Some(keys) = shortcut_text(ui.ctx(), command) {
         button = button.shortcut_text(keys);

@@ -411,8 +411,9 @@ impl eframe::App for DiacoApp {
                 ] {
                     let command = Command::ShowTab(tab);
                     let keys = shortcut_text(ui.ctx(), command).unwrap_or_default();
+                    let about = command.row().map_or("", |row| row.tooltip);
                     ui.selectable_value(&mut self.tab, tab, label)
-                        .on_hover_text(format!("{} ({keys})", command.row().tooltip));
+                        .on_hover_text(format!("{about} ({keys})"));
                 }
             });
         });

@@ -69,7 +69,9 @@ settings_table! {
 impl Default for Settings {
     /// What a fresh app starts with (its studio on an empty map, nothing restored).
     fn default() -> Self {
-        let map = crate::map::GridMap::new("untitled", 1, 1).expect("a 1 × 1 map is valid");
+        let Ok(map) = crate::map::GridMap::new("untitled", 1, 1) else {
+            unreachable!("a 1 × 1 map is within every limit")
+        };
         let studio = crate::app::headless_studio(map, Box::new(crate::app::dialogs::NativeDialogs));
         Self::of(&DiacoApp::new(studio, None))
     }
