@@ -1784,7 +1784,10 @@ fn the_command_palette_runs_a_command_found_by_typing_its_name() {
     harness.key_press(egui::Key::Enter);
     harness.run_steps(2);
     assert_eq!(harness.state().tab, Tab::Robot);
-    assert!(!harness.state().palette.is_open(), "running a command closes it");
+    assert!(
+        !harness.state().palette.is_open(),
+        "running a command closes it"
+    );
 
     harness.key_press_modifiers(
         egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,

@@ -15,6 +15,8 @@ mod gui;
 mod plan;
 #[cfg(feature = "render")]
 mod render;
+#[cfg(feature = "render")]
+mod render_map;
 mod robot;
 mod scen;
 mod simulate;
@@ -63,7 +65,7 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Render the map with its layers (pheromone, paths, ...) to PNG without a window.
     #[cfg(feature = "render")]
-    RenderMap(render::RenderMapArgs),
+    RenderMap(render_map::RenderMapArgs),
     /// Open DIACO Studio, the desktop app (also what `diaco` alone does).
     #[cfg(feature = "gui")]
     Gui(gui::GuiArgs),
@@ -126,7 +128,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         #[cfg(feature = "render")]
         Some(Command::Render(args)) => render::run(&args),
         #[cfg(feature = "render")]
-        Some(Command::RenderMap(args)) => render::run_map(&args),
+        Some(Command::RenderMap(args)) => render_map::run_map(&args),
         #[cfg(feature = "gui")]
         Some(Command::Gui(args)) => gui::run(&args),
         #[cfg(feature = "gui")]

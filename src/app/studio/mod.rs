@@ -112,6 +112,54 @@ pub struct Studio {
     footprint_band: Option<(FootprintKey, Arc<Vec<u8>>)>,
 }
 
+/// One kind of background work of the studio: how a frame takes in its news (returning
+/// whether anything shown changed) and whether it is running. Each feature's module of the
+/// studio starts its jobs and owns these two functions.
+struct StudioJob {
+    poll: fn(&mut Studio) -> bool,
+    running: fn(&Studio) -> bool,
+}
+
+/// Every background job of the studio, in the order a frame polls them: [`Studio::poll`] and
+/// [`Studio::is_busy`] go through this list, so a new job is a row here.
+const JOBS: [StudioJob; 7] = [
+    // The planner panel's run, with its message when it ends (planning.rs).
+    StudioJob {
+        poll: Studio::poll_planner_run,
+        running: Studio::planner_run_running,
+    },
+    // The compare view's runs; earlier ones still running keep streaming in their frames.
+    StudioJob {
+        poll: Studio::poll_comparisons,
+        running: Studio::comparisons_running,
+    },
+    // The statistics table.
+    StudioJob {
+        poll: |s| s.compare.stats.as_mut().is_some_and(StatsJob::poll),
+        running: Studio::stats_running,
+    },
+    // The ant-by-ant view's trace, started when the view shows another ant (planning.rs).
+    StudioJob {
+        poll: Studio::poll_ant_trace,
+        running: |s| s.compare.ant_view.tracing(),
+    },
+    // The gait check and the simulation, with a message when it ends (robot.rs).
+    StudioJob {
+        poll: Studio::poll_walk,
+        running: |s| s.robot.checking() || s.robot.simulating(),
+    },
+    // The Robot tab's PNG frames (robot.rs).
+    StudioJob {
+        poll: Studio::poll_frame_export,
+        running: |s| s.robot.frame_export.is_some(),
+    },
+    // The MCAP recording (robot.rs).
+    StudioJob {
+        poll: Studio::poll_recording_export,
+        running: |s| s.robot.recording_export.is_some(),
+    },
+];
+
 /// What the status bar says when the user cancels a file dialog.
 pub const NO_FILE_CHOSEN: &str = "No file chosen";
 
@@ -198,42 +246,11 @@ impl Studio {
         self.message = None;
     }
 
-    /// Takes in news from every background worker; returns whether anything changed.
+    /// Takes in what every background job of [`JOBS`] sent since the last frame; returns
+    /// whether anything shown changed.
     pub fn poll(&mut self) -> bool {
-        let mut changed = false;
-        if let Some(session) = &mut self.planner.session {
-            changed |= session.poll();
-            if session.state == SessionState::Finished && !self.planner.end_told {
-                self.planner.end_told = true;
-                self.report_finished_run();
-            }
-        }
-        // Earlier comparisons still running keep streaming in their frames.
-        let compare = &mut self.compare;
-        for comparison in compare.current.iter_mut().chain(&mut compare.earlier) {
-            for session in &mut comparison.sessions {
-                changed |= session.poll();
-            }
-        }
-        if let Some(job) = &mut self.compare.stats {
-            changed |= job.poll();
-        }
-        self.follow_ant_trace();
-        changed |= self.compare.ant_view.poll();
-        let simulating = self.robot.simulating();
-        changed |= self.robot.poll();
-        changed |= self.poll_frame_export();
-        changed |= self.poll_recording_export();
-        if simulating
-            && let Some(summary) = self.robot.simulation.as_ref().and_then(|s| s.summary())
-        {
-            let text = format!(
-                "Simulation ended ({:?}) after {:.1} s",
-                summary.status, summary.sim_time_s
-            );
-            self.inform(text);
-        }
-        changed
+        JOBS.iter()
+            .fold(false, |changed, job| (job.poll)(self) | changed)
     }
 
     /// Whether the statistics table is still being computed.
@@ -246,22 +263,11 @@ impl Studio {
 
     /// Whether a planner run (alone or in the compare view) is iterating.
     pub fn planners_running(&self) -> bool {
-        self.planner
-            .session
-            .as_ref()
-            .is_some_and(PlannerSession::is_running)
-            || self
-                .compare
-                .sessions()
-                .is_some_and(|s| s.iter().any(PlannerSession::is_running))
+        self.planner_run_running() || self.comparisons_running()
     }
 
-    /// Whether any background work is going on (the UI keeps repainting meanwhile).
+    /// Whether any background job of [`JOBS`] is running (the UI keeps repainting meanwhile).
     pub fn is_busy(&self) -> bool {
-        self.planners_running()
-            || self.stats_running()
-            || self.compare.ant_view.tracing()
-            || self.robot.checking()
-            || self.robot.simulating()
+        JOBS.iter().any(|job| (job.running)(self))
     }
 }

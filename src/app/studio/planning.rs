@@ -460,6 +460,45 @@ impl Studio {
         )
     }
 
+    /// Takes in the planner panel's run; tells how it ended, once.
+    pub(super) fn poll_planner_run(&mut self) -> bool {
+        let Some(session) = &mut self.planner.session else {
+            return false;
+        };
+        let changed = session.poll();
+        if session.state == SessionState::Finished && !self.planner.end_told {
+            self.planner.end_told = true;
+            self.report_finished_run();
+        }
+        changed
+    }
+
+    /// Whether the planner panel's run is running.
+    pub(super) fn planner_run_running(&self) -> bool {
+        (self.planner.session.as_ref()).is_some_and(PlannerSession::is_running)
+    }
+
+    /// Takes in the compare view's runs, earlier ones too: they keep streaming in their
+    /// frames.
+    pub(super) fn poll_comparisons(&mut self) -> bool {
+        let compare = &mut self.compare;
+        let sessions = compare.current.iter_mut().chain(&mut compare.earlier);
+        sessions
+            .flat_map(|comparison| &mut comparison.sessions)
+            .fold(false, |changed, session| session.poll() | changed)
+    }
+
+    /// Whether a run of the compare view is running.
+    pub(super) fn comparisons_running(&self) -> bool {
+        (self.compare.sessions()).is_some_and(|all| all.iter().any(PlannerSession::is_running))
+    }
+
+    /// Starts the ant-by-ant view's next trace if it wants one, and takes in the running one.
+    pub(super) fn poll_ant_trace(&mut self) -> bool {
+        self.follow_ant_trace();
+        self.compare.ant_view.poll()
+    }
+
     /// Tells in the status bar how the run that just finished ended.
     pub(super) fn report_finished_run(&mut self) {
         let report = self.run_report();

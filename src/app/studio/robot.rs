@@ -447,6 +447,22 @@ impl Studio {
         }
     }
 
+    /// Takes in the gait check and the simulation; tells how a simulation ended.
+    pub(super) fn poll_walk(&mut self) -> bool {
+        let simulating = self.robot.simulating();
+        let changed = self.robot.poll();
+        if simulating
+            && let Some(summary) = self.robot.simulation.as_ref().and_then(|s| s.summary())
+        {
+            let text = format!(
+                "Simulation ended ({:?}) after {:.1} s",
+                summary.status, summary.sim_time_s
+            );
+            self.inform(text);
+        }
+        changed
+    }
+
     /// Takes in the end of the MCAP export; returns whether it ended.
     pub(super) fn poll_recording_export(&mut self) -> bool {
         let Some(job) = &mut self.robot.recording_export else {

@@ -4,6 +4,7 @@
 pub mod ablation_chart;
 pub mod ant_view;
 pub mod cell_probe;
+pub mod compare_stats;
 pub mod compare_view;
 pub mod file_dialog;
 pub mod legend;

@@ -8,9 +8,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, Sender};
 
-use super::compare_view::{
-    CompareCanvases, all_iterations_scale, convergence_ui, maps_ui, stats_ui,
-};
+use super::compare_stats::stats_ui;
+use super::compare_view::{CompareCanvases, all_iterations_scale, convergence_ui, maps_ui};
 use super::slide_parts::{SlidePart, SlideRegions};
 use crate::app::studio::Studio;
 use crate::render::animation::{Gif, Palette, delay_cs, palette_samples};

@@ -2,20 +2,25 @@
 //! the deposit with diffusion, evaporation, the best/worst update and the MAX–MIN bounds, and
 //! the record of each iteration.
 
+mod edges;
+mod share;
+mod update;
+
 use rayon::prelude::*;
 
 use crate::rng::Pcg32;
 
-use super::ant::{ANTS_AT_ONCE, AntPath, AntScratch, Weights};
-use super::formulas::{best_worst_amount, beta_at, deposit_amount, evaporate, gain_at, tau_power};
+use super::ant::{AntPath, AntScratch, Weights};
+use super::formulas::{beta_at, tau_power};
 use super::lazy_weights::LazyTiles;
 use super::setup::Colony;
 use super::trace::{AntFate, AntTrace, Tracer};
 use crate::map::Cell;
 use crate::plan::GridPath;
-use crate::plan::graph::MoveGraph;
 use crate::plan::guidance::band_factors;
 use crate::plan::history::{History, IterationRecord};
+use edges::{EdgeState, edge_weight};
+use share::Share;
 
 /// What a run that no ant finished says, the same words in the CLI (exit 4) and the app:
 /// `no ant reached the goal in K iterations (A* finds a path of length L)`; on a map with
@@ -68,141 +73,6 @@ impl<'map> Colony<'map> {
             run.step()?;
         }
         run.trace_next_ant(ant)
-    }
-}
-
-/// One share of an iteration's ants, walked on one thread: the buffers of the ants it walks at
-/// once, and what its ants left, in ant order.
-#[derive(Debug, Clone)]
-struct Share {
-    scratches: [AntScratch; ANTS_AT_ONCE],
-    /// The cells of the ants that arrived, one range each in `arrived`.
-    cells: Vec<u32>,
-    arrived: Vec<AntPath>,
-    /// When kept, the cells the ants that died walked, one range each in `died`.
-    dead_cells: Vec<u32>,
-    died: Vec<std::ops::Range<usize>>,
-    steps: u64,
-}
-
-impl Share {
-    fn new(cells: usize) -> Self {
-        Self {
-            scratches: std::array::from_fn(|_| AntScratch::new(cells)),
-            cells: Vec::new(),
-            arrived: Vec::new(),
-            dead_cells: Vec::new(),
-            died: Vec::new(),
-            steps: 0,
-        }
-    }
-
-    /// Walks `ants` of iteration `k` of the run with `seed` and keeps what they left.
-    fn walk(
-        &mut self,
-        colony: &Colony,
-        (weights, tau): (&Weights, &[f64]),
-        (seed, k): (u64, usize),
-        ants: std::ops::Range<usize>,
-        keep_dead: bool,
-    ) {
-        let Self {
-            scratches,
-            cells,
-            arrived,
-            dead_cells,
-            died,
-            steps,
-        } = self;
-        cells.clear();
-        arrived.clear();
-        dead_cells.clear();
-        died.clear();
-        *steps = 0;
-        let rng_of = |ant| Pcg32::new(seed, ant_stream(k, ant));
-        let on = (weights, tau);
-        colony.walk_ants(on, scratches, ants, rng_of, |reached, walked, scratch| {
-            *steps += walked as u64;
-            if reached {
-                let begin = cells.len();
-                colony.append_final_path(scratch, cells);
-                let length = colony.path_cost(&cells[begin..]);
-                let end = cells.len();
-                arrived.push(AntPath { begin, end, length });
-            } else if keep_dead {
-                let begin = dead_cells.len();
-                dead_cells.extend_from_slice(&scratch.path);
-                died.push(begin..dead_cells.len());
-            }
-        });
-    }
-}
-
-/// `τ_ij^α · η_ij^β(k)` of edge `edge` (move direction `edge % 8`) into a cell whose
-/// `η^β` of a straight and a diagonal step is `eta_pow`; 0 for an edge that cannot carry
-/// pheromone.
-fn edge_weight(tau: f64, alpha: f64, live: bool, eta_pow: &[f64; 2], edge: usize) -> f64 {
-    if live {
-        tau_power(tau, alpha, true) * eta_pow[(edge % 8) & 1]
-    } else {
-        0.0
-    }
-}
-
-/// The edges `8·i + d` of the moves along a path of cells.
-fn path_edges<'a>(graph: &'a MoveGraph, cells: &'a [u32]) -> impl Iterator<Item = usize> + 'a {
-    cells.windows(2).filter_map(move |pair| {
-        let from = pair[0] as usize;
-        graph
-            .direction_to(from, pair[1] as usize)
-            .map(|direction| 8 * from + direction)
-    })
-}
-
-impl EdgeState {
-    /// τ(0) of every move: that of the cell it enters.
-    fn new(colony: &Colony) -> Self {
-        let edges = 8 * colony.map.len();
-        let graph = &colony.graph;
-        let live: Vec<bool> = (0..edges)
-            .map(|edge| {
-                let (from, direction) = (edge / 8, edge % 8);
-                graph.mask(from) & (1 << direction) != 0
-                    && colony.free[graph.neighbour(from, direction)]
-            })
-            .collect();
-        let tau = (0..edges)
-            .map(|edge| {
-                if live[edge] {
-                    colony.initial_tau[graph.neighbour(edge / 8, edge % 8)]
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        Self {
-            tau,
-            deposit: vec![0.0; edges],
-            best_marks: vec![0; edges],
-            live,
-        }
-    }
-
-    /// The per-cell picture of the moves' pheromone that the history and the heat map show:
-    /// a cell's τ is the most any move into it carries (a cell no move enters keeps its τ(0),
-    /// within the same floor and bounds).
-    fn project(&self, colony: &Colony, cells: &mut [f64]) {
-        for (cell, tau) in cells.iter_mut().enumerate() {
-            if let Some(most) = colony
-                .graph
-                .in_edges(cell)
-                .filter(|&edge| self.live[edge])
-                .map(|edge| self.tau[edge])
-                .reduce(f64::max)
-            {
-                *tau = most;
-            }
-        }
     }
 }
 
@@ -267,18 +137,6 @@ pub struct ColonyRun<'colony, 'map> {
     best: Option<(f64, Vec<u32>)>,
     history: History,
     ant_steps: u64,
-}
-
-/// The pheromone on the moves (edge pheromone), eight per cell: edge `8·i + d` is the move
-/// from cell i in direction d. An illegal move, or one into a cell the ants may not enter,
-/// keeps 0.
-#[derive(Debug, Clone)]
-struct EdgeState {
-    tau: Vec<f64>,
-    deposit: Vec<f64>,
-    best_marks: Vec<u32>,
-    /// Whether each edge can carry pheromone.
-    live: Vec<bool>,
 }
 
 impl<'colony, 'map> ColonyRun<'colony, 'map> {
@@ -450,103 +308,6 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
             let begin = self.dead_cells.len();
             self.dead_cells.extend_from_slice(&self.scratch.path);
             self.dead_paths.push(begin..self.dead_cells.len());
-        }
-    }
-
-    /// Sets every deposit of the iteration to zero.
-    fn clear_deposits(&mut self) {
-        self.deposit.fill(0.0);
-        if let Some(edges) = &mut self.edges {
-            edges.deposit.fill(0.0);
-        }
-    }
-
-    /// Adds the deposit of `ant` (eq. 2, with the obstacle-aware factor and the diffusion
-    /// kernel): on the cells of its path, or with edge pheromone on the moves of its path
-    /// (a cell's share on the move into it) and, for diffusion, on every move into a cell the
-    /// kernel reaches.
-    fn deposit_ant(&mut self, ant: AntPath, mut phases: Option<&mut UpdatePhases>) {
-        let colony = self.colony;
-        let params = &colony.params;
-        let share = deposit_amount(params.q, ant.length, 0, 0.0, false);
-        let cells = &self.ant_cells[ant.begin..ant.end];
-        let Some(edges) = &mut self.edges else {
-            for &cell in cells {
-                let cell = cell as usize;
-                let amount = share * colony.deposit_factor[cell];
-                self.deposit[cell] += amount;
-                if let Some(phases) = phases.as_deref_mut() {
-                    phases.own[cell] += amount;
-                }
-                if let Some(kernel) = &colony.kernel {
-                    for entry in kernel.of_index(cell) {
-                        let target = entry.target as usize;
-                        self.deposit[target] += amount * entry.weight;
-                        if let Some(phases) = phases.as_deref_mut() {
-                            phases.diffused[target] += amount * entry.weight;
-                        }
-                    }
-                }
-            }
-            return;
-        };
-        for pair in cells.windows(2) {
-            let (from, to) = (pair[0] as usize, pair[1] as usize);
-            let amount = share * colony.deposit_factor[to];
-            if let Some(direction) = colony.graph.direction_to(from, to) {
-                edges.deposit[8 * from + direction] += amount;
-            }
-            if let Some(phases) = phases.as_deref_mut() {
-                phases.own[to] += amount;
-            }
-            if let Some(kernel) = &colony.kernel {
-                for entry in kernel.of_index(to) {
-                    for edge in colony.graph.in_edges(entry.target as usize) {
-                        edges.deposit[edge] += amount * entry.weight;
-                    }
-                    if let Some(phases) = phases.as_deref_mut() {
-                        phases.diffused[entry.target as usize] += amount * entry.weight;
-                    }
-                }
-            }
-        }
-    }
-
-    /// With the local update: the transition weights of everything `ant`'s deposit reached,
-    /// from the pheromone plus this iteration's deposits so far.
-    fn refresh_weights(&mut self, ant: AntPath) {
-        let colony = self.colony;
-        let alpha = colony.params.alpha;
-        let mut touched: Vec<usize> = Vec::new();
-        for &cell in &self.ant_cells[ant.begin..ant.end] {
-            touched.push(cell as usize);
-            if let Some(kernel) = &colony.kernel {
-                touched.extend(
-                    kernel
-                        .of_index(cell as usize)
-                        .iter()
-                        .map(|e| e.target as usize),
-                );
-            }
-        }
-        for cell in touched {
-            match &self.edges {
-                None => {
-                    let tau_pow = tau_power(
-                        self.tau[cell] + self.deposit[cell],
-                        alpha,
-                        colony.free[cell],
-                    );
-                    self.weights.per_cell[cell] = self.eta_pow[cell].map(|eta| tau_pow * eta);
-                }
-                Some(edges) => {
-                    for edge in colony.graph.in_edges(cell) {
-                        let tau = edges.tau[edge] + edges.deposit[edge];
-                        self.weights.per_edge[edge] =
-                            edge_weight(tau, alpha, edges.live[edge], &self.eta_pow[cell], edge);
-                    }
-                }
-            }
         }
     }
 
@@ -791,139 +552,6 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         }
     }
 
-    /// Deposit (with diffusion), evaporation (eq. 3) and the best/worst update; with edge
-    /// pheromone all three on the moves. With `phases`, each cell's own deposits and
-    /// diffused shares are also kept apart there.
-    fn update_pheromone(&mut self, k: usize, mut phases: Option<&mut UpdatePhases>) {
-        let colony = self.colony;
-        let params = &colony.params;
-        if !params.switches.local_update {
-            self.clear_deposits();
-            for index in 0..self.ant_paths.len() {
-                let ant = self.ant_paths[index];
-                self.deposit_ant(ant, phases.as_deref_mut());
-            }
-        }
-        if let Some(edges) = &mut self.edges {
-            for ((tau, &deposit), &live) in
-                edges.tau.iter_mut().zip(&edges.deposit).zip(&edges.live)
-            {
-                if live {
-                    *tau = evaporate(*tau, params.rho, deposit);
-                }
-            }
-        } else {
-            for ((tau, &deposit), &free) in self.tau.iter_mut().zip(&self.deposit).zip(&colony.free)
-            {
-                if free {
-                    *tau = evaporate(*tau, params.rho, deposit);
-                }
-            }
-        }
-        if !params.switches.best_worst {
-            return;
-        }
-        if let (Some(best), Some(worst)) = (self.best_ant(), self.worst_ant()) {
-            let gain = gain_at(params.lambda0, params.lambda1, k, params.iterations);
-            let stamp = k as u32 + 1;
-            let bonus = best_worst_amount(gain, params.ants, params.q, best.length);
-            let penalty = best_worst_amount(gain, params.ants, params.q, worst.length);
-            match &mut self.edges {
-                None => {
-                    for &cell in &self.ant_cells[best.begin..best.end] {
-                        self.tau[cell as usize] += bonus;
-                        self.best_marks[cell as usize] = stamp;
-                    }
-                    for &cell in &self.ant_cells[worst.begin..worst.end] {
-                        if self.best_marks[cell as usize] != stamp {
-                            self.tau[cell as usize] -= penalty;
-                        }
-                    }
-                }
-                Some(edges) => {
-                    let graph = &colony.graph;
-                    let ant_cells = &self.ant_cells;
-                    for edge in path_edges(graph, &ant_cells[best.begin..best.end]) {
-                        edges.tau[edge] += bonus;
-                        edges.best_marks[edge] = stamp;
-                    }
-                    for edge in path_edges(graph, &ant_cells[worst.begin..worst.end]) {
-                        if edges.best_marks[edge] != stamp {
-                            edges.tau[edge] -= penalty;
-                        }
-                    }
-                }
-            }
-        }
-        let floor = params.tau_min();
-        self.update_live_pheromone(|tau| tau.max(floor));
-    }
-
-    /// Sets the pheromone of every cell the ants may enter to `update` of it, and with edge
-    /// pheromone that of every move into one too (the cells' own values then matter only
-    /// where no move enters: the projection overwrites the others).
-    fn update_live_pheromone(&mut self, update: impl Fn(f64) -> f64) {
-        for (tau, &free) in self.tau.iter_mut().zip(&self.colony.free) {
-            if free {
-                *tau = update(*tau);
-            }
-        }
-        if let Some(edges) = &mut self.edges {
-            for (tau, &live) in edges.tau.iter_mut().zip(&edges.live) {
-                if live {
-                    *tau = update(*tau);
-                }
-            }
-        }
-    }
-
-    /// The MAX–MIN bounds (ours, after Stützle and Hoos 2000): `τ_max = (1 + λ(k))·m·Q/(ρ·L_bs)`,
-    /// the level the best-so-far path would settle at if every ant took it (λ only with
-    /// `best_worst`), and `τ_min = mmas_ratio·τ_max`.
-    fn apply_max_min(&mut self, k: usize) {
-        let colony = self.colony;
-        let params = &colony.params;
-        let iteration_best = self.best_ant().map(|ant| ant.length);
-        let best_so_far = self.best.as_ref().map(|(length, _)| *length);
-        let Some(length) = [iteration_best, best_so_far]
-            .into_iter()
-            .flatten()
-            .reduce(f64::min)
-        else {
-            return;
-        };
-        if length <= 0.0 || params.rho <= 0.0 {
-            return;
-        }
-        let gain = if params.switches.best_worst {
-            gain_at(params.lambda0, params.lambda1, k, params.iterations)
-        } else {
-            0.0
-        };
-        let ceiling = (1.0 + gain) * params.ants as f64 * params.q / (params.rho * length);
-        let floor = params.mmas_ratio * ceiling;
-        self.update_live_pheromone(|tau| tau.clamp(floor, ceiling));
-    }
-
-    /// The first ant with the shortest path this iteration.
-    fn best_ant(&self) -> Option<AntPath> {
-        self.ant_paths
-            .iter()
-            .copied()
-            .reduce(|best, ant| if ant.length < best.length { ant } else { best })
-    }
-
-    /// The first ant with the longest path this iteration.
-    fn worst_ant(&self) -> Option<AntPath> {
-        self.ant_paths.iter().copied().reduce(|worst, ant| {
-            if ant.length > worst.length {
-                ant
-            } else {
-                worst
-            }
-        })
-    }
-
     /// The statistics of the iteration just run, updating the best so far.
     fn record(&mut self, iteration: usize) -> IterationRecord {
         let map = self.colony.map;
@@ -1010,6 +638,7 @@ mod tests {
     use crate::map::map_from_rows;
     use crate::map::{GridMap, MoveRule, path_length};
     use crate::plan::colony::Choice;
+    use crate::plan::colony::formulas::best_worst_amount;
     use crate::plan::params::{HeuristicKind, Parameters, Switch, Switches, algorithm_switches};
 
     fn small(switches: Switches) -> Parameters {
