@@ -238,5 +238,5 @@ pub fn sim_log(data: &[u8]) -> Option<Reading> {
 /// Lesson files of the app's compare view (`diaco-lesson`), which no command reads.
 #[cfg(feature = "gui")]
 pub fn lesson(data: &[u8]) -> Option<Reading> {
-    read_text(data, crate::app::planning::lesson::Lesson::from_json)
+    read_text(data, crate::app::teaching::lesson::Lesson::from_json)
 }

@@ -704,7 +704,7 @@ fn menus_open_again_after_an_export_through_the_in_app_dialog() {
 
 #[test]
 fn compare_panes_take_any_configuration_on_one_colour_scale_and_keep_earlier_comparisons() {
-    use diaco::app::planning::PaneConfig;
+    use diaco::app::teaching::PaneConfig;
     let mut harness = harness(
         diaco::map::default_map().unwrap(),
         ScriptedDialogs::default(),
@@ -941,7 +941,7 @@ fn clicking_a_cell_of_a_compare_pane_plots_its_tau_over_the_iterations() {
 
 #[test]
 fn a_saved_lesson_reopens_with_its_map_settings_panes_and_the_same_runs() {
-    use diaco::app::planning::PaneConfig;
+    use diaco::app::teaching::PaneConfig;
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("lecture.json");
     let dialogs = ScriptedDialogs::default();
@@ -1707,7 +1707,7 @@ fn the_ant_by_ant_steps_with_the_keys_plays_itself_and_plays_a_whole_iteration()
 
 #[test]
 fn the_paper_example_opens_aco_against_diaco_with_its_card() {
-    use diaco::app::planning::paper;
+    use diaco::app::teaching::paper;
     let mut harness = harness(small_map(), ScriptedDialogs::default());
     harness.get_by_label("File").click();
     harness.run_steps(2);

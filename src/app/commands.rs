@@ -11,8 +11,8 @@
 use egui::{Key, KeyboardShortcut, Modifiers};
 
 use crate::app::editor::Tool;
-use crate::app::planning::LowerView;
 use crate::app::studio::Studio;
+use crate::app::teaching::LowerView;
 
 /// The main views.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -224,7 +224,7 @@ pub const COMMANDS: &[CommandRow] = &[
     row(Command::Import, "Import…", &[], "MovingAI .map, ROS .yaml, PNG image or literature JSON"),
     row(Command::Save, "Save", &[ctrl(Key::S)], "The map to its file (atomic: an interrupted save loses nothing)"),
     row(Command::SaveAs, "Save as…", &[ctrl_shift(Key::S)], "The map to a file chosen in a dialog; the format follows the extension"),
-    row(Command::PaperExample, crate::app::planning::paper::PAPER_EXAMPLE_LABEL, &[], "The paper's experiment in one click: Compare & teach with ACO vs DIACO, start top-left, goal bottom-right, K = 500, and a card with the paper's figures beside ours"),
+    row(Command::PaperExample, crate::app::teaching::paper::PAPER_EXAMPLE_LABEL, &[], "The paper's experiment in one click: Compare & teach with ACO vs DIACO, start top-left, goal bottom-right, K = 500, and a card with the paper's figures beside ours"),
     row(Command::ExportPath, "Export path…", &[], "The planned path as JSON, CSV or a ROS nav_msgs/Path"),
     row(Command::ExportRun, "Export run…", &[], "The run: map, parameters, seed, path and metrics, to open again or cite"),
     row(Command::ExportConvergence, "Export convergence CSV…", &[], "The best and mean length of every iteration"),

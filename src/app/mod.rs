@@ -3,7 +3,7 @@
 //! simulation, playback, plots, exports).
 //!
 //! One folder per feature holds its data and imports no [`studio::Studio`]: [`editor`],
-//! [`planning`], [`robot`]. [`studio`] holds the whole state and every action on it, one child
+//! [`planning`], [`teaching`], [`robot`]. [`studio`] holds the whole state and every action on it, one child
 //! module per feature; [`ui`] draws it; [`window`] is the eframe app; [`commands`] is the table of
 //! every command its menus, keys and palette offer; [`job`] runs every background worker.
 
@@ -14,6 +14,7 @@ pub mod job;
 pub mod planning;
 pub mod robot;
 pub mod studio;
+pub mod teaching;
 pub mod ui;
 pub mod window;
 

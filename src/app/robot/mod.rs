@@ -6,9 +6,9 @@
 
 pub mod channels;
 pub mod frame_export;
-pub mod scene;
 pub mod simulation;
 pub mod walk;
+pub mod walk_scene;
 
 use std::sync::Arc;
 

@@ -10,10 +10,9 @@ use crate::app::editor::document::MapDocument;
 use crate::app::editor::{Pending, TerrainPen, Tool};
 use crate::app::job::Wake;
 use crate::app::planning::session::{PlannerSession, SessionState};
-use crate::app::planning::{
-    Algorithm, CompareState, Comparison, PlannerState, RunBasis, Staleness, StatsJob, Timeline,
-};
+use crate::app::planning::{Algorithm, PlannerState, RunBasis, Staleness, Timeline};
 use crate::app::robot::RobotState;
+use crate::app::teaching::{CompareState, Comparison, StatsJob};
 use crate::map::{Cell, GridMap, MoveRule};
 use crate::plan::GridPath;
 use crate::plan::params::Parameters;

@@ -3,9 +3,9 @@
 
 use std::sync::Arc;
 
-use crate::app::planning::LowerView;
-use crate::app::planning::ant_view::{AntMode, TraceRequest};
 use crate::app::planning::session::{PlannerSession, Snapshot};
+use crate::app::teaching::LowerView;
+use crate::app::teaching::ant_replay::{AntMode, TraceRequest};
 use crate::plan::GridPath;
 use crate::plan::astar::astar;
 use crate::plan::batch::{BatchProgress, run_batch};

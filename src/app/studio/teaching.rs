@@ -5,8 +5,8 @@ use std::path::PathBuf;
 
 use crate::app::dialogs::DialogPurpose;
 use crate::app::editor::document::MapDocument;
-use crate::app::planning::lesson::{Lesson, LessonAnt};
-use crate::app::planning::{LowerView, PaneConfig, StatsJob, paper};
+use crate::app::teaching::lesson::{Lesson, LessonAnt};
+use crate::app::teaching::{LowerView, PaneConfig, StatsJob, paper};
 use crate::export::statistics::statistics_csv;
 use crate::file_error::FileError;
 use crate::fsutil::write_atomic;

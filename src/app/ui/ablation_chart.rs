@@ -3,7 +3,7 @@
 //! the mean gap to the A* optimum (quality) and the mean first-best and stable iterations
 //! (speed: the paper's claim), each with its 95 % confidence interval over the seeds.
 
-use crate::app::planning::StatsRow;
+use crate::app::teaching::StatsRow;
 use crate::plan::metrics::Statistics;
 use crate::plan::params::{Switch, Switches, algorithm_switches, switches_name};
 

@@ -6,8 +6,10 @@
 use egui::{Color32, Stroke};
 
 use super::map_view::MapCanvas;
-use crate::app::planning::ant_view::{AntMode, AntView, PLAY_SPEEDS, UpdateStage, update_stage_at};
 use crate::app::studio::Studio;
+use crate::app::teaching::ant_replay::{
+    AntMode, AntView, PLAY_SPEEDS, UpdateStage, update_stage_at,
+};
 use crate::map::Cell;
 use crate::plan::colony::{AntFate, AntTrace, Choice, IterationPlay, TracedMove};
 use crate::render::raster::significant;

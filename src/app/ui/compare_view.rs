@@ -8,20 +8,20 @@ use super::ant_view::{ant_overlay, ant_view_ui, colony_overlay};
 use super::cell_probe::cell_probe_ui;
 use super::compare_stats::stats_ui;
 use super::legend::{colour_legend_ui, path_key_ui};
+use super::map_scene::{
+    Overlays, PheromoneShown, SceneCache, SceneKey, session_scene, session_scene_in_range,
+};
 use super::map_view::MapCanvas;
 use super::paper_card::paper_card_ui;
 use super::plot::{
     CONVERGENCE_MIN_HEIGHT, Curve, PlotStyle, arrivals_plot_ui, convergence_plot_ui,
 };
-use super::scene::{
-    Overlays, PheromoneShown, SceneCache, SceneKey, session_scene, session_scene_in_range,
-};
 use super::slide_parts::{SlidePart, SlideRegions};
 use super::status::cell_readout;
-use crate::app::planning::ant_view::{AntMode, update_stage_at};
-use crate::app::planning::teaching::switch_label;
-use crate::app::planning::{Comparison, LowerView, PaneConfig};
 use crate::app::studio::Studio;
+use crate::app::teaching::ant_replay::{AntMode, update_stage_at};
+use crate::app::teaching::switch_labels::switch_label;
+use crate::app::teaching::{Comparison, LowerView, PaneConfig};
 use crate::map::Cell;
 use crate::plan::params::{ALGORITHM_NAMES, HeuristicKind, Switch};
 use crate::render::colormap::{Scale, ValueRange};

@@ -3,8 +3,8 @@
 //! at 40; the steering gait's 22.5° per cycle and Adams' 83.8° of 90°) next to ours for the
 //! seed shown, and which map we use, since the paper's own map is not in our copy of it.
 
-use crate::app::planning::paper::{self, PAPER_ITERATIONS};
 use crate::app::studio::Studio;
+use crate::app::teaching::paper::{self, PAPER_ITERATIONS};
 use crate::gait::GaitParams;
 use crate::plan::metrics::RunMetrics;
 

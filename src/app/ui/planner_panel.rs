@@ -4,8 +4,8 @@
 use super::widgets::param_row;
 use crate::app::planning::Algorithm;
 use crate::app::planning::run_report::NoticeKind;
-use crate::app::planning::teaching::switch_label;
 use crate::app::studio::Studio;
+use crate::app::teaching::switch_labels::switch_label;
 use crate::plan::params::{
     ALLOW_CORNER_CUTTING, CLASSIC_PARAMETERS, COLONY_CONSTANTS, PLANNER_PARAMETERS, Parameters,
     Switch, algorithm_switches,

@@ -17,7 +17,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::app::planning::{LowerView, PaneConfig, StatsRow};
+use crate::app::teaching::{LowerView, PaneConfig, StatsRow};
 use crate::file_error::{FileError, ParseError};
 use crate::fsutil;
 use crate::json_file;
