@@ -83,6 +83,19 @@ pub fn best_worst_amount(gain: f64, ants: usize, q: f64, length: f64) -> f64 {
     gain * ants as f64 * q / length
 }
 
+/// How many elitist ants walk the best path so far with the `elitist` switch: Dorigo,
+/// Maniezzo & Colorni (1996) used e = 5 on their 30-city problem.
+pub const ELITIST_ANTS: f64 = 5.0;
+
+/// What the elitist ants leave on each cell (or move) of the best path so far, of length
+/// `best_length`: `e·Q/L_bs`. Zero for a zero-length path.
+pub fn elitist_amount(q: f64, best_length: f64) -> f64 {
+    if best_length <= 0.0 {
+        return 0.0;
+    }
+    ELITIST_ANTS * q / best_length
+}
+
 /// The global update of eq. 3: `τ ← (1 − ρ)·τ + Δτ`.
 pub fn evaporate(tau: f64, rho: f64, deposit: f64) -> f64 {
     (1.0 - rho) * tau + deposit
@@ -113,6 +126,16 @@ mod tests {
         // On the segment S–G with no obstacle around: τ0.
         assert_eq!(initial_pheromone(1.0, 8, 3.0, 4.0, 7.0, true), 1.0);
         assert_eq!(initial_pheromone(1.0, 8, 0.0, 0.0, 0.0, true), 1.0);
+    }
+
+    #[test]
+    fn elitist_ants_leave_e_times_an_ants_share_on_the_best_path() {
+        assert_eq!(elitist_amount(2.0, 40.0), 5.0 * 2.0 / 40.0);
+        assert_eq!(
+            elitist_amount(1.0, 30.0),
+            ELITIST_ANTS * deposit_amount(1.0, 30.0, 0, 0.0, false)
+        );
+        assert_eq!(elitist_amount(1.0, 0.0), 0.0);
     }
 
     #[test]

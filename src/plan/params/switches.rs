@@ -397,6 +397,10 @@ switch_table! {
     /// (ros_motion_planning's ACO): τ_ij, eight per cell.
     EdgePheromone, edge_pheromone, "edge-pheromone", Peers,
         "Edge pheromone (a peer's: ros_motion_planning's ACO). Pheromone lies on the moves i → j (eight per cell) instead of on the cells: eq. 1 reads τ_ij, the deposit goes on the moves of the path, and a cell's τ on the heat map is the most any move into it carries. Diffusion spreads onto every move into a cell it reaches.";
+    /// (the literature's) elitist ants: the best path so far gets `e·Q/L_bs` each iteration
+    /// (Dorigo, Maniezzo & Colorni 1996).
+    Elitist, elitist, "elitist", Peers,
+        "Elitist ants (Dorigo, Maniezzo & Colorni 1996, the Ant System's elitist strategy). Besides the iteration's ants, e = 5 elitist ants walk the best path found so far, this iteration's included: every iteration its cells (or moves) get\nΔτ_j += e·Q/L_bs\nbefore evaporation (eq. 3). The colony keeps returning to its best path; unlike best-worst, nothing is punished and the reward does not grow with k.";
 }
 
 #[cfg(test)]

@@ -6,7 +6,7 @@ use super::edges::{edge_weight, path_edges};
 use super::{ColonyRun, UpdatePhases};
 use crate::plan::colony::ant::AntPath;
 use crate::plan::colony::formulas::{
-    best_worst_amount, deposit_amount, evaporate, gain_at, tau_power,
+    best_worst_amount, deposit_amount, elitist_amount, evaporate, gain_at, tau_power,
 };
 
 impl ColonyRun<'_, '_> {
@@ -120,6 +120,9 @@ impl ColonyRun<'_, '_> {
                 self.deposit_ant(ant, phases.as_deref_mut());
             }
         }
+        if params.switches.elitist {
+            self.deposit_elitist();
+        }
         if let Some(edges) = &mut self.edges {
             for ((tau, &deposit), &live) in
                 edges.tau.iter_mut().zip(&edges.deposit).zip(&edges.live)
@@ -173,6 +176,37 @@ impl ColonyRun<'_, '_> {
         }
         let floor = params.tau_min();
         self.update_live_pheromone(|tau| tau.max(floor));
+    }
+
+    /// The elitist ants' deposit, `e·Q/L_bs` on every cell (or with edge pheromone every move)
+    /// of the best path so far, this iteration's ants included (on a tie the earlier path).
+    fn deposit_elitist(&mut self) {
+        let params = &self.colony.params;
+        let this_iteration = self
+            .best_ant()
+            .map(|ant| (ant.length, &self.ant_cells[ant.begin..ant.end]));
+        let so_far = (self.best.as_ref()).map(|(length, cells)| (*length, cells.as_slice()));
+        let best = match (so_far, this_iteration) {
+            (Some(earlier), Some(now)) if now.0 < earlier.0 => Some(now),
+            (Some(earlier), _) => Some(earlier),
+            (None, now) => now,
+        };
+        let Some((length, cells)) = best else {
+            return;
+        };
+        let amount = elitist_amount(params.q, length);
+        match &mut self.edges {
+            None => {
+                for &cell in cells {
+                    self.deposit[cell as usize] += amount;
+                }
+            }
+            Some(edges) => {
+                for edge in path_edges(&self.colony.graph, cells) {
+                    edges.deposit[edge] += amount;
+                }
+            }
+        }
     }
 
     /// Sets the pheromone of every cell the ants may enter to `update` of it, and with edge
