@@ -221,7 +221,7 @@ const TERRAIN_CLASS: &str =
 pub const COMMANDS: &[CommandRow] = &[
     row(Command::NewMap, "New map", &[ctrl(Key::N)], "An empty map of the size set in File ▸ New map…"),
     row(Command::Open, "Open…", &[ctrl(Key::O)], "A map, lesson, run or simulation log, chosen in a file dialog"),
-    row(Command::Import, "Import…", &[], "MovingAI .map, ROS .yaml, PNG image or literature JSON"),
+    row(Command::Import, "Import…", &[], "A map in another format; the dialog's filters list every one"),
     row(Command::Save, "Save", &[ctrl(Key::S)], "The map to its file (atomic: an interrupted save loses nothing)"),
     row(Command::SaveAs, "Save as…", &[ctrl_shift(Key::S)], "The map to a file chosen in a dialog; the format follows the extension"),
     row(Command::PaperExample, crate::app::teaching::paper::PAPER_EXAMPLE_LABEL, &[], "The paper's experiment in one click: Compare & teach with ACO vs DIACO, start top-left, goal bottom-right, K = 500, and a card with the paper's figures beside ours"),

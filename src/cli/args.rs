@@ -9,7 +9,7 @@ use crate::file_error::FileError;
 use crate::gait::GaitParams;
 use crate::gait::preset::Preset;
 use crate::map::clearance::Inflation;
-use crate::map::formats::{LoadOptions, load_map};
+use crate::map::formats::{LoadOptions, MapFormat, load_map};
 use crate::map::{Cell, GridMap};
 use crate::path::read_path_file;
 use crate::robot::Robot;
@@ -44,7 +44,8 @@ impl FromStr for CellArg {
 /// A map file and the flags that complete what its format lacks.
 #[derive(Debug, Clone, Args)]
 pub struct MapArgs {
-    /// The map file: our .json, a MovingAI .map, a ROS .yaml, a .png image or a literature .json.
+    /// The map file, in any format `MapFormat::FILES` reads.
+    #[arg(help = format!("The map file: {}", MapFormat::help_list(false)))]
     pub map: PathBuf,
     /// Start cell as COL,ROW (column from the left, row from the top, both from 0).
     #[arg(long, value_name = "C,R")]

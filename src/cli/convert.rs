@@ -14,7 +14,11 @@ pub struct ConvertArgs {
     /// The input map and its start/goal flags.
     #[command(flatten)]
     pub input: MapArgs,
-    /// The output file: .json (ours), .map (MovingAI) or .yaml/.yml (ROS, with a .pgm beside it).
+    /// The output file, in any format `MapFormat::FILES` writes.
+    #[arg(help = format!(
+        "The output file: {} (ROS with a .pgm beside it)",
+        MapFormat::help_list(true)
+    ))]
     pub out: PathBuf,
     /// Cell size in metres for the output (default: the input's, 1 m where the format has none).
     #[arg(long, value_name = "METRES")]

@@ -26,7 +26,11 @@ pub enum MapKind {
 pub struct GenerateArgs {
     /// What to draw.
     pub kind: MapKind,
-    /// The output file: .json (ours), .map (MovingAI) or .yaml/.yml (ROS, with a .pgm beside it).
+    /// The output file, in any format `MapFormat::FILES` writes.
+    #[arg(help = format!(
+        "The output file: {} (ROS with a .pgm beside it)",
+        MapFormat::help_list(true)
+    ))]
     pub out: PathBuf,
     /// Width × height in cells, e.g. 512x512 (1 to 4096 each).
     #[arg(long, default_value = "64x64", value_parser = parse_size)]

@@ -122,6 +122,26 @@ impl MapFormat {
         }
     }
 
+    /// The formats a map file may be in, for a command's help: every row of
+    /// [`MapFormat::FILES`] with its extensions (only those that can be written when
+    /// `writable`), e.g. "DIACO map JSON (.json), MovingAI map (.map), …".
+    pub fn help_list(writable: bool) -> String {
+        let mut rows: Vec<String> = Self::FILES
+            .iter()
+            .filter(|files| !writable || files.format.is_writable())
+            .map(|files| {
+                let extensions: Vec<String> =
+                    files.extensions.iter().map(|e| format!(".{e}")).collect();
+                format!("{} ({})", files.format.label(), extensions.join("/"))
+            })
+            .collect();
+        if !writable {
+            let literature = MapFormat::Literature.label();
+            rows.push(format!("{literature} (.json, told apart by content)"));
+        }
+        rows.join(", ")
+    }
+
     /// Whether maps can be saved in this format.
     pub const fn is_writable(self) -> bool {
         matches!(
@@ -288,5 +308,24 @@ pub fn save_map(map: &GridMap, path: &Path) -> Result<Vec<PathBuf>, FileError> {
                 format.label()
             ),
         )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_help_lists_every_format_of_the_table() {
+        let all = MapFormat::help_list(false);
+        for files in MapFormat::FILES {
+            assert!(all.contains(files.format.label()), "{all}");
+        }
+        assert!(all.contains(".yml") && all.contains("literature JSON"));
+        let writable = MapFormat::help_list(true);
+        assert!(
+            writable.contains(".map") && !writable.contains(".png"),
+            "{writable}"
+        );
     }
 }
