@@ -381,6 +381,23 @@ pub fn shortcut_text(ctx: &egui::Context, command: Command) -> Option<String> {
         .map(|binding| ctx.format_shortcut(&binding.shortcut))
 }
 
+/// `text` with the keys of `commands` in brackets, for a tooltip: the same keys the command
+/// table binds, e.g. `with_keys(ctx, "First iteration", &[Command::FirstIteration])` is
+/// "First iteration (Home)".
+pub fn with_keys(ctx: &egui::Context, text: &str, commands: &[Command]) -> String {
+    let keys: Vec<String> = commands
+        .iter()
+        .filter_map(|&command| command.row())
+        .flat_map(|row| row.keys)
+        .map(|binding| ctx.format_shortcut(&binding.shortcut))
+        .collect();
+    if keys.is_empty() {
+        text.to_owned()
+    } else {
+        format!("{text} ({})", keys.join(", "))
+    }
+}
+
 /// Whether the palette's `query` finds `row`: every word of it in the label or the tooltip,
 /// in any case.
 pub fn matches(row: &CommandRow, query: &str) -> bool {

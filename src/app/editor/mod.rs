@@ -120,19 +120,17 @@ impl Tool {
     /// What the tool does, for its tooltip.
     pub fn help(self) -> &'static str {
         match self {
-            Tool::Paint => "Drag to paint obstacles with the brush (B).",
-            Tool::Erase => "Drag to erase obstacles with the brush (E).",
-            Tool::Rectangle => "Drag a rectangle of obstacles; hold Shift to erase (R).",
+            Tool::Paint => "Drag to paint obstacles with the brush.",
+            Tool::Erase => "Drag to erase obstacles with the brush.",
+            Tool::Rectangle => "Drag a rectangle of obstacles; hold Shift to erase.",
             Tool::Fill => {
-                "Click a free region to fill it with obstacles, or an obstacle region to free it (F)."
+                "Click a free region to fill it with obstacles, or an obstacle region to free it."
             }
-            Tool::Start => {
-                "Click a free cell to put the start there (S); or drag the green marker."
-            }
-            Tool::Goal => "Click a free cell to put the goal there (G); or drag the red marker.",
-            Tool::Select => "Drag a selection; Delete clears its obstacles (V).",
+            Tool::Start => "Click a free cell to put the start there, or drag the green marker.",
+            Tool::Goal => "Click a free cell to put the goal there, or drag the red marker.",
+            Tool::Select => "Drag a selection; Delete clears its obstacles.",
             Tool::Terrain => {
-                "Paint terrain of the chosen class (grass, gravel, mud, …) with the brush, a rectangle or a fill; the number keys 1–9 pick the class (T)."
+                "Paint terrain of the chosen class (grass, gravel, mud, …) with the brush, a rectangle or a fill; the number keys 1–9 pick the class."
             }
         }
     }

@@ -6,6 +6,7 @@
 use egui::{Color32, Stroke};
 
 use super::map_view::MapCanvas;
+use crate::app::commands::{Command, with_keys};
 use crate::app::studio::Studio;
 use crate::app::teaching::ant_replay::{
     AntMode, AntView, PLAY_SPEEDS, UpdateStage, update_stage_at,
@@ -137,7 +138,11 @@ fn ant_controls_ui(
     ui.horizontal(|ui| {
         if ui
             .add(button("Auto-play").selected(view.playing))
-            .on_hover_text("Step on by itself at the speed beside (Space)")
+            .on_hover_text(with_keys(
+                ui.ctx(),
+                "Step on by itself at the speed beside",
+                &[Command::AntPlay],
+            ))
             .clicked()
         {
             view.toggle_play();

@@ -18,6 +18,7 @@ use super::plot::{
 };
 use super::slide_parts::{SlidePart, SlideRegions};
 use super::status::cell_readout;
+use crate::app::commands::{Command, with_keys};
 use crate::app::studio::Studio;
 use crate::app::teaching::ant_replay::{AntMode, update_stage_at};
 use crate::app::teaching::switch_labels::switch_label;
@@ -150,9 +151,11 @@ fn lesson_menu_ui(ui: &mut egui::Ui, studio: &mut Studio, wanted_slide: &mut Opt
         }
     });
     ui.toggle_value(&mut studio.compare.presentation, "Presentation")
-        .on_hover_text(
-            "Large fonts, the side panel hidden and the maps refitted: for a projector (F5)",
-        );
+        .on_hover_text(with_keys(
+            ui.ctx(),
+            "Large fonts, the side panel hidden and the maps refitted: for a projector",
+            &[Command::Presentation],
+        ));
 }
 
 /// The lesson menu, the Compare button, the colour-scale choices, the list of comparisons and

@@ -3,6 +3,7 @@
 //! progress, the run's summary and the exports.
 
 use super::widgets::{drag_row, param_row};
+use crate::app::commands::{Command, with_keys};
 use crate::app::robot::RobotChoice;
 use crate::app::robot::simulation::SimState;
 use crate::app::robot::walk::WalkSource;
@@ -163,9 +164,11 @@ fn simulation_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.horizontal(|ui| {
         if ui
             .add_enabled(can_simulate, egui::Button::new("Simulate"))
-            .on_hover_text(
-                "Walk the checked gait in the Rapier3D world, in the background (Ctrl+Enter)",
-            )
+            .on_hover_text(with_keys(
+                ui.ctx(),
+                "Walk the checked gait in the Rapier3D world, in the background",
+                &[Command::Simulate],
+            ))
             .on_disabled_hover_text(
                 "Needs a gait that passed its check (and no simulation running)",
             )
@@ -406,14 +409,22 @@ pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             let robot = &mut studio.robot;
             if ui
                 .add_enabled(robot.can_undo_params(), egui::Button::new("Undo"))
-                .on_hover_text("The gait parameters before the last change (Ctrl+Z in this tab)")
+                .on_hover_text(with_keys(
+                    ui.ctx(),
+                    "The gait parameters before the last change (the key in this tab)",
+                    &[Command::Undo],
+                ))
                 .clicked()
             {
                 robot.undo_params();
             }
             if ui
                 .add_enabled(robot.can_redo_params(), egui::Button::new("Redo"))
-                .on_hover_text("Redo the change undone (Ctrl+Shift+Z in this tab)")
+                .on_hover_text(with_keys(
+                    ui.ctx(),
+                    "Redo the change undone (the key in this tab)",
+                    &[Command::Redo],
+                ))
                 .clicked()
             {
                 robot.redo_params();

@@ -1,6 +1,7 @@
 //! The timelines: the planner's iterations (play, pause, step, scrub back to any iteration,
 //! playback speed) and the Robot tab's walk (play, pause, step, scrub, speed, loop).
 
+use crate::app::commands::{Command, with_keys};
 use crate::app::robot::channels::Channels;
 use crate::app::studio::Studio;
 
@@ -24,35 +25,35 @@ pub fn timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         let playing = studio.timeline.playing || studio.planners_running();
         if ui
             .button(if playing { "Pause playback" } else { "Play" })
-            .on_hover_text("Space: pause the planner, run anew when there is no current run, or play the stored iterations back")
+            .on_hover_text(with_keys(ui.ctx(), "Pause the planner, run anew when there is no current run, or play the stored iterations back", &[Command::PlayIterations]))
             .clicked()
         {
             studio.toggle_play();
         }
         if ui
             .button("|<")
-            .on_hover_text("First iteration (Home)")
+            .on_hover_text(with_keys(ui.ctx(), "First iteration", &[Command::FirstIteration]))
             .clicked()
         {
             studio.timeline.shown = Some(1);
         }
         if ui
             .button("<")
-            .on_hover_text("Previous iteration (←)")
+            .on_hover_text(with_keys(ui.ctx(), "Previous iteration", &[Command::PreviousIteration]))
             .clicked()
         {
             studio.scrub(-1);
         }
         if ui
             .button(">")
-            .on_hover_text("Next iteration (→); past the newest it runs one more")
+            .on_hover_text(with_keys(ui.ctx(), "Next iteration; past the newest it runs one more", &[Command::NextIteration]))
             .clicked()
         {
             studio.scrub(1);
         }
         if ui
             .button(">|")
-            .on_hover_text("Newest iteration (End)")
+            .on_hover_text(with_keys(ui.ctx(), "Newest iteration", &[Command::LastIteration]))
             .clicked()
         {
             studio.timeline.shown = None;
@@ -83,29 +84,49 @@ pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         let playing = studio.robot.playback.playing;
         if ui
             .button(if playing { "Pause playback" } else { "Play" })
-            .on_hover_text("Play or pause the walk (Space)")
+            .on_hover_text(with_keys(
+                ui.ctx(),
+                "Play or pause the walk",
+                &[Command::PlayWalk],
+            ))
             .clicked()
         {
             studio.robot_toggle_play();
         }
-        if ui.button("|<").on_hover_text("Start (Home)").clicked() {
+        if ui
+            .button("|<")
+            .on_hover_text(with_keys(ui.ctx(), "Start", &[Command::WalkStart]))
+            .clicked()
+        {
             studio.robot_seek(0.0);
         }
         if ui
             .button("<")
-            .on_hover_text("One sample back (Left; Shift+Left: 1 s)")
+            .on_hover_text(with_keys(
+                ui.ctx(),
+                "One sample back; one second back",
+                &[Command::WalkStepBack, Command::WalkSecondBack],
+            ))
             .clicked()
         {
             studio.robot_step(-1);
         }
         if ui
             .button(">")
-            .on_hover_text("One sample on (Right; Shift+Right: 1 s)")
+            .on_hover_text(with_keys(
+                ui.ctx(),
+                "One sample on; one second on",
+                &[Command::WalkStep, Command::WalkSecondOn],
+            ))
             .clicked()
         {
             studio.robot_step(1);
         }
-        if ui.button(">|").on_hover_text("End (End)").clicked() {
+        if ui
+            .button(">|")
+            .on_hover_text(with_keys(ui.ctx(), "End", &[Command::WalkEnd]))
+            .clicked()
+        {
             studio.robot_seek(f64::INFINITY);
         }
         let mut t_s = studio.robot.playback.t_s.min(end_s);
@@ -127,9 +148,17 @@ pub fn robot_timeline_ui(ui: &mut egui::Ui, studio: &mut Studio) {
             .logarithmic(true)
             .text("x real time"),
         )
-        .on_hover_text("Playback speed, 0.1 to 50 times real time (- and + halve and double it)");
+        .on_hover_text(with_keys(
+            ui.ctx(),
+            "Playback speed, 0.1 to 50 times real time; the keys halve and double it",
+            &[Command::WalkSlower, Command::WalkFaster],
+        ));
         ui.checkbox(&mut studio.robot.playback.looping, "Loop")
-            .on_hover_text("Start over at the end (L)");
+            .on_hover_text(with_keys(
+                ui.ctx(),
+                "Start over at the end",
+                &[Command::WalkLoop],
+            ));
     });
     let Some(state) = studio.robot.state() else {
         ui.label("No walk to play yet.");

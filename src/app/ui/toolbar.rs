@@ -1,5 +1,6 @@
 //! The editing toolbar: tools, brush size and selection actions.
 
+use crate::app::commands::{Command, with_keys};
 use crate::app::editor::{TerrainShape, Tool};
 use crate::app::studio::Studio;
 
@@ -32,14 +33,18 @@ pub fn toolbar_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.horizontal_wrapped(|ui| {
         for tool in Tool::ALL {
             ui.selectable_value(&mut studio.tool, tool, tool.label())
-                .on_hover_text(tool.help());
+                .on_hover_text(with_keys(ui.ctx(), tool.help(), &[Command::UseTool(tool)]));
         }
         if studio.tool == Tool::Terrain {
             terrain_pen_ui(ui, studio);
         }
         ui.separator();
         ui.add(egui::Slider::new(&mut studio.brush, 0..=10).text("brush radius"))
-            .on_hover_text("Brush radius in cells for Paint and Erase ([ and ])");
+            .on_hover_text(with_keys(
+                ui.ctx(),
+                "Brush radius in cells for Paint and Erase",
+                &[Command::BrushSmaller, Command::BrushLarger],
+            ));
         if studio.selection.is_some() && ui.button("Clear selection (Delete)").clicked() {
             studio.clear_selection();
         }
