@@ -135,6 +135,15 @@ impl Studio {
         self.doc.replace(map);
     }
 
+    /// Replaces the map by random obstacles of that size, density and seed (one undo step),
+    /// or says why it cannot.
+    pub fn random_obstacles(&mut self, width: usize, height: usize, density: f64, seed: u64) {
+        match crate::map::generate::random_obstacles(width, height, density, seed) {
+            Ok(map) => self.doc.replace(map),
+            Err(error) => self.fail(error.to_string()),
+        }
+    }
+
     /// Undoes the last edit.
     pub fn undo(&mut self) {
         if !self.doc.undo() {

@@ -7,7 +7,6 @@ use super::robot_panel::ROBOT_EXPORTS;
 use crate::app::commands::{Command, CommandContext, Tab, shortcut_text};
 use crate::app::studio::Studio;
 use crate::map::GridMap;
-use crate::map::generate::random_obstacles;
 use crate::render::colormap::Scale;
 use crate::render::layers::FieldLayer;
 
@@ -203,10 +202,7 @@ pub fn menu_bar_ui(
             ui.menu_button("Random obstacles…", |ui| {
                 shape_ui(ui, shape, true);
                 if ui.button("Generate").clicked() {
-                    match random_obstacles(shape.width, shape.height, shape.density, shape.seed) {
-                        Ok(map) => studio.doc.replace(map),
-                        Err(error) => studio.fail(error.to_string()),
-                    }
+                    studio.random_obstacles(shape.width, shape.height, shape.density, shape.seed);
                     ui.close();
                 }
             });
