@@ -351,8 +351,9 @@ impl Command {
             | Command::ClearObstacles
             | Command::Messages
             | Command::FrameTime
-            | Command::Palette
             | Command::ShowTab(_) => true,
+            // Not over a question the app is asking (discard changes? recover?).
+            Command::Palette => studio.pending.is_none() && studio.recovered.is_none(),
         }
     }
 }

@@ -85,7 +85,7 @@ fn robot_files_ui(ui: &mut egui::Ui, studio: &mut Studio, tab: Tab, chosen: &mut
     }
     for export in ROBOT_EXPORTS {
         if ui
-            .button(format!("Export {}...", export.what))
+            .button(format!("Export {}…", export.what))
             .on_hover_text(export.help)
             .clicked()
         {

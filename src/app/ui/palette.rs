@@ -16,6 +16,10 @@ pub struct CommandPalette {
     open: bool,
     query: String,
     selected: usize,
+    /// Set when the palette opens: its text field takes the keyboard once (asking every
+    /// frame would take the text input method's ownership away from it each time, and typed
+    /// text would be lost on X11).
+    focus_field: bool,
 }
 
 impl CommandPalette {
@@ -24,6 +28,7 @@ impl CommandPalette {
         self.open = !self.open;
         self.query.clear();
         self.selected = 0;
+        self.focus_field = self.open;
     }
 
     /// Whether the palette is open.
@@ -76,7 +81,9 @@ pub fn palette_ui(
                     .desired_width(f32::INFINITY),
             )
             .labelled_by(label.id);
-        typed.request_focus();
+        if std::mem::take(&mut palette.focus_field) {
+            typed.request_focus();
+        }
         if typed.changed() {
             palette.selected = 0;
         }
@@ -88,10 +95,10 @@ pub fn palette_ui(
             .max_height(LIST_HEIGHT)
             .show(ui, |ui| {
                 for (index, row) in found.iter().enumerate() {
-                    let mut button = egui::Button::selectable(index == palette.selected, row.label);
-                    if let Some(keys) = shortcut_text(ui.ctx(), row.command) {
-                        button = button.shortcut_text(keys);
-                    }
+                    // Every row has a key column, empty or not, so every label sits left.
+                    let keys = shortcut_text(ui.ctx(), row.command).unwrap_or_default();
+                    let button = egui::Button::selectable(index == palette.selected, row.label)
+                        .shortcut_text(keys);
                     let response = ui
                         .add_sized([ui.available_width(), 0.0], button)
                         .on_hover_text(row.tooltip);
