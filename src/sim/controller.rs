@@ -9,6 +9,7 @@
 //! decay to zero during that swing, so the stance returns to nominal.
 
 use super::SimConfig;
+use super::balance::{Balance, SupportState};
 use crate::gait::{GaitPlan, GaitSample, SwingProfile};
 use crate::path::wrap_angle_rad;
 use crate::robot::{JointAngles, Leg, Vec3};
@@ -46,9 +47,10 @@ pub(super) struct PlanarPose {
     pub yaw_rad: f64,
 }
 
-/// Joint targets from the plan, with the feedback state.
+/// Joint targets from the plan, with the feedback and balance state.
 pub(super) struct Controller<'p> {
     plan: &'p GaitPlan,
+    balance: Option<Balance>,
     gain: f64,
     phase: Option<usize>,
     correction: Correction,
@@ -61,6 +63,9 @@ impl<'p> Controller<'p> {
     pub(super) fn new(plan: &'p GaitPlan, config: &SimConfig) -> Self {
         Self {
             plan,
+            balance: config
+                .balances(plan.robot())
+                .then(|| Balance::new(plan, config)),
             gain: if config.feedback {
                 config.feedback_gain
             } else {
@@ -73,17 +78,56 @@ impl<'p> Controller<'p> {
         }
     }
 
-    /// The twelve joint targets at `t_s` for a body measured at `actual`.
-    pub(super) fn targets(&mut self, sample: &GaitSample, actual: PlanarPose) -> [JointAngles; 4] {
-        if self.gain == 0.0 {
+    /// The balance controller, if it is on.
+    pub(super) fn balance_mut(&mut self) -> Option<&mut Balance> {
+        self.balance.as_mut()
+    }
+
+    /// The support legs whose state the balance controller needs at `t_s`, if any.
+    pub(super) fn balanced_stance(&self, t_s: f64) -> Option<[Leg; 2]> {
+        self.balance.as_ref()?;
+        let phase = self.plan.phases().get(self.plan.phase_index_at(t_s))?;
+        Balance::stance_at(phase, t_s)
+    }
+
+    /// The twelve joint targets at `t_s` for a body measured at `actual`, with the support
+    /// state of [`Self::balanced_stance`]'s legs.
+    pub(super) fn targets(
+        &mut self,
+        sample: &GaitSample,
+        actual: PlanarPose,
+        support: Option<&SupportState>,
+    ) -> [JointAngles; 4] {
+        if self.gain == 0.0 && self.balance.is_none() {
             return sample.joints;
         }
-        let phases = self.plan.phases();
-        let index = phases
-            .partition_point(|phase| phase.end_s() <= sample.t_s)
-            .min(phases.len().saturating_sub(1));
-        let Some(phase) = phases.get(index) else {
+        let index = self.plan.phase_index_at(sample.t_s);
+        let Some(phase) = self.plan.phases().get(index) else {
             return sample.joints;
+        };
+        let mut feet_m = if self.gain == 0.0 {
+            sample.feet_body_m
+        } else {
+            self.fed_back_feet(index, sample, actual)
+        };
+        if let Some(balance) = &mut self.balance {
+            balance.adjust(index, phase, support, &mut feet_m);
+        }
+        let robot = self.plan.robot();
+        let mut joints = sample.joints;
+        for leg in Leg::ALL {
+            if let Ok(q) = robot.leg_ik(leg, feet_m[leg.index()]) {
+                joints[leg.index()] = q;
+            }
+        }
+        joints
+    }
+
+    /// The body-frame feet at `sample` with the feedback's corrections, in phase `index`.
+    fn fed_back_feet(&mut self, index: usize, sample: &GaitSample, actual: PlanarPose) -> [Vec3; 4] {
+        let phases = self.plan.phases();
+        let Some(phase) = phases.get(index) else {
+            return sample.feet_body_m;
         };
         if self.phase != Some(index) {
             self.phase = Some(index);
@@ -95,8 +139,7 @@ impl<'p> Controller<'p> {
             };
         }
         let s = SwingProfile::at((sample.t_s - phase.start_s) / phase.swing_s).progress;
-        let robot = self.plan.robot();
-        let mut joints = sample.joints;
+        let mut feet_m = sample.feet_body_m;
         for leg in Leg::ALL {
             let i = leg.index();
             let planned = sample.feet_body_m[i];
@@ -107,11 +150,9 @@ impl<'p> Controller<'p> {
                 None => planned + carried,
             };
             self.last_offset_m[i] = foot - planned;
-            if let Ok(q) = robot.leg_ik(leg, foot) {
-                joints[i] = q;
-            }
+            feet_m[i] = foot;
         }
-        joints
+        feet_m
     }
 
     /// `−g·E` for the pose error `E = P⁻¹·A`, clamped.

@@ -13,6 +13,7 @@
 //! nominal height or tilted beyond 45°) or at a non-finite state — never with a panic. Runs are
 //! deterministic: the same inputs give bit-identical records.
 
+mod balance;
 mod controller;
 mod quadruped;
 mod record;
@@ -62,6 +63,19 @@ pub enum FootShape {
     Box,
 }
 
+/// Which robots the balance controller (`sim/balance.rs`) holds over the support diagonal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BalanceMode {
+    /// Robots read from a URDF (the default): our own robot's figures stay those of the
+    /// paper's open-loop gait.
+    Urdf,
+    /// Every robot.
+    On,
+    /// None.
+    Off,
+}
+
 /// Every setting of a run, with the names `--set` takes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SimConfig {
@@ -95,13 +109,24 @@ pub struct SimConfig {
     pub feedback: bool,
     /// Fraction of the pose error the feedback removes per phase.
     pub feedback_gain: f64,
+    /// Which robots the balance controller holds over the support diagonal in phases whose
+    /// body stays in place (`sim/balance.rs`).
+    pub balance: BalanceMode,
+    /// The rate at which it removes the angular momentum about the support line, 1/s (`k_L`).
+    pub balance_rate_per_s: f64,
+    /// The rate at which its body roll brings the centre of mass's lean to the wanted one,
+    /// 1/s (`k_θ`).
+    pub balance_servo_per_s: f64,
+    /// The largest body roll it commands, degrees.
+    pub balance_max_deg: f64,
     /// Simulate at most this long, seconds (0: the whole plan).
     pub duration_s: f64,
 }
 
 impl Default for SimConfig {
     /// 1/240 s, the solver counts chosen for the feet, no contact recycling, kp 3000, kd 30,
-    /// friction 0.9, 60 Hz, motors on, no foot spring, sphere feet, no feedback.
+    /// friction 0.9, 60 Hz, motors on, no foot spring, sphere feet, no feedback, balance for
+    /// URDF robots (4/s, 10/s, at most 10°).
     fn default() -> Self {
         Self {
             step_s: 1.0 / 240.0,
@@ -117,6 +142,10 @@ impl Default for SimConfig {
             foot_shape: FootShape::Sphere,
             feedback: false,
             feedback_gain: 0.5,
+            balance: BalanceMode::Urdf,
+            balance_rate_per_s: 4.0,
+            balance_servo_per_s: 10.0,
+            balance_max_deg: 10.0,
             duration_s: 0.0,
         }
     }
@@ -179,6 +208,15 @@ impl SimConfig {
                 reason,
             })?;
         Ok(true)
+    }
+
+    /// Whether the balance controller walks `robot`.
+    pub fn balances(&self, robot: &crate::robot::Robot) -> bool {
+        match self.balance {
+            BalanceMode::Urdf => robot.imported.is_some(),
+            BalanceMode::On => true,
+            BalanceMode::Off => false,
+        }
     }
 
     /// How long a run of `plan` lasts: the plan, or `duration_s` if that is shorter.
@@ -248,7 +286,7 @@ pub const FOOT_SPRING: Param<SimConfig> = switch_param!(
 
 /// Every simulation setting: the one place their names, ranges, units and help texts are
 /// written down.
-pub const SIM_PARAMETERS: [Param<SimConfig>; 14] = [
+pub const SIM_PARAMETERS: [Param<SimConfig>; 18] = [
     real_param!(
         step_s,
         label: "step (s)",
@@ -349,6 +387,50 @@ pub const SIM_PARAMETERS: [Param<SimConfig>; 14] = [
         bounds: Bounds::closed(0.0, 1.0),
         step: 0.01,
         help: "the fraction of the pose error the feedback removes per phase.",
+    ),
+    Param {
+        name: "balance",
+        label: "balance",
+        unit: "",
+        help: "(ours) which robots are held with the centre of mass over the support diagonal while a pair swings in place (stepping or turning in place), by rolling the body about the support line: urdf (robots read from a URDF, the default), on (every robot) or off (docs/simulation.md, Balance).",
+        kind: Kind::Choice {
+            names: &["urdf", "on", "off"],
+            get: |p| {
+                match p.balance {
+                    BalanceMode::Urdf => "urdf",
+                    BalanceMode::On => "on",
+                    BalanceMode::Off => "off",
+                }
+                .to_owned()
+            },
+            set: |p, index| {
+                p.balance = [BalanceMode::Urdf, BalanceMode::On, BalanceMode::Off][index];
+            },
+        },
+    },
+    real_param!(
+        balance_rate_per_s,
+        label: "balance rate (1/s)",
+        unit: "1/s",
+        bounds: Bounds::closed(0.5, 50.0),
+        step: 0.5,
+        help: "k_L: how fast the balance removes the robot's angular momentum about the support line, 1/s (4: about the pendulum's own rate).",
+    ),
+    real_param!(
+        balance_servo_per_s,
+        label: "balance servo (1/s)",
+        unit: "1/s",
+        bounds: Bounds::closed(0.5, 100.0),
+        step: 0.5,
+        help: "k_θ: how fast the body roll brings the centre of mass's lean across the support line to the one the balance wants, 1/s (10: slower than the joint motors, faster than k_L).",
+    ),
+    real_param!(
+        balance_max_deg,
+        label: "balance roll max (°)",
+        unit: "°",
+        bounds: Bounds::closed(0.0, 30.0),
+        step: 0.5,
+        help: "the largest roll of the body about the support line the balance commands, degrees.",
     ),
     DURATION_S,
 ];
@@ -482,6 +564,17 @@ pub fn simulate_with(
     let quadruped = Quadruped::build(&mut world, robot, start.body, &start.joints, config)
         .ok_or(SimError::Build)?;
     let mut controller = Controller::new(plan, config);
+    if let Some(balance) = controller.balance_mut() {
+        // The feet move under the centre of mass before the first step.
+        balance.centre_under(quadruped.com_in_body_m(&world));
+        let start_pose = PlanarPose {
+            x_m: start.body.x_m,
+            y_m: start.body.y_m,
+            yaw_rad: start.body.yaw_rad,
+        };
+        let q0 = controller.targets(&start, start_pose, None);
+        quadruped.pose_joints(&mut world, &q0);
+    }
     let end_s = config.horizon_s(plan);
     let steps = (end_s / config.step_s).round() as u64;
     let record_every = ((1.0 / (config.step_s * config.record_hz)).floor() as u64).max(1);
@@ -532,7 +625,10 @@ pub fn simulate_with(
             y_m: f64::from(position.y),
             yaw_rad: yaw_unwrapped_rad,
         };
-        let targets = controller.targets(&sample, actual);
+        let support = controller
+            .balanced_stance(t_s)
+            .map(|stance| quadruped.support_state(&world, stance));
+        let targets = controller.targets(&sample, actual, support.as_ref());
         let fell = z_m < FALL_HEIGHT_FRACTION * nominal_m || tilt_rad > FALL_TILT_RAD;
         if step % record_every == 0 || fell || step == steps {
             let com_m = quadruped.centre_of_mass_m(&world);

@@ -4,9 +4,10 @@
 
 use rapier3d::prelude::*;
 
+use super::balance::SupportState;
 use super::{FootShape, SimConfig};
 use crate::gait::BodyPose;
-use crate::robot::{Joint, JointAngles, Leg, Robot};
+use crate::robot::{Joint, JointAngles, Leg, Robot, Vec3};
 
 /// Gap left between a link's capsule and the joints at its ends, in metres, so the capsules
 /// never reach below the foot sphere.
@@ -202,14 +203,16 @@ impl Quadruped {
     /// Puts every joint at `q0` (multibody links start at zero angles whatever the builders
     /// said), switches self-contacts off and updates the link bodies.
     pub(super) fn pose_joints(&self, world: &mut PhysicsWorld, q0: &[JointAngles; 4]) {
+        let now = self.joint_angles(world);
         for leg in Leg::ALL {
             for (j, joint) in Joint::ALL.into_iter().enumerate() {
                 if let Some((mb, link)) =
                     world.multibody_joints.get_mut(self.joints[leg.index()][j])
                     && let Some(link) = mb.link_mut(link)
                 {
-                    link.joint
-                        .apply_displacement(&[q0[leg.index()].get(joint) as f32]);
+                    // The displacement is added to the joint's coordinate: move by the rest.
+                    let angle = q0[leg.index()].get(joint) - now[leg.index()].get(joint);
+                    link.joint.apply_displacement(&[angle as f32]);
                 }
             }
         }
@@ -297,6 +300,93 @@ impl Quadruped {
             }
         }
         sum.map(|s| s / mass)
+    }
+
+    /// The link bodies the three joints of `leg` move (the hip link, thigh and shank, or the
+    /// URDF's links below them that are not merged into them).
+    fn leg_bodies(&self, world: &PhysicsWorld, leg: Leg) -> [Option<RigidBodyHandle>; 3] {
+        self.joints[leg.index()].map(|handle| {
+            let (mb, link) = world.multibody_joints.get(handle)?;
+            Some(mb.link(link)?.rigid_body_handle())
+        })
+    }
+
+    /// The centre of mass, its velocity, the mass, the feet of `stance` and the moment of
+    /// inertia of every other body about the line from the first to the second foot through
+    /// the centre of mass: what the balance controller measures.
+    pub(super) fn support_state(&self, world: &PhysicsWorld, stance: [Leg; 2]) -> SupportState {
+        let to_f64 = |v: Vector| glam::DVec3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z));
+        let feet_m = stance.map(|leg| {
+            world
+                .colliders
+                .get(self.feet[leg.index()])
+                .map_or(glam::DVec3::NAN, |c| to_f64(c.translation()))
+        });
+        let (mut mass_kg, mut moment, mut momentum) = (0.0, glam::DVec3::ZERO, glam::DVec3::ZERO);
+        for rb in self.bodies.iter().filter_map(|&h| world.bodies.get(h)) {
+            let m = f64::from(rb.mass());
+            mass_kg += m;
+            moment += to_f64(rb.center_of_mass()) * m;
+            momentum += to_f64(rb.linvel()) * m;
+        }
+        let com_m = moment / mass_kg;
+        let along = (feet_m[1] - feet_m[0])
+            .with_z(0.0)
+            .try_normalize()
+            .unwrap_or(glam::DVec3::X);
+        let stance_bodies: Vec<RigidBodyHandle> = stance
+            .iter()
+            .flat_map(|&leg| self.leg_bodies(world, leg))
+            .flatten()
+            .collect();
+        let (mut inertia_kg_m2, mut angular_momentum) = (0.0, 0.0);
+        for &handle in &self.bodies {
+            let Some(rb) = world.bodies.get(handle) else {
+                continue;
+            };
+            let m = f64::from(rb.mass());
+            let props = &rb.mass_properties().local_mprops;
+            let frame = *rb.rotation() * props.principal_inertia_local_frame;
+            let principal = props.principal_inertia();
+            let omega = to_f64(rb.angvel());
+            let centre = to_f64(rb.center_of_mass());
+            let wheel = !stance_bodies.contains(&handle);
+            for (k, axis) in [Vector::X, Vector::Y, Vector::Z].into_iter().enumerate() {
+                let e = to_f64(frame * axis);
+                let inertia = f64::from(principal[k]);
+                angular_momentum += inertia * omega.dot(e) * along.dot(e);
+                if wheel {
+                    inertia_kg_m2 += inertia * along.dot(e) * along.dot(e);
+                }
+            }
+            angular_momentum += m * (centre - feet_m[0]).cross(to_f64(rb.linvel())).dot(along);
+            if wheel {
+                let offset = centre - com_m;
+                let across = offset - along * offset.dot(along);
+                inertia_kg_m2 += m * across.length_squared();
+            }
+        }
+        SupportState {
+            com_m,
+            com_velocity_m_per_s: momentum / mass_kg,
+            mass_kg,
+            feet_m,
+            inertia_kg_m2,
+            angular_momentum_kg_m2_per_s: angular_momentum,
+        }
+    }
+
+    /// The whole robot's centre of mass in the frame of its body (the multibody's root),
+    /// metres.
+    pub(super) fn com_in_body_m(&self, world: &PhysicsWorld) -> Vec3 {
+        let [x, y, z] = self.centre_of_mass_m(world);
+        let Some(body) = world.bodies.get(self.body) else {
+            return Vec3::default();
+        };
+        let world_com = glam::DVec3::new(x, y, z);
+        let origin = body.translation().as_dvec3();
+        let local = body.rotation().as_dquat().inverse() * (world_com - origin);
+        Vec3::new(local.x, local.y, local.z)
     }
 
     /// Whether any part of the robot has a non-finite pose or moves faster than `max_speed`
