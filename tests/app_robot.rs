@@ -21,7 +21,7 @@ use std::time::{Duration, Instant};
 use diaco::app::editor::document::MapDocument;
 use diaco::app::headless_studio;
 use diaco::app::planning::Algorithm;
-use diaco::app::robot::Clock;
+use diaco::app::robot::{Clock, RobotChoice};
 use diaco::app::robot::simulation::SimState;
 use diaco::app::window::{DiacoApp, Tab};
 use diaco::map::GridMap;
@@ -828,6 +828,20 @@ fn the_robot_picker_walks_a_go1_and_exports_its_own_joint_names() {
     // The Go1 stands at its own height, not ours (0.45 m).
     let first = sim.records.first().unwrap();
     assert!((first.body_m[2] - 0.327).abs() < 0.02, "{:?}", first.body_m);
+    // The first frame shows the Go1 standing on its four feet, as it does.
+    assert_eq!(first.foot_contact, [true; 4]);
+    // The joint-angle plot names the Go1's own joints (right front hip flexion by default),
+    // and lists them, not ours.
+    let joint = harness.get_by_role_and_label(egui::accesskit::Role::ComboBox, "joint");
+    assert_eq!(joint.value().as_deref(), Some("FR_thigh_joint"));
+    joint.click();
+    harness.run_steps(2);
+    for name in ["FR_hip_joint", "FR_thigh_joint", "FR_calf_joint"] {
+        assert!(harness.query_by_label(name).is_some(), "{name} is not listed");
+    }
+    assert!(harness.query_by_label("hip_pitch").is_none());
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(2);
 
     for (button, name) in [("Gait CSV", "gait.csv"), ("Simulation CSV", "sim.csv")] {
         export_to(&mut harness, &dialogs, button, dir.path().join(name));
@@ -857,4 +871,66 @@ fn the_robot_picker_walks_a_go1_and_exports_its_own_joint_names() {
     let robot = &harness.state().studio.robot;
     assert!(robot.robot.as_ref().unwrap().imported.is_none());
     assert!(robot.simulation.is_none());
+}
+
+/// The text of the status line now.
+fn status_line(harness: &Harness<'static, DiacoApp>) -> (String, bool) {
+    let message = harness.state().studio.current_message().unwrap();
+    (message.text.clone(), message.is_error)
+}
+
+#[test]
+fn the_robot_picker_reads_a_urdf_file_with_the_config_beside_it_and_refuses_bad_ones() {
+    let dir = tempfile::tempdir().unwrap();
+    let shipped = diaco::robot::ShippedRobot::find("go1").unwrap();
+    let write = |name: &str, text: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    };
+    let good = write("my_go1.urdf", shipped.urdf);
+    write("my_go1.toml", shipped.config);
+    let bad = write("broken.urdf", "<robot name=\"x\"><link name=");
+    write("broken.toml", shipped.config);
+    let lonely = write("lonely.urdf", shipped.urdf);
+    let dialogs = ScriptedDialogs::default();
+    dialogs
+        .opens
+        .lock()
+        .unwrap()
+        .extend([good.clone(), bad, lonely]);
+    let mut harness = harness(diaco::map::default_map().unwrap(), dialogs);
+    open_robot_tab(&mut harness);
+
+    // "URDF file…" asks the dialog, reads the URDF and my_go1.toml beside it, and walks it.
+    pick_robot(&mut harness, "URDF file…");
+    let robot = &harness.state().studio.robot;
+    assert!(matches!(robot.choice, RobotChoice::UrdfFile(_)), "{:?}", robot.choice);
+    assert_eq!(robot.robot.as_ref().unwrap().title(), "Unitree Go1");
+    assert_eq!(robot.urdf_file.as_deref(), Some(good.as_path()));
+    let (text, is_error) = status_line(&harness);
+    assert!(!is_error && text.contains("my_go1.urdf"), "{text}");
+    // The picker shows the robot read.
+    let picker = harness.get_by_role_and_label(egui::accesskit::Role::ComboBox, "Robot");
+    assert_eq!(picker.value().as_deref(), Some("Unitree Go1"));
+    let first = harness.state().studio.robot.choice;
+
+    // A broken URDF: the status line names the file, and the robot stays the one before.
+    pick_robot(&mut harness, "URDF file…");
+    let (text, is_error) = status_line(&harness);
+    assert!(is_error && text.contains("broken.urdf"), "{text}");
+    let robot = &harness.state().studio.robot;
+    assert_eq!(robot.choice, first);
+    assert_eq!(robot.robot.as_ref().unwrap().title(), "Unitree Go1");
+    assert_eq!(robot.urdf_file.as_deref(), Some(good.as_path()));
+
+    // A URDF without its config: the status line names the config it looked for.
+    pick_robot(&mut harness, "URDF file…");
+    let (text, is_error) = status_line(&harness);
+    assert!(is_error && text.contains("lonely.toml"), "{text}");
+    assert_eq!(harness.state().studio.robot.choice, first);
+
+    // No file chosen (the dialog cancelled): nothing changes.
+    pick_robot(&mut harness, "URDF file…");
+    assert_eq!(harness.state().studio.robot.choice, first);
 }

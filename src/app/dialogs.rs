@@ -35,6 +35,8 @@ pub enum DialogPurpose {
     ExportMcap,
     /// Open a simulation log (CSV of `diaco simulate --out`).
     OpenSimLog,
+    /// Open a robot's URDF (its config is the `.toml` beside it).
+    OpenUrdf,
     /// Save the 3D view at the playback time (PNG).
     ExportFrame,
     /// Name a PNG sequence of the walk (its frames are numbered after the name).
@@ -103,6 +105,7 @@ impl DialogPurpose {
             DialogPurpose::ExportUrdf => "Export robot URDF",
             DialogPurpose::ExportMcap => "Export the walk as MCAP",
             DialogPurpose::OpenSimLog => "Open simulation log",
+            DialogPurpose::OpenUrdf => "Open a robot URDF (its config .toml beside it)",
             DialogPurpose::ExportFrame => "Export 3D view",
             DialogPurpose::ExportFrameSequence => "Export the walk as PNG frames",
             DialogPurpose::SaveLesson => "Save lesson",
@@ -117,7 +120,10 @@ impl DialogPurpose {
     pub fn is_save(self) -> bool {
         !matches!(
             self,
-            DialogPurpose::OpenMap | DialogPurpose::OpenSimLog | DialogPurpose::OpenLesson
+            DialogPurpose::OpenMap
+                | DialogPurpose::OpenSimLog
+                | DialogPurpose::OpenLesson
+                | DialogPurpose::OpenUrdf
         )
     }
 
@@ -168,7 +174,7 @@ impl DialogPurpose {
             DialogPurpose::ExportGaitCsv | DialogPurpose::ExportSimCsv => &[("CSV", &["csv"])],
             DialogPurpose::OpenSimLog => &[("Simulation CSV", &["csv"])],
             DialogPurpose::ExportGaitJson | DialogPurpose::ExportSimJson => &[("JSON", &["json"])],
-            DialogPurpose::ExportUrdf => &[("URDF", &["urdf"])],
+            DialogPurpose::ExportUrdf | DialogPurpose::OpenUrdf => &[("URDF", &["urdf"])],
             DialogPurpose::ExportMcap => &[("MCAP recording", &["mcap"])],
         }
     }

@@ -649,10 +649,15 @@ pub fn simulate_with(
                 *was = now;
             }
             let foot_contact = Leg::ALL.map(|leg| {
-                world
-                    .narrow_phase
-                    .contact_pair(quadruped.feet[leg.index()], scene.ground)
-                    .is_some_and(touches)
+                if step == 0 {
+                    // Nothing has been stepped yet, so the narrow phase knows no contact.
+                    quadruped.foot_within(&world, leg, scene.ground, TOUCH_DISTANCE_M)
+                } else {
+                    world
+                        .narrow_phase
+                        .contact_pair(quadruped.feet[leg.index()], scene.ground)
+                        .is_some_and(touches)
+                }
             });
             let com_xy = [com_m[0], com_m[1]];
             let path_deviation_m = if plan.route().len() >= 2 {

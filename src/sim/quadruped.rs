@@ -376,6 +376,33 @@ impl Quadruped {
         }
     }
 
+    /// Whether the foot of `leg` is within `distance_m` of the collider `ground`, from the poses
+    /// of the bodies (before the first step the narrow phase has no contact pairs yet, and a
+    /// link's colliders still sit where the multibody first put it).
+    pub(super) fn foot_within(
+        &self,
+        world: &PhysicsWorld,
+        leg: Leg,
+        ground: ColliderHandle,
+        distance_m: f32,
+    ) -> bool {
+        let (Some(foot), Some(ground)) = (
+            world.colliders.get(self.feet[leg.index()]),
+            world.colliders.get(ground),
+        ) else {
+            return false;
+        };
+        let pose = match (foot.parent(), foot.position_wrt_parent()) {
+            (Some(parent), Some(offset)) => match world.bodies.get(parent) {
+                Some(body) => *body.position() * *offset,
+                None => return false,
+            },
+            _ => *foot.position(),
+        };
+        rapier3d::parry::query::distance(&pose, foot.shape(), ground.position(), ground.shape())
+            .is_ok_and(|d| d.distance <= distance_m)
+    }
+
     /// The whole robot's centre of mass in the frame of its body (the multibody's root),
     /// metres.
     pub(super) fn com_in_body_m(&self, world: &PhysicsWorld) -> Vec3 {

@@ -10,6 +10,7 @@ pub mod scene;
 pub mod simulation;
 pub mod walk;
 
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::app::job::Job;
@@ -197,6 +198,9 @@ pub enum RobotChoice {
     Ours,
     /// A shipped robot read from its URDF and config (`SHIPPED_ROBOTS`).
     Shipped(ShippedRobot),
+    /// A robot read from a URDF file the user chose and the config beside it; the number
+    /// counts the files loaded, so each one is another robot.
+    UrdfFile(u64),
 }
 
 impl RobotChoice {
@@ -210,6 +214,7 @@ impl RobotChoice {
         match self {
             RobotChoice::Ours => "Our robot (default)",
             RobotChoice::Shipped(shipped) => shipped.title,
+            RobotChoice::UrdfFile(_) => "URDF file…",
         }
     }
 
@@ -222,8 +227,15 @@ impl RobotChoice {
             RobotChoice::Shipped(shipped) => shipped
                 .load()
                 .map_err(|e| format!("{}: {e}", shipped.title)),
+            RobotChoice::UrdfFile(_) => Err("a URDF file is loaded with its path".to_owned()),
         }
     }
+}
+
+/// The robot config that goes with the URDF at `urdf`: the `.toml` of the same name beside
+/// it, as `diaco simulate --robot FILE.urdf` reads without `--robot-config`.
+pub fn config_beside(urdf: &Path) -> PathBuf {
+    urdf.with_extension("toml")
 }
 
 /// Everything the Robot tab holds.
@@ -233,6 +245,8 @@ pub struct RobotState {
     pub choice: RobotChoice,
     /// The chosen robot's model, or why it is unusable.
     pub robot: Result<Robot, String>,
+    /// The URDF file of [`RobotChoice::UrdfFile`], the last one loaded.
+    pub urdf_file: Option<PathBuf>,
     /// What is walked.
     pub source: WalkSource,
     /// What the walked path is planned for (`None`: [`Footprint::default_for`] the map — the
@@ -288,6 +302,7 @@ impl Default for RobotState {
         Self {
             choice: RobotChoice::Ours,
             robot,
+            urdf_file: None,
             source: WalkSource::Path,
             footprint: None,
             params: GaitParams::default(),
@@ -392,6 +407,18 @@ impl RobotState {
                 simulation: None,
             },
         }
+    }
+
+    /// The robot whose joints the plots name: the shown walk's, else the chosen one (`None`
+    /// if that is unusable).
+    pub fn shown_robot(&self) -> Option<&Robot> {
+        let walked = match &self.simulation {
+            Some(sim) => sim.gait.as_deref(),
+            None => self.current_gait().map(Arc::as_ref),
+        };
+        walked
+            .map(|gait| gait.plan.robot())
+            .or(self.robot.as_ref().ok())
     }
 
     /// The robot at the playback time: what the 3D view draws and the status line reads.
@@ -533,7 +560,24 @@ impl RobotState {
             return;
         }
         self.choice = choice;
-        self.robot = choice.load();
+        self.walk_robot(choice.load());
+    }
+
+    /// Walks `robot`, read from the URDF file `path` (and [`config_beside`] it), from now on,
+    /// as [`Self::choose_robot`] walks a listed one.
+    pub fn choose_urdf_file(&mut self, path: &Path, robot: Robot) {
+        let loaded = match self.choice {
+            RobotChoice::UrdfFile(count) => count + 1,
+            _ => 0,
+        };
+        self.choice = RobotChoice::UrdfFile(loaded);
+        self.urdf_file = Some(path.to_owned());
+        self.walk_robot(Ok(robot));
+    }
+
+    /// Takes `robot` as the model walked from now on; the walk of the robot before goes.
+    fn walk_robot(&mut self, robot: Result<Robot, String>) {
+        self.robot = robot;
         self.foot_spring = self.robot.as_ref().is_ok_and(|r| r.foot_spring.enabled);
         self.gait = None;
         self.simulation = None;

@@ -201,6 +201,7 @@ impl Studio {
             DialogPurpose::ExportUrdf => self.export_urdf(),
             DialogPurpose::ExportMcap => self.export_walk_mcap(),
             DialogPurpose::OpenSimLog => self.open_simulation_log(),
+            DialogPurpose::OpenUrdf => self.open_urdf_robot(),
             DialogPurpose::ExportFrame => self.export_frame_png(),
             DialogPurpose::ExportFrameSequence => self.export_walk_pngs(),
         }

@@ -426,23 +426,37 @@ pub fn robot_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     });
 }
 
-/// Which robot walks: ours or a shipped real quadruped read from its URDF.
+/// Which robot walks: ours, a shipped real quadruped read from its URDF, or one read from a
+/// URDF file.
 fn robot_picker_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     let mut choice = studio.robot.choice;
+    let mut open_file = false;
+    let selected = match (choice, &studio.robot.robot) {
+        (RobotChoice::UrdfFile(_), Ok(robot)) => robot.title().to_owned(),
+        _ => choice.label().to_owned(),
+    };
     ui.horizontal(|ui| {
         let label = ui.label("Robot");
         egui::ComboBox::from_id_salt("robot-choice")
-            .selected_text(choice.label())
+            .selected_text(selected)
             .show_ui(ui, |ui| {
                 for option in RobotChoice::all() {
                     ui.selectable_value(&mut choice, option, option.label());
                 }
+                let from_file = matches!(choice, RobotChoice::UrdfFile(_));
+                open_file = ui
+                    .selectable_label(from_file, RobotChoice::UrdfFile(0).label())
+                    .on_hover_text("Read a robot from a URDF file and the robot config .toml of the same name beside it (as diaco simulate --robot FILE.urdf reads it)")
+                    .clicked();
             })
             .response
             .labelled_by(label.id)
             .on_hover_text("The robot that walks: ours, or a real quadruped read from its URDF (the stride and step height are scaled to its legs; docs/gait.md#robots-from-a-urdf)");
     });
     studio.robot.choose_robot(choice);
+    if open_file {
+        studio.open_urdf_robot();
+    }
     match &studio.robot.robot {
         Err(message) => {
             ui.colored_label(ui.visuals().error_fg_color, message);

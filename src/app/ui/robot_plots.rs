@@ -216,6 +216,7 @@ pub fn robot_plots_ui(ui: &mut egui::Ui, studio: &mut Studio, plots: &mut RobotP
     let (mut leg, mut joint) = studio.robot.joint;
     let robot = &studio.robot;
     let shown = robot.shown();
+    let shown_robot = robot.shown_robot();
     let planned = shown.gait.map(|g| &g.channels);
     let recorded = shown
         .simulation
@@ -312,16 +313,27 @@ pub fn robot_plots_ui(ui: &mut egui::Ui, studio: &mut Studio, plots: &mut RobotP
             .labelled_by(label.id)
             .on_hover_text("RF right front, RH right hind, LH left hind, LF left front");
         let label = ui.label("joint");
+        // The shown robot's own joint names: a URDF robot's per leg, ours per joint.
+        let name = |choice: Joint| {
+            shown_robot.map_or_else(
+                || choice.name().to_owned(),
+                |robot| robot.joint_label(leg, choice),
+            )
+        };
         egui::ComboBox::from_id_salt("robot-joint-name")
-            .selected_text(joint.name())
+            .selected_text(name(joint))
             .show_ui(ui, |ui| {
                 for choice in Joint::ALL {
-                    ui.selectable_value(&mut joint, choice, choice.name());
+                    ui.selectable_value(&mut joint, choice, name(choice));
                 }
             })
             .response
             .labelled_by(label.id)
-            .on_hover_text("hip_swing about x (sideways), hip_pitch and knee about y");
+            .on_hover_text(if shown_robot.is_some_and(|r| r.imported.is_some()) {
+                "the leg's hip abduction, hip flexion and knee joints, as its URDF names them"
+            } else {
+                "hip_swing about x (sideways), hip_pitch and knee about y"
+            });
     });
     let index = joint_index(leg, joint);
     let targets = recorded.or(planned);
