@@ -21,8 +21,8 @@ use std::time::{Duration, Instant};
 use diaco::app::editor::document::MapDocument;
 use diaco::app::headless_studio;
 use diaco::app::planning::Algorithm;
-use diaco::app::robot::{Clock, RobotChoice};
 use diaco::app::robot::simulation::SimState;
+use diaco::app::robot::{Clock, RobotChoice};
 use diaco::app::window::{DiacoApp, Tab};
 use diaco::map::GridMap;
 use diaco::render::camera::FOLLOW_MAPS_LONGER_THAN_M;
@@ -837,7 +837,10 @@ fn the_robot_picker_walks_a_go1_and_exports_its_own_joint_names() {
     joint.click();
     harness.run_steps(2);
     for name in ["FR_hip_joint", "FR_thigh_joint", "FR_calf_joint"] {
-        assert!(harness.query_by_label(name).is_some(), "{name} is not listed");
+        assert!(
+            harness.query_by_label(name).is_some(),
+            "{name} is not listed"
+        );
     }
     assert!(harness.query_by_label("hip_pitch").is_none());
     harness.key_press(egui::Key::Escape);
@@ -905,7 +908,11 @@ fn the_robot_picker_reads_a_urdf_file_with_the_config_beside_it_and_refuses_bad_
     // "URDF file…" asks the dialog, reads the URDF and my_go1.toml beside it, and walks it.
     pick_robot(&mut harness, "URDF file…");
     let robot = &harness.state().studio.robot;
-    assert!(matches!(robot.choice, RobotChoice::UrdfFile(_)), "{:?}", robot.choice);
+    assert!(
+        matches!(robot.choice, RobotChoice::UrdfFile(_)),
+        "{:?}",
+        robot.choice
+    );
     assert_eq!(robot.robot.as_ref().unwrap().title(), "Unitree Go1");
     assert_eq!(robot.urdf_file.as_deref(), Some(good.as_path()));
     let (text, is_error) = status_line(&harness);

@@ -3,6 +3,12 @@
 //! of the kp × friction ensemble, upright; without it the Go1 under-turns as it did; and the
 //! first record of a run shows the feet that stand on the ground in contact.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails loudly on a broken fixture"
+)]
+
 use diaco::gait::GaitPlan;
 use diaco::gait::preset::{self, Preset};
 use diaco::robot::{Robot, ShippedRobot};
@@ -23,7 +29,12 @@ fn shipped(key: &str) -> Robot {
 /// The summaries of `plan` at the four corners kp 2990/3010 × friction 0.89/0.91, two runs at
 /// a time.
 fn corners(plan: &GaitPlan, config: SimConfig) -> Vec<Summary> {
-    let ensemble = [(2990.0, 0.89), (2990.0, 0.91), (3010.0, 0.89), (3010.0, 0.91)];
+    let ensemble = [
+        (2990.0, 0.89),
+        (2990.0, 0.91),
+        (3010.0, 0.89),
+        (3010.0, 0.91),
+    ];
     ensemble
         .chunks(2)
         .flat_map(|pair| {
@@ -78,6 +89,11 @@ fn a_balanced_go1_turns_95_to_105_percent_of_the_steering_preset() {
 #[test]
 fn a_balanced_a1_turns_95_to_105_percent_of_the_steering_preset() {
     turns_as_commanded("a1");
+}
+
+#[test]
+fn a_balanced_anymal_c_turns_95_to_105_percent_of_the_steering_preset() {
+    turns_as_commanded("anymal_c");
 }
 
 #[test]

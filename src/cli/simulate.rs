@@ -50,7 +50,8 @@ pub struct SimulateArgs {
     /// slow_on_terrain, and with --preset steering turn_deg. Simulation: step_s, substeps, solver_iterations (per
     /// substep; unless set 1 × 8, or 4 × 2 with foot springs), contact_recycling, kp, kd,
     /// friction, record_hz, motors, foot_spring, foot_shape (sphere|box), feedback,
-    /// feedback_gain, duration_s (0: whole plan). The settings before 1 substep of 8
+    /// feedback_gain, balance (urdf|on|off), balance_rate_per_s, balance_servo_per_s,
+    /// balance_max_deg, duration_s (0: whole plan). The settings before 1 substep of 8
     /// iterations was the default: substeps=8, solver_iterations=1, contact_recycling=on.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub settings: Vec<String>,

@@ -169,10 +169,10 @@ impl Balance {
         if self.phase != Some(index) {
             self.phase = Some(index);
             self.roll.angle_rad = 0.0;
-            if let Some([a, b]) = stance.map(|legs| legs.map(|leg| feet_m[leg.index()])) {
-                if let Some(axis) = DVec3::new(b.x - a.x, b.y - a.y, 0.0).try_normalize() {
-                    self.roll.axis = axis;
-                }
+            if let Some([a, b]) = stance.map(|legs| legs.map(|leg| feet_m[leg.index()]))
+                && let Some(axis) = DVec3::new(b.x - a.x, b.y - a.y, 0.0).try_normalize()
+            {
+                self.roll.axis = axis;
             }
         }
         let target = state.map_or(0.0, |state| self.target_rad(state));
@@ -202,5 +202,77 @@ impl Balance {
         } else {
             0.0
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gait::preset::{self, Preset};
+    use crate::robot::Robot;
+
+    /// A robot of 10 kg with its centre of mass `offset_m` across the line from (0.2, 0.1) to
+    /// (−0.2, −0.1) at 0.3 m, at rest, with `inertia` about that line.
+    fn state(offset_m: f64, momentum: f64) -> SupportState {
+        let along = DVec3::new(-0.4, -0.2, 0.0).normalize();
+        SupportState {
+            com_m: DVec3::new(0.0, 0.0, 0.3) + along.cross(DVec3::Z) * offset_m,
+            com_velocity_m_per_s: DVec3::ZERO,
+            mass_kg: 10.0,
+            feet_m: [DVec3::new(0.2, 0.1, 0.0), DVec3::new(-0.2, -0.1, 0.0)],
+            inertia_kg_m2: 0.1,
+            angular_momentum_kg_m2_per_s: momentum,
+        }
+    }
+
+    fn controller() -> Balance {
+        let robot = Robot::builtin().unwrap();
+        let plan = preset::steering(&robot, &Preset::Steering.params(), 0.4).unwrap();
+        Balance::new(&plan, &SimConfig::default())
+    }
+
+    #[test]
+    fn the_lean_is_the_offset_across_the_support_line_over_the_height() {
+        let (theta, b, height_m) = pendulum(&state(0.006, 0.0), 0.0).unwrap();
+        assert!((height_m - 0.3).abs() < 1e-12);
+        assert!((theta - 0.02).abs() < 1e-12, "{theta}");
+        assert!((b - 0.1 / (10.0 * 0.09 + 0.1)).abs() < 1e-12);
+        let mut flat = state(0.0, 0.0);
+        flat.feet_m[1] = flat.feet_m[0];
+        assert_eq!(pendulum(&flat, 0.0), None);
+    }
+
+    #[test]
+    fn a_lean_rolls_the_body_towards_it_and_momentum_asks_for_a_lean_against_it() {
+        let balance = controller();
+        // Leaning across the line: roll the same way, so the rest of the robot moves back.
+        assert!(balance.target_rad(&state(0.003, 0.0)) > 0.0);
+        assert!(balance.target_rad(&state(-0.003, 0.0)) < 0.0);
+        // Upright but turning over (positive momentum about the line): lean against it first.
+        assert!(balance.target_rad(&state(0.0, 0.05)) > 0.0);
+        // Balanced and at rest: no roll.
+        assert_eq!(balance.target_rad(&state(0.0, 0.0)), 0.0);
+        // Never beyond the limit.
+        let far = balance.target_rad(&state(0.2, 0.0));
+        assert!((far - SimConfig::default().balance_max_deg.to_radians()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn only_in_place_swings_are_balanced_and_only_while_the_feet_are_up() {
+        let robot = Robot::builtin().unwrap();
+        let plan = preset::steering(&robot, &Preset::Steering.params(), 0.4).unwrap();
+        let phase = &plan.phases()[1];
+        assert!(phase.swing.is_some());
+        let at = |tau: f64| Balance::stance_at(phase, phase.start_s + tau * phase.swing_s);
+        let stance = phase.swing.unwrap().other().legs();
+        assert_eq!(at(0.5), Some(stance));
+        assert_eq!(at(0.05), None);
+        assert_eq!(at(0.95), None);
+        let mut walking = phase.clone();
+        walking.body_end.x_m += 0.1;
+        assert_eq!(
+            Balance::stance_at(&walking, phase.start_s + 0.5 * phase.swing_s),
+            None
+        );
     }
 }

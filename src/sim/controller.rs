@@ -124,7 +124,12 @@ impl<'p> Controller<'p> {
     }
 
     /// The body-frame feet at `sample` with the feedback's corrections, in phase `index`.
-    fn fed_back_feet(&mut self, index: usize, sample: &GaitSample, actual: PlanarPose) -> [Vec3; 4] {
+    fn fed_back_feet(
+        &mut self,
+        index: usize,
+        sample: &GaitSample,
+        actual: PlanarPose,
+    ) -> [Vec3; 4] {
         let phases = self.plan.phases();
         let Some(phase) = phases.get(index) else {
             return sample.feet_body_m;

@@ -3,7 +3,8 @@
 //!
 //! [`simulate`] builds a fresh world (Z up, gravity −9.81 m/s², ground and the map's obstacles
 //! as merged boxes), the robot as a multibody posed at the plan's first sample, then steps at a
-//! fixed `step_s`, sending the plan's joint targets to force-based position motors. Each step
+//! fixed `step_s`, sending the plan's joint targets (with the feedback's and the balance's
+//! corrections, `controller.rs`, `balance.rs`) to force-based position motors. Each step
 //! is `substeps` solver substeps of `solver_iterations` PGS iterations each (rapier's
 //! `num_solver_iterations` and `num_internal_pgs_iterations`): the multibody's mass matrix is
 //! rebuilt and factorised once per substep, so the default of one substep with eight
