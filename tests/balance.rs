@@ -9,10 +9,12 @@
     reason = "a test fails loudly on a broken fixture"
 )]
 
+mod common;
+
 use diaco::gait::GaitPlan;
 use diaco::gait::preset::{self, Preset};
 use diaco::robot::{Robot, ShippedRobot};
-use diaco::sim::{BalanceMode, SimConfig, Status, Summary, simulate};
+use diaco::sim::{BalanceMode, SimConfig, Status, simulate};
 
 /// The steering preset of `robot`, planned as `diaco simulate --preset steering --robot` plans
 /// it: stride and step height scaled to its legs.
@@ -26,59 +28,12 @@ fn shipped(key: &str) -> Robot {
     ShippedRobot::find(key).unwrap().load().unwrap()
 }
 
-/// The summaries of `plan` at the four corners kp 2990/3010 × friction 0.89/0.91, two runs at
-/// a time.
-fn corners(plan: &GaitPlan, config: SimConfig) -> Vec<Summary> {
-    let ensemble = [
-        (2990.0, 0.89),
-        (2990.0, 0.91),
-        (3010.0, 0.89),
-        (3010.0, 0.91),
-    ];
-    ensemble
-        .chunks(2)
-        .flat_map(|pair| {
-            std::thread::scope(|scope| {
-                let runs: Vec<_> = pair
-                    .iter()
-                    .map(|&(kp, friction)| {
-                        let config = SimConfig {
-                            kp,
-                            friction,
-                            ..config
-                        };
-                        scope.spawn(move || simulate(plan, None, &config, &mut |_| {}).unwrap())
-                    })
-                    .collect();
-                runs.into_iter()
-                    .map(|run| run.join().unwrap().summary)
-                    .collect::<Vec<_>>()
-            })
-        })
-        .collect()
-}
-
-/// Checks the steering figure of `key`: the mean of the four corners within 95–105 %, every
-/// corner within 90–110 %, completed and tilted less than 12°.
+/// Checks the steering figure of `key` over the corners of the ensemble: completed, tilted less
+/// than 12°, the mean within 95–105 % and every corner within 90–110 %.
 fn turns_as_commanded(key: &str) {
     let plan = steering(&shipped(key));
-    let summaries = corners(&plan, SimConfig::default());
-    let percents: Vec<f64> = summaries
-        .iter()
-        .map(|summary| {
-            assert_eq!(summary.status, Status::Completed, "{key}: {summary:?}");
-            assert!(summary.max_tilt_deg < 12.0, "{key}: {summary:?}");
-            summary.yaw_ratio_percent.unwrap()
-        })
-        .collect();
-    let mean = percents.iter().sum::<f64>() / percents.len() as f64;
-    assert!(
-        (95.0..=105.0).contains(&mean),
-        "{key}: mean {mean:.1} % of {percents:?}"
-    );
-    for percent in &percents {
-        assert!((90.0..=110.0).contains(percent), "{key}: {percents:?}");
-    }
+    let summaries = common::steering_corners(&plan, SimConfig::default());
+    common::assert_turns_in_band(key, &summaries, 12.0);
 }
 
 #[test]

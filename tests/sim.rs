@@ -12,6 +12,8 @@
 
 use std::process::Command;
 
+mod common;
+
 use diaco::export::sim::sim_csv;
 use diaco::gait::preset::{self, Preset};
 use diaco::gait::{GaitParams, GaitPlan, plan_along_path};
@@ -79,42 +81,8 @@ fn the_steering_preset_turns_95_to_105_percent_over_an_ensemble_of_kp_and_fricti
     // every member stays near it and upright.
     let robot = Robot::builtin().unwrap();
     let plan = preset::steering(&robot, &Preset::Steering.params(), 90f64.to_radians()).unwrap();
-    let ensemble = [
-        (2990.0, 0.89),
-        (2990.0, 0.91),
-        (3010.0, 0.89),
-        (3010.0, 0.91),
-    ];
-    let percents: Vec<f64> = std::thread::scope(|scope| {
-        let runs: Vec<_> = ensemble
-            .iter()
-            .map(|&(kp, friction)| {
-                let config = SimConfig {
-                    kp,
-                    friction,
-                    ..SimConfig::default()
-                };
-                let plan = &plan;
-                scope.spawn(move || run(plan, &config).summary)
-            })
-            .collect();
-        runs.into_iter()
-            .map(|run| {
-                let summary = run.join().unwrap();
-                assert_eq!(summary.status, Status::Completed, "{summary:?}");
-                assert!(summary.max_tilt_deg < 25.0, "{summary:?}");
-                summary.yaw_ratio_percent.unwrap()
-            })
-            .collect()
-    });
-    let mean = percents.iter().sum::<f64>() / percents.len() as f64;
-    assert!(
-        (95.0..=105.0).contains(&mean),
-        "mean {mean:.1} % of {percents:?}"
-    );
-    for percent in &percents {
-        assert!((90.0..=110.0).contains(percent), "{percents:?}");
-    }
+    let summaries = common::steering_corners(&plan, SimConfig::default());
+    common::assert_turns_in_band("our robot", &summaries, 25.0);
 }
 
 #[test]

@@ -81,3 +81,63 @@ pub fn gif_frames(path: &Path) -> Vec<(u16, Vec<u8>)> {
     }
     frames
 }
+
+/// Fails unless every run of `summaries` (an ensemble of `what` walking the steering preset)
+/// completed tilted less than `max_tilt_deg`, their yaws (of the commanded turn) average 95–105 %
+/// (the paper's band) and each is within 90–110 %.
+pub fn assert_turns_in_band(what: &str, summaries: &[diaco::sim::Summary], max_tilt_deg: f64) {
+    let percents: Vec<f64> = summaries
+        .iter()
+        .map(|summary| {
+            assert_eq!(
+                summary.status,
+                diaco::sim::Status::Completed,
+                "{what}: {summary:?}"
+            );
+            assert!(summary.max_tilt_deg < max_tilt_deg, "{what}: {summary:?}");
+            summary.yaw_ratio_percent.unwrap_or(f64::NAN)
+        })
+        .collect();
+    let mean = percents.iter().sum::<f64>() / percents.len() as f64;
+    assert!(
+        (95.0..=105.0).contains(&mean),
+        "{what}: mean {mean:.1} % of {percents:?}"
+    );
+    for percent in &percents {
+        assert!((90.0..=110.0).contains(percent), "{what}: {percents:?}");
+    }
+}
+
+/// The summaries of `plan` run with `config` at the four corners of the steering ensemble,
+/// kp 2990/3010 × friction 0.89/0.91 (docs/simulation.md), all four at once.
+pub fn steering_corners(
+    plan: &diaco::gait::GaitPlan,
+    config: diaco::sim::SimConfig,
+) -> Vec<diaco::sim::Summary> {
+    let ensemble = [
+        (2990.0, 0.89),
+        (2990.0, 0.91),
+        (3010.0, 0.89),
+        (3010.0, 0.91),
+    ];
+    std::thread::scope(|scope| {
+        let runs: Vec<_> = ensemble
+            .iter()
+            .map(|&(kp, friction)| {
+                let config = diaco::sim::SimConfig {
+                    kp,
+                    friction,
+                    ..config
+                };
+                scope.spawn(move || diaco::sim::simulate(plan, None, &config, &mut |_| {}))
+            })
+            .collect();
+        runs.into_iter()
+            .map(|run| match run.join() {
+                Ok(Ok(run)) => run.summary,
+                Ok(Err(error)) => panic!("the run failed: {error}"),
+                Err(_) => panic!("the run panicked"),
+            })
+            .collect()
+    })
+}
