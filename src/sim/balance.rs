@@ -24,8 +24,8 @@
 //! feet's body-frame targets about the support line through the body origin.
 //!
 //! It acts from 10 % to 90 % of a swing, while the swinging feet are more than about 5 % of
-//! the step height up (before and after, four feet carry the body and a roll moves it eight
-//! times as much); outside that the roll returns to zero at that rate. Before the first step
+//! the step height up (before and after, four feet carry the body and a roll moves it about
+//! four times as much); outside that the roll returns to zero at that rate. Before the first step
 //! the feet are moved under the centre of mass (its horizontal offset from the body origin),
 //! so both diagonals pass under it.
 //!
@@ -50,8 +50,6 @@ const IN_PLACE_M: f64 = 1e-3;
 pub(super) struct SupportState {
     /// The whole robot's centre of mass in the world, metres.
     pub com_m: DVec3,
-    /// Its velocity, m/s.
-    pub com_velocity_m_per_s: DVec3,
     /// The robot's mass, kg.
     pub mass_kg: f64,
     /// The two support feet's centres in the world, in the pair's order, metres.
@@ -88,10 +86,10 @@ struct Roll {
 }
 
 impl Roll {
-    /// A body-frame point as seen from the body rolled by `fraction` of this roll.
-    fn seen_after(&self, fraction: f64, p: Vec3) -> Vec3 {
-        let turned = DQuat::from_axis_angle(self.axis, -fraction * self.angle_rad)
-            * DVec3::new(p.x, p.y, p.z);
+    /// A body-frame point as seen from the body rolled by this roll.
+    fn seen_after(&self, p: Vec3) -> Vec3 {
+        let turned =
+            DQuat::from_axis_angle(self.axis, -self.angle_rad) * DVec3::new(p.x, p.y, p.z);
         Vec3::new(turned.x, turned.y, turned.z)
     }
 }
@@ -182,7 +180,7 @@ impl Balance {
             let i = leg.index();
             let mut foot = feet_m[i] + self.centre_shift_m;
             if stance.is_some_and(|legs| legs.contains(&leg)) {
-                foot = self.roll.seen_after(1.0, foot);
+                foot = self.roll.seen_after(foot);
             }
             feet_m[i] = foot;
         }
@@ -212,12 +210,12 @@ mod tests {
     use crate::robot::Robot;
 
     /// A robot of 10 kg with its centre of mass `offset_m` across the line from (0.2, 0.1) to
-    /// (−0.2, −0.1) at 0.3 m, at rest, with `inertia` about that line.
+    /// (−0.2, −0.1) at 0.3 m, 0.1 kg·m² about that line besides the stance legs, and the
+    /// angular momentum `momentum` about it.
     fn state(offset_m: f64, momentum: f64) -> SupportState {
         let along = DVec3::new(-0.4, -0.2, 0.0).normalize();
         SupportState {
             com_m: DVec3::new(0.0, 0.0, 0.3) + along.cross(DVec3::Z) * offset_m,
-            com_velocity_m_per_s: DVec3::ZERO,
             mass_kg: 10.0,
             feet_m: [DVec3::new(0.2, 0.1, 0.0), DVec3::new(-0.2, -0.1, 0.0)],
             inertia_kg_m2: 0.1,

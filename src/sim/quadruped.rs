@@ -311,9 +311,9 @@ impl Quadruped {
         })
     }
 
-    /// The centre of mass, its velocity, the mass, the feet of `stance` and the moment of
-    /// inertia of every other body about the line from the first to the second foot through
-    /// the centre of mass: what the balance controller measures.
+    /// The centre of mass, the mass, the feet of `stance`, the moment of inertia of every
+    /// other body about the line from the first to the second foot through the centre of mass,
+    /// and the angular momentum about that line: what the balance controller measures.
     pub(super) fn support_state(&self, world: &PhysicsWorld, stance: [Leg; 2]) -> SupportState {
         let to_f64 = |v: Vector| glam::DVec3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z));
         let feet_m = stance.map(|leg| {
@@ -322,12 +322,11 @@ impl Quadruped {
                 .get(self.feet[leg.index()])
                 .map_or(glam::DVec3::NAN, |c| to_f64(c.translation()))
         });
-        let (mut mass_kg, mut moment, mut momentum) = (0.0, glam::DVec3::ZERO, glam::DVec3::ZERO);
+        let (mut mass_kg, mut moment) = (0.0, glam::DVec3::ZERO);
         for rb in self.bodies.iter().filter_map(|&h| world.bodies.get(h)) {
             let m = f64::from(rb.mass());
             mass_kg += m;
             moment += to_f64(rb.center_of_mass()) * m;
-            momentum += to_f64(rb.linvel()) * m;
         }
         let com_m = moment / mass_kg;
         let along = (feet_m[1] - feet_m[0])
@@ -368,7 +367,6 @@ impl Quadruped {
         }
         SupportState {
             com_m,
-            com_velocity_m_per_s: momentum / mass_kg,
             mass_kg,
             feet_m,
             inertia_kg_m2,
