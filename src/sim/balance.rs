@@ -88,8 +88,7 @@ struct Roll {
 impl Roll {
     /// A body-frame point as seen from the body rolled by this roll.
     fn seen_after(&self, p: Vec3) -> Vec3 {
-        let turned =
-            DQuat::from_axis_angle(self.axis, -self.angle_rad) * DVec3::new(p.x, p.y, p.z);
+        let turned = DQuat::from_axis_angle(self.axis, -self.angle_rad) * DVec3::new(p.x, p.y, p.z);
         Vec3::new(turned.x, turned.y, turned.z)
     }
 }
