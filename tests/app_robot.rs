@@ -920,6 +920,8 @@ fn the_robot_picker_reads_a_urdf_file_with_the_config_beside_it_and_refuses_bad_
     // The picker shows the robot read.
     let picker = harness.get_by_role_and_label(egui::accesskit::Role::ComboBox, "Robot");
     assert_eq!(picker.value().as_deref(), Some("Unitree Go1"));
+    let read_from = format!("Read from {}", good.display());
+    assert!(harness.query_by_label(&read_from).is_some(), "{read_from}");
     let first = harness.state().studio.robot.choice;
 
     // A broken URDF: the status line names the file, and the robot stays the one before.

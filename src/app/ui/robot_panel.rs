@@ -467,6 +467,9 @@ fn robot_picker_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 "S and H below x {:.2} for its {leg_m:.3} m legs",
                 leg_m / crate::gait::REFERENCE_LEG_M
             ));
+            if let (RobotChoice::UrdfFile(_), Some(path)) = (choice, &studio.robot.urdf_file) {
+                ui.label(format!("Read from {}", path.display()));
+            }
         }
         Ok(_) => {}
     }
