@@ -79,17 +79,33 @@ impl Colony<'_> {
         observer: &mut impl MoveObserver,
     ) -> (bool, usize) {
         let mut stride = self.begin_walk::<LOOP>(scratch);
+        let reached = self.walk_on::<BANDED, EDGES, LOOP>(
+            weights,
+            cells,
+            scratch,
+            rng,
+            &mut stride,
+            observer,
+        );
+        (reached, stride.steps)
+    }
+
+    /// Steps an ant standing at `stride` until it stops; returns whether it reached the goal.
+    #[inline]
+    fn walk_on<const BANDED: bool, const EDGES: bool, const LOOP: bool>(
+        &self,
+        weights: &Weights,
+        cells: &(impl CellWeights + ?Sized),
+        scratch: &mut AntScratch,
+        rng: &mut Pcg32,
+        stride: &mut Stride,
+        observer: &mut impl MoveObserver,
+    ) -> bool {
         loop {
-            let stop = self.step::<BANDED, EDGES, LOOP>(
-                weights,
-                cells,
-                scratch,
-                rng,
-                &mut stride,
-                observer,
-            );
-            if let Some(reached) = stop {
-                return (reached, stride.steps);
+            if let Some(reached) =
+                self.step::<BANDED, EDGES, LOOP>(weights, cells, scratch, rng, stride, observer)
+            {
+                return reached;
             }
         }
     }
@@ -172,24 +188,15 @@ impl Colony<'_> {
                     break (one, two);
                 }
             };
-            let walk_on =
-                |stop: Option<bool>, scratch: &mut AntScratch, rng: &mut Pcg32, at: &mut Stride| {
-                    stop.unwrap_or_else(|| {
-                        loop {
-                            let stop = self.step::<BANDED, EDGES, LOOP>(
-                                weights,
-                                cells,
-                                scratch,
-                                rng,
-                                at,
-                                &mut (),
-                            );
-                            if let Some(reached) = stop {
-                                break reached;
-                            }
-                        }
-                    })
-                };
+            // The ant that has not stopped walks on alone.
+            let walk_on = |stop: Option<bool>,
+                           scratch: &mut AntScratch,
+                           rng: &mut Pcg32,
+                           at: &mut Stride| {
+                stop.unwrap_or_else(|| {
+                    self.walk_on::<BANDED, EDGES, LOOP>(weights, cells, scratch, rng, at, &mut ())
+                })
+            };
             let reached = walk_on(first_stop, first_scratch, &mut first_rng, &mut first_at);
             finished(reached, first_at.steps, first_scratch);
             let reached = walk_on(second_stop, second_scratch, &mut second_rng, &mut second_at);
