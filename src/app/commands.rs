@@ -359,8 +359,14 @@ impl Command {
 }
 
 /// Every key binding of the table with its command, those with more modifiers first and the
-/// table's order otherwise: the order the keys are read in each frame.
-pub fn bindings_in_reading_order() -> Vec<(Command, Binding)> {
+/// table's order otherwise: the order the keys are read in (sorted once, on first use).
+pub fn bindings_in_reading_order() -> &'static [(Command, Binding)] {
+    static ORDER: std::sync::LazyLock<Vec<(Command, Binding)>> =
+        std::sync::LazyLock::new(sorted_bindings);
+    &ORDER
+}
+
+fn sorted_bindings() -> Vec<(Command, Binding)> {
     let mut bindings: Vec<(Command, Binding)> = COMMANDS
         .iter()
         .flat_map(|row| row.keys.iter().map(|&binding| (row.command, binding)))
@@ -415,7 +421,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_command_has_one_row_and_no_key_is_bound_twice_where_both_are_available() {
+    fn every_command_has_one_row_with_a_label_and_a_tooltip() {
         for (i, row) in COMMANDS.iter().enumerate() {
             assert!(
                 COMMANDS[..i]

@@ -13,10 +13,17 @@ impl DiacoApp {
             // The keys belong to the file dialog (Esc cancels it, Enter confirms a name).
             return;
         }
+        let pressed_a_key = ctx.input(|i| {
+            (i.events.iter()).any(|e| matches!(e, egui::Event::Key { pressed: true, .. }))
+        });
+        if !pressed_a_key {
+            // Most frames (a plot's animation, a run streaming in) have no key to read.
+            return;
+        }
         let typing = ctx.text_edit_focused();
         let widget_wants_keys = ctx.egui_wants_keyboard_input();
         let focused = ctx.memory(|m| m.focused().is_some());
-        for (command, binding) in bindings_in_reading_order() {
+        for &(command, binding) in bindings_in_reading_order() {
             let blocked = match binding.focus {
                 KeyFocus::Anywhere => false,
                 KeyFocus::UnlessTyping => typing,
