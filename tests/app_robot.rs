@@ -821,13 +821,18 @@ fn the_robot_picker_walks_a_go1_and_exports_its_own_joint_names() {
     // Planned as `diaco gait --robot go1` plans it: the stride and step scaled to its legs.
     let scaled = diaco::gait::GaitParams::default().scaled_for(gait.plan.robot());
     assert_eq!(gait.plan.params(), &scaled);
-    assert!(gait.plan.params().step_height_m < 0.06);
+    assert!(gait.plan.params().step_height_m < diaco::gait::GaitParams::default().step_height_m);
     let sim = studio.robot.simulation.as_ref().unwrap();
     let summary = sim.summary().expect("the run finished");
     assert_eq!(summary.status, Status::Completed);
     // The Go1 stands at its own height, not ours (0.45 m).
     let first = sim.records.first().unwrap();
-    assert!((first.body_m[2] - 0.327).abs() < 0.02, "{:?}", first.body_m);
+    let height_m = gait.plan.robot().nominal_height_m;
+    assert!(
+        (first.body_m[2] - height_m).abs() < 0.02,
+        "{:?}",
+        first.body_m
+    );
     // The first frame shows the Go1 standing on its four feet, as it does.
     assert_eq!(first.foot_contact, [true; 4]);
     // The joint-angle plot names the Go1's own joints (right front hip flexion by default),

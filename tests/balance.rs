@@ -20,7 +20,7 @@ use diaco::sim::{BalanceMode, SimConfig, Status, simulate};
 /// it: stride and step height scaled to its legs.
 fn steering(robot: &Robot) -> GaitPlan {
     let params = Preset::Steering.params().scaled_for(robot);
-    preset::steering(robot, &params, 90f64.to_radians()).unwrap()
+    preset::steering(robot, &params, preset::STEERING_TURN_DEG.to_radians()).unwrap()
 }
 
 /// A shipped robot by its key.
@@ -67,7 +67,9 @@ fn without_balance_the_go1_falls_onto_its_swinging_feet_and_under_turns() {
 #[test]
 fn the_balance_leaves_our_robot_alone_unless_it_is_switched_on_for_every_robot() {
     let robot = Robot::builtin().unwrap();
-    let plan = preset::steering(&robot, &Preset::Steering.params(), 22.5f64.to_radians()).unwrap();
+    // One cycle of the steering preset.
+    let one_cycle = (preset::STEERING_TURN_DEG / 4.0).to_radians();
+    let plan = preset::steering(&robot, &Preset::Steering.params(), one_cycle).unwrap();
     let run = |balance| {
         let config = SimConfig {
             balance,
@@ -76,7 +78,8 @@ fn the_balance_leaves_our_robot_alone_unless_it_is_switched_on_for_every_robot()
         };
         simulate(&plan, None, &config, &mut |_| {}).unwrap().records
     };
-    assert_eq!(run(BalanceMode::Urdf), run(BalanceMode::Off));
+    let unbalanced = run(BalanceMode::Off);
+    assert_eq!(run(BalanceMode::Urdf), unbalanced);
     let balanced = run(BalanceMode::On);
     // Balanced, our robot barely tilts while a pair swings (unbalanced it leans to 15°).
     let tilt_deg = |records: &[diaco::sim::Record]| {
@@ -86,7 +89,7 @@ fn the_balance_leaves_our_robot_alone_unless_it_is_switched_on_for_every_robot()
             .fold(0.0, f64::max)
     };
     assert!(tilt_deg(&balanced) < 2.0, "{}", tilt_deg(&balanced));
-    assert!(tilt_deg(&run(BalanceMode::Off)) > 5.0);
+    assert!(tilt_deg(&unbalanced) > 5.0);
 }
 
 #[test]

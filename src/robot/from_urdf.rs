@@ -200,9 +200,10 @@ impl Robot {
     /// The name a joint picker shows for a joint of `leg`: the URDF's (`FL_calf_joint`), or
     /// the joint's own (`knee`) for our model, whose legs are picked apart.
     pub fn joint_label(&self, leg: Leg, joint: Joint) -> String {
-        match &self.imported {
-            Some(imported) => imported.leg(leg).joint_names[joint.index()].clone(),
-            None => joint.name().to_owned(),
+        if self.imported.is_some() {
+            self.joint_name(leg, joint)
+        } else {
+            joint.name().to_owned()
         }
     }
 }

@@ -9,7 +9,7 @@ use crate::settings::{self, Bounds, Kind, Param, real_param, switch_param};
 
 /// The most physics steps one run may take: the longest gait timeline (500 000 samples at
 /// 100 Hz, 5000 s) at the default 1/240 s.
-pub(super) const MAX_STEPS: f64 = 1_200_000.0;
+const MAX_STEPS: f64 = 1_200_000.0;
 
 /// The collision shape of a foot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -185,6 +185,23 @@ impl SimConfig {
         } else {
             plan.duration_s()
         }
+    }
+
+    /// [`SimConfig::validate`], and that walking `plan` up to its horizon takes at most
+    /// 1 200 000 steps.
+    pub fn validate_for(&self, plan: &GaitPlan) -> Result<(), SimError> {
+        self.validate()?;
+        if self.horizon_s(plan) / self.step_s > MAX_STEPS {
+            return Err(SimError::Parameter {
+                name: "step_s".to_owned(),
+                reason: format!(
+                    "a {:.1} s run at {} s per step takes more than {MAX_STEPS} steps",
+                    self.horizon_s(plan),
+                    self.step_s
+                ),
+            });
+        }
+        Ok(())
     }
 
     /// Checks every setting against its range in [`SIM_PARAMETERS`], then the two limits that

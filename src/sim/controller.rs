@@ -10,7 +10,7 @@
 
 use super::SimConfig;
 use super::balance::{Balance, SupportState};
-use crate::gait::{GaitPlan, GaitSample, SwingProfile};
+use crate::gait::{GaitPlan, GaitSample, Phase, SwingProfile};
 use crate::path::wrap_angle_rad;
 use crate::robot::{JointAngles, Leg, Vec3};
 
@@ -108,7 +108,7 @@ impl<'p> Controller<'p> {
         let mut feet_m = if self.gain == 0.0 {
             sample.feet_body_m
         } else {
-            self.fed_back_feet(index, sample, actual)
+            self.fed_back_feet(index, phase, sample, actual)
         };
         if let Some(balance) = &mut self.balance {
             balance.adjust(index, phase, support, &mut feet_m);
@@ -123,17 +123,15 @@ impl<'p> Controller<'p> {
         joints
     }
 
-    /// The body-frame feet at `sample` with the feedback's corrections, in phase `index`.
+    /// The body-frame feet at `sample` with the feedback's corrections, in `phase` (number
+    /// `index`).
     fn fed_back_feet(
         &mut self,
         index: usize,
+        phase: &Phase,
         sample: &GaitSample,
         actual: PlanarPose,
     ) -> [Vec3; 4] {
-        let phases = self.plan.phases();
-        let Some(phase) = phases.get(index) else {
-            return sample.feet_body_m;
-        };
         if self.phase != Some(index) {
             self.phase = Some(index);
             self.carried_m = self.last_offset_m;

@@ -2,8 +2,9 @@
 //! robot, controller, recorder and summary.
 //!
 //! [`simulate`] builds a fresh world (Z up, gravity −9.81 m/s², ground and the map's obstacles
-//! as merged boxes), the robot as a multibody posed at the plan's first sample, then steps at a
-//! fixed `step_s`, sending the plan's joint targets (with the feedback's and the balance's
+//! as merged boxes), the robot as a multibody posed at the plan's first sample (with the
+//! balance on, its feet first moved under the centre of mass), then steps at a fixed `step_s`,
+//! sending the plan's joint targets (with the feedback's and the balance's
 //! corrections, `controller.rs`, `balance.rs`) to force-based position motors. Each step
 //! is `substeps` solver substeps of `solver_iterations` PGS iterations each (rapier's
 //! `num_solver_iterations` and `num_internal_pgs_iterations`): the multibody's mass matrix is
@@ -33,7 +34,6 @@ use crate::map::terrain::{FLOOR_COST, MAX_COST};
 use crate::path::Waypoint;
 use crate::robot::{Joint, JointAngles, Leg};
 
-use config::MAX_STEPS;
 pub use config::{
     BalanceMode, DURATION_S, FEEDBACK, FOOT_SPRING, FootShape, SIM_PARAMETERS, SimConfig, SimError,
 };
@@ -153,17 +153,7 @@ pub fn simulate_with(
     config: &SimConfig,
     on_record: &mut dyn FnMut(&Record) -> ControlFlow<()>,
 ) -> Result<SimRun, SimError> {
-    config.validate()?;
-    if config.horizon_s(plan) / config.step_s > MAX_STEPS {
-        return Err(SimError::Parameter {
-            name: "step_s".to_owned(),
-            reason: format!(
-                "a {:.1} s run at {} s per step takes more than {MAX_STEPS} steps",
-                config.horizon_s(plan),
-                config.step_s
-            ),
-        });
-    }
+    config.validate_for(plan)?;
     let robot = plan.robot();
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::new(0.0, 0.0, -9.81);
@@ -345,18 +335,9 @@ mod tests {
         Record {
             t_s,
             body_m: [x_m, y_m, 0.3],
-            roll_rad: 0.0,
-            pitch_rad: 0.0,
-            yaw_rad: 0.0,
-            yaw_rate_rad_per_s: 0.0,
             com_m: [x_m, y_m, 0.3],
             foot_contact: [true; 4],
-            target: Default::default(),
-            measured: Default::default(),
-            joint_velocity_rad_per_s: [[0.0; 3]; 4],
-            joint_effort_n_m: [[0.0; 3]; 4],
-            obstacle_contacts: 0,
-            path_deviation_m: 0.0,
+            ..Record::default()
         }
     }
 

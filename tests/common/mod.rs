@@ -109,16 +109,18 @@ pub fn assert_turns_in_band(what: &str, summaries: &[diaco::sim::Summary], max_t
 }
 
 /// The summaries of `plan` run with `config` at the four corners of the steering ensemble,
-/// kp 2990/3010 × friction 0.89/0.91 (docs/simulation.md), all four at once.
+/// its kp ± 10 × its friction ± 0.01 (2990/3010 × 0.89/0.91 at the defaults,
+/// docs/simulation.md), all four at once.
 pub fn steering_corners(
     plan: &diaco::gait::GaitPlan,
     config: diaco::sim::SimConfig,
 ) -> Vec<diaco::sim::Summary> {
+    let (kp, friction) = (config.kp, config.friction);
     let ensemble = [
-        (2990.0, 0.89),
-        (2990.0, 0.91),
-        (3010.0, 0.89),
-        (3010.0, 0.91),
+        (kp - 10.0, friction - 0.01),
+        (kp - 10.0, friction + 0.01),
+        (kp + 10.0, friction - 0.01),
+        (kp + 10.0, friction + 0.01),
     ];
     std::thread::scope(|scope| {
         let runs: Vec<_> = ensemble

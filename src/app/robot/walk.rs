@@ -156,7 +156,8 @@ pub fn plan_gait(
         }
         (WalkSource::Path, _, _) => return Err("no path to walk".to_owned().into()),
     };
-    // As `diaco gait --robot` plans: the stride and step height scaled to the robot's legs.
+    // The stride and step height scaled to the robot's legs, as `diaco gait --robot` scales
+    // its defaults; here the panel's values are scaled too (the CLI takes `--set` as given).
     let params = request.params.scaled_for(robot);
     let mut walk = PlannedWalk::plan(robot, &params, spec)?;
     walk.provenance.app = Some(APP_NAME.to_owned());

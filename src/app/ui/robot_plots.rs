@@ -336,11 +336,11 @@ pub fn robot_plots_ui(ui: &mut egui::Ui, studio: &mut Studio, plots: &mut RobotP
             });
     });
     let index = joint_index(leg, joint);
-    // The axis names the joint as the picker does: a URDF robot's own name, ours by leg.
-    let axis = match shown_robot.filter(|robot| robot.imported.is_some()) {
-        Some(robot) => robot.joint_label(leg, joint),
-        None => format!("{leg}_{joint}"),
-    };
+    // The axis names the joint as the files do: a URDF robot's own name, ours by leg.
+    let axis = shown_robot.map_or_else(
+        || format!("{leg}_{joint}"),
+        |robot| robot.joint_name(leg, joint),
+    );
     let targets = recorded.or(planned);
     let angles: Vec<Series<'_>> = [
         series("target", (TARGET, true), targets, all, |c| {
