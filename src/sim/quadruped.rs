@@ -333,11 +333,10 @@ impl Quadruped {
             .with_z(0.0)
             .try_normalize()
             .unwrap_or(glam::DVec3::X);
-        let stance_bodies: Vec<RigidBodyHandle> = stance
-            .iter()
-            .flat_map(|&leg| self.leg_bodies(world, leg))
-            .flatten()
-            .collect();
+        // The six links the two stance legs' joints move (an array: this runs every step).
+        let [first, second] = stance.map(|leg| self.leg_bodies(world, leg));
+        let stance_bodies: [Option<RigidBodyHandle>; 6] =
+            std::array::from_fn(|i| if i < 3 { first[i] } else { second[i - 3] });
         let (mut inertia_kg_m2, mut angular_momentum) = (0.0, 0.0);
         for &handle in &self.bodies {
             let Some(rb) = world.bodies.get(handle) else {
@@ -349,7 +348,7 @@ impl Quadruped {
             let principal = props.principal_inertia();
             let omega = to_f64(rb.angvel());
             let centre = to_f64(rb.center_of_mass());
-            let wheel = !stance_bodies.contains(&handle);
+            let wheel = !stance_bodies.contains(&Some(handle));
             for (k, axis) in [Vector::X, Vector::Y, Vector::Z].into_iter().enumerate() {
                 let e = to_f64(frame * axis);
                 let inertia = f64::from(principal[k]);
