@@ -29,7 +29,10 @@ trap cleanup EXIT
 
 # A display another server holds (or one still shutting down after an earlier run) is skipped.
 while [ -e "/tmp/.X${display#:}-lock" ]; do display=":$((${display#:} + 1))"; done
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+# -noreset: by default the server resets whenever its last client leaves (each xdpyinfo or
+# xdotool poll below), and a client that connects meanwhile is refused ("Failed to open
+# connection to X server"): 9 of 300 connections in a loop on this machine, 0 with -noreset.
+Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp -noreset >"$work/xvfb.log" 2>&1 &
 xvfb_pid=$!
 # A loaded machine can take seconds to bring the server up: wait up to 30 s, and say so if not.
 for _ in $(seq 300); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
