@@ -1811,3 +1811,78 @@ fn the_command_palette_runs_a_command_found_by_typing_its_name() {
     // The menu entry's name is its label and the key the table gives it.
     harness.get_by_label("Undo Ctrl+Z");
 }
+
+/// The palette also offers what the menus pick from a list: "boston" finds File ▸ Examples ▸
+/// Boston and Enter opens it; "robot a1" walks the Unitree A1 in the Robot tab; the robot
+/// that walks already is not offered again.
+#[test]
+fn the_palette_opens_an_example_map_and_picks_a_robot_by_name() {
+    use diaco::app::ui::palette::PALETTE_LABEL;
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    let open_palette = |harness: &mut Harness<'static, DiacoApp>, words: &str| {
+        harness.key_press_modifiers(
+            egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+            egui::Key::P,
+        );
+        harness.run_steps(2);
+        harness.get_by_label(PALETTE_LABEL).type_text(words);
+        harness.run_steps(2);
+    };
+    open_palette(&mut harness, "boston");
+    harness.get_by_label_contains("Open example: Boston");
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    let map = harness.state().studio.doc.map();
+    assert_eq!(
+        (map.width(), map.height()),
+        (256, 256),
+        "the Boston map is open"
+    );
+
+    open_palette(&mut harness, "robot a1");
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    assert_eq!(harness.state().tab, Tab::Robot);
+    let robot = harness.state().studio.robot.choice;
+    assert_eq!(robot.label(), "Unitree A1");
+
+    open_palette(&mut harness, "robot");
+    assert!(
+        harness
+            .query_by_label_contains("Robot: Unitree A1")
+            .is_none()
+    );
+    harness.get_by_label_contains("Robot: Unitree Go1");
+}
+
+/// On a slow frame the keys typed after Ctrl+Shift+P arrive with it: the palette takes the
+/// text (no letter picks an editor tool) and the Enter that came along runs what the whole
+/// query finds.
+#[test]
+fn keys_typed_in_the_frame_that_opens_the_palette_are_its_query() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    let tool = harness.state().studio.tool;
+    let key = |key, modifiers| egui::Event::Key {
+        key,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers,
+    };
+    let ctrl_shift = egui::Modifiers::COMMAND | egui::Modifiers::SHIFT;
+    // One frame's input (kittest's queue gives every event a frame of its own): "maze", whose
+    // E alone would choose the eraser, and Enter.
+    let mut frame = vec![key(egui::Key::P, ctrl_shift)];
+    for letter in [egui::Key::M, egui::Key::A, egui::Key::Z, egui::Key::E] {
+        frame.push(key(letter, egui::Modifiers::NONE));
+    }
+    frame.push(egui::Event::Text("maze".into()));
+    frame.push(key(egui::Key::Enter, egui::Modifiers::NONE));
+    harness.input_mut().events.extend(frame);
+    harness.step();
+    harness.run_steps(2);
+    assert_eq!(harness.state().studio.tool, tool, "no key chose a tool");
+    assert!(!harness.state().palette.is_open(), "Enter ran a command");
+    let map = harness.state().studio.doc.map();
+    assert_eq!((map.width(), map.height()), (512, 512), "the maze is open");
+}

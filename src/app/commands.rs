@@ -1,16 +1,21 @@
 //! Every command of the app in one table: its label, its keys, its tooltip and when it is
 //! available. The menus draw their entries from it, the keyboard shortcuts are read from it
 //! and the command palette (Ctrl+Shift+P) lists it, so a command is added by one row here and
-//! one arm of `DiacoApp::run_command` (`app/window/run_command.rs`).
+//! one arm of `DiacoApp::run_command` (`app/window/run_command.rs`). The commands that take a
+//! parameter the app supplies (an example map, a robot, a recent file) have no row: [`choices`]
+//! lists one entry for each choice there is, for the palette.
 //!
 //! A key bound to several commands goes to the first one in [`COMMANDS`] that is available
 //! (the ant-by-ant view's → before the timeline's), and keys with more modifiers are read
 //! before the same key with fewer (Ctrl+Shift+Z before Ctrl+Z, Shift+→ before →), since egui
 //! lets a plain key pattern match with Shift held.
 
+use std::borrow::Cow;
+
 use egui::{Key, KeyboardShortcut, Modifiers};
 
 use crate::app::editor::Tool;
+use crate::app::robot::RobotChoice;
 use crate::app::studio::Studio;
 use crate::app::teaching::LowerView;
 
@@ -35,6 +40,14 @@ pub enum Command {
     Open,
     /// Open another format's map in a file dialog.
     Import,
+    /// Open the shipped map at this index of [`crate::map::examples::EXAMPLES`].
+    OpenExample(usize),
+    /// Open again the file at this index of the recent files.
+    OpenRecent(usize),
+    /// Walk this robot in the Robot tab.
+    UseRobot(RobotChoice),
+    /// Read the robot to walk from a URDF file chosen in a dialog.
+    OpenUrdfRobot,
     /// Save the map to its file.
     Save,
     /// Save the map to a file chosen in a dialog.
@@ -222,6 +235,7 @@ pub const COMMANDS: &[CommandRow] = &[
     row(Command::NewMap, "New map", &[ctrl(Key::N)], "An empty map of the size set in File ▸ New map…"),
     row(Command::Open, "Open…", &[ctrl(Key::O)], "A map, lesson, run or simulation log, chosen in a file dialog"),
     row(Command::Import, "Import…", &[], "A map in another format; the dialog's filters list every one"),
+    row(Command::OpenUrdfRobot, "Robot from a URDF file…", &[], "Read the robot that walks from a URDF file and the robot config .toml of the same name beside it (as diaco simulate --robot FILE.urdf reads it)"),
     row(Command::Save, "Save", &[ctrl(Key::S)], "The map to its file (atomic: an interrupted save loses nothing)"),
     row(Command::SaveAs, "Save as…", &[ctrl_shift(Key::S)], "The map to a file chosen in a dialog; the format follows the extension"),
     row(Command::PaperExample, crate::app::teaching::paper::PAPER_EXAMPLE_LABEL, &[], "The paper's experiment in one click: Compare & teach with ACO vs DIACO, start top-left, goal bottom-right, K = 500, and a card with the paper's figures beside ours"),
@@ -289,8 +303,9 @@ pub const COMMANDS: &[CommandRow] = &[
 ];
 
 impl Command {
-    /// This command's row of [`COMMANDS`]; `None` only for a command added without its row
-    /// (the menus then leave it out).
+    /// This command's row of [`COMMANDS`]; `None` for a command with a parameter the app
+    /// supplies ([`choices`] lists those) and for one added without its row (the menus then
+    /// leave it out).
     pub fn row(self) -> Option<&'static CommandRow> {
         COMMANDS.iter().find(|row| row.command == self)
     }
@@ -319,6 +334,9 @@ impl Command {
             | Command::WalkSlower
             | Command::WalkFaster => tab == Tab::Robot,
             Command::CancelSimulation => tab == Tab::Robot && studio.robot.simulating(),
+            Command::OpenExample(index) => index < crate::map::examples::EXAMPLES.len(),
+            Command::OpenRecent(index) => index < studio.recent.len(),
+            Command::UseRobot(choice) => choice != studio.robot.choice,
             Command::AntStep | Command::AntStepBack | Command::AntPlay => ant_by_ant,
             Command::TerrainClass(index) => {
                 map_tab
@@ -351,6 +369,7 @@ impl Command {
             | Command::ClearObstacles
             | Command::Messages
             | Command::FrameTime
+            | Command::OpenUrdfRobot
             | Command::ShowTab(_) => true,
             // Not over a question the app is asking (discard changes? recover?).
             Command::Palette => studio.pending.is_none() && studio.recovered.is_none(),
@@ -405,15 +424,63 @@ pub fn with_keys(ctx: &egui::Context, text: &str, commands: &[Command]) -> Strin
     }
 }
 
-/// Whether the palette's `query` finds `row`: every word of it in the label or the tooltip,
-/// in any case.
-pub fn matches(row: &CommandRow, query: &str) -> bool {
-    let label = row.label.to_lowercase();
-    let tooltip = row.tooltip.to_lowercase();
-    query
-        .split_whitespace()
-        .map(str::to_lowercase)
-        .all(|word| label.contains(&word) || tooltip.contains(&word))
+/// A command as the palette lists it: a row of the table, or a command with its parameter
+/// chosen.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Entry {
+    /// The command.
+    pub command: Command,
+    /// Its label.
+    pub label: Cow<'static, str>,
+    /// What it does, for the tooltip.
+    pub tooltip: Cow<'static, str>,
+}
+
+impl Entry {
+    /// The entry of a row of the table.
+    pub fn of(row: &CommandRow) -> Self {
+        Self {
+            command: row.command,
+            label: row.label.into(),
+            tooltip: row.tooltip.into(),
+        }
+    }
+
+    /// Whether the palette's `query` finds this entry: every word of it in the label or the
+    /// tooltip, in any case.
+    pub fn matches(&self, query: &str) -> bool {
+        let label = self.label.to_lowercase();
+        let tooltip = self.tooltip.to_lowercase();
+        query
+            .split_whitespace()
+            .map(str::to_lowercase)
+            .all(|word| label.contains(&word) || tooltip.contains(&word))
+    }
+}
+
+/// The commands with a parameter, one entry for each choice the app has now: every shipped
+/// example map (File ▸ Examples), every robot of the Robot tab's picker and every recent file
+/// (File ▸ Open recent), named as there.
+pub fn choices(studio: &Studio) -> impl Iterator<Item = Entry> + '_ {
+    let examples = crate::map::examples::EXAMPLES
+        .iter()
+        .enumerate()
+        .map(|(index, example)| Entry {
+            command: Command::OpenExample(index),
+            label: format!("Open example: {}", example.label).into(),
+            tooltip: example.about.into(),
+        });
+    let robots = RobotChoice::all().map(|choice| Entry {
+        command: Command::UseRobot(choice),
+        label: format!("Robot: {}", choice.label()).into(),
+        tooltip: "Walk this robot in the Robot tab (its gait is planned again for it)".into(),
+    });
+    let recent = studio.recent.iter().enumerate().map(|(index, path)| Entry {
+        command: Command::OpenRecent(index),
+        label: format!("Open recent: {}", path.display()).into(),
+        tooltip: "Open this file again (File ▸ Open recent)".into(),
+    });
+    examples.chain(robots).chain(recent)
 }
 
 #[cfg(test)]
@@ -448,10 +515,44 @@ mod tests {
 
     #[test]
     fn the_palette_finds_a_command_by_any_words_of_its_label_or_tooltip() {
-        let save = Command::SaveAs.row().unwrap();
-        assert!(matches(save, "save AS"));
-        assert!(matches(save, "dialog extension"));
-        assert!(!matches(save, "save robot"));
-        assert!(matches(save, "  "));
+        let save = Entry::of(Command::SaveAs.row().unwrap());
+        assert!(save.matches("save AS"));
+        assert!(save.matches("dialog extension"));
+        assert!(!save.matches("save robot"));
+        assert!(save.matches("  "));
+    }
+
+    #[test]
+    fn every_example_and_robot_is_a_choice_and_none_has_a_row() {
+        let map = crate::map::examples::DEFAULT.load().unwrap();
+        // No dialog opens in this test.
+        let studio = crate::app::headless_studio(map, Box::new(crate::app::dialogs::NativeDialogs));
+        let found: Vec<Entry> = choices(&studio).collect();
+        let examples = crate::map::examples::EXAMPLES.len();
+        for index in 0..examples {
+            assert!(
+                found
+                    .iter()
+                    .any(|e| e.command == Command::OpenExample(index))
+            );
+        }
+        for choice in RobotChoice::all() {
+            assert!(found.iter().any(|e| e.command == Command::UseRobot(choice)));
+        }
+        assert!(found.iter().all(|e| e.command.row().is_none()));
+        let context = CommandContext {
+            tab: Tab::Editor,
+            studio: &studio,
+        };
+        assert!(Command::OpenExample(examples - 1).available(context));
+        assert!(!Command::OpenExample(examples).available(context));
+        assert!(
+            !Command::OpenRecent(0).available(context),
+            "no recent file yet"
+        );
+        assert!(
+            !Command::UseRobot(studio.robot.choice).available(context),
+            "the robot that walks is not offered again"
+        );
     }
 }

@@ -125,16 +125,14 @@ pub fn menu_bar_ui(
                     command_item(ui, CommandContext { tab, studio }, command, &mut chosen);
                 }
                 ui.menu_button("Examples", |ui| {
-                    for example in crate::map::examples::EXAMPLES {
+                    let examples = crate::map::examples::EXAMPLES.iter().enumerate();
+                    for (index, example) in examples {
                         if ui
                             .button(example.label)
                             .on_hover_text(example.about)
                             .clicked()
                         {
-                            match example.load() {
-                                Ok(map) => studio.request_replace(map),
-                                Err(error) => studio.fail(error.to_string()),
-                            }
+                            chosen = Some(Command::OpenExample(index));
                             ui.close();
                         }
                     }
@@ -146,9 +144,9 @@ pub fn menu_bar_ui(
                     if studio.recent.is_empty() {
                         ui.label("No recent files");
                     }
-                    for path in studio.recent.clone() {
+                    for (index, path) in studio.recent.iter().enumerate() {
                         if ui.button(path.display().to_string()).clicked() {
-                            studio.request_open(path);
+                            chosen = Some(Command::OpenRecent(index));
                             ui.close();
                         }
                     }

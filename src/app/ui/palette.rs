@@ -1,8 +1,9 @@
 //! The command palette (Ctrl+Shift+P, as in VS Code and rerun): every available command of
-//! [`COMMANDS`] whose label or tooltip holds the typed words; ↑ and ↓ choose, Enter or a
-//! click runs it, Esc or a click outside closes it.
+//! [`COMMANDS`], and of the [`choices`] of an example map, a robot or a recent file, whose
+//! label or tooltip holds the typed words; ↑ and ↓ choose, Enter or a click runs it, Esc or a
+//! click outside closes it.
 
-use crate::app::commands::{COMMANDS, Command, CommandContext, CommandRow, matches, shortcut_text};
+use crate::app::commands::{COMMANDS, Command, CommandContext, Entry, choices, shortcut_text};
 
 /// The palette's heading, also the name of its text field.
 pub const PALETTE_LABEL: &str = "Run a command";
@@ -36,12 +37,15 @@ impl CommandPalette {
         self.open
     }
 
-    /// The commands the typed words find, in the table's order (the palette itself left out).
-    pub fn found(&self, context: CommandContext<'_>) -> Vec<&'static CommandRow> {
+    /// The commands the typed words find, in the table's order (the palette itself left out),
+    /// then the choices.
+    pub fn found(&self, context: CommandContext<'_>) -> Vec<Entry> {
         COMMANDS
             .iter()
             .filter(|row| row.command != Command::Palette)
-            .filter(|row| row.command.available(context) && matches(row, &self.query))
+            .map(Entry::of)
+            .chain(choices(context.studio))
+            .filter(|entry| entry.command.available(context) && entry.matches(&self.query))
             .collect()
     }
 }
@@ -56,7 +60,6 @@ pub fn palette_ui(
     if !palette.open {
         return None;
     }
-    let found = palette.found(context);
     let (up, down, enter, escape) = ctx.input_mut(|i| {
         use egui::{Key, Modifiers};
         (
@@ -66,53 +69,90 @@ pub fn palette_ui(
             i.consume_key(Modifiers::NONE, Key::Escape),
         )
     });
-    let last = found.len().saturating_sub(1);
-    palette.selected = (palette.selected + down).saturating_sub(up).min(last);
-    let mut chosen = enter
-        .then(|| found.get(palette.selected).map(|row| row.command))
-        .flatten();
+    let field = egui::Id::unique("command-palette-query");
+    let opened = std::mem::take(&mut palette.focus_field);
+    if opened {
+        take_text_typed_with_the_opening_key(ctx, field, &mut palette.query);
+    }
+    let mut chosen = None;
     let modal = egui::Modal::new(egui::Id::unique("command-palette")).show(ctx, |ui| {
         ui.set_width(440.0);
         let label = ui.strong(PALETTE_LABEL);
         let typed = ui
             .add(
                 egui::TextEdit::singleline(&mut palette.query)
+                    .id(field)
                     .hint_text("Type part of a command's name…")
                     .desired_width(f32::INFINITY),
             )
             .labelled_by(label.id);
-        if std::mem::take(&mut palette.focus_field) {
+        if opened {
             typed.request_focus();
         }
         if typed.changed() {
             palette.selected = 0;
         }
+        // Found once the field has taken this frame's text, so an Enter that came with it
+        // runs what the whole query finds.
+        let found = palette.found(context);
+        let last = found.len().saturating_sub(1);
+        palette.selected = (palette.selected + down).saturating_sub(up).min(last);
+        if enter {
+            chosen = found.get(palette.selected).map(|entry| entry.command);
+        }
         ui.separator();
         if found.is_empty() {
             ui.weak("No command matches.");
         }
-        egui::ScrollArea::vertical()
+        let mut list = egui::ScrollArea::vertical()
             .max_height(LIST_HEIGHT)
-            .show(ui, |ui| {
-                for (index, row) in found.iter().enumerate() {
-                    // Every row has a key column, empty or not, so every label sits left.
-                    let keys = shortcut_text(ui.ctx(), row.command).unwrap_or_default();
-                    let button = egui::Button::selectable(index == palette.selected, row.label)
-                        .shortcut_text(keys);
-                    let response = ui
-                        .add_sized([ui.available_width(), 0.0], button)
-                        .on_hover_text(row.tooltip);
-                    if index == palette.selected && (up > 0 || down > 0) {
-                        response.scroll_to_me(None);
-                    }
-                    if response.clicked() {
-                        chosen = Some(row.command);
-                    }
+            .min_scrolled_height(LIST_HEIGHT);
+        if opened || typed.changed() {
+            list = list.vertical_scroll_offset(0.0);
+        }
+        list.show(ui, |ui| {
+            for (index, entry) in found.iter().enumerate() {
+                // Every row has a key column, empty or not, so every label sits left.
+                let keys = shortcut_text(ui.ctx(), entry.command).unwrap_or_default();
+                let label = entry.label.as_ref();
+                let button =
+                    egui::Button::selectable(index == palette.selected, label).shortcut_text(keys);
+                let response = ui
+                    .add_sized([ui.available_width(), 0.0], button)
+                    .on_hover_text(entry.tooltip.as_ref());
+                if index == palette.selected && (up > 0 || down > 0) {
+                    response.scroll_to_me(None);
                 }
-            });
+                if response.clicked() {
+                    chosen = Some(entry.command);
+                }
+            }
+        });
     });
     if chosen.is_some() || escape || modal.should_close() {
         palette.toggle();
     }
     chosen
+}
+
+/// Moves the text of this frame's input into `query`, the cursor of the field `field` after
+/// it: a slow frame batches the keys typed after Ctrl+Shift+P with it, and the field cannot
+/// take them in the frame that opens it (it is not focused yet, and the palette's first frame
+/// in a session only measures it).
+fn take_text_typed_with_the_opening_key(ctx: &egui::Context, field: egui::Id, query: &mut String) {
+    ctx.input_mut(|i| {
+        i.events.retain(|event| match event {
+            egui::Event::Text(text) => {
+                query.push_str(text);
+                false
+            }
+            _ => true,
+        });
+    });
+    let mut state = egui::text_edit::TextEditState::load(ctx, field).unwrap_or_default();
+    let end = egui::text::CCursor::new(query.chars().count());
+    state
+        .cursor
+        .set_char_range(Some(egui::text::CCursorRange::one(end)));
+    state.store(ctx, field);
 }

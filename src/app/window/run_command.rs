@@ -25,6 +25,27 @@ impl DiacoApp {
                 }
             }
             Command::Open | Command::Import => studio.open_dialog(),
+            Command::OpenExample(index) => {
+                if let Some(example) = crate::map::examples::EXAMPLES.get(index) {
+                    match example.load() {
+                        Ok(map) => studio.request_replace(map),
+                        Err(error) => studio.fail(error.to_string()),
+                    }
+                }
+            }
+            Command::OpenRecent(index) => {
+                if let Some(path) = studio.recent.get(index).cloned() {
+                    studio.request_open(path);
+                }
+            }
+            Command::UseRobot(choice) => {
+                studio.robot.choose_robot(choice);
+                self.tab = Tab::Robot;
+            }
+            Command::OpenUrdfRobot => {
+                studio.open_urdf_robot();
+                self.tab = Tab::Robot;
+            }
             Command::Save => studio.save(),
             Command::SaveAs => studio.save_as(),
             Command::PaperExample => {

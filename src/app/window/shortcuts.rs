@@ -24,11 +24,14 @@ impl DiacoApp {
         let widget_wants_keys = ctx.egui_wants_keyboard_input();
         let focused = ctx.memory(|m| m.focused().is_some());
         for &(command, binding) in bindings_in_reading_order() {
+            // The palette's field has the keys once it is open, also the keys of the frame
+            // that opened it (its Ctrl+Shift+P is read before any plain key).
+            let palette = self.palette.is_open();
             let blocked = match binding.focus {
                 KeyFocus::Anywhere => false,
-                KeyFocus::UnlessTyping => typing,
-                KeyFocus::UnlessWidgetWantsKeys => widget_wants_keys,
-                KeyFocus::UnlessFocused => focused,
+                KeyFocus::UnlessTyping => typing || palette,
+                KeyFocus::UnlessWidgetWantsKeys => widget_wants_keys || palette,
+                KeyFocus::UnlessFocused => focused || palette,
             };
             if blocked || !command.available(self.command_context()) {
                 continue;
