@@ -303,12 +303,15 @@ impl Quadruped {
     }
 
     /// The link bodies the three joints of `leg` move (the hip link, thigh and shank, or the
-    /// URDF's links below them that are not merged into them).
-    fn leg_bodies(&self, world: &PhysicsWorld, leg: Leg) -> [Option<RigidBodyHandle>; 3] {
-        self.joints[leg.index()].map(|handle| {
+    /// URDF's links below them that are not merged into them) and the body of its foot (the
+    /// shank's, or the foot spring's own).
+    fn leg_bodies(&self, world: &PhysicsWorld, leg: Leg) -> [Option<RigidBodyHandle>; 4] {
+        let [hip, thigh, shank] = self.joints[leg.index()].map(|handle| {
             let (mb, link) = world.multibody_joints.get(handle)?;
             Some(mb.link(link)?.rigid_body_handle())
-        })
+        });
+        let foot = (world.colliders.get(self.feet[leg.index()])).and_then(|foot| foot.parent());
+        [hip, thigh, shank, foot]
     }
 
     /// The centre of mass, the mass, the feet of `stance`, the moment of inertia of every
@@ -333,10 +336,10 @@ impl Quadruped {
             .with_z(0.0)
             .try_normalize()
             .unwrap_or(glam::DVec3::X);
-        // The six links the two stance legs' joints move (an array: this runs every step).
+        // The two stance legs' bodies (an array: this runs every step).
         let [first, second] = stance.map(|leg| self.leg_bodies(world, leg));
-        let stance_bodies: [Option<RigidBodyHandle>; 6] =
-            std::array::from_fn(|i| if i < 3 { first[i] } else { second[i - 3] });
+        let stance_bodies: [Option<RigidBodyHandle>; 8] =
+            std::array::from_fn(|i| if i < 4 { first[i] } else { second[i - 4] });
         let (mut inertia_kg_m2, mut angular_momentum) = (0.0, 0.0);
         for &handle in &self.bodies {
             let Some(rb) = world.bodies.get(handle) else {
