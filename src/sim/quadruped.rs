@@ -310,7 +310,7 @@ impl Quadruped {
             let (mb, link) = world.multibody_joints.get(handle)?;
             Some(mb.link(link)?.rigid_body_handle())
         });
-        let foot = (world.colliders.get(self.feet[leg.index()])).and_then(|foot| foot.parent());
+        let foot = (world.colliders.get(self.feet[leg.index()])).and_then(Collider::parent);
         [hip, thigh, shank, foot]
     }
 
