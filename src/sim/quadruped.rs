@@ -430,3 +430,37 @@ impl Quadruped {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gait::preset::{self, Preset};
+
+    /// A foot spring's body stands with its leg: the support state of a robot standing on one
+    /// diagonal is the same with and without springs (the feet's mass in a body of their own
+    /// or in the shanks' adds the same to the swinging legs, and nothing to the stance legs).
+    #[test]
+    fn a_foot_spring_body_stands_with_its_leg() {
+        let robot = Robot::builtin().unwrap();
+        let plan = preset::steering(&robot, &Preset::Steering.params(), 0.4).unwrap();
+        let start = plan.sample_at(0.0).unwrap();
+        let inertia_kg_m2 = |foot_spring| {
+            let config = SimConfig {
+                foot_spring,
+                ..SimConfig::default()
+            };
+            let mut world = PhysicsWorld::new();
+            let quadruped =
+                Quadruped::build(&mut world, &robot, start.body, &start.joints, &config).unwrap();
+            quadruped
+                .support_state(&world, [Leg::RF, Leg::LH])
+                .inertia_kg_m2
+        };
+        let (springless, sprung) = (inertia_kg_m2(false), inertia_kg_m2(true));
+        assert!(springless > 0.0);
+        assert!(
+            (sprung - springless).abs() < 1e-4 * springless,
+            "{sprung} kg·m² with springs, {springless} without"
+        );
+    }
+}
