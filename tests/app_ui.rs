@@ -1886,3 +1886,22 @@ fn keys_typed_in_the_frame_that_opens_the_palette_are_its_query() {
     let map = harness.state().studio.doc.map();
     assert_eq!((map.width(), map.height()), (512, 512), "the maze is open");
 }
+
+/// File ▸ New map… ▸ Create runs the New map command: an empty map of the dialog's size
+/// (20 × 20 at first) replaces the unchanged one.
+#[test]
+fn the_new_map_dialog_creates_an_empty_map_of_its_size() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    harness.get_by_label("File").click();
+    harness.run_steps(2);
+    harness.get_by_label("New map…").click();
+    harness.run_steps(2);
+    harness.get_by_label("Create").click();
+    harness.run_steps(2);
+    let map = harness.state().studio.doc.map();
+    assert_eq!(map.name(), "untitled");
+    assert_eq!(
+        (map.width(), map.height(), map.obstacle_count()),
+        (20, 20, 0)
+    );
+}

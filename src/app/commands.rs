@@ -235,7 +235,7 @@ pub const COMMANDS: &[CommandRow] = &[
     row(Command::NewMap, "New map", &[ctrl(Key::N)], "An empty map of the size set in File ▸ New map…"),
     row(Command::Open, "Open…", &[ctrl(Key::O)], "A map, lesson, run or simulation log, chosen in a file dialog"),
     row(Command::Import, "Import…", &[], "A map in another format; the dialog's filters list every one"),
-    row(Command::OpenUrdfRobot, "Robot from a URDF file…", &[], "Read the robot that walks from a URDF file and the robot config .toml of the same name beside it (as diaco simulate --robot FILE.urdf reads it)"),
+    row(Command::OpenUrdfRobot, "Robot from a URDF file…", &[], crate::app::robot::URDF_FILE_ABOUT),
     row(Command::Save, "Save", &[ctrl(Key::S)], "The map to its file (atomic: an interrupted save loses nothing)"),
     row(Command::SaveAs, "Save as…", &[ctrl_shift(Key::S)], "The map to a file chosen in a dialog; the format follows the extension"),
     row(Command::PaperExample, crate::app::teaching::paper::PAPER_EXAMPLE_LABEL, &[], "The paper's experiment in one click: Compare & teach with ACO vs DIACO, start top-left, goal bottom-right, K = 500, and a card with the paper's figures beside ours"),

@@ -232,6 +232,10 @@ impl RobotChoice {
     }
 }
 
+/// What reading a robot from a URDF file does, for the robot picker's entry and the command's
+/// tooltip.
+pub const URDF_FILE_ABOUT: &str = "Read the robot that walks from a URDF file and the robot config .toml of the same name beside it (as diaco simulate --robot FILE.urdf reads it)";
+
 /// The robot config that goes with the URDF at `urdf`: the `.toml` of the same name beside
 /// it, as `diaco simulate --robot FILE.urdf` reads without `--robot-config`.
 pub fn config_beside(urdf: &Path) -> PathBuf {

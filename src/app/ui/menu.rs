@@ -6,7 +6,6 @@ use std::path::PathBuf;
 use super::robot_panel::ROBOT_EXPORTS;
 use crate::app::commands::{Command, CommandContext, Tab, shortcut_text};
 use crate::app::studio::Studio;
-use crate::map::GridMap;
 use crate::render::colormap::Scale;
 use crate::render::layers::FieldLayer;
 
@@ -114,10 +113,7 @@ pub fn menu_bar_ui(
                 ui.menu_button("New map…", |ui| {
                     shape_ui(ui, shape, false);
                     if ui.button("Create").clicked() {
-                        match GridMap::new("untitled", shape.width, shape.height) {
-                            Ok(map) => studio.request_replace(map),
-                            Err(error) => studio.fail(error.to_string()),
-                        }
+                        chosen = Some(Command::NewMap);
                         ui.close();
                     }
                 });

@@ -457,7 +457,7 @@ fn robot_picker_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 let from_file = matches!(choice, RobotChoice::UrdfFile(_));
                 open_file = ui
                     .selectable_label(from_file, RobotChoice::UrdfFile(0).label())
-                    .on_hover_text("Read a robot from a URDF file and the robot config .toml of the same name beside it (as diaco simulate --robot FILE.urdf reads it)")
+                    .on_hover_text(crate::app::robot::URDF_FILE_ABOUT)
                     .clicked();
             })
             .response
