@@ -224,44 +224,30 @@ mod tests {
     #[test]
     fn bad_lessons_say_what_is_wrong() {
         let text = lesson().to_json().unwrap();
-        let other = text.replace("\"diaco-lesson\"", "\"diaco-run\"");
-        assert!(
-            Lesson::from_json(&other)
-                .unwrap_err()
-                .reason
-                .contains("expected \"diaco-lesson\"")
+        // The lesson with `from` written as `to` is refused with a reason holding `reason`.
+        let refused = |from: &str, to: &str, reason: &str| {
+            let bad = text.replace(from, to);
+            assert_ne!(bad, text, "{from} is in the lesson");
+            let error = Lesson::from_json(&bad).unwrap_err();
+            assert!(error.reason.contains(reason), "{}", error.reason);
+        };
+        refused(
+            "\"diaco-lesson\"",
+            "\"diaco-run\"",
+            "expected \"diaco-lesson\"",
         );
-        let off_map = text.replace("\"probe\": [\n    5,\n    7\n  ]", "\"probe\": [99, 7]");
-        assert_ne!(off_map, text);
-        assert!(
-            Lesson::from_json(&off_map)
-                .unwrap_err()
-                .reason
-                .contains("outside the 20×20 map")
+        refused(
+            "\"probe\": [\n    5,\n    7\n  ]",
+            "\"probe\": [99, 7]",
+            "outside the 20×20 map",
         );
-        let no_ant = text.replace("\"ant\": 4", "\"ant\": 0");
-        assert!(
-            Lesson::from_json(&no_ant)
-                .unwrap_err()
-                .reason
-                .contains("\"ant\"")
-        );
-        let bad_alpha = text.replace("\"alpha\": 1.0", "\"alpha\": -1.0");
-        assert_ne!(bad_alpha, text);
-        assert!(
-            Lesson::from_json(&bad_alpha)
-                .unwrap_err()
-                .reason
-                .contains("\"parameters\"")
-        );
+        refused("\"ant\": 4", "\"ant\": 0", "\"ant\"");
+        refused("\"alpha\": 1.0", "\"alpha\": -1.0", "\"parameters\"");
         for seeds in ["0", "10001"] {
-            let many = text.replace("\"stats_seeds\": 20", &format!("\"stats_seeds\": {seeds}"));
-            assert_ne!(many, text);
-            assert!(
-                Lesson::from_json(&many)
-                    .unwrap_err()
-                    .reason
-                    .contains("expected a whole number in [1, 10000]")
+            refused(
+                "\"stats_seeds\": 20",
+                &format!("\"stats_seeds\": {seeds}"),
+                "expected a whole number in [1, 10000]",
             );
         }
         assert!(Lesson::from_json("{").is_err());
