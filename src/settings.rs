@@ -433,11 +433,15 @@ pub const fn names_of<P, const N: usize>(table: &[Param<P>; N]) -> [&'static str
     names
 }
 
-/// The names in `table`, comma separated.
+/// The names in `table`, comma separated, a choice with its values: `turn (in_place|blended)`
+/// (for `--set`'s help and for an unknown name's error).
 pub fn names<P>(table: &[Param<P>]) -> String {
     table
         .iter()
-        .map(|param| param.name)
+        .map(|param| match param.kind {
+            Kind::Choice { names, .. } => format!("{} ({})", param.name, names.join("|")),
+            _ => param.name.to_owned(),
+        })
         .collect::<Vec<_>>()
         .join(", ")
 }

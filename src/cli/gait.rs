@@ -7,9 +7,10 @@ use clap::{ArgGroup, Args};
 
 use crate::export::gait::{write_gait_csv_for, write_gait_json};
 use crate::gait::preset::{Preset, STEERING_TURN_DEG};
-use crate::gait::{GaitError, GaitParams};
+use crate::gait::{GAIT_PARAMETERS, GaitError, GaitParams};
 use crate::map::GridMap;
 use crate::map::frame::Frame;
+use crate::settings;
 use crate::walk::{PlannedWalk, WalkSpec};
 
 use super::args::{WalkArgs, parse_preset, split_setting, steering_turn_deg};
@@ -35,11 +36,12 @@ pub struct GaitArgs {
     /// avoidance (T_sw = T_st = 5 s along a planned path).
     #[arg(long, value_name = "NAME", value_parser = parse_preset)]
     pub preset: Option<Preset>,
-    /// Set a gait parameter, NAME=VALUE (repeatable): swing_s, stance_s, stride_m,
-    /// step_height_m, max_turn_deg, turn (in_place|blended), shortcut (true|false),
-    /// clearance_m, rate_hz, slow_on_terrain (true|false); with --preset steering also
-    /// turn_deg (default 90).
-    #[arg(long = "set", value_name = "NAME=VALUE")]
+    /// Set a gait parameter, NAME=VALUE (repeatable): the names of the gait's parameter table.
+    #[arg(long = "set", value_name = "NAME=VALUE", help = format!(
+        "Set a gait parameter, NAME=VALUE (repeatable): {}; with --preset steering also \
+         turn_deg (default {STEERING_TURN_DEG})",
+        settings::names(&GAIT_PARAMETERS),
+    ))]
     pub settings: Vec<String>,
     /// The robot instead of the built-in one: a model file (`format: "diaco-robot"`), a URDF
     /// (with --robot-config, or its .toml beside it) or a shipped robot (go1, a1, anymal_c);

@@ -10,11 +10,12 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use crate::export::gait::read_gait_json;
 use crate::export::recording::{WalkRecording, write_walk_mcap};
 use crate::export::sim::{summary_json, write_sim_csv_for, write_sim_json};
-use crate::gait::GaitParams;
 use crate::gait::preset::{Preset, STEERING_TURN_DEG};
+use crate::gait::{GAIT_PARAMETERS, GaitParams};
 use crate::map::GridMap;
 use crate::map::frame::Frame;
-use crate::sim::{SimConfig, SimError, Summary, simulate};
+use crate::settings;
+use crate::sim::{SIM_PARAMETERS, SimConfig, SimError, Summary, simulate};
 use crate::walk::{PlannedWalk, WalkProvenance, WalkSpec};
 
 use super::args::{WalkArgs, parse_preset, split_setting, steering_turn_deg};
@@ -45,15 +46,17 @@ pub struct SimulateArgs {
     /// replaces the built-in map; with --gait it only places the obstacles and the goal).
     #[command(flatten)]
     pub walk: WalkArgs,
-    /// Set a gait or simulation parameter, NAME=VALUE (repeatable). Gait: swing_s, stance_s,
-    /// stride_m, step_height_m, max_turn_deg, turn, shortcut, clearance_m, rate_hz,
-    /// slow_on_terrain, and with --preset steering turn_deg. Simulation: step_s, substeps, solver_iterations (per
-    /// substep; unless set 1 × 8, or 4 × 2 with foot springs), contact_recycling, kp, kd,
-    /// friction, record_hz, motors, foot_spring, foot_shape (sphere|box), feedback,
-    /// feedback_gain, balance (urdf|on|off), balance_rate_per_s, balance_servo_per_s,
-    /// balance_max_deg, duration_s (0: whole plan). The settings before 1 substep of 8
-    /// iterations was the default: substeps=8, solver_iterations=1, contact_recycling=on.
-    #[arg(long = "set", value_name = "NAME=VALUE")]
+    /// Set a gait or simulation parameter, NAME=VALUE (repeatable): the names of the gait's
+    /// and the simulation's parameter tables.
+    #[arg(long = "set", value_name = "NAME=VALUE", help = format!(
+        "Set a gait or simulation parameter, NAME=VALUE (repeatable). Gait: {}, and with \
+         --preset steering turn_deg. Simulation: {}. Substeps × solver_iterations are 1 × 8 \
+         unless set, or 4 × 2 with foot springs; duration_s 0 is the whole plan. The settings \
+         before 1 substep of 8 iterations was the default: substeps=8, solver_iterations=1, \
+         contact_recycling=on",
+        settings::names(&GAIT_PARAMETERS),
+        settings::names(&SIM_PARAMETERS),
+    ))]
     pub settings: Vec<String>,
     /// The robot instead of the built-in one: a model file (`format: "diaco-robot"`), a URDF
     /// (with --robot-config, or its .toml beside it) or a shipped robot (go1, a1, anymal_c);
