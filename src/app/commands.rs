@@ -245,7 +245,6 @@ pub const COMMANDS: &[CommandRow] = &[
     row(Command::ExportImage, "Export map image…", &[], "The map view as a PNG, with the layers shown"),
     row(Command::OpenSimulationLog, "Open simulation log…", &[], "A CSV of diaco simulate --out, played back in the Robot tab"),
     row(Command::OpenSimulationLogAtPath, "Open simulation log at Path", &[], "The simulation CSV named in the File menu's Path field"),
-    // Redo first: Ctrl+Z also matches with Shift held.
     row(Command::Redo, "Redo", &[ctrl_shift(Key::Z)], "Redo the change undone (in the Robot tab: of the gait parameters)"),
     row(Command::Undo, "Undo", &[ctrl(Key::Z)], "Undo the last change (in the Robot tab: of the gait parameters)"),
     row(Command::ClearObstacles, "Clear obstacles", &[], "Remove every obstacle (undoable)"),
@@ -258,7 +257,6 @@ pub const COMMANDS: &[CommandRow] = &[
     row(Command::Simulate, "Simulate the walk", &[key(Modifiers::COMMAND, Key::Enter, KeyFocus::Anywhere)], "Walk the checked gait in the Rapier3D world, in the background"),
     row(Command::CancelSimulation, "Cancel the simulation", &[robot_key(Modifiers::NONE, Key::Escape)], "Stop the simulation running in the background"),
     row(Command::PlayWalk, "Play or pause the walk", &[robot_key(Modifiers::NONE, Key::Space)], "Play the walk at the chosen speed"),
-    // The second steps before the sample steps: → also matches with Shift held.
     row(Command::WalkSecondOn, "One second on", &[robot_key(Modifiers::SHIFT, Key::ArrowRight)], "The walk one second later"),
     row(Command::WalkSecondBack, "One second back", &[robot_key(Modifiers::SHIFT, Key::ArrowLeft)], "The walk one second earlier"),
     row(Command::WalkStep, "Next sample", &[robot_key(Modifiers::NONE, Key::ArrowRight)], "The walk's next recorded sample"),
@@ -398,7 +396,7 @@ fn sorted_bindings() -> Vec<(Command, Binding)> {
     bindings
 }
 
-/// The label with its first key, as the palette and tooltips show it.
+/// The first key of `command`, as the menus and the palette show it beside its label.
 pub fn shortcut_text(ctx: &egui::Context, command: Command) -> Option<String> {
     command
         .row()?
@@ -508,6 +506,11 @@ mod tests {
     fn keys_with_more_modifiers_are_read_first() {
         let order = bindings_in_reading_order();
         let at = |command| order.iter().position(|(c, _)| *c == command).unwrap();
+        // Save's row comes before Save as's in the table: only the sort puts Ctrl+Shift+S
+        // first.
+        let row = |command| COMMANDS.iter().position(|r| r.command == command).unwrap();
+        assert!(row(Command::Save) < row(Command::SaveAs));
+        assert!(at(Command::SaveAs) < at(Command::Save));
         assert!(at(Command::Redo) < at(Command::Undo));
         assert!(at(Command::WalkSecondOn) < at(Command::WalkStep));
         assert!(at(Command::AntStep) < at(Command::NextIteration));
