@@ -297,6 +297,9 @@ pub struct RobotState {
     pub(in crate::app) scene: Option<(u64, Scene3d)>,
     pub(in crate::app) check: Option<RunningCheck>,
     history: ParamHistory,
+    /// How many URDF files were loaded this session: the number of the next
+    /// [`RobotChoice::UrdfFile`].
+    urdf_files_loaded: u64,
 }
 
 impl Default for RobotState {
@@ -329,6 +332,7 @@ impl Default for RobotState {
             scene: None,
             check: None,
             history: ParamHistory::default(),
+            urdf_files_loaded: 0,
         }
     }
 }
@@ -570,11 +574,10 @@ impl RobotState {
     /// Walks `robot`, read from the URDF file `path` (and [`config_beside`] it), from now on,
     /// as [`Self::choose_robot`] walks a listed one.
     pub fn choose_urdf_file(&mut self, path: &Path, robot: Robot) {
-        let loaded = match self.choice {
-            RobotChoice::UrdfFile(count) => count + 1,
-            _ => 0,
-        };
-        self.choice = RobotChoice::UrdfFile(loaded);
+        // Another number for every file, so that a gait checked for one robot read from a file
+        // is never taken for another.
+        self.choice = RobotChoice::UrdfFile(self.urdf_files_loaded);
+        self.urdf_files_loaded += 1;
         self.urdf_file = Some(path.to_owned());
         self.walk_robot(Ok(robot));
     }
@@ -607,5 +610,25 @@ impl RobotState {
                 self.feedback = true;
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A URDF file, a listed robot, then another URDF file: two choices, not one that a gait
+    /// checked for the first file would match.
+    #[test]
+    fn every_urdf_file_loaded_is_another_choice() {
+        let mut state = RobotState::default();
+        let robot = || RobotChoice::Ours.load().unwrap();
+        state.choose_urdf_file(Path::new("a.urdf"), robot());
+        let first = state.choice;
+        state.choose_robot(RobotChoice::Ours);
+        state.choose_urdf_file(Path::new("b.urdf"), robot());
+        assert!(matches!(first, RobotChoice::UrdfFile(_)));
+        assert!(matches!(state.choice, RobotChoice::UrdfFile(_)));
+        assert_ne!(state.choice, first);
     }
 }
