@@ -264,6 +264,9 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         } else {
             self.walk_ants(k);
         }
+        // Before the update: the elitist deposit and the MAX–MIN bounds read the best so far,
+        // this iteration's ants included.
+        self.keep_best(k + 1);
         self.update_pheromone(k, phases);
         if params.switches.max_min {
             self.apply_max_min(k);
@@ -552,21 +555,24 @@ impl<'colony, 'map> ColonyRun<'colony, 'map> {
         }
     }
 
-    /// The statistics of the iteration just run, updating the best so far.
+    /// Takes the best path of the iteration (number `iteration`, from 1) just walked as the best
+    /// so far if it is shorter (on a tie the earlier path stays).
+    fn keep_best(&mut self, iteration: usize) {
+        let Some(ant) = self.best_ant() else {
+            return;
+        };
+        let improves = (self.best.as_ref()).is_none_or(|(length, _)| ant.length < *length);
+        if improves {
+            self.best = Some((ant.length, self.ant_cells[ant.begin..ant.end].to_vec()));
+            self.last_improvement = iteration;
+        }
+    }
+
+    /// The statistics of the iteration just run.
     fn record(&mut self, iteration: usize) -> IterationRecord {
         let map = self.colony.map;
         let best = self.best_ant();
         let worst = self.worst_ant();
-        if let Some(ant) = best {
-            let improves = self
-                .best
-                .as_ref()
-                .is_none_or(|(length, _)| ant.length < *length);
-            if improves {
-                self.best = Some((ant.length, self.ant_cells[ant.begin..ant.end].to_vec()));
-                self.last_improvement = iteration;
-            }
-        }
         let cells_of = |ant: Option<AntPath>| {
             ant.map(|ant| {
                 self.ant_cells[ant.begin..ant.end]

@@ -179,22 +179,13 @@ impl ColonyRun<'_, '_> {
     }
 
     /// The elitist ants' deposit, `e·Q/L_bs` on every cell (or with edge pheromone every move)
-    /// of the best path so far, this iteration's ants included (on a tie the earlier path).
+    /// of the best path so far, this iteration's ants included.
     fn deposit_elitist(&mut self) {
         let params = &self.colony.params;
-        let this_iteration = self
-            .best_ant()
-            .map(|ant| (ant.length, &self.ant_cells[ant.begin..ant.end]));
-        let so_far = (self.best.as_ref()).map(|(length, cells)| (*length, cells.as_slice()));
-        let best = match (so_far, this_iteration) {
-            (Some(earlier), Some(now)) if now.0 < earlier.0 => Some(now),
-            (Some(earlier), _) => Some(earlier),
-            (None, now) => now,
-        };
-        let Some((length, cells)) = best else {
+        let Some((length, cells)) = &self.best else {
             return;
         };
-        let amount = elitist_amount(params.q, length);
+        let amount = elitist_amount(params.q, *length);
         match &mut self.edges {
             None => {
                 for &cell in cells {
@@ -233,13 +224,8 @@ impl ColonyRun<'_, '_> {
     pub(super) fn apply_max_min(&mut self, k: usize) {
         let colony = self.colony;
         let params = &colony.params;
-        let iteration_best = self.best_ant().map(|ant| ant.length);
-        let best_so_far = self.best.as_ref().map(|(length, _)| *length);
-        let Some(length) = [iteration_best, best_so_far]
-            .into_iter()
-            .flatten()
-            .reduce(f64::min)
-        else {
+        // The best so far, this iteration's ants included.
+        let Some((length, _)) = self.best else {
             return;
         };
         if length <= 0.0 || params.rho <= 0.0 {
