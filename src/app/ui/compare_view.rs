@@ -218,9 +218,10 @@ fn compare_controls_ui(
             ui.add_space(12.0);
         }
         if studio.compare_is_stale() {
+            let compare = with_keys(ui.ctx(), "Compare", &[Command::PlayIterations]);
             ui.colored_label(
                 ui.visuals().warn_fg_color,
-                "The map, the settings or a pane changed since this comparison: Compare (Space) runs anew.",
+                format!("The map, the settings or a pane changed since this comparison: {compare} runs anew."),
             );
         }
     });
@@ -649,7 +650,10 @@ const PAPER_CARD_WIDTH: f32 = 380.0;
 /// The two plots of [`convergence_ui`].
 fn plots_ui(ui: &mut egui::Ui, studio: &Studio, optimum: Option<f64>) {
     let Some(comparison) = &studio.compare.current else {
-        ui.label("Compare (Space) runs both panes and plots their convergence here.");
+        let compare = with_keys(ui.ctx(), "Compare", &[Command::PlayIterations]);
+        ui.label(format!(
+            "{compare} runs both panes and plots their convergence here."
+        ));
         return;
     };
     let curves = [0, 1].map(|i| Curve {

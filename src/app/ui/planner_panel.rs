@@ -2,6 +2,7 @@
 //! switches, seed, and Run / Pause / Step / Reset.
 
 use super::widgets::param_row;
+use crate::app::commands::{Command, with_keys};
 use crate::app::planning::Algorithm;
 use crate::app::planning::run_report::NoticeKind;
 use crate::app::studio::Studio;
@@ -94,7 +95,11 @@ pub fn planner_panel_ui(ui: &mut egui::Ui, studio: &mut Studio) {
     ui.horizontal(|ui| {
         if ui
             .button("Run")
-            .on_hover_text("Plan (Space plays/pauses)")
+            .on_hover_text(with_keys(
+                ui.ctx(),
+                "Plan; the key plays and pauses",
+                &[Command::PlayIterations],
+            ))
             .clicked()
         {
             studio.run();

@@ -178,7 +178,11 @@ fn simulation_ui(ui: &mut egui::Ui, studio: &mut Studio) {
         }
         if ui
             .add_enabled(studio.robot.simulating(), egui::Button::new("Cancel"))
-            .on_hover_text("Stop the simulation; what it recorded stays (Esc)")
+            .on_hover_text(with_keys(
+                ui.ctx(),
+                "Stop the simulation; what it recorded stays",
+                &[Command::CancelSimulation],
+            ))
             .clicked()
         {
             studio.cancel_simulation();

@@ -2,6 +2,7 @@
 //! orbit, secondary, middle or shift-drag to pan, scroll or pinch to zoom, double-click for the
 //! overview), and the follow checkbox. The GPU side is [`crate::render::egui_view`].
 
+use crate::app::commands::{Command, with_keys};
 use crate::render::camera::Camera;
 use crate::render::egui_view::paint_scene;
 use crate::render::scene3d::Scene3d;
@@ -16,7 +17,11 @@ pub fn follow_checkbox_ui(ui: &mut egui::Ui, scene: &Scene3d, camera: &mut Camer
     let mut follow = camera.follow;
     if ui
         .checkbox(&mut follow, "Follow robot")
-        .on_hover_text("Keep the camera behind the body (F in the Robot tab)")
+        .on_hover_text(with_keys(
+            ui.ctx(),
+            "Keep the camera behind the body",
+            &[Command::FollowRobot],
+        ))
         .changed()
     {
         camera.set_follow(scene, follow);

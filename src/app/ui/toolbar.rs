@@ -45,7 +45,16 @@ pub fn toolbar_ui(ui: &mut egui::Ui, studio: &mut Studio) {
                 "Brush radius in cells for Paint and Erase",
                 &[Command::BrushSmaller, Command::BrushLarger],
             ));
-        if studio.selection.is_some() && ui.button("Clear selection (Delete)").clicked() {
+        if studio.selection.is_some()
+            && ui
+                .button("Clear selection")
+                .on_hover_text(with_keys(
+                    ui.ctx(),
+                    "Free every cell of the selection",
+                    &[Command::ClearSelection],
+                ))
+                .clicked()
+        {
             studio.clear_selection();
         }
         ui.separator();

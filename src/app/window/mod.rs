@@ -6,7 +6,7 @@ mod settings;
 mod shortcuts;
 
 pub use crate::app::commands::Tab;
-use crate::app::commands::{Command, CommandContext, shortcut_text};
+use crate::app::commands::{Command, CommandContext, with_keys};
 use settings::SETTINGS_KEY;
 pub use settings::Settings;
 
@@ -410,10 +410,9 @@ impl eframe::App for DiacoApp {
                     (Tab::Robot, "Robot"),
                 ] {
                     let command = Command::ShowTab(tab);
-                    let keys = shortcut_text(ui.ctx(), command).unwrap_or_default();
                     let about = command.row().map_or("", |row| row.tooltip);
                     ui.selectable_value(&mut self.tab, tab, label)
-                        .on_hover_text(format!("{about} ({keys})"));
+                        .on_hover_text(with_keys(ui.ctx(), about, &[command]));
                 }
             });
         });
