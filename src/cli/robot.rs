@@ -64,7 +64,7 @@ pub(super) fn load_robot_with(
         });
     }
     if is_urdf {
-        let sidecar = path.with_extension("toml");
+        let sidecar = Robot::config_beside(path);
         let config = config.unwrap_or(&sidecar);
         return Ok(Robot::load_urdf(path, config)?);
     }

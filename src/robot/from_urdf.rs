@@ -168,6 +168,12 @@ impl Robot {
         Ok(robot)
     }
 
+    /// The robot config that goes with the URDF at `urdf_path` when none is named: the `.toml`
+    /// of the same name beside it (`diaco simulate --robot FILE.urdf`, the app's picker).
+    pub fn config_beside(urdf_path: &std::path::Path) -> std::path::PathBuf {
+        urdf_path.with_extension("toml")
+    }
+
     /// Reads a robot from its URDF file and config file; an error names the file at fault.
     pub fn load_urdf(
         urdf_path: &std::path::Path,

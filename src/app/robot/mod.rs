@@ -236,12 +236,6 @@ impl RobotChoice {
 /// tooltip.
 pub const URDF_FILE_ABOUT: &str = "Read the robot that walks from a URDF file and the robot config .toml of the same name beside it (as diaco simulate --robot FILE.urdf reads it)";
 
-/// The robot config that goes with the URDF at `urdf`: the `.toml` of the same name beside
-/// it, as `diaco simulate --robot FILE.urdf` reads without `--robot-config`.
-pub fn config_beside(urdf: &Path) -> PathBuf {
-    urdf.with_extension("toml")
-}
-
 /// Everything the Robot tab holds.
 #[derive(Debug)]
 pub struct RobotState {
@@ -571,7 +565,7 @@ impl RobotState {
         self.walk_robot(choice.load());
     }
 
-    /// Walks `robot`, read from the URDF file `path` (and [`config_beside`] it), from now on,
+    /// Walks `robot`, read from the URDF file `path` (and [`Robot::config_beside`] it), from now on,
     /// as [`Self::choose_robot`] walks a listed one.
     pub fn choose_urdf_file(&mut self, path: &Path, robot: Robot) {
         // Another number for every file, so that a gait checked for one robot read from a file

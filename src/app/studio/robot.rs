@@ -11,7 +11,7 @@ use crate::app::planning::Algorithm;
 use crate::app::robot::frame_export::{FrameExport, FrameJob, FrameTarget, sequence_times_s};
 use crate::app::robot::simulation::Simulation;
 use crate::app::robot::walk::{GaitRequest, PlannedGait, WalkPath, WalkSource, plan_gait};
-use crate::app::robot::{GaitCheck, NO_PATH, RunningCheck, config_beside};
+use crate::app::robot::{GaitCheck, NO_PATH, RunningCheck};
 use crate::app::studio::Studio;
 use crate::export::gait::{write_gait_csv_for, write_gait_json};
 use crate::export::recording::{WalkRecording, write_walk_mcap};
@@ -517,10 +517,10 @@ impl Studio {
         }
     }
 
-    /// Reads the URDF at `path` and the robot config beside it ([`config_beside`]) and walks
+    /// Reads the URDF at `path` and the robot config beside it ([`Robot::config_beside`]) and walks
     /// that robot; a bad file says why in the status line and leaves the robot as it was.
     pub fn load_urdf_robot(&mut self, path: &Path) {
-        match Robot::load_urdf(path, &config_beside(path)) {
+        match Robot::load_urdf(path, &Robot::config_beside(path)) {
             Ok(robot) => {
                 let title = robot.title().to_owned();
                 self.robot.choose_urdf_file(path, robot);
