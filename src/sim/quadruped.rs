@@ -287,19 +287,18 @@ impl Quadruped {
 
     /// The whole robot's centre of mass in the world, metres.
     pub(super) fn centre_of_mass_m(&self, world: &PhysicsWorld) -> [f64; 3] {
-        let (mut sum, mut mass) = ([0.0f64; 3], 0.0f64);
-        for &handle in &self.bodies {
-            if let Some(rb) = world.bodies.get(handle) {
-                let (m, c) = (f64::from(rb.mass()), rb.center_of_mass());
-                sum = [
-                    sum[0] + m * f64::from(c.x),
-                    sum[1] + m * f64::from(c.y),
-                    sum[2] + m * f64::from(c.z),
-                ];
-                mass += m;
-            }
+        self.mass_and_centre(world).1.to_array()
+    }
+
+    /// The whole robot's mass, kg, and its centre of mass in the world, metres.
+    fn mass_and_centre(&self, world: &PhysicsWorld) -> (f64, glam::DVec3) {
+        let (mut mass_kg, mut moment) = (0.0, glam::DVec3::ZERO);
+        for rb in self.bodies.iter().filter_map(|&h| world.bodies.get(h)) {
+            let m = f64::from(rb.mass());
+            mass_kg += m;
+            moment += rb.center_of_mass().as_dvec3() * m;
         }
-        sum.map(|s| s / mass)
+        (mass_kg, moment / mass_kg)
     }
 
     /// The link bodies the three joints of `leg` move (the hip link, thigh and shank, or the
@@ -318,20 +317,13 @@ impl Quadruped {
     /// other body about the line from the first to the second foot through the centre of mass,
     /// and the angular momentum about that line: what the balance controller measures.
     pub(super) fn support_state(&self, world: &PhysicsWorld, stance: [Leg; 2]) -> SupportState {
-        let to_f64 = |v: Vector| glam::DVec3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z));
         let feet_m = stance.map(|leg| {
             world
                 .colliders
                 .get(self.feet[leg.index()])
-                .map_or(glam::DVec3::NAN, |c| to_f64(c.translation()))
+                .map_or(glam::DVec3::NAN, |c| c.translation().as_dvec3())
         });
-        let (mut mass_kg, mut moment) = (0.0, glam::DVec3::ZERO);
-        for rb in self.bodies.iter().filter_map(|&h| world.bodies.get(h)) {
-            let m = f64::from(rb.mass());
-            mass_kg += m;
-            moment += to_f64(rb.center_of_mass()) * m;
-        }
-        let com_m = moment / mass_kg;
+        let (mass_kg, com_m) = self.mass_and_centre(world);
         let along = (feet_m[1] - feet_m[0])
             .with_z(0.0)
             .try_normalize()
@@ -349,18 +341,21 @@ impl Quadruped {
             let props = &rb.mass_properties().local_mprops;
             let frame = *rb.rotation() * props.principal_inertia_local_frame;
             let principal = props.principal_inertia();
-            let omega = to_f64(rb.angvel());
-            let centre = to_f64(rb.center_of_mass());
+            let omega = rb.angvel().as_dvec3();
+            let centre = rb.center_of_mass().as_dvec3();
             let wheel = !stance_bodies.contains(&Some(handle));
             for (k, axis) in [Vector::X, Vector::Y, Vector::Z].into_iter().enumerate() {
-                let e = to_f64(frame * axis);
+                let e = (frame * axis).as_dvec3();
                 let inertia = f64::from(principal[k]);
                 angular_momentum += inertia * omega.dot(e) * along.dot(e);
                 if wheel {
                     inertia_kg_m2 += inertia * along.dot(e) * along.dot(e);
                 }
             }
-            angular_momentum += m * (centre - feet_m[0]).cross(to_f64(rb.linvel())).dot(along);
+            angular_momentum += m
+                * (centre - feet_m[0])
+                    .cross(rb.linvel().as_dvec3())
+                    .dot(along);
             if wheel {
                 let offset = centre - com_m;
                 let across = offset - along * offset.dot(along);
