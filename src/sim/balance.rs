@@ -35,12 +35,10 @@
 
 use glam::{DQuat, DVec3};
 
-use super::SimConfig;
+use super::{GRAVITY_M_PER_S2, SimConfig};
 use crate::gait::{GaitPlan, Phase};
 use crate::robot::{Leg, Vec3};
 
-/// Gravity, m/s².
-const GRAVITY_M_PER_S2: f64 = 9.81;
 /// A phase whose planned body moves less than this, metres (and turns any amount), is
 /// balanced.
 const IN_PLACE_M: f64 = 1e-3;

@@ -42,6 +42,8 @@ use quadruped::Quadruped;
 pub use record::{CycleYaw, FinalPose, Record, Status, Summary, TerrainTime};
 use record::{RunTotals, summarise};
 
+/// Gravity in the world (down −z), m/s²; the balance controller's pendulum falls under it too.
+const GRAVITY_M_PER_S2: f64 = 9.81;
 /// Two shapes closer than this touch, metres (rapier also keeps predictive contacts a few
 /// millimetres apart, which a foot just above the ground is not).
 const TOUCH_DISTANCE_M: f32 = 0.001;
@@ -156,7 +158,7 @@ pub fn simulate_with(
     config.validate_for(plan)?;
     let robot = plan.robot();
     let mut world = PhysicsWorld::new();
-    world.gravity = Vector::new(0.0, 0.0, -9.81);
+    world.gravity = Vector::new(0.0, 0.0, -GRAVITY_M_PER_S2 as f32);
     let parameters = &mut world.integration_parameters;
     parameters.dt = config.step_s as f32;
     (
