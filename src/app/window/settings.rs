@@ -133,6 +133,16 @@ mod tests {
             changed,
             "the test changes every setting"
         );
+        // Every one of them, not just some: each field of the stored form differs.
+        let fields = |settings: &Settings| match serde_json::to_value(settings) {
+            Ok(serde_json::Value::Object(fields)) => fields,
+            other => panic!("settings serialise as a map, not {other:?}"),
+        };
+        let (fresh, wanted) = (fields(&Settings::of(&first)), fields(&changed));
+        assert_eq!(fresh.len(), wanted.len());
+        for (name, value) in &wanted {
+            assert_ne!(fresh.get(name), Some(value), "the test changes {name}");
+        }
         changed.clone().apply(&mut first);
         let mut storage = MemoryStorage::default();
         eframe::App::save(&mut first, &mut storage);
