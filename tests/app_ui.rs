@@ -1804,6 +1804,30 @@ fn the_command_palette_runs_a_command_found_by_typing_its_name() {
     harness.run_steps(2);
     assert!(!harness.state().palette.is_open(), "Esc closes it");
 
+    // ↓ chooses further down the list: "show" finds the three tabs, and more.
+    harness.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::P,
+    );
+    harness.run_steps(2);
+    harness.get_by_label(PALETTE_LABEL).type_text("show");
+    harness.run_steps(2);
+    let found = {
+        let app = harness.state();
+        app.palette.found(app.command_context())
+    };
+    let compare = found
+        .iter()
+        .position(|entry| entry.command == diaco::app::commands::Command::ShowTab(Tab::Compare))
+        .expect("\"show\" finds Show Compare & teach");
+    assert!(compare > 0, "not the first line, so ↓ is needed");
+    for _ in 0..compare {
+        harness.key_press(egui::Key::ArrowDown);
+    }
+    harness.key_press(egui::Key::Enter);
+    harness.run_steps(2);
+    assert_eq!(harness.state().tab, Tab::Compare);
+
     harness.state_mut().tab = Tab::Editor;
     harness.run_steps(1);
     harness.get_by_label("Edit").click();
