@@ -488,9 +488,12 @@ impl Studio {
             .fold(false, |changed, session| session.poll() | changed)
     }
 
-    /// Whether a run of the compare view is running.
+    /// Whether a run of the compare view is running, the shown comparison's or an earlier
+    /// one's (the same runs [`Self::poll_comparisons`] takes in).
     pub(super) fn comparisons_running(&self) -> bool {
-        (self.compare.sessions()).is_some_and(|all| all.iter().any(PlannerSession::is_running))
+        let compare = &self.compare;
+        let mut comparisons = compare.current.iter().chain(&compare.earlier);
+        comparisons.any(|comparison| comparison.sessions.iter().any(PlannerSession::is_running))
     }
 
     /// Starts the ant-by-ant view's next trace if it wants one, and takes in the running one.
