@@ -412,6 +412,26 @@ macro_rules! switch_param {
 }
 pub(crate) use switch_param;
 
+/// A [`Param`] row for the field `$field` of an enum with unit variants: each variant and its
+/// name, listed once (the names, `get`'s match and `set`'s order all come from the list, and
+/// the compiler asks for every variant).
+macro_rules! choice_param {
+    ($field:ident, label: $label:expr, help: $help:expr, choices: [$($variant:path => $name:literal),+ $(,)?] $(,)?) => {
+        $crate::settings::Param {
+            name: stringify!($field),
+            label: $label,
+            unit: "",
+            help: $help,
+            kind: $crate::settings::Kind::Choice {
+                names: &[$($name),+],
+                get: |p| match p.$field { $($variant => $name,)+ }.to_owned(),
+                set: |p, index| p.$field = [$($variant),+][index],
+            },
+        }
+    };
+}
+pub(crate) use choice_param;
+
 /// The parameter called `name` in `table`.
 pub fn find<'t, P>(table: &'t [Param<P>], name: &str) -> Option<&'t Param<P>> {
     table.iter().find(|param| param.name == name)

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::GaitError;
-use crate::settings::{self, Bounds, End, Kind, Param, real_param, switch_param};
+use crate::settings::{self, Bounds, End, Param, choice_param, real_param, switch_param};
 
 /// How a corner of the path is turned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -146,23 +146,12 @@ pub const GAIT_PARAMETERS: [Param<GaitParams>; 12] = [
         step: 0.1,
         help: "largest turn of one steering cycle; a corner of d_psi takes ceil(|d_psi| / theta_max) cycles of d_psi / n each (paper 5.2: 22.5 deg).",
     ),
-    Param {
-        name: "turn",
+    choice_param!(
+        turn,
         label: "Turns",
-        unit: "",
         help: "how a corner of the path is turned: in place (the paper), or blended along arcs of radius S / theta_max where both segments have room and the arc keeps the clearance.",
-        kind: Kind::Choice {
-            names: &["in_place", "blended"],
-            get: |p| {
-                match p.turn {
-                    TurnMode::InPlace => "in_place",
-                    TurnMode::Blended => "blended",
-                }
-                .to_owned()
-            },
-            set: |p, index| p.turn = [TurnMode::InPlace, TurnMode::Blended][index],
-        },
-    },
+        choices: [TurnMode::InPlace => "in_place", TurnMode::Blended => "blended"],
+    ),
     switch_param!(
         shortcut,
         label: "Shortcut the path (ours)",

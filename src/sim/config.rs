@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use crate::gait::{GaitError, GaitPlan};
-use crate::settings::{self, Bounds, Kind, Param, real_param, switch_param};
+use crate::settings::{self, Bounds, Kind, Param, choice_param, real_param, switch_param};
 
 /// The most physics steps one run may take: the longest gait timeline (500 000 samples at
 /// 100 Hz, 5000 s) at the default 1/240 s.
@@ -338,23 +338,12 @@ pub const SIM_PARAMETERS: [Param<SimConfig>; 18] = [
         help: "the joint motors (off: the robot collapses).",
     ),
     FOOT_SPRING,
-    Param {
-        name: "foot_shape",
+    choice_param!(
+        foot_shape,
         label: "foot shape",
-        unit: "",
         help: "the foot's collision shape: a sphere of the robot file's foot radius, or a box of that half side aligned with the shank (a flat sole).",
-        kind: Kind::Choice {
-            names: &["sphere", "box"],
-            get: |p| {
-                match p.foot_shape {
-                    FootShape::Sphere => "sphere",
-                    FootShape::Box => "box",
-                }
-                .to_owned()
-            },
-            set: |p, index| p.foot_shape = [FootShape::Sphere, FootShape::Box][index],
-        },
-    },
+        choices: [FootShape::Sphere => "sphere", FootShape::Box => "box"],
+    ),
     FEEDBACK,
     real_param!(
         feedback_gain,
@@ -364,26 +353,16 @@ pub const SIM_PARAMETERS: [Param<SimConfig>; 18] = [
         step: 0.01,
         help: "the fraction of the pose error the feedback removes per phase.",
     ),
-    Param {
-        name: "balance",
+    choice_param!(
+        balance,
         label: "balance",
-        unit: "",
         help: "(ours) which robots are held with the centre of mass over the support diagonal while a pair swings in place (stepping or turning in place), by rolling the body about the support line: urdf (robots read from a URDF, the default), on (every robot) or off (docs/simulation.md, Balance).",
-        kind: Kind::Choice {
-            names: &["urdf", "on", "off"],
-            get: |p| {
-                match p.balance {
-                    BalanceMode::Urdf => "urdf",
-                    BalanceMode::On => "on",
-                    BalanceMode::Off => "off",
-                }
-                .to_owned()
-            },
-            set: |p, index| {
-                p.balance = [BalanceMode::Urdf, BalanceMode::On, BalanceMode::Off][index];
-            },
-        },
-    },
+        choices: [
+            BalanceMode::Urdf => "urdf",
+            BalanceMode::On => "on",
+            BalanceMode::Off => "off",
+        ],
+    ),
     real_param!(
         balance_rate_per_s,
         label: "balance rate (1/s)",

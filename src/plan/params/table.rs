@@ -1,7 +1,9 @@
 //! The descriptor of every planner parameter ([`PLANNER_PARAMETERS`]), and what reads it:
 //! [`Parameters::validate`], `NAME=VALUE` editing for `--set` and the app, and the list of names.
 
-use crate::settings::{self, Bounds, End, Kind, Param, count_param, real_param, switch_param};
+use crate::settings::{
+    self, Bounds, End, Kind, Param, choice_param, count_param, real_param, switch_param,
+};
 
 use super::error::ParamError;
 use super::parameters::{HeuristicKind, MAX_ANT_WALKS, MAX_ANTS, MAX_ITERATIONS, Parameters};
@@ -16,30 +18,16 @@ pub const CLASSIC_PARAMETERS: usize = 7;
 pub const COLONY_CONSTANTS: usize = 19;
 
 /// The ACO heuristic used while the `heuristic` switch is off.
-pub const ACO_HEURISTIC: Param<Parameters> = Param {
-    name: "aco_heuristic",
+pub const ACO_HEURISTIC: Param<Parameters> = choice_param!(
+    aco_heuristic,
     label: "η (ACO)",
-    unit: "",
     help: "The heuristic while the `heuristic` switch is off: step η = 1/d_ij (the paper's classic ACO), goal η = 1/d_jG (the common MATLAB baseline, infinite at the goal) or weighted, DIACO's 1/(ω1·d_ij + ω2·d_jG).",
-    kind: Kind::Choice {
-        names: &["step", "goal", "weighted"],
-        get: |p| {
-            match p.aco_heuristic {
-                HeuristicKind::Step => "step",
-                HeuristicKind::Goal => "goal",
-                HeuristicKind::Weighted => "weighted",
-            }
-            .to_owned()
-        },
-        set: |p, index| {
-            p.aco_heuristic = [
-                HeuristicKind::Step,
-                HeuristicKind::Goal,
-                HeuristicKind::Weighted,
-            ][index];
-        },
-    },
-};
+    choices: [
+        HeuristicKind::Step => "step",
+        HeuristicKind::Goal => "goal",
+        HeuristicKind::Weighted => "weighted",
+    ],
+);
 
 /// Diagonal moves past obstacle corners.
 pub const ALLOW_CORNER_CUTTING: Param<Parameters> = switch_param!(
