@@ -1759,22 +1759,28 @@ fn the_paper_example_opens_aco_against_diaco_with_its_card() {
     }
 }
 
-/// Ctrl+Shift+P opens the command palette; what is typed there filters the command table (and
-/// no letter reaches the editor's tool keys), ↓ and Enter run the command found, and the
-/// palette closes. The menus show the keys of the same table.
-#[test]
-fn the_command_palette_runs_a_command_found_by_typing_its_name() {
-    use diaco::app::ui::palette::PALETTE_LABEL;
-    let mut harness = harness(small_map(), ScriptedDialogs::default());
-    let tool = harness.state().studio.tool;
+/// Opens the command palette with Ctrl+Shift+P and types `words` into it.
+fn open_palette(harness: &mut Harness<'static, DiacoApp>, words: &str) {
     harness.key_press_modifiers(
         egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
         egui::Key::P,
     );
     harness.run_steps(2);
     assert!(harness.state().palette.is_open());
-    harness.get_by_label(PALETTE_LABEL).type_text("show robot");
+    harness
+        .get_by_label(diaco::app::ui::palette::PALETTE_LABEL)
+        .type_text(words);
     harness.run_steps(2);
+}
+
+/// Ctrl+Shift+P opens the command palette; what is typed there filters the command table (and
+/// no letter reaches the editor's tool keys), ↓ and Enter run the command found, and the
+/// palette closes. The menus show the keys of the same table.
+#[test]
+fn the_command_palette_runs_a_command_found_by_typing_its_name() {
+    let mut harness = harness(small_map(), ScriptedDialogs::default());
+    let tool = harness.state().studio.tool;
+    open_palette(&mut harness, "show robot");
     assert_eq!(harness.state().studio.tool, tool, "typing chose no tool");
     harness.get_by_label_contains("Show the Robot tab");
     assert!(
@@ -1789,13 +1795,7 @@ fn the_command_palette_runs_a_command_found_by_typing_its_name() {
         "running a command closes it"
     );
 
-    harness.key_press_modifiers(
-        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
-        egui::Key::P,
-    );
-    harness.run_steps(2);
-    harness.get_by_label(PALETTE_LABEL).type_text("iteration");
-    harness.run_steps(2);
+    open_palette(&mut harness, "iteration");
     assert!(
         harness.query_by_label_contains("Next iteration").is_none(),
         "the timeline's commands are not available in the Robot tab"
@@ -1805,13 +1805,7 @@ fn the_command_palette_runs_a_command_found_by_typing_its_name() {
     assert!(!harness.state().palette.is_open(), "Esc closes it");
 
     // ↓ chooses further down the list: "show" finds the three tabs, and more.
-    harness.key_press_modifiers(
-        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
-        egui::Key::P,
-    );
-    harness.run_steps(2);
-    harness.get_by_label(PALETTE_LABEL).type_text("show");
-    harness.run_steps(2);
+    open_palette(&mut harness, "show");
     let found = {
         let app = harness.state();
         app.palette.found(app.command_context())
@@ -1841,17 +1835,7 @@ fn the_command_palette_runs_a_command_found_by_typing_its_name() {
 /// that walks already is not offered again.
 #[test]
 fn the_palette_opens_an_example_map_and_picks_a_robot_by_name() {
-    use diaco::app::ui::palette::PALETTE_LABEL;
     let mut harness = harness(small_map(), ScriptedDialogs::default());
-    let open_palette = |harness: &mut Harness<'static, DiacoApp>, words: &str| {
-        harness.key_press_modifiers(
-            egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
-            egui::Key::P,
-        );
-        harness.run_steps(2);
-        harness.get_by_label(PALETTE_LABEL).type_text(words);
-        harness.run_steps(2);
-    };
     open_palette(&mut harness, "boston");
     harness.get_by_label_contains("Open example: Boston");
     harness.key_press(egui::Key::Enter);
